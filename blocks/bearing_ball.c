@@ -1,0 +1,150 @@
+/* bearing_ball.c - `bearing.ball`: Hertzian deep-groove ball bearing (physics-spec §4).
+ *
+ * Ports: inner (rotor4, the journal; acts on x, y only) and outer (ring2, the
+ * outer ring). Local DOFs: inner (x, y, tx, ty) = 0..3, outer (x, y) = 4, 5.
+ * The contact force uses the RELATIVE displacement d = q_inner - q_outer
+ * (physics-spec §8 item 8) and the cage angle theta_cage = r_i/(r_i + r_o) phi,
+ * with phi = ctx->phi, so it is right for any speed profile. F (models/
+ * hertz_ball.h) is the force on the outer ring; the journal feels -F. An
+ * opt-in linear damping c acts on the relative velocity: -c (v_i - v_o) on
+ * the inner ring, the opposite on the outer. Residual r = -(force):
+ *     r_inner = F + c dv,   r_outer = -F - c dv.
+ */
+#include <stddef.h>
+
+#include "block.h"
+#include "blocks.h"
+#include "hertz_ball.h"
+#include "rd_status.h"
+
+#define RD_HALF_PI 1.57079632679489661923
+
+typedef struct bearing_ball {
+    int balls;
+    double r_inner, r_outer; /* raceway radii [m] */
+    double cb;               /* C_b [N/m^1.5] */
+    double clearance;        /* r_0 [m] */
+    double alpha;            /* contact angle [rad] */
+    double c;                /* relative damping [N s/m] */
+} bearing_ball;
+
+#define REQ_(name, dim, unit, field, doc)                                                          \
+    {                                                                                              \
+        name, RD_PARAM_REAL, dim, unit, offsetof(bearing_ball, field), RD_PF_REQUIRED, 0.0,        \
+            RD_RANGE_POSITIVE, 0, 0, doc                                                           \
+    }
+
+static const rd_param_spec params[] = {
+    {"balls", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(bearing_ball, balls), RD_PF_REQUIRED, 0.0,
+     RD_RANGE_POSITIVE, 0, 0, "number of balls N_b (integer >= 1; Sec. 3.2: 8)"},
+    REQ_("r_inner", RD_DIMI_LENGTH, "m", r_inner, "inner raceway radius r_i (Sec. 3.2: 59.2 mm)"),
+    REQ_("r_outer", RD_DIMI_LENGTH, "m", r_outer, "outer raceway radius r_o (Sec. 3.2: 70.9 mm)"),
+    REQ_("contact_stiffness", RD_DIMI_HERTZ_K, "N/m^1.5", cb,
+         "Hertz contact stiffness C_b (Sec. 3.2: 1.33e10 N/m^1.5)"),
+    REQ_("clearance", RD_DIMI_LENGTH, "m", clearance, "radial clearance r_0 (Sec. 3.2: 3e-5 m)"),
+    {"contact_angle", RD_PARAM_REAL, RD_DIMI_ANGLE, "rad", offsetof(bearing_ball, alpha), 0, 0.0,
+     RD_RANGE_HALFOPEN, 0.0, RD_HALF_PI, "contact angle alpha, 0 <= alpha < pi/2 [0]"},
+    {"damping", RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m", offsetof(bearing_ball, c), 0, 0.0,
+     RD_RANGE_NONNEG, 0, 0, "linear damping on the relative velocity, opt-in [0]"},
+    {NULL}};
+
+static const rd_port_spec ports[] = {
+    {"inner", RD_PORT_ROTOR4, "the journal node (shaft); the bearing acts on its x, y"},
+    {"outer", RD_PORT_RING2, "the outer ring (x, y)"},
+    {NULL}};
+
+static const rd_signal_spec signals[] = {{"contacts", "1", "number of loaded balls (delta_i > 0)"},
+                                         {NULL}};
+
+static rd_hertz_ball hertz_of(const bearing_ball *s)
+{
+    return (rd_hertz_ball){s->balls, s->cb, s->clearance, s->alpha};
+}
+
+static double cage_angle(const bearing_ball *s, const rd_ctx *c)
+{
+    return rd_hertz_ball_cage_ratio(s->r_inner, s->r_outer) * c->phi;
+}
+
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const bearing_ball *s = b->inst;
+    const rd_hertz_ball h = hertz_of(s);
+    double F[2];
+    (void)a;
+    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, NULL, NULL) != 0)
+        return RD_EINVAL;
+    for (int i = 0; i < 2; i++) {
+        const double f = F[i] + s->c * (v[i] - v[4 + i]);
+        r[i] = f;
+        r[4 + i] = -f;
+    }
+    return 0;
+}
+
+/* With k = dF/dd (2x2): dr/dq = [k, -k; -k, k] on rows/cols (0, 1 | 4, 5),
+ * dr/dv the same with c I; the slope DOFs 2, 3 stay zero. */
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const bearing_ball *s = b->inst;
+    const rd_hertz_ball h = hertz_of(s);
+    static const int idx[2][2] = {{0, 1}, {4, 5}};
+    double F[2], k[2][2];
+    (void)v, (void)a, (void)M;
+    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, k, NULL) != 0)
+        return RD_EINVAL;
+    for (int p = 0; p < 2; p++)
+        for (int o = 0; o < 2; o++) {
+            const double sg = p == o ? 1.0 : -1.0;
+            for (int i = 0; i < 2; i++)
+                for (int j = 0; j < 2; j++) {
+                    const int ij = idx[p][i] * 6 + idx[o][j];
+                    K[ij] = sg * k[i][j];
+                    C[ij] = i == j ? sg * s->c : 0.0;
+                }
+        }
+    return 0;
+}
+
+static void pattern(const rd_block *b, unsigned char *P)
+{
+    (void)b;
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++)
+            P[i * 6 + j] = (i < 2 || i > 3) && (j < 2 || j > 3);
+}
+
+static int output(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                  const double *a, double *out)
+{
+    const bearing_ball *s = b->inst;
+    const rd_hertz_ball h = hertz_of(s);
+    double F[2];
+    int n = 0;
+    (void)v, (void)a;
+    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, NULL, &n) != 0)
+        return RD_EINVAL;
+    out[0] = n;
+    return 0;
+}
+
+const rd_block_type rd_block_bearing_ball = {
+    .abi = RD_BLOCK_ABI,
+    .name = "bearing.ball",
+    .doc = "Deep-groove ball bearing with Hertz contacts and radial clearance (physics-spec §4): "
+           "delta_i = (dx cos theta_i + dy sin theta_i) cos alpha - r_0 from the displacement of "
+           "inner relative to outer, theta_i = 2 pi (i-1)/N_b + r_i/(r_i + r_o) phi, force "
+           "C_b sum delta_i^1.5 H(delta_i) (cos, sin) on the outer ring, the opposite on the "
+           "journal. Optional linear damping on the relative velocity. Journal mass and damping "
+           "are separate mass.point2 and damper.linear blocks.",
+    .params = params,
+    .ports = ports,
+    .signals = signals,
+    .inst_size = sizeof(bearing_ball),
+    .residual = residual,
+    .jacobian = jacobian,
+    .pattern = pattern,
+    .output = output,
+};

@@ -1,0 +1,75 @@
+/* damper_linear.c - `damper.linear`: a 2x2 viscous damping between two ring2 ports.
+ *
+ * The journal damping c_e of physics-spec §5 (port b grounded). Force on a:
+ * f_a = -C (v_a - v_b); b feels -f_a. Local DOFs: a (x, y), b (x, y).
+ */
+#include <stddef.h>
+
+#include "block.h"
+#include "blocks.h"
+
+typedef struct damper_linear {
+    double c[4]; /* cxx cxy cyx cyy [N s/m], row-major */
+} damper_linear;
+
+#define C_(name, i, rng, doc)                                                                      \
+    {                                                                                              \
+        name, RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m",                                             \
+            offsetof(damper_linear, c) + (i) * sizeof(double), 0, 0.0, rng, 0, 0, doc              \
+    }
+
+static const rd_param_spec params[] = {
+    C_("cxx", 0, RD_RANGE_NONNEG, "direct damping, x force per x velocity [0]"),
+    C_("cxy", 1, RD_RANGE_ANY, "cross damping, x force per y velocity [0]"),
+    C_("cyx", 2, RD_RANGE_ANY, "cross damping, y force per x velocity [0]"),
+    C_("cyy", 3, RD_RANGE_NONNEG, "direct damping, y force per y velocity [0]"),
+    {NULL}};
+
+static const rd_port_spec ports[] = {
+    {"a", RD_PORT_RING2, "first end (x, y); f_a = -C(v_a - v_b)"},
+    {"b", RD_PORT_RING2, "second end (x, y); feels -f_a (ground it for a grounded dashpot)"},
+    {NULL}};
+
+static const rd_signal_spec signals[] = {{NULL}};
+
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const damper_linear *s = b->inst;
+    (void)c, (void)q, (void)a;
+    const double dd[2] = {v[0] - v[2], v[1] - v[3]};
+    for (int i = 0; i < 2; i++) {
+        const double f = s->c[2 * i] * dd[0] + s->c[2 * i + 1] * dd[1];
+        r[i] = f;
+        r[2 + i] = -f;
+    }
+    return 0;
+}
+
+/* dr/dv = [C -C; -C C]; dr/dq = dr/da = 0. */
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const damper_linear *s = b->inst;
+    (void)c, (void)q, (void)v, (void)a, (void)K, (void)M;
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            const double cij = s->c[2 * i + j];
+            C[i * 4 + j] = C[(2 + i) * 4 + 2 + j] = cij;
+            C[i * 4 + 2 + j] = C[(2 + i) * 4 + j] = -cij;
+        }
+    return 0;
+}
+
+const rd_block_type rd_block_damper_linear = {
+    .abi = RD_BLOCK_ABI,
+    .name = "damper.linear",
+    .doc = "Linear 2x2 viscous damping C between ring2 ports a and b: f_a = -C(v_a - v_b), b "
+           "feels -f_a. With b grounded it is the journal damping c_e of physics-spec §5.",
+    .params = params,
+    .ports = ports,
+    .signals = signals,
+    .inst_size = sizeof(damper_linear),
+    .residual = residual,
+    .jacobian = jacobian,
+};

@@ -1,0 +1,145 @@
+/* disc_rigid.c - `disc.rigid`: a rigid disc on a rotor4 node (physics-spec §3).
+ *
+ * Local DOFs (x, y, a, b) with a = tx = dx/dz and b = ty = dy/dz. With the body
+ * spin rate about the disc's own axis held at omega (the drive's constraint),
+ * the angular momentum is H = Ip omega n + Id n x n' for the axis
+ * n = (a, b, 1), and the moments conjugate to a and b (M_a = T_y, M_b = -T_x)
+ * are, to first order in the tilt,
+ *     Id a'' + Ip omega b' + Ip omega_dot b = M_a,
+ *     Id b'' - Ip omega a' - Ip omega_dot a = M_b,
+ * which is physics-spec §3 plus the spin-acceleration term (zero at constant
+ * speed). Translations: m x'' - m g_x = F_x. The residual is the left side
+ * minus the gravity load (r = -(force the disc exerts), engine/block.h).
+ */
+#include <math.h>
+#include <stddef.h>
+
+#include "block.h"
+#include "blocks.h"
+#include "rd_status.h"
+#include "timoshenko.h"
+
+typedef struct disc_rigid {
+    double d, w, rho, d_inner; /* geometry form [m, m, kg/m^3, m] */
+    double m, Id, Ip;          /* direct form, or computed in setup [kg, kg m^2, kg m^2] */
+} disc_rigid;
+
+enum { P_DIAMETER, P_WIDTH, P_RHO, P_INNER, P_MASS, P_ID, P_IP, P_COUNT };
+
+#define OPT_(name, dim, unit, field, rng, doc)                                                     \
+    {                                                                                              \
+        name, RD_PARAM_REAL, dim, unit, offsetof(disc_rigid, field), RD_PF_OPTIONAL, 0.0, rng, 0,  \
+            0, doc                                                                                 \
+    }
+
+static const rd_param_spec params[] = {
+    OPT_("diameter", RD_DIMI_LENGTH, "m", d, RD_RANGE_POSITIVE, "outer diameter D_d"),
+    OPT_("width", RD_DIMI_LENGTH, "m", w, RD_RANGE_POSITIVE, "axial width B_d"),
+    OPT_("rho", RD_DIMI_DENSITY, "kg/m^3", rho, RD_RANGE_NONNEG, "density"),
+    {"inner_diameter", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(disc_rigid, d_inner), 0, 0.0,
+     RD_RANGE_NONNEG, 0, 0, "bore diameter, < diameter [0: solid disc]"},
+    OPT_("mass", RD_DIMI_MASS, "kg", m, RD_RANGE_POSITIVE, "mass (direct form)"),
+    OPT_("Id", RD_DIMI_INERTIA, "kg*m^2", Id, RD_RANGE_NONNEG,
+         "diametral moment of inertia (direct form)"),
+    OPT_("Ip", RD_DIMI_INERTIA, "kg*m^2", Ip, RD_RANGE_NONNEG,
+         "polar moment of inertia (direct form)"),
+    {NULL}};
+
+static const rd_port_spec ports[] = {{"at", RD_PORT_ROTOR4, "the shaft node carrying the disc"},
+                                     {NULL}};
+
+static const rd_signal_spec signals[] = {{NULL}};
+
+static bool given(const rd_block *b, int i)
+{
+    return b->given != NULL && b->given[i] != 0;
+}
+
+/* Exactly one form: {diameter, width, rho [, inner_diameter]} or {mass, Id, Ip}. */
+static int setup(rd_block *b, const rd_node *p, rd_diag *d)
+{
+    disc_rigid *s = b->inst;
+    const char *nm = b->name ? b->name : "disc";
+    const int ngeo = given(b, P_DIAMETER) + given(b, P_WIDTH) + given(b, P_RHO);
+    const int ndir = given(b, P_MASS) + given(b, P_ID) + given(b, P_IP);
+    if (ndir > 0 && (ngeo > 0 || given(b, P_INNER))) {
+        rd_node_error(d, p,
+                      "%s: give either diameter, width, rho [, inner_diameter] or mass, Id, "
+                      "Ip, not both",
+                      nm);
+        return RD_EINVAL;
+    }
+    if (ndir > 0 && ndir < 3) {
+        rd_node_error(d, p, "%s: the direct form needs all of mass, Id, Ip", nm);
+        return RD_EINVAL;
+    }
+    if (ndir == 3)
+        return RD_OK;
+    if (ngeo < 3) {
+        rd_node_error(d, p, "%s: give diameter, width and rho (or mass, Id, Ip)", nm);
+        return RD_EINVAL;
+    }
+    if (!(s->d_inner < s->d)) {
+        rd_node_error(d, p, "%s: inner_diameter must be < diameter (%g m), got %g m", nm, s->d,
+                      s->d_inner);
+        return RD_EINVAL;
+    }
+    if (rd_disc_properties(s->d, s->w, s->rho, s->d_inner, &s->m, &s->Id, &s->Ip) != 0) {
+        rd_node_error(d, p, "%s: the disc geometry is not physical", nm);
+        return RD_EINVAL;
+    }
+    return RD_OK;
+}
+
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const disc_rigid *s = b->inst;
+    r[0] = s->m * (a[0] - c->gravity[0]);
+    r[1] = s->m * (a[1] - c->gravity[1]);
+    r[2] = s->Id * a[2] + s->Ip * (c->omega * v[3] + c->omega_dot * q[3]);
+    r[3] = s->Id * a[3] - s->Ip * (c->omega * v[2] + c->omega_dot * q[2]);
+    return 0;
+}
+
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const disc_rigid *s = b->inst;
+    (void)q, (void)v, (void)a;
+    M[0 * 4 + 0] = M[1 * 4 + 1] = s->m;
+    M[2 * 4 + 2] = M[3 * 4 + 3] = s->Id;
+    C[2 * 4 + 3] = s->Ip * c->omega;
+    C[3 * 4 + 2] = -s->Ip * c->omega;
+    K[2 * 4 + 3] = s->Ip * c->omega_dot;
+    K[3 * 4 + 2] = -s->Ip * c->omega_dot;
+    return 0;
+}
+
+/* x and y stand alone; the two slopes couple through the gyroscopic term. */
+static void pattern(const rd_block *b, unsigned char *P)
+{
+    (void)b;
+    for (int i = 0; i < 16; i++)
+        P[i] = 0;
+    P[0] = P[5] = 1;
+    P[10] = P[11] = P[14] = P[15] = 1;
+}
+
+const rd_block_type rd_block_disc_rigid = {
+    .abi = RD_BLOCK_ABI,
+    .name = "disc.rigid",
+    .doc = "Rigid disc on a rotor4 node: mass m on x, y (with gravity), diametral inertia Id on "
+           "the slopes tx, ty, gyroscopic coupling Ip omega and the spin-acceleration term "
+           "Ip omega_dot (physics-spec §3). Give diameter, width, rho [, inner_diameter] "
+           "(m = rho pi (r^2 - r_i^2) w, Id = m (3(r^2 + r_i^2) + w^2)/12, Ip = m (r^2 + r_i^2)/2) "
+           "or mass, Id, Ip directly.",
+    .params = params,
+    .ports = ports,
+    .signals = signals,
+    .inst_size = sizeof(disc_rigid),
+    .setup = setup,
+    .residual = residual,
+    .jacobian = jacobian,
+    .pattern = pattern,
+};

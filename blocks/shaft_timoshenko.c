@@ -1,0 +1,277 @@
+/* shaft_timoshenko.c - `shaft.timoshenko`: a chain of Timoshenko elements (physics-spec §3).
+ *
+ * Ports n0..nN (rotor4), set in setup(). Local DOFs of node k: 4k + (x, y, tx,
+ * ty). Plane 1 of element e is (x, tx) at nodes e, e+1, plane 2 is (y, ty).
+ * Per element, with q1/q2 the plane-1/plane-2 element DOFs (models/timoshenko.h):
+ *     r1 = M q1'' + omega J q2' + omega_dot J q2 + K q1 - f1
+ *     r2 = M q2'' - omega J q1' - omega_dot J q1 + K q2 - f2
+ * The omega_dot terms are the distributed form of the disc's spin-acceleration
+ * term (disc_rigid.c): J = integral of the polar inertia 2 rho I over the
+ * rotation shape functions, so they vanish at constant speed. f is the
+ * consistent load of the element weight rho A l g: m_e [1, 0, 1, 0]^T g =
+ * rho A l g [1/2, l/12, 1/2, -l/12] (independent of phi, tested).
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "block.h"
+#include "blocks.h"
+#include "rd_status.h"
+#include "timoshenko.h"
+
+#define MAX_EL (RD_MAX_PORTS - 1)
+
+typedef struct shaft {
+    double length, diameter; /* uniform form [m] */
+    int segments;
+    double E, nu, rho, kappa, d_inner;
+    size_t nel;
+    double l[MAX_EL];           /* element lengths [m] */
+    rd_timo_element el[MAX_EL]; /* K, M, J per element */
+} shaft;
+
+enum { P_LENGTH, P_DIAMETER, P_SEGMENTS, P_E, P_NU, P_RHO, P_KAPPA, P_INNER, P_SECTIONS };
+
+static const rd_param_spec params[] = {
+    {"length", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(shaft, length), RD_PF_OPTIONAL, 0.0,
+     RD_RANGE_POSITIVE, 0, 0, "total length (uniform form, with diameter and segments)"},
+    {"diameter", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(shaft, diameter), RD_PF_OPTIONAL, 0.0,
+     RD_RANGE_POSITIVE, 0, 0, "outer diameter (uniform form)"},
+    {"segments", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(shaft, segments), RD_PF_OPTIONAL, 0.0,
+     RD_RANGE_POSITIVE, 0, 0, "number of equal elements, 1..255 (uniform form)"},
+    {"E", RD_PARAM_REAL, RD_DIMI_PRESSURE, "Pa", offsetof(shaft, E), RD_PF_REQUIRED, 0.0,
+     RD_RANGE_POSITIVE, 0, 0, "Young's modulus"},
+    {"poisson", RD_PARAM_REAL, RD_DIMI_DIMLESS, "", offsetof(shaft, nu), RD_PF_REQUIRED, 0.0,
+     RD_RANGE_HALFOPEN, 0.0, 0.5, "Poisson's ratio, 0 <= nu < 0.5 (G = E/(2(1+nu)))"},
+    {"rho", RD_PARAM_REAL, RD_DIMI_DENSITY, "kg/m^3", offsetof(shaft, rho), RD_PF_REQUIRED, 0.0,
+     RD_RANGE_NONNEG, 0, 0, "density"},
+    {"shear_coefficient", RD_PARAM_REAL, RD_DIMI_DIMLESS, "", offsetof(shaft, kappa),
+     RD_PF_OPTIONAL, 0.0, RD_RANGE_POSITIVE, 0, 0,
+     "shear coefficient kappa [Cowper: 6(1+nu)/(7+6nu) for a solid section, the tube formula "
+     "for a hollow one]"},
+    {"inner_diameter", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(shaft, d_inner), 0, 0.0,
+     RD_RANGE_NONNEG, 0, 0, "bore diameter, < diameter; the default of every section [0]"},
+    {"sections", RD_PARAM_CUSTOM, RD_DIMI_LENGTH, "m", 0, RD_PF_OPTIONAL, 0.0, RD_RANGE_ANY, 0, 0,
+     "instead of length/diameter/segments: a list of {length, diameter, inner_diameter}, one "
+     "element each (1..255)"},
+    {NULL}};
+
+static const rd_signal_spec signals[] = {{NULL}};
+
+static const char *bname(const rd_block *b)
+{
+    return b->name ? b->name : "shaft";
+}
+
+static bool given(const rd_block *b, int i)
+{
+    return b->given != NULL && b->given[i] != 0;
+}
+
+/* Element matrices for element e from its geometry and the block material. */
+static int add_element(rd_block *b, size_t e, double l, double dout, double din, const rd_node *at,
+                       rd_diag *d)
+{
+    shaft *s = b->inst;
+    const rd_timo_section sec = {
+        l, dout, din, s->E, s->nu, s->rho, given(b, P_KAPPA) ? s->kappa : 0.0};
+    if (!(din < dout)) {
+        rd_node_error(d, at, "%s: inner_diameter must be < diameter (%g m), got %g m", bname(b),
+                      dout, din);
+        return RD_EINVAL;
+    }
+    if (rd_timoshenko_element(&sec, &s->el[e]) != 0) {
+        rd_node_error(d, at, "%s: element %zu is not physical", bname(b), e);
+        return RD_EINVAL;
+    }
+    s->l[e] = l;
+    return RD_OK;
+}
+
+/* A positive length-valued key of a section map; `def` < 0 means required. */
+static int section_length(const rd_block *b, const rd_node *item, const char *key, double def,
+                          bool positive, double *out, rd_diag *d)
+{
+    const rd_node *n = rd_node_get(item, key);
+    if (!n) {
+        if (def >= 0.0) {
+            *out = def;
+            return RD_OK;
+        }
+        rd_node_error(d, item, "%s: section needs '%s'", bname(b), key);
+        return RD_EINVAL;
+    }
+    if (rd_netlist_quantity(b->nl, n, RD_LENGTH, out, NULL, d) != RD_OK)
+        return RD_EINVAL;
+    if (positive ? !(*out > 0.0) : !(*out >= 0.0)) {
+        rd_node_error(d, n, "%s: section %s must be %s 0 m, got %g m", bname(b), key,
+                      positive ? ">" : ">=", *out);
+        return RD_EINVAL;
+    }
+    return RD_OK;
+}
+
+static int setup_sections(rd_block *b, const rd_node *list, rd_diag *d)
+{
+    static const char *const keys[] = {"length", "diameter", "inner_diameter", NULL};
+    shaft *s = b->inst;
+    int rc = RD_OK;
+    if (list->kind != RD_NODE_SEQ || list->n < 1 || list->n > MAX_EL) {
+        rd_node_error(d, list,
+                      "%s: sections must be a list of 1..%d {length, diameter, "
+                      "inner_diameter} maps",
+                      bname(b), MAX_EL);
+        return RD_EINVAL;
+    }
+    for (size_t e = 0; e < list->n; e++) {
+        const rd_node *it = list->items[e];
+        double l = 0.0, dout = 0.0, din = 0.0;
+        if (it->kind != RD_NODE_MAP) {
+            rd_node_error(d, it, "%s: a section is a map {length, diameter, inner_diameter}",
+                          bname(b));
+            rc = RD_EINVAL;
+            continue;
+        }
+        if (rd_node_check_keys(it, keys, "shaft section", d) > 0 ||
+            section_length(b, it, "length", -1.0, true, &l, d) != RD_OK ||
+            section_length(b, it, "diameter", -1.0, true, &dout, d) != RD_OK ||
+            section_length(b, it, "inner_diameter", s->d_inner, false, &din, d) != RD_OK ||
+            add_element(b, e, l, dout, din, it, d) != RD_OK)
+            rc = RD_EINVAL;
+    }
+    s->nel = list->n;
+    return rc;
+}
+
+static int setup_uniform(rd_block *b, const rd_node *p, rd_diag *d)
+{
+    shaft *s = b->inst;
+    if (!given(b, P_LENGTH) || !given(b, P_DIAMETER) || !given(b, P_SEGMENTS)) {
+        rd_node_error(d, p, "%s: give length, diameter and segments, or sections", bname(b));
+        return RD_EINVAL;
+    }
+    if (s->segments < 1 || s->segments > MAX_EL) {
+        rd_node_error(d, rd_node_get(p, "segments"), "%s: segments must be 1..%d, got %d", bname(b),
+                      MAX_EL, s->segments);
+        return RD_EINVAL;
+    }
+    s->nel = (size_t)s->segments;
+    for (size_t e = 0; e < s->nel; e++)
+        if (add_element(b, e, s->length / s->segments, s->diameter, s->d_inner, p, d) != RD_OK)
+            return RD_EINVAL;
+    return RD_OK;
+}
+
+/* Exactly one form; then ports n0..nN. */
+static int setup(rd_block *b, const rd_node *p, rd_diag *d)
+{
+    shaft *s = b->inst;
+    const rd_node *list = p ? rd_node_get(p, "sections") : NULL;
+    int rc;
+    s->nel = 0;
+    if (list && (given(b, P_LENGTH) || given(b, P_DIAMETER) || given(b, P_SEGMENTS))) {
+        rd_node_error(d, list, "%s: give either sections or length/diameter/segments, not both",
+                      bname(b));
+        return RD_EINVAL;
+    }
+    rc = list ? setup_sections(b, list, d) : setup_uniform(b, p, d);
+    if (rc != RD_OK)
+        return rc;
+    b->nports = s->nel + 1;
+    for (size_t k = 0; k < b->nports; k++) {
+        b->port_kind[k] = RD_PORT_ROTOR4;
+        snprintf(b->port_name[k], sizeof b->port_name[k], "n%zu", k);
+    }
+    return RD_OK;
+}
+
+/* Global local-DOF index of element e, plane p (0: x, tx; 1: y, ty), element DOF i. */
+static size_t dof(size_t e, int p, int i)
+{
+    return 4 * (e + (size_t)(i / 2)) + 2 * (size_t)(i % 2) + (size_t)p;
+}
+
+static size_t ndof_of(const shaft *s)
+{
+    return 4 * (s->nel + 1);
+}
+
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const shaft *s = b->inst;
+    for (size_t e = 0; e < s->nel; e++) {
+        const rd_timo_element *el = &s->el[e];
+        const double l = s->l[e];
+        const double shape[4] = {0.5, l / 12.0, 0.5, -l / 12.0};
+        for (int p = 0; p < 2; p++) {
+            const int o = 1 - p;                   /* the other plane */
+            const double sg = p == 0 ? 1.0 : -1.0; /* +omega J q2' in plane 1, - in plane 2 */
+            for (int i = 0; i < 4; i++) {
+                double acc = -el->mass * c->gravity[p] * shape[i];
+                for (int j = 0; j < 4; j++) {
+                    acc += el->M[i][j] * a[dof(e, p, j)] + el->K[i][j] * q[dof(e, p, j)];
+                    acc += sg * el->J[i][j] *
+                           (c->omega * v[dof(e, o, j)] + c->omega_dot * q[dof(e, o, j)]);
+                }
+                r[dof(e, p, i)] += acc;
+            }
+        }
+    }
+    return 0;
+}
+
+/* dr/dq = K (+ omega_dot J across planes), dr/dv = omega J across planes, dr/da = M. */
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const shaft *s = b->inst;
+    const size_t n = ndof_of(s);
+    (void)q, (void)v, (void)a;
+    for (size_t e = 0; e < s->nel; e++) {
+        const rd_timo_element *el = &s->el[e];
+        for (int p = 0; p < 2; p++) {
+            const int o = 1 - p;
+            const double sg = p == 0 ? 1.0 : -1.0;
+            for (int i = 0; i < 4; i++)
+                for (int j = 0; j < 4; j++) {
+                    const size_t ii = dof(e, p, i) * n;
+                    K[ii + dof(e, p, j)] += el->K[i][j];
+                    M[ii + dof(e, p, j)] += el->M[i][j];
+                    K[ii + dof(e, o, j)] += sg * c->omega_dot * el->J[i][j];
+                    C[ii + dof(e, o, j)] += sg * c->omega * el->J[i][j];
+                }
+        }
+    }
+    return 0;
+}
+
+/* Element-banded: each element couples the 8 DOFs of its two nodes. */
+static void pattern(const rd_block *b, unsigned char *P)
+{
+    const shaft *s = b->inst;
+    const size_t n = ndof_of(s);
+    memset(P, 0, n * n);
+    for (size_t e = 0; e < s->nel; e++)
+        for (size_t i = 4 * e; i < 4 * e + 8; i++)
+            for (size_t j = 4 * e; j < 4 * e + 8; j++)
+                P[i * n + j] = 1;
+}
+
+const rd_block_type rd_block_shaft_timoshenko = {
+    .abi = RD_BLOCK_ABI,
+    .name = "shaft.timoshenko",
+    .doc = "Flexible shaft of Timoshenko beam elements (Nelson 1980; physics-spec §3): shear "
+           "deformation, rotary inertia, gyroscopic coupling omega J (and the spin-acceleration "
+           "term omega_dot J), consistent gravity load. Ports n0..nN (rotor4: x, y, tx = dx/dz, "
+           "ty = dy/dz), N = segments or the number of sections. Give length, diameter, segments "
+           "(equal elements) or a sections list; material E, poisson, rho, shear_coefficient.",
+    .params = params,
+    .ports = NULL,
+    .signals = signals,
+    .inst_size = sizeof(shaft),
+    .setup = setup,
+    .residual = residual,
+    .jacobian = jacobian,
+    .pattern = pattern,
+};

@@ -1,0 +1,99 @@
+/* spring_linear.c - `spring.linear`: a 2x2 stiffness and damping between two ring2 ports.
+ *
+ * Force on port a (netlist-schema §5):  f_a = -K (q_a - q_b) - C (v_a - v_b),
+ * and f_b = -f_a on port b. Local DOFs: a (x, y), b (x, y). Residual
+ * r = -f (engine/block.h), so r_a = K d + C dd, r_b = -r_a with d = q_a - q_b.
+ * A support to ground is this block with b in a `ground` set.
+ */
+#include <stddef.h>
+
+#include "block.h"
+#include "blocks.h"
+#include "rd_status.h"
+
+typedef struct spring_linear {
+    double k[4]; /* kxx kxy kyx kyy [N/m], row-major */
+    double c[4]; /* cxx cxy cyx cyy [N s/m], row-major */
+} spring_linear;
+
+#define K_(name, i, rng, doc)                                                                      \
+    {                                                                                              \
+        name, RD_PARAM_REAL, RD_DIMI_STIFFNESS, "N/m",                                             \
+            offsetof(spring_linear, k) + (i) * sizeof(double), 0, 0.0, rng, 0, 0, doc              \
+    }
+#define C_(name, i, rng, doc)                                                                      \
+    {                                                                                              \
+        name, RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m",                                             \
+            offsetof(spring_linear, c) + (i) * sizeof(double), 0, 0.0, rng, 0, 0, doc              \
+    }
+
+static const rd_param_spec params[] = {
+    K_("kxx", 0, RD_RANGE_NONNEG, "direct stiffness, x force per x deflection [0]"),
+    K_("kxy", 1, RD_RANGE_ANY, "cross stiffness, x force per y deflection [0]"),
+    K_("kyx", 2, RD_RANGE_ANY, "cross stiffness, y force per x deflection [0]"),
+    K_("kyy", 3, RD_RANGE_NONNEG, "direct stiffness, y force per y deflection [0]"),
+    C_("cxx", 0, RD_RANGE_NONNEG, "direct damping, x force per x velocity [0]"),
+    C_("cxy", 1, RD_RANGE_ANY, "cross damping, x force per y velocity [0]"),
+    C_("cyx", 2, RD_RANGE_ANY, "cross damping, y force per x velocity [0]"),
+    C_("cyy", 3, RD_RANGE_NONNEG, "direct damping, y force per y velocity [0]"),
+    {NULL}};
+
+static const rd_port_spec ports[] = {
+    {"a", RD_PORT_RING2, "first end (x, y); f_a = -K(q_a - q_b) - C(v_a - v_b)"},
+    {"b", RD_PORT_RING2, "second end (x, y); feels -f_a (put it in a ground set for a support)"},
+    {NULL}};
+
+static const rd_signal_spec signals[] = {{NULL}};
+
+/* r_a = K d + C dd, r_b = -r_a (physics: equal and opposite, netlist-schema §5). */
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const spring_linear *s = b->inst;
+    (void)c;
+    (void)a;
+    const double d[2] = {q[0] - q[2], q[1] - q[3]};
+    const double dd[2] = {v[0] - v[2], v[1] - v[3]};
+    for (int i = 0; i < 2; i++) {
+        const double f = s->k[2 * i] * d[0] + s->k[2 * i + 1] * d[1] + s->c[2 * i] * dd[0] +
+                         s->c[2 * i + 1] * dd[1];
+        r[i] = f;
+        r[2 + i] = -f;
+    }
+    return 0;
+}
+
+/* dr/dq = [K -K; -K K], dr/dv = [C -C; -C C], dr/da = 0 (4x4 row-major). */
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const spring_linear *s = b->inst;
+    (void)c, (void)q, (void)v, (void)a, (void)M;
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            const double kij = s->k[2 * i + j], cij = s->c[2 * i + j];
+            K[i * 4 + j] = kij;
+            K[i * 4 + 2 + j] = -kij;
+            K[(2 + i) * 4 + j] = -kij;
+            K[(2 + i) * 4 + 2 + j] = kij;
+            C[i * 4 + j] = cij;
+            C[i * 4 + 2 + j] = -cij;
+            C[(2 + i) * 4 + j] = -cij;
+            C[(2 + i) * 4 + 2 + j] = cij;
+        }
+    return 0;
+}
+
+const rd_block_type rd_block_spring_linear = {
+    .abi = RD_BLOCK_ABI,
+    .name = "spring.linear",
+    .doc = "Linear 2x2 stiffness K and damping C between ring2 ports a and b (a linear bearing, "
+           "a pinned or elastic support when b is grounded). Force on a: "
+           "f_a = -K(q_a - q_b) - C(v_a - v_b); b feels -f_a. Acts on translations only.",
+    .params = params,
+    .ports = ports,
+    .signals = signals,
+    .inst_size = sizeof(spring_linear),
+    .residual = residual,
+    .jacobian = jacobian,
+};

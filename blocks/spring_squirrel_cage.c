@@ -1,0 +1,82 @@
+/* spring_squirrel_cage.c - `spring.squirrel_cage`: isotropic spring-damper between ring2 ports.
+ *
+ * The squirrel cage k_a of physics-spec §5 (to ground: port b in a ground set).
+ * Force on a: f_a = -k (q_a - q_b) - c (v_a - v_b); b feels -f_a.
+ * Local DOFs: a (x, y), b (x, y); residual r = -f (engine/block.h).
+ */
+#include <stddef.h>
+
+#include "block.h"
+#include "blocks.h"
+
+typedef struct squirrel_cage {
+    double k; /* [N/m] */
+    double c; /* [N s/m] */
+} squirrel_cage;
+
+static const rd_param_spec params[] = {
+    {"stiffness", RD_PARAM_REAL, RD_DIMI_STIFFNESS, "N/m", offsetof(squirrel_cage, k),
+     RD_PF_REQUIRED, 0.0, RD_RANGE_POSITIVE, 0, 0,
+     "radial stiffness k_a, the same in x and y (physics-spec §5: 1e7 N/m)"},
+    {"damping", RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m", offsetof(squirrel_cage, c), 0, 0.0,
+     RD_RANGE_NONNEG, 0, 0, "viscous damping in parallel with the stiffness [0]"},
+    {NULL}};
+
+static const rd_port_spec ports[] = {
+    {"a", RD_PORT_RING2, "cage end on the bearing outer ring (x, y)"},
+    {"b", RD_PORT_RING2, "cage end on the housing (x, y); usually in a ground set"},
+    {NULL}};
+
+static const rd_signal_spec signals[] = {{NULL}};
+
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const squirrel_cage *s = b->inst;
+    (void)c, (void)a;
+    for (int i = 0; i < 2; i++) {
+        const double f = s->k * (q[i] - q[2 + i]) + s->c * (v[i] - v[2 + i]);
+        r[i] = f;
+        r[2 + i] = -f;
+    }
+    return 0;
+}
+
+/* dr/dq = k [I -I; -I I], dr/dv = c [I -I; -I I] (4x4 row-major). */
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const squirrel_cage *s = b->inst;
+    (void)c, (void)q, (void)v, (void)a, (void)M;
+    for (int i = 0; i < 2; i++) {
+        K[i * 4 + i] = K[(2 + i) * 4 + 2 + i] = s->k;
+        K[i * 4 + 2 + i] = K[(2 + i) * 4 + i] = -s->k;
+        C[i * 4 + i] = C[(2 + i) * 4 + 2 + i] = s->c;
+        C[i * 4 + 2 + i] = C[(2 + i) * 4 + i] = -s->c;
+    }
+    return 0;
+}
+
+/* Only x couples with x and y with y. */
+static void pattern(const rd_block *b, unsigned char *P)
+{
+    (void)b;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            P[i * 4 + j] = (i % 2) == (j % 2);
+}
+
+const rd_block_type rd_block_spring_squirrel_cage = {
+    .abi = RD_BLOCK_ABI,
+    .name = "spring.squirrel_cage",
+    .doc = "Isotropic squirrel-cage spring (stiffness k, optional damping c) between ring2 ports "
+           "a and b: f_a = -k(q_a - q_b) - c(v_a - v_b), b feels -f_a. Put b in a ground set for "
+           "the cage of physics-spec §5 (outer ring to housing).",
+    .params = params,
+    .ports = ports,
+    .signals = signals,
+    .inst_size = sizeof(squirrel_cage),
+    .residual = residual,
+    .jacobian = jacobian,
+    .pattern = pattern,
+};

@@ -1,0 +1,53 @@
+/* an_common.h - pieces shared by the time-domain analyses: a streaming CSV
+ * trace of signals, revolutions -> seconds, the `initial:` key, solver
+ * statistics into the report. */
+#ifndef RD_AN_COMMON_H
+#define RD_AN_COMMON_H
+
+#include "analysis.h"
+#include "fileio.h"
+#include "progress.h"
+
+/* rd_rev_to_time - time at which the phase of profile sp reaches nrev
+ * revolutions from t = sp->t0 (constant speed: 2 pi nrev / w0). */
+double rd_rev_to_time(const rd_speed *sp, double nrev);
+
+/* rd_an_init_kind - `initial: rest|static` into *kind (0 rest, 1 static). */
+int rd_an_init_kind(const rd_node *an, int *kind, rd_diag *d);
+
+/* rd_an_default_outputs - x, y of the default node (rd_an_default_node). */
+int rd_an_default_outputs(const rd_model *m, rd_signal **sig, size_t *n);
+
+/* A CSV of `time[s]` + signals, written row by row into an atomic file. */
+typedef struct rd_trace {
+    rd_afile f;
+    rd_model *m;
+    const rd_signal *sig;
+    size_t nsig;
+    double *val;
+    double t_total;     /* for progress */
+    long rows;
+    int eval_error;
+    rd_progress prog;   /* simulated time of t_total */
+} rd_trace;
+
+int rd_trace_open(rd_trace *tr, const rd_an_env *env, const char *path, const rd_signal *sig,
+                  size_t nsig, double t_total, const char *label);
+/* rd_trace_row - rd_sim_out_fn writing one row; stops on interrupt. */
+int rd_trace_row(void *user, const rd_ctx *c, const double *y, const double *yp);
+/* rd_trace_close - commit the file (also after a failure or interrupt: the
+ * rows so far are complete; the report says failed/partial). Returns rc, or
+ * RD_EIO when the file could not be written. */
+int rd_trace_close(rd_trace *tr, int rc, rd_an_report *rep);
+
+/* rd_an_finish_sim - copy statistics into rep; on failure set the message. */
+void rd_an_finish_sim(const rd_an_env *env, rd_sim *sim, int rc, rd_an_report *rep);
+
+/* rd_wall_time - monotonic seconds. */
+double rd_wall_time(void);
+
+/* rd_csv_header - "time[s],name[unit],..." style header of signals. */
+void rd_csv_signal_header(FILE *fp, const char *first, const rd_signal *sig, size_t n,
+                          const char *suffix);
+
+#endif

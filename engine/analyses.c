@@ -1,0 +1,33 @@
+/* analyses.c - the static registry of analysis types (analysis.h). To add
+ * one: write engine/an_<type>.c exporting `const rd_analysis_type
+ * rd_analysis_<type>`, declare it below and list it in the table. */
+#include <string.h>
+
+#include "analysis.h"
+
+extern const rd_analysis_type rd_analysis_transient;
+extern const rd_analysis_type rd_analysis_modal;
+extern const rd_analysis_type rd_analysis_unbalance_response;
+
+static const rd_analysis_type *const table[] = {
+    &rd_analysis_transient,
+    &rd_analysis_modal,
+    &rd_analysis_unbalance_response,
+    NULL,
+};
+
+static const char *const names[] = {"transient", "modal", "unbalance_response", "spectrum",
+                                    "poincare", "sweep", "runup", "parameter_sweep", "mrd", NULL};
+
+const rd_analysis_type *rd_analysis_find(const char *name)
+{
+    for (size_t i = 0; table[i]; i++)
+        if (strcmp(table[i]->name, name) == 0)
+            return table[i];
+    return NULL;
+}
+
+const char *const *rd_analysis_names(void)
+{
+    return names;
+}

@@ -1,0 +1,39 @@
+/* fileio.h - atomic output files and folders (netlist-schema §1).
+ *
+ * Every result file is written under a temporary name in its final folder and
+ * renamed into place on success, so a crash or Ctrl-C never leaves a
+ * half-written result.
+ */
+#ifndef RD_FILEIO_H
+#define RD_FILEIO_H
+
+#include <stdio.h>
+
+typedef struct rd_afile {
+    FILE *fp;    /* write here */
+    char *path;  /* final name (owned) */
+    char *tmp;   /* temporary name (owned) */
+} rd_afile;
+
+/* rd_afile_open - create folders of path as needed and open a temporary file
+ * next to it. Returns RD_OK or RD_EIO (message on stderr). */
+int rd_afile_open(rd_afile *f, const char *path);
+
+/* rd_afile_commit - flush, close and rename into place. RD_OK or RD_EIO.
+ * The handle is released either way. */
+int rd_afile_commit(rd_afile *f);
+
+/* rd_afile_abort - close and delete the temporary; no-op on a closed handle. */
+void rd_afile_abort(rd_afile *f);
+
+/* rd_mkdirs - mkdir -p. RD_OK or RD_EIO. */
+int rd_mkdirs(const char *dir);
+
+/* rd_path_join - dir + "/" + name, malloc'ed (name returned copied when
+ * absolute or dir is NULL/empty). */
+char *rd_path_join(const char *dir, const char *name);
+
+/* rd_path_dir - folder part of path ("." when none), malloc'ed. */
+char *rd_path_dir(const char *path);
+
+#endif

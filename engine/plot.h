@@ -1,0 +1,141 @@
+/* plot.h - figures for result CSVs with PLplot (netlist-schema §7, toolchain.md PLplot).
+ *
+ * rd_plot_result() reads a result CSV (header `name[unit]`) and draws the
+ * figure(s) of its kind next to it: same base name, extension of the format.
+ * The lower-level calls (rd_plot_lines, rd_plot_scatter, rd_plot_contour and
+ * the rd_plot_fig_* panel API) draw arbitrary data for direct use.
+ *
+ * PLplot has one global stream, so one figure is open at a time and the
+ * calls are not thread-safe. The device is checked with plgDevs() before
+ * plinit(), because plinit() with an unknown device reads stdin and exit()s
+ * the process (toolchain.md). Nothing here exits or reads stdin. Figures are
+ * written under a temporary name and renamed into place (schema §1).
+ */
+#ifndef RD_PLOT_H
+#define RD_PLOT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef enum { RD_PLOT_PNG = 0, RD_PLOT_SVG, RD_PLOT_PDF } rd_plot_format;
+
+typedef struct rd_plot_opts {
+    rd_plot_format format;   /* [RD_PLOT_PNG] */
+    const char *out_dir;     /* folder of the figures; NULL = the CSV's folder */
+    const char *title;       /* title prefix (netlist / analysis name); NULL = CSV base name */
+    const char *length_unit; /* display unit of lengths: "m", "mm" or "um" ["mm"] */
+    const char *speed_unit;  /* display unit of speeds and frequencies: "rad/s" or "rpm" */
+    int width, height;       /* page size in pixels [1000 x 750] */
+    bool quiet;              /* true: do not print "wrote FILE" lines on stderr */
+    /* Called with the final name of every figure written (e.g. to list it in
+     * summary.json); NULL = none. path is only valid during the call. */
+    void (*on_file)(void *ctx, const char *path);
+    void *on_file_ctx;
+} rd_plot_opts;
+
+typedef enum {
+    RD_PLOT_LINE = 0,   /* solid line */
+    RD_PLOT_DASHED,     /* dashed line (backward whirl, model curves) */
+    RD_PLOT_POINTS,     /* markers only (Poincaré sections, data) */
+    RD_PLOT_LINE_POINTS /* solid line with markers */
+} rd_plot_style;
+
+typedef struct rd_plot_series {
+    const double *x, *y; /* n values each, in display units; non-finite points are skipped */
+    size_t n;
+    const char *label;   /* legend text; NULL = not in the legend */
+    rd_plot_style style;
+    int color;           /* palette index 1..9; 0 = next colour in turn */
+} rd_plot_series;
+
+typedef struct rd_plot_axes {
+    const char *xlabel, *ylabel, *title; /* NULL = empty */
+    bool logx, logy;                     /* logarithmic axes (values <= 0 are skipped) */
+    bool equal;                          /* same scale on both axes (orbits) */
+    bool legend;                         /* draw a legend of the labelled series */
+} rd_plot_axes;
+
+/* One open figure (a page of nx x ny panels). Opaque fields: use the calls. */
+typedef struct rd_plot_fig {
+    char *path;   /* final file name (owned) */
+    char *tmp;    /* temporary file PLplot writes (owned) */
+    int npanels;  /* panels drawn so far */
+    int status;   /* first error seen while drawing */
+    int ncolor;   /* automatic colours handed out in the current panel */
+    rd_plot_opts opts;
+} rd_plot_fig;
+
+/* rd_plot_opts_default - fill opts with the defaults documented above. */
+void rd_plot_opts_default(rd_plot_opts *opts);
+
+/* rd_plot_format_parse - "png", "svg" or "pdf" (case-sensitive) into *fmt.
+ * Returns RD_OK or RD_EINVAL for any other text (nothing is printed). */
+int rd_plot_format_parse(const char *text, rd_plot_format *fmt);
+
+/* rd_plot_format_ext - file extension without the dot ("png", "svg", "pdf"). */
+const char *rd_plot_format_ext(rd_plot_format fmt);
+
+/* rd_plot_device_available - true when this PLplot has the output device
+ * `name` (e.g. "pngcairo"), from plgDevs(); never initialises PLplot. */
+bool rd_plot_device_available(const char *name);
+
+/* rd_plot_device_for - the PLplot device used for fmt (pngcairo; svg or
+ * svgcairo; pdfcairo), or NULL when none of them is installed. */
+const char *rd_plot_device_for(rd_plot_format fmt);
+
+/* rd_plot_infer_kind - the kind of a result CSV from its column names
+ * (without units), e.g. "transient" for a first column `time`. names[ncol].
+ * Returns a static string, or NULL when no kind matches. */
+const char *rd_plot_infer_kind(const char *const *names, size_t ncol);
+
+/* rd_plot_kind_known - true when kind is one of the kinds rd_plot_result draws. */
+bool rd_plot_kind_known(const char *kind);
+
+/* rd_plot_result - read the result CSV csv_path and draw the figures of
+ * `kind` (transient, spectrum, poincare, sweep, envelope, campbell, modal,
+ * modes, unbalance, mrd, midplane, field, yield_surface, parameter_sweep, fit,
+ * bifurcation; NULL = inferred from the header). opts NULL = defaults.
+ * Figures are BASE.EXT, plus BASE_SUFFIX.EXT for further figures (orbits,
+ * polar plots). Returns RD_OK, RD_EINVAL (bad CSV, unknown kind, bad option:
+ * message on stderr), RD_EUNSUP (device not installed), RD_EIO or RD_ENOMEM. */
+int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *opts);
+
+/* rd_plot_fig_open - start a figure of nx x ny panels written to path (its
+ * folders are created). opts NULL = defaults (format, size). Returns RD_OK,
+ * RD_EUNSUP (no device for the format), RD_EINVAL or RD_EIO. On RD_OK the
+ * figure must be ended with rd_plot_fig_close or rd_plot_fig_abort. */
+int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opts, int nx, int ny);
+
+/* rd_plot_fig_panel - draw the next panel: axes ax, ns series s. Ranges
+ * come from the finite data. Returns RD_OK or RD_EINVAL (no finite point);
+ * an empty panel is still drawn so that the page layout stays. */
+int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
+                      size_t ns);
+
+/* rd_plot_fig_contour - draw the next panel as a filled contour map of
+ * z[i*ny + j] = f(x[i], y[j]) (x, y ascending) with a colour bar labelled
+ * zlabel. Non-finite z are drawn as the lowest level. RD_OK or RD_EINVAL. */
+int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *x, size_t nx,
+                        const double *y, size_t ny, const double *z, const char *zlabel);
+
+/* rd_plot_fig_close - end the page (plend) and rename the file into place.
+ * Returns the first drawing error, else RD_OK or RD_EIO. Releases fig. */
+int rd_plot_fig_close(rd_plot_fig *fig);
+
+/* rd_plot_fig_abort - end the page and delete the temporary file. */
+void rd_plot_fig_abort(rd_plot_fig *fig);
+
+/* rd_plot_lines - one-panel figure of ns line series (see rd_plot_fig_panel). */
+int rd_plot_lines(const char *path, const rd_plot_opts *opts, const rd_plot_axes *ax,
+                  const rd_plot_series *s, size_t ns);
+
+/* rd_plot_scatter - as rd_plot_lines, every series drawn as markers. */
+int rd_plot_scatter(const char *path, const rd_plot_opts *opts, const rd_plot_axes *ax,
+                    const rd_plot_series *s, size_t ns);
+
+/* rd_plot_contour - one-panel figure of rd_plot_fig_contour. */
+int rd_plot_contour(const char *path, const rd_plot_opts *opts, const rd_plot_axes *ax,
+                    const double *x, size_t nx, const double *y, size_t ny, const double *z,
+                    const char *zlabel);
+
+#endif

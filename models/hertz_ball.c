@@ -1,0 +1,60 @@
+/* hertz_ball.c - Hertzian ball-bearing force sum (physics-spec §4). */
+#include "hertz_ball.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stddef.h>
+
+#define RD_PI 3.14159265358979323846
+
+double rd_hertz_ball_cage_ratio(double r_inner, double r_outer)
+{
+    if (!(r_inner > 0.0 && r_outer > 0.0 && isfinite(r_inner) && isfinite(r_outer)))
+        return NAN;
+    return r_inner / (r_inner + r_outer);
+}
+
+static int bearing_ok(const rd_hertz_ball *p)
+{
+    return p->balls >= 1 && isfinite(p->stiffness) && p->stiffness > 0.0 &&
+           isfinite(p->clearance) && p->clearance >= 0.0 && isfinite(p->contact_angle);
+}
+
+int rd_hertz_ball_force(const rd_hertz_ball *p, double dx, double dy, double theta_cage,
+                        double F[2], double dF[2][2], int *contacts)
+{
+    assert(p != NULL && F != NULL);
+    if (!bearing_ok(p))
+        return -1;
+    const double ca = cos(p->contact_angle);
+    double fx = 0.0, fy = 0.0, kxx = 0.0, kxy = 0.0, kyy = 0.0;
+    int n = 0;
+    for (int i = 0; i < p->balls; i++) {
+        const double th = 2.0 * RD_PI * i / p->balls + theta_cage;
+        const double c = cos(th), s = sin(th);
+        const double delta = (dx * c + dy * s) * ca - p->clearance;
+        if (!(delta > 0.0))
+            continue;
+        const double sq = sqrt(delta);
+        /* F_i = C_b delta^1.5 (c, s); dF_i/d(dx, dy) = 1.5 C_b delta^0.5 cos(alpha) (c, s)(c, s)^T
+         */
+        const double k = 1.5 * p->stiffness * sq * ca;
+        fx += p->stiffness * delta * sq * c;
+        fy += p->stiffness * delta * sq * s;
+        kxx += k * c * c;
+        kxy += k * c * s;
+        kyy += k * s * s;
+        n++;
+    }
+    F[0] = fx;
+    F[1] = fy;
+    if (dF) {
+        dF[0][0] = kxx;
+        dF[0][1] = kxy;
+        dF[1][0] = kxy;
+        dF[1][1] = kyy;
+    }
+    if (contacts)
+        *contacts = n;
+    return 0;
+}

@@ -1,0 +1,602 @@
+/* mrd_film.c - short MR squeeze-film damper: columns, forces, orbits.
+ *
+ * Implements physics-spec §2.3-§2.11. Every station is solved without
+ * iteration except a 1-3 step Newton polish of a closed-form cubic root
+ * (§2.4); axial integrals use Gauss-Legendre in u = ln(x/x_c), where the
+ * integrands are sums of exponentials in u (entire functions), so panels of
+ * width <= 4 in u give round-off accuracy with 24 points (see
+ * docs/mrd-model.md). Expressions are written in u with expm1 so that the
+ * near-cancellations at the core boundary (relative size 1/alpha) are done
+ * analytically rather than in floating point.
+ */
+#include "mrd_film.h"
+
+#include <assert.h>
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rd_status.h"
+
+#define PANEL_WIDTH 4.0 /* max width in u of one Gauss panel (§2.5 quadrature) */
+
+static const double pi = 3.14159265358979323846;
+
+/* ---------------------------------------------------------------- setup */
+
+void rd_mrd_params_default(rd_mrd_params *p)
+{
+    assert(p != NULL);
+    memset(p, 0, sizeof *p);
+    p->length = 0.05;
+    p->radius = 0.075;
+    p->clearance = 1e-3;
+    p->viscosity = 0.3;
+    p->core_ratio = 500.0;
+    p->turns = 100.0;
+    p->yield = rd_yield_stress_sg_mrf2035();
+    p->nodes = RD_MRD_NODES;
+    p->table_nodes = RD_MRD_TABLE;
+    p->h_min = 1e-6;
+}
+
+static bool positive(double v)
+{
+    return isfinite(v) && v > 0.0;
+}
+
+static bool yield_valid(const rd_yield_stress *y, const char **why)
+{
+    if (!positive(y->field_unit) || !positive(y->stress_unit))
+        return *why = "yield_stress units must be > 0", false;
+    if (y->law == RD_YIELD_SATURATING && (!positive(y->h_sat) || !isfinite(y->tau_sat)))
+        return *why = "saturating law needs h_sat > 0 and a finite tau_sat", false;
+    if (y->law == RD_YIELD_POWER && (!isfinite(y->k) || !(y->n >= 0.0) || !isfinite(y->n)))
+        return *why = "power law needs a finite k and n >= 0", false;
+    return true;
+}
+
+bool rd_mrd_params_valid(const rd_mrd_params *p, const char **why)
+{
+    const char *dummy;
+    why = why != NULL ? why : &dummy;
+    *why = NULL;
+    if (!positive(p->length) || !positive(p->radius) || !positive(p->clearance))
+        return *why = "length, radius and clearance must be > 0", false;
+    if (!positive(p->viscosity))
+        return *why = "viscosity must be > 0", false;
+    if (!isfinite(p->core_ratio) || !(p->core_ratio > 1.0))
+        return *why = "core_viscosity_ratio must be > 1", false;
+    if (!isfinite(p->turns) || p->turns < 0.0)
+        return *why = "coil_turns must be >= 0", false;
+    if (p->nodes < 1 || p->nodes > RD_MRD_MAX_NODES || p->table_nodes < 1 ||
+        p->table_nodes > RD_MRD_MAX_NODES)
+        return *why = "nodes and table_nodes must lie in 1..100000", false;
+    if (!isfinite(p->h_min) || p->h_min >= p->clearance)
+        return *why = "h_min must be finite and below the clearance", false;
+    return yield_valid(&p->yield, why);
+}
+
+/* Gauss-Legendre nodes/weights on [0, 1] by Newton on P_n (n = 24). */
+static void gauss_legendre(double *t, double *w, int n)
+{
+    for (int i = 0; i < n; i++) {
+        double z = cos(pi * (i + 0.75) / (n + 0.5)), dp = 1.0;
+        for (int it = 0; it < 100; it++) {
+            double p0 = 1.0, p1 = z;
+            for (int k = 2; k <= n; k++) {
+                double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+                p0 = p1, p1 = p2;
+            }
+            dp = n * (z * p1 - p0) / (z * z - 1.0);
+            double dz = p1 / dp;
+            z -= dz;
+            if (fabs(dz) < 1e-16)
+                break;
+        }
+        t[i] = 0.5 * (1.0 - z);
+        w[i] = 1.0 / ((1.0 - z * z) * dp * dp);
+    }
+}
+
+/* Cosine-clustered midpoint rule on the squeeze half-arc (physics-spec §2.7):
+ * phi = phi_v + psi, psi = -(pi/2) cos(pi t), dphi = (pi^2/2) sin(pi t) dt. */
+static void build_arc(rd_mrd_arc *a, int n, double *mem)
+{
+    a->n = n;
+    a->cos_psi = mem;
+    a->sin_psi = mem + n;
+    a->w = mem + 2 * n;
+    for (int j = 0; j < n; j++) {
+        double t = (j + 0.5) / n, psi = -0.5 * pi * cos(pi * t);
+        a->cos_psi[j] = cos(psi);
+        a->sin_psi[j] = sin(psi);
+        a->w[j] = 0.5 * pi * pi * sin(pi * t) / n;
+    }
+}
+
+int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p)
+{
+    assert(f != NULL && p != NULL);
+    memset(f, 0, sizeof *f);
+    if (!rd_mrd_params_valid(p, NULL))
+        return RD_EINVAL;
+    size_t total = 3 * ((size_t)p->nodes + (size_t)p->table_nodes);
+    f->store = malloc(total * sizeof *f->store);
+    if (f->store == NULL)
+        return RD_ENOMEM;
+    f->p = *p;
+    f->h_guard = p->h_min > 0.0 ? p->h_min : 1e-3 * p->clearance;
+    gauss_legendre(f->gl_t, f->gl_w, RD_MRD_GAUSS);
+    build_arc(&f->time_arc, p->nodes, f->store);
+    build_arc(&f->table_arc, p->table_nodes, f->store + 3 * (size_t)p->nodes);
+    return RD_OK;
+}
+
+void rd_mrd_film_free(rd_mrd_film *f)
+{
+    if (f == NULL)
+        return;
+    free(f->store);
+    memset(f, 0, sizeof *f);
+}
+
+double rd_mrd_tau_y(const rd_mrd_film *f, double current, double h)
+{
+    return rd_yield_stress_eval(&f->p.yield, rd_field_in_gap(current, f->p.turns, h));
+}
+
+/* ---------------------------------------------------------- cubic roots */
+
+/* Largest root of f(x) = h^3 x^3 - 3 B x^2 + g, g = 4 tau_y tau_c^2 > 0
+ * (physics-spec §2.4): trigonometric closed form with acos(1 - w) written as
+ * 2 asin(sqrt(w/2)) (accurate for small w, the nearly Newtonian case), then
+ * Newton, which is monotone on the convex increasing part x >= 2 beta. */
+static double root_positive(double h3, double B, double g)
+{
+    double beta = B / h3;
+    double w = g / (2.0 * h3 * beta * beta * beta);
+    w = w < 0.0 ? 0.0 : (w > 2.0 ? 2.0 : w);
+    double x = beta * (1.0 + 2.0 * cos(2.0 * asin(sqrt(0.5 * w)) / 3.0));
+    for (int it = 0; it < 8; it++) {
+        double fx = x * x * (h3 * x - 3.0 * B) + g;
+        double fp = 3.0 * x * (h3 * x - 2.0 * B);
+        if (!(fp > 0.0))
+            break;
+        double xn = x - fx / fp;
+        xn = xn < 2.0 * beta ? 2.0 * beta : xn;
+        double dx = fabs(xn - x);
+        x = xn;
+        if (dx <= 4.0 * DBL_EPSILON * x)
+            break;
+    }
+    return x;
+}
+
+/* Unique positive root for g < 0 (negative tau_y, physics-spec §2.11).
+ * x_hi = max(3 beta, 0) + cbrt(-g)/h has f(x_hi) >= 0 and f is convex and
+ * increasing right of the root, so Newton from x_hi decreases monotonically. */
+static double root_unique(double h, double h3, double B, double g)
+{
+    double beta = B / h3;
+    double x = (beta > 0.0 ? 3.0 * beta : 0.0) + cbrt(-g) / h;
+    for (int it = 0; it < 200; it++) {
+        double fx = x * x * (h3 * x - 3.0 * B) + g;
+        double fp = 3.0 * x * (h3 * x - 2.0 * B);
+        if (!(fx > 0.0) || !(fp > 0.0))
+            break;
+        double dx = fx / fp;
+        x -= dx;
+        if (dx <= 2.0 * DBL_EPSILON * x)
+            break;
+    }
+    return x;
+}
+
+double rd_mrd_cubic_root(const rd_mrd_film *f, double h, double s, double tau_y, double z)
+{
+    double h3 = h * h * h, eta = f->p.viscosity;
+    double B = h * h * tau_y + 4.0 * eta * s * fabs(z);
+    if (tau_y == 0.0)
+        return 3.0 * B / h3;
+    double tc = rd_fluid_core_stress(tau_y, f->p.core_ratio);
+    double g = 4.0 * tau_y * tc * tc;
+    return tau_y > 0.0 ? root_positive(h3, B, g) : root_unique(h, h3, B, g);
+}
+
+/* -------------------------------------------------------------- columns */
+
+static void column_newtonian(const rd_mrd_film *f, double eta, rd_mrd_column *c)
+{
+    double hl = 0.5 * f->p.length, h3 = c->h * c->h * c->h;
+    c->x_l = 12.0 * eta * c->s * hl / h3;
+    c->p_mid = 6.0 * eta * c->s * hl * hl / h3;
+    c->p_zc = c->p_mid;
+    c->i_p = 4.0 * eta * c->s * hl * hl * hl / h3;
+}
+
+/* Z(x) - Z_c on the yielded branch, x = p_c e^u (physics-spec §2.4, written
+ * in u = ln(x/p_c), r = e^-u, so that no term cancels). */
+static double dz_partial(double em, double ia, double pc, double h3k)
+{
+    double ex = 1.0 + em, r = 1.0 / ex, om = em / ex;
+    return pc * em * h3k * (om * (1.0 + 0.5 * r) + 0.5 * r * (1.0 + r) * ia);
+}
+
+static double zprime_partial(double em, double ia, double h3k)
+{
+    double ex = 1.0 + em, r = 1.0 / ex, om = em / ex;
+    return h3k * (om * (1.0 + r + r * r) + r * r * r * ia);
+}
+
+/* p(x) - p_A for Z >= Z_c (physics-spec §2.5, factored form in u, U). */
+static double p_partial(const rd_mrd_column *c, double ia, double h3k, double u, double U)
+{
+    double x = c->x_c * exp(u), e2 = exp(-(u + U));
+    double brk = 0.5 * (expm1(u) + expm1(U)) - expm1(-(u + U)) + e2 * ia;
+    return (c->x_l - x) * h3k * c->x_c * brk;
+}
+
+static void column_partial(const rd_mrd_film *f, rd_mrd_column *c)
+{
+    double h = c->h, h3 = h * h * h, ia = 1.0 / f->p.core_ratio;
+    double eta_c = f->p.core_ratio * f->p.viscosity, k = 12.0 * f->p.viscosity * c->s;
+    double h3k = h3 / k, pc = 2.0 * c->tau_c / h, zc = c->tau_c * h * h / (6.0 * eta_c * c->s);
+    double g = 4.0 * c->tau_y * c->tau_c * c->tau_c;
+    double xl = root_positive(h3, h * h * c->tau_y + 2.0 * f->p.viscosity * c->s * f->p.length, g);
+    xl = xl < pc ? pc : xl;
+    double U = log(xl / pc);
+    c->z_c = zc, c->x_c = pc, c->x_l = xl;
+    c->p_zc = p_partial(c, ia, h3k, 0.0, U);
+    c->p_mid = c->p_zc + c->tau_c * c->tau_c * h / (6.0 * eta_c * c->s);
+    int panels = (int)ceil(U / PANEL_WIDTH);
+    panels = panels < 1 ? 1 : panels;
+    double width = U / panels, ip = 0.0, vc = 0.0;
+    for (int m = 0; m < panels; m++) {
+        for (int i = 0; i < RD_MRD_GAUSS; i++) {
+            double u = (m + f->gl_t[i]) * width, em = expm1(u), x = pc * (1.0 + em);
+            double z = zc + dz_partial(em, ia, pc, h3k), zp = zprime_partial(em, ia, h3k);
+            ip += f->gl_w[i] * x * x * z * zp; /* x Z Z' dx, dx = x du */
+            vc += f->gl_w[i] * zp;             /* (2 tau_c/x) Z' dx */
+        }
+    }
+    c->i_p = 4.0 * eta_c * c->s * zc * zc * zc / h3 + width * ip;
+    c->v_c = zc * h + 2.0 * c->tau_c * width * vc;
+}
+
+/* D(a, b) = (N(a) - N(b))/(a - b), N(x) = h^3 x - 3 h^2 tau_y + g/x^2; > 0 for
+ * g < 0. */
+static double ddiff(double h3, double g, double a, double b)
+{
+    return h3 - g * (a + b) / (a * a * b * b);
+}
+
+/* p(x) = int_Z^{L/2} x dZ = (L/2 - Z) [h^3 (x_L + x)/2 - 2g/(x_L x)] / D(x_L,
+ * x): N(x_L) - N(x) = k (L/2 - Z) removes the division by k (s -> 0 is finite).
+ */
+static double p_negative(double h3, double g, double xl, double x, double dz)
+{
+    return dz * (0.5 * h3 * (xl + x) - 2.0 * g / (xl * x)) / ddiff(h3, g, xl, x);
+}
+
+static void column_negative(const rd_mrd_film *f, rd_mrd_column *c)
+{
+    double h = c->h, h3 = h * h * h, hl = 0.5 * f->p.length;
+    double g = 4.0 * c->tau_y * c->tau_c * c->tau_c, B0 = h * h * c->tau_y;
+    double x0 = root_unique(h, h3, B0, g);
+    double xl = root_unique(h, h3, B0 + 4.0 * f->p.viscosity * c->s * hl, g);
+    xl = xl < x0 ? x0 : xl;
+    c->x_c = x0, c->x_l = xl;
+    c->p_mid = p_negative(h3, g, xl, x0, hl);
+    c->p_zc = c->p_mid;
+    double U = log(xl / x0);
+    if (!(U > 0.0)) { /* s = 0: x is constant along Z */
+        c->i_p = 0.5 * x0 * hl * hl;
+        return;
+    }
+    double emU = expm1(U), dl = ddiff(h3, g, xl, x0), ip = 0.0;
+    int panels = (int)ceil(U / PANEL_WIDTH);
+    panels = panels < 1 ? 1 : panels;
+    double width = U / panels;
+    for (int m = 0; m < panels; m++) {
+        for (int i = 0; i < RD_MRD_GAUSS; i++) {
+            double u = (m + f->gl_t[i]) * width, em = expm1(u), x = x0 * (1.0 + em);
+            double zeta = em / emU * ddiff(h3, g, x, x0) / dl; /* Z/(L/2) */
+            double dzeta = (h3 - 2.0 * g / (x * x * x)) * (1.0 + em) / (emU * dl);
+            ip += f->gl_w[i] * zeta * x * dzeta;
+        }
+    }
+    c->i_p = hl * hl * width * ip;
+}
+
+void rd_mrd_column_solve(const rd_mrd_film *f, double h, double s, double tau_y, rd_mrd_column *col)
+{
+    assert(f != NULL && col != NULL && h > 0.0 && s >= 0.0);
+    memset(col, 0, sizeof *col);
+    col->h = h, col->s = s, col->tau_y = tau_y;
+    double hl = 0.5 * f->p.length, alpha = f->p.core_ratio;
+    if (tau_y == 0.0) {
+        col->kind = RD_MRD_COL_NEWTONIAN;
+        column_newtonian(f, f->p.viscosity, col);
+        return;
+    }
+    col->tau_c = rd_fluid_core_stress(tau_y, alpha);
+    if (tau_y < 0.0) {
+        col->kind = RD_MRD_COL_NEGATIVE;
+        column_negative(f, col);
+        return;
+    }
+    /* Full core iff Z_c >= L/2, tested without division (covers s -> 0). */
+    if (6.0 * alpha * f->p.viscosity * s * hl <= col->tau_c * h * h) {
+        col->kind = RD_MRD_COL_FULL_CORE;
+        col->full_core = true;
+        col->z_c = hl;
+        col->v_c = h * hl;
+        column_newtonian(f, alpha * f->p.viscosity, col);
+        return;
+    }
+    col->kind = RD_MRD_COL_PARTIAL;
+    column_partial(f, col);
+}
+
+double rd_mrd_column_gradient(const rd_mrd_film *f, const rd_mrd_column *col, double z)
+{
+    double az = fabs(z), h3 = col->h * col->h * col->h, eta = f->p.viscosity;
+    switch (col->kind) {
+    case RD_MRD_COL_NEWTONIAN: return 12.0 * eta * col->s * az / h3;
+    case RD_MRD_COL_FULL_CORE: return 12.0 * f->p.core_ratio * eta * col->s * az / h3;
+    case RD_MRD_COL_PARTIAL:
+        if (az <= col->z_c)
+            return 12.0 * f->p.core_ratio * eta * col->s * az / h3;
+        return rd_mrd_cubic_root(f, col->h, col->s, col->tau_y, az);
+    case RD_MRD_COL_NEGATIVE: return rd_mrd_cubic_root(f, col->h, col->s, col->tau_y, az);
+    }
+    return 0.0;
+}
+
+double rd_mrd_column_z_of_x(const rd_mrd_film *f, const rd_mrd_column *col, double x)
+{
+    double h3 = col->h * col->h * col->h, k = 12.0 * f->p.viscosity * col->s;
+    if (!(k > 0.0))
+        return 0.0;
+    switch (col->kind) {
+    case RD_MRD_COL_NEWTONIAN: return x * h3 / k;
+    case RD_MRD_COL_FULL_CORE: return x * h3 / (k * f->p.core_ratio);
+    case RD_MRD_COL_PARTIAL:
+        return col->z_c + dz_partial(x / col->x_c - 1.0, 1.0 / f->p.core_ratio, col->x_c, h3 / k);
+    case RD_MRD_COL_NEGATIVE: {
+        double g = 4.0 * col->tau_y * col->tau_c * col->tau_c;
+        return (x - col->x_c) * ddiff(h3, g, x, col->x_c) / k;
+    }
+    }
+    return 0.0;
+}
+
+double rd_mrd_column_pressure(const rd_mrd_film *f, const rd_mrd_column *col, double z)
+{
+    double az = fabs(z), hl = 0.5 * f->p.length, h3 = col->h * col->h * col->h;
+    double eta = f->p.viscosity;
+    if (az >= hl)
+        return 0.0;
+    switch (col->kind) {
+    case RD_MRD_COL_NEWTONIAN: return 6.0 * eta * col->s * (hl * hl - az * az) / h3;
+    case RD_MRD_COL_FULL_CORE:
+        return 6.0 * f->p.core_ratio * eta * col->s * (hl * hl - az * az) / h3;
+    case RD_MRD_COL_PARTIAL: {
+        double eta_c = f->p.core_ratio * eta;
+        if (az <= col->z_c)
+            return col->p_zc + 6.0 * eta_c * col->s * (col->z_c - az) * (col->z_c + az) / h3;
+        double x = rd_mrd_cubic_root(f, col->h, col->s, col->tau_y, az);
+        x = x < col->x_c ? col->x_c : (x > col->x_l ? col->x_l : x);
+        double U = log(col->x_l / col->x_c), u = log(x / col->x_c);
+        return p_partial(col, 1.0 / f->p.core_ratio, h3 / (12.0 * eta * col->s), u, U);
+    }
+    case RD_MRD_COL_NEGATIVE: {
+        double g = 4.0 * col->tau_y * col->tau_c * col->tau_c;
+        double x = rd_mrd_cubic_root(f, col->h, col->s, col->tau_y, az);
+        return p_negative(h3, g, col->x_l, x, hl - az);
+    }
+    }
+    return 0.0;
+}
+
+bool rd_mrd_column_yield_surface(const rd_mrd_film *f, const rd_mrd_column *col, double z,
+                                 double *y_lo, double *y_hi)
+{
+    double az = fabs(z), h = col->h;
+    *y_lo = *y_hi = 0.5 * h;
+    if (col->kind == RD_MRD_COL_NEWTONIAN || col->kind == RD_MRD_COL_NEGATIVE)
+        return false;
+    if (col->kind == RD_MRD_COL_FULL_CORE || az <= col->z_c) {
+        *y_lo = 0.0, *y_hi = h;
+        return true;
+    }
+    double half = col->tau_c / rd_mrd_column_gradient(f, col, az);
+    half = half > 0.5 * h ? 0.5 * h : half;
+    *y_lo = 0.5 * h - half, *y_hi = 0.5 * h + half;
+    return true;
+}
+
+/* --------------------------------------------------------------- forces */
+
+static const rd_mrd_arc *arc_of(const rd_mrd_film *f, rd_mrd_path path)
+{
+    return path == RD_MRD_PATH_TABLE ? &f->table_arc : &f->time_arc;
+}
+
+void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                       rd_mrd_force *out)
+{
+    assert(f != NULL && st != NULL && out != NULL && f->store != NULL);
+    const rd_mrd_arc *a = arc_of(f, path);
+    double c = f->p.clearance, two_r = 2.0 * f->p.radius;
+    memset(out, 0, sizeof *out);
+    out->h_least = c - hypot(st->x, st->y); /* thinnest film anywhere (§2.1) */
+    out->contact = out->h_least < f->h_guard;
+    double v = hypot(st->vx, st->vy);
+    if (!(v > 0.0) || !isfinite(v))
+        return; /* no squeeze, no force (§2.7) */
+    /* phi = phi_v + psi: rotate the tabulated offsets by (cos, sin) phi_v. */
+    double cv = st->vx / v, sv = st->vy / v, fx = 0.0, fy = 0.0;
+    for (int j = 0; j < a->n; j++) {
+        double cp = cv * a->cos_psi[j] - sv * a->sin_psi[j];
+        double sp = sv * a->cos_psi[j] + cv * a->sin_psi[j];
+        double h = c - st->x * cp - st->y * sp;
+        h = h < f->h_guard ? f->h_guard : h;
+        rd_mrd_column col;
+        rd_mrd_column_solve(f, h, v * a->cos_psi[j], rd_mrd_tau_y(f, st->current, h), &col);
+        fx -= two_r * col.i_p * cp * a->w[j];
+        fy -= two_r * col.i_p * sp * a->w[j];
+        if (col.p_mid > out->p_max) {
+            out->p_max = col.p_mid;
+            out->phi_pmax = atan2(sp, cp);
+        }
+    }
+    out->fx = fx, out->fy = fy;
+}
+
+void rd_mrd_force_jacobian(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                           double jac[2][4])
+{
+    /* Central differences: truncation ~ step^2, round-off ~ eps/step, both
+     * balanced at step ~ cbrt(eps) times the variable's scale. */
+    double d = cbrt(DBL_EPSILON), v = hypot(st->vx, st->vy);
+    double vs = v > f->p.clearance ? v : f->p.clearance; /* c * 1/s floor */
+    double step[4] = {d * f->p.clearance, d * f->p.clearance, d * vs, d * vs};
+    for (int j = 0; j < 4; j++) {
+        rd_mrd_state sp = *st, sm = *st;
+        double *vp[4] = {&sp.x, &sp.y, &sp.vx, &sp.vy}, *vm[4] = {&sm.x, &sm.y, &sm.vx, &sm.vy};
+        *vp[j] += step[j];
+        *vm[j] -= step[j];
+        rd_mrd_force fp, fm;
+        rd_mrd_force_eval(f, path, &sp, &fp);
+        rd_mrd_force_eval(f, path, &sm, &fm);
+        jac[0][j] = (fp.fx - fm.fx) / (2.0 * step[j]);
+        jac[1][j] = (fp.fy - fm.fy) / (2.0 * step[j]);
+    }
+}
+
+/* --------------------------------------------------------------- orbits */
+
+bool rd_mrd_orbit_valid(const rd_mrd_film *f, const rd_mrd_orbit *o)
+{
+    return o != NULL && isfinite(o->e) && o->e > 0.0 && o->e < f->p.clearance &&
+           isfinite(o->whirl) && o->whirl != 0.0 && isfinite(o->current);
+}
+
+/* Station at theta: h = c - e cos(theta), -hdot = e |Omega| sin(theta) (§2.1).
+ */
+bool rd_mrd_orbit_station(const rd_mrd_film *f, const rd_mrd_orbit *o, double theta,
+                          rd_mrd_column *col)
+{
+    double h = f->p.clearance - o->e * cos(theta), s = o->e * fabs(o->whirl) * sin(theta);
+    h = h < f->h_guard ? f->h_guard : h;
+    bool squeezed = s > 0.0;
+    rd_mrd_column_solve(f, h, squeezed ? s : 0.0, rd_mrd_tau_y(f, o->current, h), col);
+    if (!squeezed) { /* pi-film: the cavitated half carries ambient pressure */
+        col->p_mid = col->p_zc = col->i_p = col->v_c = 0.0;
+    }
+    return squeezed;
+}
+
+double rd_mrd_orbit_pressure(const rd_mrd_film *f, const rd_mrd_orbit *o, double theta, double z)
+{
+    rd_mrd_column col;
+    if (!rd_mrd_orbit_station(f, o, theta, &col))
+        return 0.0;
+    return rd_mrd_column_pressure(f, &col, z);
+}
+
+bool rd_mrd_orbit_yield_surface(const rd_mrd_film *f, const rd_mrd_orbit *o, double theta, double z,
+                                double *y_lo, double *y_hi)
+{
+    rd_mrd_column col;
+    if (!rd_mrd_orbit_station(f, o, theta, &col)) {
+        *y_lo = *y_hi = 0.5 * col.h;
+        return false;
+    }
+    return rd_mrd_column_yield_surface(f, &col, z, y_lo, y_hi);
+}
+
+/* Golden-section search for the maximum of p_mid(theta) on [a, b]. */
+static void refine_pmax(const rd_mrd_film *f, const rd_mrd_orbit *o, double a, double b,
+                        rd_mrd_orbit_result *r)
+{
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
+    double x1 = b - gr * (b - a), x2 = a + gr * (b - a);
+    double f1 = rd_mrd_orbit_pressure(f, o, x1, 0.0), f2 = rd_mrd_orbit_pressure(f, o, x2, 0.0);
+    while (b - a > 1e-12) {
+        if (f1 >= f2) {
+            b = x2, x2 = x1, f2 = f1, x1 = b - gr * (b - a);
+            f1 = rd_mrd_orbit_pressure(f, o, x1, 0.0);
+        } else {
+            a = x1, x1 = x2, f1 = f2, x2 = a + gr * (b - a);
+            f2 = rd_mrd_orbit_pressure(f, o, x2, 0.0);
+        }
+    }
+    double fm = f1 >= f2 ? f1 : f2;
+    if (fm > r->p_max) {
+        r->p_max = fm;
+        r->theta_pmax = f1 >= f2 ? x1 : x2;
+    }
+}
+
+/* Running sums over the squeeze half 0 < theta < pi (table path). */
+typedef struct orbit_sums {
+    double fr, ft, vcore, vfull, vgap;
+    int jmax;
+} orbit_sums;
+
+static void orbit_accumulate(const rd_mrd_film *f, const rd_mrd_orbit *o, orbit_sums *sum,
+                             rd_mrd_orbit_result *r)
+{
+    const rd_mrd_arc *a = &f->table_arc;
+    double two_r = 2.0 * f->p.radius, hl = 0.5 * f->p.length;
+    for (int j = 0; j < a->n; j++) {
+        /* phi_v = pi/2 at t = 0: theta = pi/2 + psi. */
+        double ct = -a->sin_psi[j], theta = 0.5 * pi + atan2(a->sin_psi[j], a->cos_psi[j]);
+        rd_mrd_column col;
+        rd_mrd_orbit_station(f, o, theta, &col);
+        double w = two_r * a->w[j];
+        sum->fr -= w * col.i_p * ct;
+        sum->ft -= w * col.i_p * a->cos_psi[j];
+        sum->vcore += w * col.v_c;
+        sum->vfull += w * col.h * col.z_c;
+        sum->vgap += w * col.h * hl;
+        r->tau_y_max = col.tau_y > r->tau_y_max ? col.tau_y : r->tau_y_max;
+        if (col.p_mid > r->p_max) {
+            r->p_max = col.p_mid, r->theta_pmax = theta;
+            sum->jmax = j;
+        }
+    }
+}
+
+bool rd_mrd_orbit_characterise(const rd_mrd_film *f, const rd_mrd_orbit *o, rd_mrd_orbit_result *r)
+{
+    assert(f != NULL && r != NULL && f->store != NULL);
+    if (!rd_mrd_orbit_valid(f, o))
+        return false;
+    memset(r, 0, sizeof *r);
+    orbit_sums sum = {0.0, 0.0, 0.0, 0.0, 0.0, -1};
+    orbit_accumulate(f, o, &sum, r);
+    /* The thinnest film (theta = 0) bounds tau_y for the usual rising laws. */
+    double h0 = f->p.clearance - o->e;
+    h0 = h0 < f->h_guard ? f->h_guard : h0;
+    double ty0 = rd_mrd_tau_y(f, o->current, h0);
+    r->tau_y_max = ty0 > r->tau_y_max ? ty0 : r->tau_y_max;
+    if (sum.jmax >= 0) {
+        const rd_mrd_arc *a = &f->table_arc;
+        int lo = sum.jmax > 0 ? sum.jmax - 1 : -1, hi = sum.jmax + 1;
+        double tlo = lo < 0 ? 0.0 : 0.5 * pi + atan2(a->sin_psi[lo], a->cos_psi[lo]);
+        double thi = hi >= a->n ? pi : 0.5 * pi + atan2(a->sin_psi[hi], a->cos_psi[hi]);
+        refine_pmax(f, o, tlo, thi, r);
+    }
+    r->f_r = sum.fr, r->f_t = sum.ft;
+    r->k_eq = -sum.fr / o->e;
+    r->c_eq = -sum.ft / (o->e * fabs(o->whirl));
+    r->core_fraction = sum.vgap > 0.0 ? sum.vcore / sum.vgap : 0.0;
+    r->full_core_fraction = sum.vgap > 0.0 ? sum.vfull / sum.vgap : 0.0;
+    r->contact = h0 <= f->h_guard;
+    return true;
+}

@@ -1,0 +1,375 @@
+/* campbell.c - Campbell diagram: eigen-analysis over speeds, mode tracking by MAC and
+ * forward 1x critical speeds refined by Brent's method (netlist-schema §7 `modal`,
+ * docs/modal.md). */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "modal_impl.h"
+#include "rd_status.h"
+
+#define RD_MODAL_EXTRA 4 /* candidates beyond `modes` kept for tracking */
+
+/* ---- Campbell diagram: tracking and critical speeds
+ * ---------------------------- */
+
+/* Greedy assignment of nt tracks to nc candidates by largest MAC; MACs within
+ * 1e-3 (a degenerate pair, e.g. at zero speed) are separated by frequency
+ * proximity. */
+static void assign_tracks(int nt, int nc, const double *mac, const double *fprev,
+                          const double *fcand, int *map, bool *used_c)
+{
+    for (int c = 0; c < nc; ++c)
+        used_c[c] = false;
+    for (int t = 0; t < nt; ++t)
+        map[t] = -1;
+    for (int k = 0; k < nt && k < nc; ++k) {
+        int bt = -1, bc = -1;
+        double bm = -1.0, bd = INFINITY;
+        for (int t = 0; t < nt; ++t)
+            for (int c = 0; c < nc; ++c) {
+                if (map[t] >= 0 || used_c[c])
+                    continue;
+                double m = mac[t * nc + c], d = fabs(fcand[c] - fprev[t]);
+                if (m > bm + 1e-3 || (fabs(m - bm) <= 1e-3 && d < bd)) {
+                    bm = m;
+                    bd = d;
+                    bt = t;
+                    bc = c;
+                }
+            }
+        map[bt] = bc;
+        used_c[bc] = true;
+    }
+}
+
+/* Context of the 1x-crossing root search on one tracked branch. */
+typedef struct branch_ctx {
+    const rd_modal_system *sys;
+    const rd_modal_opts *o;
+    rd_eig_ws *w;
+    rd_eig_set *s;
+    const double complex *ref0, *ref1; /* the track's vectors at the bracket ends */
+    char *err;
+    size_t len;
+    int rc;
+} branch_ctx;
+
+/* w_d(omega) - omega on the branch whose vector best matches either bracket
+ * end. */
+static double branch_excess(branch_ctx *b, double omega)
+{
+    if (b->rc != RD_OK)
+        return 0.0;
+    b->rc = rd_eig_at(b->sys, b->o, omega, b->w, b->s, b->err, b->len);
+    if (b->rc == RD_OK && b->s->count == 0) {
+        rd_modal_set_err(b->err, b->len, "modal: branch lost at %.6g rad/s", omega);
+        b->rc = RD_ESOLVER;
+    }
+    if (b->rc != RD_OK)
+        return 0.0;
+    int best = 0, n = b->sys->n;
+    double bm = -1.0;
+    for (int c = 0; c < b->s->count; ++c) {
+        const double complex *v = b->s->vec + (size_t)c * n;
+        double m = fmax(rd_modal_mac(n, b->ref0, v), rd_modal_mac(n, b->ref1, v));
+        if (m > bm) {
+            bm = m;
+            best = c;
+        }
+    }
+    return b->s->im[best] - omega;
+}
+
+/* Brent's root finder on [a, b] with f(a) f(b) < 0; converged when the bracket
+ * is below 1e-9 |b| + 1e-9 rad/s (the eigenvalues themselves carry ~1e-13
+ * relative rounding, far below). */
+static double brent_root(branch_ctx *bc, double a, double b, double fa, double fb)
+{
+    double c = a, fc = fa, d = b - a, e = d;
+    for (int it = 0; it < 100 && bc->rc == RD_OK; ++it) {
+        if ((fb > 0.0) == (fc > 0.0)) {
+            c = a;
+            fc = fa;
+            d = e = b - a;
+        }
+        if (fabs(fc) < fabs(fb)) {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        double tol = 2.0 * DBL_EPSILON * fabs(b) + 0.5 * (1e-9 * fabs(b) + 1e-9);
+        double m = 0.5 * (c - b);
+        if (fabs(m) <= tol || fb == 0.0)
+            return b;
+        if (fabs(e) >= tol && fabs(fa) > fabs(fb)) {
+            double s = fb / fa, p, q;
+            if (a == c) {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                double qq = fa / fc, r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if (p > 0.0)
+                q = -q;
+            else
+                p = -p;
+            if (2.0 * p < fmin(3.0 * m * q - fabs(tol * q), fabs(e * q))) {
+                e = d;
+                d = p / q; /* inverse quadratic / secant step */
+            } else {
+                d = e = m; /* bisection */
+            }
+        } else {
+            d = e = m;
+        }
+        a = b;
+        fa = fb;
+        b += fabs(d) > tol ? d : (m > 0.0 ? tol : -tol);
+        fb = branch_excess(bc, b);
+    }
+    return b;
+}
+
+void rd_campbell_free(rd_campbell *cb)
+{
+    if (!cb)
+        return;
+    free(cb->speeds);
+    free(cb->sorted);
+    free(cb->sorted_count);
+    free(cb->shape);
+    free(cb->track);
+    free(cb->track_mac);
+    free(cb->critical);
+    free(cb->critical_track);
+    memset(cb, 0, sizeof(*cb));
+}
+
+static int campbell_alloc(rd_campbell *cb, int n, int ns, int nm, bool shapes)
+{
+    size_t cells = (size_t)ns * (size_t)nm;
+    cb->n = n;
+    cb->nspeeds = ns;
+    cb->nmodes = nm;
+    cb->speeds = malloc(sizeof(double) * (size_t)ns);
+    cb->sorted = calloc(cells, sizeof(rd_modal_mode));
+    cb->sorted_count = calloc((size_t)ns, sizeof(int));
+    cb->track = calloc(cells, sizeof(rd_modal_mode));
+    cb->track_mac = calloc(cells, sizeof(double));
+    cb->critical = malloc(sizeof(double) * cells);
+    cb->critical_track = malloc(sizeof(int) * cells);
+    if (shapes)
+        cb->shape = calloc(cells * (size_t)n, sizeof(double complex));
+    if (!cb->speeds || !cb->sorted || !cb->sorted_count || !cb->track || !cb->track_mac ||
+        !cb->critical || !cb->critical_track || (shapes && !cb->shape))
+        return RD_ENOMEM;
+    return RD_OK;
+}
+
+/* Working state of one Campbell run. */
+typedef struct camp_run {
+    const rd_modal_system *sys;
+    rd_modal_opts o;
+    rd_campbell *cb;
+    rd_eig_ws w;
+    rd_eig_set s, s2;     /* candidates at the current speed; root-search scratch */
+    double complex *prev; /* ntracks x n: track vectors at the previous speed */
+    double complex *cur;  /* ntracks x n */
+    double *mac, *fprev;  /* ntracks x cap, ntracks */
+    int *map;
+    bool *used; /* cap */
+} camp_run;
+
+static void record_sorted(camp_run *r, int i)
+{
+    rd_campbell *cb = r->cb;
+    int n = r->sys->n, cnt = r->s.count < cb->nmodes ? r->s.count : cb->nmodes;
+    cb->sorted_count[i] = cnt;
+    for (int k = 0; k < cnt; ++k) {
+        const double complex *v = r->s.vec + (size_t)k * n;
+        rd_modal_fill_mode(r->sys, r->o.whirl_tol, r->s.re[k], r->s.im[k], v,
+                           &cb->sorted[(size_t)i * cb->nmodes + k]);
+        if (cb->shape)
+            memcpy(cb->shape + ((size_t)i * cb->nmodes + k) * n, v, sizeof(double complex) * n);
+    }
+}
+
+/* Forward 1x crossing of track t between speeds i-1 and i: refine and record.
+ */
+static int check_crossing(camp_run *r, int i, int t)
+{
+    rd_campbell *cb = r->cb;
+    const rd_modal_mode *m0 = &cb->track[(size_t)(i - 1) * cb->nmodes + t];
+    const rd_modal_mode *m1 = &cb->track[(size_t)i * cb->nmodes + t];
+    double a = cb->speeds[i - 1], b = cb->speeds[i];
+    double fa = m0->freq - a, fb = m1->freq - b;
+    /* at zero speed a degenerate pair may carry either label (netlist-schema §7)
+     */
+    bool fwd = m1->whirl == RD_WHIRL_FORWARD && (m0->whirl == RD_WHIRL_FORWARD || a == 0.0);
+    if (!fwd || !((fa > 0.0 && fb <= 0.0) || (fa < 0.0 && fb >= 0.0)))
+        return RD_OK;
+    int n = r->sys->n;
+    branch_ctx bc = {
+        r->sys,  &r->o,           &r->w, &r->s2, r->prev + (size_t)t * n, r->cur + (size_t)t * n,
+        cb->err, sizeof(cb->err), RD_OK};
+    double root = fb == 0.0 ? b : brent_root(&bc, a, b, fa, fb);
+    if (bc.rc != RD_OK)
+        return bc.rc;
+    cb->critical[cb->ncritical] = root;
+    cb->critical_track[cb->ncritical++] = t;
+    return RD_OK;
+}
+
+/* Assign the candidates of speed i (> 0) to the tracks and look for crossings.
+ */
+static int advance_tracks(camp_run *r, int i)
+{
+    rd_campbell *cb = r->cb;
+    int n = r->sys->n, nt = cb->ntracks, nc = r->s.count;
+    for (int t = 0; t < nt; ++t) {
+        r->fprev[t] = cb->track[(size_t)(i - 1) * cb->nmodes + t].freq;
+        for (int c = 0; c < nc; ++c)
+            r->mac[t * nc + c] = rd_modal_mac(n, r->prev + (size_t)t * n, r->s.vec + (size_t)c * n);
+    }
+    assign_tracks(nt, nc, r->mac, r->fprev, r->s.im, r->map, r->used);
+    for (int t = 0; t < nt; ++t) {
+        size_t at = (size_t)i * cb->nmodes + t;
+        int c = r->map[t];
+        if (c < 0) { /* the mode left (overdamped or below the floor): hold, MAC 0 */
+            cb->track[at] = cb->track[at - cb->nmodes];
+            cb->track_mac[at] = 0.0;
+            memcpy(r->cur + (size_t)t * n, r->prev + (size_t)t * n, sizeof(double complex) * n);
+            continue;
+        }
+        const double complex *v = r->s.vec + (size_t)c * n;
+        rd_modal_fill_mode(r->sys, r->o.whirl_tol, r->s.re[c], r->s.im[c], v, &cb->track[at]);
+        cb->track_mac[at] = r->mac[t * nc + c];
+        memcpy(r->cur + (size_t)t * n, v, sizeof(double complex) * n);
+    }
+    for (int t = 0; t < nt; ++t) {
+        int rc = r->map[t] >= 0 ? check_crossing(r, i, t) : RD_OK;
+        if (rc != RD_OK)
+            return rc;
+    }
+    double complex *sw = r->prev;
+    r->prev = r->cur;
+    r->cur = sw;
+    return RD_OK;
+}
+
+static void start_tracks(camp_run *r)
+{
+    rd_campbell *cb = r->cb;
+    int n = r->sys->n;
+    cb->ntracks = r->s.count < cb->nmodes ? r->s.count : cb->nmodes;
+    for (int t = 0; t < cb->ntracks; ++t) {
+        cb->track[t] = cb->sorted[t];
+        cb->track_mac[t] = 1.0;
+    }
+    memcpy(r->prev, r->s.vec, sizeof(double complex) * (size_t)cb->ntracks * n);
+}
+
+static void sort_critical(rd_campbell *cb)
+{
+    for (int i = 1; i < cb->ncritical; ++i)
+        for (int j = i; j > 0 && cb->critical[j - 1] > cb->critical[j]; --j) {
+            double s = cb->critical[j];
+            int t = cb->critical_track[j];
+            cb->critical[j] = cb->critical[j - 1];
+            cb->critical_track[j] = cb->critical_track[j - 1];
+            cb->critical[j - 1] = s;
+            cb->critical_track[j - 1] = t;
+        }
+}
+
+static int check_speeds(const double *speeds, int ns, char *err, size_t len)
+{
+    if (!speeds || ns < 1) {
+        rd_modal_set_err(err, len, "campbell: need at least one speed");
+        return RD_EINVAL;
+    }
+    for (int i = 0; i < ns; ++i)
+        if (!isfinite(speeds[i]) || speeds[i] < 0.0 || (i > 0 && speeds[i] <= speeds[i - 1])) {
+            rd_modal_set_err(err, len,
+                             "campbell: speeds must be finite, >= 0 and strictly ascending "
+                             "(speed %d)",
+                             i);
+            return RD_EINVAL;
+        }
+    return RD_OK;
+}
+
+int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
+                      const rd_modal_opts *opts, rd_campbell *cb)
+{
+    camp_run r;
+    memset(&r, 0, sizeof(r));
+    memset(cb, 0, sizeof(*cb));
+    int rc = rd_modal_check_system(sys, cb->err, sizeof(cb->err));
+    if (rc == RD_OK)
+        rc = check_speeds(speeds, nspeeds, cb->err, sizeof(cb->err));
+    if (rc == RD_OK && modes < 1) {
+        rd_modal_set_err(cb->err, sizeof(cb->err), "campbell: need modes >= 1");
+        rc = RD_EINVAL;
+    }
+    if (rc != RD_OK)
+        return rc;
+    r.sys = sys;
+    r.o = rd_modal_resolve_opts(opts);
+    r.cb = cb;
+    int n = sys->n, cap = modes + RD_MODAL_EXTRA;
+    rc = campbell_alloc(cb, n, nspeeds, modes, r.o.shapes);
+    if (rc == RD_OK)
+        rc = rd_eig_ws_alloc(&r.w, n);
+    if (rc == RD_OK)
+        rc = rd_eig_set_alloc(&r.s, n, cap);
+    if (rc == RD_OK)
+        rc = rd_eig_set_alloc(&r.s2, n, cap);
+    r.prev = malloc(sizeof(double complex) * (size_t)modes * n);
+    r.cur = malloc(sizeof(double complex) * (size_t)modes * n);
+    r.mac = malloc(sizeof(double) * (size_t)modes * cap);
+    r.fprev = malloc(sizeof(double) * (size_t)modes);
+    r.map = malloc(sizeof(int) * (size_t)modes);
+    r.used = malloc(sizeof(bool) * (size_t)cap);
+    if (rc != RD_OK || !r.prev || !r.cur || !r.mac || !r.fprev || !r.map || !r.used) {
+        rd_modal_set_err(cb->err, sizeof(cb->err), "campbell: out of memory");
+        rc = RD_ENOMEM;
+        goto out;
+    }
+    memcpy(cb->speeds, speeds, sizeof(double) * (size_t)nspeeds);
+    for (int i = 0; i < nspeeds && rc == RD_OK; ++i) {
+        rc = rd_eig_at(sys, &r.o, speeds[i], &r.w, &r.s, cb->err, sizeof(cb->err));
+        if (rc != RD_OK)
+            break;
+        record_sorted(&r, i);
+        if (i == 0)
+            start_tracks(&r);
+        else
+            rc = advance_tracks(&r, i);
+    }
+    sort_critical(cb);
+out:
+    rd_eig_ws_free(&r.w);
+    rd_eig_set_free(&r.s);
+    rd_eig_set_free(&r.s2);
+    free(r.prev);
+    free(r.cur);
+    free(r.mac);
+    free(r.fprev);
+    free(r.map);
+    free(r.used);
+    if (rc != RD_OK) {
+        char keep[sizeof(cb->err)];
+        memcpy(keep, cb->err, sizeof(keep));
+        rd_campbell_free(cb);
+        memcpy(cb->err, keep, sizeof(keep));
+    }
+    return rc;
+}

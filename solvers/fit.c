@@ -1,0 +1,638 @@
+/* fit.c - fit problem setup, model, residuals and analytic Jacobian (fit.h).
+ *
+ * Start values are in fit_start.c, the Ceres wrapper in fit_ceres.c. Models: yield laws physics-spec §2.9, the bilinear
+ * and Bingham laws physics-spec §2.2 (rd_fluid_shear_stress). */
+#include "fit.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lapacke.h>
+
+#include "rd_status.h"
+
+/* Coefficient units of the yield laws as the fluid file writes them. */
+static const char *yield_unit(rd_yield_law law, size_t k)
+{
+    static const char *rat[] = {"kPa/(kA/m)", "kPa", "kPa*kA/m", "kPa*(kA/m)^2", "kA/m", "(kA/m)^2"};
+    static const char *pow_[] = {"kPa/(kA/m)^n", "-"};
+    static const char *sat[] = {"kPa", "kA/m"};
+    switch (law) {
+    case RD_YIELD_RATIONAL: return k < 6 ? rat[k] : "-";
+    case RD_YIELD_POWER: return k < 2 ? pow_[k] : "-";
+    case RD_YIELD_SATURATING: return k < 2 ? sat[k] : "-";
+    case RD_YIELD_ZERO: return "-";
+    }
+    return "-";
+}
+
+static rd_fit_param *add_param(rd_fit_problem *prob, const char *name, const char *unit,
+                               bool positive)
+{
+    assert(prob->np < RD_FIT_MAX_PARAMS);
+    rd_fit_param *p = &prob->p[prob->np++];
+    memset(p, 0, sizeof *p);
+    snprintf(p->name, sizeof p->name, "%s", name);
+    snprintf(p->unit, sizeof p->unit, "%s", unit);
+    p->value = NAN;
+    p->positive = positive;
+    p->stderr_ = NAN;
+    return p;
+}
+
+/* Distinct field values (relative tolerance 1e-9 of the largest: values
+ * read from one column are either equal or differ in a printed digit). */
+static int find_levels(rd_fit_problem *prob)
+{
+    const rd_fit_data *d = &prob->data;
+    double *sorted = malloc(d->m * sizeof *sorted);
+    prob->level_of = malloc(d->m * sizeof *prob->level_of);
+    if (!sorted || !prob->level_of) {
+        free(sorted);
+        return RD_ENOMEM;
+    }
+    double hmax = 0;
+    for (size_t i = 0; i < d->m; i++) {
+        sorted[i] = d->H[i];
+        hmax = fmax(hmax, fabs(d->H[i]));
+    }
+    double tol = 1e-9 * hmax;
+    size_t n = 0;
+    for (size_t i = 0; i < d->m; i++) { /* insertion into a sorted unique list */
+        size_t k = 0;
+        while (k < n && sorted[k] < d->H[i] - tol)
+            k++;
+        if (k < n && fabs(sorted[k] - d->H[i]) <= tol)
+            continue;
+        memmove(sorted + k + 1, sorted + k, (n - k) * sizeof *sorted);
+        sorted[k] = d->H[i];
+        n++;
+    }
+    for (size_t i = 0; i < d->m; i++)
+        for (size_t k = 0; k < n; k++)
+            if (fabs(sorted[k] - d->H[i]) <= tol)
+                prob->level_of[i] = k;
+    prob->level_H = sorted;
+    prob->nlevels = n;
+    return RD_OK;
+}
+
+int rd_fit_init(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
+                const rd_fit_data *data)
+{
+    assert(prob && data);
+    memset(prob, 0, sizeof *prob);
+    if (data->m == 0 || !data->H || !data->tau || (kind != RD_FIT_YIELD && !data->gdot))
+        return RD_EINVAL;
+    prob->kind = kind;
+    prob->data = *data;
+    prob->max_restarts = 4;
+    prob->fluid.law = kind == RD_FIT_YIELD ? RD_CONST_BILINEAR : cl;
+    prob->fluid.viscosity = 0.3;
+    prob->fluid.core_ratio = cl == RD_CONST_BINGHAM ? RD_BINGHAM_RATIO : 500;
+    rd_yield_stress *y = &prob->fluid.yield;
+    y->law = kind == RD_FIT_LEVELS ? RD_YIELD_ZERO : yl;
+    y->field_unit = 1000.0; /* kA/m and kPa: the fluid file's units */
+    y->stress_unit = 1000.0;
+    y->clip = false; /* a smooth model while fitting; the file gets clip: true */
+    if (kind != RD_FIT_LEVELS) {
+        const char *const *names = rd_yield_param_names(y->law);
+        for (size_t k = 0; names[k]; k++) {
+            bool pos = strcmp(names[k], "k") == 0 || strcmp(names[k], "tau_sat") == 0 ||
+                       strcmp(names[k], "h_sat") == 0;
+            add_param(prob, names[k], yield_unit(y->law, k), pos);
+        }
+    }
+    if (kind != RD_FIT_YIELD) {
+        add_param(prob, "viscosity", "Pa*s", true);
+        if (cl == RD_CONST_BILINEAR)
+            add_param(prob, "core_viscosity_ratio", "-", true)->tr = RD_PT_LOG1;
+    }
+    int rc = kind == RD_FIT_YIELD ? RD_OK : find_levels(prob);
+    if (rc != RD_OK) {
+        rd_fit_free(prob);
+        return rc;
+    }
+    if (kind == RD_FIT_LEVELS) {
+        for (size_t l = 0; l < prob->nlevels; l++) {
+            if (prob->np >= RD_FIT_MAX_PARAMS) {
+                rd_fit_free(prob);
+                return RD_EINVAL;
+            }
+            char nm[RD_FIT_NAME_LEN];
+            snprintf(nm, sizeof nm, "tau_y_%zu", l + 1);
+            add_param(prob, nm, "Pa", true);
+        }
+    }
+    return RD_OK;
+}
+
+void rd_fit_free(rd_fit_problem *prob)
+{
+    if (!prob)
+        return;
+    free(prob->level_H);
+    free(prob->level_of);
+    prob->level_H = NULL;
+    prob->level_of = NULL;
+    prob->nlevels = 0;
+}
+
+rd_fit_param *rd_fit_param_find(rd_fit_problem *prob, const char *name)
+{
+    for (size_t j = 0; j < prob->np; j++)
+        if (strcmp(prob->p[j].name, name) == 0)
+            return &prob->p[j];
+    return NULL;
+}
+
+/* Index of the first per-level tau_y, viscosity and ratio (or np). */
+static size_t index_of(const rd_fit_problem *prob, const char *name)
+{
+    for (size_t j = 0; j < prob->np; j++)
+        if (strcmp(prob->p[j].name, name) == 0)
+            return j;
+    return prob->np;
+}
+
+void rd_fit_apply(rd_fit_problem *prob)
+{
+    rd_mr_fluid *f = &prob->fluid;
+    for (size_t j = 0; j < prob->np; j++) {
+        const rd_fit_param *p = &prob->p[j];
+        double *slot = rd_yield_param_ptr(&f->yield, p->name);
+        if (slot)
+            *slot = p->value;
+        else if (strcmp(p->name, "viscosity") == 0)
+            f->viscosity = p->value;
+        else if (strcmp(p->name, "core_viscosity_ratio") == 0)
+            f->core_ratio = p->value;
+    }
+}
+
+/* Number of yield-law parameters (they come first in p). */
+static size_t n_yield(const rd_fit_problem *prob)
+{
+    if (prob->kind == RD_FIT_LEVELS)
+        return 0;
+    size_t n = 0;
+    const char *const *names = rd_yield_param_names(prob->fluid.yield.law);
+    while (names[n])
+        n++;
+    return n;
+}
+
+double rd_fit_point(rd_fit_problem *prob, size_t i, double *g)
+{
+    const rd_fit_data *d = &prob->data;
+    const rd_mr_fluid *f = &prob->fluid;
+    size_t ny = n_yield(prob);
+    double gy[8] = {0};
+    if (g)
+        memset(g, 0, prob->np * sizeof *g);
+    if (prob->kind == RD_FIT_YIELD) {
+        if (g) {
+            rd_yield_param_grad(&f->yield, d->H[i], gy);
+            memcpy(g, gy, ny * sizeof *g);
+        }
+        return rd_yield_stress_eval(&f->yield, d->H[i]);
+    }
+    size_t l = prob->level_of[i];
+    double tau_y;
+    if (prob->kind == RD_FIT_JOINT) {
+        tau_y = rd_yield_stress_eval(&f->yield, prob->level_H[l]);
+        rd_yield_param_grad(&f->yield, prob->level_H[l], gy);
+    } else {
+        tau_y = prob->p[index_of(prob, "viscosity") + (f->law == RD_CONST_BILINEAR ? 2 : 1) + l].value;
+    }
+    double g3[3];
+    rd_fluid_shear_stress_grad(f, tau_y, d->gdot[i], g3);
+    if (g) {
+        size_t iv = index_of(prob, "viscosity");
+        g[iv] = g3[0];
+        if (f->law == RD_CONST_BILINEAR)
+            g[iv + 1] = g3[1];
+        if (prob->kind == RD_FIT_JOINT)
+            for (size_t k = 0; k < ny; k++)
+                g[k] = g3[2] * gy[k];
+        else
+            g[iv + (f->law == RD_CONST_BILINEAR ? 2 : 1) + l] = g3[2];
+    }
+    return rd_fluid_shear_stress(f, tau_y, d->gdot[i]);
+}
+
+double rd_fit_model(rd_fit_problem *prob, size_t i)
+{
+    assert(i < prob->data.m);
+    rd_fit_apply(prob);
+    return rd_fit_point(prob, i, NULL);
+}
+
+int rd_fit_prepare(rd_fit_problem *prob, char *err, size_t errlen)
+{
+    prob->nfree = 0;
+    for (size_t j = 0; j < prob->np; j++) {
+        rd_fit_param *p = &prob->p[j];
+        if (!isfinite(p->value)) {
+            snprintf(err, errlen, "parameter '%s' has no finite start value", p->name);
+            return RD_EINVAL;
+        }
+        if (p->bounded && !(p->lo <= p->value && p->value <= p->hi)) {
+            snprintf(err, errlen, "parameter '%s' = %g lies outside its bounds [%g, %g]", p->name,
+                     p->value, p->lo, p->hi);
+            return RD_EINVAL;
+        }
+        if (p->bounded)
+            p->tr = RD_PT_TANH;
+        else if (strcmp(p->name, "core_viscosity_ratio") == 0)
+            p->tr = RD_PT_LOG1;
+        else
+            p->tr = p->positive ? RD_PT_LOG : RD_PT_FREE;
+        if ((p->tr == RD_PT_LOG && p->value <= 0) || (p->tr == RD_PT_LOG1 && p->value <= 1)) {
+            snprintf(err, errlen, "parameter '%s' must be %s, start value %g", p->name,
+                     p->tr == RD_PT_LOG ? "> 0" : "> 1", p->value);
+            return RD_EINVAL;
+        }
+        if (!p->fixed)
+            prob->free_idx[prob->nfree++] = j;
+    }
+    if (prob->nfree == 0) {
+        snprintf(err, errlen, "every parameter is fixed: nothing to fit");
+        return RD_EINVAL;
+    }
+    if (prob->data.m < prob->nfree) {
+        snprintf(err, errlen, "%zu data points for %zu free parameters: too few points",
+                 prob->data.m, prob->nfree);
+        return RD_EINVAL;
+    }
+    double s = 0;
+    for (size_t i = 0; i < prob->data.m; i++)
+        s = fmax(s, fabs(prob->data.tau[i]));
+    prob->scale = s > 0 ? s : 1.0;
+    return RD_OK;
+}
+
+/* Keep a bounded start strictly inside (lo, hi) so that atanh is finite: a
+ * start on a bound is moved in by 1e-9 of the width, below any tolerance. */
+static double to_u(const rd_fit_param *p)
+{
+    switch (p->tr) {
+    case RD_PT_FREE: return p->value;
+    case RD_PT_LOG: return log(p->value);
+    case RD_PT_LOG1: return log(p->value - 1.0);
+    case RD_PT_TANH: {
+        double t = 2.0 * (p->value - p->lo) / (p->hi - p->lo) - 1.0;
+        t = fmin(fmax(t, -1.0 + 1e-9), 1.0 - 1e-9);
+        return atanh(t);
+    }
+    }
+    return p->value;
+}
+
+void rd_fit_to_internal(const rd_fit_problem *prob, double *u)
+{
+    for (size_t k = 0; k < prob->nfree; k++)
+        u[k] = to_u(&prob->p[prob->free_idx[k]]);
+}
+
+void rd_fit_from_internal(rd_fit_problem *prob, const double *u, double *dxdu)
+{
+    for (size_t k = 0; k < prob->nfree; k++) {
+        rd_fit_param *p = &prob->p[prob->free_idx[k]];
+        double x, dx;
+        switch (p->tr) {
+        case RD_PT_LOG: x = dx = exp(u[k]); break;
+        case RD_PT_LOG1: dx = exp(u[k]); x = 1.0 + dx; break;
+        case RD_PT_TANH: {
+            double t = tanh(u[k]);
+            x = p->lo + 0.5 * (p->hi - p->lo) * (1.0 + t);
+            x = fmin(fmax(x, p->lo), p->hi); /* bounds hold exactly despite rounding */
+            dx = 0.5 * (p->hi - p->lo) * (1.0 - t * t);
+            break;
+        }
+        case RD_PT_FREE:
+        default: x = u[k]; dx = 1.0; break;
+        }
+        p->value = x;
+        if (dxdu)
+            dxdu[k] = dx;
+    }
+}
+
+int rd_fit_residuals(rd_fit_problem *prob, const double *u, double *r, double *J)
+{
+    double dxdu[RD_FIT_MAX_PARAMS], g[RD_FIT_MAX_PARAMS];
+    rd_fit_from_internal(prob, u, dxdu);
+    rd_fit_apply(prob);
+    const rd_mr_fluid *f = &prob->fluid;
+    if (!(f->viscosity > 0) || (f->law == RD_CONST_BILINEAR && !(f->core_ratio > 1.0)))
+        return RD_ERANGE; /* exp under/overflow of a log-space parameter */
+    const rd_fit_data *d = &prob->data;
+    for (size_t i = 0; i < d->m; i++) {
+        double sw = sqrt(d->w ? d->w[i] : 1.0) / prob->scale;
+        double mod = rd_fit_point(prob, i, J ? g : NULL);
+        r[i] = sw * (mod - d->tau[i]);
+        if (!isfinite(r[i]))
+            return RD_ERANGE;
+        if (J)
+            for (size_t k = 0; k < prob->nfree; k++)
+                J[i * prob->nfree + k] = sw * g[prob->free_idx[k]] * dxdu[k];
+    }
+    return RD_OK;
+}
+
+/* Residual i alone, for the Ceres callback (one block per point). */
+static int eval_point(void *ctx, size_t i, const double *u, double *r, double *jrow)
+{
+    rd_fit_problem *prob = ctx;
+    double dxdu[RD_FIT_MAX_PARAMS], g[RD_FIT_MAX_PARAMS];
+    rd_fit_from_internal(prob, u, dxdu);
+    rd_fit_apply(prob);
+    const rd_mr_fluid *f = &prob->fluid;
+    if (!(f->viscosity > 0) || (f->law == RD_CONST_BILINEAR && !(f->core_ratio > 1.0)))
+        return RD_ERANGE;
+    const rd_fit_data *d = &prob->data;
+    double sw = sqrt(d->w ? d->w[i] : 1.0) / prob->scale;
+    double mod = rd_fit_point(prob, i, jrow ? g : NULL);
+    *r = sw * (mod - d->tau[i]);
+    if (jrow)
+        for (size_t k = 0; k < prob->nfree; k++)
+            jrow[k] = sw * g[prob->free_idx[k]] * dxdu[k];
+    return isfinite(*r) ? RD_OK : RD_ERANGE;
+}
+
+/* Append text to the growing log. */
+static int log_append(char **log, const char *text)
+{
+    size_t a = *log ? strlen(*log) : 0, b = strlen(text);
+    char *n = realloc(*log, a + b + 1);
+    if (!n)
+        return RD_ENOMEM;
+    memcpy(n + a, text, b + 1);
+    *log = n;
+    return RD_OK;
+}
+
+static bool hit_cap(const rd_ceres_report *rep)
+{
+    return strcmp(rep->termination, "NO_CONVERGENCE") == 0 &&
+           (rep->iterations >= 100 || strstr(rep->reason, "iterations") != NULL);
+}
+
+/* Ceres runs, restarting from the last point when the cap was hit. */
+static int solve(rd_fit_problem *prob, double *u, rd_fit_result *res)
+{
+    rd_lsq lsq = {prob->data.m, prob->nfree, eval_point, prob, prob->loss,
+                  prob->loss_scale / prob->scale};
+    for (int run = 0;; run++) {
+        rd_ceres_report rep;
+        char *log = NULL;
+        int rc = rd_ceres_solve(&lsq, u, &rep, &log);
+        if (log) {
+            char head[64];
+            snprintf(head, sizeof head, "=== ceres_solve run %d ===\n", run + 1);
+            if (log_append(&res->log, head) != RD_OK || log_append(&res->log, log) != RD_OK)
+                rc = RD_ENOMEM;
+            free(log);
+        }
+        if (rc != RD_OK)
+            return rc;
+        snprintf(res->termination, sizeof res->termination, "%s", rep.termination);
+        snprintf(res->reason, sizeof res->reason, "%s", rep.reason);
+        res->iterations += rep.iterations > 0 ? rep.iterations : 0;
+        res->restarts = run;
+        if (!hit_cap(&rep) || run >= prob->max_restarts)
+            break;
+        /* a restart that no longer lowers the cost is pointless */
+        if (run > 0 && fabs(rep.initial_cost - rep.final_cost) <= 1e-12 * rep.final_cost)
+            break;
+    }
+    return strcmp(res->termination, "FAILURE") == 0 ? RD_ESOLVER : RD_OK;
+}
+
+int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res, char *err, size_t errlen)
+{
+    memset(res, 0, sizeof *res);
+    int rc = rd_fit_prepare(prob, err, errlen);
+    if (rc != RD_OK)
+        return rc;
+    double u[RD_FIT_MAX_PARAMS];
+    rd_fit_to_internal(prob, u);
+    rc = solve(prob, u, res);
+    if (rc == RD_ESOLVER)
+        snprintf(err, errlen, "Ceres failed: %s (%s); see the fit log", res->termination,
+                 res->reason);
+    else if (rc != RD_OK)
+        snprintf(err, errlen, "fit: %s", rd_strerror(rc));
+    if (rc != RD_OK)
+        return rc;
+    rd_fit_from_internal(prob, u, NULL);
+    rd_fit_apply(prob);
+    rc = rd_fit_statistics(prob, u, res);
+    if (rc != RD_OK)
+        snprintf(err, errlen, "fit statistics: %s", rd_strerror(rc));
+    return rc;
+}
+
+void rd_fit_result_free(rd_fit_result *res)
+{
+    if (!res)
+        return;
+    free(res->corr);
+    free(res->model);
+    free(res->log);
+    memset(res, 0, sizeof *res);
+}
+
+/* Ceres' stock losses with scale a act on s = r^2 as rho(s) = a^2 rho1(s/a^2);
+ * rho and rho' are needed for the cost and the stationarity check. */
+static void loss_eval(rd_fit_loss type, double a, double s, double *rho, double *drho)
+{
+    double a2 = a * a;
+    switch (type) {
+    case RD_FIT_LOSS_HUBER:
+        *rho = s <= a2 ? s : 2.0 * a * sqrt(s) - a2;
+        *drho = s <= a2 ? 1.0 : a / sqrt(s);
+        return;
+    case RD_FIT_LOSS_CAUCHY:
+        *rho = a2 * log1p(s / a2);
+        *drho = 1.0 / (1.0 + s / a2);
+        return;
+    case RD_FIT_LOSS_SOFTL1:
+        *rho = 2.0 * a2 * (sqrt(1.0 + s / a2) - 1.0);
+        *drho = 1.0 / sqrt(1.0 + s / a2);
+        return;
+    case RD_FIT_LOSS_NONE: break;
+    }
+    *rho = s;
+    *drho = 1.0;
+}
+
+/* Cost, RMS, max residual, R^2 from the model values. Also applies the
+ * loss weights sqrt(rho') to r and J for the stationarity check. */
+static void fit_measures(rd_fit_problem *prob, double *r, double *J, rd_fit_result *res)
+{
+    const rd_fit_data *d = &prob->data;
+    double a = prob->loss_scale / prob->scale, sw = 0, swy = 0, ssr = 0, sst = 0, se = 0;
+    res->cost = res->max_residual = 0;
+    for (size_t i = 0; i < d->m; i++) {
+        double w = d->w ? d->w[i] : 1.0, e = res->model[i] - d->tau[i], rho, drho;
+        loss_eval(prob->loss, a, r[i] * r[i], &rho, &drho);
+        res->cost += 0.5 * rho * prob->scale * prob->scale;
+        se += e * e;
+        res->max_residual = fmax(res->max_residual, fabs(e));
+        sw += w;
+        swy += w * d->tau[i];
+        ssr += w * e * e;
+        double c = sqrt(drho);
+        r[i] *= c;
+        for (size_t k = 0; k < prob->nfree; k++)
+            J[i * prob->nfree + k] *= c;
+    }
+    double mean = sw > 0 ? swy / sw : 0;
+    for (size_t i = 0; i < d->m; i++)
+        sst += (d->w ? d->w[i] : 1.0) * (d->tau[i] - mean) * (d->tau[i] - mean);
+    res->rms = sqrt(se / (double)d->m);
+    res->r2 = sst > 0 ? 1.0 - ssr / sst : NAN;
+}
+
+/* Column-scale J (m x n), SVD it, and derive the rank, condition, the
+ * Gauss-Newton decrease and the pseudo-inverse covariance (internal u, in
+ * units of the scaled residuals; times s^2 by the caller). */
+static int svd_analysis(rd_fit_problem *prob, const double *u, const double *r, double *J,
+                        double *cov, rd_fit_result *res)
+{
+    size_t m = prob->data.m, n = prob->nfree;
+    double colnorm[RD_FIT_MAX_PARAMS], sv[RD_FIT_MAX_PARAMS], superb[RD_FIT_MAX_PARAMS];
+    double *vt = malloc(n * n * sizeof *vt), *uu = malloc(m * n * sizeof *uu);
+    if (!vt || !uu) {
+        free(vt);
+        free(uu);
+        return RD_ENOMEM;
+    }
+    for (size_t k = 0; k < n; k++) {
+        double s = 0;
+        for (size_t i = 0; i < m; i++)
+            s += J[i * n + k] * J[i * n + k];
+        colnorm[k] = s > 0 ? sqrt(s) : 1.0;
+        for (size_t i = 0; i < m; i++)
+            J[i * n + k] /= colnorm[k];
+    }
+    lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'A', (lapack_int)m, (lapack_int)n, J,
+                                     (lapack_int)n, sv, uu, (lapack_int)n, vt, (lapack_int)n, superb);
+    if (info != 0) {
+        free(vt);
+        free(uu);
+        return RD_ESOLVER;
+    }
+    /* Relative singular values below 1e-8 are numerically null: J^T J then has a
+     * condition beyond 1e16 and (J^T J)^-1 carries no correct digit in double. */
+    size_t rank = 0;
+    while (rank < n && sv[rank] > 1e-8 * sv[0])
+        rank++;
+    res->rank = (int)rank;
+    res->cond = rank == n ? sv[0] / sv[n - 1] : INFINITY;
+    double rr = 0, proj = 0, du[RD_FIT_MAX_PARAMS] = {0};
+    for (size_t i = 0; i < m; i++)
+        rr += r[i] * r[i];
+    for (size_t k = 0; k < rank; k++) {
+        double c = 0;
+        for (size_t i = 0; i < m; i++)
+            c += uu[i * n + k] * r[i];
+        proj += c * c;
+        for (size_t a = 0; a < n; a++) /* du = -D^-1 V S^-1 U^T r */
+            du[a] -= vt[k * n + a] * c / (sv[k] * colnorm[a]);
+    }
+    res->gn_step = 0;
+    for (size_t a = 0; a < n; a++)
+        res->gn_step = fmax(res->gn_step, fabs(du[a]) / (1.0 + fabs(u[a])));
+    /* A Gauss-Newton step lowers 1/2|r|^2 by 1/2|U_r^T r|^2 (projection of r on
+     * the range of J); relative to the cost this is scale free. */
+    res->gn_decrease = rr > 0 ? proj / rr : 0;
+    for (size_t a = 0; a < n; a++)
+        for (size_t b = 0; b < n; b++) {
+            double s = 0;
+            for (size_t k = 0; k < rank; k++)
+                s += vt[k * n + a] * vt[k * n + b] / (sv[k] * sv[k]);
+            cov[a * n + b] = s / (colnorm[a] * colnorm[b]);
+        }
+    /* Parameters with a large share in a null direction cannot be determined;
+     * 0.2 flags components well above the 1/sqrt(n) of a spread-out vector's
+     * smallest parts without flagging round-off. */
+    for (size_t k = rank; k < n; k++)
+        for (size_t a = 0; a < n; a++)
+            if (fabs(vt[k * n + a]) > 0.2)
+                prob->p[prob->free_idx[a]].unidentifiable = true;
+    free(vt);
+    free(uu);
+    return RD_OK;
+}
+
+/* Map the internal covariance to user parameters: C_x = D C_u D, D = dx/du. */
+static void fill_errors(rd_fit_problem *prob, const double *cov, const double *dxdu, double s2,
+                        rd_fit_result *res)
+{
+    size_t n = prob->nfree, np = prob->np;
+    for (size_t j = 0; j < np * np; j++)
+        res->corr[j] = NAN;
+    for (size_t a = 0; a < n; a++) {
+        rd_fit_param *pa = &prob->p[prob->free_idx[a]];
+        double va = cov[a * n + a];
+        pa->stderr_ = pa->unidentifiable ? NAN : sqrt(s2 * va) * fabs(dxdu[a]) * prob->scale;
+        for (size_t b = 0; b < n; b++) {
+            const rd_fit_param *pb = &prob->p[prob->free_idx[b]];
+            double vb = cov[b * n + b];
+            if (pa->unidentifiable || pb->unidentifiable || !(va > 0) || !(vb > 0))
+                continue;
+            res->corr[prob->free_idx[a] * np + prob->free_idx[b]] = cov[a * n + b] / sqrt(va * vb);
+        }
+    }
+    for (size_t j = 0; j < np; j++)
+        if (prob->p[j].fixed)
+            prob->p[j].stderr_ = 0.0;
+}
+
+int rd_fit_statistics(rd_fit_problem *prob, const double *u, rd_fit_result *res)
+{
+    size_t m = prob->data.m, n = prob->nfree;
+    double *r = malloc(m * sizeof *r), *J = malloc(m * n * sizeof *J);
+    double *cov = malloc(n * n * sizeof *cov);
+    res->model = malloc(m * sizeof *res->model);
+    res->corr = malloc(prob->np * prob->np * sizeof *res->corr);
+    res->np = prob->np;
+    int rc = (r && J && cov && res->model && res->corr) ? RD_OK : RD_ENOMEM;
+    if (rc != RD_OK)
+        goto out;
+    for (size_t j = 0; j < prob->np; j++)
+        prob->p[j].unidentifiable = false;
+    rc = rd_fit_residuals(prob, u, r, J);
+    if (rc != RD_OK)
+        goto out;
+    for (size_t i = 0; i < m; i++)
+        res->model[i] = rd_fit_point(prob, i, NULL);
+    fit_measures(prob, r, J, res);
+    rc = svd_analysis(prob, u, r, J, cov, res);
+    if (rc != RD_OK)
+        goto out;
+    /* s^2 = 2 cost/(m - p) in scaled units: sum of squared (weighted) residuals */
+    double ss = 0, dxdu[RD_FIT_MAX_PARAMS];
+    for (size_t i = 0; i < m; i++)
+        ss += r[i] * r[i];
+    double s2 = m > n ? ss / (double)(m - n) : NAN;
+    rd_fit_from_internal(prob, u, dxdu);
+    fill_errors(prob, cov, dxdu, s2, res);
+    /* Converged when a Gauss-Newton step would lower the cost by less than
+     * 1e-6 of itself (Ceres' own function tolerance) or would move no
+     * parameter by more than 1e-6 relative (log-space parameters: 1e-6 of the
+     * value) - the second covers exact data, where any step removes ~all the
+     * remaining cost. */
+    res->converged = res->gn_decrease < 1e-6 || res->gn_step < 1e-6;
+out:
+    free(r);
+    free(J);
+    free(cov);
+    return rc;
+}

@@ -1,0 +1,211 @@
+/* fit.h - least-squares fits of MR-fluid laws to measured data (Ceres C API).
+ *
+ * Three problems (netlist-schema §6, physics-spec §2.2 and §2.9):
+ *   RD_FIT_YIELD   yield stress vs field: tau_y(H) data, a yield law;
+ *   RD_FIT_LEVELS  flow curves tau(gdot) at several field levels, the
+ *                  bilinear or Bingham law with one tau_y per level;
+ *   RD_FIT_JOINT   the same flow curves with tau_y(H_level) from a yield law,
+ *                  so one fit gives the law's coefficients and the viscosity
+ *                  parameters.
+ * Parameters are named as in the fluid file (a1..a4, c1, c2, k, n, tau_sat,
+ * h_sat, viscosity, core_viscosity_ratio) plus tau_y_1..tau_y_L (per-level
+ * yield stress [Pa], levels in increasing field). Yield-law coefficients are
+ * in kA/m and kPa, as the fluid file writes them. Positive parameters (k,
+ * tau_sat, h_sat, viscosity, tau_y_l) are fitted as log x, the core viscosity
+ * ratio as log(alpha - 1); a bounded parameter as lo + (hi-lo)(1+tanh u)/2.
+ * Residuals are sqrt(w_i) (model_i - data_i), cost = 1/2 sum rho(r_i^2) [Pa^2].
+ */
+#ifndef RD_FIT_H
+#define RD_FIT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "mr_fluid.h"
+
+typedef enum { RD_FIT_LOSS_NONE, RD_FIT_LOSS_HUBER, RD_FIT_LOSS_CAUCHY, RD_FIT_LOSS_SOFTL1 } rd_fit_loss;
+
+typedef enum { RD_FIT_YIELD, RD_FIT_LEVELS, RD_FIT_JOINT } rd_fit_kind;
+
+#define RD_FIT_MAX_PARAMS 48
+#define RD_FIT_NAME_LEN 32
+
+typedef enum {
+    RD_PT_FREE, /* x = u */
+    RD_PT_LOG,  /* x = exp(u) */
+    RD_PT_LOG1, /* x = 1 + exp(u) (core viscosity ratio > 1) */
+    RD_PT_TANH  /* x = lo + (hi - lo)(1 + tanh u)/2 */
+} rd_fit_transform;
+
+typedef struct rd_fit_param {
+    char name[RD_FIT_NAME_LEN];
+    char unit[RD_FIT_NAME_LEN]; /* unit of value, for reports ("kPa", "Pa*s", "-") */
+    double value;               /* user value in unit: start value, then the result */
+    rd_fit_transform tr;        /* set by rd_fit_prepare from positive/bounded */
+    bool positive;              /* fitted in log space unless bounded */
+    bool given;                 /* start value given by the user (else from the data) */
+    bool fixed;
+    bool bounded;
+    double lo, hi;              /* bounds when bounded (lo < hi) */
+    double stderr_;             /* standard error in unit (NAN if not available) */
+    bool unidentifiable;        /* in a near-null direction of the Jacobian */
+} rd_fit_param;
+
+/* Data points, all SI. The arrays are borrowed (the caller keeps them). */
+typedef struct rd_fit_data {
+    size_t m;
+    const double *H;    /* field [A/m] */
+    const double *gdot; /* shear rate [1/s] (flow fits; NULL for RD_FIT_YIELD) */
+    const double *tau;  /* measured stress [Pa]: tau_y or shear stress */
+    const double *w;    /* weights >= 0, NULL = all 1 */
+} rd_fit_data;
+
+typedef struct rd_fit_problem {
+    rd_fit_kind kind;
+    rd_mr_fluid fluid; /* laws; the fitted values end up here too */
+    rd_fit_data data;
+    size_t nlevels;    /* distinct field values (flow fits) */
+    double *level_H;   /* nlevels, increasing (owned) */
+    size_t *level_of;  /* m: level index of each point (owned) */
+    size_t np;
+    rd_fit_param p[RD_FIT_MAX_PARAMS];
+    rd_fit_loss loss;
+    double loss_scale;  /* [Pa], > 0 when loss != NONE */
+    int max_restarts;   /* restarts after the 100-iteration cap [4] */
+    /* set by rd_fit_prepare */
+    size_t nfree;
+    size_t free_idx[RD_FIT_MAX_PARAMS]; /* free parameter -> index in p */
+    double scale;       /* residual scale [Pa] (max |tau|): Ceres sees r / scale */
+} rd_fit_problem;
+
+typedef struct rd_fit_result {
+    double cost;         /* 1/2 sum rho(r_i^2) [Pa^2] (no loss: 1/2 sum w r^2) */
+    double rms;          /* sqrt(mean (model - data)^2) [Pa], unweighted */
+    double max_residual; /* max |model - data| [Pa] */
+    double r2;           /* 1 - SS_res/SS_tot (weighted) */
+    char termination[32];/* Ceres' word: CONVERGENCE, NO_CONVERGENCE, FAILURE, ... */
+    char reason[160];    /* Ceres' text in parentheses */
+    int iterations;      /* summed over restarts */
+    int restarts;
+    bool converged;      /* our own check: relative Gauss-Newton decrease small */
+    double gn_decrease;  /* predicted relative cost decrease of a Gauss-Newton step */
+    double gn_step;      /* max |du_k|/(1 + |u_k|) of that step (internal u) */
+    int rank;            /* numerical rank of the column-scaled Jacobian */
+    double cond;         /* its condition number (inf when rank deficient) */
+    size_t np;
+    double *corr;        /* np x np correlation, NAN for fixed/unidentifiable (owned) */
+    double *model;       /* m model values [Pa] (owned) */
+    char *log;           /* captured Ceres output of every run (owned) */
+} rd_fit_result;
+
+/* rd_fit_init - set up prob for kind with the given laws (yield law
+ * ignored for RD_FIT_LEVELS, constitutive ignored for RD_FIT_YIELD) on data
+ * (borrowed; must outlive prob). Creates the parameter list with NAN values
+ * and finds the field levels. Returns RD_OK, RD_EINVAL (no data) or RD_ENOMEM. */
+int rd_fit_init(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
+                const rd_fit_data *data);
+
+/* rd_fit_free - release what rd_fit_init allocated; NULL is a no-op. */
+void rd_fit_free(rd_fit_problem *prob);
+
+/* rd_fit_param_find - the parameter called name, or NULL. */
+rd_fit_param *rd_fit_param_find(rd_fit_problem *prob, const char *name);
+
+/* rd_fit_start_values - start values from the data for every parameter not
+ * `given` (rational law: linear least squares with LAPACKE dgels; power:
+ * log-log regression; saturating: tau_sat = max tau; flow curves: straight
+ * lines through the high-shear half of each level, then for RD_FIT_JOINT a
+ * per-level fit whose tau_y feed the yield-law start). Start values outside
+ * the bounds are moved inside. Returns RD_OK, RD_EINVAL or RD_ESOLVER. */
+int rd_fit_start_values(rd_fit_problem *prob);
+
+/* rd_fit_prepare - choose transforms and list the free parameters. Returns
+ * RD_OK or RD_EINVAL (no free parameter, fewer points than parameters, start
+ * value NaN or outside its bounds; the message goes to err). */
+int rd_fit_prepare(rd_fit_problem *prob, char *err, size_t errlen);
+
+/* rd_fit_to_internal / rd_fit_from_internal - user values <-> internal
+ * vector u (nfree entries) through the transforms. from_internal writes
+ * p[].value and dx/du (nfree, may be NULL). */
+void rd_fit_to_internal(const rd_fit_problem *prob, double *u);
+void rd_fit_from_internal(rd_fit_problem *prob, const double *u, double *dxdu);
+
+/* rd_fit_residuals - scaled residuals r_i = sqrt(w_i)(model_i - data_i)/scale
+ * at u and, if J is not NULL, their Jacobian d r / d u (m x nfree,
+ * row-major), analytic through the transforms. Sets p[].value from u.
+ * RD_OK or RD_ERANGE (non-finite value). */
+int rd_fit_residuals(rd_fit_problem *prob, const double *u, double *r, double *J);
+
+/* rd_fit_model - model stress [Pa] at point i with the current p[].value. */
+double rd_fit_model(rd_fit_problem *prob, size_t i);
+
+/* rd_fit_run - prepare, solve with Ceres (restarting from the last point when
+ * the iteration cap was hit, up to max_restarts times), then compute the
+ * statistics into res (owned buffers; release with rd_fit_result_free).
+ * Values of the parameters and prob->fluid are the fitted ones afterwards.
+ * Returns RD_OK (even when not converged: see res->converged), RD_EINVAL
+ * (setup; err), RD_ESOLVER (Ceres failed or evaluation failed), RD_ENOMEM. */
+int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res, char *err, size_t errlen);
+
+/* rd_fit_result_free - release res's buffers; safe on a zeroed res. */
+void rd_fit_result_free(rd_fit_result *res);
+
+/* --- between the fit modules (fit.c, fit_start.c) --- */
+
+/* rd_fit_apply - copy p[].value into prob->fluid (yield coefficients,
+ * viscosity, core viscosity ratio). */
+void rd_fit_apply(rd_fit_problem *prob);
+
+/* rd_fit_point - model stress [Pa] at point i from prob->fluid and the
+ * per-level values, and if g is not NULL d model / d p[j] for all np
+ * parameters (user units). Call rd_fit_apply first. */
+double rd_fit_point(rd_fit_problem *prob, size_t i, double *g);
+
+/* rd_fit_statistics - cost, RMS, R^2, convergence check, rank, standard
+ * errors and correlation at internal point u (fit.c). */
+int rd_fit_statistics(rd_fit_problem *prob, const double *u, rd_fit_result *res);
+
+/* rd_fit_yield_start - start values of yield law y (kA/m, kPa) from n
+ * points (H [A/m], tau [Pa]); only coefficients not marked in keep (by
+ * rd_yield_param_names order; keep may be NULL) are set. RD_OK or RD_EINVAL. */
+int rd_fit_yield_start(rd_yield_stress *y, const double *H, const double *tau, size_t n,
+                       const bool *keep);
+
+/* --- Ceres wrapper (fit_ceres.c) --- */
+
+/* A generic least-squares problem of m scalar residuals in n unknowns:
+ * eval(ctx, i, u, &r_i, jrow) computes residual i and, if jrow is not NULL,
+ * its n derivatives. Returns RD_OK or a negative code. */
+typedef int (*rd_lsq_eval_fn)(void *ctx, size_t i, const double *u, double *r, double *jrow);
+
+typedef struct rd_lsq {
+    size_t m, n;
+    rd_lsq_eval_fn eval;
+    void *ctx;
+    rd_fit_loss loss;
+    double loss_scale; /* in residual units */
+} rd_lsq;
+
+typedef struct rd_ceres_report {
+    char termination[32]; /* first word of the "Termination:" line, or UNKNOWN */
+    char reason[160];     /* the text in parentheses after it */
+    int iterations;       /* "Minimizer iterations", -1 if absent */
+    double initial_cost, final_cost; /* "Initial"/"Final" lines, NAN if absent */
+} rd_ceres_report;
+
+/* rd_capture_output - run fn(arg) with file descriptors 1 and 2 redirected
+ * into a temporary file (stdio flushed before and after) and return what was
+ * written in *text (malloc'ed, caller frees). The redirect is process-wide:
+ * nothing else may print meanwhile. RD_OK, RD_EIO or RD_ENOMEM. */
+int rd_capture_output(void (*fn)(void *), void *arg, char **text);
+
+/* rd_ceres_report_parse - read Ceres' FullReport text. RD_OK, or RD_EINVAL
+ * when there is no Termination line (termination = "UNKNOWN"). */
+int rd_ceres_report_parse(const char *log, rd_ceres_report *rep);
+
+/* rd_ceres_solve - one ceres_solve on p from u (updated in place), one
+ * residual block per residual (the loss acts per point). Ceres' output is
+ * captured into *log (malloc'ed). RD_OK, RD_ESOLVER (no report) or RD_ENOMEM. */
+int rd_ceres_solve(const rd_lsq *p, double *u, rd_ceres_report *rep, char **log);
+
+#endif

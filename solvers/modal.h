@@ -1,0 +1,207 @@
+/* modal.h - linear rotordynamics: eigen-analysis at a speed, Campbell diagram
+ * with mode tracking and 1x critical speeds, and steady unbalance response
+ * (physics-spec §3; netlist-schema §7 `modal`, `unbalance_response`).
+ *
+ * Pure numerics on dense matrices handed over by the engine. The linearised
+ * system, in the engine's DOF order, is
+ *     M q'' + C(omega) q' + K q = F(t),   C(omega) = C0 + omega G,
+ * with M = dr/da, C = dr/dv, K = dr/dq (all n x n, row-major, SI). omega is the
+ * spin speed [rad/s]; G holds the gyroscopic terms (physics-spec §3 Eq. 12).
+ * M may be singular (a massless bearing ring): such DOFs are algebraic and the
+ * generalised eigenproblem handles them (docs/modal.md).
+ *
+ * Whirl sense (derived in docs/modal.md): for x = Re(X e^{i w t}),
+ * y = Re(Y e^{i w t}) with w > 0 the orbit runs from +x towards +y (forward,
+ * the spin sense) exactly when Im(conj(X) Y) < 0, e.g. Y = -i X.
+ */
+#ifndef RD_MODAL_H
+#define RD_MODAL_H
+
+#include <complex.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+/* One DOF of the linearised system. node: engine net id (>= 0); kind: 'x', 'y'
+ * (translations [m]), 'a' (tx = dx/dz), 'b' (ty = dy/dz) [rad], or '-' (any
+ * other unknown, ignored for whirl and shapes); z: axial position [m]. */
+typedef struct rd_modal_dof {
+    int node;
+    char kind;
+    double z;
+} rd_modal_dof;
+
+/* The linearised system. Borrowed pointers; the caller keeps them alive. */
+typedef struct rd_modal_system {
+    int n;                    /* number of DOFs, >= 1 */
+    const double *M;          /* n x n mass, row-major [kg, kg m, kg m^2] */
+    const double *K;          /* n x n stiffness [N/m ...] */
+    const double *C0;         /* n x n damping at zero speed [N s/m ...], NULL = 0 */
+    const double *G;          /* n x n d C / d omega [kg ...], NULL = 0 */
+    const rd_modal_dof *dofs; /* n entries, NULL = no whirl classification */
+} rd_modal_system;
+
+typedef enum { RD_WHIRL_BACKWARD = -1, RD_WHIRL_MIXED = 0, RD_WHIRL_FORWARD = 1 } rd_whirl;
+
+typedef enum {
+    RD_MODAL_AUTO = 0,   /* standard form when M is well conditioned, else generalised */
+    RD_MODAL_STANDARD,   /* A = [[0, I], [-M^-1 K, -M^-1 C]], LAPACKE_dgeev */
+    RD_MODAL_GENERALISED /* [[0, I], [-K, -C]] z = lambda [[I, 0], [0, M]] z,
+                            dggev */
+} rd_modal_method;
+
+typedef struct rd_modal_opts {
+    rd_modal_method method;
+    double freq_floor; /* eigenvalues with Im(lambda) <= floor [rad/s] are not
+                          modes (rigid-body zeros); <= 0: 1e-6 x the largest
+                          finite |lambda| */
+    double whirl_tol;  /* |s_n| below this counts as planar at a node (s_n in [-1,
+                          1],  see rd_modal_whirl); <= 0: 1e-3 */
+    bool shapes;       /* keep the complex mode shapes */
+} rd_modal_opts;
+
+/* One mode: lambda = -zeta w_n + i w_d. */
+typedef struct rd_modal_mode {
+    double re, im;      /* eigenvalue [1/s]; im = damped natural frequency [rad/s] > 0 */
+    double freq;        /* = im [rad/s] */
+    double zeta;        /* damping ratio -re/|lambda| */
+    double log_dec;     /* logarithmic decrement -2 pi re/im */
+    rd_whirl whirl;     /* forward/backward/mixed */
+    double whirl_index; /* amplitude-weighted mean of s_n: +1 circular forward, -1
+                           backward */
+} rd_modal_mode;
+
+/* Result of one eigen-analysis. Owned by the caller; free with
+ * rd_modal_result_free. */
+typedef struct rd_modal_result {
+    int n;                 /* DOFs of the system */
+    int count;             /* modes found, <= requested */
+    rd_modal_mode *modes;  /* count, sorted by ascending frequency */
+    double complex *shape; /* count x n displacement eigenvectors (row k = mode k), scaled so
+                              the largest translation is 1 + 0i; NULL unless opts.shapes */
+    int method_used;       /* RD_MODAL_STANDARD or RD_MODAL_GENERALISED */
+    int infinite;          /* eigenvalues discarded as infinite (massless DOFs) */
+    char err[200];         /* reason of the last failure, "" on success */
+} rd_modal_result;
+
+/* rd_modal_opts_default - method AUTO, automatic floor and tolerance, no
+ * shapes. */
+rd_modal_opts rd_modal_opts_default(void);
+
+/* rd_modal_solve - eigen-analysis of sys at spin speed omega [rad/s]: the
+ * `modes`
+ * (>= 1) lowest eigenvalues with Im(lambda) > floor, sorted by frequency, with
+ * whirl labels (and shapes when opts->shapes). opts may be NULL (defaults).
+ * Returns RD_OK, RD_EINVAL (bad sizes, non-finite entries), RD_ENOMEM, or
+ * RD_ESOLVER (LAPACK failure); on error res->err says why. res is overwritten
+ * (call rd_modal_result_free before reusing one). Fewer than `modes` found is
+ * not an error (res->count tells). */
+int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd_modal_opts *opts,
+                   rd_modal_result *res);
+
+/* rd_modal_result_free - release res's arrays (NULL-safe); res becomes empty.
+ */
+void rd_modal_result_free(rd_modal_result *res);
+
+/* rd_modal_whirl - classify the complex displacement vector v (n entries, DOF
+ * order of sys) by the per-node sense s_n = -2 Im(conj(X) Y)/(|X|^2 + |Y|^2)
+ * over nodes whose |X|^2 + |Y|^2 exceeds 1e-6 of the largest: forward when
+ * every such node has s_n > -tol and some s_n > tol, backward mirrored, mixed
+ * when nodes disagree beyond tol; a planar mode (all |s_n| <= tol) takes the
+ * sign of the weighted mean (forward on a tie). *index gets the weighted mean
+ * (may be NULL). Without dofs or without x/y pairs: RD_WHIRL_MIXED, index 0. */
+rd_whirl rd_modal_whirl(const rd_modal_system *sys, const double complex *v, double tol,
+                        double *index);
+
+/* rd_modal_mac - modal assurance criterion |a^H b|^2/((a^H a)(b^H b)) in [0, 1]
+ * of two complex n-vectors; 0 when either is zero. */
+double rd_modal_mac(int n, const double complex *a, const double complex *b);
+
+/* rd_modal_whirl_name - "forward", "backward" or "mixed". */
+const char *rd_modal_whirl_name(rd_whirl w);
+
+/* Campbell diagram: eigen-analysis over a list of speeds, modes tracked by MAC.
+ */
+typedef struct rd_campbell {
+    int nspeeds;           /* speeds analysed */
+    int nmodes;            /* modes per speed (rank order) and number of tracks */
+    double *speeds;        /* nspeeds [rad/s], copy of the input */
+    rd_modal_mode *sorted; /* nspeeds x nmodes, rank order per speed (modal.csv) */
+    int *sorted_count;     /* nspeeds: valid entries of each row of sorted */
+    double complex *shape; /* nspeeds x nmodes x n shapes of `sorted`, NULL unless
+                              opts.shapes */
+    rd_modal_mode *track;  /* nspeeds x nmodes: track t at speed i is track[i*nmodes + t] */
+    double *track_mac;     /* nspeeds x nmodes: MAC with the previous speed (1 at i =
+                              0) */
+    int ntracks;           /* tracks defined (= modes found at the first speed) */
+    double *critical;      /* ncritical forward 1x crossings [rad/s], ascending */
+    int *critical_track;   /* track of each critical speed */
+    int ncritical;
+    int n; /* DOFs */
+    char err[200];
+} rd_campbell;
+
+/* rd_modal_campbell - run rd_modal_solve at each of the nspeeds (>= 1) speeds
+ * [rad/s] (ascending, >= 0), track the `modes` lowest modes of the first speed
+ * by MAC of their displacement eigenvectors against the previous speed (greedy
+ * assignment of the largest MAC among the modes + 4 lowest candidates), and
+ * find the forward 1x critical speeds: sign changes of w_d(omega) - omega on a
+ * track labelled forward at both ends of a speed interval, refined by Brent's
+ * method re-solving the eigenproblem (|d omega| <= 1e-9 omega + 1e-9 rad/s).
+ * opts may be NULL. Returns RD_OK or a negative RD_E code (cb->err says why);
+ * cb is overwritten; free with rd_campbell_free. */
+int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
+                      const rd_modal_opts *opts, rd_campbell *cb);
+
+/* rd_campbell_free - release cb's arrays (NULL-safe). */
+void rd_campbell_free(rd_campbell *cb);
+
+/* Unbalance: mass [kg] x eccentricity [m] at the DOF pair (ix, iy), phase psi
+ * [rad]: F_x = m e w^2 cos(w t + psi), F_y = m e w^2 sin(w t + psi). */
+typedef struct rd_unbalance_load {
+    int ix, iy; /* DOF indices of the x and y translations, 0 <= i < n */
+    double mass, eccentricity, phase;
+} rd_unbalance_load;
+
+/* Response of a list of DOFs over a list of speeds. */
+typedef struct rd_unbalance_result {
+    int nspeeds, nout;
+    double *speeds;      /* nspeeds [rad/s] */
+    double complex *amp; /* nspeeds x nout complex amplitudes X (u = Re(X e^{i w
+                            t})) [m, rad] */
+    double *amplitude;   /* nspeeds x nout |X| */
+    double *phase;       /* nspeeds x nout phase lag behind the reference force [rad],
+                            see rd_unbalance_sweep */
+    int *npeaks;         /* nout: peaks per output */
+    double *peak_speed;  /* nout x max_peaks [rad/s] (row o valid up to npeaks[o]) */
+    double *peak_amp;    /* nout x max_peaks |X| at the peak */
+    int max_peaks;
+    char err[200];
+} rd_unbalance_result;
+
+/* rd_unbalance_solve - steady harmonic amplitudes at one speed omega [rad/s]:
+ * (K - w^2 M + i w C(w)) X = F (LAPACKE_zgesv), F from the nload loads, with
+ * F_x = m e w^2 e^{i psi}, F_y = -i m e w^2 e^{i psi}. x gets all n complex
+ * amplitudes. Returns RD_OK, RD_EINVAL, RD_ENOMEM or RD_ESOLVER (singular
+ * dynamic stiffness: an undamped resonance at exactly omega); err (may be NULL,
+ * errlen bytes) gets the reason. */
+int rd_unbalance_solve(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
+                       double omega, double complex *x, char *err, size_t errlen);
+
+/* rd_unbalance_sweep - rd_unbalance_solve at each speed (ascending, > 0 not
+ * required) and the amplitude/phase of the nout DOFs out[]. The phase lag is
+ * arg(F_ref) - arg(X), F_ref the first load's force component in the DOF's
+ * plane (x for 'x'/'a' DOFs, y for 'y'/'b'); the first speed is wrapped to
+ * (-pi/2, 3pi/2] and later speeds are unwrapped (continuous). Peaks: interior
+ * local maxima of |X| on the grid, refined by golden-section search re-solving
+ * the harmonic problem inside the two neighbouring grid intervals (speed to
+ * 1e-9 relative; up to max_peaks per output). Returns RD_OK or a negative code
+ * (res->err says why); res is overwritten; free with rd_unbalance_result_free.
+ */
+int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
+                       const double *speeds, int nspeeds, const int *out, int nout, int max_peaks,
+                       rd_unbalance_result *res);
+
+/* rd_unbalance_result_free - release res's arrays (NULL-safe). */
+void rd_unbalance_result_free(rd_unbalance_result *res);
+
+#endif

@@ -1,0 +1,20 @@
+# Every tests/test_*.c is one Check runner (its own main) and one CTest test.
+# Check's per-test timeout is raised through CK_DEFAULT_TIMEOUT / CK_TIMEOUT_MULTIPLIER
+# so that the sanitizer build (5-10x slower) does not time out.
+file(GLOB RD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+if(RD_SANITIZE)
+  set(RD_CK_MULT 10)
+else()
+  set(RD_CK_MULT 1)
+endif()
+foreach(src ${RD_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE rotordyn_lib PkgConfig::CHECK)
+  target_compile_definitions(${name} PRIVATE
+    RD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "CK_DEFAULT_TIMEOUT=60;CK_TIMEOUT_MULTIPLIER=${RD_CK_MULT};LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/.ci/lsan.supp"
+    TIMEOUT 3000)
+endforeach()

@@ -1,0 +1,9 @@
+# needs: mass.point2
+netlist: 1
+blocks:
+  - {name: m, type: mass.point2, params: {mass: 1 kg}}
+analyses:
+  - {name: run, type: transeint}
+  - {name: run, type: modal}
+  - {type: sweep}
+  - [not, a, map]
