@@ -46,6 +46,12 @@ extern const rd_block_type rd_block_spring_squirrel_cage;
 extern const rd_block_type rd_block_damper_linear;
 extern const rd_block_type rd_block_unbalance;
 extern const rd_block_type rd_block_bearing_ball;
-/* MR squeeze-film damper: extern const rd_block_type rd_block_mrd_squeeze_film; (later) */
+/* MR squeeze-film damper (helper H). */
+extern const rd_block_type rd_block_mrd_squeeze_film;
+/* rd_mrd_squeeze_film_model - the film model (models/mrd_film.h) of an
+ * mrd.squeeze_film block after setup (owned by the block), or NULL when b is
+ * not such a block. Used by the `mrd` analysis (engine/an_mrd.c). */
+struct rd_mrd_film;
+const struct rd_mrd_film *rd_mrd_squeeze_film_model(const rd_block *b);
 
 #endif

@@ -258,6 +258,19 @@ static void pattern(const rd_block *b, unsigned char *P)
                 P[i * n + j] = 1;
 }
 
+/* Axial position of node `port`: the sum of the element lengths before it, from n0 at z = 0. */
+static int port_position(const rd_block *b, size_t port, double *z)
+{
+    const shaft *s = b->inst;
+    if (port > s->nel)
+        return -1;
+    double acc = 0.0;
+    for (size_t e = 0; e < port; e++)
+        acc += s->l[e];
+    *z = acc;
+    return 0;
+}
+
 const rd_block_type rd_block_shaft_timoshenko = {
     .abi = RD_BLOCK_ABI,
     .name = "shaft.timoshenko",
@@ -274,4 +287,5 @@ const rd_block_type rd_block_shaft_timoshenko = {
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
+    .port_position = port_position,
 };

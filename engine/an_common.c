@@ -8,11 +8,9 @@
 #include <time.h>
 
 #include "interrupt.h"
+#include "rd_math.h"
 #include "rd_status.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 double rd_wall_time(void)
 {

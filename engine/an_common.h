@@ -7,6 +7,7 @@
 #include "analysis.h"
 #include "fileio.h"
 #include "progress.h"
+#include "steady.h"
 
 /* rd_rev_to_time - time at which the phase of profile sp reaches nrev
  * revolutions from t = sp->t0 (constant speed: 2 pi nrev / w0). */
@@ -42,6 +43,19 @@ int rd_trace_close(rd_trace *tr, int rc, rd_an_report *rep);
 
 /* rd_an_finish_sim - copy statistics into rep; on failure set the message. */
 void rd_an_finish_sim(const rd_an_env *env, rd_sim *sim, int rc, rd_an_report *rep);
+
+/* rd_an_node - `node: [XSIG, YSIG]` (default: the first unbalance's node). */
+int rd_an_node(const rd_an_env *env, const rd_node *an, rd_signal **node, size_t *n, rd_diag *d);
+
+/* rd_an_steady_parse - speed, settle and record (rev or time; defaults in
+ * revolutions), samples_per_rev [64], initial into st. */
+int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *st, double settle,
+                       double record, rd_diag *d);
+
+/* rd_peak_parabola - the largest y of n samples (x ascending) refined by the
+ * vertex of the parabola through it and its two neighbours (the sample
+ * itself at either end, or when the three points are not concave). */
+void rd_peak_parabola(const double *x, const double *y, size_t n, double *xp, double *yp);
 
 /* rd_wall_time - monotonic seconds. */
 double rd_wall_time(void);

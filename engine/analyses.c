@@ -8,11 +8,21 @@
 extern const rd_analysis_type rd_analysis_transient;
 extern const rd_analysis_type rd_analysis_modal;
 extern const rd_analysis_type rd_analysis_unbalance_response;
+extern const rd_analysis_type rd_analysis_spectrum;
+extern const rd_analysis_type rd_analysis_poincare;
+extern const rd_analysis_type rd_analysis_sweep;
+extern const rd_analysis_type rd_analysis_runup;
+extern const rd_analysis_type rd_analysis_parameter_sweep;
 
 static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
     &rd_analysis_modal,
     &rd_analysis_unbalance_response,
+    &rd_analysis_spectrum,
+    &rd_analysis_poincare,
+    &rd_analysis_sweep,
+    &rd_analysis_runup,
+    &rd_analysis_parameter_sweep,
     NULL,
 };
 

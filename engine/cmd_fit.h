@@ -15,16 +15,16 @@
 #include "mr_fluid.h"
 
 typedef struct rd_fit_spec {
-    char *spec_path;   /* as given (owned) */
-    char *name;        /* fluid name for the file (owned, may be NULL) */
-    char *source;      /* provenance text for the file (owned) */
-    char *fluid_file;  /* `file:` relative to the output folder (owned, may be NULL) */
-    size_t m;          /* data points after `where:` */
-    double *H;         /* field [A/m] (owned) */
-    double *gdot;      /* shear rate [1/s] (owned; NULL for yield-stress data) */
-    double *tau;       /* stress [Pa] (owned) */
-    double *w;         /* weights (owned; NULL = 1) */
-    int *line;         /* CSV line of each point (owned) */
+    char *spec_path;  /* as given (owned) */
+    char *name;       /* fluid name for the file (owned, may be NULL) */
+    char *source;     /* provenance text for the file (owned) */
+    char *fluid_file; /* `file:` relative to the output folder (owned, may be NULL) */
+    size_t m;         /* data points after `where:` */
+    double *H;        /* field [A/m] (owned) */
+    double *gdot;     /* shear rate [1/s] (owned; NULL for yield-stress data) */
+    double *tau;      /* stress [Pa] (owned) */
+    double *w;        /* weights (owned; NULL = 1) */
+    int *line;        /* CSV line of each point (owned) */
     /* constitutive part written with a yield-stress-only fit (from `initial:`
      * or the seed paper's values) */
     rd_constitutive out_constitutive;

@@ -169,8 +169,8 @@ static int set_header(rd_csv *c, const cellvec *v, int lineno)
 }
 
 /* Handle one line: comment, blank, header or row. */
-static int do_line(rd_csv *c, char *line, int lineno, cellvec *v, size_t *rowcap,
-                   size_t *comcap, rd_diag *d)
+static int do_line(rd_csv *c, char *line, int lineno, cellvec *v, size_t *rowcap, size_t *comcap,
+                   rd_diag *d)
 {
     size_t n = strlen(line);
     if (n > 0 && line[n - 1] == '\r')
@@ -188,8 +188,8 @@ static int do_line(rd_csv *c, char *line, int lineno, cellvec *v, size_t *rowcap
     if (!c->names)
         return set_header(c, v, lineno);
     if (v->n != c->ncols) {
-        rd_diag_add(d, RD_SEV_ERROR, c->path, lineno, 1, "%zu cells, but the header (line %d) has %zu",
-                    v->n, c->header_line, c->ncols);
+        rd_diag_add(d, RD_SEV_ERROR, c->path, lineno, 1,
+                    "%zu cells, but the header (line %d) has %zu", v->n, c->header_line, c->ncols);
         return RD_EINVAL;
     }
     return add_row(c, v, lineno, rowcap);

@@ -18,17 +18,17 @@
 #include "diag.h"
 
 typedef struct rd_csv {
-    char *path;       /* file name as given (owned) */
-    size_t ncols;     /* header cells */
-    size_t nrows;     /* data rows */
-    char **names;     /* ncols header names, trimmed (point into buf) */
-    char **cells;     /* nrows * ncols, row-major, trimmed (point into buf) */
-    int *line;        /* nrows: 1-based line of each row */
-    int *col;         /* nrows * ncols: 1-based column where each cell starts */
-    int header_line;  /* 1-based line of the header */
-    char **comments;  /* ncomments comment lines without the '#' (point into buf) */
+    char *path;      /* file name as given (owned) */
+    size_t ncols;    /* header cells */
+    size_t nrows;    /* data rows */
+    char **names;    /* ncols header names, trimmed (point into buf) */
+    char **cells;    /* nrows * ncols, row-major, trimmed (point into buf) */
+    int *line;       /* nrows: 1-based line of each row */
+    int *col;        /* nrows * ncols: 1-based column where each cell starts */
+    int header_line; /* 1-based line of the header */
+    char **comments; /* ncomments comment lines without the '#' (point into buf) */
     size_t ncomments;
-    char *buf;        /* the file text, cut in place (owned) */
+    char *buf; /* the file text, cut in place (owned) */
 } rd_csv;
 
 /* rd_csv_read - read and split the CSV file at path into c (overwritten).

@@ -20,7 +20,7 @@ rd_mr_fluid rd_fluid_default(void)
     rd_mr_fluid f;
     memset(&f, 0, sizeof f);
     f.law = RD_CONST_BILINEAR;
-    f.viscosity = 0.3;   /* physics-spec §7, paper Sec. 3.1 */
+    f.viscosity = 0.3; /* physics-spec §7, paper Sec. 3.1 */
     f.core_ratio = 500.0;
     f.yield = rd_yield_stress_sg_mrf2035();
     return f;
@@ -108,8 +108,9 @@ static int parse_bool(const rd_node *n, const char *what, bool *out, rd_diag *d)
 
 int rd_fluid_parse_yield(const rd_node *map, rd_yield_stress *y, rd_diag *d)
 {
-    static const char *const keys[] = {"law", "field_unit", "stress_unit", "a1", "a2", "a3", "a4",
-                                       "c1", "c2", "clip", "k", "n", "tau_sat", "h_sat", NULL};
+    static const char *const keys[] = {"law", "field_unit", "stress_unit", "a1",    "a2",
+                                       "a3",  "a4",         "c1",          "c2",    "clip",
+                                       "k",   "n",          "tau_sat",     "h_sat", NULL};
     if (!map || map->kind != RD_NODE_MAP) {
         rd_node_error(d, map, "yield_stress must be a mapping");
         return RD_EINVAL;
@@ -130,7 +131,8 @@ int rd_fluid_parse_yield(const rd_node *map, rd_yield_stress *y, rd_diag *d)
             *rd_yield_param_ptr(&fresh, names[k]) = NAN;
         *y = fresh;
     }
-    if ((n = rd_node_get(map, "field_unit")) && parse_unit(n, RD_FIELD, "field_unit", &y->field_unit, d))
+    if ((n = rd_node_get(map, "field_unit")) &&
+        parse_unit(n, RD_FIELD, "field_unit", &y->field_unit, d))
         bad = 1;
     if ((n = rd_node_get(map, "stress_unit")) &&
         parse_unit(n, RD_PRESSURE, "stress_unit", &y->stress_unit, d))
@@ -159,7 +161,8 @@ int rd_fluid_parse_yield(const rd_node *map, rd_yield_stress *y, rd_diag *d)
             rd_node_error(d, map, "yield_stress: missing coefficient '%s'", names[k]);
             bad = 1;
         } else if ((strcmp(names[k], "h_sat") == 0 || strcmp(names[k], "k") == 0 ||
-                    strcmp(names[k], "tau_sat") == 0) && !(v > 0)) {
+                    strcmp(names[k], "tau_sat") == 0) &&
+                   !(v > 0)) {
             rd_node_error(d, rd_node_get(map, names[k]), "%s must be > 0, got %g", names[k], v);
             bad = 1;
         }
@@ -191,7 +194,8 @@ static int parse_constitutive(const rd_node *map, rd_mr_fluid *f, rd_diag *d)
     }
     char err[160];
     if ((n = rd_node_get(map, "viscosity")) && scalar(n, "viscosity", d)) {
-        if (rd_quantity_parse(n->text, RD_VISCOSITY, &f->viscosity, NULL, err, sizeof err) != RD_OK) {
+        if (rd_quantity_parse(n->text, RD_VISCOSITY, &f->viscosity, NULL, err, sizeof err) !=
+            RD_OK) {
             rd_node_error(d, n, "viscosity: %s", err);
             bad = 1;
         } else if (!(f->viscosity > 0)) {
@@ -228,8 +232,8 @@ static int copy_text(const rd_node *root, const char *key, char **out, rd_diag *
 
 int rd_fluid_parse(const rd_node *root, rd_mr_fluid *f, char **name, char **source, rd_diag *d)
 {
-    static const char *const keys[] = {"fluid", "name", "source", "constitutive", "yield_stress",
-                                       NULL};
+    static const char *const keys[] = {"fluid",        "name",         "source",
+                                       "constitutive", "yield_stress", NULL};
     if (name)
         *name = NULL;
     if (source)

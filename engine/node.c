@@ -19,6 +19,13 @@
 #define RD_YAML_MAX_DEPTH 200         /* nesting depth */
 #define RD_YAML_MAX_BYTES (64u << 20) /* file size */
 
+/* A key error found during the copy; all are reported at the end, in file order. */
+typedef struct key_err {
+    int line, col;   /* the offending key */
+    int fline, fcol; /* its first occurrence */
+    char *key;       /* owned; NULL for a key that is not a scalar */
+} key_err;
+
 typedef struct loader {
     yaml_document_t *doc;
     const char *file; /* the root's shared copy */
@@ -26,7 +33,9 @@ typedef struct loader {
     size_t count; /* nodes made so far */
     int depth;
     size_t nerr; /* duplicate keys, non-scalar keys */
-    bool fatal;  /* out of memory or a bound was hit: stop copying */
+    key_err *errs;
+    size_t nerrs, caperrs;
+    bool fatal; /* out of memory or a bound was hit: stop copying */
 } loader;
 
 static char *copy_mem(const char *s, size_t n)
@@ -80,6 +89,54 @@ static void load_error(loader *L, int line, int col, const char *msg, const char
     rd_diag_add(L->d, RD_SEV_ERROR, L->file, line, col, msg, arg);
 }
 
+/* add_key_err - remember a key error (counted even when memory runs out). */
+static void add_key_err(loader *L, int line, int col, int fline, int fcol, const char *key)
+{
+    L->nerr++;
+    if (L->nerrs == L->caperrs) {
+        size_t cap = L->caperrs ? 2 * L->caperrs : 16;
+        key_err *e = realloc(L->errs, cap * sizeof(*e));
+        if (!e)
+            return;
+        L->errs = e;
+        L->caperrs = cap;
+    }
+    char *k = key ? copy_mem(key, strlen(key)) : NULL;
+    if (key && !k)
+        return;
+    L->errs[L->nerrs++] = (key_err){line, col, fline, fcol, k};
+}
+
+static int key_err_cmp(const void *a, const void *b)
+{
+    const key_err *x = a, *y = b;
+    if (x->line != y->line)
+        return (x->line > y->line) - (x->line < y->line);
+    return (x->col > y->col) - (x->col < y->col);
+}
+
+/* flush_key_errs - report the key errors sorted by position, each duplicate
+ * with a note at the first occurrence. */
+static void flush_key_errs(loader *L)
+{
+    if (L->nerrs)
+        qsort(L->errs, L->nerrs, sizeof(*L->errs), key_err_cmp);
+    for (size_t i = 0; i < L->nerrs; i++) {
+        const key_err *e = &L->errs[i];
+        if (!e->key) {
+            load_error(L, e->line, e->col, "a mapping key must be a plain scalar%s", "");
+            continue;
+        }
+        load_error(L, e->line, e->col, "duplicate key '%s'", e->key);
+        rd_diag_add(L->d, RD_SEV_NOTE, L->file, e->fline, e->fcol, "'%s' first defined here",
+                    e->key);
+        free(e->key);
+    }
+    free(L->errs);
+    L->errs = NULL;
+    L->nerrs = L->caperrs = 0;
+}
+
 static rd_node *convert(loader *L, yaml_node_t *y, const char *root_file);
 
 /* key_cmp - order pair indices by key, then by position in the map. */
@@ -123,9 +180,7 @@ static void check_duplicates(loader *L, const rd_node *m)
         if (first[i] == i)
             continue;
         const rd_node_pair *p = &m->pairs[i], *f = &m->pairs[first[i]];
-        load_error(L, p->line, p->col, "duplicate key '%s'", p->key);
-        rd_diag_add(L->d, RD_SEV_NOTE, L->file, f->line, f->col, "'%s' first defined here", f->key);
-        L->nerr++;
+        add_key_err(L, p->line, p->col, f->line, f->col, p->key);
     }
     free(r);
     free(first);
@@ -145,8 +200,7 @@ static int convert_map(loader *L, yaml_node_t *y, rd_node *n)
             return -1;
         int kl = (int)k->start_mark.line + 1, kc = (int)k->start_mark.column + 1;
         if (k->type != YAML_SCALAR_NODE) {
-            load_error(L, kl, kc, "a mapping key must be a plain scalar%s", "");
-            L->nerr++;
+            add_key_err(L, kl, kc, 0, 0, NULL);
             continue;
         }
         rd_node_pair *p = &n->pairs[n->n];
@@ -311,8 +365,10 @@ rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_
     if (!y) {
         rd_diag_add(d, RD_SEV_ERROR, name, 0, 0, "empty document (expected a YAML mapping)");
     } else {
-        loader L = {&doc, name, d, 0, 0, 0, false};
+        loader L = {.doc = &doc, .file = name, .d = d};
         root = convert(&L, y, name);
+        L.file = name; /* the root (owner of the copy) may be gone */
+        flush_key_errs(&L);
         if (root && L.nerr > 0)
             rd_node_free(&root);
     }

@@ -249,8 +249,7 @@ int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *o
     if (!kind)
         kind = infer_from_table(&t);
     if (!kind) {
-        fprintf(stderr, "%s: error: cannot tell the kind of result from the header\n",
-                csv_path);
+        fprintf(stderr, "%s: error: cannot tell the kind of result from the header\n", csv_path);
         rc = RD_EINVAL;
         goto out;
     }

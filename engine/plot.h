@@ -43,9 +43,9 @@ typedef enum {
 typedef struct rd_plot_series {
     const double *x, *y; /* n values each, in display units; non-finite points are skipped */
     size_t n;
-    const char *label;   /* legend text; NULL = not in the legend */
+    const char *label; /* legend text; NULL = not in the legend */
     rd_plot_style style;
-    int color;           /* palette index 1..9; 0 = next colour in turn */
+    int color; /* palette index 1..9; 0 = next colour in turn */
 } rd_plot_series;
 
 typedef struct rd_plot_axes {
@@ -57,11 +57,11 @@ typedef struct rd_plot_axes {
 
 /* One open figure (a page of nx x ny panels). Opaque fields: use the calls. */
 typedef struct rd_plot_fig {
-    char *path;   /* final file name (owned) */
-    char *tmp;    /* temporary file PLplot writes (owned) */
-    int npanels;  /* panels drawn so far */
-    int status;   /* first error seen while drawing */
-    int ncolor;   /* automatic colours handed out in the current panel */
+    char *path;  /* final file name (owned) */
+    char *tmp;   /* temporary file PLplot writes (owned) */
+    int npanels; /* panels drawn so far */
+    int status;  /* first error seen while drawing */
+    int ncolor;  /* automatic colours handed out in the current panel */
     rd_plot_opts opts;
 } rd_plot_fig;
 
@@ -109,8 +109,7 @@ int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opt
 /* rd_plot_fig_panel - draw the next panel: axes ax, ns series s. Ranges
  * come from the finite data. Returns RD_OK or RD_EINVAL (no finite point);
  * an empty panel is still drawn so that the page layout stays. */
-int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
-                      size_t ns);
+int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s, size_t ns);
 
 /* rd_plot_fig_contour - draw the next panel as a filled contour map of
  * z[i*ny + j] = f(x[i], y[j]) (x, y ascending) with a colour bar labelled

@@ -21,18 +21,19 @@
 #include "fileio.h"
 #include "rd_status.h"
 
-#define RD_PLOT_MAX_PANELS 8  /* per side of a page */
-#define RD_PLOT_AXIS_COLOR 1  /* cmap0 index of axes and text */
-#define RD_PLOT_NCOLORS 9     /* user colours 1..9 = cmap0 2..10 */
-#define RD_PLOT_SYMBOL "#(728)" /* Hershey filled circle, also used in legends */
+#define RD_PLOT_MAX_PANELS 8    /* per side of a page */
+#define RD_PLOT_AXIS_COLOR 1    /* cmap0 index of axes and text */
+#define RD_PLOT_NCOLORS 9       /* user colours 1..9 = cmap0 2..10 */
+#define RD_PLOT_SYMBOL "\u25CF" /* black circle (UTF-8 text, cairo and svg fonts) */
+#define RD_PLOT_GRID_COLOR 11   /* light grey */
 
 static bool g_fig_open;  /* PLplot has one stream: one figure at a time */
 static int g_plot_abort; /* set by the plabort handler while a figure is open */
 
 /* Colour-blind safe palette (Okabe-Ito) plus grey and dark red. */
-static const int g_palette[RD_PLOT_NCOLORS][3] = {
-    {0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167}, {230, 159, 0},
-    {86, 180, 233}, {128, 128, 128}, {153, 0, 0},  {0, 0, 0}};
+static const int g_palette[RD_PLOT_NCOLORS][3] = {{0, 114, 178},   {213, 94, 0},  {0, 158, 115},
+                                                  {204, 121, 167}, {230, 159, 0}, {86, 180, 233},
+                                                  {128, 128, 128}, {153, 0, 0},   {0, 0, 0}};
 
 static char *dup_str(const char *s)
 {
@@ -117,6 +118,7 @@ static void set_palette(void)
     plscol0(RD_PLOT_AXIS_COLOR, 0, 0, 0);
     for (int i = 0; i < RD_PLOT_NCOLORS; i++)
         plscol0(i + 2, g_palette[i][0], g_palette[i][1], g_palette[i][2]);
+    plscol0(RD_PLOT_GRID_COLOR, 210, 210, 210);
 }
 
 /* A writable temporary file must exist before plinit: plOpenFile retries a
@@ -160,8 +162,7 @@ int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opt
         fig->opts = *opts;
     else
         rd_plot_opts_default(&fig->opts);
-    if (!path || !*path || nx < 1 || ny < 1 || nx > RD_PLOT_MAX_PANELS ||
-        ny > RD_PLOT_MAX_PANELS)
+    if (!path || !*path || nx < 1 || ny < 1 || nx > RD_PLOT_MAX_PANELS || ny > RD_PLOT_MAX_PANELS)
         return RD_EINVAL;
     const char *dev = rd_plot_device_for(fig->opts.format);
     if (!dev) {
@@ -318,7 +319,7 @@ static void draw_run(const double *x, const double *y, PLINT n, rd_plot_style st
         plwidth(1.0);
     }
     if (st == RD_PLOT_POINTS || st == RD_PLOT_LINE_POINTS || n == 1) {
-        plschr(0.0, 0.45);
+        plschr(0.0, 0.5);
         plstring(n, x, y, RD_PLOT_SYMBOL);
         plschr(0.0, 1.0);
     }
@@ -372,22 +373,24 @@ static void draw_legend(const rd_plot_series *s, size_t ns, const int *colors)
     PLFLT w, h;
     plcol0(RD_PLOT_AXIS_COLOR);
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, 0, 0.0, 0.0, 0.08, 0,
-             RD_PLOT_AXIS_COLOR, 1, 0, 0, n, opt, 0.8, 0.6, 1.5, 0.0, tcol, text, NULL, NULL,
-             NULL, NULL, lcol, lsty, lw, scol, ssc, snum, sym);
+             RD_PLOT_AXIS_COLOR, 1, 0, 0, n, opt, 0.8, 0.6, 1.5, 0.0, tcol, text, NULL, NULL, NULL,
+             NULL, lcol, lsty, lw, scol, ssc, snum, sym);
 }
 
 static void draw_frame(const rd_plot_axes *ax, range rx, range ry)
 {
-    PLINT axis = 2 + (ax->logx ? 10 : 0) + (ax->logy ? 20 : 0); /* 2: grid at major ticks */
+    PLINT axis = (ax->logx ? 10 : 0) + (ax->logy ? 20 : 0);
     plcol0(RD_PLOT_AXIS_COLOR);
     plschr(0.0, 0.9);
     plenv(rx.lo, rx.hi, ry.lo, ry.hi, ax->equal ? 1 : 0, axis);
-    pllab(ax->xlabel ? ax->xlabel : "", ax->ylabel ? ax->ylabel : "",
-          ax->title ? ax->title : "");
+    /* A light grid at the major ticks, drawn under the curves. */
+    plcol0(RD_PLOT_GRID_COLOR);
+    plbox(ax->logx ? "gl" : "g", 0.0, 0, ax->logy ? "gl" : "g", 0.0, 0);
+    plcol0(RD_PLOT_AXIS_COLOR);
+    pllab(ax->xlabel ? ax->xlabel : "", ax->ylabel ? ax->ylabel : "", ax->title ? ax->title : "");
 }
 
-int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
-                      size_t ns)
+int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s, size_t ns)
 {
     assert(g_fig_open && ax && (s || ns == 0));
     range rx, ry;
@@ -438,8 +441,8 @@ static void draw_colorbar(const PLFLT *clevel, PLINT nlev, const char *zlabel)
     plcol0(RD_PLOT_AXIS_COLOR);
     plschr(0.0, 0.7);
     plcolorbar(&w, &h, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL, 0, 0.01, 0.0, 0.03, 0.85, 0,
-               RD_PLOT_AXIS_COLOR, 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts,
-               ticks, sub_ticks, n_values, values);
+               RD_PLOT_AXIS_COLOR, 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts, ticks,
+               sub_ticks, n_values, values);
     plschr(0.0, 1.0);
 }
 

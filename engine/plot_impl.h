@@ -42,7 +42,7 @@ typedef struct rd_plot_ctx {
     const rd_plot_opts *opts;
     const char *base; /* output path without extension (owned by the caller) */
     const char *title;
-    int nfig;         /* figures written */
+    int nfig; /* figures written */
 } rd_plot_ctx;
 
 /* Table (plot_data.c). read: RD_OK, RD_EIO, RD_EINVAL (messages on stderr). */
@@ -85,11 +85,11 @@ typedef struct rd_plot_panel_spec {
     size_t nyc;
     const rd_plot_rows *groups; /* NULL = every row as one group */
     size_t ng;
-    const int *keys;            /* columns naming the groups in the legend */
+    const int *keys; /* columns naming the groups in the legend */
     size_t nkeys;
     rd_plot_style style;
     const rd_plot_style *col_style; /* per y column style (overrides style); NULL = none */
-    rd_plot_axes ax;            /* NULL labels = from the columns */
+    rd_plot_axes ax;                /* NULL labels = from the columns */
 } rd_plot_panel_spec;
 
 int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spec *p);

@@ -69,7 +69,7 @@ static void spec_series_style(const rd_plot_panel_spec *p, rd_plot_series *s, si
     s->color = (int)((ng > 1 ? g : j) % 9) + 1;
     if (p->col_style)
         s->style = p->col_style[j];
-    else if (ng > 1 && j > 0 && p->style == RD_PLOT_LINE)
+    else if (ng > 1 && j > 0 && p->style != RD_PLOT_POINTS)
         s->style = RD_PLOT_DASHED;
     s->label = (ng > 1 || p->nyc > 1) ? label : NULL;
 }
@@ -115,8 +115,14 @@ int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spe
         rd_plot_axes ax = p->ax;
         if (!ax.xlabel)
             ax.xlabel = xl;
+        if (!ax.ylabel && p->nyc > 1) {
+            /* Several columns: name the unit of the first (e.g. "[mm]"). */
+            const char *shown;
+            rd_plot_disp_scale(c->opts, c->t->col[p->ycols[0]].unit, &shown);
+            snprintf(yl, sizeof(yl), "%s%s%s", *shown ? "[" : "", shown, *shown ? "]" : "");
+        }
         if (!ax.ylabel)
-            ax.ylabel = p->nyc == 1 ? yl : "";
+            ax.ylabel = yl;
         ax.legend = ax.legend || b->n > 1;
         rc = rd_plot_fig_panel(fig, &ax, b->s, b->n);
         rc = rc == RD_EINVAL ? RD_OK : rc; /* an all-NaN column still gets its panel */
@@ -131,7 +137,7 @@ int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spe
 /* Draw panels of spec for each y column in turn (stacked, one per column),
  * PANELS_PER_PAGE to a figure: BASE.EXT, BASE_2.EXT, ... */
 int rd_plot_stacked(rd_plot_ctx *c, rd_plot_panel_spec *p, const int *ycols, size_t ny,
-                         const char *what)
+                    const char *what)
 {
     int rc = RD_OK;
     char title[RD_PLOT_LABEL_MAX], suffix[32];
@@ -177,8 +183,7 @@ int rd_plot_single(rd_plot_ctx *c, const char *suffix, rd_plot_panel_spec *p, co
 }
 
 /* Numeric columns other than the ones in skip (names), in file order. */
-size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, size_t nskip,
-                           int *out)
+size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, size_t nskip, int *out)
 {
     size_t n = 0;
     for (size_t k = 0; k < t->ncol; k++) {
@@ -284,8 +289,8 @@ int rd_plot_draw_bifurcation(rd_plot_ctx *c)
     const char *const skip[] = {c->t->col[0].name, "rev"};
     size_t ny = c->t->col[0].v ? rd_plot_numeric_cols(c->t, skip, 2, ys) : 0;
     rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_POINTS};
-    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "bifurcation diagram (Poincaré samples)")
-                : RD_EINVAL;
+    int rc =
+        ny ? rd_plot_stacked(c, &p, ys, ny, "bifurcation diagram (Poincaré samples)") : RD_EINVAL;
     if (!ny)
         fprintf(stderr, "%s: error: bifurcation needs a numeric parameter and samples\n",
                 c->t->csv.path);
@@ -318,7 +323,11 @@ int rd_plot_draw_sweep(rd_plot_ctx *c)
         free(ys);
         return rc;
     }
-    rd_plot_panel_spec p = {.xcol = sc, .groups = g, .ng = ng, .keys = &cc, .nkeys = 1,
+    rd_plot_panel_spec p = {.xcol = sc,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = &cc,
+                            .nkeys = 1,
                             .style = ng > 1 ? RD_PLOT_POINTS : RD_PLOT_LINE_POINTS};
     rc = rd_plot_stacked(c, &p, ys, ny, "speed sweep (peak radial amplitude)");
     rd_plot_rows_free(g, ng);

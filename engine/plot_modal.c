@@ -65,9 +65,11 @@ static int campbell_track(const rd_plot_ctx *c, campbell_buf *b, const double *x
     int tc = rd_plot_col_find(c->t, "track");
     snprintf(b->label[k], sizeof(b->label[k]), "track %s (%s)",
              tc >= 0 ? rd_csv_cell(&c->t->csv, g->row[0], (size_t)tc) : "?",
-             w == 'f' ? "forward" : w == 'b' ? "backward" : "mixed");
-    b->s[k] = (rd_plot_series){gx, gy, g->n, b->label[k],
-                               w == 'b' ? RD_PLOT_DASHED : RD_PLOT_LINE, (int)(k % 8) + 1};
+             w == 'f'   ? "forward"
+             : w == 'b' ? "backward"
+                        : "mixed");
+    b->s[k] = (rd_plot_series){
+        gx, gy, g->n, b->label[k], w == 'b' ? RD_PLOT_DASHED : RD_PLOT_LINE, (int)(k % 8) + 1};
     if (w == 'f')
         b->ncrit += crossings(gx, gy, g->n, b->crit + b->ncrit, c->t->nrow - b->ncrit);
     b->ns++;
@@ -122,8 +124,8 @@ int rd_plot_draw_campbell(rd_plot_ctx *c)
         b->line_x[1] = b->line_y[1] = hi;
         b->s[b->ns++] = (rd_plot_series){b->line_x, b->line_y, 2, "1x", RD_PLOT_DASHED, 9};
         if (b->ncrit)
-            b->s[b->ns++] = (rd_plot_series){b->crit, b->crit, b->ncrit,
-                                             "forward critical speeds", RD_PLOT_POINTS, 8};
+            b->s[b->ns++] = (rd_plot_series){
+                b->crit, b->crit, b->ncrit, "forward critical speeds", RD_PLOT_POINTS, 8};
         rc = campbell_draw(c, b, xl, yl);
     }
     if (b) {
@@ -157,8 +159,14 @@ int rd_plot_draw_modal(rd_plot_ctx *c)
     rc = rd_plot_open_fig(c, &fig, NULL, 1, damp ? 2 : 1);
     if (rc == RD_OK) {
         rd_plot_title(c, "natural frequencies vs speed", title, sizeof(title));
-        rd_plot_panel_spec p = {.xcol = sc, .ycols = &fc, .nyc = 1, .groups = g, .ng = ng,
-                                .keys = &mc, .nkeys = 1, .style = RD_PLOT_LINE_POINTS};
+        rd_plot_panel_spec p = {.xcol = sc,
+                                .ycols = &fc,
+                                .nyc = 1,
+                                .groups = g,
+                                .ng = ng,
+                                .keys = &mc,
+                                .nkeys = 1,
+                                .style = RD_PLOT_LINE_POINTS};
         p.ax.title = title;
         rc = rd_plot_cols_panel(c, &fig, &p);
         if (rc == RD_OK && damp) {
@@ -177,8 +185,7 @@ int rd_plot_draw_modal(rd_plot_ctx *c)
 
 /* ---- modes: shapes along z at the first speed of the file ---------------- */
 
-static int mode_panels(rd_plot_ctx *c, rd_plot_rows *g, size_t ng, const int *keys,
-                       const int *ys)
+static int mode_panels(rd_plot_ctx *c, rd_plot_rows *g, size_t ng, const int *keys, const int *ys)
 {
     const char *speed0 = rd_csv_cell(&c->t->csv, 0, (size_t)keys[0]);
     size_t use[MAX_MODE_PANELS], n = 0;
@@ -191,8 +198,12 @@ static int mode_panels(rd_plot_ctx *c, rd_plot_rows *g, size_t ng, const int *ke
         char what[RD_PLOT_LABEL_MAX], title[RD_PLOT_LABEL_MAX];
         rd_plot_group_label(c, keys, 2, g[use[i]].row[0], what, sizeof(what));
         rd_plot_title(c, what, title, sizeof(title));
-        rd_plot_panel_spec p = {.xcol = keys[2], .ycols = ys, .nyc = 4, .groups = &g[use[i]],
-                                .ng = 1, .style = RD_PLOT_LINE_POINTS};
+        rd_plot_panel_spec p = {.xcol = keys[2],
+                                .ycols = ys,
+                                .nyc = 4,
+                                .groups = &g[use[i]],
+                                .ng = 1,
+                                .style = RD_PLOT_LINE_POINTS};
         p.ax.title = title;
         p.ax.ylabel = "mode shape (normalised)";
         rc = rd_plot_cols_panel(c, &fig, &p);

@@ -11,7 +11,7 @@
 
 #include "rd_status.h"
 
-#define MAX_SIGNALS 16     /* unbalance signals per figure */
+#define MAX_SIGNALS 16 /* unbalance signals per figure */
 
 /* Close fig on success, abort it on failure; returns the first error. */
 static int finish(rd_plot_ctx *c, rd_plot_fig *fig, int rc)
@@ -62,8 +62,8 @@ static int unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t
             x[r] = a * cos(phi);
             y[r] = -a * sin(phi);
         }
-        s[k] = (rd_plot_series){x, y, c->t->nrow, c->t->col[amp[k]].name, RD_PLOT_LINE_POINTS,
-                                (int)(k % 9) + 1};
+        s[k] = (rd_plot_series){
+            x, y, c->t->nrow, c->t->col[amp[k]].name, RD_PLOT_LINE_POINTS, (int)(k % 9) + 1};
     }
     rd_plot_fig fig;
     if (rc == RD_OK)
@@ -155,8 +155,14 @@ int rd_plot_draw_mrd(rd_plot_ctx *c)
             if (col >= 0 && c->t->col[col].v)
                 ys[ny++] = col;
         }
-        rd_plot_panel_spec p = {.xcol = xc, .ycols = ys, .nyc = ny, .groups = g, .ng = ng,
-                                .keys = &kc, .nkeys = 1, .style = RD_PLOT_LINE_POINTS};
+        rd_plot_panel_spec p = {.xcol = xc,
+                                .ycols = ys,
+                                .nyc = ny,
+                                .groups = g,
+                                .ng = ng,
+                                .keys = &kc,
+                                .nkeys = 1,
+                                .style = RD_PLOT_LINE_POINTS};
         p.ax.title = k == 0 ? title : NULL;
         if (ny == 2 && ng > 1)
             p.ax.ylabel = "core fraction (dashed: full core)";
@@ -189,8 +195,14 @@ int rd_plot_draw_midplane(rd_plot_ctx *c)
     int rc = nk ? rd_plot_group(c->t, keys, nk, &g, &ng) : RD_OK;
     if (rc != RD_OK)
         return rc;
-    rd_plot_panel_spec p = {.xcol = tc, .ycols = &pc, .nyc = 1, .groups = g, .ng = ng,
-                            .keys = keys, .nkeys = nk, .style = RD_PLOT_LINE};
+    rd_plot_panel_spec p = {.xcol = tc,
+                            .ycols = &pc,
+                            .nyc = 1,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = nk,
+                            .style = RD_PLOT_LINE};
     rc = rd_plot_single(c, NULL, &p, "film pressure at the midplane");
     rd_plot_rows_free(g, ng);
     return rc;
@@ -211,8 +223,14 @@ int rd_plot_draw_yield_surface(rd_plot_ctx *c)
     int rc = nk ? rd_plot_group(c->t, keys, nk, &g, &ng) : RD_OK;
     if (rc != RD_OK)
         return rc;
-    rd_plot_panel_spec p = {.xcol = zc, .ycols = ys, .nyc = 2, .groups = g, .ng = ng,
-                            .keys = keys, .nkeys = nk, .col_style = styles};
+    rd_plot_panel_spec p = {.xcol = zc,
+                            .ycols = ys,
+                            .nyc = 2,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = nk,
+                            .col_style = styles};
     char yl[RD_PLOT_LABEL_MAX];
     const char *shown;
     rd_plot_disp_scale(c->opts, c->t->col[lo].unit, &shown);
@@ -301,14 +319,26 @@ int rd_plot_draw_fit(rd_plot_ctx *c)
     rd_plot_title(c, "fit: data (markers) and model (lines)", title, sizeof(title));
     static const rd_plot_style styles[2] = {RD_PLOT_POINTS, RD_PLOT_LINE};
     int ys[2] = {dc, mc};
-    rd_plot_panel_spec p = {.xcol = xc, .ycols = ys, .nyc = 2, .groups = g, .ng = ng,
-                            .keys = keys, .nkeys = nk, .col_style = styles};
+    rd_plot_panel_spec p = {.xcol = xc,
+                            .ycols = ys,
+                            .nyc = 2,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = nk,
+                            .col_style = styles};
     p.ax.title = title;
     p.ax.ylabel = NULL;
     rc = rd_plot_cols_panel(c, &fig, &p);
     if (rc == RD_OK) {
-        rd_plot_panel_spec r = {.xcol = xc, .ycols = &resc, .nyc = 1, .groups = g, .ng = ng,
-                                .keys = keys, .nkeys = nk, .style = RD_PLOT_POINTS};
+        rd_plot_panel_spec r = {.xcol = xc,
+                                .ycols = &resc,
+                                .nyc = 1,
+                                .groups = g,
+                                .ng = ng,
+                                .keys = keys,
+                                .nkeys = nk,
+                                .style = RD_PLOT_POINTS};
         r.ax.title = "residuals";
         rc = rd_plot_cols_panel(c, &fig, &r);
     }

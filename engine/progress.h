@@ -23,7 +23,7 @@ typedef enum {
 typedef struct rd_progress {
     char label[64];
     char unit[16];
-    double total;      /* <= 0: unknown (no bar, no ETA) */
+    double total; /* <= 0: unknown (no bar, no ETA) */
     double done;
     rd_progress_mode mode;
     FILE *fp;

@@ -1,7 +1,7 @@
 /* fit.c - fit problem setup, model, residuals and analytic Jacobian (fit.h).
  *
- * Start values are in fit_start.c, the Ceres wrapper in fit_ceres.c. Models: yield laws physics-spec §2.9, the bilinear
- * and Bingham laws physics-spec §2.2 (rd_fluid_shear_stress). */
+ * Start values are in fit_start.c, the Ceres wrapper in fit_ceres.c. Models: yield laws
+ * physics-spec §2.9, the bilinear and Bingham laws physics-spec §2.2 (rd_fluid_shear_stress). */
 #include "fit.h"
 
 #include <assert.h>
@@ -17,7 +17,8 @@
 /* Coefficient units of the yield laws as the fluid file writes them. */
 static const char *yield_unit(rd_yield_law law, size_t k)
 {
-    static const char *rat[] = {"kPa/(kA/m)", "kPa", "kPa*kA/m", "kPa*(kA/m)^2", "kA/m", "(kA/m)^2"};
+    static const char *rat[] = {"kPa/(kA/m)",   "kPa",  "kPa*kA/m",
+                                "kPa*(kA/m)^2", "kA/m", "(kA/m)^2"};
     static const char *pow_[] = {"kPa/(kA/m)^n", "-"};
     static const char *sat[] = {"kPa", "kA/m"};
     switch (law) {
@@ -206,7 +207,8 @@ double rd_fit_point(rd_fit_problem *prob, size_t i, double *g)
         tau_y = rd_yield_stress_eval(&f->yield, prob->level_H[l]);
         rd_yield_param_grad(&f->yield, prob->level_H[l], gy);
     } else {
-        tau_y = prob->p[index_of(prob, "viscosity") + (f->law == RD_CONST_BILINEAR ? 2 : 1) + l].value;
+        tau_y =
+            prob->p[index_of(prob, "viscosity") + (f->law == RD_CONST_BILINEAR ? 2 : 1) + l].value;
     }
     double g3[3];
     rd_fluid_shear_stress_grad(f, tau_y, d->gdot[i], g3);
@@ -305,7 +307,10 @@ void rd_fit_from_internal(rd_fit_problem *prob, const double *u, double *dxdu)
         double x, dx;
         switch (p->tr) {
         case RD_PT_LOG: x = dx = exp(u[k]); break;
-        case RD_PT_LOG1: dx = exp(u[k]); x = 1.0 + dx; break;
+        case RD_PT_LOG1:
+            dx = exp(u[k]);
+            x = 1.0 + dx;
+            break;
         case RD_PT_TANH: {
             double t = tanh(u[k]);
             x = p->lo + 0.5 * (p->hi - p->lo) * (1.0 + t);
@@ -314,7 +319,10 @@ void rd_fit_from_internal(rd_fit_problem *prob, const double *u, double *dxdu)
             break;
         }
         case RD_PT_FREE:
-        default: x = u[k]; dx = 1.0; break;
+        default:
+            x = u[k];
+            dx = 1.0;
+            break;
         }
         p->value = x;
         if (dxdu)
@@ -385,8 +393,8 @@ static bool hit_cap(const rd_ceres_report *rep)
 /* Ceres runs, restarting from the last point when the cap was hit. */
 static int solve(rd_fit_problem *prob, double *u, rd_fit_result *res)
 {
-    rd_lsq lsq = {prob->data.m, prob->nfree, eval_point, prob, prob->loss,
-                  prob->loss_scale / prob->scale};
+    rd_lsq lsq = {prob->data.m, prob->nfree, eval_point,
+                  prob,         prob->loss,  prob->loss_scale / prob->scale};
     for (int run = 0;; run++) {
         rd_ceres_report rep;
         char *log = NULL;
@@ -413,6 +421,53 @@ static int solve(rd_fit_problem *prob, double *u, rd_fit_result *res)
     return strcmp(res->termination, "FAILURE") == 0 ? RD_ESOLVER : RD_OK;
 }
 
+/* Gauss-Newton polish after Ceres (plain least squares only): Ceres stops on
+ * its relative function tolerance (1e-6), which on exact or nearly exact data
+ * leaves the parameters ~1e-8 off; a few full Gauss-Newton steps, each kept
+ * only if it lowers the cost, converge quadratically from there. */
+static int gn_polish(rd_fit_problem *prob, double *u)
+{
+    size_t m = prob->data.m, n = prob->nfree;
+    double *r = malloc(m * sizeof *r), *J = malloc(m * n * sizeof *J), *b = malloc(m * sizeof *b);
+    double *Jc = malloc(m * n * sizeof *Jc);
+    int rc = (r && J && b && Jc) ? RD_OK : RD_ENOMEM;
+    for (int it = 0; rc == RD_OK && it < 5; it++) {
+        if (rd_fit_residuals(prob, u, r, J) != RD_OK)
+            break;
+        double c0 = 0, c1 = 0, ut[RD_FIT_MAX_PARAMS], step = 0;
+        for (size_t i = 0; i < m; i++) {
+            c0 += r[i] * r[i];
+            b[i] = -r[i];
+            for (size_t k = 0; k < n; k++)
+                Jc[k * m + i] = J[i * n + k];
+        }
+        double sv[RD_FIT_MAX_PARAMS];
+        lapack_int rank;
+        /* rcond 1e-10: drop near-null directions instead of stepping along them */
+        if (LAPACKE_dgelss(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)n, 1, Jc, (lapack_int)m, b,
+                           (lapack_int)m, sv, 1e-10, &rank) != 0)
+            break;
+        for (size_t k = 0; k < n; k++) {
+            ut[k] = u[k] + b[k];
+            step = fmax(step, fabs(b[k]) / (1 + fabs(u[k])));
+        }
+        if (rd_fit_residuals(prob, ut, r, NULL) != RD_OK)
+            break;
+        for (size_t i = 0; i < m; i++)
+            c1 += r[i] * r[i];
+        if (!(c1 < c0))
+            break;
+        memcpy(u, ut, n * sizeof *u);
+        if (step < 1e-14)
+            break;
+    }
+    free(r);
+    free(J);
+    free(b);
+    free(Jc);
+    return rc;
+}
+
 int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res, char *err, size_t errlen)
 {
     memset(res, 0, sizeof *res);
@@ -429,6 +484,10 @@ int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res, char *err, size_t errle
         snprintf(err, errlen, "fit: %s", rd_strerror(rc));
     if (rc != RD_OK)
         return rc;
+    if (prob->loss == RD_FIT_LOSS_NONE && gn_polish(prob, u) != RD_OK) {
+        snprintf(err, errlen, "fit: %s", rd_strerror(RD_ENOMEM));
+        return RD_ENOMEM;
+    }
     rd_fit_from_internal(prob, u, NULL);
     rd_fit_apply(prob);
     rc = rd_fit_statistics(prob, u, res);
@@ -521,8 +580,9 @@ static int svd_analysis(rd_fit_problem *prob, const double *u, const double *r, 
         for (size_t i = 0; i < m; i++)
             J[i * n + k] /= colnorm[k];
     }
-    lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'A', (lapack_int)m, (lapack_int)n, J,
-                                     (lapack_int)n, sv, uu, (lapack_int)n, vt, (lapack_int)n, superb);
+    lapack_int info =
+        LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'A', (lapack_int)m, (lapack_int)n, J, (lapack_int)n,
+                       sv, uu, (lapack_int)n, vt, (lapack_int)n, superb);
     if (info != 0) {
         free(vt);
         free(uu);
@@ -571,7 +631,9 @@ static int svd_analysis(rd_fit_problem *prob, const double *u, const double *r, 
     return RD_OK;
 }
 
-/* Map the internal covariance to user parameters: C_x = D C_u D, D = dx/du. */
+/* Map the internal covariance to user parameters: C_x = D C_u D, D = dx/du.
+ * s2 C_u is already in u units: the residual scale cancels between s^2 and
+ * (J^T J)^-1. */
 static void fill_errors(rd_fit_problem *prob, const double *cov, const double *dxdu, double s2,
                         rd_fit_result *res)
 {
@@ -581,7 +643,7 @@ static void fill_errors(rd_fit_problem *prob, const double *cov, const double *d
     for (size_t a = 0; a < n; a++) {
         rd_fit_param *pa = &prob->p[prob->free_idx[a]];
         double va = cov[a * n + a];
-        pa->stderr_ = pa->unidentifiable ? NAN : sqrt(s2 * va) * fabs(dxdu[a]) * prob->scale;
+        pa->stderr_ = pa->unidentifiable ? NAN : sqrt(s2 * va) * fabs(dxdu[a]);
         for (size_t b = 0; b < n; b++) {
             const rd_fit_param *pb = &prob->p[prob->free_idx[b]];
             double vb = cov[b * n + b];

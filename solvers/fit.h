@@ -23,7 +23,12 @@
 
 #include "mr_fluid.h"
 
-typedef enum { RD_FIT_LOSS_NONE, RD_FIT_LOSS_HUBER, RD_FIT_LOSS_CAUCHY, RD_FIT_LOSS_SOFTL1 } rd_fit_loss;
+typedef enum {
+    RD_FIT_LOSS_NONE,
+    RD_FIT_LOSS_HUBER,
+    RD_FIT_LOSS_CAUCHY,
+    RD_FIT_LOSS_SOFTL1
+} rd_fit_loss;
 
 typedef enum { RD_FIT_YIELD, RD_FIT_LEVELS, RD_FIT_JOINT } rd_fit_kind;
 
@@ -46,9 +51,9 @@ typedef struct rd_fit_param {
     bool given;                 /* start value given by the user (else from the data) */
     bool fixed;
     bool bounded;
-    double lo, hi;              /* bounds when bounded (lo < hi) */
-    double stderr_;             /* standard error in unit (NAN if not available) */
-    bool unidentifiable;        /* in a near-null direction of the Jacobian */
+    double lo, hi;       /* bounds when bounded (lo < hi) */
+    double stderr_;      /* standard error in unit (NAN if not available) */
+    bool unidentifiable; /* in a near-null direction of the Jacobian */
 } rd_fit_param;
 
 /* Data points, all SI. The arrays are borrowed (the caller keeps them). */
@@ -64,38 +69,38 @@ typedef struct rd_fit_problem {
     rd_fit_kind kind;
     rd_mr_fluid fluid; /* laws; the fitted values end up here too */
     rd_fit_data data;
-    size_t nlevels;    /* distinct field values (flow fits) */
-    double *level_H;   /* nlevels, increasing (owned) */
-    size_t *level_of;  /* m: level index of each point (owned) */
+    size_t nlevels;   /* distinct field values (flow fits) */
+    double *level_H;  /* nlevels, increasing (owned) */
+    size_t *level_of; /* m: level index of each point (owned) */
     size_t np;
     rd_fit_param p[RD_FIT_MAX_PARAMS];
     rd_fit_loss loss;
-    double loss_scale;  /* [Pa], > 0 when loss != NONE */
-    int max_restarts;   /* restarts after the 100-iteration cap [4] */
+    double loss_scale; /* [Pa], > 0 when loss != NONE */
+    int max_restarts;  /* restarts after the 100-iteration cap [4] */
     /* set by rd_fit_prepare */
     size_t nfree;
     size_t free_idx[RD_FIT_MAX_PARAMS]; /* free parameter -> index in p */
-    double scale;       /* residual scale [Pa] (max |tau|): Ceres sees r / scale */
+    double scale;                       /* residual scale [Pa] (max |tau|): Ceres sees r / scale */
 } rd_fit_problem;
 
 typedef struct rd_fit_result {
-    double cost;         /* 1/2 sum rho(r_i^2) [Pa^2] (no loss: 1/2 sum w r^2) */
-    double rms;          /* sqrt(mean (model - data)^2) [Pa], unweighted */
-    double max_residual; /* max |model - data| [Pa] */
-    double r2;           /* 1 - SS_res/SS_tot (weighted) */
-    char termination[32];/* Ceres' word: CONVERGENCE, NO_CONVERGENCE, FAILURE, ... */
-    char reason[160];    /* Ceres' text in parentheses */
-    int iterations;      /* summed over restarts */
+    double cost;          /* 1/2 sum rho(r_i^2) [Pa^2] (no loss: 1/2 sum w r^2) */
+    double rms;           /* sqrt(mean (model - data)^2) [Pa], unweighted */
+    double max_residual;  /* max |model - data| [Pa] */
+    double r2;            /* 1 - SS_res/SS_tot (weighted) */
+    char termination[32]; /* Ceres' word: CONVERGENCE, NO_CONVERGENCE, FAILURE, ... */
+    char reason[160];     /* Ceres' text in parentheses */
+    int iterations;       /* summed over restarts */
     int restarts;
-    bool converged;      /* our own check: relative Gauss-Newton decrease small */
-    double gn_decrease;  /* predicted relative cost decrease of a Gauss-Newton step */
-    double gn_step;      /* max |du_k|/(1 + |u_k|) of that step (internal u) */
-    int rank;            /* numerical rank of the column-scaled Jacobian */
-    double cond;         /* its condition number (inf when rank deficient) */
+    bool converged;     /* our own check: relative Gauss-Newton decrease small */
+    double gn_decrease; /* predicted relative cost decrease of a Gauss-Newton step */
+    double gn_step;     /* max |du_k|/(1 + |u_k|) of that step (internal u) */
+    int rank;           /* numerical rank of the column-scaled Jacobian */
+    double cond;        /* its condition number (inf when rank deficient) */
     size_t np;
-    double *corr;        /* np x np correlation, NAN for fixed/unidentifiable (owned) */
-    double *model;       /* m model values [Pa] (owned) */
-    char *log;           /* captured Ceres output of every run (owned) */
+    double *corr;  /* np x np correlation, NAN for fixed/unidentifiable (owned) */
+    double *model; /* m model values [Pa] (owned) */
+    char *log;     /* captured Ceres output of every run (owned) */
 } rd_fit_result;
 
 /* rd_fit_init - set up prob for kind with the given laws (yield law
@@ -187,9 +192,9 @@ typedef struct rd_lsq {
 } rd_lsq;
 
 typedef struct rd_ceres_report {
-    char termination[32]; /* first word of the "Termination:" line, or UNKNOWN */
-    char reason[160];     /* the text in parentheses after it */
-    int iterations;       /* "Minimizer iterations", -1 if absent */
+    char termination[32];            /* first word of the "Termination:" line, or UNKNOWN */
+    char reason[160];                /* the text in parentheses after it */
+    int iterations;                  /* "Minimizer iterations", -1 if absent */
     double initial_cost, final_cost; /* "Initial"/"Final" lines, NAN if absent */
 } rd_ceres_report;
 

@@ -177,8 +177,9 @@ int rd_ceres_solve(const rd_lsq *p, double *u, rd_ceres_report *rep, char **log)
     double *blocks[1] = {u};
     for (size_t i = 0; i < p->m; i++) {
         pcs[i] = (point_ctx){p, i};
-        ceres_problem_add_residual_block(prob, cost_cb, &pcs[i], loss ? ceres_stock_loss_function : NULL,
-                                         loss, 1, 1, &size, blocks);
+        ceres_problem_add_residual_block(prob, cost_cb, &pcs[i],
+                                         loss ? ceres_stock_loss_function : NULL, loss, 1, 1, &size,
+                                         blocks);
     }
     rc = rd_capture_output(solve_thunk, prob, log);
     if (rc == RD_OK && rd_ceres_report_parse(*log, rep) != RD_OK)

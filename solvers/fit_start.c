@@ -45,8 +45,8 @@ static int lsq_solve(double *A, double *b, size_t m, size_t n, double *x)
     for (size_t i = 0; i < m; i++)
         for (size_t k = 0; k < n; k++)
             Ac[k * m + i] = A[i * n + k];
-    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)m, (lapack_int)n, 1, Ac, (lapack_int)m,
-                         B, (lapack_int)ldb);
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)m, (lapack_int)n, 1, Ac,
+                                    (lapack_int)m, B, (lapack_int)ldb);
     for (size_t k = 0; k < n; k++)
         x[k] = B[k] / cs[k];
     free(Ac);
@@ -296,7 +296,8 @@ static int flow_start(rd_fit_problem *prob)
     if (!tau_y)
         return RD_ENOMEM;
     int rc = flow_lines(prob, &eta, &alpha, tau_y);
-    if (rc == RD_OK && prob->kind == RD_FIT_JOINT && joint_start(prob, &eta, &alpha, tau_y) != RD_OK)
+    if (rc == RD_OK && prob->kind == RD_FIT_JOINT &&
+        joint_start(prob, &eta, &alpha, tau_y) != RD_OK)
         rc = flow_lines(prob, &eta, &alpha, tau_y); /* keep the line estimates */
     if (rc == RD_OK) {
         set_if_free(prob, "viscosity", eta);

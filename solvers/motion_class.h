@@ -13,7 +13,8 @@
  *   quasi-periodic  not periodic, and the section is a closed curve traversed by a rotation:
  *                   points ordered by angle about their centroid form a smooth polygon
  *                   (roughness L1/L4 <= max_roughness) and the rank along that curve advances
- *                   by a nearly constant step (rotation coherence R >= min_rotation);
+ *                   by a nearly constant step at lags 1..4 (rotation coherence
+ *                   R >= min_rotation);
  *   chaotic         otherwise (a cloud, a fractal set, or a curve visited erratically).
  */
 #ifndef RD_MOTION_CLASS_H

@@ -71,9 +71,9 @@ void rd_spectrum_free(rd_spectrum *s);
  *
  * Each local maximum is refined by inverting the Hann kernel on its two neighbours (frequency)
  * and dividing out the kernel at the refined offset (amplitude). A maximum is dropped when it
- * lies inside the main lobe (< 2 native bins) or below twice the sidelobe envelope
- * 1/(pi d (d^2 - 1)) of a larger accepted peak d native bins away (Hann leakage, not a tone), or
- * when its amplitude is below floor_rel times the largest one (floor_rel <= 0: 1e-9, the FFT
+ * lies inside the main lobe (< 2 native bins) of a larger accepted peak, or below twice the
+ * summed Hann leakage envelopes (-> 1/(pi d (d^2 - 1)) at d native bins) of the accepted peaks
+ * (leakage, not a tone), or below floor_rel times the largest one (floor_rel <= 0: 1e-9, the FFT
  * round-off level). peaks: caller's array of max_peaks entries; *n_peaks receives the count.
  *
  * Returns RD_OK (possibly with *n_peaks = 0 for an all-zero signal), RD_EINVAL for a NULL or

@@ -195,10 +195,12 @@ static double leakage_bound(const tone *t, size_t nt, size_t j, double bin, size
 
 /* Multi-sine: unbalance whirl 1x, backward 1x, ball-pass 3.64x, a backward subharmonic and a
  * static offset; the window holds 61.3 revolutions so that no tone sits on a bin.
- * Error budget (docs/postprocessing.md §1): with L the leakage bound and A the tone, the
- * neighbours (>= K(1.5) A = 0.17 A) move by <= L/(0.17 A) relative, the log-ratio slope is
- * >= 2.5 per bin, so the offset moves by <= 5 L/A bins; the amplitude moves by <= L/(K(.5) A)
- * plus 0.7 per bin of offset error, <= 5 L/A. ROUNDOFF * A_max/A covers the FFT. */
+ * Error budget (docs/postprocessing.md §1), L the leakage bound, A the tone, P the padding:
+ * the neighbours read >= K(1.5/P) A (0.17 A at P = 1, 0.91 A at P = 4), so each moves by
+ * <= L/(K(1.5/P) A) relative and their log ratio g by twice that; g rises by >= 3.0 (P = 1) or
+ * 0.65 (P = 4) per native bin, so the offset moves by <= 3.9 or 3.4 L/A bins. The amplitude
+ * moves by <= L/(K(0.5/P) A) plus |d ln K/dd| <= 0.7 per bin of offset: <= 3.9 or 1.6 L/A.
+ * Hence 5 L/A for both; ROUNDOFF * A_max/A covers the FFT. */
 START_TEST(test_multisine)
 {
     double omega = 350.0;

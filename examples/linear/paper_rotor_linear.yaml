@@ -29,3 +29,7 @@ solver:
 analyses:
   - {name: steady, type: transient, speed: $speed, t_stop: 200 rev, dt_out: 0.1 ms,
      outputs: [disc.x, disc.y, support_l.fx, support_l.fy], file: steady.csv}
+  - {name: campbell, type: modal, speed: {from: 0 rad/s, to: 3000 rad/s, step: 10 rad/s}, modes: 8,
+     mode_shapes: false, file: modal.csv}
+  - {name: bode, type: unbalance_response, speed: {from: 10 rad/s, to: 3000 rad/s, step: 1 rad/s},
+     outputs: [disc.at.x, shaft.n0.x], file: unbalance.csv}

@@ -7,6 +7,6 @@ parameters:
   bad: 3 furlongs
   big: 1e999 m
 blocks:
-  - {name: m, type: mass.point2, params: {mass: $mas}}
+  - {name: m, type: mass.point2, params: {mass: $mass}}
 analyses:
   - {name: t, type: transient, speed: $curent}

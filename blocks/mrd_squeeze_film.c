@@ -1,0 +1,275 @@
+/* mrd_squeeze_film.c - `mrd.squeeze_film`: short MR squeeze-film damper (physics-spec §2).
+ *
+ * Ports: journal (ring2, the bearing outer ring) and housing (ring2, usually
+ * in a ground set). Local DOFs: journal (x, y) = 0, 1, housing (x, y) = 2, 3.
+ * The film force F (models/mrd_film.h, physics-spec §2.7) acts on the journal
+ * and depends on the RELATIVE motion d = q_journal - q_housing,
+ * dv = v_journal - v_housing; the housing feels -F. Residual r = -(force):
+ *     r_journal = -F(d, dv),   r_housing = +F(d, dv).
+ * The time-integration path (`nodes` circumferential nodes) is used here; the
+ * `mrd` analysis (engine/an_mrd.c) uses the film's table path.
+ *
+ * Fluid: default the seed paper's SG-MRF2035 (variant R, clip on), or
+ * `fluid: {file: PATH}` (netlist-schema §6), or inline `fluid: {yield_stress:
+ * {...}}` on top of the default. viscosity and core_viscosity_ratio written in
+ * the block override the fluid's.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "block.h"
+#include "blocks.h"
+#include "fluid_file.h"
+#include "mrd_film.h"
+#include "rd_status.h"
+
+typedef struct mrd_sf {
+    double length, radius, clearance; /* L, R, c [m] */
+    double viscosity;                 /* eta [Pa s] (optional: else the fluid's) */
+    double core_ratio;                /* alpha_eta [-] (optional: else the fluid's) */
+    int turns;                        /* N [-] */
+    double current;                   /* I [A] */
+    int nodes, table_nodes;           /* circumferential nodes of the two paths */
+    rd_mrd_film film;                 /* built in setup, freed in destroy */
+} mrd_sf;
+
+/* Indices into the spec table (and b->given). */
+enum { P_LENGTH, P_RADIUS, P_CLEARANCE, P_VISC, P_RATIO, P_TURNS, P_CURRENT, P_NODES, P_TABLE };
+
+#define REQ_(name, dim, unit, field, doc)                                                          \
+    {                                                                                              \
+        name, RD_PARAM_REAL, dim, unit, offsetof(mrd_sf, field), RD_PF_REQUIRED, 0.0,              \
+            RD_RANGE_POSITIVE, 0, 0, doc                                                           \
+    }
+
+static const rd_param_spec params[] = {
+    REQ_("length", RD_DIMI_LENGTH, "m", length, "axial length L of the film (Sec. 3.1: 50 mm)"),
+    REQ_("radius", RD_DIMI_LENGTH, "m", radius, "mean radius R of the clearance (Sec. 3.1: 75 mm)"),
+    REQ_("clearance", RD_DIMI_LENGTH, "m", clearance, "mean radial clearance c (Sec. 3.1: 1 mm)"),
+    {"viscosity", RD_PARAM_REAL, RD_DIMI_VISCOSITY, "Pa*s", offsetof(mrd_sf, viscosity),
+     RD_PF_OPTIONAL, 0.0, RD_RANGE_POSITIVE, 0, 0,
+     "post-yield viscosity eta; overrides the fluid's [fluid, else 0.3 Pa*s]"},
+    {"core_viscosity_ratio", RD_PARAM_REAL, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, core_ratio),
+     RD_PF_OPTIONAL, 0.0, RD_RANGE_POSITIVE, 0, 0,
+     "alpha_eta = eta_core/eta, > 1; overrides the fluid's [fluid, else 500]"},
+    {"coil_turns", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, turns), RD_PF_REQUIRED, 0.0,
+     RD_RANGE_POSITIVE, 0, 0, "coil turns N; H = I N/(2h) (Sec. 3.1: 100)"},
+    {"current", RD_PARAM_REAL, RD_DIMI_CURRENT, "A", offsetof(mrd_sf, current), RD_PF_REQUIRED, 0.0,
+     RD_RANGE_NONNEG, 0, 0, "coil current I >= 0"},
+    {"nodes", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, nodes), 0, RD_MRD_NODES,
+     RD_RANGE_POSITIVE, 0, 0, "circumferential nodes of the time-integration path [64]"},
+    {"table_nodes", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, table_nodes), 0,
+     RD_MRD_TABLE, RD_RANGE_POSITIVE, 0, 0,
+     "circumferential nodes of the accurate path used by the mrd analysis [400]"},
+    {"fluid", RD_PARAM_CUSTOM, RD_DIMI_DIMLESS, "", 0, 0, 0.0, RD_RANGE_ANY, 0, 0,
+     "{file: PATH} (a fluid file, relative to the netlist) or {yield_stress: {...}} "
+     "[SG-MRF2035, variant R, clip on]"},
+    {NULL}};
+
+static const rd_port_spec ports[] = {
+    {"journal", RD_PORT_RING2, "the damper journal: the bearing outer ring (x, y)"},
+    {"housing", RD_PORT_RING2, "the damper housing (x, y); usually in a ground set"},
+    {NULL}};
+
+static const rd_signal_spec signals[] = {
+    {"ecc_ratio", "1", "eccentricity ratio |q_journal - q_housing|/c"},
+    {"contact", "1", "1 when the film is thinner than the guard h_min = 1e-3 c, else 0"},
+    {"p_max", "Pa", "largest mid-plane film pressure on the time path's nodes"},
+    {NULL}};
+
+/* ------------------------------------------------------------------ fluid */
+
+static int fluid_from_file(const rd_block *b, const rd_node *fn, rd_mr_fluid *fl, rd_diag *d)
+{
+    if (fn->kind != RD_NODE_SCALAR || !fn->text[0]) {
+        rd_node_error(d, fn, "%s.fluid.file: expected a file name", b->name);
+        return RD_EINVAL;
+    }
+    char *path = rd_netlist_path(b->nl, fn->text);
+    if (!path)
+        return RD_ENOMEM;
+    int rc = RD_OK;
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        rd_node_error(d, fn, "%s.fluid.file: cannot read '%s': %s", b->name, path, strerror(errno));
+        rc = RD_EINVAL;
+    } else {
+        fclose(fp);
+        size_t e0 = d->nerrors;
+        if (rd_fluid_load(path, fl, NULL, NULL, d) != RD_OK) {
+            if (d->nerrors == e0)
+                rd_node_error(d, fn, "%s.fluid.file: '%s' is not a valid fluid file", b->name,
+                              path);
+            else
+                rd_node_error(d, fn, "%s.fluid.file: errors in fluid file '%s' (above)", b->name,
+                              path);
+            rc = RD_EINVAL;
+        }
+    }
+    free(path);
+    return rc;
+}
+
+/* parse_fluid - the `fluid:` custom key into fl (which holds the default). */
+static int parse_fluid(const rd_block *b, const rd_node *fn, rd_mr_fluid *fl, rd_diag *d)
+{
+    static const char *const keys[] = {"file", "yield_stress", NULL};
+    if (fn->kind != RD_NODE_MAP) {
+        rd_node_error(d, fn, "%s.fluid: expected {file: PATH} or {yield_stress: {...}}", b->name);
+        return RD_EINVAL;
+    }
+    char what[96];
+    snprintf(what, sizeof what, "%s.fluid", b->name);
+    if (rd_node_check_keys(fn, keys, what, d) > 0)
+        return RD_EINVAL;
+    const rd_node *file = rd_node_get(fn, "file"), *ys = rd_node_get(fn, "yield_stress");
+    if (file && ys) {
+        rd_node_error(d, fn, "%s.fluid: give either 'file' or 'yield_stress', not both", b->name);
+        return RD_EINVAL;
+    }
+    if (file)
+        return fluid_from_file(b, file, fl, d);
+    if (ys)
+        return rd_fluid_parse_yield(ys, &fl->yield, d) == RD_OK ? RD_OK : RD_EINVAL;
+    rd_node_error(d, fn, "%s.fluid: expected {file: PATH} or {yield_stress: {...}}", b->name);
+    return RD_EINVAL;
+}
+
+/* ------------------------------------------------------------------ setup */
+
+static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
+{
+    mrd_sf *s = b->inst;
+    rd_mr_fluid fl = rd_fluid_default();
+    const rd_node *fn = rd_node_get(pn, "fluid");
+    if (fn && parse_fluid(b, fn, &fl, d) != RD_OK)
+        return RD_EINVAL;
+    if (fl.law == RD_CONST_NEWTONIAN)
+        fl.yield.law = RD_YIELD_ZERO;
+    /* Block values override the fluid's (netlist-schema §5). */
+    if (!b->given[P_VISC])
+        s->viscosity = fl.viscosity;
+    if (!b->given[P_RATIO])
+        s->core_ratio = fl.core_ratio;
+    if (!(s->core_ratio > 1.0)) {
+        const rd_node *at = rd_node_get(pn, "core_viscosity_ratio");
+        rd_node_error(d, at ? at : pn, "%s.core_viscosity_ratio: must be > 1, got %g", b->name,
+                      s->core_ratio);
+        return RD_EINVAL;
+    }
+    rd_mrd_params p;
+    rd_mrd_params_default(&p);
+    p.length = s->length, p.radius = s->radius, p.clearance = s->clearance;
+    p.viscosity = s->viscosity, p.core_ratio = s->core_ratio, p.turns = s->turns;
+    p.yield = fl.yield;
+    p.nodes = s->nodes, p.table_nodes = s->table_nodes;
+    p.h_min = 1e-3 * s->clearance; /* physics-spec §2.11 guard */
+    const char *why = NULL;
+    if (!rd_mrd_params_valid(&p, &why)) {
+        rd_node_error(d, pn, "%s: %s", b->name, why ? why : "invalid damper parameters");
+        return RD_EINVAL;
+    }
+    int rc = rd_mrd_film_init(&s->film, &p);
+    if (rc != RD_OK)
+        rd_node_error(d, pn, "%s: cannot set up the film model: %s", b->name, rd_strerror(rc));
+    return rc == RD_OK ? RD_OK : RD_EINVAL;
+}
+
+static void destroy(rd_block *b)
+{
+    mrd_sf *s = b->inst;
+    rd_mrd_film_free(&s->film);
+}
+
+/* -------------------------------------------------------------- evaluation */
+
+static rd_mrd_state rel_state(const mrd_sf *s, const double *q, const double *v)
+{
+    return (rd_mrd_state){q[0] - q[2], q[1] - q[3], v[0] - v[2], v[1] - v[3], s->current};
+}
+
+static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r)
+{
+    const mrd_sf *s = b->inst;
+    (void)c, (void)a;
+    rd_mrd_state st = rel_state(s, q, v);
+    rd_mrd_force F;
+    rd_mrd_force_eval(&s->film, RD_MRD_PATH_TIME, &st, &F);
+    /* Contact still gives a finite force (h clamped at the guard); only a
+     * non-finite state can give a non-finite force: let IDA retry. */
+    if (!isfinite(F.fx) || !isfinite(F.fy))
+        return 1;
+    r[0] = -F.fx, r[1] = -F.fy;
+    r[2] = F.fx, r[3] = F.fy;
+    return 0;
+}
+
+/* J = dF/d(dx, dy, dvx, dvy) (2x4, the model's central differences). With
+ * sign sg = -1 on journal rows and +1 on housing rows, and +1/-1 for journal/
+ * housing columns (d depends on q_j - q_h): K[i][j] = sg_row sg_col J[.][0..1],
+ * C the same with J[.][2..3]. */
+static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M)
+{
+    const mrd_sf *s = b->inst;
+    (void)c, (void)a, (void)M;
+    rd_mrd_state st = rel_state(s, q, v);
+    double J[2][4];
+    rd_mrd_force_jacobian(&s->film, RD_MRD_PATH_TIME, &st, J);
+    for (int row = 0; row < 4; row++)
+        for (int col = 0; col < 4; col++) {
+            double sg = (row < 2 ? -1.0 : 1.0) * (col < 2 ? 1.0 : -1.0);
+            K[row * 4 + col] = sg * J[row % 2][col % 2];
+            C[row * 4 + col] = sg * J[row % 2][2 + col % 2];
+            if (!isfinite(K[row * 4 + col]) || !isfinite(C[row * 4 + col]))
+                return 1;
+        }
+    return 0;
+}
+
+static int output(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                  const double *a, double *out)
+{
+    const mrd_sf *s = b->inst;
+    (void)c, (void)a;
+    rd_mrd_state st = rel_state(s, q, v);
+    rd_mrd_force F;
+    rd_mrd_force_eval(&s->film, RD_MRD_PATH_TIME, &st, &F);
+    out[0] = hypot(st.x, st.y) / s->clearance;
+    out[1] = F.contact ? 1.0 : 0.0;
+    out[2] = F.p_max;
+    return 0;
+}
+
+const struct rd_mrd_film *rd_mrd_squeeze_film_model(const rd_block *b)
+{
+    if (!b || b->type != &rd_block_mrd_squeeze_film || !b->inst)
+        return NULL;
+    const mrd_sf *s = b->inst;
+    return s->film.store ? &s->film : NULL;
+}
+
+const rd_block_type rd_block_mrd_squeeze_film = {
+    .abi = RD_BLOCK_ABI,
+    .name = "mrd.squeeze_film",
+    .doc = "Short magnetorheological squeeze-film damper (physics-spec §2): bilinear MR fluid "
+           "(core viscosity alpha_eta eta below tau_c), pi-film cavitation, local field "
+           "H = I N/(2h), yield stress from the fluid's law. The film force, from the motion "
+           "of journal relative to housing, acts on the journal; the housing feels the "
+           "opposite. No static stiffness: F = 0 when the relative velocity is 0. Signals "
+           "ecc_ratio, contact, p_max.",
+    .params = params,
+    .ports = ports,
+    .signals = signals,
+    .inst_size = sizeof(mrd_sf),
+    .setup = setup,
+    .residual = residual,
+    .jacobian = jacobian,
+    .output = output,
+    .destroy = destroy,
+};

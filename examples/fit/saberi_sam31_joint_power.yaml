@@ -1,0 +1,14 @@
+# Joint fit of the sam.31 flow curves (Saberi et al. 2021): bilinear law
+# (physics-spec §2.2) with tau_y(H) from the power law k H^n (§2.9), so one fit
+# gives k, n, viscosity and core_viscosity_ratio. Five field levels
+# determine a two-parameter yield law, not the six-coefficient rational one.
+# Data: data/saberi2021_flow_curves.csv (see its "# source:" line).
+fit: 1
+name: Saberi 2021 sam.31 (2 vol% magnetite, 100 cP silicone oil)
+data:
+  file: data/saberi2021_flow_curves.csv
+  columns: {field: H_kA_per_m_inferred, shear_rate: shear_rate_1_per_s, shear_stress: shear_stress_Pa}
+  units: {field: kA/m, shear_rate: 1/s, shear_stress: Pa}
+  where: {sample_id: sam.31}
+model: {yield_stress: power, constitutive: bilinear}
+file: saberi_sam31_power.yaml

@@ -1,0 +1,801 @@
+/* test_blocks.c - the mechanical block types called through their vtables on
+ * hand-built rd_blocks: analytic Jacobians against central differences, the
+ * ball-bearing reference table of physics-spec §4, closed forms, reciprocity. */
+#include <check.h>
+#include <stdio.h>
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "block.h"
+#include "blocks.h"
+#include "hertz_ball.h"
+#include "rd_status.h"
+#include "timoshenko.h"
+
+#define PI 3.14159265358979323846
+
+/* ---- hand-built blocks --------------------------------------------------- */
+
+static size_t nparams(const rd_block_type *t)
+{
+    size_t n = 0;
+    while (t->params && t->params[n].name)
+        n++;
+    return n;
+}
+
+/* A block with the defaults written as rd_params_apply would (no netlist). */
+static rd_block *new_block(const rd_block_type *t)
+{
+    rd_block *b = calloc(1, sizeof *b);
+    ck_assert_ptr_nonnull(b);
+    b->type = t;
+    b->name = "test";
+    b->inst = calloc(1, t->inst_size);
+    b->given = calloc(nparams(t) + 1, 1);
+    ck_assert(b->inst && b->given);
+    for (size_t i = 0; i < nparams(t); i++) {
+        const rd_param_spec *s = &t->params[i];
+        if (s->flags & (RD_PF_REQUIRED | RD_PF_OPTIONAL))
+            continue;
+        if (s->type == RD_PARAM_REAL)
+            *(double *)((char *)b->inst + s->offset) = s->def;
+        else if (s->type == RD_PARAM_INT)
+            *(int *)((char *)b->inst + s->offset) = (int)s->def;
+    }
+    return b;
+}
+
+static void set(rd_block *b, const char *name, double v)
+{
+    for (size_t i = 0; i < nparams(b->type); i++) {
+        const rd_param_spec *s = &b->type->params[i];
+        if (strcmp(s->name, name) != 0)
+            continue;
+        if (s->type == RD_PARAM_INT)
+            *(int *)((char *)b->inst + s->offset) = (int)v;
+        else
+            *(double *)((char *)b->inst + s->offset) = v;
+        b->given[i] = 1;
+        return;
+    }
+    ck_abort_msg("no parameter %s in %s", name, b->type->name);
+}
+
+/* Ports from the spec, setup(), ndof. Returns setup's code. */
+static int finish(rd_block *b)
+{
+    const rd_port_spec *p = b->type->ports;
+    b->nports = 0;
+    for (; p && p->name; p++, b->nports++) {
+        b->port_kind[b->nports] = p->kind;
+        strcpy(b->port_name[b->nports], p->name);
+    }
+    rd_diag d;
+    rd_diag_init(&d);
+    int rc = b->type->setup ? b->type->setup(b, NULL, &d) : 0;
+    rd_diag_free(&d);
+    b->ndof = 0;
+    for (size_t k = 0; k < b->nports; k++)
+        b->ndof += (size_t)b->port_kind[k];
+    return rc;
+}
+
+static void free_block(rd_block *b)
+{
+    if (b->type->destroy)
+        b->type->destroy(b);
+    free(b->inst);
+    free(b->given);
+    free(b);
+}
+
+static double urand(unsigned *seed)
+{
+    *seed = *seed * 1103515245u + 12345u;
+    return ((*seed >> 8) & 0xffffff) / (double)0x1000000 * 2.0 - 1.0;
+}
+
+/* ---- finite-difference Jacobian check ------------------------------------ */
+
+/* Central differences of the residual in q, v, a with step h_j = 1e-6 max(|x_j|,
+ * scale). Truncation h^2 r'''/6 is ~1e-12 of the entries for these smooth (or C^1
+ * with bounded r''' away from onset) residuals; round-off is bounded by the ~24
+ * products summed per entry: 24 eps sum|terms|, sum|terms| <~ 10 max|r|, so
+ * 500 eps max|r| / h per difference. 1e-6 of the largest entry plus that bound still
+ * catches any wrong coefficient. */
+static void check_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                           const double *a, double scale)
+{
+    const size_t n = b->ndof;
+    double *J[3], *R = calloc(2 * n, sizeof(double));
+    for (int k = 0; k < 3; k++)
+        J[k] = calloc(n * n, sizeof(double));
+    double *x[3] = {calloc(n, sizeof(double)), calloc(n, sizeof(double)),
+                    calloc(n, sizeof(double))};
+    ck_assert(R && J[0] && J[1] && J[2] && x[0] && x[1] && x[2]);
+    memcpy(x[0], q, n * sizeof(double));
+    memcpy(x[1], v, n * sizeof(double));
+    memcpy(x[2], a, n * sizeof(double));
+    ck_assert_int_eq(b->type->jacobian(b, c, q, v, a, J[0], J[1], J[2]), 0);
+    for (int k = 0; k < 3; k++) {
+        double big = 0.0;
+        for (size_t i = 0; i < n * n; i++)
+            big = fmax(big, fabs(J[k][i]));
+        for (size_t j = 0; j < n; j++) {
+            const double x0 = x[k][j], h = 1e-6 * fmax(fabs(x0), scale);
+            memset(R, 0, 2 * n * sizeof(double));
+            x[k][j] = x0 + h;
+            ck_assert_int_eq(b->type->residual(b, c, x[0], x[1], x[2], R), 0);
+            x[k][j] = x0 - h;
+            ck_assert_int_eq(b->type->residual(b, c, x[0], x[1], x[2], R + n), 0);
+            x[k][j] = x0;
+            double rmax = 0.0;
+            for (size_t i = 0; i < 2 * n; i++)
+                rmax = fmax(rmax, fabs(R[i]));
+            for (size_t i = 0; i < n; i++) {
+                const double fd = (R[i] - R[n + i]) / (2 * h);
+                ck_assert_msg(fabs(fd - J[k][i * n + j]) <=
+                                  1e-6 * big + 500 * DBL_EPSILON * rmax / h,
+                              "%s: d r%zu/d %c%zu analytic %.10g fd %.10g", b->type->name, i,
+                              "qva"[k], j, J[k][i * n + j], fd);
+            }
+        }
+    }
+    if (b->type->pattern) { /* entries outside the pattern are zero */
+        unsigned char *P = calloc(n * n, 1);
+        ck_assert_ptr_nonnull(P);
+        b->type->pattern(b, P);
+        for (size_t i = 0; i < n * n; i++)
+            if (!P[i])
+                ck_assert(J[0][i] == 0.0 && J[1][i] == 0.0 && J[2][i] == 0.0);
+        free(P);
+    }
+    for (int k = 0; k < 3; k++)
+        free(J[k]), free(x[k]);
+    free(R);
+}
+
+/* Random state with displacements ~ dscale, velocities ~ 1e3 dscale/s, a ~ 1e6. */
+static void random_state(size_t n, unsigned *seed, double dscale, double *q, double *v, double *a)
+{
+    for (size_t i = 0; i < n; i++) {
+        q[i] = dscale * urand(seed);
+        v[i] = 1e3 * dscale * urand(seed);
+        a[i] = 1e6 * dscale * urand(seed);
+    }
+}
+
+static rd_ctx random_ctx(unsigned *seed)
+{
+    rd_ctx c = {0.0, 0.0, 0.0, 0.0, {0.0, 0.0}};
+    c.t = 0.01 * (1 + urand(seed));
+    c.omega = 500.0 * (1.2 + urand(seed));
+    c.omega_dot = 300.0 * urand(seed);
+    c.phi = 10.0 * urand(seed);
+    c.gravity[0] = 3.0 * urand(seed);
+    c.gravity[1] = -9.81;
+    return c;
+}
+
+/* ---- block builders ------------------------------------------------------- */
+
+static rd_block *sec32_bearing(void)
+{
+    rd_block *b = new_block(&rd_block_bearing_ball);
+    set(b, "balls", 8);
+    set(b, "r_inner", 0.0592);
+    set(b, "r_outer", 0.0709);
+    set(b, "contact_stiffness", 1.33e10);
+    set(b, "clearance", 3e-5);
+    ck_assert_int_eq(finish(b), 0);
+    ck_assert_uint_eq(b->ndof, 6);
+    return b;
+}
+
+static rd_block *shaft3(void)
+{
+    rd_block *b = new_block(&rd_block_shaft_timoshenko);
+    set(b, "length", 0.18);
+    set(b, "diameter", 0.05);
+    set(b, "segments", 3);
+    set(b, "E", 210e9);
+    set(b, "poisson", 0.4);
+    set(b, "rho", 7850.0);
+    set(b, "shear_coefficient", 0.9);
+    ck_assert_int_eq(finish(b), 0);
+    return b;
+}
+
+static rd_block *disc32(void)
+{
+    rd_block *b = new_block(&rd_block_disc_rigid);
+    set(b, "diameter", 0.4);
+    set(b, "width", 0.03);
+    set(b, "rho", 7850.0);
+    ck_assert_int_eq(finish(b), 0);
+    return b;
+}
+
+static rd_block *build(int which)
+{
+    rd_block *b = NULL;
+    switch (which) {
+    case 0: return shaft3();
+    case 1: return disc32();
+    case 2:
+        b = new_block(&rd_block_mass_point2);
+        set(b, "mass", 0.23);
+        break;
+    case 3:
+        b = new_block(&rd_block_spring_linear);
+        set(b, "kxx", 1e7), set(b, "kxy", -2e6), set(b, "kyx", 3e6), set(b, "kyy", 2e7);
+        set(b, "cxx", 400), set(b, "cxy", 50), set(b, "cyx", -70), set(b, "cyy", 300);
+        break;
+    case 4:
+        b = new_block(&rd_block_spring_squirrel_cage);
+        set(b, "stiffness", 1e7), set(b, "damping", 120);
+        break;
+    case 5:
+        b = new_block(&rd_block_damper_linear);
+        set(b, "cxx", 400), set(b, "cxy", 50), set(b, "cyx", -70), set(b, "cyy", 300);
+        break;
+    case 6:
+        b = new_block(&rd_block_unbalance);
+        set(b, "mass", 29.594), set(b, "eccentricity", 1.5e-4), set(b, "phase", 0.3);
+        break;
+    case 7:
+        b = sec32_bearing();
+        set(b, "damping", 250.0);
+        set(b, "contact_angle", 0.2);
+        return b;
+    default: ck_abort_msg("no block %d", which);
+    }
+    ck_assert_int_eq(finish(b), 0);
+    return b;
+}
+
+/* ---- tests ------------------------------------------------------------------ */
+
+START_TEST(test_dimi_matches_units)
+{
+    const rd_dim a[] = {RD_DIMI_DIMLESS,   RD_DIMI_LENGTH,   RD_DIMI_MASS,      RD_DIMI_TIME,
+                        RD_DIMI_CURRENT,   RD_DIMI_ANGLE,    RD_DIMI_ANG_SPEED, RD_DIMI_ANG_ACCEL,
+                        RD_DIMI_VELOCITY,  RD_DIMI_ACCEL,    RD_DIMI_FORCE,     RD_DIMI_STIFFNESS,
+                        RD_DIMI_DAMPING,   RD_DIMI_PRESSURE, RD_DIMI_DENSITY,   RD_DIMI_VISCOSITY,
+                        RD_DIMI_HERTZ_K,   RD_DIMI_INERTIA,  RD_DIMI_FIELD,     RD_DIMI_FLUX,
+                        RD_DIMI_SHEAR_RATE};
+    const rd_dim b[] = {RD_DIMLESS,   RD_LENGTH,    RD_MASS,      RD_TIME,     RD_CURRENT,
+                        RD_ANGLE,     RD_ANG_SPEED, RD_ANG_ACCEL, RD_VELOCITY, RD_ACCEL,
+                        RD_FORCE,     RD_STIFFNESS, RD_DAMPING,   RD_PRESSURE, RD_DENSITY,
+                        RD_VISCOSITY, RD_HERTZ_K,   RD_INERTIA,   RD_FIELD,    RD_FLUX,
+                        RD_SHEAR_RATE};
+    ck_assert_uint_eq(sizeof a, sizeof b);
+    for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
+        ck_assert(rd_dim_eq(a[i], b[i]));
+}
+END_TEST
+
+START_TEST(test_registry_and_docs)
+{
+    const char *names[] = {"shaft.timoshenko",     "disc.rigid",    "mass.point2", "spring.linear",
+                           "spring.squirrel_cage", "damper.linear", "unbalance",   "bearing.ball"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        const rd_block_type *t = rd_block_type_find(names[k]);
+        ck_assert_ptr_nonnull(t);
+        ck_assert_int_eq(t->abi, RD_BLOCK_ABI);
+        ck_assert_str_eq(t->name, names[k]);
+        ck_assert(t->doc && strlen(t->doc) > 40 && t->residual && t->jacobian && t->signals);
+        for (size_t i = 0; i < nparams(t); i++) {
+            const rd_param_spec *s = &t->params[i];
+            ck_assert_msg(s->doc && *s->doc && s->unit, "%s.%s", t->name, s->name);
+            if (s->type == RD_PARAM_INT)
+                ck_assert_int_eq(s->range, RD_RANGE_POSITIVE); /* counts >= 1 */
+        }
+    }
+    ck_assert_ptr_null(rd_block_type_find("bearing.balls"));
+}
+END_TEST
+
+/* Every block: analytic Jacobian = central differences at random states. */
+START_TEST(test_jacobian_fd)
+{
+    unsigned seed = 1234u + 17u * (unsigned)_i;
+    for (int which = 0; which < 8; which++) {
+        rd_block *b = build(which);
+        const size_t n = b->ndof;
+        double q[64], v[64], a[64];
+        rd_ctx c = random_ctx(&seed);
+        ck_assert_uint_le(n, 64);
+        /* bearing: displacements of 6e-5 m so that some balls are loaded */
+        random_state(n, &seed, which == 7 ? 6e-5 : 1e-4, q, v, a);
+        if (which == 7) { /* |d| >= 7e-5 > r0/(cos 22.5 deg cos 0.2): some balls loaded */
+            q[0] = q[4] + 8e-5 + 1e-5 * urand(&seed);
+            double nc = 0;
+            ck_assert_int_eq(b->type->output(b, &c, q, v, a, &nc), 0);
+            ck_assert_double_ge(nc, 1);
+        }
+        check_jacobian(b, &c, q, v, a, which == 7 ? 1e-5 : 1e-4);
+        free_block(b);
+    }
+}
+END_TEST
+
+/* physics-spec §4 reference table (Sec. 3.2 bearing). The table is printed to
+ * 3 decimals, so the tolerance is half a unit of the last digit (5e-4 N). F is
+ * the force on the outer ring: r_outer = -F, r_inner = +F. */
+START_TEST(test_bearing_reference_table)
+{
+    const struct {
+        double dx, dy, omega, t, fx, fy;
+    } ref[] = {{4e-5, 0, 0, 0, 420.583, 0},
+               {5e-5, 0, 0, 0, 1422.691, 0},
+               {4e-5, 0, 500, 1e-3, 436.131, 25.620},
+               {3e-5, 3e-5, 500, 2e-3, 484.933, 479.047},
+               {2e-5, 0, 0, 0, 0, 0}};
+    rd_block *b = sec32_bearing();
+    for (size_t k = 0; k < sizeof ref / sizeof ref[0]; k++) {
+        /* move both rings: only the relative displacement may matter */
+        const double q[6] = {ref[k].dx + 1e-3, ref[k].dy - 2e-3, 0.01, -0.02, 1e-3, -2e-3};
+        const double z[6] = {0};
+        const rd_ctx c = {ref[k].t, ref[k].omega, 0.0, ref[k].omega * ref[k].t, {0, 0}};
+        double r[6] = {0}, n = -1;
+        ck_assert_int_eq(b->type->residual(b, &c, q, z, z, r), 0);
+        ck_assert_double_eq_tol(r[0], ref[k].fx, 5e-4);
+        ck_assert_double_eq_tol(r[1], ref[k].fy, 5e-4);
+        ck_assert_double_eq_tol(r[4], -ref[k].fx, 5e-4);
+        ck_assert_double_eq_tol(r[5], -ref[k].fy, 5e-4);
+        ck_assert(r[2] == 0.0 && r[3] == 0.0);
+        ck_assert_int_eq(b->type->output(b, &c, q, z, z, &n), 0);
+        ck_assert(k == 4 ? n == 0 : n >= 1);
+    }
+    free_block(b);
+}
+END_TEST
+
+/* Inside the clearance (|d| < r_0 for any direction and cage angle) the force
+ * and the Jacobian are exactly zero, and no ball is loaded. */
+START_TEST(test_bearing_inside_clearance)
+{
+    rd_block *b = sec32_bearing();
+    unsigned seed = 99u;
+    for (int k = 0; k < 200; k++) {
+        const double rr = 2.999e-5 * fabs(urand(&seed)), th = PI * urand(&seed);
+        const double q[6] = {rr * cos(th), rr * sin(th), 0, 0, 0, 0}, z[6] = {0};
+        const rd_ctx c = {0, 400, 0, 50 * urand(&seed), {0, 0}};
+        double r[6] = {0}, K[36] = {0}, C[36] = {0}, M[36] = {0}, n = -1;
+        ck_assert_int_eq(b->type->residual(b, &c, q, z, z, r), 0);
+        ck_assert_int_eq(b->type->jacobian(b, &c, q, z, z, K, C, M), 0);
+        ck_assert_int_eq(b->type->output(b, &c, q, z, z, &n), 0);
+        for (int i = 0; i < 6; i++)
+            ck_assert(r[i] == 0.0);
+        for (int i = 0; i < 36; i++)
+            ck_assert(K[i] == 0.0);
+        ck_assert(n == 0);
+    }
+    free_block(b);
+}
+END_TEST
+
+/* Across contact onset: ball 1 (cage angle 0, phi = 0) at delta = -/+1e-12 m while
+ * others are loaded. The Jacobian changes by at most its own term 1.5 C_b
+ * delta^0.5 = 2e4 N/m (continuity), and at delta = 0 exactly the FD error is
+ * C_b sqrt(h)/2 from the h^1.5 kink (derived), ~1e-4 of the loaded stiffness. */
+START_TEST(test_bearing_contact_onset)
+{
+    rd_block *b = sec32_bearing();
+    const double z[6] = {0};
+    const rd_ctx c = {0, 0, 0, 0, {0, 0}};
+    double K1[36] = {0}, K2[36] = {0}, C[36] = {0}, M[36] = {0};
+    /* dx = r_0 + delta and a large dy loads the balls at 45 and 90 deg */
+    const double dy = 2e-4;
+    double q1[6] = {3e-5 - 1e-12, dy, 0, 0, 0, 0}, q2[6] = {3e-5 + 1e-12, dy, 0, 0, 0, 0};
+    ck_assert_int_eq(b->type->jacobian(b, &c, q1, z, z, K1, C, M), 0);
+    ck_assert_int_eq(b->type->jacobian(b, &c, q2, z, z, K2, C, M), 0);
+    for (int i = 0; i < 36; i++)
+        ck_assert_double_le(fabs(K1[i] - K2[i]), 1.5 * 1.33e10 * sqrt(2e-12));
+    /* ball 1 exactly at onset: delta = dx cos 0 - r0 = 0 */
+    double q0[6] = {3e-5, dy, 0, 0, 0, 0}, R[12];
+    ck_assert_int_eq(b->type->jacobian(b, &c, q0, z, z, K1, C, M), 0);
+    const double h = 1e-11;
+    double big = 0;
+    for (int i = 0; i < 36; i++)
+        big = fmax(big, fabs(K1[i]));
+    ck_assert_double_gt(big, 1e7);
+    memset(R, 0, sizeof R);
+    q0[0] += h;
+    b->type->residual(b, &c, q0, z, z, R);
+    q0[0] -= 2 * h;
+    b->type->residual(b, &c, q0, z, z, R + 6);
+    for (int i = 0; i < 6; i++)
+        ck_assert_double_le(fabs((R[i] - R[6 + i]) / (2 * h) - K1[i * 6]),
+                            1.33e10 * sqrt(h) / 2 * 1.01 + 1e-6 * big);
+    free_block(b);
+}
+END_TEST
+
+/* Zero clearance, displacement e along ball 1: F_x = C_b e^1.5 sum over loaded
+ * balls of cos^2.5 theta_i, F_y = 0. One ball: exactly C_b e^1.5. N = 6: 1 +
+ * 2 (1/2)^2.5; N = 8: 1 + 2 (1/sqrt 2)^2.5. Rotating the displacement and the
+ * cage by the same angle rotates F (round-off: 1e-12 relative). */
+START_TEST(test_hertz_closed_form)
+{
+    const double cb = 1.33e10, e = 2e-5, f1 = cb * pow(e, 1.5);
+    const struct {
+        int n;
+        double sum;
+    } cs[] = {{1, 1.0}, {4, 1.0}, {6, 1 + 2 * pow(0.5, 2.5)}, {8, 1 + 2 * pow(sqrt(0.5), 2.5)}};
+    for (size_t k = 0; k < 4; k++) {
+        const rd_hertz_ball h = {cs[k].n, cb, 0.0, 0.0};
+        double F[2], dF[2][2], G[2];
+        int nc = 0;
+        ck_assert_int_eq(rd_hertz_ball_force(&h, e, 0, 0, F, dF, &nc), 0);
+        ck_assert_double_eq_tol(F[0], f1 * cs[k].sum, 1e-12 * f1);
+        ck_assert_double_le(fabs(F[1]), 1e-12 * f1);
+        /* dF_x/dx = 1.5 C_b e^0.5 sum cos^2.5 (delta_i = e cos) */
+        ck_assert_double_eq_tol(dF[0][0], 1.5 * f1 / e * cs[k].sum, 1e-12 * f1 / e);
+        /* N = 4, 8: the balls at 90 deg sit at delta = e cos(pi/2) ~ 1e-21, a round-off
+         * sign, so the count is checked for N = 1 and 6 only */
+        if (cs[k].n == 1 || cs[k].n == 6)
+            ck_assert_int_eq(nc, cs[k].n == 1 ? 1 : 3);
+        const double g = 0.7;
+        ck_assert_int_eq(rd_hertz_ball_force(&h, e * cos(g), e * sin(g), g, G, NULL, NULL), 0);
+        ck_assert_double_eq_tol(G[0], F[0] * cos(g) - F[1] * sin(g), 1e-12 * f1 * cs[k].sum);
+        ck_assert_double_eq_tol(G[1], F[0] * sin(g) + F[1] * cos(g), 1e-12 * f1 * cs[k].sum);
+    }
+    /* contact angle: delta = e cos(alpha) - r0 */
+    const rd_hertz_ball h = {1, cb, 1e-6, 0.5};
+    double F[2];
+    ck_assert_int_eq(rd_hertz_ball_force(&h, e, 0, 0, F, NULL, NULL), 0);
+    ck_assert_double_eq_tol(F[0], cb * pow(e * cos(0.5) - 1e-6, 1.5), 1e-12 * f1);
+    const rd_hertz_ball bad = {0, cb, 1e-6, 0.0};
+    ck_assert_int_eq(rd_hertz_ball_force(&bad, e, 0, 0, F, NULL, NULL), -1);
+    ck_assert_double_eq_tol(rd_hertz_ball_cage_ratio(0.0592, 0.0709), 0.45503, 5e-6);
+}
+END_TEST
+
+/* The unbalance force equals -m times the acceleration of the mass point
+ * p(t) = e (cos(phi(t) + psi), sin(...)) with phi = phi0 + omega0 t + alpha t^2/2,
+ * taken by a second central difference with h = 1e-5 s: truncation h^2 omega^2/12
+ * ~ 1e-6 and round-off eps/(h omega)^2 ~ 1e-9 relative to m e omega^2. */
+START_TEST(test_unbalance_closed_form)
+{
+    rd_block *b = build(6);
+    const double m = 29.594, e = 1.5e-4, psi = 0.3;
+    const double phi0 = 1.1, w0 = 320.0, al[3] = {0.0, 2000.0, -5000.0};
+    for (int k = 0; k < 3; k++) {
+        const double t = 0.0, h = 1e-5;
+        double p[3][2];
+        for (int s = -1; s <= 1; s++) {
+            const double tt = t + s * h, ph = phi0 + w0 * tt + 0.5 * al[k] * tt * tt + psi;
+            p[s + 1][0] = e * cos(ph), p[s + 1][1] = e * sin(ph);
+        }
+        const rd_ctx c = {t, w0, al[k], phi0, {0, -9.81}};
+        const double z[4] = {1e-3, 2e-3, 0.1, 0.2};
+        double r[4] = {0};
+        ck_assert_int_eq(b->type->residual(b, &c, z, z, z, r), 0);
+        const double tol = 1e-5 * m * e * w0 * w0;
+        for (int i = 0; i < 2; i++) {
+            const double acc = (p[2][i] - 2 * p[1][i] + p[0][i]) / (h * h);
+            ck_assert_double_eq_tol(-r[i], -m * acc, tol); /* force = -r */
+        }
+        ck_assert(r[2] == 0.0 && r[3] == 0.0);
+        /* and the printed form m e (w^2 cos + a sin, w^2 sin - a cos) */
+        const double ph = phi0 + psi;
+        ck_assert_double_eq_tol(-r[0], m * e * (w0 * w0 * cos(ph) + al[k] * sin(ph)), 1e-9);
+        ck_assert_double_eq_tol(-r[1], m * e * (w0 * w0 * sin(ph) - al[k] * cos(ph)), 1e-9);
+    }
+    free_block(b);
+}
+END_TEST
+
+/* Two-port ring2 blocks: forces on a and b are opposite (r_a = -r_b) and
+ * f_a = -K(q_a - q_b) - C(v_a - v_b); round-off only. */
+START_TEST(test_reciprocity)
+{
+    unsigned seed = 7u;
+    const int which[3] = {3, 4, 5};
+    const double K[3][4] = {{1e7, -2e6, 3e6, 2e7}, {1e7, 0, 0, 1e7}, {0, 0, 0, 0}};
+    const double C[3][4] = {{400, 50, -70, 300}, {120, 0, 0, 120}, {400, 50, -70, 300}};
+    for (int k = 0; k < 3; k++) {
+        rd_block *b = build(which[k]);
+        for (int rep = 0; rep < 20; rep++) {
+            double q[4], v[4], a[4], r[4] = {0};
+            rd_ctx c = random_ctx(&seed);
+            random_state(4, &seed, 1e-4, q, v, a);
+            ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+            for (int i = 0; i < 2; i++) {
+                const double fa = -K[k][2 * i] * (q[0] - q[2]) - K[k][2 * i + 1] * (q[1] - q[3]) -
+                                  C[k][2 * i] * (v[0] - v[2]) - C[k][2 * i + 1] * (v[1] - v[3]);
+                ck_assert(r[i] == -r[2 + i]);
+                ck_assert_double_eq_tol(r[i], -fa, 1e-12 * (fabs(fa) + 1e3));
+            }
+        }
+        free_block(b);
+    }
+}
+END_TEST
+
+START_TEST(test_mass_point)
+{
+    rd_block *b = build(2);
+    const rd_ctx c = {0, 0, 0, 0, {1.5, -9.81}};
+    const double q[2] = {1, 2}, v[2] = {3, 4}, a[2] = {10, -20};
+    double r[2] = {0};
+    ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+    ck_assert_double_eq_tol(r[0], 0.23 * (10 - 1.5), 1e-14);
+    ck_assert_double_eq_tol(r[1], 0.23 * (-20 + 9.81), 1e-14);
+    free_block(b);
+}
+END_TEST
+
+/* Disc: the Sec. 3.2 values; forward whirl a = cos(l t), b = sin(l t) gives
+ * r_(a,b) = (Ip omega l - Id l^2) (a, b), i.e. with a tilt spring k the forward
+ * frequency solves Id l^2 - Ip omega l = k and rises with omega (physics-spec §3). */
+START_TEST(test_disc_whirl)
+{
+    rd_block *b = disc32();
+    const double m = 7850 * PI * 0.04 * 0.03, Id = m * (3 * 0.04 + 0.03 * 0.03) / 12;
+    const double Ip = m * 0.02;
+    const double lam = 1800.0, om = 900.0, t = 0.37e-3;
+    const rd_ctx c = {t, om, 0.0, om * t, {0, 0}};
+    const double q[4] = {0, 0, cos(lam * t), sin(lam * t)};
+    const double v[4] = {0, 0, -lam * sin(lam * t), lam * cos(lam * t)};
+    const double a[4] = {0, 0, -lam * lam * cos(lam * t), -lam * lam * sin(lam * t)};
+    double r[4] = {0};
+    ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+    const double k = Ip * om * lam - Id * lam * lam;
+    ck_assert_double_eq_tol(r[2], k * q[2], 1e-12 * fabs(Id * lam * lam));
+    ck_assert_double_eq_tol(r[3], k * q[3], 1e-12 * fabs(Id * lam * lam));
+    ck_assert_double_eq_tol(m, 29.594, 5e-4);
+    ck_assert_double_eq_tol(Id, 0.2982, 5e-5);
+    ck_assert_double_eq_tol(Ip, 0.5919, 5e-5);
+    free_block(b);
+}
+END_TEST
+
+/* The disc's slope residual equals the rate of change of the angular momentum
+ * H = Ip omega (a, b, 1) + Id (-b', a', 0) (body spin rate about the disc axis
+ * held at omega), as moments M_a = T_y, M_b = -T_x: dH/dt by a central
+ * difference along a(t) = A sin(w1 t), b(t) = B cos(w2 t), omega(t) = w0 + al t
+ * (h = 1e-6 s: truncation h^2 (w1^3, al w2^2)/6 ~ 1e-7 of the terms). */
+START_TEST(test_disc_spin_acceleration)
+{
+    rd_block *b = new_block(&rd_block_disc_rigid);
+    const double m = 3.0, Id = 0.05, Ip = 0.09, A = 0.01, B = 0.02, w1 = 40, w2 = 65;
+    const double w0 = 300, al = 4000, t = 0.013, h = 1e-6;
+    set(b, "mass", m), set(b, "Id", Id), set(b, "Ip", Ip);
+    ck_assert_int_eq(finish(b), 0);
+    double H[2][2];
+    for (int s = 0; s < 2; s++) {
+        const double tt = t + (2 * s - 1) * h, om = w0 + al * tt;
+        const double a = A * sin(w1 * tt), bb = B * cos(w2 * tt);
+        const double ad = A * w1 * cos(w1 * tt), bd = -B * w2 * sin(w2 * tt);
+        H[s][0] = Ip * om * a - Id * bd;  /* H_x */
+        H[s][1] = Ip * om * bb + Id * ad; /* H_y */
+    }
+    const double Tx = (H[1][0] - H[0][0]) / (2 * h), Ty = (H[1][1] - H[0][1]) / (2 * h);
+    const rd_ctx c = {t, w0 + al * t, al, 0.0, {0, 0}};
+    const double q[4] = {0, 0, A * sin(w1 * t), B * cos(w2 * t)};
+    const double v[4] = {0, 0, A * w1 * cos(w1 * t), -B * w2 * sin(w2 * t)};
+    const double a[4] = {0, 0, -A * w1 * w1 * sin(w1 * t), -B * w2 * w2 * cos(w2 * t)};
+    double r[4] = {0};
+    ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+    const double scale = Ip * (w0 + al * t) * A * w1;
+    ck_assert_double_eq_tol(r[2], Ty, 1e-6 * scale);
+    ck_assert_double_eq_tol(r[3], -Tx, 1e-6 * scale);
+    free_block(b);
+}
+END_TEST
+
+START_TEST(test_disc_forms)
+{
+    rd_block *b = new_block(&rd_block_disc_rigid);
+    set(b, "diameter", 0.4), set(b, "mass", 3.0);
+    ck_assert_int_eq(finish(b), RD_EINVAL); /* both forms */
+    free_block(b);
+    b = new_block(&rd_block_disc_rigid);
+    set(b, "mass", 3.0), set(b, "Id", 0.1);
+    ck_assert_int_eq(finish(b), RD_EINVAL); /* Ip missing */
+    free_block(b);
+    b = new_block(&rd_block_disc_rigid);
+    set(b, "diameter", 0.4), set(b, "width", 0.03), set(b, "rho", 7850);
+    set(b, "inner_diameter", 0.5);
+    ck_assert_int_eq(finish(b), RD_EINVAL); /* bore > diameter */
+    free_block(b);
+    b = new_block(&rd_block_disc_rigid);
+    ck_assert_int_eq(finish(b), RD_EINVAL); /* nothing */
+    free_block(b);
+}
+END_TEST
+
+START_TEST(test_shaft_ports_and_gravity)
+{
+    rd_block *b = shaft3();
+    ck_assert_uint_eq(b->nports, 4);
+    ck_assert_uint_eq(b->ndof, 16);
+    for (size_t k = 0; k < 4; k++) {
+        char nm[8];
+        snprintf(nm, sizeof nm, "n%zu", k);
+        ck_assert_str_eq(b->port_name[k], nm);
+        ck_assert_int_eq(b->port_kind[k], RD_PORT_ROTOR4);
+    }
+    /* Consistent gravity load = M u g for the rigid translation u (the shape
+     * functions integrate to [l/2, l^2/12, l/2, -l^2/12]); round-off only. */
+    static double K[256], C[256], M[256];
+    const double z[16] = {0};
+    const rd_ctx c = {0, 700, 50, 0.3, {2.0, -9.81}};
+    double r[16] = {0}, mass = 0;
+    ck_assert_int_eq(b->type->residual(b, &c, z, z, z, r), 0);
+    ck_assert_int_eq(b->type->jacobian(b, &c, z, z, z, K, C, M), 0);
+    for (int i = 0; i < 16; i++) {
+        double f = 0;
+        for (int j = 0; j < 16; j++)
+            f += M[i * 16 + j] * (j % 4 == 0 ? 2.0 : j % 4 == 1 ? -9.81 : 0.0);
+        ck_assert_double_eq_tol(r[i], -f, 1e-12 * 30);
+        if (i % 4 == 0)
+            mass += -r[i] / 2.0;
+    }
+    ck_assert_double_eq_tol(mass, 7850 * PI * 0.025 * 0.025 * 0.18, 1e-12);
+    double zpos = -1;
+    ck_assert_int_eq(b->type->port_position(b, 3, &zpos), 0);
+    ck_assert_double_eq_tol(zpos, 0.18, 1e-15);
+    ck_assert_int_eq(b->type->port_position(b, 4, &zpos), -1);
+    free_block(b);
+}
+END_TEST
+
+/* The block's plane coupling is the model's: r_x-plane = +omega J v_y-plane +
+ * omega_dot J q_y-plane and r_y-plane = -omega J v_x-plane - omega_dot J q_x-plane
+ * (physics-spec §3), checked on one element with a y-only and an x-only state. */
+START_TEST(test_shaft_gyroscopic_sign)
+{
+    rd_block *b = new_block(&rd_block_shaft_timoshenko);
+    set(b, "length", 0.06), set(b, "diameter", 0.05), set(b, "segments", 1);
+    set(b, "E", 210e9), set(b, "poisson", 0.4), set(b, "rho", 7850),
+        set(b, "shear_coefficient", 0.9);
+    ck_assert_int_eq(finish(b), 0);
+    rd_timo_element e;
+    const rd_timo_section s = {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9};
+    ck_assert_int_eq(rd_timoshenko_element(&s, &e), 0);
+    const int px[4] = {0, 2, 4, 6}, py[4] = {1, 3, 5, 7};
+    const double w2[4] = {0.3, -1.0, 0.7, 2.0}, q2[4] = {1e-4, 2e-3, -3e-4, 1e-3};
+    const rd_ctx c = {0, 1000, 200, 0, {0, 0}};
+    for (int plane = 0; plane < 2; plane++) {
+        const int *src = plane == 0 ? py : px, *dst = plane == 0 ? px : py;
+        const double sg = plane == 0 ? 1.0 : -1.0;
+        double q[8] = {0}, v[8] = {0}, a[8] = {0}, r[8] = {0}, qk[8] = {0};
+        for (int i = 0; i < 4; i++)
+            v[src[i]] = w2[i], q[src[i]] = q2[i];
+        ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+        for (int i = 0; i < 4; i++) {
+            double ex = 0, kq = 0;
+            for (int j = 0; j < 4; j++) {
+                ex += sg * e.J[i][j] * (1000 * w2[j] + 200 * q2[j]);
+                kq += e.K[i][j] * q2[j];
+            }
+            qk[i] = kq;
+            ck_assert_double_eq_tol(r[dst[i]], ex, 1e-12 * (fabs(ex) + 1));
+            ck_assert_double_eq_tol(r[src[i]], qk[i], 1e-12 * (fabs(kq) + 1));
+        }
+    }
+    free_block(b);
+}
+END_TEST
+
+START_TEST(test_shaft_setup_errors)
+{
+    const double seg[3] = {0, 256, 3};
+    for (int k = 0; k < 3; k++) {
+        rd_block *b = new_block(&rd_block_shaft_timoshenko);
+        set(b, "E", 210e9), set(b, "poisson", 0.3), set(b, "rho", 7850);
+        set(b, "segments", seg[k]), set(b, "length", 0.6);
+        if (k < 2)
+            set(b, "diameter", 0.05); /* k = 2: diameter missing */
+        ck_assert_int_eq(finish(b), RD_EINVAL);
+        free_block(b);
+    }
+    rd_block *b = new_block(&rd_block_shaft_timoshenko);
+    set(b, "E", 210e9), set(b, "poisson", 0.3), set(b, "rho", 7850);
+    set(b, "segments", 2), set(b, "length", 0.6), set(b, "diameter", 0.05);
+    set(b, "inner_diameter", 0.05);
+    ck_assert_int_eq(finish(b), RD_EINVAL);
+    free_block(b);
+}
+END_TEST
+
+/* sections: parsed from a YAML tree through rd_params_apply (b->nl = NULL). */
+static int sections_block(const char *yaml, rd_block **out, rd_diag *d)
+{
+    rd_node *root = rd_yaml_load_string("t.yaml", yaml, strlen(yaml), d);
+    ck_assert_ptr_nonnull(root);
+    rd_block *b = new_block(&rd_block_shaft_timoshenko);
+    free(b->given);
+    b->given = NULL;
+    int rc = rd_params_apply(b, root, root, d);
+    if (rc == 0)
+        rc = b->type->setup(b, root, d);
+    b->ndof = 4 * b->nports;
+    rd_node_free(&root);
+    *out = b;
+    return rc;
+}
+
+START_TEST(test_shaft_sections)
+{
+    rd_diag d;
+    rd_diag_init(&d);
+    rd_block *b = NULL;
+    const char *good = "E: 210 GPa\npoisson: 0.3\nrho: 7850 kg/m^3\ninner_diameter: 5 mm\n"
+                       "sections:\n  - {length: 100 mm, diameter: 50 mm}\n"
+                       "  - {length: 0.2, diameter: 0.04, inner_diameter: 0}\n";
+    ck_assert_int_eq(sections_block(good, &b, &d), 0);
+    ck_assert_uint_eq(d.nerrors, 0);
+    ck_assert_uint_eq(b->nports, 3);
+    static double K[144], C[144], M[144];
+    const double z[12] = {0};
+    const rd_ctx c = {0, 0, 0, 0, {0, 0}};
+    ck_assert_int_eq(b->type->jacobian(b, &c, z, z, z, K, C, M), 0);
+    double mass = 0; /* u^T M u over the x translations: the total mass */
+    for (int i = 0; i < 12; i += 4)
+        for (int j = 0; j < 12; j += 4)
+            mass += M[i * 12 + j];
+    const double ex = 7850 * PI / 4 * ((0.05 * 0.05 - 0.005 * 0.005) * 0.1 + 0.04 * 0.04 * 0.2);
+    ck_assert_double_eq_tol(mass, ex, 1e-12 * ex);
+    free(b->inst), free(b->given), free(b);
+    const char *bad[] = {
+        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {lenght: 0.1, diameter: 0.05}\n",
+        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {length: 0.1, diameter: 0.05, "
+        "inner_diameter: 0.06}\n",
+        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {length: 30 N, diameter: 0.05}\n",
+        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsegments: 2\nsections:\n  - {length: 0.1, "
+        "diameter: 0.05}\n",
+        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections: []\n"};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        rd_diag_free(&d);
+        rd_diag_init(&d);
+        ck_assert_int_ne(sections_block(bad[k], &b, &d), 0);
+        ck_assert_uint_ge(d.nerrors, 1);
+        ck_assert_int_gt(d.items[0].line, 0); /* located */
+        free(b->inst), free(b->given), free(b);
+    }
+    rd_diag_free(&d);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("blocks");
+    TCase *tc = tcase_create("mechanical");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_dimi_matches_units);
+    tcase_add_test(tc, test_registry_and_docs);
+    tcase_add_loop_test(tc, test_jacobian_fd, 0, 10);
+    tcase_add_test(tc, test_bearing_reference_table);
+    tcase_add_test(tc, test_bearing_inside_clearance);
+    tcase_add_test(tc, test_bearing_contact_onset);
+    tcase_add_test(tc, test_hertz_closed_form);
+    tcase_add_test(tc, test_unbalance_closed_form);
+    tcase_add_test(tc, test_reciprocity);
+    tcase_add_test(tc, test_mass_point);
+    tcase_add_test(tc, test_disc_whirl);
+    tcase_add_test(tc, test_disc_spin_acceleration);
+    tcase_add_test(tc, test_disc_forms);
+    tcase_add_test(tc, test_shaft_ports_and_gravity);
+    tcase_add_test(tc, test_shaft_gyroscopic_sign);
+    tcase_add_test(tc, test_shaft_setup_errors);
+    tcase_add_test(tc, test_shaft_sections);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(suite());
+    srunner_run_all(sr, CK_NORMAL);
+    const int nf = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return nf != 0;
+}

@@ -1,0 +1,504 @@
+/* test_plot.c - figures of every result kind from synthetic CSVs (engine/plot.h).
+ *
+ * Each CSV follows the column layout of netlist-schema §7. A figure passes when the file
+ * exists under its final name, carries the format's signature (PNG \x89PNG, SVG <?xml or
+ * <svg, PDF %PDF) and is larger than a blank page: MIN_BYTES below is measured, not guessed
+ * (test_blank_page_is_small checks it), so a figure without axes, text and curves fails.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <check.h>
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "fileio.h"
+#include "plot.h"
+#include "plot_impl.h"
+#include "rd_status.h"
+
+int rd_cmd_plot(int argc, char **argv);
+
+static const double two_pi = 6.283185307179586476925286766559;
+
+/* A 1000x750 white PNG page with nothing drawn compresses to 3950 bytes (measured; checked
+ * in test_blank_page_is_small); the smallest figure of this suite with axes, labels and a
+ * curve is over 12 kB (a one-panel PDF), the PNGs over 20 kB. 8 kB separates the two. */
+#define MIN_BYTES 8000
+
+#ifndef RD_BINARY_DIR
+#define RD_BINARY_DIR "."
+#endif
+#define OUT RD_BINARY_DIR "/tests/plot_out"
+
+static char *out_path(const char *name)
+{
+    static char buf[8][512];
+    static int k;
+    k = (k + 1) % 8;
+    snprintf(buf[k], sizeof(buf[k]), "%s/%s", OUT, name);
+    return buf[k];
+}
+
+static FILE *csv_open(const char *name)
+{
+    ck_assert_int_eq(rd_mkdirs(OUT), RD_OK);
+    FILE *fp = fopen(out_path(name), "w");
+    ck_assert_ptr_nonnull(fp);
+    return fp;
+}
+
+static long file_size(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 ? (long)st.st_size : -1;
+}
+
+static void assert_signature(const char *path, rd_plot_format fmt)
+{
+    unsigned char head[8] = {0};
+    FILE *fp = fopen(path, "rb");
+    ck_assert_msg(fp != NULL, "missing figure %s", path);
+    size_t n = fread(head, 1, sizeof(head), fp);
+    fclose(fp);
+    ck_assert_uint_ge(n, 4);
+    if (fmt == RD_PLOT_PNG)
+        ck_assert_msg(memcmp(head, "\x89PNG", 4) == 0, "%s is not a PNG", path);
+    else if (fmt == RD_PLOT_SVG)
+        ck_assert_msg(memcmp(head, "<?xml", 5) == 0 || memcmp(head, "<svg", 4) == 0,
+                      "%s is not an SVG", path);
+    else
+        ck_assert_msg(memcmp(head, "%PDF", 4) == 0, "%s is not a PDF", path);
+}
+
+static void assert_figure(const char *name, rd_plot_format fmt)
+{
+    const char *path = out_path(name);
+    assert_signature(path, fmt);
+    long sz = file_size(path);
+    ck_assert_msg(sz > MIN_BYTES, "%s: %ld bytes, expected > %d", path, sz, MIN_BYTES);
+}
+
+static rd_plot_opts quiet_opts(void)
+{
+    rd_plot_opts o;
+    rd_plot_opts_default(&o);
+    o.quiet = true;
+    return o;
+}
+
+/* Plot name.csv with the inferred kind, after checking the inference. */
+static void plot_inferred(const char *name, const char *kind)
+{
+    char csv[128];
+    snprintf(csv, sizeof(csv), "%s.csv", name);
+    rd_plot_table t;
+    ck_assert_int_eq(rd_plot_table_read(&t, out_path(csv)), RD_OK);
+    const char *names[32];
+    for (size_t k = 0; k < t.ncol && k < 32; k++)
+        names[k] = t.col[k].name;
+    const char *got = rd_plot_infer_kind(names, t.ncol);
+    rd_plot_table_free(&t);
+    ck_assert_msg(got && strcmp(got, kind) == 0, "%s: inferred %s, expected %s", name,
+                  got ? got : "(none)", kind);
+    rd_plot_opts o = quiet_opts();
+    ck_assert_int_eq(rd_plot_result(out_path(csv), NULL, &o), RD_OK);
+    char png[128];
+    snprintf(png, sizeof(png), "%s.png", name);
+    assert_figure(png, RD_PLOT_PNG);
+}
+
+/* ---- synthetic results ------------------------------------------------ */
+
+static void write_transient(const char *name)
+{
+    FILE *fp = csv_open(name);
+    fprintf(fp, "# synthetic whirl\ntime[s],disc.x[m],disc.y[m],brg_l.fx[N],mrd_l.ecc_ratio\n");
+    for (int i = 0; i <= 400; i++) {
+        double t = 1e-4 * i, w = 500.0;
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", t, 1e-4 * cos(w * t), 8e-5 * sin(w * t),
+                50 * cos(w * t), 0.3 + 0.1 * sin(w * t));
+    }
+    fclose(fp);
+}
+
+START_TEST(test_transient)
+{
+    write_transient("tr.csv");
+    plot_inferred("tr", "transient");
+    assert_figure("tr_orbit_disc.png", RD_PLOT_PNG); /* disc.x / disc.y pair */
+}
+END_TEST
+
+START_TEST(test_spectrum_poincare_bifurcation)
+{
+    FILE *fp = csv_open("sp.csv");
+    fprintf(fp, "frequency[rad/s],order,amplitude[m]\n");
+    for (int i = -100; i <= 100; i++) {
+        double f = 10.0 * i;
+        double a = 1e-9 + 1e-4 / (1 + pow((f - 500) / 20, 2)) + 1e-6 / (1 + pow((f + 500) / 20, 2));
+        fprintf(fp, "%.17g,%.17g,%.17g\n", f, f / 500, a);
+    }
+    fclose(fp);
+    plot_inferred("sp", "spectrum");
+    fp = csv_open("pc.csv");
+    fprintf(fp, "rev,disc.x[m],disc.y[m]\n");
+    for (int k = 0; k < 200; k++)
+        fprintf(fp, "%d,%.17g,%.17g\n", k, 1e-4 * cos(0.618 * two_pi * k),
+                1e-4 * sin(0.618 * two_pi * k));
+    fclose(fp);
+    plot_inferred("pc", "poincare");
+    fp = csv_open("bif.csv");
+    fprintf(fp, "speed[rad/s],rev,disc.x[m],disc.y[m]\n");
+    for (int s = 0; s < 40; s++)
+        for (int k = 0; k < (s < 20 ? 1 : 30); k++)
+            fprintf(fp, "%d,%d,%.17g,%.17g\n", 300 + 10 * s, k, 1e-5 * s * cos(2.1 * k),
+                    1e-5 * s * sin(2.1 * k));
+    fclose(fp);
+    plot_inferred("bif", "bifurcation");
+}
+END_TEST
+
+START_TEST(test_sweep_envelope_parameter_sweep)
+{
+    FILE *fp = csv_open("sw.csv");
+    fprintf(fp, "speed[rad/s],amplitude[m],class,mrd_l.fx.peak[N]\n");
+    for (int s = 0; s <= 60; s++) {
+        double w = 200 + 10 * s, a = 1e-4 / sqrt(pow(1 - pow(w / 520, 2), 2) + 0.01);
+        fprintf(fp, "%.17g,%.17g,%s,%.17g\n", w, a,
+                s > 30 && s < 40 ? "quasi-periodic" : "period-1", a * 1e5);
+    }
+    fclose(fp);
+    plot_inferred("sw", "sweep");
+    fp = csv_open("env.csv");
+    fprintf(fp, "speed[rad/s],amplitude[m]\n");
+    for (int s = 0; s <= 300; s++)
+        fprintf(fp, "%.17g,%.17g\n", 2.0 * s, 1e-4 / (1 + pow((2.0 * s - 300) / 30, 2)));
+    fclose(fp);
+    plot_inferred("env", "envelope");
+    fp = csv_open("ps.csv");
+    fprintf(fp, "current[A],peak_speed[rad/s],peak_amplitude[m],class\n");
+    for (int k = 0; k <= 10; k++)
+        fprintf(fp, "%.17g,%.17g,%.17g,period-1\n", 0.1 * k, 520 + 8.0 * k, 3e-4 - 2e-5 * k);
+    fclose(fp);
+    plot_inferred("ps", "parameter_sweep");
+}
+END_TEST
+
+START_TEST(test_modal_campbell_modes)
+{
+    FILE *fp = csv_open("cb.csv");
+    fprintf(fp, "speed[rad/s],track,frequency[rad/s],whirl\n");
+    for (int s = 0; s <= 20; s++)
+        for (int tr = 1; tr <= 4; tr++) {
+            double w = 50.0 * s, f0 = 300.0 * tr;
+            double f = tr % 2 ? f0 + 0.2 * w : f0 - 0.1 * w;
+            fprintf(fp, "%.17g,%d,%.17g,%s\n", w, tr, f, tr % 2 ? "forward" : "backward");
+        }
+    fclose(fp);
+    plot_inferred("cb", "campbell");
+    fp = csv_open("md.csv");
+    fprintf(fp, "speed[rad/s],mode,frequency[rad/s],damping_ratio,log_dec,whirl\n");
+    for (int s = 0; s <= 20; s++)
+        for (int m = 1; m <= 3; m++)
+            fprintf(fp, "%d,%d,%.17g,%.17g,%.17g,forward\n", 50 * s, m, 300.0 * m + 2.0 * s,
+                    0.01 * m, two_pi * 0.01 * m);
+    fclose(fp);
+    plot_inferred("md", "modal");
+    fp = csv_open("ms.csv");
+    fprintf(fp, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im\n");
+    for (int s = 0; s < 2; s++)
+        for (int m = 1; m <= 3; m++)
+            for (int n = 0; n <= 10; n++) {
+                double z = 0.06 * n, u = sin(m * 3.14159265358979 * z / 0.6);
+                fprintf(fp, "%d,%d,n%d,%.17g,%.17g,0,0,%.17g\n", 100 * s, m, n, z, u, u);
+            }
+    fclose(fp);
+    plot_inferred("ms", "modes");
+}
+END_TEST
+
+START_TEST(test_unbalance)
+{
+    FILE *fp = csv_open("ub.csv");
+    fprintf(fp, "speed[rad/s],disc.x.amplitude[m],disc.x.phase[rad],brg_l.x.amplitude[m],"
+                "brg_l.x.phase[rad]\n");
+    for (int s = 1; s <= 100; s++) {
+        double w = 10.0 * s, r = w / 520, z = 0.05;
+        double a = 1e-4 * r * r / sqrt(pow(1 - r * r, 2) + pow(2 * z * r, 2));
+        double ph = atan2(2 * z * r, 1 - r * r);
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", w, a, ph, 0.3 * a, ph + 0.1);
+    }
+    fclose(fp);
+    plot_inferred("ub", "unbalance");
+    assert_figure("ub_polar.png", RD_PLOT_PNG);
+}
+END_TEST
+
+START_TEST(test_mrd_midplane_field_yield)
+{
+    FILE *fp = csv_open("mrd.csv");
+    fprintf(fp, "current[A],eccentricity_ratio,core_fraction,full_core_fraction,p_max[Pa],"
+                "theta_pmax[rad],tau_y_max[Pa],F_r[N],F_t[N],K_eq[N/m],C_eq[N*s/m]\n");
+    for (int i = 0; i <= 8; i++)
+        for (int e = 1; e <= 3; e++) {
+            double I = 0.1 * i, ec = 0.2 * e;
+            fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,3.1,%.17g,%.17g,%.17g,%.17g,%.17g\n", I, ec,
+                    0.1 * I * e, 0.05 * I, 1e6 * (1 + I) * ec, 5e3 * I, -100 * ec, 200 * ec,
+                    1e6 * (1 + I), 1e3 * (1 + 2 * I));
+        }
+    fclose(fp);
+    plot_inferred("mrd", "mrd");
+    fp = csv_open("mrd_midplane.csv");
+    FILE *ff = csv_open("mrd_field.csv");
+    FILE *fy = csv_open("mrd_yield_surface.csv");
+    fprintf(fp, "current[A],eccentricity_ratio,theta[rad],p[Pa]\n");
+    fprintf(ff, "current[A],eccentricity_ratio,theta[rad],z[m],p[Pa]\n");
+    fprintf(fy, "current[A],eccentricity_ratio,theta[rad],z[m],y_lower[m],y_upper[m]\n");
+    for (int i = 0; i < 2; i++)
+        for (int k = 0; k <= 36; k++) {
+            double th = two_pi * k / 36, p = 1e6 * (1 + i) * sin(th);
+            fprintf(fp, "%.17g,0.5,%.17g,%.17g\n", 0.3 * i, th, p);
+            for (int j = 0; j <= 10; j++) {
+                double z = -0.01 + 0.002 * j, zz = 1 - pow(z / 0.01, 2);
+                fprintf(ff, "%.17g,0.5,%.17g,%.17g,%.17g\n", 0.3 * i, th, z, p * zz);
+                if (k == 9)
+                    fprintf(fy, "%.17g,0.5,%.17g,%.17g,%.17g,%.17g\n", 0.3 * i, th, z,
+                            1e-4 * (0.4 - 0.1 * zz), 1e-4 * (0.6 + 0.1 * zz));
+            }
+        }
+    fclose(fp);
+    fclose(ff);
+    fclose(fy);
+    plot_inferred("mrd_midplane", "midplane");
+    plot_inferred("mrd_field", "field");
+    assert_figure("mrd_field_2.png", RD_PLOT_PNG); /* one map per current */
+    plot_inferred("mrd_yield_surface", "yield_surface");
+}
+END_TEST
+
+START_TEST(test_fit)
+{
+    FILE *fp = csv_open("fit_data.csv");
+    fprintf(fp, "field[A/m],shear_rate[1/s],shear_stress[Pa],model[Pa],residual[Pa]\n");
+    for (int h = 0; h < 3; h++)
+        for (int k = 1; k <= 15; k++) {
+            double g = 20.0 * k, tau = 1000.0 * (h + 1) + 0.5 * g, d = 30.0 * sin(k);
+            fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g\n", 100000 * h, g, tau + d, tau, d);
+        }
+    fclose(fp);
+    plot_inferred("fit_data", "fit");
+}
+END_TEST
+
+/* ---- formats, errors, lower-level calls ------------------------------- */
+
+START_TEST(test_svg_pdf_and_out_dir)
+{
+    write_transient("fmt.csv");
+    rd_plot_opts o = quiet_opts();
+    o.format = RD_PLOT_SVG;
+    o.length_unit = "um";
+    o.speed_unit = "rpm";
+    o.out_dir = OUT "/svgdir";
+    ck_assert_int_eq(rd_plot_result(out_path("fmt.csv"), "transient", &o), RD_OK);
+    assert_figure("svgdir/fmt.svg", RD_PLOT_SVG);
+    o.format = RD_PLOT_PDF;
+    o.out_dir = NULL;
+    ck_assert_int_eq(rd_plot_result(out_path("fmt.csv"), NULL, &o), RD_OK);
+    assert_figure("fmt.pdf", RD_PLOT_PDF);
+}
+END_TEST
+
+START_TEST(test_unknown_format_and_device)
+{
+    rd_plot_format f = RD_PLOT_PNG;
+    ck_assert_int_eq(rd_plot_format_parse("gif", &f), RD_EINVAL);
+    ck_assert_int_eq(rd_plot_format_parse("svg", &f), RD_OK);
+    ck_assert_int_eq(f, RD_PLOT_SVG);
+    ck_assert(!rd_plot_device_available("no-such-device"));
+    ck_assert(rd_plot_device_available("pngcairo"));
+    /* An impossible format must come back as an error: reaching plinit() with a bad device
+     * would prompt on stdin and exit(1) (toolchain.md), which would fail this test. */
+    write_transient("bad.csv");
+    rd_plot_opts o = quiet_opts();
+    o.format = (rd_plot_format)42;
+    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), NULL, &o), RD_EINVAL);
+    o = quiet_opts();
+    o.length_unit = "inch";
+    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), NULL, &o), RD_EINVAL);
+    ck_assert_int_eq(file_size(out_path("bad.png")), -1);
+    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), "no_such_kind", NULL), RD_EINVAL);
+    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), "campbell", &o), RD_EINVAL);
+}
+END_TEST
+
+START_TEST(test_bad_csv)
+{
+    rd_plot_opts o = quiet_opts();
+    FILE *fp = csv_open("junk.csv");
+    fprintf(fp, "alpha,beta\n1,2\n");
+    fclose(fp);
+    ck_assert_int_eq(rd_plot_result(out_path("junk.csv"), NULL, &o), RD_EINVAL);
+    fp = csv_open("text.csv");
+    fprintf(fp, "time[s],disc.x[m]\n0,1\nzero,2\n");
+    fclose(fp);
+    ck_assert_int_eq(rd_plot_result(out_path("text.csv"), NULL, &o), RD_EINVAL);
+    fp = csv_open("empty.csv");
+    fprintf(fp, "time[s],disc.x[m]\n");
+    fclose(fp);
+    ck_assert_int_eq(rd_plot_result(out_path("empty.csv"), NULL, &o), RD_EINVAL);
+    ck_assert_int_ne(rd_plot_result(out_path("missing.csv"), NULL, &o), RD_OK);
+}
+END_TEST
+
+START_TEST(test_nan_values_and_no_tmp_left)
+{
+    FILE *fp = csv_open("gap.csv");
+    fprintf(fp, "time[s],disc.x[m],disc.y[m]\n");
+    for (int i = 0; i < 100; i++)
+        fprintf(fp, "%d,%s,%g\n", i, i % 10 == 3 ? "nan" : "1e-4", 1e-5 * i);
+    fclose(fp);
+    rd_plot_opts o = quiet_opts();
+    ck_assert_int_eq(rd_plot_result(out_path("gap.csv"), NULL, &o), RD_OK);
+    assert_figure("gap.png", RD_PLOT_PNG);
+    DIR *d = opendir(OUT);
+    ck_assert_ptr_nonnull(d);
+    for (struct dirent *e; (e = readdir(d));)
+        ck_assert_msg(strstr(e->d_name, ".tmp") == NULL, "temporary left: %s", e->d_name);
+    closedir(d);
+}
+END_TEST
+
+START_TEST(test_blank_page_is_small)
+{
+    /* Justifies MIN_BYTES: a page with no panel at all is below it. */
+    rd_plot_fig fig;
+    ck_assert_int_eq(rd_plot_fig_open(&fig, out_path("white.png"), NULL, 1, 1), RD_OK);
+    ck_assert_int_eq(rd_plot_fig_close(&fig), RD_OK);
+    long sz = file_size(out_path("white.png"));
+    ck_assert_int_gt(sz, 0);
+    ck_assert_msg(sz < MIN_BYTES, "white page %ld bytes", sz);
+    /* A panel without one finite point is reported, and its frame still drawn. */
+    double x[1] = {NAN}, y[1] = {NAN};
+    rd_plot_series s = {x, y, 1, NULL, RD_PLOT_LINE, 0};
+    rd_plot_axes ax = {0};
+    ck_assert_int_eq(rd_plot_fig_open(&fig, out_path("empty_panel.png"), NULL, 1, 1), RD_OK);
+    ck_assert_int_eq(rd_plot_fig_panel(&fig, &ax, &s, 1), RD_EINVAL);
+    ck_assert_int_eq(rd_plot_fig_close(&fig), RD_OK);
+    assert_signature(out_path("empty_panel.png"), RD_PLOT_PNG);
+}
+END_TEST
+
+START_TEST(test_lower_level_calls)
+{
+    enum { N = 200, NX = 30, NY = 20 };
+    double x[N], y[N], gx[NX], gy[NY], z[NX * NY];
+    for (int i = 0; i < N; i++) {
+        x[i] = 0.01 * i;
+        y[i] = sin(10 * x[i]);
+    }
+    for (int i = 0; i < NX; i++)
+        gx[i] = i;
+    for (int j = 0; j < NY; j++)
+        gy[j] = 0.5 * j;
+    for (int i = 0; i < NX; i++)
+        for (int j = 0; j < NY; j++)
+            z[i * NY + j] = sin(0.2 * gx[i]) * cos(0.3 * gy[j]);
+    rd_plot_series s[2] = {{x, y, N, "sin", RD_PLOT_LINE, 0},
+                           {y, x, N, "inverse", RD_PLOT_DASHED, 0}};
+    rd_plot_axes ax = {"x [-]", "y [-]", "lines", false, false, false, true};
+    ck_assert_int_eq(rd_plot_lines(out_path("lines.png"), NULL, &ax, s, 2), RD_OK);
+    assert_figure("lines.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_plot_scatter(out_path("scatter.png"), NULL, &ax, s, 1), RD_OK);
+    assert_figure("scatter.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_plot_contour(out_path("contour.png"), NULL, &ax, gx, NX, gy, NY, z, "z"),
+                     RD_OK);
+    assert_figure("contour.png", RD_PLOT_PNG);
+    /* A folder that cannot be created is an error, not a PLplot file prompt. */
+    ck_assert_int_ne(rd_plot_lines("/proc/rotordyn_no/x.png", NULL, &ax, s, 1), RD_OK);
+}
+END_TEST
+
+START_TEST(test_display_units)
+{
+    rd_plot_opts o;
+    rd_plot_opts_default(&o);
+    const char *u;
+    o.length_unit = "um";
+    ck_assert_double_eq(rd_plot_disp_scale(&o, "m", &u), 1e6);
+    ck_assert_str_eq(u, "µm");
+    o.speed_unit = "rpm";
+    /* 60/(2 pi) to round-off: both sides are the same double expression. */
+    ck_assert_double_eq_tol(rd_plot_disp_scale(&o, "rad/s", &u), 60.0 / two_pi, 1e-12);
+    ck_assert_double_eq(rd_plot_disp_scale(&o, "Pa", &u), 1e-6);
+    ck_assert_str_eq(u, "MPa");
+    ck_assert_double_eq(rd_plot_disp_scale(&o, "N", &u), 1.0);
+}
+END_TEST
+
+static int run_cmd(int n, const char **args)
+{
+    return rd_cmd_plot(n, (char **)args);
+}
+
+START_TEST(test_cmd_plot)
+{
+    write_transient("cmd.csv");
+    const char *ok[] = {"plot", out_path("cmd.csv"), "--format", "svg", "--units=um", "-q"};
+    ck_assert_int_eq(run_cmd(6, ok), 0);
+    assert_figure("cmd.svg", RD_PLOT_SVG);
+    const char *badfmt[] = {"plot", out_path("cmd.csv"), "--format", "gif"};
+    ck_assert_int_eq(run_cmd(4, badfmt), 2);
+    const char *missing[] = {"plot", out_path("nope.csv")};
+    ck_assert_int_eq(run_cmd(2, missing), 2);
+    const char *noval[] = {"plot", out_path("cmd.csv"), "-o"};
+    ck_assert_int_eq(run_cmd(3, noval), 2);
+    const char *unk[] = {"plot", "--bogus", out_path("cmd.csv")};
+    ck_assert_int_eq(run_cmd(3, unk), 2);
+    const char *none[] = {"plot"};
+    ck_assert_int_eq(run_cmd(1, none), 2);
+    const char *dir[] = {
+        "plot", out_path("cmd.csv"), "-o", OUT "/cmd_dir", "--speed-units", "rpm", "--quiet"};
+    ck_assert_int_eq(run_cmd(7, dir), 0);
+    assert_figure("cmd_dir/cmd.png", RD_PLOT_PNG);
+}
+END_TEST
+
+static Suite *plot_suite(void)
+{
+    Suite *s = suite_create("plot");
+    TCase *tc = tcase_create("kinds");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_transient);
+    tcase_add_test(tc, test_spectrum_poincare_bifurcation);
+    tcase_add_test(tc, test_sweep_envelope_parameter_sweep);
+    tcase_add_test(tc, test_modal_campbell_modes);
+    tcase_add_test(tc, test_unbalance);
+    tcase_add_test(tc, test_mrd_midplane_field_yield);
+    tcase_add_test(tc, test_fit);
+    suite_add_tcase(s, tc);
+    TCase *te = tcase_create("api");
+    tcase_set_timeout(te, 60);
+    tcase_add_test(te, test_svg_pdf_and_out_dir);
+    tcase_add_test(te, test_unknown_format_and_device);
+    tcase_add_test(te, test_bad_csv);
+    tcase_add_test(te, test_nan_values_and_no_tmp_left);
+    tcase_add_test(te, test_blank_page_is_small);
+    tcase_add_test(te, test_lower_level_calls);
+    tcase_add_test(te, test_display_units);
+    tcase_add_test(te, test_cmd_plot);
+    suite_add_tcase(s, te);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(plot_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed != 0;
+}
