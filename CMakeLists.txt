@@ -13,6 +13,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wall> $<$<COMPILE_LANGUAGE:C>:-Wextra>
                     $<$<COMPILE_LANGUAGE:C>:-Wpedantic> $<$<COMPILE_LANGUAGE:C>:-Werror>)
+# -Wformat-truncation (part of -Wall) guesses at every bounded snprintf, and its
+# guesses change with the optimisation level and sanitizers; truncating a
+# message or a label to its buffer is the intended behaviour of those calls.
+add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wno-format-truncation>)
 if(RD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -180,7 +180,7 @@ static int setup(rd_block *b, const rd_node *p, rd_diag *d)
     b->nports = s->nel + 1;
     for (size_t k = 0; k < b->nports; k++) {
         b->port_kind[k] = RD_PORT_ROTOR4;
-        snprintf(b->port_name[k], sizeof b->port_name[k], "n%zu", k);
+        snprintf(b->port_name[k], sizeof b->port_name[k], "n%u", (unsigned)k);
     }
     return RD_OK;
 }

@@ -27,7 +27,7 @@
 typedef struct ps_cfg {
     const rd_node *an;
     char *param;
-    char unit[32];
+    char unit[96];
     double *values;
     size_t nvalues;
     int jobs;

@@ -150,16 +150,81 @@ static int run_steady(const rd_an_env *env, sc_cfg *c, rd_steady_result *r, rd_a
     return rc;
 }
 
-static int sp_write(const sc_cfg *c, const rd_spectrum *s)
+/* Spectrum CSV of a steady record; the dominant components into rep. */
+int rd_an_write_spectrum(const char *path, const rd_steady_result *r, double speed, int pad,
+                         int peaks, rd_an_report *rep)
+{
+    rd_spectrum s;
+    memset(&s, 0, sizeof(s));
+    rd_spectrum_opts so = {.pad = (unsigned)(pad > 0 ? pad : 1), .remove_mean = false};
+    int rc = rd_spectrum_compute(r->x, r->y, r->ns, r->dt, speed, &so, &s);
+    if (rc != RD_OK) {
+        rd_report_fail(rep, "spectrum: %s", s.why);
+        return rc;
+    }
+    rd_afile f;
+    rc = rd_afile_open(&f, path);
+    if (rc == RD_OK) {
+        fprintf(f.fp, "frequency[rad/s],order,amplitude[m]\n");
+        for (size_t i = 0; i < s.n_bins; i++)
+            fprintf(f.fp, "%.10g,%.10g,%.10g\n", s.frequency[i], s.order[i], s.amplitude[i]);
+        rc = rd_afile_commit(&f);
+    }
+    rd_spectral_peak pk[16];
+    size_t np = 0;
+    size_t want = peaks > 0 && peaks <= 16 ? (size_t)peaks : 5;
+    if (rc == RD_OK && rd_spectrum_peaks(&s, want, 1e-3, pk, &np) == RD_OK)
+        for (size_t k = 0; k < np; k++) {
+            char key[64];
+            snprintf(key, sizeof(key), "dominant_%zu_frequency", k + 1);
+            rd_report_num(rep, key, pk[k].frequency, "rad/s");
+            snprintf(key, sizeof(key), "dominant_%zu_order", k + 1);
+            rd_report_num(rep, key, pk[k].order, "");
+            snprintf(key, sizeof(key), "dominant_%zu_amplitude", k + 1);
+            rd_report_num(rep, key, pk[k].amplitude, "m");
+        }
+    rd_spectrum_free(&s);
+    return rc;
+}
+
+/* Orbit CSV (time, x, y) of a steady record. */
+int rd_an_write_orbit(const char *path, const rd_signal node[2], const rd_steady_result *r,
+                      double t0)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->file);
+    int rc = rd_afile_open(&f, path);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "frequency[rad/s],order,amplitude[m]\n");
-    for (size_t i = 0; i < s->n_bins; i++)
-        fprintf(f.fp, "%.10g,%.10g,%.10g\n", s->frequency[i], s->order[i], s->amplitude[i]);
+    fprintf(f.fp, "time[s],%s[m],%s[m]\n", node[0].name, node[1].name);
+    for (size_t i = 0; i < r->ns; i++)
+        fprintf(f.fp, "%.12g,%.12g,%.12g\n", t0 + (double)i * r->dt, r->x[i], r->y[i]);
     return rd_afile_commit(&f);
+}
+
+/* Poincare CSV of a steady record and its motion class into rep. */
+int rd_an_write_poincare(const char *path, const rd_signal node[2], const rd_steady_result *r,
+                         double settle_rev, rd_an_report *rep, const char *key)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, path);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "rev,%s[m],%s[m]\n", node[0].name, node[1].name);
+    double first = ceil(settle_rev - 1e-9);
+    for (size_t i = 0; i < r->np; i++)
+        fprintf(f.fp, "%.0f,%.12g,%.12g\n", first + (double)i, r->px[i], r->py[i]);
+    rc = rd_afile_commit(&f);
+    rd_motion_class mc;
+    if (r->np >= RD_MOTION_MIN_SAMPLES &&
+        rd_motion_classify(r->px, r->py, r->np, r->amplitude, NULL, &mc) == RD_OK) {
+        rd_report_str(rep, key, mc.label);
+        char k2[80];
+        snprintf(k2, sizeof(k2), "%s_rel_spread", key);
+        rd_report_num(rep, k2, mc.rel_spread, "");
+    } else {
+        rd_report_str(rep, key, "unknown");
+    }
+    return rc;
 }
 
 static int sp_run(const rd_an_env *env, void *p, rd_an_report *rep)
@@ -168,48 +233,15 @@ static int sp_run(const rd_an_env *env, void *p, rd_an_report *rep)
     c->st.keep_samples = true;
     rd_steady_result r;
     int rc = run_steady(env, c, &r, rep);
-    rd_spectrum s;
-    memset(&s, 0, sizeof(s));
+    if (rc == RD_OK)
+        rc = rd_an_write_spectrum(c->file, &r, c->st.speed, c->pad, c->peaks, rep);
     if (rc == RD_OK) {
-        rd_spectrum_opts so = {.pad = (unsigned)(c->pad > 0 ? c->pad : 1), .remove_mean = false};
-        rc = rd_spectrum_compute(r.x, r.y, r.ns, r.dt, c->st.speed, &so, &s);
-        if (rc != RD_OK)
-            rd_report_fail(rep, "spectrum: %s", s.why);
-    }
-    if (rc == RD_OK && (rc = sp_write(c, &s)) == RD_OK) {
         rd_report_add_file(rep, c->file, "spectrum");
-        rd_spectral_peak pk[16];
-        size_t np = 0;
-        size_t want = c->peaks > 0 && c->peaks <= 16 ? (size_t)c->peaks : 5;
-        if (rd_spectrum_peaks(&s, want, 1e-3, pk, &np) == RD_OK)
-            for (size_t k = 0; k < np; k++) {
-                char key[64];
-                snprintf(key, sizeof(key), "dominant_%zu_frequency", k + 1);
-                rd_report_num(rep, key, pk[k].frequency, "rad/s");
-                snprintf(key, sizeof(key), "dominant_%zu_order", k + 1);
-                rd_report_num(rep, key, pk[k].order, "");
-                snprintf(key, sizeof(key), "dominant_%zu_amplitude", k + 1);
-                rd_report_num(rep, key, pk[k].amplitude, "m");
-            }
         rd_report_num(rep, "amplitude", r.amplitude, "m");
         rd_an_plot(env, c->an, c->file, "spectrum", rep);
     }
-    rd_spectrum_free(&s);
     rd_steady_free(&r);
     return rc;
-}
-
-static int pc_write(const sc_cfg *c, const rd_steady_result *r)
-{
-    rd_afile f;
-    int rc = rd_afile_open(&f, c->file);
-    if (rc != RD_OK)
-        return rc;
-    fprintf(f.fp, "rev,%s[m],%s[m]\n", c->node[0].name, c->node[1].name);
-    double first = ceil(c->st.settle_rev - 1e-9);
-    for (size_t i = 0; i < r->np; i++)
-        fprintf(f.fp, "%.0f,%.12g,%.12g\n", first + (double)i, r->px[i], r->py[i]);
-    return rd_afile_commit(&f);
 }
 
 static int pc_run(const rd_an_env *env, void *p, rd_an_report *rep)
@@ -218,17 +250,9 @@ static int pc_run(const rd_an_env *env, void *p, rd_an_report *rep)
     c->st.poincare = true;
     rd_steady_result r;
     int rc = run_steady(env, c, &r, rep);
-    if ((rc == RD_OK || rc == RD_EINTR) && pc_write(c, &r) == RD_OK) {
+    if ((rc == RD_OK || rc == RD_EINTR) &&
+        rd_an_write_poincare(c->file, c->node, &r, c->st.settle_rev, rep, "class") == RD_OK) {
         rd_report_add_file(rep, c->file, "poincare");
-        rd_motion_class mc;
-        if (r.np >= RD_MOTION_MIN_SAMPLES &&
-            rd_motion_classify(r.px, r.py, r.np, r.amplitude, NULL, &mc) == RD_OK) {
-            rd_report_str(rep, "class", mc.label);
-            rd_report_num(rep, "section_spread", mc.spread, "m");
-            rd_report_num(rep, "section_rel_spread", mc.rel_spread, "");
-        } else {
-            rd_report_str(rep, "class", "unknown");
-        }
         rd_report_num(rep, "amplitude", r.amplitude, "m");
         rd_report_num(rep, "samples", (double)r.np, "");
         rd_an_plot(env, c->an, c->file, "poincare", rep);

@@ -35,13 +35,14 @@ typedef struct sw_cfg {
     size_t nspeeds;
     int initial; /* 0 previous, 1 rest */
     double refine_step;
+    bool at_peak;
     rd_signal *node, *outs;
     size_t nnode, nout;
     char *file;
 } sw_cfg;
 
 static const char *const sw_keys[] = {"speed", "settle", "record", "initial", "node",
-                                      "samples_per_rev", "refine_step", NULL};
+                                      "samples_per_rev", "refine_step", "at_peak", NULL};
 
 static void sw_free(void *p)
 {
@@ -80,6 +81,10 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     static const char *const init[] = {"previous", "rest", NULL};
     rc |= rd_an_choice(an, "initial", init, 0, &c->initial, d);
     rc |= rd_an_quantity(env, an, "refine_step", RD_ANG_SPEED, false, 0, &c->refine_step, NULL, d);
+    static const char *const tf[] = {"false", "true", NULL};
+    int at_peak = 0;
+    rc |= rd_an_choice(an, "at_peak", tf, 0, &at_peak, d);
+    c->at_peak = at_peak == 1;
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     rc |= rd_an_signals(env, an, "outputs", &c->outs, &c->nout, d);
     for (size_t i = 0; rc == RD_OK && i < c->nspeeds; i++)
@@ -197,6 +202,51 @@ static size_t refine_count(const sw_cfg *c, size_t kmax)
     return n > 1 ? n - 1 : 0; /* interior points only */
 }
 
+/* `at_peak: true`: one more steady run at the refined peak speed, continued
+ * from the coarse state just below it, with its orbit, spectrum and Poincare
+ * section (the paper's Fig. 13 at omega_c). */
+static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *states,
+                      rd_an_report *rep)
+{
+    size_t N2 = 2 * env->m->ndof, below = 0;
+    for (size_t i = 0; i < c->nspeeds; i++)
+        if (c->speeds[i] <= ws)
+            below = i;
+    rd_steady_opts st = c->st;
+    st.speed = ws;
+    st.init = RD_INIT_STATE;
+    st.y0 = &states[below * N2];
+    st.keep_samples = true;
+    st.poincare = true;
+    rd_steady_result r;
+    int rc = rd_steady_run(env->m, &st, &r);
+    char *orb = rd_an_sibling(c->file, "_peak_orbit"), *spc = rd_an_sibling(c->file, "_peak_spectrum");
+    char *poi = rd_an_sibling(c->file, "_peak_poincare");
+    if (rc == RD_OK && orb && spc && poi) {
+        double t0 = st.settle_rev * 2 * M_PI / ws;
+        if (rd_an_write_orbit(orb, c->node, &r, t0) == RD_OK) {
+            rd_report_add_file(rep, orb, "peak_orbit");
+            rd_an_plot(env, c->an, orb, "transient", rep);
+        }
+        if (rd_an_write_spectrum(spc, &r, ws, 1, 5, rep) == RD_OK) {
+            rd_report_add_file(rep, spc, "peak_spectrum");
+            rd_an_plot(env, c->an, spc, "spectrum", rep);
+        }
+        if (rd_an_write_poincare(poi, c->node, &r, st.settle_rev, rep, "peak_class") == RD_OK) {
+            rd_report_add_file(rep, poi, "peak_poincare");
+            rd_an_plot(env, c->an, poi, "poincare", rep);
+        }
+        rd_report_num(rep, "peak_run_amplitude", r.amplitude, "m");
+    } else if (rc != RD_OK && rc != RD_EINTR) {
+        rd_report_fail(rep, "at the peak speed %g rad/s: %s", ws, r.err);
+    }
+    free(orb);
+    free(spc);
+    free(poi);
+    rd_steady_free(&r);
+    return rc;
+}
+
 static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     sw_cfg *c = p;
@@ -256,6 +306,8 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
                 k = i;
         rd_report_str(rep, "class", rows[k].cls);
         rd_report_num(rep, "points", (double)nrows, "");
+        if (c->at_peak && rc == RD_OK)
+            rc = sw_at_peak(env, c, ws, states, rep);
     }
     free(xs);
     free(as);

@@ -8,6 +8,7 @@
 extern const rd_analysis_type rd_analysis_transient;
 extern const rd_analysis_type rd_analysis_modal;
 extern const rd_analysis_type rd_analysis_unbalance_response;
+extern const rd_analysis_type rd_analysis_mrd;
 extern const rd_analysis_type rd_analysis_spectrum;
 extern const rd_analysis_type rd_analysis_poincare;
 extern const rd_analysis_type rd_analysis_sweep;
@@ -18,6 +19,7 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
     &rd_analysis_modal,
     &rd_analysis_unbalance_response,
+    &rd_analysis_mrd,
     &rd_analysis_spectrum,
     &rd_analysis_poincare,
     &rd_analysis_sweep,

@@ -28,6 +28,7 @@ typedef struct rd_run_opts {
     const char *const *only;    /* --analysis NAME (may repeat) */
     size_t nonly;
     const char *only_type;      /* e.g. "mrd" for `rotordyn mrd` */
+    const char *report;         /* --report TEMPLATE: write DIR/REPORT.md */
     bool no_plots;
     bool quiet;
     bool check_only;

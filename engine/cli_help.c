@@ -4,13 +4,14 @@
 #include "cli_help.h"
 
 static const rd_cli_help table[] = {
-    {"run", "rotordyn run NETLIST [-o DIR] [--analysis NAME]... [--set NAME=VALUE]... [--no-plots] [--quiet]",
+    {"run", "rotordyn run NETLIST [-o DIR] [--analysis NAME]... [--set NAME=VALUE]... [--report TEMPLATE] [--no-plots] [--quiet]",
      "Run the analyses of a netlist (all, or the named ones in netlist order) and write their\n"
      "results, figures and DIR/summary.json (DIR defaults to out/).\n"
      "  -o DIR            output folder\n"
      "  --analysis NAME   run only this analysis (repeatable)\n"
      "  --set NAME=VALUE  set a top-level parameter, e.g. --set I=0.3A\n"
      "  --set BLOCK.PARAM=VALUE  set a block parameter, e.g. --set mrd_l.current=0.3A\n"
+     "  --report TEMPLATE fill a Markdown template with the results into DIR/REPORT.md\n"
      "  --no-plots        skip figures\n"
      "  --quiet           no progress or summary on stderr\n"
      "Examples:\n"

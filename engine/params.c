@@ -19,8 +19,11 @@ static const char *si_unit(rd_dim dim, char *buf, size_t len)
         snprintf(buf, len, "%s", "");
     else if (open)
         snprintf(buf, len, "%.*s", (int)strcspn(open + 1, "]"), open + 1);
-    else
-        snprintf(buf, len, "%s", name);
+    else {
+        size_t k = strlen(name) < len ? strlen(name) : len - 1;
+        memcpy(buf, name, k);
+        buf[k] = '\0';
+    }
     return buf;
 }
 

@@ -200,7 +200,7 @@ size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, siz
 
 static int orbit(rd_plot_ctx *c, int xc, int yc, const char *node)
 {
-    char suffix[RD_PLOT_NAME_MAX + 8], what[RD_PLOT_NAME_MAX + 8];
+    char suffix[RD_PLOT_NAME_MAX + 16], what[RD_PLOT_NAME_MAX + 16];
     snprintf(suffix, sizeof(suffix), "orbit_%s", node);
     for (char *s = suffix; *s; s++)
         if (*s == '/' || *s == ' ')

@@ -11,6 +11,7 @@
 #include "json.h"
 #include "progress.h"
 #include "rd_status.h"
+#include "report.h"
 #include "summary.h"
 
 typedef struct planned {
@@ -172,6 +173,8 @@ int rd_run(const rd_run_opts *o)
     else if (!o->quiet)
         fprintf(stderr, "rotordyn: summary in %s\n", sp);
     free(sp);
+    if (o->report && rd_report_write(o->report, env.outdir, reps, nrep) != RD_OK)
+        code = code ? code : 1;
 out:
     rd_diag_print(&d, stderr);
     if (code == 2 && rd_diag_has_errors(&d))

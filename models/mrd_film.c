@@ -23,6 +23,8 @@
 
 static const double pi = 3.14159265358979323846;
 
+static void build_ip_series(double *q, double ia);
+
 /* ---------------------------------------------------------------- setup */
 
 void rd_mrd_params_default(rd_mrd_params *p)
@@ -131,6 +133,7 @@ int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p)
     gauss_legendre(f->gl_t, f->gl_w, RD_MRD_GAUSS);
     build_arc(&f->time_arc, p->nodes, f->store);
     build_arc(&f->table_arc, p->table_nodes, f->store + 3 * (size_t)p->nodes);
+    build_ip_series(f->ip_series, 1.0 / p->core_ratio);
     return RD_OK;
 }
 
@@ -418,6 +421,185 @@ bool rd_mrd_column_yield_surface(const rd_mrd_film *f, const rd_mrd_column *col,
     return true;
 }
 
+/* ------------------------------------------------ closed-form stations */
+
+/* The force needs only I_p per station (physics-spec §2.7). In scaled form
+ * (x = p_c r, Z = Z0 zeta(r), Z0 = tau_c h^2/k, ia = 1/alpha, tau_y/tau_c =
+ * 1 - ia) the branch of §2.4 is zeta(r) = 2r - 3(1 - ia) + (1 - ia)/r^2, the
+ * end x_L = p_c R solves zeta(R) = 3 lambda, i.e. the scaled cubic
+ *     2R^3 - 3(1 - ia + lambda) R^2 + (1 - ia) = 0,   lambda = 2 eta s L/(h^2 tau_c)
+ * (lambda > 2 ia/3 <=> partial core), and the axial integral of §2.5 is
+ *     I_p = p_c Z0^2 Q(U) = tau_c L^2 Q(U)/(18 h lambda^2),   U = ln R,
+ *     Q = (4/3) ia^2 + 2 (T1 + ia T2 + ia^2 T3),
+ * the first term being the fully cored zone and, grouped by powers of ia so
+ * that every integrand is O((r-1)^3), O(r-1), O(1) at r = 1:
+ *     T1 = int_1^R (2r^2 - 3r - 1/r + 3/r^2 - 1/r^4) dr   ~ (9/4) U^4,
+ *     T2 = int_1^R (3r + 1/r - 6/r^2 + 2/r^4) dr          ~ 3 U^2,
+ *     T3 = int_1^R (3/r^2 - 1/r^4) dr                     ~ 2 U.
+ * As functions of U these are sums of e^{mU} (|m| <= 3) and U. For U >= 0.4
+ * the antiderivatives lose at most ~1.5e-15 to cancellation; below, Q is
+ * summed as its Taylor series (coefficients exact integers / n!, see
+ * build_ip_series), truncated at 21 terms: <= 3e-16 at U = 0.4 (both
+ * measured against long double for 1/alpha in 1e-6..0.9, docs/mrd-model.md). */
+#define SERIES_MAX 0.4
+_Static_assert(RD_MRD_SERIES % 2 == 1, "ip_shape pairs even and odd coefficients");
+#define LAMBDA_NEWTONIAN 1e25 /* core correction O(1/lambda): Newtonian to round-off */
+
+/* Taylor coefficients of Q(U) at U = 0. With 6 T1 = 4e^{3U} - 9e^{2U} - 6U -
+ * 18e^{-U} + 2e^{-3U} + C1, 6 T2 = 9e^{2U} + 6U + 36e^{-U} - 4e^{-3U} + C2,
+ * 6 T3 = -18e^{-U} + 2e^{-3U} + C3, the n-th coefficient of 6 T is an
+ * integer combination of m^n (exact in double for n < 34) over n!. */
+static void build_ip_series(double *q, double ia)
+{
+    double fact = 1.0, p3 = 1.0, p2 = 1.0, m1 = 1.0, m3 = 1.0;
+    q[0] = 4.0 / 3.0 * ia * ia;
+    for (int n = 1; n < RD_MRD_SERIES; n++) {
+        fact *= n, p3 *= 3.0, p2 *= 2.0, m1 = -m1, m3 *= -3.0;
+        double lin = n == 1 ? 6.0 : 0.0; /* the -/+ 6U terms */
+        double n1 = 4.0 * p3 - 9.0 * p2 - 18.0 * m1 + 2.0 * m3 - lin;
+        double n2 = 9.0 * p2 + 36.0 * m1 - 4.0 * m3 + lin;
+        double n3 = -18.0 * m1 + 2.0 * m3;
+        q[n] = (n1 + ia * (n2 + ia * n3)) / (3.0 * fact); /* 2/6 n! */
+    }
+}
+
+/* Per-call constants of the fast path (saves a dozen divisions per node). */
+typedef struct fast_ctx {
+    const rd_mrd_film *f;
+    double eta, eta_c, hl, ia, bp; /* bp = 1 - ia = tau_y/tau_c */
+    double kc, lam_k;              /* tau_c/tau_y, 2 eta L */
+    bool want_gamma;
+    bool reference; /* every station by rd_mrd_column_solve (quadrature) */
+} fast_ctx;
+
+static void fast_ctx_init(fast_ctx *x, const rd_mrd_film *f, bool want_gamma)
+{
+    x->reference = false;
+    double a = f->p.core_ratio;
+    x->f = f, x->eta = f->p.viscosity, x->eta_c = a * f->p.viscosity, x->hl = 0.5 * f->p.length;
+    x->ia = 1.0 / a, x->bp = 1.0 - x->ia, x->kc = a / (a - 1.0);
+    x->lam_k = 2.0 * f->p.viscosity * f->p.length, x->want_gamma = want_gamma;
+}
+
+/* Q(U), d = R - 1 = expm1(U), iR = 1/R (see above); the series is summed
+ * as even and odd halves in U^2, two independent Horner chains. */
+static double ip_shape(const fast_ctx *x, double d, double iR, double U)
+{
+    if (U < SERIES_MAX) {
+        const double *q = x->f->ip_series;
+        double u2 = U * U, ev = q[RD_MRD_SERIES - 1], od = q[RD_MRD_SERIES - 2];
+        for (int n = RD_MRD_SERIES - 3; n >= 0; n -= 2) { /* even q[n], odd q[n - 1] */
+            ev = ev * u2 + q[n];
+            od = n >= 1 ? od * u2 + q[n - 1] : od;
+        }
+        return ev + U * od;
+    }
+    double e3 = d * (d * (d + 3.0) + 3.0), e2 = d * (d + 2.0); /* R^3 - 1, R^2 - 1 */
+    double r1 = d * iR, r3 = e3 * iR * iR * iR;                /* 1 - 1/R, 1 - R^-3 */
+    double t1 = 2.0 / 3.0 * e3 - 1.5 * e2 - U + 3.0 * r1 - r3 / 3.0;
+    double t2 = 1.5 * e2 + U - 6.0 * r1 + 2.0 / 3.0 * r3;
+    double t3 = 3.0 * r1 - r3 / 3.0;
+    return 4.0 / 3.0 * x->ia * x->ia + 2.0 * (t1 + x->ia * (t2 + x->ia * t3));
+}
+
+/* Largest root R of g(R) = 2R^3 - 3bR^2 + bp (the scaled §2.4 cubic; in
+ * (max(1, b), 1.5 b), g convex increasing there). Start right of the root
+ * at the smaller of: one Newton step from 1.5 b (g(1.5 b) = bp, g' = 4.5 b^2;
+ * Newton from the right stays right for a convex g), and the root of g
+ * without its 2d^3 term (d = R - 1, mu = 3 lambda - 2 ia; that quadratic lies
+ * below g for d > 0). Then Halley steps (one division each), kept inside the
+ * bracket, until the predicted next error K step^3, K <= g''^2/(4g'^2) +
+ * 2/g', is below 1e-18 R. The result is limited by the conditioning of the
+ * root, ~eps alpha/2 at the full-core boundary (docs/mrd-model.md). */
+static double root_scaled(const fast_ctx *x, double lam)
+{
+    double b = x->bp + lam, mu = 3.0 * lam - 2.0 * x->ia, a2 = 3.0 + 2.0 * x->ia - mu;
+    double r = 1.5 * b - x->bp / (4.5 * b * b), lo = b > 1.0 ? b : 1.0;
+    if (a2 > 0.0) {
+        double p = x->ia - mu, dq = (sqrt(p * p + mu * a2) - p) / a2;
+        r = 1.0 + dq < r ? 1.0 + dq : r;
+    }
+    for (int it = 0; it < 30; it++) {
+        double g = r * r * (2.0 * r - 3.0 * b) + x->bp, g1 = 6.0 * r * (r - b);
+        double g2 = 12.0 * r - 6.0 * b, den = 2.0 * g1 * g1 - g * g2;
+        if (!(den > 0.0))
+            break;
+        double rn = r - 2.0 * g * g1 / den;
+        rn = rn < lo ? 0.5 * (r + lo) : rn;
+        double st = fabs(rn - r);
+        r = rn;
+        if (st * st * st * (0.25 * g2 * g2 + 2.0 * fabs(g1)) <= 1e-18 * r * g1 * g1)
+            break;
+    }
+    return r > 1.0 ? r : 1.0;
+}
+
+typedef struct station {
+    double ip, p_mid; /* [Pa m], [Pa] */
+    double gamma;     /* d ln I_p / d ln s (NaN: no analytic derivative) */
+} station;
+
+/* Newtonian (viscosity eta) column, §2.5 items 1-2: I_p ~ s/h^3, gamma = 1. */
+static void station_newtonian(double hl, double eta, double h, double s, station *o)
+{
+    double q = eta * s * hl * hl / (h * h * h);
+    o->ip = 4.0 * q * hl, o->p_mid = 6.0 * q, o->gamma = 1.0;
+}
+
+/* Partial core. I_p = tau_c L^2 G(lambda)/(18 h), G = Q/lambda^2, and
+ * dU/dlambda = 3/(R zeta'(R)), dQ/dU = R^2 zeta zeta' = 3 lambda R^2 zeta'
+ * give gamma = d ln G/d ln lambda = 9 lambda^2 R/Q - 2 (= 1 at the full-core
+ * boundary and in the Newtonian limit, so I_p is C1 across both). p_mid:
+ * §2.5 factored p(Z_c) at x = p_c plus the core term, written in d. */
+static void station_partial(const fast_ctx *x, double h, double s, double tc, station *o)
+{
+    double lam = x->lam_k * s / (h * h * tc);
+    if (lam > LAMBDA_NEWTONIAN) {
+        station_newtonian(x->hl, x->eta, h, s, o);
+        return;
+    }
+    double R = root_scaled(x, lam), d = R - 1.0, iR = 1.0 / R, U = log1p(d);
+    double q = ip_shape(x, d, iR, U), L = 2.0 * x->hl, c = tc * L / (h * lam * lam);
+    o->ip = c * L * q / 18.0;
+    /* h tau_c^2/(3 eta s) = (2/3) tau_c L/(h lambda) */
+    o->p_mid = 2.0 / 3.0 * c * lam * (d * (0.5 * d + (d + x->ia) * iR) + 0.5 * x->ia);
+    o->gamma = x->want_gamma ? 9.0 * lam * lam * R / q - 2.0 : 1.0;
+}
+
+static void station_solve(const fast_ctx *x, double h, double s, double ty, station *o)
+{
+    if (ty == 0.0) {
+        station_newtonian(x->hl, x->eta, h, s, o);
+        return;
+    }
+    if (ty < 0.0 || x->reference) { /* paper-compat (clip off, §2.11) or reference */
+        rd_mrd_column c;
+        rd_mrd_column_solve(x->f, h, s, ty, &c);
+        o->ip = c.i_p, o->p_mid = c.p_mid, o->gamma = NAN;
+        return;
+    }
+    double tc = x->kc * ty;
+    if (6.0 * x->eta_c * s * x->hl <= tc * h * h) /* full core, as in column_solve */
+        station_newtonian(x->hl, x->eta_c, h, s, o);
+    else
+        station_partial(x, h, s, tc, o);
+}
+
+double rd_mrd_station_ip(const rd_mrd_film *f, double h, double s, double tau_y, double *p_mid,
+                         double *gamma)
+{
+    assert(f != NULL && h > 0.0 && s >= 0.0);
+    fast_ctx x;
+    fast_ctx_init(&x, f, true);
+    station o;
+    station_solve(&x, h, s, tau_y, &o);
+    if (p_mid != NULL)
+        *p_mid = o.p_mid;
+    if (gamma != NULL)
+        *gamma = o.gamma;
+    return o.ip;
+}
+
 /* --------------------------------------------------------------- forces */
 
 static const rd_mrd_arc *arc_of(const rd_mrd_film *f, rd_mrd_path path)
@@ -425,39 +607,131 @@ static const rd_mrd_arc *arc_of(const rd_mrd_film *f, rd_mrd_path path)
     return path == RD_MRD_PATH_TABLE ? &f->table_arc : &f->time_arc;
 }
 
-void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
-                       rd_mrd_force *out)
+/* Node sums of the Jacobian: with W = 2R w_j, wi = W I_p and dh = W dI_p/dh
+ * (total, through tau_y(h) too; 0 where h is clamped),
+ *   hh = sum dh (cos, sin)(cos, sin)^T, a = d(sum wi (cos, sin))/d phi_v,
+ *   b = d(sum wi (cos, sin))/d|v|. */
+typedef struct jac_sums {
+    double hxx, hxy, hyy, ax, ay, bx, by;
+    bool analytic; /* every node had a derivative */
+} jac_sums;
+
+/* d ln I_p/d ln h at fixed s: -1 - 2 gamma at fixed tau_y, plus (1 - gamma)
+ * d ln tau_y/d ln h with H = I N/(2h), d ln H/d ln h = -1 (physics-spec §2.9). */
+static double dlog_h(const rd_mrd_film *f, double current, double h, double ty, double gamma)
 {
-    assert(f != NULL && st != NULL && out != NULL && f->store != NULL);
-    const rd_mrd_arc *a = arc_of(f, path);
-    double c = f->p.clearance, two_r = 2.0 * f->p.radius;
-    memset(out, 0, sizeof *out);
-    out->h_least = c - hypot(st->x, st->y); /* thinnest film anywhere (§2.1) */
-    out->contact = out->h_least < f->h_guard;
-    double v = hypot(st->vx, st->vy);
-    if (!(v > 0.0) || !isfinite(v))
-        return; /* no squeeze, no force (§2.7) */
-    /* phi = phi_v + psi: rotate the tabulated offsets by (cos, sin) phi_v. */
-    double cv = st->vx / v, sv = st->vy / v, fx = 0.0, fy = 0.0;
+    double d = -1.0 - 2.0 * gamma;
+    if (ty > 0.0 && gamma != 1.0) {
+        double H = rd_field_in_gap(current, f->p.turns, h);
+        d -= (1.0 - gamma) * H * rd_yield_stress_dH(&f->p.yield, H) / ty;
+    }
+    return d;
+}
+
+/* One node's Jacobian terms. phi = phi_v + psi_j with psi_j fixed, so h
+ * moves with phi_v (dh/dphi = x sin phi - y cos phi) and s = |v| cos psi_j
+ * with |v|: dI/d|v| = gamma I/|v|. */
+static void jac_node(const rd_mrd_film *f, const rd_mrd_state *st, double v, double cp, double sp,
+                     double h, bool clamped, double ty, const station *o, double wi, jac_sums *js)
+{
+    js->analytic = js->analytic && !isnan(o->gamma);
+    double dh = clamped ? 0.0 : wi / h * dlog_h(f, st->current, h, ty, o->gamma);
+    double hphi = st->x * sp - st->y * cp, ds = o->gamma * wi / v;
+    js->hxx += dh * cp * cp, js->hxy += dh * cp * sp, js->hyy += dh * sp * sp;
+    js->ax += dh * hphi * cp - wi * sp, js->ay += dh * hphi * sp + wi * cp;
+    js->bx += ds * cp, js->by += ds * sp;
+}
+
+/* The node sum of physics-spec §2.7 for |v| = v > 0 (cos, sin phi_v) = (cv,
+ * sv); Jacobian sums into js if non-NULL. */
+static void force_sum(const fast_ctx *x, const rd_mrd_arc *a, const rd_mrd_state *st, double v,
+                      rd_mrd_force *out, jac_sums *js)
+{
+    const rd_mrd_film *f = x->f;
+    double c = f->p.clearance, two_r = 2.0 * f->p.radius, cv = st->vx / v, sv = st->vy / v;
+    double fx = 0.0, fy = 0.0, cmax = 1.0, smax = 0.0;
     for (int j = 0; j < a->n; j++) {
+        /* phi = phi_v + psi: rotate the tabulated offsets, no trig per node. */
         double cp = cv * a->cos_psi[j] - sv * a->sin_psi[j];
         double sp = sv * a->cos_psi[j] + cv * a->sin_psi[j];
         double h = c - st->x * cp - st->y * sp;
-        h = h < f->h_guard ? f->h_guard : h;
-        rd_mrd_column col;
-        rd_mrd_column_solve(f, h, v * a->cos_psi[j], rd_mrd_tau_y(f, st->current, h), &col);
-        fx -= two_r * col.i_p * cp * a->w[j];
-        fy -= two_r * col.i_p * sp * a->w[j];
-        if (col.p_mid > out->p_max) {
-            out->p_max = col.p_mid;
-            out->phi_pmax = atan2(sp, cp);
-        }
+        bool clamped = h < f->h_guard;
+        h = clamped ? f->h_guard : h;
+        double ty = rd_mrd_tau_y(f, st->current, h);
+        station o;
+        station_solve(x, h, v * a->cos_psi[j], ty, &o);
+        double wi = two_r * a->w[j] * o.ip;
+        fx -= wi * cp, fy -= wi * sp;
+        if (o.p_mid > out->p_max)
+            out->p_max = o.p_mid, cmax = cp, smax = sp;
+        if (js != NULL)
+            jac_node(f, st, v, cp, sp, h, clamped, ty, &o, wi, js);
     }
     out->fx = fx, out->fy = fy;
+    out->phi_pmax = out->p_max > 0.0 ? atan2(smax, cmax) : 0.0;
+}
+
+/* Common prologue: contact flags and |v|; false if there is no squeeze. */
+static bool force_begin(const rd_mrd_film *f, const rd_mrd_state *st, rd_mrd_force *out, double *v)
+{
+    assert(f != NULL && st != NULL && out != NULL && f->store != NULL);
+    memset(out, 0, sizeof *out);
+    out->h_least = f->p.clearance - hypot(st->x, st->y); /* thinnest film anywhere (§2.1) */
+    out->contact = out->h_least < f->h_guard;
+    *v = hypot(st->vx, st->vy);
+    return *v > 0.0 && isfinite(*v); /* no squeeze, no force (§2.7) */
+}
+
+void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                       rd_mrd_force *out)
+{
+    double v;
+    fast_ctx x;
+    fast_ctx_init(&x, f, false);
+    if (force_begin(f, st, out, &v))
+        force_sum(&x, arc_of(f, path), st, v, out, NULL);
+}
+
+void rd_mrd_force_eval_reference(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                                 rd_mrd_force *out)
+{
+    double v;
+    fast_ctx x;
+    fast_ctx_init(&x, f, false);
+    x.reference = true;
+    if (force_begin(f, st, out, &v))
+        force_sum(&x, arc_of(f, path), st, v, out, NULL);
+}
+
+void rd_mrd_force_eval_jac(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                           rd_mrd_force *out, double jac[2][4])
+{
+    double v;
+    jac_sums js = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, true};
+    fast_ctx x;
+    fast_ctx_init(&x, f, true);
+    if (force_begin(f, st, out, &v))
+        force_sum(&x, arc_of(f, path), st, v, out, &js);
+    if (!(v > 0.0 && isfinite(v)) || !js.analytic) { /* v = 0: F is not smooth; tau_y < 0 */
+        rd_mrd_force_jacobian_fd(f, path, st, jac);
+        return;
+    }
+    /* dphi_v = (-sv dvx + cv dvy)/|v|, d|v| = cv dvx + sv dvy; F = -sum wi (cos, sin). */
+    double cv = st->vx / v, sv = st->vy / v;
+    jac[0][0] = js.hxx, jac[0][1] = js.hxy, jac[1][0] = js.hxy, jac[1][1] = js.hyy;
+    jac[0][2] = js.ax * sv / v - js.bx * cv, jac[0][3] = -js.ax * cv / v - js.bx * sv;
+    jac[1][2] = js.ay * sv / v - js.by * cv, jac[1][3] = -js.ay * cv / v - js.by * sv;
 }
 
 void rd_mrd_force_jacobian(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
                            double jac[2][4])
+{
+    rd_mrd_force out;
+    rd_mrd_force_eval_jac(f, path, st, &out, jac);
+}
+
+void rd_mrd_force_jacobian_fd(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                              double jac[2][4])
 {
     /* Central differences: truncation ~ step^2, round-off ~ eps/step, both
      * balanced at step ~ cbrt(eps) times the variable's scale. */

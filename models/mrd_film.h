@@ -28,6 +28,7 @@
 #define RD_MRD_NODES 64  /* default circumferential nodes, time path */
 #define RD_MRD_TABLE 400 /* default circumferential nodes, table path */
 #define RD_MRD_MAX_NODES 100000
+#define RD_MRD_SERIES 21 /* Taylor terms of the closed-form I_p shape in u (U < 0.4) */
 
 /* Damper geometry and fluid (physics-spec §1). */
 typedef struct rd_mrd_params {
@@ -52,11 +53,12 @@ typedef struct rd_mrd_arc {
 
 typedef struct rd_mrd_film {
     rd_mrd_params p;
-    double h_guard;                 /* effective h_min [m] */
-    double gl_t[RD_MRD_GAUSS];      /* Gauss-Legendre nodes on [0, 1] */
-    double gl_w[RD_MRD_GAUSS];      /* and weights (sum 1) */
-    rd_mrd_arc time_arc, table_arc; /* cosine-clustered midpoint rules */
-    double *store;                  /* the single allocation behind the arcs */
+    double h_guard;                  /* effective h_min [m] */
+    double gl_t[RD_MRD_GAUSS];       /* Gauss-Legendre nodes on [0, 1] */
+    double gl_w[RD_MRD_GAUSS];       /* and weights (sum 1) */
+    rd_mrd_arc time_arc, table_arc;  /* cosine-clustered midpoint rules */
+    double *store;                   /* the single allocation behind the arcs */
+    double ip_series[RD_MRD_SERIES]; /* Taylor coefficients of Q(U), see mrd_film.c */
 } rd_mrd_film;
 
 typedef enum {
@@ -177,11 +179,40 @@ bool rd_mrd_column_yield_surface(const rd_mrd_film *f, const rd_mrd_column *col,
 void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
                        rd_mrd_force *out);
 
-/* rd_mrd_force_jacobian - J[i][j] = dF_i/d(x, y, vx, vy)_j [N/m, N s/m] by
- * central differences inside the model (steps cbrt(eps) times c and times
- * max(|v|, c * 1/s)), on the given path. Costs 8 force evaluations. */
+/* rd_mrd_force_jacobian - J[i][j] = dF_i/d(x, y, vx, vy)_j [N/m, N s/m] of
+ * the force rd_mrd_force_eval computes, on the given path: analytic (exact
+ * derivative of the discrete node sum, about the cost of one force call).
+ * Films whose arc meets tau_y < 0 (clip off) fall back to
+ * rd_mrd_force_jacobian_fd. */
 void rd_mrd_force_jacobian(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
                            double jac[2][4]);
+
+/* rd_mrd_force_eval_jac - rd_mrd_force_eval and rd_mrd_force_jacobian in one
+ * pass over the nodes (out and jac as there). */
+void rd_mrd_force_eval_jac(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                           rd_mrd_force *out, double jac[2][4]);
+
+/* rd_mrd_force_jacobian_fd - the same Jacobian by central differences of
+ * rd_mrd_force_eval (steps cbrt(eps) times c and times max(|v|, c * 1/s));
+ * 8 force evaluations. Kept as the check of the analytic one. */
+void rd_mrd_force_jacobian_fd(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                              double jac[2][4]);
+
+/* rd_mrd_force_eval_reference - the force by rd_mrd_column_solve at every node
+ * (24-point Gauss-Legendre in u per partially cored station), the original
+ * algorithm; same result as rd_mrd_force_eval to ~1e-13. Slow: for checks and
+ * benchmarks only. */
+void rd_mrd_force_eval_reference(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                                 rd_mrd_force *out);
+
+/* rd_mrd_station_ip - closed-form station used by the force: returns I_p
+ * [Pa m] at h [m] > 0, s = -hdot >= 0 [m/s], tau_y [Pa] (any sign), and
+ * optionally p_mid [Pa] and gamma = d ln I_p / d ln s at fixed h and tau_y
+ * (then d ln I_p/d ln h = -1 - 2 gamma, d ln I_p/d ln tau_y = 1 - gamma;
+ * gamma = 1 without a partial core). NULL pointers are skipped. Returns
+ * I_p; *gamma is NaN for tau_y < 0 (quadrature fallback, no derivative). */
+double rd_mrd_station_ip(const rd_mrd_film *f, double h, double s, double tau_y, double *p_mid,
+                         double *gamma);
 
 /* rd_mrd_orbit_valid - true if 0 < e < c, whirl != 0, all finite. */
 bool rd_mrd_orbit_valid(const rd_mrd_film *f, const rd_mrd_orbit *o);

@@ -327,7 +327,7 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     int n = sys->n, cap = modes + RD_MODAL_EXTRA;
     rc = campbell_alloc(cb, n, nspeeds, modes, r.o.shapes);
     if (rc == RD_OK)
-        rc = rd_eig_ws_alloc(&r.w, n);
+        rc = rd_eig_ws_alloc(&r.w, sys);
     if (rc == RD_OK)
         rc = rd_eig_set_alloc(&r.s, n, cap);
     if (rc == RD_OK)

@@ -39,7 +39,7 @@ void rd_modal_set_err(char *err, size_t len, const char *fmt, ...)
 
 rd_modal_opts rd_modal_opts_default(void)
 {
-    rd_modal_opts o = {RD_MODAL_AUTO, 0.0, 0.0, false};
+    rd_modal_opts o = {RD_MODAL_AUTO, 0.0, 0.0, false, false};
     return o;
 }
 
@@ -103,17 +103,41 @@ void rd_eig_ws_free(rd_eig_ws *w)
     free(w->ipiv);
     free(w->fin);
     free(w->tmp);
+    free(w->mk);
+    free(w->mc);
+    free(w->mg);
+    free(w->work);
+    rd_band_free(&w->band);
     memset(w, 0, sizeof(*w));
 }
 
-int rd_eig_ws_alloc(rd_eig_ws *w, int n)
+/* Optimal workspace of dgeev and dggev without vectors (queried once, not per speed). */
+static int query_work(rd_eig_ws *w, int n2)
 {
+    double q1 = 0.0, q2 = 0.0;
+    lapack_int i1 = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, w->a, n2, w->lr, w->li, NULL,
+                                       1, NULL, 1, &q1, -1);
+    lapack_int i2 = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, w->a, n2, w->b, n2, w->ar,
+                                       w->ai, w->be, NULL, 1, NULL, 1, &q2, -1);
+    if (i1 != 0 || i2 != 0)
+        return RD_ESOLVER;
+    w->lwork = (lapack_int)fmax(fmax(q1, q2), 8.0 * n2 + 16.0);
+    w->work = malloc(sizeof(double) * (size_t)w->lwork);
+    return w->work ? RD_OK : RD_ENOMEM;
+}
+
+int rd_eig_ws_alloc(rd_eig_ws *w, const rd_modal_system *sys)
+{
+    int n = sys->n;
     size_t n1 = (size_t)n, n2 = 2 * n1;
     memset(w, 0, sizeof(*w));
     w->a = malloc(sizeof(double) * n2 * n2);
     w->b = malloc(sizeof(double) * n2 * n2);
     w->vr = malloc(sizeof(double) * n2 * n2);
-    w->rhs = malloc(sizeof(double) * n1 * n2);
+    w->rhs = malloc(sizeof(double) * n1 * 3 * n1);
+    w->mk = malloc(sizeof(double) * n1 * n1);
+    w->mc = malloc(sizeof(double) * n1 * n1);
+    w->mg = malloc(sizeof(double) * n1 * n1);
     w->lr = malloc(sizeof(double) * n2);
     w->li = malloc(sizeof(double) * n2);
     w->ar = malloc(sizeof(double) * n2);
@@ -125,10 +149,40 @@ int rd_eig_ws_alloc(rd_eig_ws *w, int n)
     w->fin = malloc(sizeof(bool) * n2);
     w->tmp = malloc(sizeof(double complex) * n1);
     if (!w->a || !w->b || !w->vr || !w->rhs || !w->lr || !w->li || !w->ar || !w->ai || !w->be ||
-        !w->c || !w->lu || !w->ipiv || !w->fin || !w->tmp) {
+        !w->c || !w->lu || !w->ipiv || !w->fin || !w->tmp || !w->mk || !w->mc || !w->mg) {
         rd_eig_ws_free(w);
         return RD_ENOMEM;
     }
+    int rc = rd_band_alloc(&w->band, sys);
+    if (rc == RD_OK)
+        rc = query_work(w, (int)n2);
+    if (rc != RD_OK)
+        rd_eig_ws_free(w);
+    return rc;
+}
+
+/* M^-1 K, M^-1 C0, M^-1 G from the LU of M: A(omega) of the fast standard form is then
+ * assembled per speed without a solve (C = C0 + omega G is linear in omega). */
+static int mass_solves(const rd_modal_system *sys, rd_eig_ws *w)
+{
+    int n = sys->n, n3 = 3 * n;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            size_t ij = (size_t)i * n + j;
+            w->rhs[(size_t)i * n3 + j] = sys->K[ij];
+            w->rhs[(size_t)i * n3 + n + j] = sys->C0 ? sys->C0[ij] : 0.0;
+            w->rhs[(size_t)i * n3 + 2 * n + j] = sys->G ? sys->G[ij] : 0.0;
+        }
+    lapack_int info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', n, n3, w->lu, n, w->ipiv, w->rhs, n3);
+    if (info != 0)
+        return RD_ESOLVER;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            size_t ij = (size_t)i * n + j;
+            w->mk[ij] = w->rhs[(size_t)i * n3 + j];
+            w->mc[ij] = w->rhs[(size_t)i * n3 + n + j];
+            w->mg[ij] = w->rhs[(size_t)i * n3 + 2 * n + j];
+        }
     return RD_OK;
 }
 
@@ -148,7 +202,9 @@ static int factor_mass(const rd_modal_system *sys, rd_eig_ws *w)
     if (info < 0)
         return RD_ESOLVER;
     info = LAPACKE_dgecon(LAPACK_ROW_MAJOR, '1', n, w->lu, n, anorm, &w->rcond);
-    return info == 0 ? RD_OK : RD_ESOLVER;
+    if (info != 0)
+        return RD_ESOLVER;
+    return w->rcond >= RD_MODAL_RCOND_MIN ? mass_solves(sys, w) : RD_OK;
 }
 
 /* Fill the 2n x 2n standard-form matrix a = [[0, I], [-M^-1 K, -M^-1 C]]. */
@@ -175,7 +231,7 @@ static int build_standard(const rd_modal_system *sys, rd_eig_ws *w)
 
 /* Largest translation (or largest entry when there are no translations) becomes
  * 1 + 0i. */
-static void normalise(const rd_modal_system *sys, double complex *v)
+void rd_modal_normalise(const rd_modal_system *sys, double complex *v)
 {
     int best = -1;
     double big = -1.0;
@@ -194,9 +250,7 @@ static void normalise(const rd_modal_system *sys, double complex *v)
         v[d] *= s;
 }
 
-/* Insert eigenvalue (re, im) with displacement vector v into the set, kept
- * sorted by im ascending and truncated at cap. */
-static void set_insert(rd_eig_set *s, double re, double im, const double complex *v)
+void rd_eig_set_insert(rd_eig_set *s, double re, double im, const double complex *v)
 {
     int pos = s->count;
     while (pos > 0 && s->im[pos - 1] > im)
@@ -207,12 +261,14 @@ static void set_insert(rd_eig_set *s, double re, double im, const double complex
     for (int k = last; k > pos; --k) {
         s->re[k] = s->re[k - 1];
         s->im[k] = s->im[k - 1];
-        memcpy(s->vec + (size_t)k * s->n, s->vec + (size_t)(k - 1) * s->n,
-               sizeof(double complex) * (size_t)s->n);
+        if (v)
+            memcpy(s->vec + (size_t)k * s->n, s->vec + (size_t)(k - 1) * s->n,
+                   sizeof(double complex) * (size_t)s->n);
     }
     s->re[pos] = re;
     s->im[pos] = im;
-    memcpy(s->vec + (size_t)pos * s->n, v, sizeof(double complex) * (size_t)s->n);
+    if (v)
+        memcpy(s->vec + (size_t)pos * s->n, v, sizeof(double complex) * (size_t)s->n);
     if (s->count < s->cap)
         s->count++;
 }
@@ -275,14 +331,14 @@ static void split_pair(const rd_modal_system *sys, double complex *v1, double co
         v2[i] = c[1][0] * v1[i] + c[1][1] * v2[i];
         v1[i] = tmp[i];
     }
-    normalise(sys, v1);
-    normalise(sys, v2);
+    rd_modal_normalise(sys, v1);
+    rd_modal_normalise(sys, v2);
 }
 
 /* Rotate every degenerate neighbour pair (|lambda_k - lambda_k+1| <= 1e-8 |lambda_k|,
  * far above the ~1e-13 rounding split of a semisimple double eigenvalue and below
  * any physical split worth resolving) into forward/backward combinations. */
-static void split_degenerate(const rd_modal_system *sys, rd_eig_set *s, double complex *tmp)
+void rd_modal_split_degenerate(const rd_modal_system *sys, rd_eig_set *s, double complex *tmp)
 {
     if (!sys->dofs)
         return;
@@ -296,9 +352,10 @@ static void split_degenerate(const rd_modal_system *sys, rd_eig_set *s, double c
 }
 
 /* Keep the eigenvalues w->lr + i w->li with li > floor (auto floor from the
- * largest finite |lambda|); the displacement half of columns j, j+1 of vr is
- * the vector. */
-static void collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w, rd_eig_set *s)
+ * largest finite |lambda|); with vectors, the displacement half of columns j, j+1
+ * of vr is the vector (degenerate pairs are then split). */
+void rd_eig_collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w, rd_eig_set *s,
+                    bool vectors)
 {
     int n = sys->n, n2 = 2 * n;
     double lmax = 0.0, floor_ = o->freq_floor;
@@ -311,14 +368,20 @@ static void collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_w
         if (w->li[j] == 0.0 || !w->fin[j])
             continue; /* real (overdamped, rigid) or infinite */
         if (j + 1 < n2 && w->li[j] > floor_) {
+            if (!vectors) {
+                rd_eig_set_insert(s, w->lr[j], w->li[j], NULL);
+                ++j;
+                continue;
+            }
             for (int d = 0; d < n; ++d)
                 w->tmp[d] = w->vr[d * n2 + j] + I * w->vr[d * n2 + j + 1];
-            normalise(sys, w->tmp);
-            set_insert(s, w->lr[j], w->li[j], w->tmp);
+            rd_modal_normalise(sys, w->tmp);
+            rd_eig_set_insert(s, w->lr[j], w->li[j], w->tmp);
         }
         ++j; /* LAPACK stores a conjugate pair in consecutive columns, Im > 0 first */
     }
-    split_degenerate(sys, s, w->tmp);
+    if (vectors)
+        rd_modal_split_degenerate(sys, s, w->tmp);
 }
 
 static int solve_standard(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w,
@@ -338,7 +401,7 @@ static int solve_standard(const rd_modal_system *sys, const rd_modal_opts *o, rd
     for (int j = 0; j < n2; ++j)
         w->fin[j] = isfinite(w->lr[j]) && isfinite(w->li[j]);
     s->ninf = 0;
-    collect(sys, o, w, s);
+    rd_eig_collect(sys, o, w, s, true);
     s->method = RD_MODAL_STANDARD;
     return RD_OK;
 }
@@ -389,7 +452,7 @@ static int solve_generalised(const rd_modal_system *sys, const rd_modal_opts *o,
         }
         ++j;
     }
-    collect(sys, o, w, s);
+    rd_eig_collect(sys, o, w, s, true);
     s->method = RD_MODAL_GENERALISED;
     return RD_OK;
 }
@@ -400,7 +463,8 @@ int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, 
 {
     s->count = 0;
     s->ninf = 0;
-    damping_at(sys, omega, w->c);
+    if (o->reference)
+        damping_at(sys, omega, w->c);
     if (o->method != RD_MODAL_GENERALISED && !w->factored && factor_mass(sys, w) != RD_OK) {
         rd_modal_set_err(err, len, "modal: LU of M failed");
         return RD_ESOLVER;
@@ -414,7 +478,10 @@ int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, 
                          w->rcond);
         return RD_EINVAL;
     }
-    if (o->method != RD_MODAL_GENERALISED && well)
+    bool standard = o->method != RD_MODAL_GENERALISED && well;
+    if (!o->reference)
+        return rd_eig_fast(sys, o, omega, standard, w, s, err, len);
+    if (standard)
         return solve_standard(sys, o, w, s, err, len);
     return solve_generalised(sys, o, w, s, err, len);
 }
@@ -474,7 +541,7 @@ int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd
     rd_eig_ws w;
     rc = rd_eig_set_alloc(&s, sys->n, modes + 1);
     if (rc == RD_OK)
-        rc = rd_eig_ws_alloc(&w, sys->n);
+        rc = rd_eig_ws_alloc(&w, sys);
     if (rc == RD_OK) {
         rc = rd_eig_at(sys, &o, omega, &w, &s, res->err, sizeof(res->err));
         rd_eig_ws_free(&w);

@@ -57,6 +57,9 @@ typedef struct rd_modal_opts {
     double whirl_tol;  /* |s_n| below this counts as planar at a node (s_n in [-1,
                           1],  see rd_modal_whirl); <= 0: 1e-3 */
     bool shapes;       /* keep the complex mode shapes */
+    bool reference;    /* false (default): eigenvalues without vectors, then the wanted
+                          vectors by inverse iteration (fast); true: the full dgeev/dggev
+                          with every eigenvector (slow; the fast path is tested against it) */
 } rd_modal_opts;
 
 /* One mode: lambda = -zeta w_n + i w_d. */

@@ -15,17 +15,53 @@ typedef struct rd_eig_set {
     int method, ninf;
 } rd_eig_set;
 
+/* Banded complex LU of s2 M + s1 C(omega) + K (modal_band.c). */
+typedef struct rd_band {
+    int n, kl, ku;          /* size; lower/upper bandwidth of the union of M, K, C0, G */
+    double complex *a;      /* n x n row-major: the band plus kl fill diagonals are used */
+    int *piv;               /* n row exchanges */
+    double complex *x;      /* n scratch */
+    double nm, nk, nc0, ng; /* infinity norms of M, K, C0, G */
+} rd_band;
+
+/* rd_band_alloc - bandwidths and norms of sys, room for one factorisation. RD_OK or
+ * RD_ENOMEM. rd_band_free releases it (safe on a zeroed or freed rd_band). */
+int rd_band_alloc(rd_band *b, const rd_modal_system *sys);
+void rd_band_free(rd_band *b);
+
+/* rd_band_fill - b->a = s2 M + s1 (C0 + omega G) + K inside the band (fill zeroed). */
+void rd_band_fill(rd_band *b, const rd_modal_system *sys, double omega, double complex s2,
+                  double complex s1);
+
+/* rd_band_factor - LU with partial pivoting in place. An exactly zero pivot becomes
+ * tiny; with tiny = 0 it returns RD_ESOLVER (singular), else RD_OK. */
+int rd_band_factor(rd_band *b, double tiny);
+
+/* rd_band_solve - x (n) = (factored matrix)^-1 x. */
+void rd_band_solve(const rd_band *b, double complex *x);
+
+/* rd_pencil_vector - displacement eigenvector v (n, unit 2-norm) of the eigenvalue lambda
+ * [1/s] at speed omega by inverse iteration on P(lambda) = lambda^2 M + lambda C + K,
+ * kept orthogonal to the north vectors orth (the earlier members of a degenerate
+ * cluster); seed picks the start vector. RD_OK or RD_ESOLVER. */
+int rd_pencil_vector(rd_band *b, const rd_modal_system *sys, double omega, double complex lambda,
+                     const double complex *orth, int north, int seed, double complex *v);
+
 /* Workspace of one eigen-analysis, allocated once per call or per Campbell run.
  */
 typedef struct rd_eig_ws {
-    double *a, *b, *vr, *rhs;       /* 2n x 2n, 2n x 2n, 2n x 2n, n x 2n */
+    double *a, *b, *vr, *rhs; /* 2n x 2n, 2n x 2n, 2n x 2n, n x 3n */
+    double *mk, *mc, *mg;     /* n x n: M^-1 K, M^-1 C0, M^-1 G (fast standard form) */
+    double *work;             /* lwork: dgeev / dggev without vectors */
+    lapack_int lwork;
+    rd_band band;                   /* pencil factorisation for the eigenvectors */
     double *lr, *li, *ar, *ai, *be; /* 2n each */
     double *c, *lu;                 /* n x n */
     lapack_int *ipiv;               /* n */
     bool *fin;                      /* 2n */
     double complex *tmp;            /* n */
     double rcond;                   /* of M (standard form), 0 if not factored */
-    bool factored;
+    bool factored;                  /* lu, rcond (and mk, mc, mg when well conditioned) set */
 } rd_eig_ws;
 
 /* rd_modal_set_err - printf into err (len bytes; NULL or 0 is a no-op). */
@@ -39,8 +75,8 @@ int rd_modal_check_system(const rd_modal_system *sys, char *err, size_t len);
 /* rd_modal_resolve_opts - opts (NULL = defaults) with the automatic values filled in. */
 rd_modal_opts rd_modal_resolve_opts(const rd_modal_opts *opts);
 
-/* rd_eig_ws_alloc / rd_eig_ws_free - workspace for systems of n DOFs. RD_OK or RD_ENOMEM. */
-int rd_eig_ws_alloc(rd_eig_ws *w, int n);
+/* rd_eig_ws_alloc / rd_eig_ws_free - workspace for the system sys. RD_OK or RD_ENOMEM. */
+int rd_eig_ws_alloc(rd_eig_ws *w, const rd_modal_system *sys);
 void rd_eig_ws_free(rd_eig_ws *w);
 
 /* rd_eig_set_alloc / rd_eig_set_free - room for cap eigenpairs of n DOFs. */
@@ -48,9 +84,35 @@ int rd_eig_set_alloc(rd_eig_set *s, int n, int cap);
 void rd_eig_set_free(rd_eig_set *s);
 
 /* rd_eig_at - the s->cap lowest modes at spin speed omega [rad/s] into s (sorted by
- * frequency, vectors normalised). RD_OK or a negative RD_E code with err set. */
+ * frequency, vectors normalised): all eigenvalues without vectors, then the wanted
+ * vectors by inverse iteration on the pencil (o->reference: dgeev/dggev with every
+ * vector). RD_OK or a negative RD_E code with err set. */
 int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, rd_eig_ws *w,
               rd_eig_set *s, char *err, size_t len);
+
+/* rd_eig_fast - the fast path of rd_eig_at (modal_fast.c): eigenvalues by dgeev
+ * (standard = true, A(omega) from w->mk, mc, mg) or dggev without vectors, the s->cap
+ * lowest selected, their displacement vectors by rd_pencil_vector. */
+int rd_eig_fast(const rd_modal_system *sys, const rd_modal_opts *o, double omega, bool standard,
+                rd_eig_ws *w, rd_eig_set *s, char *err, size_t len);
+
+/* rd_eig_collect - s gets the eigenvalues w->lr + i w->li (w->fin: finite) with
+ * Im > floor, lowest first; with vectors also their displacement vectors from w->vr
+ * (normalised, degenerate pairs split), without only the eigenvalues. */
+void rd_eig_collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w, rd_eig_set *s,
+                    bool vectors);
+
+/* rd_eig_set_insert - insert (re, im) and the vector v (n entries; NULL: leave the
+ * vector slot alone) into s, kept sorted by im ascending and truncated at s->cap. */
+void rd_eig_set_insert(rd_eig_set *s, double re, double im, const double complex *v);
+
+/* rd_modal_normalise - scale v (n) so its largest translation (largest entry without
+ * translations) is 1 + 0i. */
+void rd_modal_normalise(const rd_modal_system *sys, double complex *v);
+
+/* rd_modal_split_degenerate - rotate every degenerate neighbour pair of s into its
+ * forward/backward combinations (tmp: n scratch). */
+void rd_modal_split_degenerate(const rd_modal_system *sys, rd_eig_set *s, double complex *tmp);
 
 /* rd_modal_fill_mode - frequency, damping, log. decrement and whirl of one eigenpair. */
 void rd_modal_fill_mode(const rd_modal_system *sys, double tol, double re, double im,

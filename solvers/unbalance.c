@@ -15,11 +15,15 @@
 #define RD_PI 3.14159265358979323846
 #define RD_GOLDEN 0.61803398874989484820 /* (sqrt(5) - 1)/2 */
 
-/* Scratch of the harmonic solves of one sweep. */
+/* Scratch of the harmonic solves of one sweep. A sweep factors the dynamic stiffness
+ * with the banded LU (modal_band.c: the engine's matrices are banded, and with partial
+ * pivoting inside the band this is the elimination of zgesv with the same pivots);
+ * rd_unbalance_solve keeps the dense zgesv as the reference. */
 typedef struct harm_ws {
-    lapack_complex_double *d; /* n x n dynamic stiffness */
+    lapack_complex_double *d; /* n x n dynamic stiffness (dense path) */
     double complex *x;        /* n: right-hand side, then the solution */
     lapack_int *ipiv;         /* n */
+    rd_band band;             /* banded path (sweeps), unused when band.a is NULL */
 } harm_ws;
 
 static void harm_free(harm_ws *h)
@@ -27,11 +31,13 @@ static void harm_free(harm_ws *h)
     free(h->d);
     free(h->x);
     free(h->ipiv);
+    rd_band_free(&h->band);
     memset(h, 0, sizeof(*h));
 }
 
 static int harm_alloc(harm_ws *h, int n)
 {
+    memset(h, 0, sizeof(*h));
     h->d = malloc(sizeof(*h->d) * (size_t)n * (size_t)n);
     h->x = malloc(sizeof(*h->x) * (size_t)n);
     h->ipiv = malloc(sizeof(*h->ipiv) * (size_t)n);
@@ -66,13 +72,24 @@ static int check_loads(const rd_modal_system *sys, const rd_unbalance_load *load
     return RD_OK;
 }
 
+/* Banded factorisation of K - w^2 M + i w C(w) and solve for h->x. */
+static lapack_int band_solve(const rd_modal_system *sys, double w, harm_ws *h)
+{
+    rd_band_fill(&h->band, sys, w, -w * w, I * w);
+    if (rd_band_factor(&h->band, 0.0) != RD_OK)
+        return 1; /* exact zero pivot, as zgesv's info > 0 */
+    rd_band_solve(&h->band, h->x);
+    return 0;
+}
+
 /* One harmonic solve at w into h->x (all n DOFs). */
 static int harm_solve(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
                       double w, harm_ws *h, char *err, size_t len)
 {
     int n = sys->n;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n; ++i)
         h->x[i] = 0.0;
+    for (int i = 0; i < n && !h->band.a; ++i) {
         for (int j = 0; j < n; ++j) {
             size_t ij = (size_t)i * n + j;
             double c = (sys->C0 ? sys->C0[ij] : 0.0) + (sys->G ? w * sys->G[ij] : 0.0);
@@ -84,7 +101,8 @@ static int harm_solve(const rd_modal_system *sys, const rd_unbalance_load *loads
         h->x[loads[k].ix] += f;
         h->x[loads[k].iy] += -I * f;
     }
-    lapack_int info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, n, 1, h->d, n, h->ipiv, h->x, 1);
+    lapack_int info = h->band.a ? band_solve(sys, w, h)
+                                : LAPACKE_zgesv(LAPACK_ROW_MAJOR, n, 1, h->d, n, h->ipiv, h->x, 1);
     if (info > 0) {
         rd_modal_set_err(err, len,
                          "unbalance: dynamic stiffness singular at %.9g rad/s (undamped "
@@ -288,6 +306,8 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
     rc = sweep_alloc(res, nspeeds, nout, max_peaks);
     if (rc == RD_OK)
         rc = harm_alloc(&h, sys->n);
+    if (rc == RD_OK)
+        rc = rd_band_alloc(&h.band, sys);
     if (rc != RD_OK) {
         rd_modal_set_err(res->err, sizeof(res->err), "unbalance: out of memory");
         goto out;

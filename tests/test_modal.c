@@ -542,6 +542,107 @@ START_TEST(test_tracking_crossing)
 }
 END_TEST
 
+/* Fast path (eigenvalues without vectors + pencil inverse iteration, banded sweep)
+ * against the full dgeev/dggev reference and the dense zgesv solve. Both eigen-paths
+ * run a backward-stable QR on the same balanced matrix, so frequencies differ by
+ * ~eps ||A_bal|| / |lambda| ~ 1e-12 here; the brief's bound 1e-10 leaves a margin of
+ * 100. Vectors: MAC 1 - 1e-8 (an eigenvector's rounding error is ~1e-13 / gap). */
+static void compare_campbell(const rd_modal_system *s, const double *sp, int ns, int nm)
+{
+    rd_modal_opts ref = rd_modal_opts_default(), fast = rd_modal_opts_default();
+    ref.reference = true;
+    ref.shapes = fast.shapes = true;
+    rd_campbell a, b;
+    ck_assert_int_eq(rd_modal_campbell(s, sp, ns, nm, &fast, &a), RD_OK);
+    ck_assert_int_eq(rd_modal_campbell(s, sp, ns, nm, &ref, &b), RD_OK);
+    ck_assert_int_eq(a.ntracks, b.ntracks);
+    ck_assert_int_eq(a.ncritical, b.ncritical);
+    double worst = 0.0, macmin = 1.0;
+    for (int i = 0; i < ns; ++i) {
+        ck_assert_int_eq(a.sorted_count[i], b.sorted_count[i]);
+        for (int t = 0; t < nm; ++t) {
+            const rd_modal_mode *p = &a.track[i * nm + t], *q = &b.track[i * nm + t];
+            worst = fmax(worst, fabs(p->freq / q->freq - 1));
+            ck_assert_int_eq(p->whirl, q->whirl); /* same tracks, same labels */
+            const rd_modal_mode *u = &a.sorted[i * nm + t], *v = &b.sorted[i * nm + t];
+            worst = fmax(worst, fabs(u->freq / v->freq - 1));
+            ck_assert_int_eq(u->whirl, v->whirl);
+            /* shapes of a degenerate pair are fixed only up to the split rotation */
+            size_t o = ((size_t)i * nm + t) * s->n;
+            bool pair = (t > 0 && fabs(v->freq / b.sorted[i * nm + t - 1].freq - 1) < 1e-8) ||
+                        (t + 1 < nm && fabs(v->freq / b.sorted[i * nm + t + 1].freq - 1) < 1e-8);
+            if (!pair)
+                macmin = fmin(macmin, rd_modal_mac(s->n, a.shape + o, b.shape + o));
+        }
+    }
+    for (int k = 0; k < a.ncritical; ++k) {
+        ck_assert_int_eq(a.critical_track[k], b.critical_track[k]);
+        worst = fmax(worst, fabs(a.critical[k] / b.critical[k] - 1));
+    }
+    printf("fast vs reference, %d speeds x %d modes: max rel frequency/critical diff %.2e, "
+           "min MAC %.15f\n",
+           ns, nm, worst, macmin);
+    ck_assert_double_le(worst, 1e-10);
+    ck_assert_double_ge(macmin, 1 - 1e-8);
+    rd_campbell_free(&a);
+    rd_campbell_free(&b);
+}
+
+START_TEST(test_fast_vs_reference)
+{
+    rotor r;
+    build_seed(&r, 1e7); /* standard form, degenerate pairs at 0 rad/s, branch crossings */
+    rd_modal_system s = sys_of(&r);
+    enum { NS = 61 };
+    double sp[NS], spj[41];
+    for (int i = 0; i < NS; ++i)
+        sp[i] = 50.0 * i;
+    compare_campbell(&s, sp, NS, 6);
+    rotor_free(&r);
+
+    double k, m, c;
+    build_jeffcott(&r, &k, &m, &c); /* singular M: the generalised (dggev) path */
+    s = sys_of(&r);
+    for (int i = 0; i < 41; ++i)
+        spj[i] = 2 * sqrt(k / m) * i / 40.0;
+    compare_campbell(&s, spj, 41, 2);
+    rotor_free(&r);
+
+    /* banded sweep vs the dense zgesv of rd_unbalance_solve: both are Gaussian elimination
+     * with the same partial pivots (the band only skips zeros), so they agree to
+     * rounding, normwise ~cond eps ~ 1e-13 near the lightly damped peak; 1e-10. Normwise
+     * (over the outputs): DOF 22, the disc tilt, is a nodal point by symmetry and carries
+     * rounding only. */
+    build_seed(&r, 1e7);
+    add_support(&r, 0, 0.0, 1e3);
+    add_support(&r, 10, 0.0, 1e3);
+    s = sys_of(&r);
+    rd_unbalance_load ld = {20, 21, 29.594, 1.5e-4, 0.3};
+    int out[3] = {20, 21, 22};
+    enum { NU = 301 };
+    double su[NU], worst = 0.0;
+    for (int i = 0; i < NU; ++i)
+        su[i] = 10.0 * i;
+    rd_unbalance_result u;
+    ck_assert_int_eq(rd_unbalance_sweep(&s, &ld, 1, su, NU, out, 3, 2, &u), RD_OK);
+    for (int i = 0; i < NU; ++i) {
+        double complex x[44];
+        ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, su[i], x, NULL, 0), RD_OK);
+        double scale = 0.0, diff = 0.0;
+        for (int o = 0; o < 3; ++o) {
+            scale = fmax(scale, cabs(x[out[o]]));
+            diff = fmax(diff, cabs(u.amp[i * 3 + o] - x[out[o]]));
+        }
+        if (scale > 0)
+            worst = fmax(worst, diff / scale);
+    }
+    printf("banded sweep vs dense zgesv: max normwise rel diff %.2e over %d speeds\n", worst, NU);
+    ck_assert_double_le(worst, 1e-10);
+    rd_unbalance_result_free(&u);
+    rotor_free(&r);
+}
+END_TEST
+
 START_TEST(test_bad_input)
 {
     double m[1] = {NAN}, k[1] = {1.0};
@@ -589,6 +690,7 @@ int main(void)
     tcase_add_test(tc, test_jeffcott_unbalance);
     tcase_add_test(tc, test_seed_rotor);
     tcase_add_test(tc, test_tracking_crossing);
+    tcase_add_test(tc, test_fast_vs_reference);
     tcase_add_test(tc, test_bad_input);
     suite_add_tcase(s, tc);
     SRunner *sr = srunner_create(s);

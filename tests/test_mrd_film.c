@@ -494,6 +494,217 @@ START_TEST(test_distributions_and_input)
 }
 END_TEST
 
+/* ------------------------------------------- fast path (closed form) */
+
+static void random_column(unsigned long *st, double *h, double *s, double *ty)
+{
+    *h = urand(st, 1e-4, 2e-3), *s = exp(urand(st, log(1e-5), 0.0));
+    *ty = exp(urand(st, log(3.0), log(6e4)));
+}
+
+/* Largest relative station difference (I_p, p_mid), closed form vs
+ * quadrature, over the physics-spec §2.5 sample: worst[0] over all
+ * stations, worst[1] over partial cores with U = ln(x_L/p_c) >= 0.3; counts
+ * the stations on each side of the series / antiderivative switch (U = 0.4). */
+static void station_worst(const rd_mrd_film *f, int n, double worst[2], int *n_lo, int *n_hi)
+{
+    unsigned long st = 4242;
+    worst[0] = worst[1] = 0.0;
+    *n_lo = *n_hi = 0;
+    for (int i = 0; i < n; i++) {
+        double h, s, ty, pm;
+        random_column(&st, &h, &s, &ty);
+        rd_mrd_column c;
+        rd_mrd_column_solve(f, h, s, ty, &c);
+        double ip = rd_mrd_station_ip(f, h, s, ty, &pm, NULL);
+        double e = fmax(rel(ip, c.i_p), rel(pm, c.p_mid));
+        worst[0] = fmax(worst[0], e);
+        if (c.kind != RD_MRD_COL_PARTIAL)
+            continue;
+        double U = log(c.x_l / c.x_c);
+        *(U < 0.4 ? n_lo : n_hi) += 1;
+        worst[1] = U >= 0.3 ? fmax(worst[1], e) : worst[1];
+    }
+}
+
+START_TEST(test_station_closed_form)
+{
+    /* Both sides reach round-off in I_p given x_L (Gauss: ~1e-15; closed
+     * form: <= 1.5e-15 against long double, docs/mrd-model.md), so the
+     * difference is set by x_L, which the two sides find from differently
+     * rounded cubics (scaled vs dimensional). Near the full-core boundary its
+     * condition number is ~3 alpha (g'(1) = 2/alpha against O(1) terms), i.e.
+     * ~1.7e-13 at alpha = 500 and ~3e-10 for Bingham, amplified ~3x into I_p
+     * (d ln Q/dU = 3 at U = 0): bounds 1e-12 and 2e-9 for the difference
+     * (200000 samples: worst 8.8e-13, 3.3e-10). For U >= 0.3 the root is
+     * well conditioned (~30 eps) and the bound is 3e-14 (measured 1.3e-14);
+     * this also guards the accuracy of the series just below U = 0.4. */
+    int lo, hi;
+    double w[2];
+    station_worst(&film, 2000, w, &lo, &hi);
+    ck_assert_msg(w[0] < 1e-12 && w[1] < 3e-14, "alpha 500: %g %g", w[0], w[1]);
+    ck_assert(lo > 100 && hi > 100); /* both evaluation branches exercised */
+    rd_mrd_film fb = make_film(400, RD_BINGHAM_RATIO, true), f2 = make_film(400, 2.0, true);
+    station_worst(&fb, 500, w, &lo, &hi);
+    ck_assert_msg(w[0] < 2e-9 && w[1] < 3e-14, "Bingham: %g %g", w[0], w[1]);
+    station_worst(&f2, 500, w, &lo, &hi);
+    ck_assert_msg(w[0] < 1e-12 && w[1] < 3e-14, "alpha 2: %g %g", w[0], w[1]);
+    rd_mrd_film_free(&fb);
+    rd_mrd_film_free(&f2);
+    /* Limits: tau_y = 0 and full core are the closed forms themselves. */
+    double pm, g;
+    rd_mrd_column c;
+    rd_mrd_column_solve(&film, 4.05e-4, 1e-4, 4e4, &c);
+    ck_assert(c.full_core);
+    ck_assert(rel(rd_mrd_station_ip(&film, 4.05e-4, 1e-4, 4e4, &pm, &g), c.i_p) < 1e-15);
+    ck_assert(g == 1.0 && rel(pm, c.p_mid) < 1e-15);
+    ck_assert(rd_mrd_station_ip(&film, 5e-4, 0.0, 2e4, &pm, &g) == 0.0 && pm == 0.0);
+}
+END_TEST
+
+START_TEST(test_station_gamma)
+{
+    /* gamma = d ln I_p/d ln s (closed form) vs a central difference in ln s
+     * with step 1e-5. Truncation ~ step^2 gamma''/6: gamma bends from 1 on a
+     * scale eps = lambda/lambda_c - 1 near the full-core boundary, so this is
+     * ~(step/eps)^2 / 6 * |1 - gamma|, ~2e-8 at eps = 3e-3 (with step 1e-4 it
+     * reached 1.6e-6 there); round-off ~ 3 alpha eps/step ~ 2e-8 (root
+     * conditioning). 20000 states: worst 9e-8; tolerance 1e-6. The h and
+     * tau_y derivatives follow from scaling (I_p = tau_c L^2 G(lambda)/(18 h));
+     * check them the same way. */
+    unsigned long st = 99;
+    for (int i = 0; i < 200; i++) {
+        double h, s, ty, g, d = 1e-5;
+        random_column(&st, &h, &s, &ty);
+        double ip = rd_mrd_station_ip(&film, h, s, ty, NULL, &g);
+        if (!(ip > 0.0))
+            continue;
+        double ls = log(rd_mrd_station_ip(&film, h, s * exp(d), ty, NULL, NULL)) -
+                    log(rd_mrd_station_ip(&film, h, s * exp(-d), ty, NULL, NULL));
+        double lh = log(rd_mrd_station_ip(&film, h * exp(d), s, ty, NULL, NULL)) -
+                    log(rd_mrd_station_ip(&film, h * exp(-d), s, ty, NULL, NULL));
+        double lt = log(rd_mrd_station_ip(&film, h, s, ty * exp(d), NULL, NULL)) -
+                    log(rd_mrd_station_ip(&film, h, s, ty * exp(-d), NULL, NULL));
+        ck_assert_msg(fabs(ls / (2.0 * d) - g) < 1e-6, "state %d: gamma %.12g fd %.12g", i, g,
+                      ls / (2.0 * d));
+        ck_assert_msg(fabs(lh / (2.0 * d) - (-1.0 - 2.0 * g)) < 1e-6, "state %d: h", i);
+        ck_assert_msg(fabs(lt / (2.0 * d) - (1.0 - g)) < 1e-6, "state %d: tau_y", i);
+    }
+}
+END_TEST
+
+static rd_mrd_state random_state(unsigned long *st)
+{
+    double r = urand(st, 0.0, 0.9e-3), a = urand(st, 0.0, 2.0 * pi);
+    double v = exp(urand(st, log(1e-6), 0.0)), b = urand(st, 0.0, 2.0 * pi);
+    return (rd_mrd_state){r * cos(a), r * sin(a), v * cos(b), v * sin(b), urand(st, 0.0, 3.0)};
+}
+
+START_TEST(test_fast_vs_reference_force)
+{
+    /* Same nodes, same weights: the force difference is the station
+     * difference (<= 1e-12, test_station_closed_form) summed with positive
+     * weights, plus sum rounding ~n eps. Tolerance 1e-10 of |F| on both paths,
+     * 300 random states with 0..3 A; p_max and its angle likewise. */
+    unsigned long st = 31337;
+    const rd_mrd_path paths[2] = {RD_MRD_PATH_TIME, RD_MRD_PATH_TABLE};
+    for (int i = 0; i < 300; i++) {
+        rd_mrd_state s = random_state(&st);
+        for (int k = 0; k < 2; k++) {
+            rd_mrd_force a, b;
+            rd_mrd_force_eval(&film, paths[k], &s, &a);
+            rd_mrd_force_eval_reference(&film, paths[k], &s, &b);
+            double mag = hypot(b.fx, b.fy);
+            ck_assert_msg(hypot(a.fx - b.fx, a.fy - b.fy) <= 1e-10 * mag, "state %d path %d", i, k);
+            /* The argmax node is the same unless two nodes tie to ~1e-13. */
+            ck_assert(rel(a.p_max, b.p_max) < 1e-10);
+            ck_assert(a.phi_pmax == b.phi_pmax || rel(a.p_max, b.p_max) > 0.0);
+            ck_assert(a.contact == b.contact && a.h_least == b.h_least);
+        }
+    }
+    /* Clip off at 0 A (tau_y < 0 everywhere): the fast path uses the
+     * quadrature station, so both agree exactly. */
+    rd_mrd_film f = make_film(400, 500.0, false);
+    rd_mrd_state s = {6e-4, 0.0, 0.0, 0.21, 0.0};
+    rd_mrd_force a, b;
+    rd_mrd_force_eval(&f, RD_MRD_PATH_TIME, &s, &a);
+    rd_mrd_force_eval_reference(&f, RD_MRD_PATH_TIME, &s, &b);
+    ck_assert(a.fx == b.fx && a.fy == b.fy && a.fx != 0.0);
+    rd_mrd_film_free(&f);
+}
+END_TEST
+
+/* Central differences with steps proportional to the state (1e-5 c for
+ * positions, 1e-5 |v| for velocities). */
+static void jac_central(const rd_mrd_state *s, double jac[2][4])
+{
+    double v = hypot(s->vx, s->vy), step[4] = {1e-8, 1e-8, 1e-5 * v, 1e-5 * v};
+    for (int k = 0; k < 4; k++) {
+        rd_mrd_state sp = *s, sm = *s;
+        double *vp[4] = {&sp.x, &sp.y, &sp.vx, &sp.vy}, *vm[4] = {&sm.x, &sm.y, &sm.vx, &sm.vy};
+        *vp[k] += step[k];
+        *vm[k] -= step[k];
+        rd_mrd_force fp, fm;
+        rd_mrd_force_eval(&film, RD_MRD_PATH_TIME, &sp, &fp);
+        rd_mrd_force_eval(&film, RD_MRD_PATH_TIME, &sm, &fm);
+        jac[0][k] = (fp.fx - fm.fx) / (2.0 * step[k]);
+        jac[1][k] = (fp.fy - fm.fy) / (2.0 * step[k]);
+    }
+}
+
+static double jac_diff(double a[2][4], double b[2][4], int k)
+{
+    double mag = fabs(a[0][k]) + fabs(a[1][k]);
+    return fmax(fabs(a[0][k] - b[0][k]), fabs(a[1][k] - b[1][k])) / mag;
+}
+
+START_TEST(test_analytic_jacobian)
+{
+    /* The analytic Jacobian is the exact derivative of the discrete node
+     * sum, so it must match central differences of the same sum. With
+     * relative steps 1e-5 the FD truncation is ~1e-10 relative (second
+     * order; measured 2e-8 at 1e-6 c, falling as step^2, so it is FD error),
+     * round-off ~eps/1e-5 ~ 2e-11: tolerance 1e-6 of the column norm. I_p is
+     * only C1 where a node crosses the full-core boundary, an O(step) FD
+     * error there, still < 1e-6 at these steps. The model's own FD
+     * (velocity step floor c * 1/s) is as accurate only for |v| >> c * 1/s. */
+    unsigned long st = 2718;
+    for (int i = 0; i < 100; i++) {
+        rd_mrd_state s = random_state(&st);
+        double ja[2][4], jf[2][4];
+        rd_mrd_force out, ref;
+        rd_mrd_force_eval_jac(&film, RD_MRD_PATH_TIME, &s, &out, ja);
+        rd_mrd_force_eval(&film, RD_MRD_PATH_TIME, &s, &ref);
+        ck_assert(out.fx == ref.fx && out.fy == ref.fy); /* same force in one pass */
+        jac_central(&s, jf);
+        for (int k = 0; k < 4; k++)
+            ck_assert_msg(jac_diff(ja, jf, k) < 1e-6, "state %d column %d: %g", i, k,
+                          jac_diff(ja, jf, k));
+        if (hypot(s.vx, s.vy) > 0.01) {
+            rd_mrd_force_jacobian_fd(&film, RD_MRD_PATH_TIME, &s, jf);
+            for (int k = 0; k < 4; k++)
+                ck_assert_msg(jac_diff(ja, jf, k) < 1e-6, "state %d column %d (model FD)", i, k);
+        }
+    }
+    /* Newtonian: F is homogeneous of degree 1 in v, J_v v = F to round-off
+     * (gamma = 1 at every node): 1e-13. */
+    rd_mrd_state s = {3e-4, -2e-4, 0.05, 0.12, 0.0};
+    double j[2][4];
+    rd_mrd_force out;
+    rd_mrd_force_eval_jac(&film, RD_MRD_PATH_TIME, &s, &out, j);
+    ck_assert(rel(j[0][2] * s.vx + j[0][3] * s.vy, out.fx) < 1e-13);
+    ck_assert(rel(j[1][2] * s.vx + j[1][3] * s.vy, out.fy) < 1e-13);
+    /* Clip off (tau_y < 0 nodes) falls back to central differences. */
+    rd_mrd_film f = make_film(400, 500.0, false);
+    double jf[2][4];
+    rd_mrd_force_jacobian(&f, RD_MRD_PATH_TIME, &s, j);
+    rd_mrd_force_jacobian_fd(&f, RD_MRD_PATH_TIME, &s, jf);
+    for (int k = 0; k < 4; k++)
+        ck_assert(j[0][k] == jf[0][k] && j[1][k] == jf[1][k]);
+    rd_mrd_film_free(&f);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("mrd_film");
@@ -514,6 +725,10 @@ int main(void)
     tcase_add_test(tc, test_contact_guard);
     tcase_add_test(tc, test_jacobian);
     tcase_add_test(tc, test_distributions_and_input);
+    tcase_add_test(tc, test_station_closed_form);
+    tcase_add_test(tc, test_station_gamma);
+    tcase_add_test(tc, test_fast_vs_reference_force);
+    tcase_add_test(tc, test_analytic_jacobian);
     suite_add_tcase(s, tc);
     SRunner *sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

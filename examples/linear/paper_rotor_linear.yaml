@@ -26,6 +26,9 @@ connections:
   - [ground, support_l.b, support_r.b]
 solver:
   rtol: 1e-6
+  # BDF orders above 2 are held at ~1.7 us steps by the undamped high shaft modes
+  # (physics-spec §6 item 3); order 2 is A-stable: bench/bench_transient measures both.
+  max_order: 2
 analyses:
   - {name: steady, type: transient, speed: $speed, t_stop: 200 rev, dt_out: 0.1 ms,
      outputs: [disc.x, disc.y, support_l.fx, support_l.fy], file: steady.csv}
