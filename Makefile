@@ -4,7 +4,9 @@ OUT ?= out
 JOBS ?= 2
 CMAKE_FLAGS ?=
 FULL ?=
-RUN_FLAGS = $(if $(FULL),--set full=1,)
+# FULL=1: the fine paper reproduction (about 13x the revolutions of the default; README).
+RUN_FLAGS = $(if $(FULL),--set sweep_step=5rad/s --set refine=1rad/s --set settle=150rev \
+	--set record=50rev --set I_step=0.05A,)
 
 .PHONY: all deps configure build run test sanitize bench install clean
 
@@ -21,9 +23,10 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
-# The flagship example: the seed paper's rotor (see README).
+# The flagship example: the seed paper's MRD rotor, with out/paper/REPORT.md (README).
 run: build
-	./$(BUILD)/rotordyn run examples/linear/paper_rotor_linear.yaml -o $(OUT)/paper_linear $(RUN_FLAGS)
+	./$(BUILD)/rotordyn run examples/paper/rotor_mrd.yaml -o $(OUT)/paper \
+		--report examples/paper/REPORT.template.md $(RUN_FLAGS)
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)

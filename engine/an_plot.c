@@ -33,9 +33,12 @@ void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const 
         return;
     rd_plot_opts o;
     rd_plot_opts_default(&o);
+    /* The netlist's file name and the analysis name: short enough for a plot title
+     * (the netlist's `title:` is often a sentence). */
     char title[200];
-    const char *nl_title = env->nl->title ? env->nl->title : env->nl->path;
-    snprintf(title, sizeof(title), "%s: %s", nl_title, rd_an_string(an, "name", kind));
+    const char *base = strrchr(env->nl->path, '/');
+    base = base ? base + 1 : env->nl->path;
+    snprintf(title, sizeof(title), "%s: %s", base, rd_an_string(an, "name", kind));
     o.title = title;
     o.quiet = true;
     o.on_file = note_file;

@@ -70,7 +70,9 @@ static int cmd_run(int argc, char **argv, const char *mode)
             *eq = '\0';
             ov[o.nov].target = argv[i];
             ov[o.nov++].value = eq + 1;
-        } else if (strcmp(a, "--no-plots") == 0)
+        } else if (strcmp(a, "--report") == 0 && has_next)
+            o.report = argv[++i];
+        else if (strcmp(a, "--no-plots") == 0)
             o.no_plots = true;
         else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
             o.quiet = true;

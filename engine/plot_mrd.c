@@ -254,7 +254,16 @@ int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
     if (!ys)
         return RD_ENOMEM;
     const char *const skip[] = {c->t->col[0].name};
-    size_t ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
+    /* A sweep wrapped in a parameter sweep: omega_c and A_Pc vs the parameter
+     * (the paper's Fig. 12) and nothing else; any other table: every column. */
+    int ws = rd_plot_col_find(c->t, "peak_speed"), wa = rd_plot_col_find(c->t, "peak_amplitude");
+    size_t ny = 0;
+    if (ws >= 0 && wa >= 0 && c->t->col[ws].v && c->t->col[wa].v) {
+        ys[ny++] = ws;
+        ys[ny++] = wa;
+    } else {
+        ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
+    }
     rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_LINE_POINTS};
     int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "parameter sweep") : RD_EINVAL;
     if (!ny)

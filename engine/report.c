@@ -77,7 +77,7 @@ static bool put_value(FILE *out, const rd_an_report *r, const char *key, const c
             return true;
         }
         double f = 1;
-        const char *shown = v->unit;
+        const char *shown = strcmp(v->unit, "1") == 0 ? "" : v->unit; /* dimensionless */
         if (unit && !convert(unit, &f, &shown))
             return false;
         fprintf(out, "%.4g%s%s", v->num * f, shown[0] ? " " : "", shown);

@@ -21,6 +21,7 @@ parameters:
   settle: 60 rev        # revolutions discarded at each speed (continuation from the previous speed)
   record: 20 rev        # revolutions recorded at each speed
   I_step: 0.1 A         # current grid of Fig. 12
+  rtol: 1e-4            # amplitudes within 0.01 % of rtol 1e-6 (bench/bench_rotor_mrd)
 blocks:
   - name: shaft
     type: shaft.timoshenko
@@ -52,7 +53,7 @@ connections:
   - [brg_r.outer, ring_r.p, cage_r.a, mrd_r.journal]
   - [ground, ce_l.b, ce_r.b, cage_l.b, cage_r.b, mrd_l.housing, mrd_r.housing]
 solver:
-  rtol: 1e-6
+  rtol: $rtol
   atol: {displacement: 1e-9 m, rotation: 1e-8 rad, velocity: 1e-6 m/s, angular_velocity: 1e-5 rad/s}
   max_order: 2
 analyses:
