@@ -73,7 +73,8 @@ static int run_one(rd_linear_kind lin, int order, double nrev, result *r)
     rd_diag_free(&d);
     int disc = rd_model_find_block(m, "disc");
     double T = 2 * M_PI / SPEED;
-    peak_acc p = {.ix = rd_model_port_dof(m, disc, 0, 0), .iy = rd_model_port_dof(m, disc, 0, 1),
+    peak_acc p = {.ix = rd_model_port_dof(m, disc, 0, 0),
+                  .iy = rd_model_port_dof(m, disc, 0, 1),
                   .t_from = (nrev - 1) * T};
     rd_speed sp = {.w0 = SPEED};
     rd_sim *s = NULL;

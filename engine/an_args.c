@@ -259,6 +259,22 @@ char *rd_an_outfile(const rd_an_env *env, const rd_node *an, const char *def)
     return rd_path_join(env->outdir, rd_an_string(an, "file", def));
 }
 
+/* "dir/modal.csv" + "_campbell" -> "dir/modal_campbell.csv" */
+char *rd_an_sibling(const char *file, const char *suffix)
+{
+    size_t n = strlen(file), s = strlen(suffix);
+    const char *dot = strrchr(file, '.');
+    const char *slash = strrchr(file, '/');
+    size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - file) : n;
+    char *out = malloc(n + s + 5);
+    if (!out)
+        return NULL;
+    memcpy(out, file, stem);
+    memcpy(out + stem, suffix, s);
+    strcpy(out + stem + s, stem < n ? file + stem : ".csv");
+    return out;
+}
+
 int rd_an_default_node(const rd_model *m, rd_signal node[2])
 {
     int pick = -1;

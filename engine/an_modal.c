@@ -19,10 +19,12 @@ typedef struct md_cfg {
     int modes;
     int about; /* 0 rest, 1 static */
     bool shapes;
+    double floor; /* frequency_floor [rad/s], 0 = automatic */
     char *file, *campbell_file, *modes_file;
 } md_cfg;
 
-static const char *const md_keys[] = {"speeds", "speed", "modes", "about", "mode_shapes", NULL};
+static const char *const md_keys[] = {"speeds", "speed", "modes", "about", "mode_shapes",
+                                      "frequency_floor", NULL};
 
 static void md_free(void *p)
 {
@@ -34,22 +36,6 @@ static void md_free(void *p)
     free(c->campbell_file);
     free(c->modes_file);
     free(c);
-}
-
-/* "dir/modal.csv" + "_campbell" -> "dir/modal_campbell.csv" */
-char *rd_an_sibling(const char *file, const char *suffix)
-{
-    size_t n = strlen(file), s = strlen(suffix);
-    const char *dot = strrchr(file, '.');
-    const char *slash = strrchr(file, '/');
-    size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - file) : n;
-    char *out = malloc(n + s + 5);
-    if (!out)
-        return NULL;
-    memcpy(out, file, stem);
-    memcpy(out + stem, suffix, s);
-    strcpy(out + stem + s, stem < n ? file + stem : ".csv");
-    return out;
 }
 
 static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
@@ -76,6 +62,10 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
     rc |= rd_an_choice(an, "mode_shapes", tf, 0, &shapes, d);
     c->shapes = shapes == 1;
+    /* Eigenvalues below the floor are not modes. The automatic floor (1e-6 of the
+     * largest |lambda|) hides the rigid-body zeros but also real modes of models
+     * with nearly massless, stiff DOFs (docs/modal.md): set it explicitly there. */
+    rc |= rd_an_quantity(env, an, "frequency_floor", RD_ANG_SPEED, false, 0, &c->floor, NULL, d);
     for (size_t i = 1; rc == RD_OK && i < c->nspeeds; i++)
         if (c->speeds[i] < c->speeds[i - 1]) {
             rd_node_error(d, rd_node_get(an, "speeds"), "speeds must be ascending");
@@ -97,7 +87,7 @@ static int write_modal(const md_cfg *c, const rd_campbell *cb)
     for (int i = 0; i < cb->nspeeds; i++)
         for (int k = 0; k < cb->sorted_count[i]; k++) {
             const rd_modal_mode *md = &cb->sorted[i * cb->nmodes + k];
-            fprintf(f.fp, "%.10g,%d,%.10g,%.8g,%.8g,%s\n", cb->speeds[i], k + 1, md->freq, md->zeta,
+            fprintf(f.fp, "%.12g,%d,%.12g,%.12g,%.12g,%s\n", cb->speeds[i], k + 1, md->freq, md->zeta,
                     md->log_dec, rd_modal_whirl_name(md->whirl));
         }
     return rd_afile_commit(&f);
@@ -158,6 +148,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
     rd_modal_opts o = rd_modal_opts_default();
     o.shapes = c->shapes;
+    o.freq_floor = c->floor;
     rd_campbell cb;
     rc = rd_modal_campbell(&lin.sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
     if (rc != RD_OK) {

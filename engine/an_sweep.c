@@ -107,14 +107,22 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
 }
 
-/* One speed: steady run, class from the Poincaré section. */
-static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0, sw_row *row,
-                    double *y_end, rd_an_report *rep)
+/* One speed: steady run, class from the Poincaré section. A state slot is
+ * 4N + 2 values: y (2N), yp (2N), time, spin angle; y0 may be NULL (from
+ * rest). A continued point starts where the previous one ended, in time and
+ * phase, so the bearing cage and the unbalance keep their angles. */
+static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0, double w_prev,
+                    sw_row *row, double *y_end, rd_an_report *rep)
 {
+    size_t N2 = 2 * env->m->ndof;
     rd_steady_opts st = c->st;
     st.speed = w;
     st.init = y0 ? RD_INIT_STATE : RD_INIT_REST;
     st.y0 = y0;
+    st.yp0 = y0 ? y0 + N2 : NULL;
+    st.t0 = y0 ? y0[2 * N2] : 0.0;
+    st.phi0 = y0 ? y0[2 * N2 + 1] : 0.0;
+    st.from_speed = y0 ? w_prev : 0.0;
     rd_steady_result r;
     int rc = rd_steady_run(env->m, &st, &r);
     row->speed = w;
@@ -126,8 +134,12 @@ static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0,
         snprintf(row->cls, sizeof(row->cls), "%s", mc.label);
     for (size_t k = 0; k < c->nout; k++)
         row->peaks[k] = r.out_peak ? r.out_peak[k] : NAN;
-    if (r.y_final)
-        memcpy(y_end, r.y_final, 2 * env->m->ndof * sizeof(double));
+    if (r.y_final && r.yp_final) {
+        memcpy(y_end, r.y_final, N2 * sizeof(double));
+        memcpy(y_end + N2, r.yp_final, N2 * sizeof(double));
+        y_end[2 * N2] = r.t_final;
+        y_end[2 * N2 + 1] = r.phi_final;
+    }
     rep->stats.steps += r.stats.steps;
     rep->stats.res_evals += r.stats.res_evals;
     rep->stats.jac_evals += r.stats.jac_evals;
@@ -215,7 +227,11 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
     rd_steady_opts st = c->st;
     st.speed = ws;
     st.init = RD_INIT_STATE;
-    st.y0 = &states[below * N2];
+    st.y0 = &states[below * (2 * N2 + 2)];
+    st.yp0 = st.y0 + N2;
+    st.t0 = st.y0[2 * N2];
+    st.phi0 = st.y0[2 * N2 + 1];
+    st.from_speed = c->speeds[below];
     st.keep_samples = true;
     st.poincare = true;
     rd_steady_result r;
@@ -223,7 +239,7 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
     char *orb = rd_an_sibling(c->file, "_peak_orbit"), *spc = rd_an_sibling(c->file, "_peak_spectrum");
     char *poi = rd_an_sibling(c->file, "_peak_poincare");
     if (rc == RD_OK && orb && spc && poi) {
-        double t0 = st.settle_rev * 2 * M_PI / ws;
+        double t0 = r.t_final - (double)r.ns * r.dt;
         if (rd_an_write_orbit(orb, c->node, &r, t0) == RD_OK) {
             rd_report_add_file(rep, orb, "peak_orbit");
             rd_an_plot(env, c->an, orb, "transient", rep);
@@ -253,8 +269,9 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     size_t N2 = 2 * env->m->ndof, cap = c->nspeeds + 2048, nrows = 0;
     sw_row *rows = calloc(cap, sizeof(*rows));
     double *pk = calloc(cap * (c->nout + 1), sizeof(double));
-    double *states = calloc(c->nspeeds * N2 + 1, sizeof(double)); /* end state per coarse speed */
-    double *y = calloc(N2 + 1, sizeof(double));
+    size_t S = 2 * N2 + 2; /* a state slot: y, yp, t, phi */
+    double *states = calloc(c->nspeeds * S + 1, sizeof(double)); /* end state per coarse speed */
+    double *y = calloc(S + 1, sizeof(double));
     if (!rows || !pk || !states || !y) {
         free(rows);
         free(pk);
@@ -269,8 +286,9 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_progress_start(&prog, rd_an_string(c->an, "name", "sweep"), (double)c->nspeeds, "speeds");
     int rc = RD_OK;
     for (size_t i = 0; i < c->nspeeds && rc == RD_OK; i++) {
-        const double *y0 = (c->initial == 0 && i > 0) ? &states[(i - 1) * N2] : NULL;
-        rc = sw_point(env, c, c->speeds[i], y0, &rows[nrows], &states[i * N2], rep);
+        const double *y0 = (c->initial == 0 && i > 0) ? &states[(i - 1) * S] : NULL;
+        rc = sw_point(env, c, c->speeds[i], y0, i > 0 ? c->speeds[i - 1] : 0.0, &rows[nrows],
+                      &states[i * S], rep);
         if (rc == RD_OK || rc == RD_EINTR)
             nrows += rc == RD_OK;
         rd_progress_update(&prog, (double)(i + 1));
@@ -280,13 +298,15 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
         if (rows[i].amplitude > rows[kmax].amplitude)
             kmax = i;
     size_t nref = rc == RD_OK ? refine_count(c, kmax) : 0;
-    memcpy(y, &states[(kmax ? kmax - 1 : 0) * N2], N2 * sizeof(double));
+    memcpy(y, &states[(kmax ? kmax - 1 : 0) * S], S * sizeof(double));
+    double w_prev = c->speeds[kmax ? kmax - 1 : 0];
     for (size_t j = 1; j <= nref && rc == RD_OK && nrows < cap; j++) {
         double w = c->speeds[kmax - 1] + (double)j * c->refine_step;
         if (fabs(w - c->speeds[kmax]) < 1e-9 * w)
             continue;
-        rc = sw_point(env, c, w, y, &rows[nrows], y, rep);
+        rc = sw_point(env, c, w, y, w_prev, &rows[nrows], y, rep);
         nrows += rc == RD_OK;
+        w_prev = w;
     }
     rd_progress_finish(&prog);
     qsort(rows, nrows, sizeof(*rows), cmp_row);

@@ -205,6 +205,26 @@ static int make_nets(rd_model *m, size_t **port_root_out, bool **ground_out, rd_
     return rc;
 }
 
+/* solver.jacobian: auto = analytic where the type has one, block-local finite
+ * differences elsewhere; fd = finite differences everywhere; analytic = every
+ * block must have an analytic Jacobian. */
+static int choose_jacobians(rd_model *m, rd_diag *d)
+{
+    int rc = RD_OK;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_mblock *mb = &m->blocks[i];
+        bool has = mb->b.type->jacobian != NULL;
+        mb->use_fd = m->nl->solver.jacobian == RD_JAC_FD || !has;
+        if (m->nl->solver.jacobian == RD_JAC_ANALYTIC && !has) {
+            rd_diag_add(d, RD_SEV_ERROR, m->nl->path, 0, 0,
+                        "solver.jacobian: analytic, but block '%s' (%s) has no analytic Jacobian; "
+                        "use auto or fd", mb->b.name, mb->b.type->name);
+            rc = RD_EINVAL;
+        }
+    }
+    return rc;
+}
+
 rd_model *rd_model_build(rd_netlist *nl, rd_diag *d)
 {
     rd_model *m = calloc(1, sizeof(*m));
@@ -233,6 +253,9 @@ rd_model *rd_model_build(rd_netlist *nl, rd_diag *d)
     if (rc != RD_OK)
         goto out_fail;
     rc = rd__model_pattern(m);
+    if (rc != RD_OK)
+        goto out_fail;
+    rc = choose_jacobians(m, d);
     if (rc != RD_OK)
         goto out_fail;
     rc = rd__model_check_mass(m, d);

@@ -106,16 +106,26 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     r->dt = T / spr;
     r->out_peak = calloc(o->nout + 1, sizeof(double));
     r->y_final = calloc(2 * m->ndof + 1, sizeof(double));
-    rec k = {.o = o, .r = r, .m = m, .t_settle = o->settle_rev * T};
+    r->yp_final = calloc(2 * m->ndof + 1, sizeof(double));
+    /* Continuation: ramp from the previous speed, where y0 is consistent, so
+     * IDACalcIC starts from a consistent state (a jump in speed would leave
+     * stiff, nearly massless DOFs far from equilibrium). The ramp lasts 2
+     * revolutions at the mean speed and ends on a whole revolution of phase. */
+    bool ramp = o->init == RD_INIT_STATE && o->from_speed > 0 && o->from_speed != o->speed;
+    double t_ramp = ramp ? 2.0 * 2 * M_PI / (0.5 * (o->from_speed + o->speed)) : 0.0;
+    rec k = {.o = o, .r = r, .m = m, .t_settle = o->t0 + t_ramp + o->settle_rev * T};
     k.val = calloc(2 + o->nout + 1, sizeof(double));
-    if (!r->out_peak || !r->y_final || !k.val) {
+    if (!r->out_peak || !r->y_final || !r->yp_final || !k.val) {
         free(k.val);
         return RD_ENOMEM;
     }
-    rd_speed sp = {.w0 = o->speed};
+    rd_speed sp = {.w0 = o->speed, .t0 = o->t0, .phi0 = o->phi0};
+    if (ramp)
+        sp = (rd_speed){.w0 = o->from_speed, .w1 = o->speed,
+                        .rate = (o->speed - o->from_speed) / t_ramp, .t0 = o->t0, .phi0 = o->phi0};
     rd_sim *sim = NULL;
-    int rc = rd_sim_create(&sim, m, &sp, 0.0, o->init, o->y0, o->poincare);
-    double t_end = (o->settle_rev + o->record_rev) * T;
+    int rc = rd_sim_create_from(&sim, m, &sp, o->t0, o->init, o->y0, o->yp0, o->poincare);
+    double t_end = k.t_settle + o->record_rev * T;
     if (rc == RD_OK)
         rc = rd_sim_run(sim, t_end, r->dt, false, on_sample, o->poincare ? on_root : NULL, &k);
     if (rc == RD_EINTR && k.err) {
@@ -126,10 +136,17 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     } else if (rc != RD_OK) {
         snprintf(r->err, sizeof(r->err), "%s", sim ? rd_sim_error(sim) : rd_strerror(rc));
     }
+    /* whole periods only: drop the sample at the window's end */
+    size_t want = (size_t)llround(o->record_rev * spr);
+    if (r->ns > want)
+        r->ns = want;
     if (sim) {
-        const double *y;
-        rd_sim_state(sim, &y, NULL);
+        const double *y, *yp;
+        r->t_final = rd_sim_state(sim, &y, &yp);
+        double w_end, wd_end;
+        rd_speed_eval(&sp, r->t_final, &w_end, &wd_end, &r->phi_final);
         memcpy(r->y_final, y, 2 * m->ndof * sizeof(double));
+        memcpy(r->yp_final, yp, 2 * m->ndof * sizeof(double));
         rd_sim_stats_get(sim, &r->stats);
     }
     rd_sim_free(&sim);
@@ -147,5 +164,6 @@ void rd_steady_free(rd_steady_result *r)
     free(r->px);
     free(r->py);
     free(r->y_final);
+    free(r->yp_final);
     memset(r, 0, sizeof(*r));
 }

@@ -42,16 +42,14 @@ struct rd_sim {
 
 void rd_speed_eval(const rd_speed *s, double t, double *omega, double *omega_dot, double *phi)
 {
-    double tau = t - s->t0;
+    double tau = t - s->t0, phi0 = s->phi0;
     if (s->rate == 0.0) {
         *omega = s->w0;
         *omega_dot = 0.0;
-        *phi = s->w0 * t;
+        *phi = phi0 + s->w0 * tau;
         return;
     }
     double t_ramp = (s->w1 - s->w0) / s->rate; /* duration of the ramp (>= 0) */
-    /* phi(t0) = w0 t0 so that a constant-speed start and a ramp agree at t0 */
-    double phi0 = s->w0 * s->t0;
     if (tau <= t_ramp) {
         *omega = s->w0 + s->rate * tau;
         *omega_dot = s->rate;
@@ -233,9 +231,8 @@ static int set_options(rd_sim *s)
         rc = check_flag(s, IDASetMaxOrd(s->ida, o->max_order), "IDASetMaxOrd");
     if (rc == RD_OK && o->initial_step > 0)
         rc = check_flag(s, IDASetInitStep(s->ida, o->initial_step), "IDASetInitStep");
-    if (rc == RD_OK)
-        rc = check_flag(s, IDASetMaxNumSteps(s->ida, o->max_steps > 0 ? o->max_steps : 100000),
-                        "IDASetMaxNumSteps");
+    /* One-step mode: IDA's own limit counts steps per call (always 1), so the
+     * run's budget solver.max_steps is enforced in rd_sim_run. */
 #if SUNDIALS_VERSION_MAJOR < 7
     if (rc == RD_OK)
         rc = check_flag(s, IDASetErrHandlerFn(s->ida, err_fn, s), "IDASetErrHandlerFn");
@@ -249,13 +246,17 @@ static int set_options(rd_sim *s)
     return rc;
 }
 
-static int initial_conditions(rd_sim *s, rd_init_kind init, const double *y0)
+static int initial_conditions(rd_sim *s, rd_init_kind init, const double *y0, const double *yp0)
 {
     double *y = N_VGetArrayPointer(s->y), *yp = N_VGetArrayPointer(s->yp);
     memset(y, 0, s->n * sizeof(double));
     memset(yp, 0, s->n * sizeof(double));
     if (init == RD_INIT_STATE && y0)
         memcpy(y, y0, s->n * sizeof(double));
+    /* a previous run's derivatives are the best start for IDACalcIC's Newton
+     * iteration (continuation in a sweep: stiff, nearly massless DOFs need it) */
+    if (init == RD_INIT_STATE && yp0)
+        memcpy(yp, yp0, s->n * sizeof(double));
     int rc = check_flag(s, IDAInit(s->ida, res_fn, s->t0, s->y, s->yp), "IDAInit");
     if (rc != RD_OK)
         return rc;
@@ -267,6 +268,12 @@ static int initial_conditions(rd_sim *s, rd_init_kind init, const double *y0)
     /* A short horizon for CalcIC: a fraction of a revolution or 1 ms. */
     double w = fabs(s->speed.w0) > 1.0 ? fabs(s->speed.w0) : 1.0;
     double tic = s->t0 + fmin(1e-3, 0.1 / w);
+    /* A continued run starts at the previous run's end time, phase and speed,
+     * from its (y, y'), which IDA left consistent to its Newton tolerance:
+     * IDACalcIC is skipped there, since for stiff, nearly massless DOFs its
+     * line search can fail even from a consistent start. */
+    if (init == RD_INIT_STATE && yp0)
+        return RD_OK;
     int icopt = init == RD_INIT_STATIC ? IDA_Y_INIT : IDA_YA_YDP_INIT;
     rc = check_flag(s, IDACalcIC(s->ida, icopt, tic), "IDACalcIC (consistent initial state)");
     if (rc == RD_OK)
@@ -276,6 +283,12 @@ static int initial_conditions(rd_sim *s, rd_init_kind init, const double *y0)
 
 int rd_sim_create(rd_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_init_kind init,
                   const double *y0, bool poincare)
+{
+    return rd_sim_create_from(out, m, sp, t0, init, y0, NULL, poincare);
+}
+
+int rd_sim_create_from(rd_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_init_kind init,
+                       const double *y0, const double *yp0, bool poincare)
 {
     *out = NULL;
     rd_sim *s = calloc(1, sizeof(*s));
@@ -309,7 +322,7 @@ int rd_sim_create(rd_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_i
     int rc = (s->y && s->yp && s->id && s->atol && s->dky && s->ida) ? RD_OK : RD_ENOMEM;
     if (rc == RD_OK) {
         fill_tolerances(s);
-        rc = initial_conditions(s, init, y0);
+        rc = initial_conditions(s, init, y0, yp0);
     }
     *out = s;
     return rc;
@@ -381,8 +394,17 @@ int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out
     if (dt_out <= 0)
         dt_out = t_end - s->t;
     rc = check_flag(s, IDASetStopTime(s->ida, t_end), "IDASetStopTime");
+    long budget = s->m->nl->solver.max_steps > 0 ? s->m->nl->solver.max_steps : 1000000;
     while (rc == RD_OK && s->t < t_end) {
         double tret = s->t;
+        if (s->step_count >= budget) {
+            double h = 0;
+            IDAGetLastStep(s->ida, &h);
+            set_err(s, "integration stopped at t = %.9g s: solver.max_steps = %ld steps used up "
+                       "(last step %.3g s); raise max_steps or loosen rtol/atol",
+                    s->t, budget, h);
+            return RD_ESOLVER;
+        }
         int flag = IDASolve(s->ida, t_end, &tret, s->y, s->yp, IDA_ONE_STEP);
         if (flag < 0)
             return fail_message(s, flag, s->t);

@@ -20,9 +20,11 @@ typedef struct rd_speed {
     double rate; /* ramp rate [rad/s^2]; 0 = constant */
     double w1;   /* final speed when rate != 0 */
     double t0;   /* time of w0 [s] */
+    double phi0; /* spin angle at t0 [rad] (a continued run keeps the rotor's and the cage's phase) */
 } rd_speed;
 
-/* rd_speed_eval - omega, omega_dot, phi (phi(0) = 0 at t = 0) at time t. */
+/* rd_speed_eval - omega, omega_dot and phi (= phi0 at t0, its exact integral
+ * after) at time t. */
 void rd_speed_eval(const rd_speed *s, double t, double *omega, double *omega_dot, double *phi);
 
 typedef struct rd_sim_stats {
@@ -50,12 +52,19 @@ typedef enum { RD_INIT_REST, RD_INIT_STATE, RD_INIT_STATIC } rd_init_kind;
 int rd_sim_create(rd_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_init_kind init,
                   const double *y0, bool poincare);
 
+/* rd_sim_create_from - as rd_sim_create with RD_INIT_STATE-style y0 and also
+ * the derivatives yp0 (2N, may be NULL) as IDACalcIC's starting guess: the
+ * continuation of a sweep from the previous speed's final state. */
+int rd_sim_create_from(rd_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_init_kind init,
+                       const double *y0, const double *yp0, bool poincare);
+
 /* rd_sim_run - integrate to t_end, calling out at t0 + k dt_out (k >= 1; k = 0
  * too on the first run when at_start) and on_root at each root. Either
  * callback may be NULL. progress: when non-NULL called as (user, t) about
  * every 1 % of the interval. Returns RD_OK, RD_EINTR (a callback asked to
  * stop), or RD_ESOLVER with a message naming the time, IDA's flag and the
- * block with a non-finite residual if any. */
+ * block with a non-finite residual if any. The total number of steps of the
+ * sim is bounded by solver.max_steps [1e6]: RD_ESOLVER when it is used up. */
 int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out_fn out,
                rd_sim_out_fn on_root, void *user);
 

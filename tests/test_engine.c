@@ -105,8 +105,8 @@ static jeff jeffcott_of(const rd_model *m)
     double rho = param(m, "shaft", "rho");
     double A = M_PI * D * D / 4, I = M_PI * pow(D, 4) / 64, G = E / (2 * (1 + nu));
     double kappa = 6 * (1 + nu) / (7 + 6 * nu);
-    double flex = pow(L, 3) / (48 * E * I) + L / (4 * kappa * G * A) +
-                  1 / (2 * param(m, "pin_l", "kxx"));
+    double flex =
+        pow(L, 3) / (48 * E * I) + L / (4 * kappa * G * A) + 1 / (2 * param(m, "pin_l", "kxx"));
     jeff j = {.k = 1 / flex,
               .m = param(m, "disc", "mass") + 17.0 / 35.0 * rho * A * L,
               .c = param(m, "damper", "cxx"),
@@ -155,8 +155,11 @@ static void jeff_run(rd_model *m, double w, double t_settle, int nrev, double ou
     double T = 2 * M_PI / w;
     int spr = 32;
     double nsettle = ceil(t_settle / T);
-    fit_acc f = {.ix = port_dof(m, "disc", 0, 0), .iy = port_dof(m, "disc", 0, 1), .w = w,
-                 .t_from = nsettle * T, .dt = T / spr};
+    fit_acc f = {.ix = port_dof(m, "disc", 0, 0),
+                 .iy = port_dof(m, "disc", 0, 1),
+                 .w = w,
+                 .t_from = nsettle * T,
+                 .dt = T / spr};
     rd_speed sp = {.w0 = w};
     rd_sim *s = NULL;
     ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false), RD_OK);
@@ -245,8 +248,8 @@ static double energy_drift(double rtol, long *steps)
 {
     rd_model *m = load_ok(DATA "oscillator.yaml", NULL, 0);
     m->nl->solver.rtol = rtol;
-    energy_acc e = {.ix = port_dof(m, "m", 0, 0), .k = param(m, "k", "kxx"),
-                    .m = param(m, "m", "mass")};
+    energy_acc e = {
+        .ix = port_dof(m, "m", 0, 0), .k = param(m, "k", "kxx"), .m = param(m, "m", "mass")};
     double q0 = 1e-3, w = sqrt(e.k / e.m), T = 2 * M_PI / w;
     e.e0 = 0.5 * e.k * q0 * q0;
     double *y0 = calloc(2 * m->ndof, sizeof(double));
@@ -276,8 +279,9 @@ START_TEST(test_energy_conservation)
 {
     long s_tight = 0, s_loose = 0;
     double d_tight = energy_drift(1e-9, &s_tight), d_loose = energy_drift(1e-7, &s_loose);
-    fprintf(stderr, "energy drift over 100 periods: rtol 1e-9: %.3e (%ld steps, bound %.3e); "
-                    "rtol 1e-7: %.3e (%ld steps, bound %.3e)\n",
+    fprintf(stderr,
+            "energy drift over 100 periods: rtol 1e-9: %.3e (%ld steps, bound %.3e); "
+            "rtol 1e-7: %.3e (%ld steps, bound %.3e)\n",
             d_tight, s_tight, 2e-9 * (double)s_tight, d_loose, s_loose, 2e-7 * (double)s_loose);
     ck_assert_double_le(d_tight, 2e-9 * (double)s_tight);
     ck_assert_double_le(d_loose, 2e-7 * (double)s_loose);
@@ -371,9 +375,7 @@ START_TEST(test_linear_solvers_agree)
 END_TEST
 
 /* `solver: {jacobian: fd}` must make every block use finite differences
- * (netlist-schema §3). The netlist loader parses it into nl->solver.jacobian
- * but rd_model_build never copies it into rd_mblock.use_fd.
- * enable when model.c sets use_fd from nl->solver.jacobian == RD_JAC_FD. */
+ * (netlist-schema §3): rd_model_build sets rd_mblock.use_fd from it. */
 START_TEST(test_jacobian_fd_option)
 {
     rd_diag d;
@@ -539,7 +541,7 @@ static const char nets_text[] =
     "  - [shaft.n0, ground]\n" /* a clamp */
     "%s"                       /* where pm goes */
     "  - [shaft.n3, sup.a]\n"
-    "  - [ground, sup.b]\n";   /* shaft.n2 stays a free node */
+    "  - [ground, sup.b]\n"; /* shaft.n2 stays a free node */
 
 static rd_model *nets_model(bool pm_on_shaft)
 {
@@ -659,8 +661,8 @@ START_TEST(test_massless_damped_runs)
     double f = k1 * (qr - qn) + c * vr;
     double tol = 0.33 * (k1 * (o->rtol * (fabs(qr) + fabs(qn)) + 2 * o->atol_disp) +
                          c * (o->rtol * fabs(vr) + o->atol_vel));
-    fprintf(stderr, "massless ring: |k1 dq + c v| = %.3e N (tol %.3e, |k1 dq| = %.3e N)\n",
-            fabs(f), tol, fabs(k1 * (qr - qn)));
+    fprintf(stderr, "massless ring: |k1 dq + c v| = %.3e N (tol %.3e, |k1 dq| = %.3e N)\n", fabs(f),
+            tol, fabs(k1 * (qr - qn)));
     ck_assert_double_gt(fabs(k1 * (qr - qn)), 1e3 * tol); /* the ring does move */
     ck_assert_double_le(fabs(f), tol);
     rd_sim_free(&s);
@@ -743,8 +745,10 @@ START_TEST(test_solver_failure)
     rd_sim_free(&s);
     rd_model_free(&m);
 
-    rd_run_opts o = {.netlist_path = DATA "fail_blowup.yaml", .outdir = TMPDIR "/fail",
-                     .no_plots = true, .quiet = true};
+    rd_run_opts o = {.netlist_path = DATA "fail_blowup.yaml",
+                     .outdir = TMPDIR "/fail",
+                     .no_plots = true,
+                     .quiet = true};
     ck_assert_int_eq(rd_run(&o), 1);
     static char buf[1 << 16];
     read_text(TMPDIR "/fail/summary.json", buf, sizeof(buf));
@@ -754,11 +758,10 @@ START_TEST(test_solver_failure)
 }
 END_TEST
 
-/* `max_steps: 10` must stop a run that needs hundreds of steps with
- * IDA_TOO_MUCH_WORK. rd_sim_run calls IDASolve in IDA_ONE_STEP mode, where
- * IDASetMaxNumSteps (a per-call limit) never triggers, so today the run
- * succeeds (and a run whose steps collapse has no step limit at all).
- * enable when rd_sim_run counts steps against solver.max_steps itself. */
+/* `max_steps: 10` must stop a run that needs hundreds of steps. rd_sim_run
+ * calls IDASolve in IDA_ONE_STEP mode, where IDASetMaxNumSteps (a per-call
+ * limit) never triggers, so rd_sim_run counts the steps against
+ * solver.max_steps itself and names it in the message. */
 START_TEST(test_max_steps)
 {
     rd_model *m = load_ok(DATA "fail_max_steps.yaml", NULL, 0);
@@ -770,7 +773,7 @@ START_TEST(test_max_steps)
     rd_sim_stats st;
     rd_sim_stats_get(s, &st);
     ck_assert_msg(rc == RD_ESOLVER, "max_steps 10 ignored: rc %d after %ld steps", rc, st.steps);
-    ck_assert_ptr_nonnull(strstr(rd_sim_error(s), "IDA_TOO_MUCH_WORK"));
+    ck_assert_ptr_nonnull(strstr(rd_sim_error(s), "max_steps"));
     rd_sim_free(&s);
     rd_model_free(&m);
 }
@@ -791,12 +794,8 @@ static Suite *engine_suite(void)
     tcase_add_test(tc, test_massless_damped_runs);
     tcase_add_test(tc, test_rcm_bandwidth);
     tcase_add_test(tc, test_solver_failure);
-    /* enable when model.c sets use_fd from solver.jacobian: fd:
-     * tcase_add_test(tc, test_jacobian_fd_option); */
-    (void)test_jacobian_fd_option;
-    /* enable when rd_sim_run enforces solver.max_steps in one-step mode:
-     * tcase_add_test(tc, test_max_steps); */
-    (void)test_max_steps;
+    tcase_add_test(tc, test_jacobian_fd_option);
+    tcase_add_test(tc, test_max_steps);
     suite_add_tcase(s, tc);
     return s;
 }

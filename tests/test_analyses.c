@@ -1,0 +1,732 @@
+/* test_analyses.c - the analyses of netlist-schema §7 run through rd_run on the
+ * Jeffcott rotor of tests/data/jeffcott.yaml (closed forms) and the paper
+ * rotor, reading back their CSVs and summary.json as text; exit codes, --set,
+ * check mode and the interruption of a parameter sweep. docs/testing.md lists
+ * the tests and their tolerances.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <check.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "an_common.h"
+#include "analysis.h"
+#include "fileio.h"
+#include "interrupt.h"
+#include "linearise.h"
+#include "modal.h"
+#include "model.h"
+#include "rd_status.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define DATA RD_SOURCE_DIR "/tests/data/"
+#define TMPDIR RD_BINARY_DIR "/tests/analyses_tmp"
+
+/* ---- helpers ---- */
+
+static char *read_all(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    ck_assert_msg(fp != NULL, "cannot open %s", path);
+    fseek(fp, 0, SEEK_END);
+    long n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    char *buf = malloc((size_t)n + 1);
+    ck_assert_ptr_nonnull(buf);
+    size_t got = fread(buf, 1, (size_t)n, fp);
+    fclose(fp);
+    buf[got] = '\0';
+    return buf;
+}
+
+/* tests/data/jeffcott.yaml + "analyses:" + text, written to TMPDIR/name.yaml. */
+static const char *jeff_netlist(const char *name, const char *analyses)
+{
+    static char path[512];
+    char *base = read_all(DATA "jeffcott.yaml");
+    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    snprintf(path, sizeof(path), "%s/%s.yaml", TMPDIR, name);
+    FILE *fp = fopen(path, "w");
+    ck_assert_ptr_nonnull(fp);
+    fprintf(fp, "%sanalyses:\n%s", base, analyses);
+    fclose(fp);
+    free(base);
+    return path;
+}
+
+static int run(const char *netlist, const char *outname, const rd_override *ov, size_t nov)
+{
+    static char out[512];
+    snprintf(out, sizeof(out), "%s/%s", TMPDIR, outname);
+    rd_run_opts o = {.netlist_path = netlist,
+                     .outdir = out,
+                     .ov = ov,
+                     .nov = nov,
+                     .no_plots = true,
+                     .quiet = true};
+    return rd_run(&o);
+}
+
+static char *out_file(const char *outname, const char *file)
+{
+    char path[768];
+    snprintf(path, sizeof(path), "%s/%s/%s", TMPDIR, outname, file);
+    return read_all(path);
+}
+
+/* A CSV as numbers: rows x cols, non-numeric fields NAN; the header kept. */
+typedef struct csv {
+    char header[1024];
+    double *v;
+    size_t rows, cols;
+} csv;
+
+static csv csv_read(const char *outname, const char *file)
+{
+    char *text = out_file(outname, file);
+    csv c = {0};
+    char *save = NULL, *line = strtok_r(text, "\n", &save);
+    ck_assert_ptr_nonnull(line);
+    snprintf(c.header, sizeof(c.header), "%s", line);
+    c.cols = 1;
+    for (const char *p = line; *p; p++)
+        c.cols += *p == ',';
+    size_t cap = 64;
+    c.v = malloc(cap * c.cols * sizeof(double));
+    ck_assert_ptr_nonnull(c.v);
+    while ((line = strtok_r(NULL, "\n", &save)) != NULL) {
+        if (c.rows == cap) {
+            cap *= 2;
+            c.v = realloc(c.v, cap * c.cols * sizeof(double));
+            ck_assert_ptr_nonnull(c.v);
+        }
+        char *p = line;
+        for (size_t k = 0; k < c.cols; k++) {
+            char *end = NULL;
+            double x = strtod(p, &end);
+            c.v[c.rows * c.cols + k] = (end == p) ? NAN : x;
+            char *comma = strchr(p, ',');
+            p = comma ? comma + 1 : p + strlen(p);
+        }
+        c.rows++;
+    }
+    free(text);
+    return c;
+}
+
+#define CSV(c, r, k) ((c).v[(r) * (c).cols + (k)])
+
+/* A number of summary.json's results: the value after "key": (first match). */
+static double json_num(const char *json, const char *key)
+{
+    char pat[160];
+    snprintf(pat, sizeof(pat), "\"%s\": ", key);
+    const char *p = strstr(json, pat);
+    ck_assert_msg(p != NULL, "no %s in summary.json", key);
+    return strtod(p + strlen(pat), NULL);
+}
+
+/* Jeffcott closed form (see tests/test_engine.c jeffcott_of for the
+ * derivation and the model error bound (18/35) rho A L w/(2c) <= 1e-7). */
+typedef struct jeff {
+    double k, m, c, me, wn, zeta;
+    double shaft_mass; /* rho A L [kg] */
+} jeff;
+
+/* tests/data/jeffcott.yaml's shaft has rho = 1e-3 kg/m^3; with it the modal
+ * solver's automatic frequency floor (1e-6 of the largest |lambda|) drops the
+ * physical mode (docs/testing.md, known engine bugs), so the modal test uses
+ * 1 kg/m^3 as examples/linear/jeffcott.yaml does. (The time-domain tests keep
+ * 1e-3: at 1 kg/m^3 the undamped end-slope modes trap IDA at ~1e6 steps/s.) */
+static const rd_override RHO1 = {.target = "shaft.rho", .value = "1 kg/m^3"};
+
+/* Model error of the closed form from the shaft mass (test_engine.c): the
+ * amplitude and phase by (18/35) rho A L w / (2c), a natural frequency by
+ * (18/35) rho A L / (2m). */
+static double model_amp(const jeff *j, double w)
+{
+    return 18.0 / 35.0 * j->shaft_mass * w / (2 * j->c);
+}
+
+static double bparam(const rd_model *m, const char *block, const char *name)
+{
+    double v = NAN;
+    int bi = rd_model_find_block(m, block);
+    ck_assert_int_ge(bi, 0);
+    ck_assert(rd_block_param(&m->blocks[bi].b, name, &v));
+    return v;
+}
+
+static jeff jeff_load(const rd_override *ov, size_t nov)
+{
+    rd_diag d;
+    rd_diag_init(&d);
+    rd_netlist *nl = rd_netlist_load(DATA "jeffcott.yaml", ov, nov, &d);
+    rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
+    rd_diag_free(&d);
+    ck_assert_ptr_nonnull(m);
+    double L = bparam(m, "shaft", "length"), D = bparam(m, "shaft", "diameter");
+    double E = bparam(m, "shaft", "E"), nu = bparam(m, "shaft", "poisson");
+    double A = M_PI * D * D / 4, Ia = M_PI * pow(D, 4) / 64, G = E / (2 * (1 + nu));
+    double kappa = 6 * (1 + nu) / (7 + 6 * nu);
+    double flex =
+        pow(L, 3) / (48 * E * Ia) + L / (4 * kappa * G * A) + 1 / (2 * bparam(m, "pin_l", "kxx"));
+    jeff j = {.k = 1 / flex,
+              .m = bparam(m, "disc", "mass") + 17.0 / 35.0 * bparam(m, "shaft", "rho") * A * L,
+              .c = bparam(m, "damper", "cxx"),
+              .me = bparam(m, "unb", "mass") * bparam(m, "unb", "eccentricity")};
+    j.shaft_mass = bparam(m, "shaft", "rho") * A * L;
+    j.wn = sqrt(j.k / j.m);
+    j.zeta = j.c / (2 * sqrt(j.k * j.m));
+    rd_model_free(&m);
+    return j;
+}
+
+static double jeff_amp(const jeff *j, double w)
+{
+    return j->me * w * w / hypot(j->k - j->m * w * w, j->c * w);
+}
+
+/* Peak of |X| = m_u e w^2 / |k - m w^2 + i c w| (displacement resonance). */
+static void jeff_peak(const jeff *j, double *w, double *a)
+{
+    *w = j->wn / sqrt(1 - 2 * j->zeta * j->zeta);
+    *a = j->me / (j->m * 2 * j->zeta * sqrt(1 - j->zeta * j->zeta));
+}
+
+/* ---- modal ---- */
+
+/* The damped eigenvalue of the Jeffcott: w_d = w_n sqrt(1 - zeta^2), damping
+ * ratio zeta. Tolerance: the shaft-mass model bound (18/35) rho A L / (2m)
+ * (4e-6 at rho = 1 kg/m^3) plus LAPACK's round-off (~1e-12 relative). */
+static void modal_jeffcott(const rd_override *ov, size_t nov, const char *analysis)
+{
+    jeff j = jeff_load(ov, nov);
+    const char *nl = jeff_netlist("modal", analysis);
+    ck_assert_int_eq(run(nl, "modal", ov, nov), 0);
+    csv c = csv_read("modal", "modal.csv");
+    double tol = 18.0 / 35.0 * j.shaft_mass / (2 * j.m) + 1e-10;
+    ck_assert_str_eq(c.header, "speed[rad/s],mode,frequency[rad/s],damping_ratio,log_dec,whirl");
+    ck_assert_uint_ge(c.rows, 2);
+    double wd = j.wn * sqrt(1 - j.zeta * j.zeta);
+    fprintf(stderr, "modal: w_d %.9f (closed %.9f), zeta %.9f (closed %.9f)\n", CSV(c, 0, 2), wd,
+            CSV(c, 0, 3), j.zeta);
+    for (size_t r = 0; r < 2; r++) { /* forward and backward: the same at rest */
+        ck_assert_double_eq_tol(CSV(c, r, 2) / wd, 1.0, tol);
+        ck_assert_double_eq_tol(CSV(c, r, 3) / j.zeta, 1.0, tol);
+    }
+    free(c.v);
+}
+
+START_TEST(test_modal_jeffcott)
+{
+    modal_jeffcott(&RHO1, 1, "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2, file: modal.csv}\n");
+}
+END_TEST
+
+/* The same at the file's rho = 1e-3 kg/m^3: the end-slope modes reach ~1e12
+ * rad/s and the automatic floor (1e-6 of the largest |lambda|) would drop the
+ * 251 rad/s mode; an explicit frequency_floor keeps it. */
+START_TEST(test_modal_jeffcott_light_shaft)
+{
+    modal_jeffcott(NULL, 0, "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2,"
+                            " frequency_floor: 1 rad/s, file: modal.csv}\n");
+}
+END_TEST
+
+/* Paper rotor on 1e7 N/m supports: the first frequency 482.19 rad/s, and
+ * modal.csv equals solvers/modal on the engine's own linearisation to the 10
+ * digits the CSV keeps (same numbers; 1e-9 relative). */
+START_TEST(test_modal_paper)
+{
+    static const char text[] =
+        "  - {name: m, type: modal, speeds: [0 rad/s], modes: 4, file: modal.csv}\n";
+    char *base = read_all(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml");
+    char *cut = strstr(base, "analyses:");
+    ck_assert_ptr_nonnull(cut);
+    *cut = '\0';
+    char path[512];
+    snprintf(path, sizeof(path), "%s/paper_modal.yaml", TMPDIR);
+    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    FILE *fp = fopen(path, "w");
+    ck_assert_ptr_nonnull(fp);
+    fprintf(fp, "%sanalyses:\n%s", base, text);
+    fclose(fp);
+    free(base);
+    ck_assert_int_eq(run(path, "paper_modal", NULL, 0), 0);
+    csv c = csv_read("paper_modal", "modal.csv");
+
+    rd_diag d;
+    rd_diag_init(&d);
+    rd_netlist *nl = rd_netlist_load(path, NULL, 0, &d);
+    rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
+    rd_diag_free(&d);
+    ck_assert_ptr_nonnull(m);
+    rd_linear lin;
+    char err[300];
+    ck_assert_int_eq(rd_linearise(m, false, &lin, err, sizeof(err)), RD_OK);
+    rd_modal_result r;
+    ck_assert_int_eq(rd_modal_solve(&lin.sys, 0.0, 4, NULL, &r), RD_OK);
+    ck_assert_int_ge(r.count, 4);
+    fprintf(stderr, "paper modal: %.7f rad/s (csv %.7f)\n", r.modes[0].freq, CSV(c, 0, 2));
+    /* 482.19: the seed rotor's first bending frequency (docs/modal.md); 0.01
+     * rad/s is far below any modelling change (nu 0.3 moves it by 0.4) */
+    ck_assert_double_eq_tol(r.modes[0].freq, 482.19, 0.01);
+    for (int k = 0; k < 4; k++)
+        ck_assert_double_eq_tol(CSV(c, (size_t)k, 2) / r.modes[k].freq, 1.0, 1e-9);
+    rd_modal_result_free(&r);
+    rd_linear_free(&lin);
+    rd_model_free(&m);
+    free(c.v);
+}
+END_TEST
+
+/* ---- unbalance_response, --set, parameter_sweep ---- */
+
+static const char ub_text[] =
+    "  - {name: ub, type: unbalance_response, speed: {from: 200 rad/s, to: 300 rad/s, step: 1 "
+    "rad/s}, outputs: [disc.at.x], file: ub.csv}\n";
+
+/* The refined peak: golden-section search to 1e-9 relative in speed, so the
+ * amplitude is exact to ~1e-18 (flat top) and the speed to 1e-9; the model
+ * bound 1e-7 (test_engine.c) dominates. The phase at the peak is close to pi/2
+ * (lag = atan2(c w, k - m w^2)). */
+static void check_ub(const char *outname, const jeff *j)
+{
+    char *js = out_file(outname, "summary.json");
+    double wp, ap;
+    jeff_peak(j, &wp, &ap);
+    double ws = json_num(js, "disc.at.x.peak_speed_1"),
+           as = json_num(js, "disc.at.x.peak_amplitude_1");
+    fprintf(stderr, "unbalance (c = %g): peak %.6f rad/s %.9e m (closed %.6f, %.9e)\n", j->c, ws,
+            as, wp, ap);
+    ck_assert_double_eq_tol(ws / wp, 1.0, 1e-7);
+    ck_assert_double_eq_tol(as / ap, 1.0, 1e-7);
+    free(js);
+    csv c = csv_read(outname, "ub.csv");
+    ck_assert_str_eq(c.header, "speed[rad/s],disc.at.x.amplitude[m],disc.at.x.phase[rad]");
+    ck_assert_uint_eq(c.rows, 101);
+    for (size_t r = 0; r < c.rows; r++) {
+        double w = CSV(c, r, 0), lag = atan2(j->c * w, j->k - j->m * w * w);
+        ck_assert_double_eq_tol(CSV(c, r, 1) / jeff_amp(j, w), 1.0, 1e-7);
+        ck_assert_double_eq_tol(CSV(c, r, 2), lag, 1e-7);
+    }
+    free(c.v);
+}
+
+START_TEST(test_unbalance_and_set)
+{
+    const char *nl = jeff_netlist("ub", ub_text);
+    ck_assert_int_eq(run(nl, "ub", NULL, 0), 0);
+    jeff j = jeff_load(NULL, 0);
+    check_ub("ub", &j);
+    /* --set c=400 N*s/m halves the peak: the override reaches the damper */
+    rd_override ov = {.target = "c", .value = "400 N*s/m"};
+    ck_assert_int_eq(run(nl, "ub_set", &ov, 1), 0);
+    jeff j2 = jeff_load(&ov, 1);
+    ck_assert_double_eq_tol(j2.c, 400, 1e-12);
+    check_ub("ub_set", &j2);
+    char *js = out_file("ub_set", "summary.json");
+    ck_assert_ptr_nonnull(strstr(js, "\"overrides\": {\n    \"c\": \"400 N*s/m\""));
+    free(js);
+}
+END_TEST
+
+/* The table of a parameter_sweep of c over unbalance_response: the header
+ * names the parameter with its unit, then the wrapped analysis's results, then
+ * status; each row equals the closed form at its c (tolerance as check_ub). */
+START_TEST(test_parameter_sweep)
+{
+    const char *nl = jeff_netlist(
+        "psweep", "  - name: ps\n    type: parameter_sweep\n    parameter: c\n"
+                  "    values: [100 N*s/m, 200 N*s/m, 400 N*s/m]\n    jobs: 2\n"
+                  "    file: ps.csv\n    analysis: {type: unbalance_response, speed: {from: 200 "
+                  "rad/s, to: 300 rad/s, step: 1 rad/s}, outputs: [disc.at.x], file: ub.csv}\n");
+    ck_assert_int_eq(run(nl, "psweep", NULL, 0), 0);
+    csv c = csv_read("psweep", "ps.csv");
+    fprintf(stderr, "parameter_sweep header: %s\n", c.header);
+    ck_assert_str_eq(c.header, "c[N*s/m],disc.at.x.peak_speed_1[rad/s],"
+                               "disc.at.x.peak_amplitude_1[m],status");
+    ck_assert_uint_eq(c.rows, 3);
+    static const double cs[3] = {100, 200, 400};
+    for (size_t r = 0; r < 3; r++) {
+        char val[32];
+        snprintf(val, sizeof(val), "%g N*s/m", cs[r]);
+        rd_override ov = {.target = "c", .value = val};
+        jeff j = jeff_load(&ov, 1);
+        double wp, ap;
+        jeff_peak(&j, &wp, &ap);
+        ck_assert_double_eq_tol(CSV(c, r, 0), cs[r], 1e-9);
+        ck_assert_double_eq_tol(CSV(c, r, 1) / wp, 1.0, 1e-7);
+        ck_assert_double_eq_tol(CSV(c, r, 2) / ap, 1.0, 1e-7);
+    }
+    free(c.v);
+    /* each point's own files */
+    char *pt = out_file("psweep", "ps/c=200/ub.csv");
+    ck_assert_ptr_nonnull(strstr(pt, "speed[rad/s]"));
+    free(pt);
+}
+END_TEST
+
+/* RD_PSWEEP_STOP_AFTER=1 stops the sweep after its first point (jobs: 1):
+ * exactly that row, status partial in summary.json. */
+START_TEST(test_parameter_sweep_interrupted)
+{
+    const char *nl = jeff_netlist(
+        "psweep_stop", "  - name: ps\n    type: parameter_sweep\n    parameter: c\n"
+                       "    values: [100 N*s/m, 200 N*s/m, 400 N*s/m]\n    jobs: 1\n"
+                       "    file: ps.csv\n    analysis: {type: unbalance_response, speed: "
+                       "{from: 200 rad/s, to: 300 rad/s, step: 5 rad/s}, outputs: [disc.at.x]}\n");
+    setenv("RD_PSWEEP_STOP_AFTER", "1", 1);
+    int code = run(nl, "psweep_stop", NULL, 0);
+    unsetenv("RD_PSWEEP_STOP_AFTER");
+    rd_interrupt_clear();
+    ck_assert_int_eq(code, 0);
+    csv c = csv_read("psweep_stop", "ps.csv");
+    ck_assert_uint_eq(c.rows, 1);
+    ck_assert_double_eq_tol(CSV(c, 0, 0), 100, 1e-9);
+    free(c.v);
+    char *js = out_file("psweep_stop", "summary.json");
+    ck_assert_ptr_nonnull(strstr(js, "\"status\": \"partial\""));
+    ck_assert_double_eq_tol(json_num(js, "points_done"), 1, 1e-12);
+    free(js);
+}
+END_TEST
+
+/* ---- time-domain analyses ---- */
+
+/* Transient remnant after settling n revolutions at w from a state whose free
+ * part is at most (1 + w/w_n) |X| (from rest, or the previous speed's orbit):
+ * e^{-zeta w_n 2 pi n / w}. */
+static double remnant(const jeff *j, double w, double nrev)
+{
+    return (1 + w / j->wn) * exp(-j->zeta * j->wn * 2 * M_PI * nrev / w);
+}
+
+/* Integration error bound of the Jeffcott steady amplitude (test_engine.c):
+ * (rtol + atol/|X|) (steps per second) / (zeta w_n); steps per second of this
+ * model at rtol 1e-8 are below 1e4 (test_engine prints them), so 1e-8 x 1e4
+ * / 10 = 1e-5. */
+#define JEFF_INTEG 1e-5
+
+/* sweep: the peak of the sampled steady amplitudes, refined by the parabola
+ * through the largest and its neighbours. Error budget: (1) the parabola's own
+ * error, computed here by applying rd_peak_parabola to the exact curve on the
+ * same grid (deterministic, O(h^2) of the half-power width); (2) the settle
+ * remnant (3e-7); (3) integration, JEFF_INTEG relative on each sample, which
+ * moves the vertex by at most e (zeta w_n)^2 / h (curvature of A at the peak
+ * ~ A / (zeta w_n)^2, grid step h); (4) sampling: the orbit is circular (isotropic), so the radial
+ * amplitude has no sampling error; (5) the shaft-mass model term. Each
+ * point starts from rest (initial: rest): continuation fails on this light
+ * shaft, see test_sweep_continuation_light_shaft. */
+START_TEST(test_sweep_peak)
+{
+    jeff j = jeff_load(NULL, 0);
+    const char *nl = jeff_netlist(
+        "sweep", "  - {name: sw, type: sweep, speed: {from: 236 rad/s, to: 266 rad/s, step: 5 "
+                 "rad/s}, settle: 60 rev, record: 4 rev, initial: rest, file: sweep.csv}\n");
+    ck_assert_int_eq(run(nl, "sweep", NULL, 0), 0);
+    csv c = csv_read("sweep", "sweep.csv");
+    ck_assert_str_eq(c.header, "speed[rad/s],amplitude[m],class");
+    ck_assert_uint_eq(c.rows, 7);
+    double xs[7], exact[7];
+    for (size_t r = 0; r < 7; r++) {
+        xs[r] = CSV(c, r, 0);
+        exact[r] = jeff_amp(&j, xs[r]);
+        double tol = remnant(&j, xs[r], 60) + JEFF_INTEG + model_amp(&j, xs[r]);
+        ck_assert_double_eq_tol(CSV(c, r, 1) / exact[r], 1.0, tol);
+    }
+    double wpar, apar, wp, ap;
+    rd_peak_parabola(xs, exact, 7, &wpar, &apar);
+    jeff_peak(&j, &wp, &ap);
+    char *js = out_file("sweep", "summary.json");
+    double ws = json_num(js, "peak_speed"), as = json_num(js, "peak_amplitude");
+    /* curvature of A at the peak ~ A / (zeta w_n)^2; an error e A on the three
+     * samples moves the vertex by at most e (zeta w_n)^2 / h (h = 5 rad/s) */
+    double e = JEFF_INTEG + model_amp(&j, wp), dw_int = e * pow(j.zeta * j.wn, 2) / 5.0;
+    fprintf(stderr,
+            "sweep: peak %.4f rad/s %.6e m; closed %.4f %.6e; parabola on the exact "
+            "curve %.4f %.6e; speed tol %.3g\n",
+            ws, as, wp, ap, wpar, apar, fabs(wpar - wp) + dw_int);
+    ck_assert_double_eq_tol(ws, wp, fabs(wpar - wp) + dw_int);
+    ck_assert_double_eq_tol(as / ap, 1.0, fabs(apar / ap - 1) + 2 * e);
+    free(js);
+    free(c.v);
+}
+END_TEST
+
+/* Continuation (initial: previous) and independent runs from rest agree where
+ * the response is unique (a linear rotor). The free part at the start of a
+ * point is at most (1 + w/w_n)(|X_prev| + |X|) (the previous orbit, or rest,
+ * against the new one), decaying for the settle time; both runs are within
+ * that remnant + JEFF_INTEG of the same steady state. */
+static void sweep_continuation(const rd_override *ov, size_t nov)
+{
+    jeff j = jeff_load(ov, nov);
+    const char *nl = jeff_netlist(
+        "cont", "  - {name: a, type: sweep, speed: [150 rad/s, 250 rad/s, 400 rad/s], settle: 40 "
+                "rev, record: 2 rev, initial: previous, file: prev.csv}\n"
+                "  - {name: b, type: sweep, speed: [150 rad/s, 250 rad/s, 400 rad/s], settle: 40 "
+                "rev, record: 2 rev, initial: rest, file: rest.csv}\n");
+    ck_assert_int_eq(run(nl, "cont", ov, nov), 0);
+    csv a = csv_read("cont", "prev.csv"), b = csv_read("cont", "rest.csv");
+    ck_assert_uint_eq(a.rows, 3);
+    ck_assert_uint_eq(b.rows, 3);
+    for (size_t r = 0; r < 3; r++) {
+        double w = CSV(a, r, 0), prev = r ? jeff_amp(&j, CSV(a, r - 1, 0)) : 0;
+        double tol = remnant(&j, w, 40) * (2 + prev / jeff_amp(&j, w)) + 2 * JEFF_INTEG;
+        fprintf(stderr, "continuation at %g: previous %.9e, rest %.9e (rel %.2e, tol %.2e)\n", w,
+                CSV(a, r, 1), CSV(b, r, 1), CSV(a, r, 1) / CSV(b, r, 1) - 1, tol);
+        ck_assert_double_eq_tol(CSV(a, r, 1) / CSV(b, r, 1), 1.0, tol);
+    }
+    free(a.v);
+    free(b.v);
+}
+
+/* At rho = 1e-3 kg/m^3 (the file's) the nearly massless end slopes need
+ * ~1e10 rad/s^2: a continued point must start from the previous point's
+ * (y, y'), time and phase (IDACalcIC from y' = 0 fails its line search). */
+START_TEST(test_sweep_continuation_light_shaft)
+{
+    sweep_continuation(NULL, 0);
+}
+END_TEST
+
+/* runup through w_n at 200 rad/s^2: the envelope (peak radius per revolution)
+ * passes through one maximum. For a finite ramp the response lags: the
+ * maximum lies above w_n - zeta w_n (the half-power band's lower edge) and
+ * within a few sqrt(rate) (the speed change during the ~1/sqrt(rate) s the
+ * resonance needs to build up, here 14 rad/s) above it, and it stays below the
+ * steady peak (the ramp never dwells long enough to build it fully: 1 - e^{-2
+ * pi zeta w_n / sqrt(rate)} < 1). */
+START_TEST(test_runup)
+{
+    jeff j = jeff_load(NULL, 0);
+    const char *nl = jeff_netlist(
+        "runup", "  - {name: ru, type: runup, speed: {from: 150 rad/s, to: 350 rad/s, rate: 200 "
+                 "rad/s^2}, file: runup.csv}\n");
+    ck_assert_int_eq(run(nl, "runup", NULL, 0), 0);
+    csv e = csv_read("runup", "runup_envelope.csv");
+    ck_assert_str_eq(e.header, "speed[rad/s],amplitude[m]");
+    ck_assert_uint_gt(e.rows, 20);
+    size_t k = 0;
+    for (size_t r = 1; r < e.rows; r++)
+        if (CSV(e, r, 1) > CSV(e, k, 1))
+            k = r;
+    double wp, ap;
+    jeff_peak(&j, &wp, &ap);
+    fprintf(stderr, "runup: envelope max %.6e m at %.2f rad/s (w_n %.2f, steady peak %.6e)\n",
+            CSV(e, k, 1), CSV(e, k, 0), j.wn, ap);
+    ck_assert_uint_gt(k, 0);
+    ck_assert_uint_lt(k, e.rows - 1);
+    ck_assert_double_gt(CSV(e, k, 0), j.wn * (1 - j.zeta));
+    ck_assert_double_lt(CSV(e, k, 0), j.wn + 4 * sqrt(200.0));
+    ck_assert_double_lt(CSV(e, k, 1), ap);
+    ck_assert_double_gt(CSV(e, k, 1), 0.3 * ap);
+    /* amplitude rises before the maximum and falls after it (one maximum):
+     * compare well-separated revolutions, not neighbours */
+    ck_assert_double_lt(CSV(e, k / 2, 1), CSV(e, k, 1));
+    ck_assert_double_lt(CSV(e, (k + e.rows - 1) / 2, 1), CSV(e, k, 1));
+    free(e.v);
+}
+END_TEST
+
+/* spectrum at constant speed: a circular forward orbit, so one component at
+ * order +1 with the steady amplitude (the record is 64 whole revolutions,
+ * the tone sits on a bin: no leakage) and nothing at -1. Tolerances: order to
+ * 1e-9 (the bin frequency is exact); amplitude remnant + JEFF_INTEG; the
+ * backward component of an isotropic rotor is 0, its reading is bounded by
+ * the remnant's leakage plus integration noise, 1e-4 of the forward. */
+START_TEST(test_spectrum)
+{
+    jeff j = jeff_load(NULL, 0);
+    const double w = 240;
+    const char *nl = jeff_netlist(
+        "spectrum", "  - {name: sp, type: spectrum, speed: 240 rad/s, settle: 60 rev, record: 64 "
+                    "rev, samples_per_rev: 16, file: spectrum.csv}\n");
+    ck_assert_int_eq(run(nl, "spectrum", NULL, 0), 0);
+    char *js = out_file("spectrum", "summary.json");
+    double ord = json_num(js, "dominant_1_order"), amp = json_num(js, "dominant_1_amplitude");
+    double fr = json_num(js, "dominant_1_frequency");
+    double tol = remnant(&j, w, 60) + JEFF_INTEG + model_amp(&j, w);
+    fprintf(stderr, "spectrum: order %.9f, %.6f rad/s, amplitude %.9e (closed %.9e)\n", ord, fr,
+            amp, jeff_amp(&j, w));
+    ck_assert_double_eq_tol(ord, 1.0, 1e-9);
+    ck_assert_double_eq_tol(fr, w, 1e-6);
+    ck_assert_double_eq_tol(amp / jeff_amp(&j, w), 1.0, tol);
+    free(js);
+    csv c = csv_read("spectrum", "spectrum.csv");
+    ck_assert_str_eq(c.header, "frequency[rad/s],order,amplitude[m]");
+    /* the largest reading is the bin next to order +1, the one next to -1 is
+     * at most 1e-4 of it */
+    size_t kf = 0, kb = 0;
+    for (size_t r = 0; r < c.rows; r++) {
+        if (fabs(CSV(c, r, 1) - 1) < fabs(CSV(c, kf, 1) - 1))
+            kf = r;
+        if (fabs(CSV(c, r, 1) + 1) < fabs(CSV(c, kb, 1) + 1))
+            kb = r;
+    }
+    double fwd = CSV(c, kf, 2), bwd = CSV(c, kb, 2);
+    for (size_t r = 0; r < c.rows; r++)
+        ck_assert_double_le(CSV(c, r, 2), fwd);
+    ck_assert_double_lt(bwd, 1e-4 * fwd);
+    free(c.v);
+}
+END_TEST
+
+/* poincare: samples at phi = 2 pi k (t_k = 2 pi k / w), the `rev` column
+ * k = settle .. settle + record - 1, class period-1; each point equals x, y at
+ * t_k of a transient run with dt_out = T (the same integrator from rest, so the
+ * same steps; outputs come from IDA's interpolant in both). Tolerance:
+ * interpolation error of IDA's dense output, at most the local error bound
+ * rtol |X| + atol, times 10 for the (different) places the two runs' output
+ * times fall between steps; the CSVs' 12 digits are far below it. */
+START_TEST(test_poincare)
+{
+    const double w = 240, T = 2 * M_PI / w;
+    char text[1024];
+    snprintf(text, sizeof(text),
+             "  - {name: pc, type: poincare, speed: 240 rad/s, settle: 20 rev, record: 20 rev, "
+             "node: [disc.x, disc.y], file: poincare.csv}\n"
+             "  - {name: tr, type: transient, speed: 240 rad/s, t_stop: 40 rev, dt_out: %.17g s, "
+             "outputs: [disc.x, disc.y], file: tr.csv}\n",
+             T);
+    const char *nl = jeff_netlist("poincare", text);
+    ck_assert_int_eq(run(nl, "poincare", NULL, 0), 0);
+    csv p = csv_read("poincare", "poincare.csv"), t = csv_read("poincare", "tr.csv");
+    ck_assert_str_eq(p.header, "rev,disc.x[m],disc.y[m]");
+    ck_assert_uint_eq(p.rows, 20); /* >= RD_MOTION_MIN_SAMPLES for a class */
+    ck_assert_uint_eq(t.rows, 41);
+    double amp = hypot(CSV(t, 40, 1), CSV(t, 40, 2));
+    double tol = 10 * (1e-8 * amp + 1e-13);
+    double worst = 0;
+    for (size_t r = 0; r < p.rows; r++) {
+        size_t k = (size_t)CSV(p, r, 0);
+        ck_assert_double_eq_tol(CSV(p, r, 0), 20.0 + (double)r, 1e-9);
+        ck_assert_double_eq_tol(CSV(t, k, 0), (double)k * T, 1e-11); /* %.12g in the CSV */
+        worst = fmax(worst, hypot(CSV(p, r, 1) - CSV(t, k, 1), CSV(p, r, 2) - CSV(t, k, 2)));
+    }
+    fprintf(stderr, "poincare vs transient at t_k: worst %.3e m (tol %.3e)\n", worst, tol);
+    ck_assert_double_le(worst, tol);
+    char *js = out_file("poincare", "summary.json");
+    ck_assert_ptr_nonnull(strstr(js, "\"class\": \"period-1\""));
+    free(js);
+    free(p.v);
+    free(t.v);
+}
+END_TEST
+
+/* ---- summary.json, exit codes, check mode ---- */
+
+START_TEST(test_summary_keys)
+{
+    const char *nl = jeff_netlist("keys", "  - {name: tr, type: transient, speed: 240 rad/s, "
+                                          "t_stop: 5 rev, outputs: [disc.x], file: tr.csv}\n");
+    ck_assert_int_eq(run(nl, "keys", NULL, 0), 0);
+    char *js = out_file("keys", "summary.json");
+    static const char *const keys[] = {"\"rotordyn\": ",
+                                       "\"netlist\": ",
+                                       "\"resolved\": ",
+                                       "\"analyses\": [",
+                                       "\"name\": \"tr\"",
+                                       "\"type\": \"transient\"",
+                                       "\"status\": \"ok\"",
+                                       "\"files\": [",
+                                       "\"path\": ",
+                                       "\"role\": \"timeseries\"",
+                                       "\"stats\": {",
+                                       "\"steps\": ",
+                                       "\"order_histogram\": [",
+                                       "\"results\": {",
+                                       "\"units\": {",
+                                       "\"wall_s\": ",
+                                       NULL};
+    for (size_t i = 0; keys[i]; i++)
+        ck_assert_msg(strstr(js, keys[i]) != NULL, "summary.json lacks %s", keys[i]);
+    free(js);
+    csv c = csv_read("keys", "tr.csv");
+    ck_assert_str_eq(c.header, "time[s],disc.x[m]");
+    free(c.v);
+}
+END_TEST
+
+/* Run with stderr captured into buf. */
+static int run_capture(const rd_run_opts *o, char *buf, size_t len)
+{
+    char path[512];
+    snprintf(path, sizeof(path), "%s/stderr.txt", TMPDIR);
+    fflush(stderr);
+    int saved = dup(2), fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ck_assert(saved >= 0 && fd >= 0);
+    dup2(fd, 2);
+    close(fd);
+    int code = rd_run(o);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    char *text = read_all(path);
+    snprintf(buf, len, "%s", text);
+    free(text);
+    return code;
+}
+
+START_TEST(test_exit_codes_and_check)
+{
+    char good[512];
+    snprintf(good, sizeof(good), "%s", jeff_netlist("good", ub_text));
+    ck_assert_int_eq(run(good, "codes_good", NULL, 0), 0);
+    ck_assert_int_eq(run(DATA "fail_blowup.yaml", "codes_fail", NULL, 0), 1);
+    const char *bad = jeff_netlist("bad", "  - {name: sw, type: sweep, speed: [240 rad/s], "
+                                          "settel: 10 rev}\n");
+    char err[8192];
+    rd_run_opts o = {
+        .netlist_path = bad, .outdir = TMPDIR "/codes_bad", .quiet = true, .no_plots = true};
+    ck_assert_int_eq(run_capture(&o, err, sizeof(err)), 2);
+    /* check mode reports the bad key (with the suggestion) and runs nothing */
+    o.check_only = true;
+    ck_assert_int_eq(run_capture(&o, err, sizeof(err)), 2);
+    fprintf(stderr, "check: %s", err);
+    ck_assert_ptr_nonnull(strstr(err, "settel"));
+    ck_assert_ptr_nonnull(strstr(err, "settle"));
+    o.netlist_path = good;
+    ck_assert_int_eq(run_capture(&o, err, sizeof(err)), 0);
+}
+END_TEST
+
+static Suite *analyses_suite(void)
+{
+    Suite *s = suite_create("analyses");
+    TCase *tc = tcase_create("analyses");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_modal_jeffcott);
+    tcase_add_test(tc, test_modal_paper);
+    tcase_add_test(tc, test_unbalance_and_set);
+    tcase_add_test(tc, test_parameter_sweep);
+    tcase_add_test(tc, test_parameter_sweep_interrupted);
+    tcase_add_test(tc, test_sweep_peak);
+    tcase_add_test(tc, test_runup);
+    tcase_add_test(tc, test_spectrum);
+    tcase_add_test(tc, test_poincare);
+    tcase_add_test(tc, test_summary_keys);
+    tcase_add_test(tc, test_exit_codes_and_check);
+    tcase_add_test(tc, test_modal_jeffcott_light_shaft);
+    tcase_add_test(tc, test_sweep_continuation_light_shaft);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(analyses_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed != 0;
+}
