@@ -8,9 +8,14 @@
 #include "blocks.h"
 
 static const rd_block_type *const registry[] = {
-    &rd_block_shaft_timoshenko, &rd_block_disc_rigid, &rd_block_mass_point2,
-    &rd_block_spring_linear, &rd_block_spring_squirrel_cage, &rd_block_damper_linear,
-    &rd_block_unbalance, &rd_block_bearing_ball,
+    &rd_block_shaft_timoshenko,
+    &rd_block_disc_rigid,
+    &rd_block_mass_point2,
+    &rd_block_spring_linear,
+    &rd_block_spring_squirrel_cage,
+    &rd_block_damper_linear,
+    &rd_block_unbalance,
+    &rd_block_bearing_ball,
     &rd_block_mrd_squeeze_film,
     NULL /* sentinel: keep last */
 };

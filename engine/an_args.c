@@ -129,7 +129,8 @@ int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_di
     *n = 0;
     if (!node) {
         if (required) {
-            rd_node_error(d, an, "analysis '%s': missing required key '%s' (a list or {from, to, step})",
+            rd_node_error(d, an,
+                          "analysis '%s': missing required key '%s' (a list or {from, to, step})",
                           rd_an_string(an, "name", "?"), key);
             return RD_EINVAL;
         }
@@ -159,13 +160,13 @@ int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_di
     return rc;
 }
 
-int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp,
-                rd_diag *d)
+int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d)
 {
     memset(sp, 0, sizeof(*sp));
     const rd_node *n = rd_node_get(an, key);
     if (!n) {
-        rd_node_error(d, an, "analysis '%s': missing required key '%s' (a speed, or {from, to, rate})",
+        rd_node_error(d, an,
+                      "analysis '%s': missing required key '%s' (a speed, or {from, to, rate})",
                       rd_an_string(an, "name", "?"), key);
         return RD_EINVAL;
     }
@@ -174,7 +175,8 @@ int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_spe
     static const char *const keys[] = {"from", "to", "rate", NULL};
     if (rd_node_check_keys(n, keys, "speed ramp", d))
         return RD_EINVAL;
-    const rd_node *f = rd_node_get(n, "from"), *t = rd_node_get(n, "to"), *r = rd_node_get(n, "rate");
+    const rd_node *f = rd_node_get(n, "from"), *t = rd_node_get(n, "to"),
+                  *r = rd_node_get(n, "rate");
     if (!f || !t || !r) {
         rd_node_error(d, n, "a speed ramp needs from, to and rate");
         return RD_EINVAL;
@@ -231,8 +233,8 @@ const char *rd_an_string(const rd_node *an, const char *key, const char *def)
     return (n && n->kind == RD_NODE_SCALAR) ? n->text : def;
 }
 
-int rd_an_choice(const rd_node *an, const char *key, const char *const *choices, int def,
-                 int *out, rd_diag *d)
+int rd_an_choice(const rd_node *an, const char *key, const char *const *choices, int def, int *out,
+                 rd_diag *d)
 {
     const rd_node *n = rd_node_get(an, key);
     *out = def;
@@ -247,7 +249,8 @@ int rd_an_choice(const rd_node *an, const char *key, const char *const *choices,
     char list[256] = "";
     size_t used = 0;
     for (int i = 0; choices[i] && used < sizeof(list) - 40; i++)
-        used += (size_t)snprintf(list + used, sizeof(list) - used, "%s%s", i ? ", " : "", choices[i]);
+        used +=
+            (size_t)snprintf(list + used, sizeof(list) - used, "%s%s", i ? ", " : "", choices[i]);
     const char *sug = n->kind == RD_NODE_SCALAR ? rd_suggest(n->text, choices) : NULL;
     rd_node_error(d, n, "'%s' must be one of: %s%s%s%s", key, list, sug ? "; did you mean '" : "",
                   sug ? sug : "", sug ? "'?" : "");

@@ -11,7 +11,6 @@
 #include "rd_math.h"
 #include "rd_status.h"
 
-
 double rd_wall_time(void)
 {
     struct timespec ts;
@@ -124,4 +123,3 @@ void rd_an_finish_sim(const rd_an_env *env, rd_sim *sim, int rc, rd_an_report *r
     else if (rc != RD_OK)
         rd_report_fail(rep, "%s", sim ? rd_sim_error(sim) : rd_strerror(rc));
 }
-

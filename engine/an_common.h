@@ -26,10 +26,10 @@ typedef struct rd_trace {
     const rd_signal *sig;
     size_t nsig;
     double *val;
-    double t_total;     /* for progress */
+    double t_total; /* for progress */
     long rows;
     int eval_error;
-    rd_progress prog;   /* simulated time of t_total */
+    rd_progress prog; /* simulated time of t_total */
 } rd_trace;
 
 int rd_trace_open(rd_trace *tr, const rd_an_env *env, const char *path, const rd_signal *sig,

@@ -23,8 +23,8 @@ typedef struct md_cfg {
     char *file, *campbell_file, *modes_file;
 } md_cfg;
 
-static const char *const md_keys[] = {"speeds", "speed", "modes", "about", "mode_shapes",
-                                      "frequency_floor", NULL};
+static const char *const md_keys[] = {"speeds",      "speed",           "modes", "about",
+                                      "mode_shapes", "frequency_floor", NULL};
 
 static void md_free(void *p)
 {
@@ -52,7 +52,8 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     double modes = 6;
     rc |= rd_an_quantity(env, an, "modes", RD_DIMLESS, false, 6, &modes, NULL, d);
     if (rc == RD_OK && (modes < 1 || modes != floor(modes) || modes > 1000)) {
-        rd_node_error(d, rd_node_get(an, "modes"), "modes must be an integer 1..1000, got %g", modes);
+        rd_node_error(d, rd_node_get(an, "modes"), "modes must be an integer 1..1000, got %g",
+                      modes);
         rc = RD_EINVAL;
     }
     c->modes = (int)modes;
@@ -87,8 +88,8 @@ static int write_modal(const md_cfg *c, const rd_campbell *cb)
     for (int i = 0; i < cb->nspeeds; i++)
         for (int k = 0; k < cb->sorted_count[i]; k++) {
             const rd_modal_mode *md = &cb->sorted[i * cb->nmodes + k];
-            fprintf(f.fp, "%.12g,%d,%.12g,%.12g,%.12g,%s\n", cb->speeds[i], k + 1, md->freq, md->zeta,
-                    md->log_dec, rd_modal_whirl_name(md->whirl));
+            fprintf(f.fp, "%.12g,%d,%.12g,%.12g,%.12g,%s\n", cb->speeds[i], k + 1, md->freq,
+                    md->zeta, md->log_dec, rd_modal_whirl_name(md->whirl));
         }
     return rd_afile_commit(&f);
 }
@@ -120,7 +121,8 @@ static int write_shapes(const md_cfg *c, const rd_campbell *cb, const rd_linear 
     int n = lin->n;
     for (int i = 0; i < cb->nspeeds; i++)
         for (int k = 0; k < cb->sorted_count[i]; k++) {
-            const double complex *v = &cb->shape[((size_t)i * (size_t)cb->nmodes + (size_t)k) * (size_t)n];
+            const double complex *v =
+                &cb->shape[((size_t)i * (size_t)cb->nmodes + (size_t)k) * (size_t)n];
             for (int a = 0; a < n; a++) {
                 if (lin->dofs[a].kind != 'x')
                     continue;

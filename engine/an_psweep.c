@@ -142,7 +142,8 @@ static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     const rd_node *outer = NULL;
     for (size_t i = 0; m && i < m->nl->nanalyses; i++)
-        if (strcmp(rd_an_string(m->nl->analyses[i], "name", ""), rd_an_string(c->an, "name", "")) == 0)
+        if (strcmp(rd_an_string(m->nl->analyses[i], "name", ""), rd_an_string(c->an, "name", "")) ==
+            0)
             outer = m->nl->analyses[i];
     const rd_node *inner = outer ? rd_node_get(outer, "analysis") : NULL;
     const rd_analysis_type *t = inner ? rd_analysis_find(rd_an_string(inner, "type", "")) : NULL;
@@ -300,7 +301,8 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     bool partial = finished < c->nvalues;
     for (size_t i = 0; i < c->nvalues; i++)
         if (pts[i].done && pts[i].rep.status[0] == 'f')
-            rd_report_fail(rep, "point %s=%g failed: %s", c->param, c->values[i], pts[i].rep.message);
+            rd_report_fail(rep, "point %s=%g failed: %s", c->param, c->values[i],
+                           pts[i].rep.message);
     int rc = write_table(c, pts, rep);
     if (partial && rep->status[0] == 'o')
         rep->status = "partial";
@@ -311,5 +313,8 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     return rc == RD_OK && partial ? RD_EINTR : rc;
 }
 
-const rd_analysis_type rd_analysis_parameter_sweep = {
-    .name = "parameter_sweep", .keys = ps_keys, .parse = ps_parse, .run = ps_run, .free_cfg = ps_free};
+const rd_analysis_type rd_analysis_parameter_sweep = {.name = "parameter_sweep",
+                                                      .keys = ps_keys,
+                                                      .parse = ps_parse,
+                                                      .run = ps_run,
+                                                      .free_cfg = ps_free};

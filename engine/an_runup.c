@@ -77,7 +77,7 @@ static int ru_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
 typedef struct ru_state {
     rd_trace tr;
     rd_afile env;
-    long rev;       /* revolution being measured */
+    long rev; /* revolution being measured */
     double peak, w_sum;
     long w_n;
 } ru_state;

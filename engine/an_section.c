@@ -18,15 +18,15 @@
 typedef struct sc_cfg {
     const rd_node *an;
     rd_steady_opts st;
-    rd_signal *node;   /* 2 */
+    rd_signal *node; /* 2 */
     size_t nnode;
-    int pad;           /* spectrum zero padding */
-    int peaks;         /* dominant components reported */
+    int pad;   /* spectrum zero padding */
+    int peaks; /* dominant components reported */
     char *file;
 } sc_cfg;
 
-static const char *const sc_keys[] = {"speed", "settle", "record", "initial", "node",
-                                      "samples_per_rev", "pad", "peaks", NULL};
+static const char *const sc_keys[] = {"speed",           "settle", "record", "initial", "node",
+                                      "samples_per_rev", "pad",    "peaks",  NULL};
 
 static void sc_free(void *p)
 {
@@ -90,7 +90,8 @@ int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *
     double spr = 64;
     rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
     if (rc == RD_OK && (spr < 8 || spr > 4096 || spr != floor(spr))) {
-        rd_node_error(d, rd_node_get(an, "samples_per_rev"), "samples_per_rev must be an integer 8..4096");
+        rd_node_error(d, rd_node_get(an, "samples_per_rev"),
+                      "samples_per_rev must be an integer 8..4096");
         rc = RD_EINVAL;
     }
     st->samples_per_rev = (int)spr;

@@ -41,8 +41,9 @@ typedef struct sw_cfg {
     char *file;
 } sw_cfg;
 
-static const char *const sw_keys[] = {"speed", "settle", "record", "initial", "node",
-                                      "samples_per_rev", "refine_step", "at_peak", NULL};
+static const char *const sw_keys[] = {"speed",       "settle",  "record",
+                                      "initial",     "node",    "samples_per_rev",
+                                      "refine_step", "at_peak", NULL};
 
 static void sw_free(void *p)
 {
@@ -236,7 +237,8 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
     st.poincare = true;
     rd_steady_result r;
     int rc = rd_steady_run(env->m, &st, &r);
-    char *orb = rd_an_sibling(c->file, "_peak_orbit"), *spc = rd_an_sibling(c->file, "_peak_spectrum");
+    char *orb = rd_an_sibling(c->file, "_peak_orbit"),
+         *spc = rd_an_sibling(c->file, "_peak_spectrum");
     char *poi = rd_an_sibling(c->file, "_peak_poincare");
     if (rc == RD_OK && orb && spc && poi) {
         double t0 = r.t_final - (double)r.ns * r.dt;
@@ -269,7 +271,7 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     size_t N2 = 2 * env->m->ndof, cap = c->nspeeds + 2048, nrows = 0;
     sw_row *rows = calloc(cap, sizeof(*rows));
     double *pk = calloc(cap * (c->nout + 1), sizeof(double));
-    size_t S = 2 * N2 + 2; /* a state slot: y, yp, t, phi */
+    size_t S = 2 * N2 + 2;                                       /* a state slot: y, yp, t, phi */
     double *states = calloc(c->nspeeds * S + 1, sizeof(double)); /* end state per coarse speed */
     double *y = calloc(S + 1, sizeof(double));
     if (!rows || !pk || !states || !y) {

@@ -59,7 +59,8 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         if (c->sig[i].kind != RD_SIG_Q) {
             rd_node_error(d, rd_node_get(an, "outputs"),
                           "unbalance_response outputs must be displacements (x, y, tx, ty), "
-                          "got '%s'", c->sig[i].name);
+                          "got '%s'",
+                          c->sig[i].name);
             rc = RD_EINVAL;
         } else if (c->sig[i].dof >= env->m->ndof) {
             rd_node_error(d, rd_node_get(an, "outputs"), "'%s' is grounded: it does not move",
@@ -155,7 +156,8 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
                 snprintf(key, sizeof(key), "%s.peak_speed_%d", c->sig[k].name, j + 1);
                 rd_report_num(rep, key, r.peak_speed[k * (size_t)r.max_peaks + (size_t)j], "rad/s");
                 snprintf(key, sizeof(key), "%s.peak_amplitude_%d", c->sig[k].name, j + 1);
-                rd_report_num(rep, key, r.peak_amp[k * (size_t)r.max_peaks + (size_t)j], c->sig[k].unit);
+                rd_report_num(rep, key, r.peak_amp[k * (size_t)r.max_peaks + (size_t)j],
+                              c->sig[k].unit);
             }
         rd_an_plot(env, c->an, c->file, "unbalance", rep);
     }

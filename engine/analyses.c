@@ -28,8 +28,9 @@ static const rd_analysis_type *const table[] = {
     NULL,
 };
 
-static const char *const names[] = {"transient", "modal", "unbalance_response", "spectrum",
-                                    "poincare", "sweep", "runup", "parameter_sweep", "mrd", NULL};
+static const char *const names[] = {
+    "transient", "modal", "unbalance_response", "spectrum", "poincare",
+    "sweep",     "runup", "parameter_sweep",    "mrd",      NULL};
 
 const rd_analysis_type *rd_analysis_find(const char *name)
 {

@@ -22,13 +22,13 @@
 
 typedef struct rd_run_opts {
     const char *netlist_path;
-    const char *outdir;         /* [out] */
-    const rd_override *ov;      /* --set */
+    const char *outdir;    /* [out] */
+    const rd_override *ov; /* --set */
     size_t nov;
-    const char *const *only;    /* --analysis NAME (may repeat) */
+    const char *const *only; /* --analysis NAME (may repeat) */
     size_t nonly;
-    const char *only_type;      /* e.g. "mrd" for `rotordyn mrd` */
-    const char *report;         /* --report TEMPLATE: write DIR/REPORT.md */
+    const char *only_type; /* e.g. "mrd" for `rotordyn mrd` */
+    const char *report;    /* --report TEMPLATE: write DIR/REPORT.md */
     bool no_plots;
     bool quiet;
     bool check_only;
@@ -38,7 +38,7 @@ typedef struct rd_an_env {
     rd_model *m;
     const rd_netlist *nl;
     const rd_run_opts *opts;
-    const char *outdir;         /* where this analysis writes */
+    const char *outdir; /* where this analysis writes */
     bool plots;
     bool quiet;
 } rd_an_env;
@@ -62,7 +62,7 @@ typedef struct rd_report_value {
 typedef struct rd_an_report {
     char name[64];
     char type[32];
-    const char *status;         /* "ok" | "failed" | "partial" */
+    const char *status; /* "ok" | "failed" | "partial" */
     rd_report_file files[RD_REPORT_MAX_FILES];
     size_t nfiles;
     rd_report_value res[RD_REPORT_MAX_RESULTS];
@@ -70,7 +70,7 @@ typedef struct rd_an_report {
     bool has_stats;
     rd_sim_stats stats;
     double wall_s;
-    char message[1024];         /* why it failed */
+    char message[1024]; /* why it failed */
 } rd_an_report;
 
 typedef struct rd_analysis_type {
@@ -109,8 +109,7 @@ int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_di
                  bool required, double **vals, size_t *n, rd_diag *d);
 
 /* rd_an_speed - `speed`: a quantity (constant) or {from, to, rate} (ramp). */
-int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp,
-                rd_diag *d);
+int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d);
 
 /* rd_an_signals - `key` as a list of signal names resolved against the model. */
 int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_signal **sigs,
@@ -120,8 +119,8 @@ int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_s
 const char *rd_an_string(const rd_node *an, const char *key, const char *def);
 
 /* rd_an_choice - key must be one of choices (NULL-ended); index, def when absent. */
-int rd_an_choice(const rd_node *an, const char *key, const char *const *choices, int def,
-                 int *out, rd_diag *d);
+int rd_an_choice(const rd_node *an, const char *key, const char *const *choices, int def, int *out,
+                 rd_diag *d);
 
 /* rd_an_outfile - env->outdir + (key `file` or def), malloc'ed. */
 char *rd_an_outfile(const rd_an_env *env, const rd_node *an, const char *def);

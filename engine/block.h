@@ -42,9 +42,9 @@ typedef struct rd_ctx {
 } rd_ctx;
 
 typedef enum {
-    RD_PARAM_REAL,   /* double, with dimension */
-    RD_PARAM_INT,    /* int, dimensionless integer */
-    RD_PARAM_CUSTOM  /* parsed by the block's setup() from the params node */
+    RD_PARAM_REAL,  /* double, with dimension */
+    RD_PARAM_INT,   /* int, dimensionless integer */
+    RD_PARAM_CUSTOM /* parsed by the block's setup() from the params node */
 } rd_param_type;
 
 typedef enum {
@@ -61,13 +61,13 @@ typedef enum {
 typedef struct rd_param_spec {
     const char *name;
     rd_param_type type;
-    rd_dim dim;          /* for RD_PARAM_REAL */
-    const char *unit;    /* display unit for docs, e.g. "N/m" */
-    size_t offset;       /* offsetof(instance, field): double or int */
-    unsigned flags;      /* RD_PF_* */
-    double def;          /* default (SI) unless RD_PF_REQUIRED/RD_PF_OPTIONAL */
+    rd_dim dim;       /* for RD_PARAM_REAL */
+    const char *unit; /* display unit for docs, e.g. "N/m" */
+    size_t offset;    /* offsetof(instance, field): double or int */
+    unsigned flags;   /* RD_PF_* */
+    double def;       /* default (SI) unless RD_PF_REQUIRED/RD_PF_OPTIONAL */
     rd_range range;
-    double lo, hi;       /* for RD_RANGE_CLOSED / HALFOPEN */
+    double lo, hi; /* for RD_RANGE_CLOSED / HALFOPEN */
     const char *doc;
 } rd_param_spec;
 
@@ -88,14 +88,14 @@ typedef struct rd_block_type rd_block_type;
 
 struct rd_block {
     const rd_block_type *type;
-    char *name;             /* owned by the engine */
-    void *inst;             /* type data, inst_size bytes, zeroed, owned by the engine */
-    unsigned char *given;   /* given[i] != 0 when params[i] was written in the netlist */
-    size_t nports;          /* set by the engine from the spec; setup() may change it */
+    char *name;           /* owned by the engine */
+    void *inst;           /* type data, inst_size bytes, zeroed, owned by the engine */
+    unsigned char *given; /* given[i] != 0 when params[i] was written in the netlist */
+    size_t nports;        /* set by the engine from the spec; setup() may change it */
     rd_port_kind port_kind[RD_MAX_PORTS];
     char port_name[RD_MAX_PORTS][16];
-    size_t ndof;            /* local DOFs, computed by the engine after setup() */
-    const rd_netlist *nl;   /* for paths and `$name`; valid during setup() */
+    size_t ndof;          /* local DOFs, computed by the engine after setup() */
+    const rd_netlist *nl; /* for paths and `$name`; valid during setup() */
 };
 
 struct rd_block_type {

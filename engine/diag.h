@@ -33,8 +33,8 @@ void rd_diag_free(rd_diag *d);
 /* rd_diag_add - append a printf-formatted message at file:line:col.
  * file may be NULL, line/col 0 when unknown. Out of memory drops the message
  * but still counts the error, so callers can rely on nerrors. */
-void rd_diag_add(rd_diag *d, rd_severity sev, const char *file, int line, int col,
-                 const char *fmt, ...) __attribute__((format(printf, 6, 7)));
+void rd_diag_add(rd_diag *d, rd_severity sev, const char *file, int line, int col, const char *fmt,
+                 ...) __attribute__((format(printf, 6, 7)));
 
 /* rd_diag_print - write all items to fp, one per line, in insertion order. */
 void rd_diag_print(const rd_diag *d, FILE *fp);

@@ -10,9 +10,9 @@
 #include <stdio.h>
 
 typedef struct rd_afile {
-    FILE *fp;    /* write here */
-    char *path;  /* final name (owned) */
-    char *tmp;   /* temporary name (owned) */
+    FILE *fp;   /* write here */
+    char *path; /* final name (owned) */
+    char *tmp;  /* temporary name (owned) */
 } rd_afile;
 
 /* rd_afile_open - create folders of path as needed and open a temporary file

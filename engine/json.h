@@ -16,7 +16,7 @@ typedef struct rd_json {
     int depth;
     bool first[RD_JSON_MAX_DEPTH]; /* no element yet at this level */
     bool after_key;
-    int indent;                    /* spaces per level, 0 = compact */
+    int indent; /* spaces per level, 0 = compact */
 } rd_json;
 
 /* rd_json_init - start writing to fp with the given indent (2 is readable). */
@@ -28,7 +28,7 @@ void rd_json_end_array(rd_json *j);
 /* rd_json_key - object key (escaped); the next call writes its value. */
 void rd_json_key(rd_json *j, const char *key);
 void rd_json_string(rd_json *j, const char *s); /* NULL writes null */
-void rd_json_number(rd_json *j, double v);       /* %.17g; NaN/Inf -> null */
+void rd_json_number(rd_json *j, double v);      /* %.17g; NaN/Inf -> null */
 void rd_json_int(rd_json *j, long v);
 void rd_json_bool(rd_json *j, bool v);
 void rd_json_null(rd_json *j);

@@ -63,8 +63,9 @@ static int static_point(rd_model *m, rd_linear *lin, double *C, char *err, size_
             rc = RD_OK;
     }
     if (rc == RD_ESOLVER)
-        snprintf(err, errlen, "no static equilibrium found (Newton did not converge in 50 "
-                              "iterations; a rotor inside its bearing clearances has none)");
+        snprintf(err, errlen,
+                 "no static equilibrium found (Newton did not converge in 50 "
+                 "iterations; a rotor inside its bearing clearances has none)");
     free(r);
     free(J);
     free(piv);
@@ -87,9 +88,8 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size
     lin->dofs = calloc((size_t)n + 1, sizeof(*lin->dofs));
     lin->q0 = calloc((size_t)n + 1, sizeof(double));
     double *C1 = calloc(nn, sizeof(double)), *z = calloc(m->nnets + 1, sizeof(double));
-    int rc = (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && C1 && z)
-                 ? RD_OK
-                 : RD_ENOMEM;
+    int rc = (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && C1 && z) ? RD_OK
+                                                                                        : RD_ENOMEM;
     if (rc == RD_OK && about_static)
         rc = static_point(m, lin, C1, err, errlen);
     rd_ctx c = {0};
@@ -110,8 +110,8 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size
             lin->dofs[i].kind = kinds[m->dof_kind[i]];
             lin->dofs[i].z = z[m->dof_net[i]];
         }
-        lin->sys = (rd_modal_system){.n = n, .M = lin->M, .K = lin->K, .C0 = lin->C0,
-                                     .G = lin->G, .dofs = lin->dofs};
+        lin->sys = (rd_modal_system){
+            .n = n, .M = lin->M, .K = lin->K, .C0 = lin->C0, .G = lin->G, .dofs = lin->dofs};
     } else if (rc == RD_ESOLVER && !err[0]) {
         snprintf(err, errlen, "a block failed to evaluate its Jacobian");
     }

@@ -16,10 +16,10 @@
 
 typedef struct rd_linear {
     int n;
-    double *M, *K, *C0, *G;   /* n x n row-major, owned */
-    rd_modal_dof *dofs;       /* n, owned */
-    double *q0;               /* linearisation point (n), owned */
-    rd_modal_system sys;      /* views of the arrays above */
+    double *M, *K, *C0, *G; /* n x n row-major, owned */
+    rd_modal_dof *dofs;     /* n, owned */
+    double *q0;             /* linearisation point (n), owned */
+    rd_modal_system sys;    /* views of the arrays above */
 } rd_linear;
 
 /* rd_linearise - build the linear system about rest (q = 0) or, when

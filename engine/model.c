@@ -218,7 +218,8 @@ static int choose_jacobians(rd_model *m, rd_diag *d)
         if (m->nl->solver.jacobian == RD_JAC_ANALYTIC && !has) {
             rd_diag_add(d, RD_SEV_ERROR, m->nl->path, 0, 0,
                         "solver.jacobian: analytic, but block '%s' (%s) has no analytic Jacobian; "
-                        "use auto or fd", mb->b.name, mb->b.type->name);
+                        "use auto or fd",
+                        mb->b.name, mb->b.type->name);
             rc = RD_EINVAL;
         }
     }

@@ -4,7 +4,8 @@
 
 #include "model.h"
 
-/* Nets from union-find roots (stored in port_net; ground[] flags by root), reverse Cuthill-McKee order, DOF maps, buffers. */
+/* Nets from union-find roots (stored in port_net; ground[] flags by root), reverse Cuthill-McKee
+ * order, DOF maps, buffers. */
 int rd__model_number(rd_model *m, bool *ground, size_t nports, rd_diag *d);
 /* CSC pattern of the 2N x 2N Jacobian and per-block value positions. */
 int rd__model_pattern(rd_model *m);

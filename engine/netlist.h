@@ -18,27 +18,27 @@
 #include "units.h"
 
 typedef struct rd_netlist_param {
-    char *name;          /* without '$' */
+    char *name;           /* without '$' */
     const rd_node *value; /* scalar (owned by the netlist) */
 } rd_netlist_param;
 
 typedef struct rd_netlist_block {
     char *name;
     char *type;
-    const rd_node *entry;  /* the block's mapping in the file (for positions) */
-    rd_node *params;       /* merged params map after like: (owned; may have 0 pairs) */
+    const rd_node *entry; /* the block's mapping in the file (for positions) */
+    rd_node *params;      /* merged params map after like: (owned; may have 0 pairs) */
 } rd_netlist_block;
 
 typedef struct rd_port_ref {
-    char *block;   /* NULL for ground */
-    char *port;    /* NULL for ground */
+    char *block; /* NULL for ground */
+    char *port;  /* NULL for ground */
     int line, col;
 } rd_port_ref;
 
 typedef struct rd_netlist_conn {
     rd_port_ref *refs;
     size_t n;
-    bool ground;   /* the set contains `ground` */
+    bool ground; /* the set contains `ground` */
     int line, col;
 } rd_netlist_conn;
 
@@ -46,17 +46,17 @@ typedef enum { RD_LIN_AUTO, RD_LIN_DENSE, RD_LIN_BAND, RD_LIN_KLU } rd_linear_ki
 typedef enum { RD_JAC_AUTO, RD_JAC_ANALYTIC, RD_JAC_FD } rd_jac_kind;
 
 typedef struct rd_solver_opts {
-    double rtol;                 /* [1e-6] */
-    double atol_disp;            /* m [1e-9] */
-    double atol_rot;             /* rad [1e-8] */
-    double atol_vel;             /* m/s [1e-6] */
-    double atol_angvel;          /* rad/s [1e-5] */
-    rd_linear_kind linear;       /* [auto] */
-    rd_jac_kind jacobian;        /* [auto] */
-    double max_step;             /* s, 0 = none */
-    int max_order;               /* 1..5 [5] */
-    double initial_step;         /* s, 0 = IDA's choice */
-    long max_steps;              /* 0 = IDA default (500 per output) -> we use 1e6 */
+    double rtol;           /* [1e-6] */
+    double atol_disp;      /* m [1e-9] */
+    double atol_rot;       /* rad [1e-8] */
+    double atol_vel;       /* m/s [1e-6] */
+    double atol_angvel;    /* rad/s [1e-5] */
+    rd_linear_kind linear; /* [auto] */
+    rd_jac_kind jacobian;  /* [auto] */
+    double max_step;       /* s, 0 = none */
+    int max_order;         /* 1..5 [5] */
+    double initial_step;   /* s, 0 = IDA's choice */
+    long max_steps;        /* 0 = IDA default (500 per output) -> we use 1e6 */
 } rd_solver_opts;
 
 /* An override from the command line: `NAME=VALUE` (top-level parameter) or
@@ -67,10 +67,10 @@ typedef struct rd_override {
 } rd_override;
 
 typedef struct rd_netlist {
-    char *path;          /* as given */
-    char *dir;           /* folder of the file, for relative input paths */
-    char *title;         /* may be NULL */
-    rd_node *root;       /* owned */
+    char *path;    /* as given */
+    char *dir;     /* folder of the file, for relative input paths */
+    char *title;   /* may be NULL */
+    rd_node *root; /* owned */
     rd_netlist_param *params;
     size_t nparams;
     rd_netlist_block *blocks;
@@ -78,11 +78,11 @@ typedef struct rd_netlist {
     rd_netlist_conn *conns;
     size_t nconns;
     bool has_gravity;
-    double gravity[2];   /* m/s^2 */
+    double gravity[2]; /* m/s^2 */
     rd_solver_opts solver;
     const rd_node **analyses; /* each a mapping; owned by root */
     size_t nanalyses;
-    rd_node *owned_extra;     /* override scalars live here */
+    rd_node *owned_extra; /* override scalars live here */
 } rd_netlist;
 
 /* rd_netlist_load - load and check a netlist file.

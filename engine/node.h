@@ -24,11 +24,11 @@ typedef struct rd_node_pair {
 
 struct rd_node {
     rd_node_kind kind;
-    const char *file; /* shared, owned by the root (rd_node_free of the root frees it) */
-    int line, col;    /* start of the node */
-    char *text;       /* RD_NODE_SCALAR: the value as written (owned) */
-    bool quoted;      /* RD_NODE_SCALAR: written in quotes */
-    size_t n;         /* number of pairs (MAP) or items (SEQ) */
+    const char *file;    /* shared, owned by the root (rd_node_free of the root frees it) */
+    int line, col;       /* start of the node */
+    char *text;          /* RD_NODE_SCALAR: the value as written (owned) */
+    bool quoted;         /* RD_NODE_SCALAR: written in quotes */
+    size_t n;            /* number of pairs (MAP) or items (SEQ) */
     rd_node_pair *pairs; /* RD_NODE_MAP */
     rd_node **items;     /* RD_NODE_SEQ */
 };

@@ -39,8 +39,9 @@ static bool convert(const char *u, double *f, const char **shown)
     static const struct {
         const char *u;
         double f;
-    } t[] = {{"mm", 1e3}, {"um", 1e6}, {"MPa", 1e-6}, {"kPa", 1e-3}, {"kN", 1e-3},
-             {"rpm", 60.0 / (2 * 3.14159265358979323846)}, {"%", 100}};
+    } t[] = {{"mm", 1e3},   {"um", 1e6},  {"MPa", 1e-6},
+             {"kPa", 1e-3}, {"kN", 1e-3}, {"rpm", 60.0 / (2 * 3.14159265358979323846)},
+             {"%", 100}};
     for (size_t i = 0; i < sizeof(t) / sizeof(t[0]); i++)
         if (strcmp(u, t[i].u) == 0) {
             *f = t[i].f;

@@ -52,8 +52,9 @@ static int check_selection(const rd_run_opts *o, const rd_netlist *nl, rd_diag *
         cands[nc] = NULL;
         if (!found) {
             const char *sug = rd_suggest(o->only[i], cands);
-            rd_diag_add(d, RD_SEV_ERROR, nl->path, 0, 0, "--analysis %s: no analysis of that name%s%s%s",
-                        o->only[i], sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+            rd_diag_add(d, RD_SEV_ERROR, nl->path, 0, 0,
+                        "--analysis %s: no analysis of that name%s%s%s", o->only[i],
+                        sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
             rc = RD_EINVAL;
         }
     }
@@ -95,8 +96,7 @@ static void print_report(const rd_an_report *r)
         fprintf(stderr, "    wrote %s\n", r->files[i].path);
 }
 
-static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report *reps,
-                       size_t *nrep)
+static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report *reps, size_t *nrep)
 {
     int exit_code = 0;
     *nrep = 0;
@@ -144,8 +144,12 @@ int rd_run(const rd_run_opts *o)
     }
     if (!m)
         goto out;
-    rd_an_env env = {.m = m, .nl = m->nl, .opts = o, .outdir = o->outdir ? o->outdir : "out",
-                     .plots = !o->no_plots, .quiet = o->quiet};
+    rd_an_env env = {.m = m,
+                     .nl = m->nl,
+                     .opts = o,
+                     .outdir = o->outdir ? o->outdir : "out",
+                     .plots = !o->no_plots,
+                     .quiet = o->quiet};
     size_t na = m->nl->nanalyses;
     p = calloc(na + 1, sizeof(*p));
     reps = calloc(na + 1, sizeof(*reps));

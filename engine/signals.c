@@ -35,7 +35,8 @@ static void set_dof_signal(const rd_model *m, int bi, size_t port, int di, rd_si
     s->kind = di >= 4 ? RD_SIG_V : RD_SIG_Q;
     s->dof = rd_model_port_dof(m, bi, port, (size_t)(di % 4));
     bool rot = (di % 4) >= 2;
-    snprintf(s->unit, sizeof(s->unit), "%s", di >= 4 ? (rot ? "rad/s" : "m/s") : (rot ? "rad" : "m"));
+    snprintf(s->unit, sizeof(s->unit), "%s",
+             di >= 4 ? (rot ? "rad/s" : "m/s") : (rot ? "rad" : "m"));
 }
 
 static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_signal *s, char *err,
@@ -57,7 +58,8 @@ static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_si
             if (di < 0 || (b->port_kind[p] == RD_PORT_RING2 && di % 4 >= 2)) {
                 snprintf(err, errlen, "'%s': port %s.%s has no DOF '%s' (expected x, y%s)", s->name,
                          b->name, port, dot + 1,
-                         b->port_kind[p] == RD_PORT_ROTOR4 ? ", tx, ty, vx, vy, vtx, vty" : ", vx, vy");
+                         b->port_kind[p] == RD_PORT_ROTOR4 ? ", tx, ty, vx, vy, vtx, vty"
+                                                           : ", vx, vy");
                 return RD_EINVAL;
             }
             set_dof_signal(m, bi, p, di, s);

@@ -16,11 +16,11 @@ typedef enum { RD_SIG_Q, RD_SIG_V, RD_SIG_FORCE, RD_SIG_EXTRA } rd_signal_kind;
 
 typedef struct rd_signal {
     rd_signal_kind kind;
-    int block;      /* block index (FORCE, EXTRA; also the owner of Q/V) */
-    size_t dof;     /* global DOF (Q, V; ndof = ground: value 0) */
-    size_t local;   /* local DOF (FORCE) or extra index (EXTRA) */
-    char name[96];  /* as written */
-    char unit[24];  /* SI unit for headers */
+    int block;     /* block index (FORCE, EXTRA; also the owner of Q/V) */
+    size_t dof;    /* global DOF (Q, V; ndof = ground: value 0) */
+    size_t local;  /* local DOF (FORCE) or extra index (EXTRA) */
+    char name[96]; /* as written */
+    char unit[24]; /* SI unit for headers */
 } rd_signal;
 
 /* rd_signal_parse - resolve text against the model. RD_OK, or RD_EINVAL with

@@ -16,7 +16,7 @@ typedef struct rec {
     rd_model *m;
     double t_settle;
     size_t cap_s, cap_p;
-    double *val;   /* 2 + nout */
+    double *val; /* 2 + nout */
     int err;
 } rec;
 
@@ -121,8 +121,11 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     }
     rd_speed sp = {.w0 = o->speed, .t0 = o->t0, .phi0 = o->phi0};
     if (ramp)
-        sp = (rd_speed){.w0 = o->from_speed, .w1 = o->speed,
-                        .rate = (o->speed - o->from_speed) / t_ramp, .t0 = o->t0, .phi0 = o->phi0};
+        sp = (rd_speed){.w0 = o->from_speed,
+                        .w1 = o->speed,
+                        .rate = (o->speed - o->from_speed) / t_ramp,
+                        .t0 = o->t0,
+                        .phi0 = o->phi0};
     rd_sim *sim = NULL;
     int rc = rd_sim_create_from(&sim, m, &sp, o->t0, o->init, o->y0, o->yp0, o->poincare);
     double t_end = k.t_settle + o->record_rev * T;

@@ -35,20 +35,20 @@ typedef struct rd_steady_opts {
     rd_signal node[2];     /* x, y signals of the node */
     const rd_signal *outs; /* further signals: peak |value| over the record */
     size_t nout;
-    bool keep_samples;     /* keep x, y samples of the record window */
-    bool poincare;         /* keep once-per-revolution samples */
+    bool keep_samples; /* keep x, y samples of the record window */
+    bool poincare;     /* keep once-per-revolution samples */
 } rd_steady_opts;
 
 typedef struct rd_steady_result {
-    double amplitude;      /* peak radial amplitude over the record [m] */
-    double *out_peak;      /* nout peak absolute values */
-    double *x, *y;         /* ns samples (keep_samples) */
+    double amplitude; /* peak radial amplitude over the record [m] */
+    double *out_peak; /* nout peak absolute values */
+    double *x, *y;    /* ns samples (keep_samples) */
     size_t ns;
-    double dt;             /* sample interval [s] */
-    double *px, *py;       /* np Poincaré samples (poincare) */
+    double dt;       /* sample interval [s] */
+    double *px, *py; /* np Poincaré samples (poincare) */
     size_t np;
-    double *y_final;       /* 2N state at the end (for continuation) */
-    double *yp_final;      /* 2N derivatives at the end */
+    double *y_final;           /* 2N state at the end (for continuation) */
+    double *yp_final;          /* 2N derivatives at the end */
     double t_final, phi_final; /* time and spin angle at the end */
     rd_sim_stats stats;
     bool interrupted;

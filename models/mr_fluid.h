@@ -20,8 +20,8 @@ typedef enum {
 
 typedef struct rd_yield_stress {
     rd_yield_law law;
-    double field_unit;  /* A/m per field unit of the coefficients (1000 for kA/m) */
-    double stress_unit; /* Pa per stress unit (1000 for kPa) */
+    double field_unit;             /* A/m per field unit of the coefficients (1000 for kA/m) */
+    double stress_unit;            /* Pa per stress unit (1000 for kPa) */
     double a1, a2, a3, a4, c1, c2; /* rational, in (field_unit, stress_unit) */
     bool clip;                     /* rational: max(0, .) [true] */
     double k, n;                   /* power */
@@ -32,8 +32,8 @@ typedef enum { RD_CONST_BILINEAR, RD_CONST_BINGHAM, RD_CONST_NEWTONIAN } rd_cons
 
 typedef struct rd_mr_fluid {
     rd_constitutive law;
-    double viscosity;   /* eta, post-yield (zero-field) viscosity [Pa s] */
-    double core_ratio;  /* alpha_eta = eta_c/eta (> 1); Bingham uses RD_BINGHAM_RATIO */
+    double viscosity;  /* eta, post-yield (zero-field) viscosity [Pa s] */
+    double core_ratio; /* alpha_eta = eta_c/eta (> 1); Bingham uses RD_BINGHAM_RATIO */
     rd_yield_stress yield;
 } rd_mr_fluid;
 

@@ -10,13 +10,13 @@
 #define RD_TIMOSHENKO_H
 
 typedef struct rd_timo_section {
-    double length;      /* element length l [m] > 0 */
-    double d_outer;     /* outer diameter [m] > 0 */
-    double d_inner;     /* inner diameter [m], 0 <= d_inner < d_outer */
-    double E;           /* Young's modulus [Pa] > 0 */
-    double poisson;     /* nu, 0 <= nu < 0.5 */
-    double rho;         /* density [kg/m^3] >= 0 */
-    double kappa;       /* shear coefficient (> 0); <= 0 selects Cowper's value */
+    double length;  /* element length l [m] > 0 */
+    double d_outer; /* outer diameter [m] > 0 */
+    double d_inner; /* inner diameter [m], 0 <= d_inner < d_outer */
+    double E;       /* Young's modulus [Pa] > 0 */
+    double poisson; /* nu, 0 <= nu < 0.5 */
+    double rho;     /* density [kg/m^3] >= 0 */
+    double kappa;   /* shear coefficient (> 0); <= 0 selects Cowper's value */
 } rd_timo_section;
 
 typedef struct rd_timo_element {
@@ -39,7 +39,7 @@ int rd_timoshenko_element(const rd_timo_section *s, rd_timo_element *e);
 /* rd_disc_properties - rigid disc of diameter d, width w, density rho, bore
  * d_inner: mass [kg], diametral Id = m (3 (r^2 + r_i^2) + w^2)/12 and polar
  * Ip = m (r^2 + r_i^2)/2 [kg m^2]. Returns 0 or -1 if not physical. */
-int rd_disc_properties(double d, double w, double rho, double d_inner, double *mass,
-                       double *Id, double *Ip);
+int rd_disc_properties(double d, double w, double rho, double d_inner, double *mass, double *Id,
+                       double *Ip);
 
 #endif

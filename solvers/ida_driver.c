@@ -27,11 +27,11 @@ struct rd_sim {
     SUNMatrix A;
     SUNLinearSolver LS;
     rd_linear_kind linear;
-    size_t n;       /* 2N */
-    double t;       /* current time */
+    size_t n; /* 2N */
+    double t; /* current time */
     double t0;
     bool poincare;
-    bool started;   /* first output written */
+    bool started; /* first output written */
     double next_out;
     long order_hist[6];
     double h_min, h_max;
@@ -88,8 +88,8 @@ static int res_fn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *us
                              N_VGetArrayPointer(rr));
 }
 
-static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr,
-                  SUNMatrix J, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J,
+                  void *user, N_Vector t1, N_Vector t2, N_Vector t3)
 {
     (void)rr;
     (void)t1;
@@ -186,8 +186,7 @@ static int check_flag(rd_sim *s, int flag, const char *what)
     if (flag >= 0)
         return RD_OK;
     char *name = IDAGetReturnFlagName(flag);
-    set_err(s, "%s failed: %s%s%s", what, name ? name : "?", s->ida_msg[0] ? ": " : "",
-            s->ida_msg);
+    set_err(s, "%s failed: %s%s%s", what, name ? name : "?", s->ida_msg[0] ? ": " : "", s->ida_msg);
     free(name);
     return RD_ESOLVER;
 }
@@ -231,8 +230,8 @@ static int set_options(rd_sim *s)
         rc = check_flag(s, IDASetMaxOrd(s->ida, o->max_order), "IDASetMaxOrd");
     if (rc == RD_OK && o->initial_step > 0)
         rc = check_flag(s, IDASetInitStep(s->ida, o->initial_step), "IDASetInitStep");
-    /* One-step mode: IDA's own limit counts steps per call (always 1), so the
-     * run's budget solver.max_steps is enforced in rd_sim_run. */
+        /* One-step mode: IDA's own limit counts steps per call (always 1), so the
+         * run's budget solver.max_steps is enforced in rd_sim_run. */
 #if SUNDIALS_VERSION_MAJOR < 7
     if (rc == RD_OK)
         rc = check_flag(s, IDASetErrHandlerFn(s->ida, err_fn, s), "IDASetErrHandlerFn");
@@ -275,7 +274,11 @@ static int initial_conditions(rd_sim *s, rd_init_kind init, const double *y0, co
     if (init == RD_INIT_STATE && yp0)
         return RD_OK;
     int icopt = init == RD_INIT_STATIC ? IDA_Y_INIT : IDA_YA_YDP_INIT;
-    rc = check_flag(s, IDACalcIC(s->ida, icopt, tic), "IDACalcIC (consistent initial state)");
+    rc = check_flag(s, IDACalcIC(s->ida, icopt, tic),
+                    init == RD_INIT_STATIC
+                        ? "IDACalcIC (static equilibrium from q = 0; a rotor held only inside "
+                          "bearing clearances has no stiffness there: start from rest)"
+                        : "IDACalcIC (consistent initial state)");
     if (rc == RD_OK)
         rc = check_flag(s, IDAGetConsistentIC(s->ida, s->y, s->yp), "IDAGetConsistentIC");
     return rc;
@@ -400,8 +403,9 @@ int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out
         if (s->step_count >= budget) {
             double h = 0;
             IDAGetLastStep(s->ida, &h);
-            set_err(s, "integration stopped at t = %.9g s: solver.max_steps = %ld steps used up "
-                       "(last step %.3g s); raise max_steps or loosen rtol/atol",
+            set_err(s,
+                    "integration stopped at t = %.9g s: solver.max_steps = %ld steps used up "
+                    "(last step %.3g s); raise max_steps or loosen rtol/atol",
                     s->t, budget, h);
             return RD_ESOLVER;
         }

@@ -20,7 +20,8 @@ typedef struct rd_speed {
     double rate; /* ramp rate [rad/s^2]; 0 = constant */
     double w1;   /* final speed when rate != 0 */
     double t0;   /* time of w0 [s] */
-    double phi0; /* spin angle at t0 [rad] (a continued run keeps the rotor's and the cage's phase) */
+    double
+        phi0; /* spin angle at t0 [rad] (a continued run keeps the rotor's and the cage's phase) */
 } rd_speed;
 
 /* rd_speed_eval - omega, omega_dot and phi (= phi0 at t0, its exact integral

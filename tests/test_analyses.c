@@ -227,7 +227,8 @@ static void modal_jeffcott(const rd_override *ov, size_t nov, const char *analys
 
 START_TEST(test_modal_jeffcott)
 {
-    modal_jeffcott(&RHO1, 1, "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2, file: modal.csv}\n");
+    modal_jeffcott(&RHO1, 1,
+                   "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2, file: modal.csv}\n");
 }
 END_TEST
 
@@ -236,8 +237,9 @@ END_TEST
  * 251 rad/s mode; an explicit frequency_floor keeps it. */
 START_TEST(test_modal_jeffcott_light_shaft)
 {
-    modal_jeffcott(NULL, 0, "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2,"
-                            " frequency_floor: 1 rad/s, file: modal.csv}\n");
+    modal_jeffcott(NULL, 0,
+                   "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2,"
+                   " frequency_floor: 1 rad/s, file: modal.csv}\n");
 }
 END_TEST
 

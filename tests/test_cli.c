@@ -516,21 +516,48 @@ static void write_sweep_netlist(void)
     free(j);
 }
 
+/* Poll for path; false after a timeout that only guards a hang: 3/4 of the
+ * test's own timeout (60 s times CK_TIMEOUT_MULTIPLIER, 10 under sanitizers). */
+static bool wait_for(const char *path)
+{
+    const char *mult = getenv("CK_TIMEOUT_MULTIPLIER");
+    double limit = 45 * (mult && atof(mult) >= 1 ? atof(mult) : 1), t0 = now_s();
+    while (!exists(path)) {
+        if (now_s() - t0 > limit)
+            return false;
+        nanosleep(&(struct timespec){0, 5000000}, NULL);
+    }
+    return true;
+}
+
+/* The sweep's CSV: its header, then only whole rows, each ending with the
+ * status of its point; returns the number of rows. */
+static size_t check_sweep_rows(char *csv)
+{
+    ck_assert_ptr_nonnull(csv);
+    ck_assert(strncmp(csv, "c[N*s/m],status\n", 16) == 0);
+    size_t rows = 0;
+    for (char *s = csv + 16; *s; rows++) {
+        char *nl = strchr(s, '\n');
+        ck_assert_msg(nl, "a row without its end: '%s'", s);
+        *nl = '\0';
+        const char *st = strrchr(s, ',');
+        ck_assert_ptr_nonnull(st);
+        ck_assert_msg(strcmp(st, ",ok") == 0 || strcmp(st, ",partial") == 0, "row '%s'", s);
+        s = nl + 1;
+    }
+    return rows;
+}
+
 START_TEST(test_sigint_parameter_sweep)
 {
     write_sweep_netlist();
     rm_rf(TMP "/sigint");
     const char *args[] = {"run", TMP "/sweep.yaml", "-o", TMP "/sigint", "--no-plots", NULL};
     pid_t pid = start(NULL, "sigint", args);
-    /* Wait for the first point's folder: the sweep is then under way. The
-     * timeout only guards a hang (a sanitizer build is ~10x slower). */
-    double t0 = now_s();
-    bool seen = false;
-    while (!seen && now_s() - t0 < 120) {
-        seen = exists(TMP "/sigint/sweep_c/c=50");
-        if (!seen)
-            nanosleep(&(struct timespec){0, 5000000}, NULL);
-    }
+    /* The first point's folder appears when its transient opens its CSV: the
+     * sweep is then under way, with three points to go. */
+    bool seen = wait_for(TMP "/sigint/sweep_c/c=50");
     if (!seen)
         kill(-pid, SIGKILL);
     ck_assert_msg(seen, "the first point's folder never appeared");
@@ -547,23 +574,11 @@ START_TEST(test_sigint_parameter_sweep)
     ck_assert_ptr_nonnull(an);
     ck_assert_ptr_nonnull(strstr(an, "\"status\": \"partial\""));
     free(js);
-    /* Main CSV: the header, then only whole rows, each ending with a status. */
     char *csv = read_tmp("sigint/sweep.csv");
-    ck_assert_ptr_nonnull(csv);
-    ck_assert(strncmp(csv, "c[N*s/m],status\n", 16) == 0);
-    size_t rows = 0;
-    for (char *s = csv + 16; *s; rows++) {
-        char *nl = strchr(s, '\n');
-        ck_assert_msg(nl, "a row without its end: '%s'", s);
-        *nl = '\0';
-        const char *st = strrchr(s, ',');
-        ck_assert_ptr_nonnull(st);
-        ck_assert_msg(strcmp(st, ",ok") == 0 || strcmp(st, ",partial") == 0, "row '%s'", s);
-        s = nl + 1;
-    }
+    size_t rows = check_sweep_rows(csv);
+    free(csv);
     ck_assert_uint_ge(rows, 1);
     ck_assert_uint_lt(rows, 4); /* stopped before the end */
-    free(csv);
     tmp_files = 0;
     ck_assert_int_eq(nftw(TMP "/sigint", find_tmp, 16, FTW_PHYS), 0);
     ck_assert_int_eq(tmp_files, 0);
