@@ -62,6 +62,15 @@ add_subdirectory(tests)
 add_subdirectory(bench)
 
 include(GNUInstallDirs)
+# The man page rotordyn(1), generated from the --help texts (engine/cli_help.c, tools/gen_man.c).
+add_executable(rotordyn_gen_man tools/gen_man.c)
+target_link_libraries(rotordyn_gen_man PRIVATE rotordyn_lib)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1
+                   COMMAND rotordyn_gen_man ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1
+                   DEPENDS rotordyn_gen_man
+                   COMMENT "Generating the man page rotordyn.1" VERBATIM)
+add_custom_target(rotordyn_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(TARGETS rotordyn rotordyn_lib EXPORT rotordynTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -136,6 +136,7 @@ static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd
         ov[i] = env->opts->ov[i];
     if (ov)
         ov[nov] = (rd_override){.target = c->param, .value = val};
+    rd_progress_set_default(RD_PROGRESS_QUIET, NULL); /* the parent reports the points */
     rd_diag d;
     rd_diag_init(&d);
     rd_netlist *nl = ov ? rd_netlist_load(env->nl->path, ov, nov + 1, &d) : NULL;

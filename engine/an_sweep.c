@@ -255,6 +255,12 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
             rd_an_plot(env, c->an, poi, "poincare", rep);
         }
         rd_report_num(rep, "peak_run_amplitude", r.amplitude, "m");
+        /* The steady run at the refined peak speed measures A_Pc directly; it
+         * replaces the parabola's vertex value, which under-reads a peak that is
+         * sharper than the refinement step resolves. */
+        for (size_t i = 0; i < rep->nres; i++)
+            if (strcmp(rep->res[i].key, "peak_amplitude") == 0 && r.amplitude > rep->res[i].num)
+                rep->res[i].num = r.amplitude;
     } else if (rc != RD_OK && rc != RD_EINTR) {
         rd_report_fail(rep, "at the peak speed %g rad/s: %s", ws, r.err);
     }

@@ -14,6 +14,7 @@
 
 #include "cmd_fit.h"
 #include "fileio.h"
+#include "plot.h"
 #include "fit.h"
 #include "fluid_file.h"
 #include "json.h"
@@ -202,6 +203,19 @@ static void print_identifiability(const rd_fit_problem *prob)
                     "choose a law with fewer parameters)\n");
 }
 
+/* Data against the fitted model, with residuals, next to fit_data.csv (a
+ * plotting problem is a warning: the fit itself succeeded). */
+static void plot_fit(const char *csv, const char *spec_path)
+{
+    rd_plot_opts o;
+    rd_plot_opts_default(&o);
+    const char *base = strrchr(spec_path, '/');
+    o.title = base ? base + 1 : spec_path;
+    o.quiet = true;
+    if (rd_plot_result(csv, "fit", &o) != RD_OK)
+        fprintf(stderr, "rotordyn: warning: no figure for %s\n", csv);
+}
+
 /* Write every output; returns RD_OK or RD_EIO. */
 static int write_outputs(const rd_fit_spec *s, const char *dir, rd_fit_problem *prob,
                          const rd_fit_result *res)
@@ -210,6 +224,8 @@ static int write_outputs(const rd_fit_spec *s, const char *dir, rd_fit_problem *
     char *p = rd_path_join(dir, "fit_data.csv");
     if (!p || write_data_csv(p, s, prob, res) != RD_OK)
         rc = RD_EIO;
+    else
+        plot_fit(p, s->spec_path);
     free(p);
     p = rd_path_join(dir, "fit_summary.json");
     if (!p || write_summary(p, s->spec_path, prob, res) != RD_OK)

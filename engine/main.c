@@ -30,6 +30,7 @@ static int help_for(const char *cmd)
             printf("usage: %s\n\n%s", h->synopsis, h->text);
             return 0;
         }
+    fprintf(stderr, "rotordyn: error: unknown command '%s'\n\n", cmd);
     return usage(stderr);
 }
 
@@ -76,7 +77,13 @@ static int cmd_run(int argc, char **argv, const char *mode)
             o.no_plots = true;
         else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
             o.quiet = true;
-        else if (a[0] == '-') {
+        else if ((strcmp(a, "-o") == 0 || strcmp(a, "--analysis") == 0 || strcmp(a, "--set") == 0 ||
+                  strcmp(a, "--report") == 0) &&
+                 !has_next) {
+            fprintf(stderr, "rotordyn: error: %s: %s needs a value (see rotordyn %s --help)\n",
+                    mode, a, mode);
+            goto out;
+        } else if (a[0] == '-') {
             fprintf(stderr, "rotordyn: error: %s: unknown option '%s' (see rotordyn %s --help)\n",
                     mode, a, mode);
             goto out;

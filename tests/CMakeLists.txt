@@ -13,6 +13,7 @@ foreach(src ${RD_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE rotordyn_lib PkgConfig::CHECK)
   target_compile_definitions(${name} PRIVATE
     RD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(${name} rotordyn) # test_cli, test_examples spawn the binary
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "CK_DEFAULT_TIMEOUT=60;CK_TIMEOUT_MULTIPLIER=${RD_CK_MULT};LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/.ci/lsan.supp"

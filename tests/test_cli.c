@@ -284,9 +284,46 @@ static bool is_local(const char *path)
     return local;
 }
 
+/* Error lines of a diagnostic listing, and how many of them start with
+ * FILE:LINE:COL: error: */
+static size_t count_errors(const char *text, size_t *with_pos)
+{
+    size_t errors = 0;
+    *with_pos = 0;
+    for (const char *s = text; (s = strstr(s, ": error: ")); s++) {
+        errors++;
+        const char *bol = s;
+        while (bol > text && bol[-1] != '\n')
+            bol--;
+        unsigned line, col;
+        char f[256];
+        *with_pos += sscanf(bol, "%255[^:]:%u:%u: error: ", f, &line, &col) == 3;
+    }
+    return errors;
+}
+
+/* `rotordyn check NAME` in dir: exit 2, stderr = the .expect text (every
+ * error of the file) then the count line, nothing on stdout. */
+static void check_one_broken(const char *dir, const char *name, const char *expect)
+{
+    proc p = run_in(dir, "check_bad", "check", name, (const char *)NULL);
+    ck_assert_msg(p.code == 2, "%s: exit %d", name, p.code);
+    size_t el = strlen(expect), with_pos;
+    ck_assert_msg(strncmp(p.err, expect, el) == 0, "%s:\n%s\nexpected:\n%s", name, p.err, expect);
+    size_t errors = count_errors(expect, &with_pos);
+    /* only an empty document has no position to point at */
+    if (strcmp(name, "empty.yaml") != 0)
+        ck_assert_msg(with_pos == errors, "%s: an error without file:line:col", name);
+    char tail[64];
+    snprintf(tail, sizeof(tail), "rotordyn: %zu error%s; nothing was run\n", errors,
+             errors == 1 ? "" : "s");
+    ck_assert_str_eq(p.err + el, tail);
+    ck_assert_str_eq(p.out, "");
+    proc_free(&p);
+}
+
 /* Every broken netlist of tests/netlists that the real block registry can
- * read: exit 2, stderr equal to its .expect (every error of the file, each as
- * FILE:LINE:COL: error:), then the count line. */
+ * read (not the `# apply: local` ones, written for a test registry). */
 START_TEST(test_check_broken_netlists)
 {
     const char *dir = RD_SOURCE_DIR "/tests/netlists";
@@ -298,35 +335,11 @@ START_TEST(test_check_broken_netlists)
         snprintf(exp_path, sizeof(exp_path), "%s/%.*s.expect", dir, (int)strlen(names[i]) - 5,
                  names[i]);
         char *expect = slurp(exp_path);
-        if (!expect || is_local(path)) {
-            free(expect);
-            continue;
+        if (expect && !is_local(path)) {
+            check_one_broken(dir, names[i], expect);
+            tested++;
         }
-        proc p = run_in(dir, "check_bad", "check", names[i], (const char *)NULL);
-        ck_assert_msg(p.code == 2, "%s: exit %d", names[i], p.code);
-        size_t errors = 0, with_pos = 0, el = strlen(expect);
-        ck_assert_msg(strncmp(p.err, expect, el) == 0, "%s:\n%s\nexpected:\n%s", names[i], p.err,
-                      expect);
-        for (const char *s = expect; (s = strstr(s, ": error: ")); s++) {
-            errors++;
-            const char *bol = s;
-            while (bol > expect && bol[-1] != '\n')
-                bol--;
-            unsigned line, col;
-            char f[256];
-            with_pos += sscanf(bol, "%255[^:]:%u:%u: error: ", f, &line, &col) == 3;
-        }
-        /* only an empty document has no position to point at */
-        if (strcmp(names[i], "empty.yaml") != 0)
-            ck_assert_msg(with_pos == errors, "%s: an error without file:line:col", names[i]);
-        char tail[64];
-        snprintf(tail, sizeof(tail), "rotordyn: %zu error%s; nothing was run\n", errors,
-                 errors == 1 ? "" : "s");
-        ck_assert_str_eq(p.err + el, tail);
-        ck_assert_str_eq(p.out, "");
         free(expect);
-        proc_free(&p);
-        tested++;
     }
     ck_assert_uint_ge(tested, 10);
 }

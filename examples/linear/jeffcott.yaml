@@ -3,7 +3,7 @@ title: Jeffcott rotor - disc at mid-span of a slender, nearly massless shaft on 
 # The closed-form case (tests/test_jeffcott.c):
 #   1/k = L^3/(48 E I) + L/(4 kappa G A) + 1/(2 k_s),  m = disc mass,
 #   |X| = m_u e w^2 / sqrt((k - m w^2)^2 + (c w)^2),  lag = atan2(c w, k - m w^2).
-# With these numbers k = 6.335e5 N/m, m = 10 kg: sqrt(k/m) = 251.7 rad/s.
+# With these numbers (Cowper kappa = 0.886) k = 6.311e5 N/m, m = 10 kg: sqrt(k/m) = 251.2 rad/s.
 parameters:
   speed: 200 rad/s
   c: 50 N*s/m
