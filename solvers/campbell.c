@@ -1,10 +1,13 @@
 /* campbell.c - Campbell diagram: eigen-analysis over speeds, mode tracking by MAC and
  * forward 1x critical speeds refined by Brent's method (netlist-schema §7 `modal`,
  * docs/modal.md). */
+#define _POSIX_C_SOURCE 200809L /* pthreads, sysconf */
 #include <float.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "modal_impl.h"
 #include "rd_status.h"
@@ -306,9 +309,85 @@ static int check_speeds(const double *speeds, int ns, char *err, size_t len)
     return RD_OK;
 }
 
+/* ---- eigen-analysis of all speeds in parallel ----
+ * The eigenproblems of different speeds are independent; only the tracking
+ * that follows needs them in order. Each thread has its own workspace and
+ * takes every nthreads-th speed, so the sets are the ones the sequential loop
+ * would compute (bit for bit: the same calls on the same data). */
+typedef struct eig_job {
+    const rd_modal_system *sys;
+    const rd_modal_opts *o;
+    const double *speeds;
+    rd_eig_set *sets;
+    int nspeeds, first, stride, rc;
+    char err[200];
+} eig_job;
+
+static void *eig_worker(void *arg)
+{
+    eig_job *j = arg;
+    rd_eig_ws w;
+    memset(&w, 0, sizeof(w));
+    j->rc = rd_eig_ws_alloc(&w, j->sys);
+    for (int i = j->first; i < j->nspeeds && j->rc == RD_OK; i += j->stride)
+        j->rc = rd_eig_at(j->sys, j->o, j->speeds[i], &w, &j->sets[i], j->err, sizeof(j->err));
+    rd_eig_ws_free(&w);
+    return NULL;
+}
+
+static int eig_all(const rd_modal_system *sys, const rd_modal_opts *o, const double *speeds,
+                   int nspeeds, rd_eig_set *sets, char *err, size_t errlen)
+{
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    int nt = ncpu > 1 ? (int)(ncpu < 8 ? ncpu : 8) : 1;
+    if (nt > nspeeds)
+        nt = nspeeds;
+    eig_job jobs[8];
+    pthread_t tid[8];
+    bool started[8] = {false};
+    for (int t = 0; t < nt; ++t) {
+        jobs[t] = (eig_job){.sys = sys,
+                            .o = o,
+                            .speeds = speeds,
+                            .sets = sets,
+                            .nspeeds = nspeeds,
+                            .first = t,
+                            .stride = nt,
+                            .rc = RD_OK};
+        if (t > 0)
+            started[t] = pthread_create(&tid[t], NULL, eig_worker, &jobs[t]) == 0;
+    }
+    eig_worker(&jobs[0]);
+    int rc = jobs[0].rc;
+    if (rc != RD_OK)
+        rd_modal_set_err(err, errlen, "%s", jobs[0].err);
+    for (int t = 1; t < nt; ++t) {
+        if (!started[t]) /* no thread: do its share here */
+            eig_worker(&jobs[t]);
+        else
+            pthread_join(tid[t], NULL);
+        if (rc == RD_OK && jobs[t].rc != RD_OK) {
+            rc = jobs[t].rc;
+            rd_modal_set_err(err, errlen, "%s", jobs[t].err);
+        }
+    }
+    return rc;
+}
+
+static void set_copy(rd_eig_set *dst, const rd_eig_set *src)
+{
+    dst->count = src->count;
+    dst->method = src->method;
+    dst->ninf = src->ninf;
+    memcpy(dst->re, src->re, sizeof(double) * (size_t)src->cap);
+    memcpy(dst->im, src->im, sizeof(double) * (size_t)src->cap);
+    memcpy(dst->vec, src->vec, sizeof(double complex) * (size_t)src->cap * (size_t)src->n);
+}
+
 int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
                       const rd_modal_opts *opts, rd_campbell *cb)
 {
+    rd_eig_set *sets = NULL;
     camp_run r;
     memset(&r, 0, sizeof(r));
     memset(cb, 0, sizeof(*cb));
@@ -344,10 +423,17 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
         goto out;
     }
     memcpy(cb->speeds, speeds, sizeof(double) * (size_t)nspeeds);
+    sets = calloc((size_t)nspeeds, sizeof(*sets));
+    if (!sets) {
+        rc = RD_ENOMEM;
+        goto out;
+    }
+    for (int i = 0; i < nspeeds && rc == RD_OK; ++i)
+        rc = rd_eig_set_alloc(&sets[i], n, cap);
+    if (rc == RD_OK)
+        rc = eig_all(sys, &r.o, speeds, nspeeds, sets, cb->err, sizeof(cb->err));
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i) {
-        rc = rd_eig_at(sys, &r.o, speeds[i], &r.w, &r.s, cb->err, sizeof(cb->err));
-        if (rc != RD_OK)
-            break;
+        set_copy(&r.s, &sets[i]);
         record_sorted(&r, i);
         if (i == 0)
             start_tracks(&r);
@@ -356,6 +442,9 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     }
     sort_critical(cb);
 out:
+    for (int i = 0; sets && i < nspeeds; ++i)
+        rd_eig_set_free(&sets[i]);
+    free(sets);
     rd_eig_ws_free(&r.w);
     rd_eig_set_free(&r.s);
     rd_eig_set_free(&r.s2);
