@@ -113,7 +113,7 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
  * rest). A continued point starts where the previous one ended, in time and
  * phase, so the bearing cage and the unbalance keep their angles. */
 static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0, double w_prev,
-                    sw_row *row, double *y_end, rd_an_report *rep)
+                    sw_row *row, double *y_end, FILE *bif, rd_an_report *rep)
 {
     size_t N2 = 2 * env->m->ndof;
     rd_steady_opts st = c->st;
@@ -135,6 +135,9 @@ static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0,
         snprintf(row->cls, sizeof(row->cls), "%s", mc.label);
     for (size_t k = 0; k < c->nout; k++)
         row->peaks[k] = r.out_peak ? r.out_peak[k] : NAN;
+    /* bifurcation diagram: every Poincare sample of the record window */
+    for (size_t k = 0; bif && rc == RD_OK && k < r.np; k++)
+        fprintf(bif, "%.10g,%zu,%.12g,%.12g\n", w, k, r.px[k], r.py[k]);
     if (r.y_final && r.yp_final) {
         memcpy(y_end, r.y_final, N2 * sizeof(double));
         memcpy(y_end + N2, r.yp_final, N2 * sizeof(double));
@@ -290,13 +293,17 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     for (size_t i = 0; i < cap; i++)
         rows[i].peaks = pk + i * (c->nout + 1);
     rep->has_stats = true;
+    char *bif_path = rd_an_sibling(c->file, "_bifurcation");
+    rd_afile bif = {0};
+    if (bif_path && rd_afile_open(&bif, bif_path) == RD_OK)
+        fprintf(bif.fp, "speed[rad/s],rev,%s[m],%s[m]\n", c->node[0].name, c->node[1].name);
     rd_progress prog;
     rd_progress_start(&prog, rd_an_string(c->an, "name", "sweep"), (double)c->nspeeds, "speeds");
     int rc = RD_OK;
     for (size_t i = 0; i < c->nspeeds && rc == RD_OK; i++) {
         const double *y0 = (c->initial == 0 && i > 0) ? &states[(i - 1) * S] : NULL;
         rc = sw_point(env, c, c->speeds[i], y0, i > 0 ? c->speeds[i - 1] : 0.0, &rows[nrows],
-                      &states[i * S], rep);
+                      &states[i * S], bif.fp, rep);
         if (rc == RD_OK || rc == RD_EINTR)
             nrows += rc == RD_OK;
         rd_progress_update(&prog, (double)(i + 1));
@@ -312,7 +319,7 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
         double w = c->speeds[kmax - 1] + (double)j * c->refine_step;
         if (fabs(w - c->speeds[kmax]) < 1e-9 * w)
             continue;
-        rc = sw_point(env, c, w, y, w_prev, &rows[nrows], y, rep);
+        rc = sw_point(env, c, w, y, w_prev, &rows[nrows], y, bif.fp, rep);
         nrows += rc == RD_OK;
         w_prev = w;
     }
@@ -346,6 +353,13 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_add_file(rep, c->file, "sweep");
         rd_an_plot(env, c->an, c->file, "sweep", rep);
     }
+    if (bif.fp && nrows && rd_afile_commit(&bif) == RD_OK) {
+        rd_report_add_file(rep, bif_path, "bifurcation");
+        rd_an_plot(env, c->an, bif_path, "bifurcation", rep);
+    } else {
+        rd_afile_abort(&bif);
+    }
+    free(bif_path);
     free(rows);
     free(pk);
     free(states);
