@@ -17,7 +17,7 @@ parameters:
   # Resolution of the paper reproduction (make run); `make run FULL=1` sets the fine values
   # (README, "Paper reproduction"): sweep_step 5 rad/s, settle 150 rev, record 50 rev, I_step 0.05 A.
   sweep_step: 50 rad/s  # coarse speed grid of the omega_c sweeps ...
-  refine: 25 rad/s      # ... refined around the peak with this step
+  refine: 5 rad/s       # ... refined around the peak with this step
   settle: 60 rev        # revolutions discarded at each speed (continuation from the previous speed)
   record: 20 rev        # revolutions recorded at each speed
   I_step: 0.1 A         # current grid of Fig. 12
