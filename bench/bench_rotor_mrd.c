@@ -6,6 +6,7 @@
  *   default       the example as written (rtol 1e-4, max_order 2, 64 MRD time-path nodes);
  *   nodes 32/128  the MRDs' time-path node count halved and doubled;
  *   rtol 1e-6, 1e-5, 1e-3;
+ *   fast          rtol 1e-3, 32 MRD nodes, absolute tolerances x10;
  *   reference     rtol 1e-7 with max_order 2 (physics-spec §6 item 3: BDF2 is A-stable, the
  *                 undamped high shaft modes hold higher orders at tiny steps).
  * For each: wall time, milliseconds per revolution, steps, order histogram, residual and Jacobian
@@ -44,6 +45,7 @@ typedef struct cfg {
     const char *rtol;  /* NULL: the example's */
     const char *nodes; /* NULL: the block default (64) */
     int max_order;     /* 0: the example's */
+    double atol_scale; /* 0: the example's absolute tolerances; else all multiplied by this */
 } cfg;
 
 typedef struct result {
@@ -141,6 +143,12 @@ static rd_model *build(const cfg *k)
     rd_netlist *nl = rd_netlist_load(NETLIST, ov, nov, &d);
     if (nl && k->max_order)
         nl->solver.max_order = k->max_order;
+    if (nl && k->atol_scale > 0) {
+        nl->solver.atol_disp *= k->atol_scale;
+        nl->solver.atol_rot *= k->atol_scale;
+        nl->solver.atol_vel *= k->atol_scale;
+        nl->solver.atol_angvel *= k->atol_scale;
+    }
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     if (!m)
         rd_diag_print(&d, stderr);
@@ -226,10 +234,15 @@ int main(int argc, char **argv)
         return 2;
     }
     static const cfg runs[] = {
-        {"default", NULL, NULL, 0},     {"nodes 32", NULL, "32", 0},
-        {"nodes 128", NULL, "128", 0},  {"rtol 1e-6", "1e-6", NULL, 0},
-        {"rtol 1e-5", "1e-5", NULL, 0}, {"rtol 1e-3", "1e-3", NULL, 0},
-        {"reference", "1e-7", NULL, 2},
+        {"default", NULL, NULL, 0, 0.0},
+        {"nodes 32", NULL, "32", 0, 0.0},
+        {"nodes 128", NULL, "128", 0, 0.0},
+        {"rtol 1e-6", "1e-6", NULL, 0, 0.0},
+        {"rtol 1e-5", "1e-5", NULL, 0, 0.0},
+        {"rtol 1e-3", "1e-3", NULL, 0, 0.0},
+        /* the cheapest setting that stays within the 0.5 % of the reference */
+        {"fast", "1e-3", "32", 0, 10.0},
+        {"reference", "1e-7", NULL, 2, 0.0},
     };
     const int n = (int)(sizeof runs / sizeof runs[0]);
     result res[sizeof runs / sizeof runs[0]];
