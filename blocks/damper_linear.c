@@ -7,6 +7,7 @@
 
 #include "block.h"
 #include "blocks.h"
+#include "two_port.h"
 
 typedef struct damper_linear {
     double c[4]; /* cxx cxy cyx cyy [N s/m], row-major */
@@ -36,13 +37,8 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
                     const double *a, double *r)
 {
     const damper_linear *s = b->inst;
-    (void)c, (void)q, (void)a;
-    const double dd[2] = {v[0] - v[2], v[1] - v[3]};
-    for (int i = 0; i < 2; i++) {
-        const double f = s->c[2 * i] * dd[0] + s->c[2 * i + 1] * dd[1];
-        r[i] = f;
-        r[2 + i] = -f;
-    }
+    (void)c, (void)a;
+    rd__two_port_residual(NULL, s->c, q, v, r);
     return 0;
 }
 
@@ -52,12 +48,7 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
 {
     const damper_linear *s = b->inst;
     (void)c, (void)q, (void)v, (void)a, (void)K, (void)M;
-    for (int i = 0; i < 2; i++)
-        for (int j = 0; j < 2; j++) {
-            const double cij = s->c[2 * i + j];
-            C[i * 4 + j] = C[(2 + i) * 4 + 2 + j] = cij;
-            C[i * 4 + 2 + j] = C[(2 + i) * 4 + j] = -cij;
-        }
+    rd__two_port_stamp(s->c, C);
     return 0;
 }
 

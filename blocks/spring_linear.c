@@ -9,6 +9,7 @@
 
 #include "block.h"
 #include "blocks.h"
+#include "two_port.h"
 #include "rd_status.h"
 
 typedef struct spring_linear {
@@ -50,16 +51,8 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
                     const double *a, double *r)
 {
     const spring_linear *s = b->inst;
-    (void)c;
-    (void)a;
-    const double d[2] = {q[0] - q[2], q[1] - q[3]};
-    const double dd[2] = {v[0] - v[2], v[1] - v[3]};
-    for (int i = 0; i < 2; i++) {
-        const double f = s->k[2 * i] * d[0] + s->k[2 * i + 1] * d[1] + s->c[2 * i] * dd[0] +
-                         s->c[2 * i + 1] * dd[1];
-        r[i] = f;
-        r[2 + i] = -f;
-    }
+    (void)c, (void)a;
+    rd__two_port_residual(s->k, s->c, q, v, r);
     return 0;
 }
 
@@ -69,18 +62,8 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
 {
     const spring_linear *s = b->inst;
     (void)c, (void)q, (void)v, (void)a, (void)M;
-    for (int i = 0; i < 2; i++)
-        for (int j = 0; j < 2; j++) {
-            const double kij = s->k[2 * i + j], cij = s->c[2 * i + j];
-            K[i * 4 + j] = kij;
-            K[i * 4 + 2 + j] = -kij;
-            K[(2 + i) * 4 + j] = -kij;
-            K[(2 + i) * 4 + 2 + j] = kij;
-            C[i * 4 + j] = cij;
-            C[i * 4 + 2 + j] = -cij;
-            C[(2 + i) * 4 + j] = -cij;
-            C[(2 + i) * 4 + 2 + j] = cij;
-        }
+    rd__two_port_stamp(s->k, K);
+    rd__two_port_stamp(s->c, C);
     return 0;
 }
 

@@ -8,6 +8,7 @@
 
 #include "block.h"
 #include "blocks.h"
+#include "two_port.h"
 
 typedef struct squirrel_cage {
     double k; /* [N/m] */
@@ -34,11 +35,8 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
 {
     const squirrel_cage *s = b->inst;
     (void)c, (void)a;
-    for (int i = 0; i < 2; i++) {
-        const double f = s->k * (q[i] - q[2 + i]) + s->c * (v[i] - v[2 + i]);
-        r[i] = f;
-        r[2 + i] = -f;
-    }
+    const double k[4] = {s->k, 0.0, 0.0, s->k}, cc[4] = {s->c, 0.0, 0.0, s->c};
+    rd__two_port_residual(k, cc, q, v, r);
     return 0;
 }
 
@@ -48,12 +46,9 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
 {
     const squirrel_cage *s = b->inst;
     (void)c, (void)q, (void)v, (void)a, (void)M;
-    for (int i = 0; i < 2; i++) {
-        K[i * 4 + i] = K[(2 + i) * 4 + 2 + i] = s->k;
-        K[i * 4 + 2 + i] = K[(2 + i) * 4 + i] = -s->k;
-        C[i * 4 + i] = C[(2 + i) * 4 + 2 + i] = s->c;
-        C[i * 4 + 2 + i] = C[(2 + i) * 4 + i] = -s->c;
-    }
+    const double k[4] = {s->k, 0.0, 0.0, s->k}, cc[4] = {s->c, 0.0, 0.0, s->c};
+    rd__two_port_stamp(k, K);
+    rd__two_port_stamp(cc, C);
     return 0;
 }
 
