@@ -182,11 +182,16 @@ static size_t count_fields(const char *s, size_t len)
 }
 
 /* A header (first field not a number), at least one row, and every row
- * complete: as many fields as the header, a numeric first field. */
+ * complete: as many fields as the header, a numeric first field. Leading `#`
+ * comment lines (state files: engine/state_file.h) are skipped, as every CSV
+ * reader of the project does. */
 static void check_csv(const char *path)
 {
-    char *b = slurp(path, NULL);
-    ck_assert_msg(b, "%s: missing", path);
+    char *buf = slurp(path, NULL);
+    ck_assert_msg(buf, "%s: missing", path);
+    char *b = buf;
+    while (*b == '#' && strchr(b, '\n'))
+        b = strchr(b, '\n') + 1;
     char *nl = strchr(b, '\n');
     ck_assert_msg(nl && nl > b, "%s: no header line", path);
     char *end = NULL;
@@ -203,7 +208,7 @@ static void check_csv(const char *path)
         s = e + 1;
     }
     ck_assert_msg(rows >= 1, "%s: header only", path);
-    free(b);
+    free(buf);
 }
 
 /* Every PNG and CSV under the output folder (the per-point files of a
