@@ -18,6 +18,30 @@ static char *dup_str(const char *s)
     return p;
 }
 
+char *rd_file_read(const char *path, size_t *len)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, fp)) > 0;) {
+        n += got;
+        if (n + 1 == cap) {
+            char *b = realloc(buf, cap *= 2);
+            if (!b)
+                free(buf);
+            buf = b;
+        }
+    }
+    fclose(fp);
+    if (buf)
+        buf[n] = '\0';
+    if (buf && len)
+        *len = n;
+    return buf;
+}
+
 int rd_mkdirs(const char *dir)
 {
     if (!dir || !*dir)

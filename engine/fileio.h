@@ -26,6 +26,10 @@ int rd_afile_commit(rd_afile *f);
 /* rd_afile_abort - close and delete the temporary; no-op on a closed handle. */
 void rd_afile_abort(rd_afile *f);
 
+/* rd_file_read - the whole file as a NUL-terminated malloc'ed string (caller
+ * frees); *len (may be NULL) gets its size. NULL when it cannot be read. */
+char *rd_file_read(const char *path, size_t *len);
+
 /* rd_mkdirs - mkdir -p. RD_OK or RD_EIO. */
 int rd_mkdirs(const char *dir);
 

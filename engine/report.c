@@ -8,23 +8,6 @@
 #include "fileio.h"
 #include "rd_status.h"
 
-static char *slurp(const char *path)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    rewind(fp);
-    char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (buf) {
-        size_t got = fread(buf, 1, (size_t)n, fp);
-        buf[got] = '\0';
-    }
-    fclose(fp);
-    return buf;
-}
-
 static const rd_an_report *find(const rd_an_report *reps, size_t n, const char *name)
 {
     for (size_t i = 0; i < n; i++)
@@ -91,7 +74,7 @@ static bool put_table(FILE *out, const rd_an_report *r)
 {
     if (r->nfiles == 0)
         return false;
-    char *text = slurp(r->files[0].path);
+    char *text = rd_file_read(r->files[0].path, NULL);
     if (!text)
         return false;
     int row = 0;
@@ -158,7 +141,7 @@ static bool fill(FILE *out, const char *body, const char *outdir, const rd_an_re
 
 int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *reps, size_t n)
 {
-    char *text = slurp(tmpl);
+    char *text = rd_file_read(tmpl, NULL);
     if (!text) {
         fprintf(stderr, "rotordyn: error: cannot read report template '%s'\n", tmpl);
         return RD_EIO;

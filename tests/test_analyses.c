@@ -31,26 +31,11 @@
 
 /* ---- helpers ---- */
 
-static char *read_all(const char *path)
-{
-    FILE *fp = fopen(path, "rb");
-    ck_assert_msg(fp != NULL, "cannot open %s", path);
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(buf);
-    size_t got = fread(buf, 1, (size_t)n, fp);
-    fclose(fp);
-    buf[got] = '\0';
-    return buf;
-}
-
 /* tests/data/jeffcott.yaml + "analyses:" + text, written to TMPDIR/name.yaml. */
 static const char *jeff_netlist(const char *name, const char *analyses)
 {
     static char path[512];
-    char *base = read_all(DATA "jeffcott.yaml");
+    char *base = rd_file_read(DATA "jeffcott.yaml", NULL);
     ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
     snprintf(path, sizeof(path), "%s/%s.yaml", TMPDIR, name);
     FILE *fp = fopen(path, "w");
@@ -78,7 +63,7 @@ static char *out_file(const char *outname, const char *file)
 {
     char path[768];
     snprintf(path, sizeof(path), "%s/%s/%s", TMPDIR, outname, file);
-    return read_all(path);
+    return rd_file_read(path, NULL);
 }
 
 /* A CSV as numbers: rows x cols, non-numeric fields NAN; the header kept. */
@@ -250,7 +235,7 @@ START_TEST(test_modal_paper)
 {
     static const char text[] =
         "  - {name: m, type: modal, speeds: [0 rad/s], modes: 4, file: modal.csv}\n";
-    char *base = read_all(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml");
+    char *base = rd_file_read(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml", NULL);
     char *cut = strstr(base, "analyses:");
     ck_assert_ptr_nonnull(cut);
     *cut = '\0';
@@ -673,7 +658,7 @@ static int run_capture(const rd_run_opts *o, char *buf, size_t len)
     fflush(stderr);
     dup2(saved, 2);
     close(saved);
-    char *text = read_all(path);
+    char *text = rd_file_read(path, NULL);
     snprintf(buf, len, "%s", text);
     free(text);
     return code;

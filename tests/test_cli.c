@@ -9,6 +9,8 @@
 #define _POSIX_C_SOURCE 200809L
 #define _XOPEN_SOURCE 700 /* nftw */
 #include <check.h>
+
+#include "fileio.h"
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -39,28 +41,6 @@ typedef struct proc {
     char *out; /* stdout, malloc'ed */
     char *err; /* stderr, malloc'ed */
 } proc;
-
-static char *slurp(const char *path)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, fp)) > 0;) {
-        n += got;
-        if (n + 1 == cap) {
-            char *b = realloc(buf, cap *= 2);
-            if (!b)
-                free(buf);
-            buf = b;
-        }
-    }
-    fclose(fp);
-    if (buf)
-        buf[n] = '\0';
-    return buf;
-}
 
 static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
 {
@@ -110,9 +90,9 @@ static proc finish(pid_t pid, const char *tag)
     proc p = {.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st)};
     char path[256];
     snprintf(path, sizeof(path), TMP "/%s.out", tag);
-    p.out = slurp(path);
+    p.out = rd_file_read(path, NULL);
     snprintf(path, sizeof(path), TMP "/%s.err", tag);
-    p.err = slurp(path);
+    p.err = rd_file_read(path, NULL);
     ck_assert_ptr_nonnull(p.out);
     ck_assert_ptr_nonnull(p.err);
     return p;
@@ -149,7 +129,7 @@ static char *read_tmp(const char *rel)
 {
     char path[512];
     snprintf(path, sizeof(path), TMP "/%s", rel);
-    return slurp(path);
+    return rd_file_read(path, NULL);
 }
 
 static bool exists(const char *path)
@@ -278,7 +258,7 @@ END_TEST
 
 static bool is_local(const char *path)
 {
-    char *t = slurp(path);
+    char *t = rd_file_read(path, NULL);
     bool local = t && strstr(t, "\n# apply:") != NULL; /* test-only block registry */
     free(t);
     return local;
@@ -334,7 +314,7 @@ START_TEST(test_check_broken_netlists)
         snprintf(path, sizeof(path), "%s/%s", dir, names[i]);
         snprintf(exp_path, sizeof(exp_path), "%s/%.*s.expect", dir, (int)strlen(names[i]) - 5,
                  names[i]);
-        char *expect = slurp(exp_path);
+        char *expect = rd_file_read(exp_path, NULL);
         if (expect && !is_local(path)) {
             check_one_broken(dir, names[i], expect);
             tested++;
@@ -511,7 +491,7 @@ static double now_s(void)
  * when the first point's folder appears. */
 static void write_sweep_netlist(void)
 {
-    char *j = slurp(JEFFCOTT);
+    char *j = rd_file_read(JEFFCOTT, NULL);
     ck_assert_ptr_nonnull(j);
     char *an = strstr(j, "\nanalyses:");
     ck_assert_ptr_nonnull(an);

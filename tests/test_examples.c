@@ -11,6 +11,8 @@
 #define _POSIX_C_SOURCE 200809L
 #define _XOPEN_SOURCE 700 /* nftw */
 #include <check.h>
+
+#include "fileio.h"
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -87,30 +89,6 @@ static const char *const default_runs[] = {"run", NULL, NULL};
 
 /* ---- spawning the binary ---- */
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
-    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, fp)) > 0;) {
-        n += got;
-        if (n + 1 == cap) {
-            char *b = realloc(buf, cap *= 2);
-            if (!b)
-                free(buf);
-            buf = b;
-        }
-    }
-    fclose(fp);
-    if (buf)
-        buf[n] = '\0';
-    if (len)
-        *len = n;
-    return buf;
-}
-
 /* Run BIN args... with stdout/stderr in TMP/<tag>.out/.err; the exit code
  * (128 + signal when killed) and stderr (malloc'ed) in *err. */
 static int run(const char *tag, const char *const *args, char **err)
@@ -137,7 +115,7 @@ static int run(const char *tag, const char *const *args, char **err)
     int st = 0;
     while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
         ;
-    *err = slurp(err_p, NULL);
+    *err = rd_file_read(err_p, NULL);
     ck_assert_ptr_nonnull(*err);
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
@@ -163,7 +141,7 @@ static bool ends_with(const char *s, const char *suffix)
 static void check_png(const char *path)
 {
     size_t n = 0;
-    char *b = slurp(path, &n);
+    char *b = rd_file_read(path, &n);
     ck_assert_msg(b, "%s: missing", path);
     ck_assert_msg(n > 8 && memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0, "%s: not a PNG", path);
     ck_assert_msg(n > 33 && memcmp(b + 12, "IHDR", 4) == 0, "%s: no IHDR", path);
@@ -187,7 +165,7 @@ static size_t count_fields(const char *s, size_t len)
  * reader of the project does. */
 static void check_csv(const char *path)
 {
-    char *buf = slurp(path, NULL);
+    char *buf = rd_file_read(path, NULL);
     ck_assert_msg(buf, "%s: missing", path);
     char *b = buf;
     while (*b == '#' && strchr(b, '\n'))
@@ -295,7 +273,7 @@ static size_t check_summary(const char *outdir)
 {
     char path[512];
     snprintf(path, sizeof(path), "%s/summary.json", outdir);
-    char *js = slurp(path, NULL);
+    char *js = rd_file_read(path, NULL);
     ck_assert_msg(js, "%s: missing", path);
     char *s = strstr(js, "\n  \"analyses\": ["); /* top level, after "resolved" */
     ck_assert_msg(s, "%s: no analyses", path);
@@ -359,11 +337,11 @@ static void run_fit(const example *ex, const char *src, const char *outdir)
     char data[512], sum[512];
     snprintf(data, sizeof(data), "%s/fit_data.csv", outdir);
     snprintf(sum, sizeof(sum), "%s/fit_summary.json", outdir);
-    char *js = slurp(sum, NULL);
+    char *js = rd_file_read(sum, NULL);
     ck_assert_msg(js, "%s: missing", sum);
     ck_assert_msg(strstr(js, "\"converged\": true"), "%s: not converged", sum);
     free(js);
-    char *spec = slurp(src, NULL), fluid[256] = "";
+    char *spec = rd_file_read(src, NULL), fluid[256] = "";
     ck_assert_ptr_nonnull(spec);
     const char *fk = strstr(spec, "\nfile: "); /* the fluid file to write */
     if (fk)
@@ -372,7 +350,7 @@ static void run_fit(const example *ex, const char *src, const char *outdir)
     if (fluid[0]) {
         char fp[1024];
         snprintf(fp, sizeof(fp), "%s/%s", outdir, fluid);
-        char *ft = slurp(fp, NULL);
+        char *ft = rd_file_read(fp, NULL);
         ck_assert_msg(ft && strstr(ft, "yield"), "%s: no fluid file with a yield law", fp);
         free(ft);
     }
@@ -415,7 +393,7 @@ static void add_cases(const char *dir)
             continue;
         char file[1024];
         snprintf(file, sizeof(file), "%s/%s", path, e->d_name);
-        char *text = slurp(file, NULL);
+        char *text = rd_file_read(file, NULL);
         bool is_fit = text && (strncmp(text, "fit:", 4) == 0 || strstr(text, "\nfit:"));
         bool is_netlist = text && (strncmp(text, "netlist:", 8) == 0 || strstr(text, "\nnetlist:"));
         free(text);
