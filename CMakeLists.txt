@@ -34,37 +34,107 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(PLPLOT  REQUIRED IMPORTED_TARGET plplot)
 find_package(Threads REQUIRED)
 
-# One library holds the engine, the blocks, the pure models and the solvers.
-file(GLOB RD_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.c ${CMAKE_CURRENT_SOURCE_DIR}/blocks/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/models/*.c ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*.c)
-list(REMOVE_ITEM RD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/engine/main.c)
-add_library(rotordyn_lib STATIC ${RD_SOURCES})
+# ---- the layers (docs/architecture.md) ----
+# Each folder is one layer, compiled as an OBJECT library whose include path is
+# a folder of symbolic links to the layers it may use (and itself) and nothing
+# else: an #include "analyses/x.h" from the model layer does not compile.
+# tests/test_layers (tools/check_layers.sh) checks the same rule on the
+# objects' symbols, so a call that reaches up a layer fails too.
+#            name      folder           may include (below it)
+set(RD_LAYERS
+  "models    models"
+  "base      engine/base"
+  "io        engine/io        base"
+  "solvers   solvers          base models model netlist io"
+  "netlist   engine/netlist   base io models"
+  "blocks    blocks           base io models netlist"
+  "model     engine/model     base io models netlist solvers"
+  "plot      engine/plot      base io"
+  "analyses  engine/analyses  base io models netlist solvers model plot blocks"
+  "fitting   engine/fitting   base io models netlist solvers plot"
+  "cli       engine/cli       base io models netlist solvers model plot analyses fitting blocks")
+# Third-party libraries, each used by exactly one layer.
+set(RD_DEPS_io PkgConfig::YAML)
+set(RD_DEPS_solvers
+  SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
+  PkgConfig::FFTW3 PkgConfig::LAPACKE Ceres::ceres Threads::Threads)
+set(RD_DEPS_plot PkgConfig::PLPLOT)
+
+set(RD_LAYER_ROOT ${CMAKE_CURRENT_BINARY_DIR}/layers)
+set(RD_LIB_LAYERS "")
+set(RD_LAYER_TABLE "")
+foreach(entry ${RD_LAYERS})
+  string(REGEX REPLACE " +" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 dir)
+  set(RD_DIR_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+endforeach()
+foreach(entry ${RD_LAYERS})
+  string(REGEX REPLACE " +" ";" entry "${entry}")
+  list(POP_FRONT entry name dir)
+  # the layer's include folder: links to itself and to the layers it may use
+  set(inc ${RD_LAYER_ROOT}/${name})
+  file(MAKE_DIRECTORY ${inc})
+  foreach(dep ${name} ${entry})
+    if(NOT EXISTS ${inc}/${dep})
+      file(CREATE_LINK ${RD_DIR_${dep}} ${inc}/${dep} SYMBOLIC)
+    endif()
+  endforeach()
+  # the include folder of tests, benches and tools: every layer
+  if(NOT EXISTS ${RD_LAYER_ROOT}/all/${name})
+    file(MAKE_DIRECTORY ${RD_LAYER_ROOT}/all)
+    file(CREATE_LINK ${RD_DIR_${name}} ${RD_LAYER_ROOT}/all/${name} SYMBOLIC)
+  endif()
+  file(GLOB src CONFIGURE_DEPENDS ${RD_DIR_${name}}/*.c)
+  list(REMOVE_ITEM src ${RD_DIR_cli}/main.c)
+  add_library(rd_${name} OBJECT ${src})
+  set_target_properties(rd_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(rd_${name} PRIVATE ${inc})
+  target_compile_definitions(rd_${name} PRIVATE RD_VERSION="${PROJECT_VERSION}")
+  foreach(dep ${name} ${entry})
+    if(RD_DEPS_${dep} AND dep STREQUAL name)
+      target_link_libraries(rd_${name} PRIVATE ${RD_DEPS_${dep}})
+    endif()
+  endforeach()
+  if(NOT name STREQUAL "cli")
+    list(APPEND RD_LIB_LAYERS ${name})
+  endif()
+  string(REPLACE ";" " " deps "${entry}")
+  string(APPEND RD_LAYER_TABLE "${name} ${dir} | ${deps} | $<JOIN:$<TARGET_OBJECTS:rd_${name}>, >\n")
+endforeach()
+# For tests/test_layers: per layer its folder, the layers it may use, its objects.
+file(GENERATE OUTPUT ${RD_LAYER_ROOT}/layers.txt CONTENT "${RD_LAYER_TABLE}")
+
+# librotordyn.a: every layer but the CLI.
+set(RD_LIB_OBJECTS "")
+foreach(name ${RD_LIB_LAYERS})
+  list(APPEND RD_LIB_OBJECTS $<TARGET_OBJECTS:rd_${name}>)
+endforeach()
+add_library(rotordyn_lib STATIC ${RD_LIB_OBJECTS})
 set_target_properties(rotordyn_lib PROPERTIES OUTPUT_NAME rotordyn POSITION_INDEPENDENT_CODE ON)
 target_include_directories(rotordyn_lib PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/engine>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/models>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/blocks>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers>
+  $<BUILD_INTERFACE:${RD_LAYER_ROOT}/all>
   $<INSTALL_INTERFACE:include/rotordyn>)
 target_compile_definitions(rotordyn_lib PUBLIC RD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rotordyn_lib PUBLIC
-  SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-  SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
-  PkgConfig::YAML PkgConfig::FFTW3 PkgConfig::LAPACKE PkgConfig::PLPLOT Ceres::ceres
-  Threads::Threads m)
+  ${RD_DEPS_io} ${RD_DEPS_solvers} ${RD_DEPS_plot} m)
 
-add_executable(rotordyn engine/main.c)
-target_link_libraries(rotordyn PRIVATE rotordyn_lib)
+# The CLI layer as a library of its own (the binary, the man page generator).
+add_library(rotordyn_cli STATIC $<TARGET_OBJECTS:rd_cli>)
+target_link_libraries(rotordyn_cli PUBLIC rotordyn_lib)
+add_executable(rotordyn engine/cli/main.c)
+target_include_directories(rotordyn PRIVATE ${RD_LAYER_ROOT}/cli)
+target_link_libraries(rotordyn PRIVATE rotordyn_cli)
 
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
 
 include(GNUInstallDirs)
-# The man page rotordyn(1), generated from the --help texts (engine/cli_help.c, tools/gen_man.c).
+# The man page rotordyn(1), generated from the --help texts (engine/cli/cli_help.c, tools/gen_man.c).
 add_executable(rotordyn_gen_man tools/gen_man.c)
-target_link_libraries(rotordyn_gen_man PRIVATE rotordyn_lib)
+target_link_libraries(rotordyn_gen_man PRIVATE rotordyn_cli)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1
                    COMMAND rotordyn_gen_man ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1
                    DEPENDS rotordyn_gen_man
@@ -74,8 +144,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1 DESTINATION ${CMAKE_INSTALL
 install(TARGETS rotordyn rotordyn_lib EXPORT rotordynTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-file(GLOB RD_HEADERS engine/*.h models/*.h blocks/*.h solvers/*.h)
-install(FILES ${RD_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotordyn)
+foreach(name ${RD_LIB_LAYERS})
+  file(GLOB hdr ${RD_DIR_${name}}/*.h)
+  install(FILES ${hdr} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotordyn/${name})
+endforeach()
 configure_file(cmake/rotordyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(EXPORT rotordynTargets NAMESPACE rotordyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)

@@ -13,9 +13,9 @@
 #include <string.h>
 #include <time.h>
 
-#include "modal.h"
-#include "rd_status.h"
-#include "timoshenko.h"
+#include "solvers/modal.h"
+#include "base/rd_status.h"
+#include "models/timoshenko.h"
 
 #define NNODE 11
 #define NDOF (4 * NNODE)

@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "mrd_film.h"
+#include "models/mrd_film.h"
 
 #define NSTATES 256
 #define MIN_SECONDS 0.25 /* per timing, long enough to swamp clock overheads */

@@ -25,11 +25,12 @@
 #include <string.h>
 #include <time.h>
 
-#include "block.h"
-#include "ida_driver.h"
-#include "model.h"
-#include "netlist.h"
-#include "rd_status.h"
+#include "blocks/blocks.h"
+#include "netlist/block.h"
+#include "solvers/ida_driver.h"
+#include "model/model.h"
+#include "netlist/netlist.h"
+#include "base/rd_status.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -140,7 +141,7 @@ static rd_model *build(const cfg *k)
     }
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(NETLIST, ov, nov, &d);
+    rd_netlist *nl = rd_netlist_load(NETLIST, rd_blocks_builtin(), ov, nov, &d);
     if (nl && k->max_order)
         nl->solver.max_order = k->max_order;
     if (nl && k->atol_scale > 0) {

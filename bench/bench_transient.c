@@ -15,9 +15,10 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "ida_driver.h"
-#include "model.h"
-#include "rd_status.h"
+#include "blocks/blocks.h"
+#include "solvers/ida_driver.h"
+#include "model/model.h"
+#include "base/rd_status.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -59,7 +60,7 @@ static int run_one(rd_linear_kind lin, int order, double nrev, result *r)
 {
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(NETLIST, NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(NETLIST, rd_blocks_builtin(), NULL, 0, &d);
     if (nl) {
         nl->solver.linear = lin;
         nl->solver.max_order = order;

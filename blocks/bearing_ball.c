@@ -12,10 +12,10 @@
  */
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "hertz_ball.h"
-#include "rd_status.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "models/hertz_ball.h"
+#include "base/rd_status.h"
 
 #define RD_HALF_PI 1.57079632679489661923
 

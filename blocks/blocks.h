@@ -1,7 +1,7 @@
 /* blocks.h - the built-in block types (one file each in blocks/).
  *
  * Besides the type declarations this header gives static-initializer forms of
- * the dimensions of engine/units.h: RD_DIM2() is a compound literal, which ISO
+ * the dimensions of engine/base/units.h: RD_DIM2() is a compound literal, which ISO
  * C (-Wpedantic) does not accept in the static rd_param_spec tables, so a
  * table writes RD_DIMI_STIFFNESS where code writes RD_STIFFNESS.
  * tests/test_blocks.c checks that every pair is the same dimension.
@@ -9,7 +9,7 @@
 #ifndef RD_BLOCKS_H
 #define RD_BLOCKS_H
 
-#include "block.h"
+#include "netlist/block.h"
 
 #define RD_DIMI(m2, kg2, s2, A2)                                                                   \
     {                                                                                              \
@@ -37,7 +37,11 @@
 #define RD_DIMI_FLUX RD_DIMI(0, 2, -4, -2)
 #define RD_DIMI_SHEAR_RATE RD_DIMI(0, 0, -2, 0)
 
-/* Mechanical types (helper G). */
+/* rd_blocks_builtin - the NULL-ended table of the built-in block types, for
+ * rd_netlist_load and `rotordyn blocks` (static; never NULL). */
+const rd_block_type *const *rd_blocks_builtin(void);
+
+/* Mechanical types. */
 extern const rd_block_type rd_block_shaft_timoshenko;
 extern const rd_block_type rd_block_disc_rigid;
 extern const rd_block_type rd_block_mass_point2;
@@ -46,11 +50,11 @@ extern const rd_block_type rd_block_spring_squirrel_cage;
 extern const rd_block_type rd_block_damper_linear;
 extern const rd_block_type rd_block_unbalance;
 extern const rd_block_type rd_block_bearing_ball;
-/* MR squeeze-film damper (helper H). */
+/* MR squeeze-film damper. */
 extern const rd_block_type rd_block_mrd_squeeze_film;
 /* rd_mrd_squeeze_film_model - the film model (models/mrd_film.h) of an
  * mrd.squeeze_film block after setup (owned by the block), or NULL when b is
- * not such a block. Used by the `mrd` analysis (engine/an_mrd.c). */
+ * not such a block. Used by the `mrd` analysis (engine/analyses/an_mrd.c). */
 struct rd_mrd_film;
 const struct rd_mrd_film *rd_mrd_squeeze_film_model(const rd_block *b);
 

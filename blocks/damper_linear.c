@@ -5,9 +5,9 @@
  */
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "two_port.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "blocks/two_port.h"
 
 typedef struct damper_linear {
     double c[4]; /* cxx cxy cyx cyy [N s/m], row-major */

@@ -9,15 +9,15 @@
  *     Id b'' - Ip omega a' - Ip omega_dot a = M_b,
  * which is physics-spec §3 plus the spin-acceleration term (zero at constant
  * speed). Translations: m x'' - m g_x = F_x. The residual is the left side
- * minus the gravity load (r = -(force the disc exerts), engine/block.h).
+ * minus the gravity load (r = -(force the disc exerts), engine/netlist/block.h).
  */
 #include <math.h>
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "rd_status.h"
-#include "timoshenko.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "base/rd_status.h"
+#include "models/timoshenko.h"
 
 typedef struct disc_rigid {
     double d, w, rho, d_inner; /* geometry form [m, m, kg/m^3, m] */

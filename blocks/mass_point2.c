@@ -1,12 +1,12 @@
 /* mass_point2.c - `mass.point2`: a lumped mass on a ring2 port.
  *
  * The bearing outer ring m_o (or a journal mass m_b) of physics-spec §5.
- * Residual r = m a - m g (engine/block.h: inertia included, gravity from ctx).
+ * Residual r = m a - m g (engine/netlist/block.h: inertia included, gravity from ctx).
  */
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
 
 typedef struct mass_point2 {
     double m; /* [kg] */

@@ -7,7 +7,7 @@
  * dv = v_journal - v_housing; the housing feels -F. Residual r = -(force):
  *     r_journal = -F(d, dv),   r_housing = +F(d, dv).
  * The time-integration path (`nodes` circumferential nodes) is used here; the
- * `mrd` analysis (engine/an_mrd.c) uses the film's table path.
+ * `mrd` analysis (engine/analyses/an_mrd.c) uses the film's table path.
  *
  * Fluid: default the seed paper's SG-MRF2035 (variant R, clip on), or
  * `fluid: {file: PATH}` (netlist-schema §6), or inline `fluid: {yield_stress:
@@ -21,11 +21,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "fluid_file.h"
-#include "mrd_film.h"
-#include "rd_status.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "netlist/fluid_file.h"
+#include "models/mrd_film.h"
+#include "base/rd_status.h"
 
 typedef struct mrd_sf {
     double length, radius, clearance; /* L, R, c [m] */
@@ -174,9 +174,10 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
         return RD_EINVAL;
     }
     int rc = rd_mrd_film_init(&s->film, &p);
-    if (rc != RD_OK)
-        rd_node_error(d, pn, "%s: cannot set up the film model: %s", b->name, rd_strerror(rc));
-    return rc == RD_OK ? RD_OK : RD_EINVAL;
+    if (rc != 0)
+        rd_node_error(d, pn, "%s: cannot set up the film model: %s", b->name,
+                      rd_strerror(rc == -ENOMEM ? RD_ENOMEM : RD_EINVAL));
+    return rc == 0 ? RD_OK : rc == -ENOMEM ? RD_ENOMEM : RD_EINVAL;
 }
 
 static void destroy(rd_block *b)

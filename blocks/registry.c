@@ -2,10 +2,8 @@
  * To add a block type: write blocks/<type>.c exporting
  * `const rd_block_type rd_block_<type>`, declare it in blocks/blocks.h and
  * list it here. */
-#include <string.h>
-
-#include "block.h"
-#include "blocks.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
 
 static const rd_block_type *const registry[] = {
     &rd_block_shaft_timoshenko,
@@ -20,15 +18,7 @@ static const rd_block_type *const registry[] = {
     NULL /* sentinel: keep last */
 };
 
-const rd_block_type *const *rd_block_registry(void)
+const rd_block_type *const *rd_blocks_builtin(void)
 {
     return registry;
-}
-
-const rd_block_type *rd_block_type_find(const char *name)
-{
-    for (const rd_block_type *const *t = registry; *t; t++)
-        if (strcmp((*t)->name, name) == 0)
-            return *t;
-    return NULL;
 }

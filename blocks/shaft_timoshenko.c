@@ -14,10 +14,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "rd_status.h"
-#include "timoshenko.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "base/rd_status.h"
+#include "models/timoshenko.h"
 
 #define MAX_EL (RD_MAX_PORTS - 1)
 

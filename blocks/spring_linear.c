@@ -2,15 +2,15 @@
  *
  * Force on port a (netlist-schema §5):  f_a = -K (q_a - q_b) - C (v_a - v_b),
  * and f_b = -f_a on port b. Local DOFs: a (x, y), b (x, y). Residual
- * r = -f (engine/block.h), so r_a = K d + C dd, r_b = -r_a with d = q_a - q_b.
+ * r = -f (engine/netlist/block.h), so r_a = K d + C dd, r_b = -r_a with d = q_a - q_b.
  * A support to ground is this block with b in a `ground` set.
  */
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "two_port.h"
-#include "rd_status.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "blocks/two_port.h"
+#include "base/rd_status.h"
 
 typedef struct spring_linear {
     double k[4]; /* kxx kxy kyx kyy [N/m], row-major */

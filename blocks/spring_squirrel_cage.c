@@ -2,13 +2,13 @@
  *
  * The squirrel cage k_a of physics-spec §5 (to ground: port b in a ground set).
  * Force on a: f_a = -k (q_a - q_b) - c (v_a - v_b); b feels -f_a.
- * Local DOFs: a (x, y), b (x, y); residual r = -f (engine/block.h).
+ * Local DOFs: a (x, y), b (x, y); residual r = -f (engine/netlist/block.h).
  */
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "two_port.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "blocks/two_port.h"
 
 typedef struct squirrel_cage {
     double k; /* [N/m] */

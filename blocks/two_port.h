@@ -7,7 +7,7 @@
 #include <stddef.h>
 
 /* rd__two_port_residual - r_a = k (q_a - q_b) + c (v_a - v_b), r_b = -r_a
- * (engine/block.h: r = -(force on the port)). k or c (row-major 2x2) may be
+ * (engine/netlist/block.h: r = -(force on the port)). k or c (row-major 2x2) may be
  * NULL for none. */
 static inline void rd__two_port_residual(const double *k, const double *c, const double *q,
                                          const double *v, double *r)

@@ -14,8 +14,8 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "block.h"
-#include "blocks.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
 
 typedef struct unbalance {
     double m;     /* [kg] */

@@ -1,5 +1,5 @@
 /* hertz_ball.c - Hertzian ball-bearing force sum (physics-spec §4). */
-#include "hertz_ball.h"
+#include "models/hertz_ball.h"
 
 #include <assert.h>
 #include <math.h>

@@ -5,7 +5,7 @@
  * bilinear / Bingham / Newtonian constitutive laws. Pure libm, SI at the
  * interface; the coefficients keep the units they were fitted in.
  */
-#include "mr_fluid.h"
+#include "models/mr_fluid.h"
 
 #include <assert.h>
 #include <math.h>

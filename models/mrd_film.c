@@ -9,15 +9,14 @@
  * near-cancellations at the core boundary (relative size 1/alpha) are done
  * analytically rather than in floating point.
  */
-#include "mrd_film.h"
+#include "models/mrd_film.h"
 
 #include <assert.h>
+#include <errno.h>
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#include "rd_status.h"
 
 #define PANEL_WIDTH 4.0 /* max width in u of one Gauss panel (§2.5 quadrature) */
 
@@ -123,18 +122,18 @@ int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p)
     assert(f != NULL && p != NULL);
     memset(f, 0, sizeof *f);
     if (!rd_mrd_params_valid(p, NULL))
-        return RD_EINVAL;
+        return -EINVAL;
     size_t total = 3 * ((size_t)p->nodes + (size_t)p->table_nodes);
     f->store = malloc(total * sizeof *f->store);
     if (f->store == NULL)
-        return RD_ENOMEM;
+        return -ENOMEM;
     f->p = *p;
     f->h_guard = p->h_min > 0.0 ? p->h_min : 1e-3 * p->clearance;
     gauss_legendre(f->gl_t, f->gl_w, RD_MRD_GAUSS);
     build_arc(&f->time_arc, p->nodes, f->store);
     build_arc(&f->table_arc, p->table_nodes, f->store + 3 * (size_t)p->nodes);
     build_ip_series(f->ip_series, 1.0 / p->core_ratio);
-    return RD_OK;
+    return 0;
 }
 
 void rd_mrd_film_free(rd_mrd_film *f)

@@ -22,7 +22,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "mr_fluid.h"
+#include "models/mr_fluid.h"
 
 #define RD_MRD_GAUSS 24  /* Gauss-Legendre points per panel in u = ln(x/p_c) */
 #define RD_MRD_NODES 64  /* default circumferential nodes, time path */
@@ -132,8 +132,9 @@ void rd_mrd_params_default(rd_mrd_params *p);
 bool rd_mrd_params_valid(const rd_mrd_params *p, const char **why);
 
 /* rd_mrd_film_init - validate p, copy it into f and build the quadrature
- * tables (one allocation). Returns RD_OK (0), RD_EINVAL (-2) for bad
- * parameters (f is left empty) or RD_ENOMEM (-1). Release with _free. */
+ * tables (one allocation). Returns 0, -EINVAL for bad parameters (f is left
+ * empty) or -ENOMEM (<errno.h> codes: models/ knows no engine header; the
+ * block maps them to RD_* codes). Release with _free. */
 int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p);
 
 /* rd_mrd_film_free - release f's tables; f may be zeroed or freed twice. */

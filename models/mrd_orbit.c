@@ -8,8 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mrd_film.h"
-#include "rd_status.h"
+#include "models/mrd_film.h"
 
 static const double pi = 3.14159265358979323846;
 

@@ -4,7 +4,7 @@
  * as restated in physics-spec §3 (m4 restored, m10 with the sign of the
  * (2,4) entry made explicit). Per plane the DOFs are [w_a, w'_a, w_b, w'_b].
  */
-#include "timoshenko.h"
+#include "models/timoshenko.h"
 
 #include <assert.h>
 #include <math.h>

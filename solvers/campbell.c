@@ -9,8 +9,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "modal_impl.h"
-#include "rd_status.h"
+#include "solvers/modal_impl.h"
+#include "base/rd_status.h"
 
 #define RD_MODAL_EXTRA 4 /* candidates beyond `modes` kept for tracking */
 

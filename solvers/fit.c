@@ -2,7 +2,7 @@
  *
  * Start values are in fit_start.c, the Ceres wrapper in fit_ceres.c. Models: yield laws
  * physics-spec §2.9, the bilinear and Bingham laws physics-spec §2.2 (rd_fluid_shear_stress). */
-#include "fit.h"
+#include "solvers/fit.h"
 
 #include <assert.h>
 #include <math.h>
@@ -12,7 +12,7 @@
 
 #include <lapacke.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 /* Coefficient units of the yield laws as the fluid file writes them. */
 static const char *yield_unit(rd_yield_law law, size_t k)

@@ -21,7 +21,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "mr_fluid.h"
+#include "models/mr_fluid.h"
 
 typedef enum {
     RD_FIT_LOSS_NONE,

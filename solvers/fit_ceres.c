@@ -8,7 +8,7 @@
  * glog, leaves files in /tmp and aborts when called twice. */
 #define _POSIX_C_SOURCE 200809L
 
-#include "fit.h"
+#include "solvers/fit.h"
 
 #include <assert.h>
 #include <ceres/c_api.h>
@@ -18,7 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 /* Read the whole of fp (from the start) into a malloc'ed string. */
 static char *slurp(FILE *fp)

@@ -6,7 +6,7 @@
  * the saturating law from tau_sat = max tau; flow curves from straight lines
  * through the high-shear half of each level (physics-spec §2.2: above yield
  * tau = tau_y + eta gdot). */
-#include "fit.h"
+#include "solvers/fit.h"
 
 #include <assert.h>
 #include <lapacke.h>
@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 /* Least squares min |A x - b| (m x n row-major, m >= 1) with columns scaled
  * to unit norm first (powers of H span many decades). x gets n values. */

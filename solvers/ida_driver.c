@@ -1,5 +1,5 @@
 /* ida_driver.c - IDA lifecycle, linear-solver choice, output loop (ida_driver.h). */
-#include "ida_driver.h"
+#include "solvers/ida_driver.h"
 
 #include <ida/ida.h>
 #include <math.h>
@@ -16,7 +16,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 struct rd_sim {
     rd_model *m;

@@ -13,7 +13,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "model.h"
+#include "model/model.h"
 
 typedef struct rd_speed {
     double w0;   /* speed at t0 [rad/s] */

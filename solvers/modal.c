@@ -9,7 +9,7 @@
  * the generalised form (dggev) gives the same finite eigenvalues plus infinite
  * ones (beta = 0), which are discarded.
  */
-#include "modal_impl.h"
+#include "solvers/modal_impl.h"
 
 #include <float.h>
 #include <lapacke.h>
@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 /* Reciprocal condition of M below which AUTO switches to the generalised form:
  * M^-1 K then loses about log10(1/rcond) digits, 8 of 16 are still plenty. */

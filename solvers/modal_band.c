@@ -12,8 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal_impl.h"
-#include "rd_status.h"
+#include "solvers/modal_impl.h"
+#include "base/rd_status.h"
 
 /* Infinity norm (largest row sum of |a_ij|) of an n x n row-major matrix; 0 for NULL. */
 static double norm_inf(const double *a, int n)

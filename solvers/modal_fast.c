@@ -14,8 +14,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "modal_impl.h"
-#include "rd_status.h"
+#include "solvers/modal_impl.h"
+#include "base/rd_status.h"
 
 /* Clusters: eigenvalues within this relative distance are treated as one degenerate
  * eigenvalue, the same threshold as rd_modal_split_degenerate (modal.c). */

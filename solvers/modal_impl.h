@@ -5,7 +5,7 @@
 
 #include <lapacke.h>
 
-#include "modal.h"
+#include "solvers/modal.h"
 
 /* One eigenvalue with its displacement eigenvector (n entries). */
 typedef struct rd_eig_set {

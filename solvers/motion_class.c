@@ -2,7 +2,7 @@
  *
  * Criteria and thresholds are derived in docs/postprocessing.md §2.
  */
-#include "motion_class.h"
+#include "solvers/motion_class.h"
 
 #include <assert.h>
 #include <math.h>
@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 /* M_PI is not in strict C11. */
 static const double two_pi = 6.283185307179586476925286766559;

@@ -4,7 +4,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "spectrum.h"
+#include "solvers/spectrum.h"
 
 #include <assert.h>
 #include <fftw3.h>
@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rd_status.h"
+#include "base/rd_status.h"
 
 /* FFTW's planner keeps global state; only fftw_execute is thread-safe (FFTW manual §5.4). */
 static pthread_mutex_t planner_lock = PTHREAD_MUTEX_INITIALIZER;

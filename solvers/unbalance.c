@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal_impl.h"
-#include "rd_status.h"
+#include "solvers/modal_impl.h"
+#include "base/rd_status.h"
 
 #define RD_PI 3.14159265358979323846
 #define RD_GOLDEN 0.61803398874989484820 /* (sqrt(5) - 1)/2 */

@@ -10,7 +10,7 @@ endif()
 foreach(src ${RD_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rotordyn_lib PkgConfig::CHECK)
+  target_link_libraries(${name} PRIVATE rotordyn_cli PkgConfig::CHECK)
   target_compile_definitions(${name} PRIVATE
     RD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(${name} rotordyn) # test_cli, test_examples spawn the binary
@@ -19,3 +19,6 @@ foreach(src ${RD_TEST_SOURCES})
     ENVIRONMENT "CK_DEFAULT_TIMEOUT=60;CK_TIMEOUT_MULTIPLIER=${RD_CK_MULT};LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/.ci/lsan.supp"
     TIMEOUT 3000)
 endforeach()
+# The layer rule (docs/architecture.md): includes and calls go only down.
+add_test(NAME test_layers
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_BINARY_DIR}/layers/layers.txt)

@@ -13,14 +13,15 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "an_common.h"
-#include "analysis.h"
-#include "fileio.h"
-#include "interrupt.h"
-#include "linearise.h"
-#include "modal.h"
-#include "model.h"
-#include "rd_status.h"
+#include "blocks/blocks.h"
+#include "analyses/an_common.h"
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "base/interrupt.h"
+#include "model/linearise.h"
+#include "solvers/modal.h"
+#include "model/model.h"
+#include "base/rd_status.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -50,7 +51,8 @@ static int run(const char *netlist, const char *outname, const rd_override *ov, 
 {
     static char out[512];
     snprintf(out, sizeof(out), "%s/%s", TMPDIR, outname);
-    rd_run_opts o = {.netlist_path = netlist,
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = netlist,
                      .outdir = out,
                      .ov = ov,
                      .nov = nov,
@@ -153,7 +155,7 @@ static jeff jeff_load(const rd_override *ov, size_t nov)
 {
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(DATA "jeffcott.yaml", ov, nov, &d);
+    rd_netlist *nl = rd_netlist_load(DATA "jeffcott.yaml", rd_blocks_builtin(), ov, nov, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     rd_diag_free(&d);
     ck_assert_ptr_nonnull(m);
@@ -252,7 +254,7 @@ START_TEST(test_modal_paper)
 
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), NULL, 0, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     rd_diag_free(&d);
     ck_assert_ptr_nonnull(m);
@@ -673,8 +675,11 @@ START_TEST(test_exit_codes_and_check)
     const char *bad = jeff_netlist("bad", "  - {name: sw, type: sweep, speed: [240 rad/s], "
                                           "settel: 10 rev}\n");
     char err[8192];
-    rd_run_opts o = {
-        .netlist_path = bad, .outdir = TMPDIR "/codes_bad", .quiet = true, .no_plots = true};
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = bad,
+                     .outdir = TMPDIR "/codes_bad",
+                     .quiet = true,
+                     .no_plots = true};
     ck_assert_int_eq(run_capture(&o, err, sizeof(err)), 2);
     /* check mode reports the bad key (with the suggestion) and runs nothing */
     o.check_only = true;

@@ -8,11 +8,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "block.h"
-#include "blocks.h"
-#include "hertz_ball.h"
-#include "rd_status.h"
-#include "timoshenko.h"
+#include "netlist/block.h"
+#include "blocks/blocks.h"
+#include "models/hertz_ball.h"
+#include "base/rd_status.h"
+#include "models/timoshenko.h"
 
 #define PI 3.14159265358979323846
 
@@ -283,7 +283,7 @@ START_TEST(test_registry_and_docs)
     const char *names[] = {"shaft.timoshenko",     "disc.rigid",    "mass.point2", "spring.linear",
                            "spring.squirrel_cage", "damper.linear", "unbalance",   "bearing.ball"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        const rd_block_type *t = rd_block_type_find(names[k]);
+        const rd_block_type *t = rd_block_type_find(rd_blocks_builtin(), names[k]);
         ck_assert_ptr_nonnull(t);
         ck_assert_int_eq(t->abi, RD_BLOCK_ABI);
         ck_assert_str_eq(t->name, names[k]);
@@ -295,7 +295,7 @@ START_TEST(test_registry_and_docs)
                 ck_assert_int_eq(s->range, RD_RANGE_POSITIVE); /* counts >= 1 */
         }
     }
-    ck_assert_ptr_null(rd_block_type_find("bearing.balls"));
+    ck_assert_ptr_null(rd_block_type_find(rd_blocks_builtin(), "bearing.balls"));
 }
 END_TEST
 

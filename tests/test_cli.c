@@ -10,7 +10,7 @@
 #define _XOPEN_SOURCE 700 /* nftw */
 #include <check.h>
 
-#include "fileio.h"
+#include "base/fileio.h"
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -27,7 +27,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cli_help.h"
+#include "cli/cli_help.h"
 
 #define BIN RD_BINARY_DIR "/rotordyn"
 #define TMP "cli_tmp"

@@ -12,12 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "analysis.h"
-#include "fileio.h"
-#include "ida_driver.h"
-#include "model.h"
-#include "rd_status.h"
-#include "signals.h"
+#include "blocks/blocks.h"
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "solvers/ida_driver.h"
+#include "model/model.h"
+#include "base/rd_status.h"
+#include "model/signals.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -33,7 +34,7 @@
 static rd_model *load_model(const char *path, const rd_override *ov, size_t nov, int linear,
                             int jac, rd_diag *d)
 {
-    rd_netlist *nl = rd_netlist_load(path, ov, nov, d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), ov, nov, d);
     if (!nl)
         return NULL;
     if (linear >= 0)
@@ -745,7 +746,8 @@ START_TEST(test_solver_failure)
     rd_sim_free(&s);
     rd_model_free(&m);
 
-    rd_run_opts o = {.netlist_path = DATA "fail_blowup.yaml",
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = DATA "fail_blowup.yaml",
                      .outdir = TMPDIR "/fail",
                      .no_plots = true,
                      .quiet = true};

@@ -12,7 +12,7 @@
 #define _XOPEN_SOURCE 700 /* nftw */
 #include <check.h>
 
-#include "fileio.h"
+#include "base/fileio.h"
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -161,7 +161,7 @@ static size_t count_fields(const char *s, size_t len)
 
 /* A header (first field not a number), at least one row, and every row
  * complete: as many fields as the header, a numeric first field. Leading `#`
- * comment lines (state files: engine/state_file.h) are skipped, as every CSV
+ * comment lines (state files: engine/model/state_file.h) are skipped, as every CSV
  * reader of the project does. */
 static void check_csv(const char *path)
 {

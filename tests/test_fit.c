@@ -1,4 +1,4 @@
-/* test_fit.c - the MR-fluid fitter (solvers/fit.h, engine/cmd_fit.c). */
+/* test_fit.c - the MR-fluid fitter (solvers/fit.h, engine/cli/cmd_fit.c). */
 #define _POSIX_C_SOURCE 200809L
 
 #include <check.h>
@@ -8,9 +8,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "cmd_fit.h"
-#include "fit.h"
-#include "rd_status.h"
+#include "fitting/fit_spec.h"
+#include "solvers/fit.h"
+#include "base/rd_status.h"
 
 #define NPT 60
 

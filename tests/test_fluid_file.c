@@ -1,4 +1,4 @@
-/* test_fluid_file.c - fluid files (engine/fluid_file.h) and the CSV reader. */
+/* test_fluid_file.c - fluid files (engine/netlist/fluid_file.h) and the CSV reader. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <check.h>
@@ -7,9 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "csv.h"
-#include "fluid_file.h"
-#include "rd_status.h"
+#include "io/csv.h"
+#include "netlist/fluid_file.h"
+#include "base/rd_status.h"
 
 static char *out_path(const char *name)
 {

@@ -12,9 +12,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal.h"
-#include "rd_status.h"
-#include "timoshenko.h"
+#include "solvers/modal.h"
+#include "base/rd_status.h"
+#include "models/timoshenko.h"
 
 #define PI 3.14159265358979323846
 

@@ -14,8 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "motion_class.h"
-#include "rd_status.h"
+#include "solvers/motion_class.h"
+#include "base/rd_status.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
 static const double A = 5e-4; /* orbit radius of the physics-spec example, 0.5 mm */

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mr_fluid.h"
+#include "models/mr_fluid.h"
 
 #define FD_TOL 1e-6
 

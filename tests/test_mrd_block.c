@@ -1,5 +1,5 @@
 /* test_mrd_block.c - the mrd.squeeze_film block and the `mrd` analysis
- * (blocks/mrd_squeeze_film.c, engine/an_mrd.c).
+ * (blocks/mrd_squeeze_film.c, engine/analyses/an_mrd.c).
  *
  * The block is built from netlists written to a temporary folder and called
  * through its vtable; the analysis runs through rd_run. References: the pure
@@ -16,11 +16,11 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "analysis.h"
-#include "blocks.h"
-#include "model.h"
-#include "mrd_film.h"
-#include "rd_status.h"
+#include "analyses/analysis.h"
+#include "blocks/blocks.h"
+#include "model/model.h"
+#include "models/mrd_film.h"
+#include "base/rd_status.h"
 
 static const double pi = 3.14159265358979323846;
 static char tmpdir[256];
@@ -76,7 +76,7 @@ static rd_model *build(const char *name, const char *text, rd_diag *d)
     char path[512];
     write_text(name, text);
     snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    rd_netlist *nl = rd_netlist_load(path, NULL, 0, d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), NULL, 0, d);
     return nl ? rd_model_build(nl, d) : NULL;
 }
 
@@ -105,7 +105,7 @@ static rd_mrd_film reference_film(void)
     rd_mrd_params p;
     rd_mrd_params_default(&p);
     rd_mrd_film f;
-    ck_assert_int_eq(rd_mrd_film_init(&f, &p), RD_OK);
+    ck_assert_int_eq(rd_mrd_film_init(&f, &p), 0);
     return f;
 }
 
@@ -343,7 +343,11 @@ static int run_netlist(const char *name, const char *text)
     write_text(name, text);
     snprintf(path, sizeof path, "%s/%s", tmpdir, name);
     snprintf(out, sizeof out, "%s/out", tmpdir);
-    rd_run_opts o = {.netlist_path = path, .outdir = out, .no_plots = true, .quiet = true};
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = path,
+                     .outdir = out,
+                     .no_plots = true,
+                     .quiet = true};
     return rd_run(&o);
 }
 
@@ -603,6 +607,7 @@ START_TEST(test_bad_analysis_input)
         const rd_analysis_type *t = rd_analysis_find("mrd");
         ck_assert_ptr_nonnull(t);
         rd_run_opts o = {0};
+        o.types = rd_blocks_builtin();
         rd_an_env env = {.m = m, .nl = m->nl, .opts = &o, .outdir = tmpdir};
         void *cfg = NULL;
         ck_assert_int_ne(t->parse(&env, m->nl->analyses[0], &cfg, &d), RD_OK);

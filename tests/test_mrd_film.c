@@ -4,12 +4,13 @@
  * vectors), §0 item 3 (Sec. 3.1 peak pressures). Each tolerance is derived
  * next to its check.
  */
+#include <errno.h>
 #include <check.h>
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
-#include "mrd_film.h"
+#include "models/mrd_film.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -489,7 +490,7 @@ START_TEST(test_distributions_and_input)
     ck_assert(!rd_mrd_params_valid(&p, &why));
     ck_assert_ptr_nonnull(why);
     rd_mrd_film f;
-    ck_assert_int_eq(rd_mrd_film_init(&f, &p), -2);
+    ck_assert_int_eq(rd_mrd_film_init(&f, &p), -EINVAL);
     rd_mrd_film_free(&f);
 }
 END_TEST

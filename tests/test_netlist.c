@@ -18,10 +18,11 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "block.h"
-#include "netlist.h"
-#include "node.h"
-#include "rd_status.h"
+#include "blocks/blocks.h"
+#include "netlist/block.h"
+#include "netlist/netlist.h"
+#include "io/node.h"
+#include "base/rd_status.h"
 
 #define CASE_DIR RD_SOURCE_DIR "/tests/netlists"
 #define MAX_CASES 128
@@ -157,7 +158,7 @@ static const char *missing_type(const char *text, char *buf, size_t len)
     char list[256];
     snprintf(list, sizeof(list), "%.*s", (int)(line < 255 ? line : 255), p);
     for (char *tok = strtok(list, " "); tok; tok = strtok(NULL, " ")) {
-        if (!rd_block_type_find(tok)) {
+        if (!rd_block_type_find(rd_blocks_builtin(), tok)) {
             snprintf(buf, len, "%s", tok);
             return buf;
         }
@@ -212,7 +213,7 @@ START_TEST(test_broken_netlist)
     free(text);
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(yaml, NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(yaml, rd_blocks_builtin(), NULL, 0, &d);
     if (nl && apply) {
         for (size_t i = 0; i < nl->nblocks; i++) {
             local_inst inst;
@@ -256,7 +257,7 @@ static rd_netlist *load_good(const rd_override *ov, size_t nov, rd_diag *d)
         return NULL;
     }
     rd_diag_init(d);
-    rd_netlist *nl = rd_netlist_load(GOOD, ov, nov, d);
+    rd_netlist *nl = rd_netlist_load(GOOD, rd_blocks_builtin(), ov, nov, d);
     if (!nl)
         rd_diag_print(d, stdout);
     ck_assert_ptr_nonnull(nl);
@@ -389,7 +390,7 @@ START_TEST(test_bad_overrides)
     }
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(GOOD, ov, 3, &d);
+    rd_netlist *nl = rd_netlist_load(GOOD, rd_blocks_builtin(), ov, 3, &d);
     ck_assert_ptr_null(nl);
     char *got = diag_text(&d);
     const char *want =
@@ -425,7 +426,7 @@ START_TEST(test_params_apply_values)
     close(fd);
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), NULL, 0, &d);
     unlink(path);
     ck_assert_ptr_nonnull(nl);
     local_inst inst;

@@ -1,4 +1,4 @@
-/* test_plot.c - figures of every result kind from synthetic CSVs (engine/plot.h).
+/* test_plot.c - figures of every result kind from synthetic CSVs (engine/plot/plot.h).
  *
  * Each CSV follows the column layout of netlist-schema §7. A figure passes when the file
  * exists under its final name, carries the format's signature (PNG \x89PNG, SVG <?xml or
@@ -14,10 +14,10 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "fileio.h"
-#include "plot.h"
-#include "plot_impl.h"
-#include "rd_status.h"
+#include "base/fileio.h"
+#include "plot/plot.h"
+#include "plot/plot_impl.h"
+#include "base/rd_status.h"
 
 int rd_cmd_plot(int argc, char **argv);
 

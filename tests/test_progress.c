@@ -1,5 +1,5 @@
-/* test_progress.c - progress reports (engine/progress.h) and the SIGINT flag
- * (engine/interrupt.h).
+/* test_progress.c - progress reports (engine/base/progress.h) and the SIGINT flag
+ * (engine/base/interrupt.h).
  *
  * Progress output goes to a tmpfile (not a terminal), so the plain mode is what a log or CI
  * sees. Counts of lines follow from the rules in progress.h (a line per 10 % mark, a bar
@@ -16,9 +16,9 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "interrupt.h"
-#include "progress.h"
-#include "rd_status.h"
+#include "base/interrupt.h"
+#include "base/progress.h"
+#include "base/rd_status.h"
 
 static char g_text[1 << 16];
 

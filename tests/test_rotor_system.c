@@ -12,18 +12,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "analysis.h"
-#include "blocks.h"
-#include "csv.h"
-#include "hertz_ball.h"
-#include "ida_driver.h"
-#include "model.h"
-#include "motion_class.h"
-#include "mrd_film.h"
-#include "rd_status.h"
-#include "signals.h"
-#include "spectrum.h"
-#include "steady.h"
+#include "analyses/analysis.h"
+#include "blocks/blocks.h"
+#include "io/csv.h"
+#include "models/hertz_ball.h"
+#include "solvers/ida_driver.h"
+#include "model/model.h"
+#include "solvers/motion_class.h"
+#include "models/mrd_film.h"
+#include "base/rd_status.h"
+#include "model/signals.h"
+#include "solvers/spectrum.h"
+#include "analyses/steady.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -37,7 +37,7 @@ static rd_model *load(const char *path, const rd_override *ov, size_t nov)
 {
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, ov, nov, &d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), ov, nov, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     if (!m)
         rd_diag_print(&d, stderr);
@@ -439,7 +439,8 @@ START_TEST(test_poincare_analysis)
 {
     char dir[] = "/tmp/rd_test_rotor_XXXXXX";
     ck_assert_ptr_nonnull(mkdtemp(dir));
-    rd_run_opts o = {.netlist_path = DATA "rotor_mrd_small.yaml",
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = DATA "rotor_mrd_small.yaml",
                      .outdir = dir,
                      .no_plots = true,
                      .quiet = true};

@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rd_status.h"
-#include "spectrum.h"
+#include "base/rd_status.h"
+#include "solvers/spectrum.h"
 
 static const double pi = 3.14159265358979323846;
 

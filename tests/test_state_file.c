@@ -1,5 +1,5 @@
 /* test_state_file.c - `transient` writes its final state; `initial: FILE`
- * continues from it in time and phase (engine/state_file.h). */
+ * continues from it in time and phase (engine/model/state_file.h). */
 #define _POSIX_C_SOURCE 200809L
 #include <check.h>
 #include <math.h>
@@ -7,10 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "analysis.h"
-#include "fileio.h"
-#include "rd_status.h"
-#include "state_file.h"
+#include "blocks/blocks.h"
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "base/rd_status.h"
+#include "model/state_file.h"
 
 #define TMP RD_BINARY_DIR "/tests/state_tmp"
 
@@ -43,7 +44,11 @@ static int run(const char *name)
 {
     char path[512];
     snprintf(path, sizeof(path), "%s/%s", TMP, name);
-    rd_run_opts o = {.netlist_path = path, .outdir = TMP "/out", .no_plots = true, .quiet = true};
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = path,
+                     .outdir = TMP "/out",
+                     .no_plots = true,
+                     .quiet = true};
     return rd_run(&o);
 }
 

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "timoshenko.h"
+#include "models/timoshenko.h"
 
 #define PI 3.14159265358979323846
 

@@ -4,8 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rd_status.h"
-#include "units.h"
+#include "base/rd_status.h"
+#include "base/units.h"
 
 #define PI 3.14159265358979323846
 

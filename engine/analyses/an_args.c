@@ -1,0 +1,300 @@
+/* an_args.c - shared parsing of analysis entries and the report helpers. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "base/rd_status.h"
+
+void rd_report_add_file(rd_an_report *r, const char *path, const char *role)
+{
+    if (r->nfiles >= RD_REPORT_MAX_FILES)
+        return;
+    snprintf(r->files[r->nfiles].path, sizeof(r->files[0].path), "%s", path);
+    snprintf(r->files[r->nfiles].role, sizeof(r->files[0].role), "%s", role);
+    r->nfiles++;
+}
+
+void rd_report_num(rd_an_report *r, const char *key, double v, const char *unit)
+{
+    if (r->nres >= RD_REPORT_MAX_RESULTS)
+        return;
+    rd_report_value *x = &r->res[r->nres++];
+    memset(x, 0, sizeof(*x));
+    snprintf(x->key, sizeof(x->key), "%s", key);
+    x->num = v;
+    snprintf(x->unit, sizeof(x->unit), "%s", unit ? unit : "");
+}
+
+void rd_report_str(rd_an_report *r, const char *key, const char *s)
+{
+    if (r->nres >= RD_REPORT_MAX_RESULTS)
+        return;
+    rd_report_value *x = &r->res[r->nres++];
+    memset(x, 0, sizeof(*x));
+    snprintf(x->key, sizeof(x->key), "%s", key);
+    x->is_str = true;
+    snprintf(x->str, sizeof(x->str), "%s", s);
+}
+
+void rd_report_fail(rd_an_report *r, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->message, sizeof(r->message), fmt, ap);
+    va_end(ap);
+    r->status = "failed";
+}
+
+int rd_an_check_keys(const rd_node *an, const char *const *keys, rd_diag *d)
+{
+    const char *all[64];
+    size_t n = 0;
+    static const char *const common[] = {"name", "type", "file", "outputs", "plots", NULL};
+    for (size_t i = 0; common[i]; i++)
+        all[n++] = common[i];
+    for (size_t i = 0; keys && keys[i] && n < 63; i++)
+        all[n++] = keys[i];
+    all[n] = NULL;
+    char what[96];
+    snprintf(what, sizeof(what), "analysis '%s'", rd_an_string(an, "name", "?"));
+    return rd_node_check_keys(an, all, what, d) ? RD_EINVAL : RD_OK;
+}
+
+int rd_an_quantity(const rd_an_env *env, const rd_node *an, const char *key, rd_dim dim,
+                   bool required, double def, double *out, bool *is_rev, rd_diag *d)
+{
+    const rd_node *n = rd_node_get(an, key);
+    if (is_rev)
+        *is_rev = false;
+    if (!n) {
+        *out = def;
+        if (!required)
+            return RD_OK;
+        char dn[64];
+        rd_node_error(d, an, "analysis '%s': missing required key '%s' (%s)",
+                      rd_an_string(an, "name", "?"), key, rd_dim_name(dim, dn, sizeof(dn)));
+        return RD_EINVAL;
+    }
+    return rd_netlist_quantity(env->nl, n, dim, out, is_rev, d);
+}
+
+static int range_values(const rd_an_env *env, const rd_node *n, rd_dim dim, double **vals,
+                        size_t *count, rd_diag *d)
+{
+    static const char *const keys[] = {"from", "to", "step", NULL};
+    if (rd_node_check_keys(n, keys, "range", d))
+        return RD_EINVAL;
+    double v[3];
+    for (int i = 0; i < 3; i++) {
+        const rd_node *k = rd_node_get(n, keys[i]);
+        if (!k) {
+            rd_node_error(d, n, "range needs from, to and step; '%s' is missing", keys[i]);
+            return RD_EINVAL;
+        }
+        if (rd_netlist_quantity(env->nl, k, dim, &v[i], NULL, d) != RD_OK)
+            return RD_EINVAL;
+    }
+    if (!(v[2] > 0) || v[1] < v[0]) {
+        rd_node_error(d, n, "range needs step > 0 and to >= from (got from %g, to %g, step %g)",
+                      v[0], v[1], v[2]);
+        return RD_EINVAL;
+    }
+    double span = (v[1] - v[0]) / v[2];
+    if (span > 1e6) {
+        rd_node_error(d, n, "range has %.3g points; at most 1e6 are allowed", span + 1);
+        return RD_EINVAL;
+    }
+    /* `to` is included when it lies on the grid to 1e-9 relative (schema §2) */
+    size_t m = (size_t)floor(span + 1e-9) + 1;
+    *vals = malloc(m * sizeof(double));
+    if (!*vals)
+        return RD_ENOMEM;
+    for (size_t i = 0; i < m; i++)
+        (*vals)[i] = v[0] + (double)i * v[2];
+    if (m > 1 && fabs((*vals)[m - 1] - v[1]) <= 1e-9 * fmax(fabs(v[1]), v[2]))
+        (*vals)[m - 1] = v[1];
+    *count = m;
+    return RD_OK;
+}
+
+int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_dim dim,
+                 bool required, double **vals, size_t *n, rd_diag *d)
+{
+    const rd_node *node = rd_node_get(an, key);
+    *vals = NULL;
+    *n = 0;
+    if (!node) {
+        if (required) {
+            rd_node_error(d, an,
+                          "analysis '%s': missing required key '%s' (a list or {from, to, step})",
+                          rd_an_string(an, "name", "?"), key);
+            return RD_EINVAL;
+        }
+        return RD_OK;
+    }
+    if (node->kind == RD_NODE_MAP)
+        return range_values(env, node, dim, vals, n, d);
+    if (node->kind == RD_NODE_SCALAR) {
+        *vals = malloc(sizeof(double));
+        if (!*vals)
+            return RD_ENOMEM;
+        *n = 1;
+        return rd_netlist_quantity(env->nl, node, dim, *vals, NULL, d);
+    }
+    *vals = malloc((node->n + 1) * sizeof(double));
+    if (!*vals)
+        return RD_ENOMEM;
+    int rc = RD_OK;
+    for (size_t i = 0; i < node->n; i++)
+        if (rd_netlist_quantity(env->nl, node->items[i], dim, &(*vals)[i], NULL, d) != RD_OK)
+            rc = RD_EINVAL;
+    *n = node->n;
+    if (node->n == 0) {
+        rd_node_error(d, node, "'%s' is an empty list", key);
+        rc = RD_EINVAL;
+    }
+    return rc;
+}
+
+int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d)
+{
+    memset(sp, 0, sizeof(*sp));
+    const rd_node *n = rd_node_get(an, key);
+    if (!n) {
+        rd_node_error(d, an,
+                      "analysis '%s': missing required key '%s' (a speed, or {from, to, rate})",
+                      rd_an_string(an, "name", "?"), key);
+        return RD_EINVAL;
+    }
+    if (n->kind != RD_NODE_MAP)
+        return rd_netlist_quantity(env->nl, n, RD_ANG_SPEED, &sp->w0, NULL, d);
+    static const char *const keys[] = {"from", "to", "rate", NULL};
+    if (rd_node_check_keys(n, keys, "speed ramp", d))
+        return RD_EINVAL;
+    const rd_node *f = rd_node_get(n, "from"), *t = rd_node_get(n, "to"),
+                  *r = rd_node_get(n, "rate");
+    if (!f || !t || !r) {
+        rd_node_error(d, n, "a speed ramp needs from, to and rate");
+        return RD_EINVAL;
+    }
+    int rc = rd_netlist_quantity(env->nl, f, RD_ANG_SPEED, &sp->w0, NULL, d);
+    rc |= rd_netlist_quantity(env->nl, t, RD_ANG_SPEED, &sp->w1, NULL, d);
+    rc |= rd_netlist_quantity(env->nl, r, RD_ANG_ACCEL, &sp->rate, NULL, d);
+    if (rc != RD_OK)
+        return RD_EINVAL;
+    if (sp->rate == 0 || (sp->w1 - sp->w0) / sp->rate < 0) {
+        rd_node_error(d, r, "rate must be non-zero and take the speed from %g to %g rad/s", sp->w0,
+                      sp->w1);
+        return RD_EINVAL;
+    }
+    return RD_OK;
+}
+
+int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_signal **sigs,
+                  size_t *n, rd_diag *d)
+{
+    const rd_node *node = rd_node_get(an, key);
+    *sigs = NULL;
+    *n = 0;
+    if (!node)
+        return RD_OK;
+    if (node->kind != RD_NODE_SEQ) {
+        rd_node_error(d, node, "'%s' must be a list of signals like [disc.x, disc.y]", key);
+        return RD_EINVAL;
+    }
+    *sigs = calloc(node->n + 1, sizeof(rd_signal));
+    if (!*sigs)
+        return RD_ENOMEM;
+    int rc = RD_OK;
+    for (size_t i = 0; i < node->n; i++) {
+        const rd_node *it = node->items[i];
+        char err[300];
+        if (it->kind != RD_NODE_SCALAR) {
+            rd_node_error(d, it, "expected a signal name like disc.x");
+            rc = RD_EINVAL;
+            continue;
+        }
+        if (rd_signal_parse(env->m, it->text, &(*sigs)[i], err, sizeof(err)) != RD_OK) {
+            rd_node_error(d, it, "%s", err);
+            rc = RD_EINVAL;
+        }
+    }
+    *n = node->n;
+    return rc;
+}
+
+const char *rd_an_string(const rd_node *an, const char *key, const char *def)
+{
+    const rd_node *n = rd_node_get(an, key);
+    return (n && n->kind == RD_NODE_SCALAR) ? n->text : def;
+}
+
+int rd_an_choice(const rd_node *an, const char *key, const char *const *choices, int def, int *out,
+                 rd_diag *d)
+{
+    const rd_node *n = rd_node_get(an, key);
+    *out = def;
+    if (!n)
+        return RD_OK;
+    if (n->kind == RD_NODE_SCALAR)
+        for (int i = 0; choices[i]; i++)
+            if (strcmp(n->text, choices[i]) == 0) {
+                *out = i;
+                return RD_OK;
+            }
+    char list[256] = "";
+    size_t used = 0;
+    for (int i = 0; choices[i] && used < sizeof(list) - 40; i++)
+        used +=
+            (size_t)snprintf(list + used, sizeof(list) - used, "%s%s", i ? ", " : "", choices[i]);
+    const char *sug = n->kind == RD_NODE_SCALAR ? rd_suggest(n->text, choices) : NULL;
+    rd_node_error(d, n, "'%s' must be one of: %s%s%s%s", key, list, sug ? "; did you mean '" : "",
+                  sug ? sug : "", sug ? "'?" : "");
+    return RD_EINVAL;
+}
+
+char *rd_an_outfile(const rd_an_env *env, const rd_node *an, const char *def)
+{
+    return rd_path_join(env->outdir, rd_an_string(an, "file", def));
+}
+
+/* "dir/modal.csv" + "_campbell" -> "dir/modal_campbell.csv" */
+char *rd_an_sibling(const char *file, const char *suffix)
+{
+    size_t n = strlen(file), s = strlen(suffix);
+    const char *dot = strrchr(file, '.');
+    const char *slash = strrchr(file, '/');
+    size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - file) : n;
+    char *out = malloc(n + s + 5);
+    if (!out)
+        return NULL;
+    memcpy(out, file, stem);
+    memcpy(out + stem, suffix, s);
+    strcpy(out + stem + s, stem < n ? file + stem : ".csv");
+    return out;
+}
+
+int rd_an_default_node(const rd_model *m, rd_signal node[2])
+{
+    int pick = -1;
+    for (size_t i = 0; i < m->nblocks && pick < 0; i++)
+        if (strcmp(m->blocks[i].b.type->name, "unbalance") == 0)
+            pick = (int)i;
+    for (size_t i = 0; i < m->nblocks && pick < 0; i++)
+        if (m->blocks[i].b.nports > 0 && m->blocks[i].b.port_kind[0] == RD_PORT_ROTOR4)
+            pick = (int)i;
+    if (pick < 0)
+        return RD_EINVAL;
+    char name[96], err[200];
+    for (int k = 0; k < 2; k++) {
+        snprintf(name, sizeof(name), "%s.%s.%s", m->blocks[pick].b.name,
+                 m->blocks[pick].b.port_name[0], k ? "y" : "x");
+        if (rd_signal_parse(m, name, &node[k], err, sizeof(err)) != RD_OK)
+            return RD_EINVAL;
+    }
+    return RD_OK;
+}

@@ -1,0 +1,125 @@
+/* an_common.c - shared time-domain analysis pieces (an_common.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "analyses/an_common.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "base/interrupt.h"
+#include "base/rd_math.h"
+#include "base/rd_status.h"
+
+double rd_wall_time(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+double rd_rev_to_time(const rd_speed *sp, double nrev)
+{
+    double target = 2 * M_PI * nrev;
+    if (sp->rate == 0.0)
+        return sp->w0 > 0 ? target / sp->w0 : 0.0;
+    /* phase during the ramp: w0 tau + rate tau^2 / 2 */
+    double t_ramp = (sp->w1 - sp->w0) / sp->rate;
+    double ph_ramp = sp->w0 * t_ramp + 0.5 * sp->rate * t_ramp * t_ramp;
+    if (target <= ph_ramp) {
+        double disc = sp->w0 * sp->w0 + 2 * sp->rate * target;
+        return (-sp->w0 + sqrt(fmax(disc, 0))) / sp->rate;
+    }
+    return t_ramp + (sp->w1 > 0 ? (target - ph_ramp) / sp->w1 : 0.0);
+}
+
+int rd_an_init_kind(const rd_node *an, int *kind, rd_diag *d)
+{
+    static const char *const choices[] = {"rest", "static", NULL};
+    return rd_an_choice(an, "initial", choices, 0, kind, d);
+}
+
+int rd_an_default_outputs(const rd_model *m, rd_signal **sig, size_t *n)
+{
+    *sig = calloc(2, sizeof(rd_signal));
+    if (!*sig)
+        return RD_ENOMEM;
+    *n = 2;
+    return rd_an_default_node(m, *sig);
+}
+
+void rd_csv_signal_header(FILE *fp, const char *first, const rd_signal *sig, size_t n,
+                          const char *suffix)
+{
+    fputs(first, fp);
+    for (size_t i = 0; i < n; i++)
+        fprintf(fp, ",%s%s[%s]", sig[i].name, suffix ? suffix : "", sig[i].unit);
+    fputc('\n', fp);
+}
+
+int rd_trace_open(rd_trace *tr, const rd_an_env *env, const char *path, const rd_signal *sig,
+                  size_t nsig, double t_total, const char *label)
+{
+    memset(tr, 0, sizeof(*tr));
+    tr->m = env->m;
+    tr->sig = sig;
+    tr->nsig = nsig;
+    tr->t_total = t_total;
+    tr->val = calloc(nsig + 1, sizeof(double));
+    if (!tr->val)
+        return RD_ENOMEM;
+    int rc = rd_afile_open(&tr->f, path);
+    if (rc != RD_OK) {
+        free(tr->val);
+        tr->val = NULL;
+        return rc;
+    }
+    rd_csv_signal_header(tr->f.fp, "time[s]", sig, nsig, NULL);
+    rd_progress_start(&tr->prog, label, t_total, "s");
+    return RD_OK;
+}
+
+int rd_trace_row(void *user, const rd_ctx *c, const double *y, const double *yp)
+{
+    rd_trace *tr = user;
+    int rc = rd_signals_eval(tr->m, tr->sig, tr->nsig, c, y, yp, tr->val);
+    if (rc != 0) {
+        tr->eval_error = rc;
+        return 1;
+    }
+    fprintf(tr->f.fp, "%.12g", c->t);
+    for (size_t i = 0; i < tr->nsig; i++)
+        fprintf(tr->f.fp, ",%.12g", tr->val[i]);
+    fputc('\n', tr->f.fp);
+    tr->rows++;
+    rd_progress_update(&tr->prog, c->t);
+    return rd_interrupted() ? 1 : 0;
+}
+
+int rd_trace_close(rd_trace *tr, int rc, rd_an_report *rep)
+{
+    free(tr->val);
+    tr->val = NULL;
+    rd_progress_finish(&tr->prog);
+    if (!tr->f.fp)
+        return rc;
+    int wrc = rd_afile_commit(&tr->f);
+    if (wrc != RD_OK) {
+        rd_report_fail(rep, "cannot write the result file");
+        return wrc;
+    }
+    return rc;
+}
+
+void rd_an_finish_sim(const rd_an_env *env, rd_sim *sim, int rc, rd_an_report *rep)
+{
+    (void)env;
+    if (sim) {
+        rd_sim_stats_get(sim, &rep->stats);
+        rep->has_stats = true;
+    }
+    if (rc == RD_EINTR && rep->status[0] != 'f')
+        rep->status = "partial";
+    else if (rc != RD_OK)
+        rd_report_fail(rep, "%s", sim ? rd_sim_error(sim) : rd_strerror(rc));
+}

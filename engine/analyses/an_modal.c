@@ -1,0 +1,203 @@
+/* an_modal.c - the `modal` analysis (netlist-schema §7): damped eigenvalues
+ * of the linearised system over speeds, Campbell tracks, 1x critical speeds,
+ * optional mode shapes. Numerics in solvers/modal.c. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "model/linearise.h"
+#include "solvers/modal.h"
+#include "base/rd_status.h"
+
+typedef struct md_cfg {
+    const rd_node *an;
+    double *speeds;
+    size_t nspeeds;
+    int modes;
+    int about; /* 0 rest, 1 static */
+    bool shapes;
+    double floor; /* frequency_floor [rad/s], 0 = automatic */
+    char *file, *campbell_file, *modes_file;
+} md_cfg;
+
+static const char *const md_keys[] = {"speeds",      "speed",           "modes", "about",
+                                      "mode_shapes", "frequency_floor", NULL};
+
+static void md_free(void *p)
+{
+    md_cfg *c = p;
+    if (!c)
+        return;
+    free(c->speeds);
+    free(c->file);
+    free(c->campbell_file);
+    free(c->modes_file);
+    free(c);
+}
+
+static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
+{
+    md_cfg *c = calloc(1, sizeof(*c));
+    if (!c)
+        return RD_ENOMEM;
+    *out = c;
+    c->an = an;
+    int rc = rd_an_check_keys(an, md_keys, d);
+    bool has_list = rd_node_get(an, "speeds") != NULL;
+    rc |= rd_an_values(env, an, has_list ? "speeds" : "speed", RD_ANG_SPEED, true, &c->speeds,
+                       &c->nspeeds, d);
+    double modes = 6;
+    rc |= rd_an_quantity(env, an, "modes", RD_DIMLESS, false, 6, &modes, NULL, d);
+    if (rc == RD_OK && (modes < 1 || modes != floor(modes) || modes > 1000)) {
+        rd_node_error(d, rd_node_get(an, "modes"), "modes must be an integer 1..1000, got %g",
+                      modes);
+        rc = RD_EINVAL;
+    }
+    c->modes = (int)modes;
+    static const char *const about[] = {"rest", "static", NULL};
+    static const char *const tf[] = {"false", "true", NULL};
+    int shapes = 0;
+    rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
+    rc |= rd_an_choice(an, "mode_shapes", tf, 0, &shapes, d);
+    c->shapes = shapes == 1;
+    /* Eigenvalues below the floor are not modes. The automatic floor (1e-6 of the
+     * largest |lambda|) hides the rigid-body zeros but also real modes of models
+     * with nearly massless, stiff DOFs (docs/modal.md): set it explicitly there. */
+    rc |= rd_an_quantity(env, an, "frequency_floor", RD_ANG_SPEED, false, 0, &c->floor, NULL, d);
+    for (size_t i = 1; rc == RD_OK && i < c->nspeeds; i++)
+        if (c->speeds[i] < c->speeds[i - 1]) {
+            rd_node_error(d, rd_node_get(an, "speeds"), "speeds must be ascending");
+            rc = RD_EINVAL;
+        }
+    c->file = rd_an_outfile(env, an, "modal.csv");
+    c->campbell_file = c->file ? rd_an_sibling(c->file, "_campbell") : NULL;
+    c->modes_file = c->file ? rd_an_sibling(c->file, "_modes") : NULL;
+    return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
+}
+
+static int write_modal(const md_cfg *c, const rd_campbell *cb)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->file);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "speed[rad/s],mode,frequency[rad/s],damping_ratio,log_dec,whirl\n");
+    for (int i = 0; i < cb->nspeeds; i++)
+        for (int k = 0; k < cb->sorted_count[i]; k++) {
+            const rd_modal_mode *md = &cb->sorted[i * cb->nmodes + k];
+            fprintf(f.fp, "%.12g,%d,%.12g,%.12g,%.12g,%s\n", cb->speeds[i], k + 1, md->freq,
+                    md->zeta, md->log_dec, rd_modal_whirl_name(md->whirl));
+        }
+    return rd_afile_commit(&f);
+}
+
+static int write_campbell(const md_cfg *c, const rd_campbell *cb)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->campbell_file);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "speed[rad/s],track,frequency[rad/s],whirl\n");
+    for (int t = 0; t < cb->ntracks; t++)
+        for (int i = 0; i < cb->nspeeds; i++) {
+            const rd_modal_mode *md = &cb->track[i * cb->nmodes + t];
+            if (md->freq > 0)
+                fprintf(f.fp, "%.10g,%d,%.10g,%s\n", cb->speeds[i], t + 1, md->freq,
+                        rd_modal_whirl_name(md->whirl));
+        }
+    return rd_afile_commit(&f);
+}
+
+static int write_shapes(const md_cfg *c, const rd_campbell *cb, const rd_linear *lin)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->modes_file);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im\n");
+    int n = lin->n;
+    for (int i = 0; i < cb->nspeeds; i++)
+        for (int k = 0; k < cb->sorted_count[i]; k++) {
+            const double complex *v =
+                &cb->shape[((size_t)i * (size_t)cb->nmodes + (size_t)k) * (size_t)n];
+            for (int a = 0; a < n; a++) {
+                if (lin->dofs[a].kind != 'x')
+                    continue;
+                for (int b = 0; b < n; b++)
+                    if (lin->dofs[b].kind == 'y' && lin->dofs[b].node == lin->dofs[a].node) {
+                        fprintf(f.fp, "%.10g,%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g\n", cb->speeds[i],
+                                k + 1, lin->dofs[a].node, lin->dofs[a].z, creal(v[a]), cimag(v[a]),
+                                creal(v[b]), cimag(v[b]));
+                        break;
+                    }
+            }
+        }
+    return rd_afile_commit(&f);
+}
+
+static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
+{
+    md_cfg *c = p;
+    rd_linear lin;
+    char err[300] = "";
+    int rc = rd_linearise(env->m, c->about == 1, &lin, err, sizeof(err));
+    if (rc != RD_OK) {
+        rd_report_fail(rep, "linearisation failed: %s", err);
+        return rc;
+    }
+    rd_modal_opts o = rd_modal_opts_default();
+    o.shapes = c->shapes;
+    o.freq_floor = c->floor;
+    rd_campbell cb;
+    rc = rd_modal_campbell(&lin.sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
+    if (rc != RD_OK) {
+        rd_report_fail(rep, "eigen-analysis failed: %s", cb.err);
+        goto out;
+    }
+    rc = write_modal(c, &cb);
+    if (rc == RD_OK) {
+        rd_report_add_file(rep, c->file, "modal");
+        rc = write_campbell(c, &cb);
+    }
+    if (rc == RD_OK) {
+        rd_report_add_file(rep, c->campbell_file, "campbell");
+        if (c->shapes) {
+            rc = write_shapes(c, &cb, &lin);
+            if (rc == RD_OK)
+                rd_report_add_file(rep, c->modes_file, "mode_shapes");
+        }
+    }
+    for (int k = 0; k < cb.ncritical; k++) {
+        char key[40];
+        snprintf(key, sizeof(key), "critical_speed_%d", k + 1);
+        rd_report_num(rep, key, cb.critical[k], "rad/s");
+    }
+    if (cb.nspeeds > 0)
+        for (int k = 0; k < cb.sorted_count[0] && k < 6; k++) {
+            char key[40];
+            snprintf(key, sizeof(key), "frequency_%d_at_first_speed", k + 1);
+            rd_report_num(rep, key, cb.sorted[k].freq, "rad/s");
+        }
+    if (rc != RD_OK)
+        rd_report_fail(rep, "cannot write the results");
+    else {
+        rd_an_plot(env, c->an, c->campbell_file, "campbell", rep);
+        if (c->shapes)
+            rd_an_plot(env, c->an, c->modes_file, "modes", rep);
+    }
+    rd_campbell_free(&cb);
+out:
+    rd_linear_free(&lin);
+    return rc;
+}
+
+const rd_analysis_type rd_analysis_modal = {
+    .name = "modal",
+    .keys = md_keys,
+    .parse = md_parse,
+    .run = md_run,
+    .free_cfg = md_free,
+};

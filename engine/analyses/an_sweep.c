@@ -1,0 +1,371 @@
+/* an_sweep.c - the `sweep` analysis (netlist-schema §7): a stepped speed
+ * sweep with continuation; per speed the steady peak radial amplitude, the
+ * motion class and the peaks of further signals; the peak speed and amplitude
+ * (the paper's omega_c, A_Pc) refined near the maximum.
+ *
+ * Refinement: optionally a finer sweep (`refine_step`) over the two coarse
+ * intervals around the grid maximum, continued from the state one coarse step
+ * below it; then a parabola through the largest sample and its neighbours. For
+ * a smooth peak the parabola's vertex errs by O(h^2) in speed and O(h^2) in
+ * amplitude (h the finest step, relative to the peak's half-power width); the
+ * Jeffcott test measures it (tests/test_engine_sweep.c). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyses/an_common.h"
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "solvers/motion_class.h"
+#include "base/progress.h"
+#include "base/rd_math.h"
+#include "base/rd_status.h"
+#include "analyses/steady.h"
+
+typedef struct sw_row {
+    double speed, amplitude;
+    char cls[24];
+    double *peaks; /* nout */
+} sw_row;
+
+typedef struct sw_cfg {
+    const rd_node *an;
+    rd_steady_opts st;
+    double *speeds;
+    size_t nspeeds;
+    int initial; /* 0 previous, 1 rest */
+    double refine_step;
+    bool at_peak;
+    rd_signal *node, *outs;
+    size_t nnode, nout;
+    char *file;
+} sw_cfg;
+
+static const char *const sw_keys[] = {"speed",       "settle",  "record",
+                                      "initial",     "node",    "samples_per_rev",
+                                      "refine_step", "at_peak", NULL};
+
+static void sw_free(void *p)
+{
+    sw_cfg *c = p;
+    if (!c)
+        return;
+    free(c->speeds);
+    free(c->node);
+    free(c->outs);
+    free(c->file);
+    free(c);
+}
+
+static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
+{
+    sw_cfg *c = calloc(1, sizeof(*c));
+    if (!c)
+        return RD_ENOMEM;
+    *out = c;
+    c->an = an;
+    int rc = rd_an_check_keys(an, sw_keys, d);
+    rc |= rd_an_values(env, an, "speed", RD_ANG_SPEED, true, &c->speeds, &c->nspeeds, d);
+    /* settle/record are in revolutions at each speed; parse with the first speed */
+    double w0 = c->nspeeds ? c->speeds[0] : 1;
+    c->st.speed = w0 > 0 ? w0 : 1;
+    bool rev = true;
+    double v;
+    rc |= rd_an_quantity(env, an, "settle", RD_TIME, false, 150, &v, &rev, d);
+    c->st.settle_rev = rev ? v : v * c->st.speed / (2 * M_PI);
+    rev = true;
+    rc |= rd_an_quantity(env, an, "record", RD_TIME, false, 50, &v, &rev, d);
+    c->st.record_rev = rev ? v : v * c->st.speed / (2 * M_PI);
+    double spr = 64;
+    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
+    c->st.samples_per_rev = (int)spr;
+    static const char *const init[] = {"previous", "rest", NULL};
+    rc |= rd_an_choice(an, "initial", init, 0, &c->initial, d);
+    rc |= rd_an_quantity(env, an, "refine_step", RD_ANG_SPEED, false, 0, &c->refine_step, NULL, d);
+    static const char *const tf[] = {"false", "true", NULL};
+    int at_peak = 0;
+    rc |= rd_an_choice(an, "at_peak", tf, 0, &at_peak, d);
+    c->at_peak = at_peak == 1;
+    rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
+    rc |= rd_an_signals(env, an, "outputs", &c->outs, &c->nout, d);
+    for (size_t i = 0; rc == RD_OK && i < c->nspeeds; i++)
+        if (!(c->speeds[i] > 0) || (i && c->speeds[i] <= c->speeds[i - 1])) {
+            rd_node_error(d, rd_node_get(an, "speed"), "sweep speeds must be > 0 and ascending");
+            rc = RD_EINVAL;
+        }
+    if (rc == RD_OK && (c->st.record_rev < 1 || c->st.settle_rev < 0 || spr < 8)) {
+        rd_node_error(d, an, "sweep needs record >= 1 rev, settle >= 0, samples_per_rev >= 8");
+        rc = RD_EINVAL;
+    }
+    if (c->node && c->nnode == 2) {
+        c->st.node[0] = c->node[0];
+        c->st.node[1] = c->node[1];
+    }
+    c->st.outs = c->outs;
+    c->st.nout = c->nout;
+    c->st.poincare = true;
+    c->file = rd_an_outfile(env, an, "sweep.csv");
+    return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
+}
+
+/* One speed: steady run, class from the Poincaré section. A state slot is
+ * 4N + 2 values: y (2N), yp (2N), time, spin angle; y0 may be NULL (from
+ * rest). A continued point starts where the previous one ended, in time and
+ * phase, so the bearing cage and the unbalance keep their angles. */
+static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0, double w_prev,
+                    sw_row *row, double *y_end, FILE *bif, rd_an_report *rep)
+{
+    size_t N2 = 2 * env->m->ndof;
+    rd_steady_opts st = c->st;
+    st.speed = w;
+    st.init = y0 ? RD_INIT_STATE : RD_INIT_REST;
+    st.y0 = y0;
+    st.yp0 = y0 ? y0 + N2 : NULL;
+    st.t0 = y0 ? y0[2 * N2] : 0.0;
+    st.phi0 = y0 ? y0[2 * N2 + 1] : 0.0;
+    st.from_speed = y0 ? w_prev : 0.0;
+    rd_steady_result r;
+    int rc = rd_steady_run(env->m, &st, &r);
+    row->speed = w;
+    row->amplitude = r.amplitude;
+    snprintf(row->cls, sizeof(row->cls), "unknown");
+    rd_motion_class mc;
+    if (rc == RD_OK && r.np >= RD_MOTION_MIN_SAMPLES &&
+        rd_motion_classify(r.px, r.py, r.np, r.amplitude, NULL, &mc) == RD_OK)
+        snprintf(row->cls, sizeof(row->cls), "%s", mc.label);
+    for (size_t k = 0; k < c->nout; k++)
+        row->peaks[k] = r.out_peak ? r.out_peak[k] : NAN;
+    /* bifurcation diagram: every Poincare sample of the record window */
+    for (size_t k = 0; bif && rc == RD_OK && k < r.np; k++)
+        fprintf(bif, "%.10g,%zu,%.12g,%.12g\n", w, k, r.px[k], r.py[k]);
+    if (r.y_final && r.yp_final) {
+        memcpy(y_end, r.y_final, N2 * sizeof(double));
+        memcpy(y_end + N2, r.yp_final, N2 * sizeof(double));
+        y_end[2 * N2] = r.t_final;
+        y_end[2 * N2 + 1] = r.phi_final;
+    }
+    rep->stats.steps += r.stats.steps;
+    rep->stats.res_evals += r.stats.res_evals;
+    rep->stats.jac_evals += r.stats.jac_evals;
+    rep->stats.err_fails += r.stats.err_fails;
+    rep->stats.nl_fails += r.stats.nl_fails;
+    for (int k = 0; k < 6; k++)
+        rep->stats.order_hist[k] += r.stats.order_hist[k];
+    rep->stats.linear = r.stats.linear;
+    rep->stats.unknowns = r.stats.unknowns;
+    if (rc != RD_OK && rc != RD_EINTR)
+        rd_report_fail(rep, "at %g rad/s: %s", w, r.err);
+    rd_steady_free(&r);
+    return rc;
+}
+
+static int cmp_row(const void *a, const void *b)
+{
+    const sw_row *x = a, *y = b;
+    return (x->speed > y->speed) - (x->speed < y->speed);
+}
+
+/* Vertex of the parabola through the largest row and its neighbours. */
+void rd_peak_parabola(const double *x, const double *y, size_t n, double *xp, double *yp)
+{
+    size_t k = 0;
+    for (size_t i = 1; i < n; i++)
+        if (y[i] > y[k])
+            k = i;
+    *xp = n ? x[k] : NAN;
+    *yp = n ? y[k] : NAN;
+    if (k == 0 || k + 1 >= n)
+        return;
+    double x0 = x[k - 1], x1 = x[k], x2 = x[k + 1], y0 = y[k - 1], y1 = y[k], y2 = y[k + 1];
+    double d1 = (y1 - y0) / (x1 - x0), d2 = (y2 - y1) / (x2 - x1);
+    double a = (d2 - d1) / (x2 - x0);
+    if (!(a < 0))
+        return;
+    double b = d1 - a * (x0 + x1);
+    double xv = -b / (2 * a);
+    if (xv < x0 || xv > x2)
+        return;
+    *xp = xv;
+    /* Newton form of the parabola: y = y0 + d1 (x - x0) + a (x - x0)(x - x1) */
+    *yp = y0 + d1 * (xv - x0) + a * (xv - x0) * (xv - x1);
+}
+
+static int write_rows(const sw_cfg *c, sw_row *rows, size_t n)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->file);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "speed[rad/s],amplitude[m],class");
+    for (size_t k = 0; k < c->nout; k++)
+        fprintf(f.fp, ",%s.peak[%s]", c->outs[k].name, c->outs[k].unit);
+    fputc('\n', f.fp);
+    for (size_t i = 0; i < n; i++) {
+        fprintf(f.fp, "%.10g,%.10g,%s", rows[i].speed, rows[i].amplitude, rows[i].cls);
+        for (size_t k = 0; k < c->nout; k++)
+            fprintf(f.fp, ",%.10g", rows[i].peaks[k]);
+        fputc('\n', f.fp);
+    }
+    return rd_afile_commit(&f);
+}
+
+static size_t refine_count(const sw_cfg *c, size_t kmax)
+{
+    if (!(c->refine_step > 0) || c->nspeeds < 3 || kmax == 0 || kmax + 1 >= c->nspeeds)
+        return 0;
+    double span = c->speeds[kmax + 1] - c->speeds[kmax - 1];
+    size_t n = (size_t)floor(span / c->refine_step + 1e-9);
+    return n > 1 ? n - 1 : 0; /* interior points only */
+}
+
+/* `at_peak: true`: one more steady run at the refined peak speed, continued
+ * from the coarse state just below it, with its orbit, spectrum and Poincare
+ * section (the paper's Fig. 13 at omega_c). */
+static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *states,
+                      rd_an_report *rep)
+{
+    size_t N2 = 2 * env->m->ndof, below = 0;
+    for (size_t i = 0; i < c->nspeeds; i++)
+        if (c->speeds[i] <= ws)
+            below = i;
+    rd_steady_opts st = c->st;
+    st.speed = ws;
+    st.init = RD_INIT_STATE;
+    st.y0 = &states[below * (2 * N2 + 2)];
+    st.yp0 = st.y0 + N2;
+    st.t0 = st.y0[2 * N2];
+    st.phi0 = st.y0[2 * N2 + 1];
+    st.from_speed = c->speeds[below];
+    st.keep_samples = true;
+    st.poincare = true;
+    rd_steady_result r;
+    int rc = rd_steady_run(env->m, &st, &r);
+    char *orb = rd_an_sibling(c->file, "_peak_orbit"),
+         *spc = rd_an_sibling(c->file, "_peak_spectrum");
+    char *poi = rd_an_sibling(c->file, "_peak_poincare");
+    if (rc == RD_OK && orb && spc && poi) {
+        double t0 = r.t_final - (double)r.ns * r.dt;
+        if (rd_an_write_orbit(orb, c->node, &r, t0) == RD_OK) {
+            rd_report_add_file(rep, orb, "peak_orbit");
+            rd_an_plot(env, c->an, orb, "transient", rep);
+        }
+        if (rd_an_write_spectrum(spc, &r, ws, 1, 5, rep) == RD_OK) {
+            rd_report_add_file(rep, spc, "peak_spectrum");
+            rd_an_plot(env, c->an, spc, "spectrum", rep);
+        }
+        if (rd_an_write_poincare(poi, c->node, &r, st.settle_rev, rep, "peak_class") == RD_OK) {
+            rd_report_add_file(rep, poi, "peak_poincare");
+            rd_an_plot(env, c->an, poi, "poincare", rep);
+        }
+        rd_report_num(rep, "peak_run_amplitude", r.amplitude, "m");
+        /* The steady run at the refined peak speed measures A_Pc directly; it
+         * replaces the parabola's vertex value, which under-reads a peak that is
+         * sharper than the refinement step resolves. */
+        for (size_t i = 0; i < rep->nres; i++)
+            if (strcmp(rep->res[i].key, "peak_amplitude") == 0 && r.amplitude > rep->res[i].num)
+                rep->res[i].num = r.amplitude;
+    } else if (rc != RD_OK && rc != RD_EINTR) {
+        rd_report_fail(rep, "at the peak speed %g rad/s: %s", ws, r.err);
+    }
+    free(orb);
+    free(spc);
+    free(poi);
+    rd_steady_free(&r);
+    return rc;
+}
+
+static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
+{
+    sw_cfg *c = p;
+    size_t N2 = 2 * env->m->ndof, cap = c->nspeeds + 2048, nrows = 0;
+    sw_row *rows = calloc(cap, sizeof(*rows));
+    double *pk = calloc(cap * (c->nout + 1), sizeof(double));
+    size_t S = 2 * N2 + 2;                                       /* a state slot: y, yp, t, phi */
+    double *states = calloc(c->nspeeds * S + 1, sizeof(double)); /* end state per coarse speed */
+    double *y = calloc(S + 1, sizeof(double));
+    if (!rows || !pk || !states || !y) {
+        free(rows);
+        free(pk);
+        free(states);
+        free(y);
+        return RD_ENOMEM;
+    }
+    for (size_t i = 0; i < cap; i++)
+        rows[i].peaks = pk + i * (c->nout + 1);
+    rep->has_stats = true;
+    char *bif_path = rd_an_sibling(c->file, "_bifurcation");
+    rd_afile bif = {0};
+    if (bif_path && rd_afile_open(&bif, bif_path) == RD_OK)
+        fprintf(bif.fp, "speed[rad/s],rev,%s[m],%s[m]\n", c->node[0].name, c->node[1].name);
+    rd_progress prog;
+    rd_progress_start(&prog, rd_an_string(c->an, "name", "sweep"), (double)c->nspeeds, "speeds");
+    int rc = RD_OK;
+    for (size_t i = 0; i < c->nspeeds && rc == RD_OK; i++) {
+        const double *y0 = (c->initial == 0 && i > 0) ? &states[(i - 1) * S] : NULL;
+        rc = sw_point(env, c, c->speeds[i], y0, i > 0 ? c->speeds[i - 1] : 0.0, &rows[nrows],
+                      &states[i * S], bif.fp, rep);
+        if (rc == RD_OK || rc == RD_EINTR)
+            nrows += rc == RD_OK;
+        rd_progress_update(&prog, (double)(i + 1));
+    }
+    size_t ncoarse = nrows, kmax = 0;
+    for (size_t i = 1; i < ncoarse; i++)
+        if (rows[i].amplitude > rows[kmax].amplitude)
+            kmax = i;
+    size_t nref = rc == RD_OK ? refine_count(c, kmax) : 0;
+    memcpy(y, &states[(kmax ? kmax - 1 : 0) * S], S * sizeof(double));
+    double w_prev = c->speeds[kmax ? kmax - 1 : 0];
+    for (size_t j = 1; j <= nref && rc == RD_OK && nrows < cap; j++) {
+        double w = c->speeds[kmax - 1] + (double)j * c->refine_step;
+        if (fabs(w - c->speeds[kmax]) < 1e-9 * w)
+            continue;
+        rc = sw_point(env, c, w, y, w_prev, &rows[nrows], y, bif.fp, rep);
+        nrows += rc == RD_OK;
+        w_prev = w;
+    }
+    rd_progress_finish(&prog);
+    qsort(rows, nrows, sizeof(*rows), cmp_row);
+    double *xs = calloc(nrows + 1, sizeof(double)), *as = calloc(nrows + 1, sizeof(double));
+    if (xs && as && nrows > 0) {
+        for (size_t i = 0; i < nrows; i++) {
+            xs[i] = rows[i].speed;
+            as[i] = rows[i].amplitude;
+        }
+        double ws, am;
+        rd_peak_parabola(xs, as, nrows, &ws, &am);
+        rd_report_num(rep, "peak_speed", ws, "rad/s");
+        rd_report_num(rep, "peak_amplitude", am, "m");
+        size_t k = 0;
+        for (size_t i = 1; i < nrows; i++)
+            if (as[i] > as[k])
+                k = i;
+        rd_report_str(rep, "class", rows[k].cls);
+        rd_report_num(rep, "points", (double)nrows, "");
+        if (c->at_peak && rc == RD_OK)
+            rc = sw_at_peak(env, c, ws, states, rep);
+    }
+    free(xs);
+    free(as);
+    if (rc == RD_EINTR)
+        rep->status = "partial";
+    int wrc = nrows ? write_rows(c, rows, nrows) : RD_OK;
+    if (nrows && wrc == RD_OK) {
+        rd_report_add_file(rep, c->file, "sweep");
+        rd_an_plot(env, c->an, c->file, "sweep", rep);
+    }
+    if (bif.fp && nrows && rd_afile_commit(&bif) == RD_OK) {
+        rd_report_add_file(rep, bif_path, "bifurcation");
+        rd_an_plot(env, c->an, bif_path, "bifurcation", rep);
+    } else {
+        rd_afile_abort(&bif);
+    }
+    free(bif_path);
+    free(rows);
+    free(pk);
+    free(states);
+    free(y);
+    return rc != RD_OK ? rc : wrc;
+}
+
+const rd_analysis_type rd_analysis_sweep = {
+    .name = "sweep", .keys = sw_keys, .parse = sw_parse, .run = sw_run, .free_cfg = sw_free};

@@ -1,0 +1,144 @@
+/* an_transient.c - the `transient` analysis (netlist-schema §7): integrate
+ * from rest, static equilibrium or a state file and write `time[s]` + signals,
+ * and the final state (NAME_state.csv, engine/model/state_file.h) so another run
+ * can continue from it with `initial: FILE`. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "analyses/an_common.h"
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "base/rd_status.h"
+#include "model/state_file.h"
+
+typedef struct tr_cfg {
+    const rd_node *an;
+    rd_speed sp;
+    double t_stop;
+    double dt_out;
+    int initial;    /* 0 rest, 1 static, 2 state file */
+    rd_state state; /* initial: FILE */
+    rd_signal *sig;
+    size_t nsig;
+    char *file, *state_file;
+} tr_cfg;
+
+static const char *const tr_keys[] = {"speed", "t_stop", "dt_out", "initial", NULL};
+
+static void tr_free(void *p)
+{
+    tr_cfg *c = p;
+    if (!c)
+        return;
+    free(c->sig);
+    free(c->file);
+    free(c->state_file);
+    rd_state_free(&c->state);
+    free(c);
+}
+
+/* `initial: rest|static|FILE`: FILE is a state file written by a transient
+ * (relative to the netlist's folder), read and checked against the model now. */
+static int parse_initial(const rd_an_env *env, const rd_node *an, tr_cfg *c, rd_diag *d)
+{
+    const rd_node *n = rd_node_get(an, "initial");
+    if (!n || n->kind != RD_NODE_SCALAR || strcmp(n->text, "rest") == 0 ||
+        strcmp(n->text, "static") == 0)
+        return rd_an_init_kind(an, &c->initial, d);
+    char *path = rd_netlist_path(env->nl, n->text);
+    char err[600] = "";
+    int rc = path ? rd_state_read(path, env->m, &c->state, err, sizeof(err)) : RD_ENOMEM;
+    if (rc != RD_OK)
+        rd_node_error(d, n, "initial: expected rest, static or a state file; %s", err);
+    else
+        c->initial = 2;
+    free(path);
+    return rc == RD_OK ? RD_OK : RD_EINVAL;
+}
+
+static int tr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
+{
+    tr_cfg *c = calloc(1, sizeof(*c));
+    if (!c)
+        return RD_ENOMEM;
+    c->an = an;
+    int rc = rd_an_check_keys(an, tr_keys, d);
+    rc |= rd_an_speed(env, an, "speed", &c->sp, d);
+    bool rev = false;
+    rc |= rd_an_quantity(env, an, "t_stop", RD_TIME, true, 0, &c->t_stop, &rev, d);
+    if (rc == RD_OK && rev)
+        c->t_stop = rd_rev_to_time(&c->sp, c->t_stop);
+    rc |= rd_an_quantity(env, an, "dt_out", RD_TIME, false, 0, &c->dt_out, NULL, d);
+    rc |= parse_initial(env, an, c, d);
+    rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
+    if (rc == RD_OK && !(c->t_stop > 0)) {
+        rd_node_error(d, rd_node_get(an, "t_stop"), "t_stop must be > 0");
+        rc = RD_EINVAL;
+    }
+    if (rc == RD_OK && c->dt_out <= 0)
+        c->dt_out = c->t_stop / 1000; /* default: 1000 rows */
+    if (rc == RD_OK && c->t_stop / c->dt_out > 5e7) {
+        rd_node_error(d, rd_node_get(an, "dt_out"), "dt_out gives %.3g rows; at most 5e7",
+                      c->t_stop / c->dt_out);
+        rc = RD_EINVAL;
+    }
+    if (rc == RD_OK && c->nsig == 0)
+        rc = rd_an_default_outputs(env->m, &c->sig, &c->nsig);
+    c->file = rd_an_outfile(env, an, "transient.csv");
+    c->state_file = c->file ? rd_an_sibling(c->file, "_state") : NULL;
+    *out = c;
+    return rc == RD_OK ? RD_OK : RD_EINVAL;
+}
+
+static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
+{
+    tr_cfg *c = p;
+    rd_trace tr;
+    int rc = rd_trace_open(&tr, env, c->file, c->sig, c->nsig, c->t_stop,
+                           rd_an_string(c->an, "name", "transient"));
+    if (rc != RD_OK) {
+        rd_report_fail(rep, "cannot write %s", c->file);
+        return rc;
+    }
+    rd_report_add_file(rep, c->file, "timeseries");
+    rd_sim *sim = NULL;
+    double t0 = 0.0;
+    if (c->initial == 2) {
+        /* continue in time and phase; the state's derivatives are consistent
+         * only at its own speed, so IDACalcIC runs when the speed differs */
+        rd_speed sp = c->sp;
+        t0 = sp.t0 = c->state.t;
+        sp.phi0 = c->state.phi;
+        bool same = fabs(sp.w0 - c->state.omega) <= 1e-12 * fmax(1.0, fabs(sp.w0));
+        rc = rd_sim_create_from(&sim, env->m, &sp, t0, RD_INIT_STATE, c->state.y,
+                                same ? c->state.yp : NULL, false);
+    } else {
+        rc = rd_sim_create(&sim, env->m, &c->sp, 0.0, c->initial ? RD_INIT_STATIC : RD_INIT_REST,
+                           NULL, false);
+    }
+    if (rc == RD_OK)
+        rc = rd_sim_run(sim, t0 + c->t_stop, c->dt_out, true, rd_trace_row, NULL, &tr);
+    if (rc == RD_OK && c->state_file) {
+        const double *y, *yp;
+        rd_ctx cx;
+        rd_sim_ctx(sim, rd_sim_state(sim, &y, &yp), &cx);
+        if (rd_state_write(c->state_file, env->m, cx.t, cx.phi, cx.omega, y, yp) == RD_OK)
+            rd_report_add_file(rep, c->state_file, "state");
+    }
+    rd_an_finish_sim(env, sim, rc, rep);
+    rc = rd_trace_close(&tr, rc, rep);
+    rd_sim_free(&sim);
+    if (rep->status[0] != 'f')
+        rd_an_plot(env, c->an, c->file, "transient", rep);
+    return rc;
+}
+
+const rd_analysis_type rd_analysis_transient = {
+    .name = "transient",
+    .keys = tr_keys,
+    .parse = tr_parse,
+    .run = tr_run,
+    .free_cfg = tr_free,
+};

@@ -1,0 +1,146 @@
+/* analysis.h - the analyses of a netlist (netlist-schema §7): a static
+ * registry like the block registry, shared argument parsing, and the report
+ * each analysis fills for summary.json.
+ *
+ * Every analysis type has parse (validate the YAML entry into a private
+ * config, reporting every error; used by `rotordyn check` too), run, and
+ * free. Analyses write their files under env->outdir atomically and list them
+ * in the report.
+ */
+#ifndef RD_ANALYSIS_H
+#define RD_ANALYSIS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "base/diag.h"
+#include "solvers/ida_driver.h"
+#include "model/model.h"
+#include "netlist/netlist.h"
+#include "io/node.h"
+#include "model/signals.h"
+
+typedef struct rd_run_opts {
+    const char *netlist_path;
+    const rd_block_type *const *types; /* block types the netlist may use (not owned) */
+    const char *outdir;                /* [out] */
+    const rd_override *ov;             /* --set */
+    size_t nov;
+    const char *const *only; /* --analysis NAME (may repeat) */
+    size_t nonly;
+    const char *only_type; /* e.g. "mrd" for `rotordyn mrd` */
+    const char *report;    /* --report TEMPLATE: write DIR/REPORT.md */
+    bool no_plots;
+    bool quiet;
+    bool check_only;
+} rd_run_opts;
+
+typedef struct rd_an_env {
+    rd_model *m;
+    const rd_netlist *nl;
+    const rd_run_opts *opts;
+    const char *outdir; /* where this analysis writes */
+    bool plots;
+    bool quiet;
+} rd_an_env;
+
+#define RD_REPORT_MAX_FILES 64
+#define RD_REPORT_MAX_RESULTS 96
+
+typedef struct rd_report_file {
+    char path[512];
+    char role[32];
+} rd_report_file;
+
+typedef struct rd_report_value {
+    char key[64];
+    bool is_str;
+    double num;
+    char str[64];
+    char unit[24];
+} rd_report_value;
+
+typedef struct rd_an_report {
+    char name[64];
+    char type[32];
+    const char *status; /* "ok" | "failed" | "partial" */
+    rd_report_file files[RD_REPORT_MAX_FILES];
+    size_t nfiles;
+    rd_report_value res[RD_REPORT_MAX_RESULTS];
+    size_t nres;
+    bool has_stats;
+    rd_sim_stats stats;
+    double wall_s;
+    char message[1024]; /* why it failed */
+} rd_an_report;
+
+typedef struct rd_analysis_type {
+    const char *name;
+    const char *const *keys; /* keys besides name, type, file, outputs, plots */
+    int (*parse)(const rd_an_env *env, const rd_node *an, void **cfg, rd_diag *d);
+    int (*run)(const rd_an_env *env, void *cfg, rd_an_report *rep);
+    void (*free_cfg)(void *cfg);
+} rd_analysis_type;
+
+/* rd_analysis_find - analysis type by name, or NULL. */
+const rd_analysis_type *rd_analysis_find(const char *name);
+/* rd_analysis_names - NULL-ended list of analysis type names. */
+const char *const *rd_analysis_names(void);
+
+/* Report helpers (silently drop entries beyond the fixed capacity). */
+void rd_report_add_file(rd_an_report *r, const char *path, const char *role);
+void rd_report_num(rd_an_report *r, const char *key, double v, const char *unit);
+void rd_report_str(rd_an_report *r, const char *key, const char *s);
+void rd_report_fail(rd_an_report *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- argument parsing helpers (an_args.c); all report errors at the node ---- */
+
+/* rd_an_check_keys - unknown keys of an analysis entry (common + type keys). */
+int rd_an_check_keys(const rd_node *an, const char *const *keys, rd_diag *d);
+
+/* rd_an_quantity - `key` as a quantity of dimension dim. Absent: *out = def
+ * and RD_OK unless required (then an error). is_rev as rd_quantity_parse. */
+int rd_an_quantity(const rd_an_env *env, const rd_node *an, const char *key, rd_dim dim,
+                   bool required, double def, double *out, bool *is_rev, rd_diag *d);
+
+/* rd_an_values - `key` as a list of quantities or {from, to, step} (to
+ * included when on the grid within 1e-9 relative). *vals malloc'ed. Absent and
+ * not required: *n = 0. */
+int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_dim dim,
+                 bool required, double **vals, size_t *n, rd_diag *d);
+
+/* rd_an_speed - `speed`: a quantity (constant) or {from, to, rate} (ramp). */
+int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d);
+
+/* rd_an_signals - `key` as a list of signal names resolved against the model. */
+int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_signal **sigs,
+                  size_t *n, rd_diag *d);
+
+/* rd_an_string - scalar text of key, or def when absent. */
+const char *rd_an_string(const rd_node *an, const char *key, const char *def);
+
+/* rd_an_choice - key must be one of choices (NULL-ended); index, def when absent. */
+int rd_an_choice(const rd_node *an, const char *key, const char *const *choices, int def, int *out,
+                 rd_diag *d);
+
+/* rd_an_outfile - env->outdir + (key `file` or def), malloc'ed. */
+char *rd_an_outfile(const rd_an_env *env, const rd_node *an, const char *def);
+
+/* rd_an_sibling - "dir/a.csv" + "_x" -> "dir/a_x.csv", malloc'ed. */
+char *rd_an_sibling(const char *file, const char *suffix);
+
+/* rd_an_default_node - signals [x, y] of the first unbalance block's node, or
+ * of the first rotor node; RD_EINVAL when the model has none. */
+int rd_an_default_node(const rd_model *m, rd_signal node[2]);
+
+/* rd_run - the `rotordyn run|check|mrd` command: load, build, parse every
+ * analysis, run the selected ones, write summary.json. Returns the process
+ * exit code (0, 1 run failed, 2 bad input). */
+int rd_run(const rd_run_opts *opts);
+
+/* rd_an_plot - plot a result CSV when plots are on (`plots:` key and
+ * --no-plots); figures are listed in rep; a plotting error is a warning. */
+void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const char *kind,
+                rd_an_report *rep);
+
+#endif

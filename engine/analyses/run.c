@@ -1,0 +1,195 @@
+/* run.c - `rotordyn run|check|mrd`: load, build, parse, run, summarise. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyses/an_common.h"
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "base/interrupt.h"
+#include "io/json.h"
+#include "base/progress.h"
+#include "base/rd_status.h"
+#include "analyses/report.h"
+#include "analyses/summary.h"
+
+typedef struct planned {
+    const rd_node *an;
+    const rd_analysis_type *type;
+    void *cfg;
+    bool selected;
+} planned;
+
+static bool is_selected(const rd_run_opts *o, const rd_node *an)
+{
+    const char *name = rd_an_string(an, "name", "");
+    const char *type = rd_an_string(an, "type", "");
+    if (o->only_type && strcmp(type, o->only_type) != 0)
+        return false;
+    if (o->nonly == 0)
+        return true;
+    for (size_t i = 0; i < o->nonly; i++)
+        if (strcmp(o->only[i], name) == 0)
+            return true;
+    return false;
+}
+
+/* --analysis names that match no analysis are input errors. */
+static int check_selection(const rd_run_opts *o, const rd_netlist *nl, rd_diag *d)
+{
+    int rc = RD_OK;
+    for (size_t i = 0; i < o->nonly; i++) {
+        bool found = false;
+        const char *cands[256];
+        size_t nc = 0;
+        for (size_t k = 0; k < nl->nanalyses; k++) {
+            const char *name = rd_an_string(nl->analyses[k], "name", "");
+            found |= strcmp(name, o->only[i]) == 0;
+            if (nc < 255)
+                cands[nc++] = name;
+        }
+        cands[nc] = NULL;
+        if (!found) {
+            const char *sug = rd_suggest(o->only[i], cands);
+            rd_diag_add(d, RD_SEV_ERROR, nl->path, 0, 0,
+                        "--analysis %s: no analysis of that name%s%s%s", o->only[i],
+                        sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+            rc = RD_EINVAL;
+        }
+    }
+    return rc;
+}
+
+static int parse_all(const rd_an_env *env, planned *p, size_t n, rd_diag *d)
+{
+    int rc = RD_OK;
+    for (size_t i = 0; i < n; i++) {
+        const rd_node *an = env->nl->analyses[i];
+        p[i].an = an;
+        p[i].type = rd_analysis_find(rd_an_string(an, "type", ""));
+        p[i].selected = is_selected(env->opts, an);
+        if (!p[i].type) /* reported by the netlist loader */
+            continue;
+        if (p[i].type->parse(env, an, &p[i].cfg, d) != RD_OK)
+            rc = RD_EINVAL;
+    }
+    return rc;
+}
+
+static void print_report(const rd_an_report *r)
+{
+    fprintf(stderr, "rotordyn: %s '%s': %s (%.2f s", r->type, r->name, r->status, r->wall_s);
+    if (r->has_stats)
+        fprintf(stderr, ", %ld steps, %s", r->stats.steps, r->stats.linear);
+    fprintf(stderr, ")\n");
+    for (size_t i = 0; i < r->nres; i++) {
+        const rd_report_value *v = &r->res[i];
+        if (v->is_str)
+            fprintf(stderr, "    %s = %s\n", v->key, v->str);
+        else
+            fprintf(stderr, "    %s = %.6g %s\n", v->key, v->num, v->unit);
+    }
+    if (r->message[0])
+        fprintf(stderr, "rotordyn: error: %s '%s': %s\n", r->type, r->name, r->message);
+    for (size_t i = 0; i < r->nfiles; i++)
+        fprintf(stderr, "    wrote %s\n", r->files[i].path);
+}
+
+static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report *reps, size_t *nrep)
+{
+    int exit_code = 0;
+    *nrep = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (!p[i].selected || !p[i].type)
+            continue;
+        rd_an_report *r = &reps[(*nrep)++];
+        memset(r, 0, sizeof(*r));
+        snprintf(r->name, sizeof(r->name), "%s", rd_an_string(p[i].an, "name", ""));
+        snprintf(r->type, sizeof(r->type), "%s", p[i].type->name);
+        r->status = "ok";
+        double t0 = rd_wall_time();
+        int rc = p[i].type->run(env, p[i].cfg, r);
+        r->wall_s = rd_wall_time() - t0;
+        if (rc != RD_OK && rc != RD_EINTR && r->status[0] == 'o')
+            rd_report_fail(r, "%s", rd_strerror(rc));
+        if (r->status[0] == 'f')
+            exit_code = 1;
+        if (!env->quiet || r->status[0] == 'f')
+            print_report(r);
+        if (rd_interrupted()) {
+            if (r->status[0] == 'o')
+                r->status = "partial";
+            fprintf(stderr, "rotordyn: interrupted; results so far are kept\n");
+            break;
+        }
+    }
+    return exit_code;
+}
+
+int rd_run(const rd_run_opts *o)
+{
+    rd_diag d;
+    rd_diag_init(&d);
+    int code = 2;
+    planned *p = NULL;
+    rd_an_report *reps = NULL;
+    rd_netlist *nl = rd_netlist_load(o->netlist_path, o->types, o->ov, o->nov, &d);
+    rd_model *m = NULL;
+    if (nl) {
+        int sel = check_selection(o, nl, &d);
+        m = rd_model_build(nl, &d); /* takes nl */
+        if (sel != RD_OK)
+            rd_model_free(&m);
+    }
+    if (!m)
+        goto out;
+    rd_an_env env = {.m = m,
+                     .nl = m->nl,
+                     .opts = o,
+                     .outdir = o->outdir ? o->outdir : "out",
+                     .plots = !o->no_plots,
+                     .quiet = o->quiet};
+    size_t na = m->nl->nanalyses;
+    p = calloc(na + 1, sizeof(*p));
+    reps = calloc(na + 1, sizeof(*reps));
+    if (!p || !reps)
+        goto out;
+    if (parse_all(&env, p, na, &d) != RD_OK)
+        goto out;
+    rd_diag_print(&d, stderr); /* warnings */
+    d.n = 0;
+    if (o->check_only) {
+        printf("%s: ok: %zu blocks, %zu nets, %zu DOFs (%zu unknowns), %zu analyses\n",
+               o->netlist_path, m->nblocks, m->nnets, m->ndof, 2 * m->ndof, na);
+        code = 0;
+        goto out;
+    }
+    if (o->quiet)
+        rd_progress_set_default(RD_PROGRESS_QUIET, NULL);
+    rd_interrupt_install();
+    size_t nrep = 0;
+    code = run_planned(&env, p, na, reps, &nrep);
+    rd_interrupt_uninstall();
+    char *sp = rd_path_join(env.outdir, "summary.json");
+    if (!sp || rd_summary_write(sp, o, m, reps, nrep) != RD_OK)
+        code = code ? code : 1;
+    else if (!o->quiet)
+        fprintf(stderr, "rotordyn: summary in %s\n", sp);
+    free(sp);
+    if (o->report && rd_report_write(o->report, env.outdir, reps, nrep) != RD_OK)
+        code = code ? code : 1;
+out:
+    rd_diag_print(&d, stderr);
+    if (code == 2 && rd_diag_has_errors(&d))
+        fprintf(stderr, "rotordyn: %zu error%s; nothing was run\n", d.nerrors,
+                d.nerrors == 1 ? "" : "s");
+    for (size_t i = 0; p && m && i < m->nl->nanalyses; i++)
+        if (p[i].type && p[i].cfg)
+            p[i].type->free_cfg(p[i].cfg);
+    free(p);
+    free(reps);
+    rd_model_free(&m);
+    rd_diag_free(&d);
+    return code;
+}

@@ -1,0 +1,66 @@
+/* steady.h - run a model at constant speed to a steady state and record it:
+ * the building block of `spectrum`, `poincare` and `sweep` (netlist-schema §7).
+ *
+ * The run integrates settle_rev revolutions (discarded) and then record_rev
+ * revolutions sampled samples_per_rev times per revolution; the peak radial
+ * amplitude sqrt(x^2 + y^2) of the node pair is the maximum over these samples
+ * (for an elliptic orbit sampled 64 times a revolution this under-reads by at
+ * most 1 - cos(pi/64) = 0.12 %); the record holds exactly samples_per_rev x
+ * record_rev samples (the window's end point is left out, so an FFT sees whole
+ * periods), and Poincaré samples are taken exactly at
+ * phi = 2 pi k by IDA's root finding.
+ */
+#ifndef RD_STEADY_H
+#define RD_STEADY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "solvers/ida_driver.h"
+#include "model/model.h"
+#include "model/signals.h"
+
+typedef struct rd_steady_opts {
+    double speed;          /* [rad/s] > 0 */
+    double settle_rev;     /* revolutions discarded */
+    double record_rev;     /* revolutions recorded (> 0) */
+    int samples_per_rev;   /* >= 8 [64] */
+    rd_init_kind init;     /* rest, static or state (y0) */
+    const double *y0;      /* 2N, for RD_INIT_STATE */
+    const double *yp0;     /* 2N derivatives with y0 (may be NULL) */
+    double t0, phi0;       /* start time [s] and spin angle [rad] (continuation; 0 from rest) */
+    double from_speed;     /* > 0 with RD_INIT_STATE: y0 is a state at this speed; the run
+                              first ramps from it to `speed` over 2 revolutions (a sweep's
+                              continuation), then settles and records */
+    rd_signal node[2];     /* x, y signals of the node */
+    const rd_signal *outs; /* further signals: peak |value| over the record */
+    size_t nout;
+    bool keep_samples; /* keep x, y samples of the record window */
+    bool poincare;     /* keep once-per-revolution samples */
+} rd_steady_opts;
+
+typedef struct rd_steady_result {
+    double amplitude; /* peak radial amplitude over the record [m] */
+    double *out_peak; /* nout peak absolute values */
+    double *x, *y;    /* ns samples (keep_samples) */
+    size_t ns;
+    double dt;       /* sample interval [s] */
+    double *px, *py; /* np Poincaré samples (poincare) */
+    size_t np;
+    double *y_final;           /* 2N state at the end (for continuation) */
+    double *yp_final;          /* 2N derivatives at the end */
+    double t_final, phi_final; /* time and spin angle at the end */
+    rd_sim_stats stats;
+    bool interrupted;
+    char err[1024];
+} rd_steady_result;
+
+/* rd_steady_run - see above. Returns RD_OK, RD_EINTR (stopped by the user:
+ * r holds what was recorded), RD_ESOLVER (r->err says why), RD_ENOMEM. The
+ * caller frees r with rd_steady_free. */
+int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r);
+
+/* rd_steady_free - release r's arrays (NULL-safe). */
+void rd_steady_free(rd_steady_result *r);
+
+#endif

@@ -1,0 +1,236 @@
+/* summary.c - summary.json writer (summary.h). */
+#include "analyses/summary.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/fileio.h"
+#include "base/rd_status.h"
+
+static bool plain_number(const char *s, double *v)
+{
+    char *end = NULL;
+    if (!s || !*s)
+        return false;
+    *v = strtod(s, &end);
+    return end && *end == '\0';
+}
+
+void rd_json_node(rd_json *j, const rd_netlist *nl, const rd_node *n)
+{
+    if (!n) {
+        rd_json_null(j);
+        return;
+    }
+    if (n->kind == RD_NODE_SCALAR) {
+        const rd_node *r = nl ? rd_netlist_resolve(nl, n, NULL) : n;
+        const char *t = r ? r->text : n->text;
+        double v;
+        if (!(r ? r->quoted : n->quoted) && plain_number(t, &v))
+            rd_json_number(j, v);
+        else
+            rd_json_string(j, t);
+        return;
+    }
+    if (n->kind == RD_NODE_MAP) {
+        rd_json_begin_object(j);
+        for (size_t i = 0; i < n->n; i++) {
+            rd_json_key(j, n->pairs[i].key);
+            rd_json_node(j, nl, n->pairs[i].val);
+        }
+        rd_json_end_object(j);
+        return;
+    }
+    rd_json_begin_array(j);
+    for (size_t i = 0; i < n->n; i++)
+        rd_json_node(j, nl, n->items[i]);
+    rd_json_end_array(j);
+}
+
+void rd_json_stats(rd_json *j, const rd_sim_stats *st)
+{
+    rd_json_begin_object(j);
+    rd_json_key(j, "linear_solver");
+    rd_json_string(j, st->linear);
+    rd_json_key(j, "unknowns");
+    rd_json_int(j, (long)st->unknowns);
+    rd_json_key(j, "jacobian_nnz");
+    rd_json_int(j, (long)st->nnz);
+    rd_json_key(j, "half_bandwidth");
+    rd_json_int(j, (long)st->bandwidth);
+    rd_json_key(j, "steps");
+    rd_json_int(j, st->steps);
+    rd_json_key(j, "residual_evals");
+    rd_json_int(j, st->res_evals);
+    rd_json_key(j, "jacobian_evals");
+    rd_json_int(j, st->jac_evals);
+    rd_json_key(j, "error_test_failures");
+    rd_json_int(j, st->err_fails);
+    rd_json_key(j, "nonlinear_failures");
+    rd_json_int(j, st->nl_fails);
+    rd_json_key(j, "nonlinear_iterations");
+    rd_json_int(j, st->nl_iters);
+    rd_json_key(j, "order_histogram");
+    rd_json_begin_array(j);
+    for (int k = 1; k <= 5; k++)
+        rd_json_int(j, st->order_hist[k]);
+    rd_json_end_array(j);
+    rd_json_key(j, "step_min_s");
+    rd_json_number(j, st->h_min);
+    rd_json_key(j, "step_max_s");
+    rd_json_number(j, st->h_max);
+    rd_json_end_object(j);
+}
+
+static void block_params(rd_json *j, const rd_netlist *nl, const rd_mblock *mb,
+                         const rd_netlist_block *nb)
+{
+    const rd_block_type *t = mb->b.type;
+    rd_json_begin_object(j);
+    for (size_t i = 0; t->params && t->params[i].name; i++) {
+        const rd_param_spec *ps = &t->params[i];
+        const char *base = (const char *)mb->b.inst;
+        if (ps->type == RD_PARAM_CUSTOM) {
+            const rd_node *n = nb ? rd_node_get(nb->params, ps->name) : NULL;
+            if (n) {
+                rd_json_key(j, ps->name);
+                rd_json_node(j, nl, n);
+            }
+            continue;
+        }
+        if ((ps->flags & RD_PF_OPTIONAL) && !mb->b.given[i])
+            continue;
+        rd_json_key(j, ps->name);
+        if (ps->type == RD_PARAM_INT) {
+            int v;
+            memcpy(&v, base + ps->offset, sizeof(v));
+            rd_json_int(j, v);
+        } else {
+            double v;
+            memcpy(&v, base + ps->offset, sizeof(v));
+            rd_json_number(j, v);
+        }
+    }
+    rd_json_end_object(j);
+}
+
+static void resolved(rd_json *j, const rd_model *m)
+{
+    const rd_netlist *nl = m->nl;
+    rd_json_begin_object(j);
+    rd_json_key(j, "title");
+    rd_json_string(j, nl->title);
+    rd_json_key(j, "parameters");
+    rd_json_begin_object(j);
+    for (size_t i = 0; i < nl->nparams; i++) {
+        rd_json_key(j, nl->params[i].name);
+        rd_json_node(j, nl, nl->params[i].value);
+    }
+    rd_json_end_object(j);
+    rd_json_key(j, "blocks");
+    rd_json_begin_array(j);
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_json_begin_object(j);
+        rd_json_key(j, "name");
+        rd_json_string(j, m->blocks[i].b.name);
+        rd_json_key(j, "type");
+        rd_json_string(j, m->blocks[i].b.type->name);
+        rd_json_key(j, "params_si");
+        block_params(j, nl, &m->blocks[i], i < nl->nblocks ? &nl->blocks[i] : NULL);
+        rd_json_end_object(j);
+    }
+    rd_json_end_array(j);
+    rd_json_key(j, "connections");
+    rd_json_node(j, nl, rd_node_get(nl->root, "connections"));
+    rd_json_key(j, "solver");
+    rd_json_node(j, nl, rd_node_get(nl->root, "solver"));
+    rd_json_key(j, "analyses");
+    rd_json_node(j, nl, rd_node_get(nl->root, "analyses"));
+    rd_json_end_object(j);
+}
+
+static void report(rd_json *j, const rd_an_report *r)
+{
+    rd_json_begin_object(j);
+    rd_json_key(j, "name");
+    rd_json_string(j, r->name);
+    rd_json_key(j, "type");
+    rd_json_string(j, r->type);
+    rd_json_key(j, "status");
+    rd_json_string(j, r->status);
+    if (r->message[0]) {
+        rd_json_key(j, "message");
+        rd_json_string(j, r->message);
+    }
+    rd_json_key(j, "files");
+    rd_json_begin_array(j);
+    for (size_t i = 0; i < r->nfiles; i++) {
+        rd_json_begin_object(j);
+        rd_json_key(j, "path");
+        rd_json_string(j, r->files[i].path);
+        rd_json_key(j, "role");
+        rd_json_string(j, r->files[i].role);
+        rd_json_end_object(j);
+    }
+    rd_json_end_array(j);
+    rd_json_key(j, "stats");
+    if (r->has_stats)
+        rd_json_stats(j, &r->stats);
+    else {
+        rd_json_begin_object(j);
+        rd_json_end_object(j);
+    }
+    rd_json_key(j, "results");
+    rd_json_begin_object(j);
+    for (size_t i = 0; i < r->nres; i++) {
+        rd_json_key(j, r->res[i].key);
+        if (r->res[i].is_str)
+            rd_json_string(j, r->res[i].str);
+        else
+            rd_json_number(j, r->res[i].num);
+    }
+    rd_json_end_object(j);
+    rd_json_key(j, "units");
+    rd_json_begin_object(j);
+    for (size_t i = 0; i < r->nres; i++)
+        if (!r->res[i].is_str && r->res[i].unit[0]) {
+            rd_json_key(j, r->res[i].key);
+            rd_json_string(j, r->res[i].unit);
+        }
+    rd_json_end_object(j);
+    rd_json_key(j, "wall_s");
+    rd_json_number(j, r->wall_s);
+    rd_json_end_object(j);
+}
+
+int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
+                     const rd_an_report *reps, size_t n)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, path);
+    if (rc != RD_OK)
+        return rc;
+    rd_json j;
+    rd_json_init(&j, f.fp, 2);
+    rd_json_begin_object(&j);
+    rd_json_key(&j, "rotordyn");
+    rd_json_string(&j, RD_VERSION);
+    rd_json_key(&j, "netlist");
+    rd_json_string(&j, o->netlist_path);
+    rd_json_key(&j, "overrides");
+    rd_json_begin_object(&j);
+    for (size_t i = 0; i < o->nov; i++) {
+        rd_json_key(&j, o->ov[i].target);
+        rd_json_string(&j, o->ov[i].value);
+    }
+    rd_json_end_object(&j);
+    rd_json_key(&j, "resolved");
+    resolved(&j, m);
+    rd_json_key(&j, "analyses");
+    rd_json_begin_array(&j);
+    for (size_t i = 0; i < n; i++)
+        report(&j, &reps[i]);
+    rd_json_end_array(&j);
+    rd_json_end_object(&j);
+    return rd_afile_commit(&f);
+}

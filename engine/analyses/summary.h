@@ -1,0 +1,22 @@
+/* summary.h - DIR/summary.json (netlist-schema §1). */
+#ifndef RD_SUMMARY_H
+#define RD_SUMMARY_H
+
+#include "analyses/analysis.h"
+#include "io/json.h"
+
+/* rd_summary_write - version, netlist path, the resolved netlist (parameters
+ * after overrides, blocks with every parameter including defaults in SI,
+ * connections, solver, analyses as written with references resolved) and one
+ * entry per report. Atomic. RD_OK or RD_EIO. */
+int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
+                     const rd_an_report *reps, size_t n);
+
+/* rd_json_stats - solver statistics as a JSON object value. */
+void rd_json_stats(rd_json *j, const rd_sim_stats *st);
+
+/* rd_json_node - a netlist node as JSON, `$name` references resolved,
+ * numeric scalars as numbers. */
+void rd_json_node(rd_json *j, const rd_netlist *nl, const rd_node *n);
+
+#endif

@@ -1,0 +1,163 @@
+#define _POSIX_C_SOURCE 200809L
+#include "base/fileio.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "base/rd_status.h"
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *p = malloc(n);
+    if (p)
+        memcpy(p, s, n);
+    return p;
+}
+
+char *rd_file_read(const char *path, size_t *len)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, fp)) > 0;) {
+        n += got;
+        if (n + 1 == cap) {
+            char *b = realloc(buf, cap *= 2);
+            if (!b)
+                free(buf);
+            buf = b;
+        }
+    }
+    fclose(fp);
+    if (buf)
+        buf[n] = '\0';
+    if (buf && len)
+        *len = n;
+    return buf;
+}
+
+int rd_mkdirs(const char *dir)
+{
+    if (!dir || !*dir)
+        return RD_OK;
+    char *p = dup_str(dir);
+    if (!p)
+        return RD_ENOMEM;
+    for (char *s = p + 1;; s++) {
+        if (*s == '/' || *s == '\0') {
+            char c = *s;
+            *s = '\0';
+            if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+                fprintf(stderr, "rotordyn: error: cannot create folder '%s': %s\n", p,
+                        strerror(errno));
+                free(p);
+                return RD_EIO;
+            }
+            *s = c;
+            if (c == '\0')
+                break;
+        }
+    }
+    free(p);
+    return RD_OK;
+}
+
+char *rd_path_join(const char *dir, const char *name)
+{
+    if (!dir || !*dir || name[0] == '/')
+        return dup_str(name);
+    size_t a = strlen(dir), b = strlen(name);
+    char *p = malloc(a + b + 2);
+    if (!p)
+        return NULL;
+    memcpy(p, dir, a);
+    p[a] = '/';
+    memcpy(p + a + 1, name, b + 1);
+    return p;
+}
+
+char *rd_path_dir(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return dup_str(".");
+    if (slash == path)
+        return dup_str("/");
+    size_t n = (size_t)(slash - path);
+    char *p = malloc(n + 1);
+    if (!p)
+        return NULL;
+    memcpy(p, path, n);
+    p[n] = '\0';
+    return p;
+}
+
+int rd_afile_open(rd_afile *f, const char *path)
+{
+    memset(f, 0, sizeof(*f));
+    char *dir = rd_path_dir(path);
+    if (!dir)
+        return RD_ENOMEM;
+    int rc = rd_mkdirs(dir);
+    free(dir);
+    if (rc != RD_OK)
+        return rc;
+    f->path = dup_str(path);
+    f->tmp = malloc(strlen(path) + 32);
+    if (!f->path || !f->tmp)
+        goto out_nomem;
+    snprintf(f->tmp, strlen(path) + 32, "%s.tmp%ld", path, (long)getpid());
+    f->fp = fopen(f->tmp, "w");
+    if (!f->fp) {
+        fprintf(stderr, "rotordyn: error: cannot write '%s': %s\n", f->tmp, strerror(errno));
+        free(f->path);
+        free(f->tmp);
+        memset(f, 0, sizeof(*f));
+        return RD_EIO;
+    }
+    return RD_OK;
+out_nomem:
+    free(f->path);
+    free(f->tmp);
+    memset(f, 0, sizeof(*f));
+    return RD_ENOMEM;
+}
+
+int rd_afile_commit(rd_afile *f)
+{
+    int rc = RD_OK;
+    if (!f->fp)
+        return RD_EIO;
+    if (fflush(f->fp) != 0 || ferror(f->fp))
+        rc = RD_EIO;
+    if (fclose(f->fp) != 0)
+        rc = RD_EIO;
+    f->fp = NULL;
+    if (rc == RD_OK && rename(f->tmp, f->path) != 0)
+        rc = RD_EIO;
+    if (rc != RD_OK) {
+        fprintf(stderr, "rotordyn: error: cannot write '%s': %s\n", f->path, strerror(errno));
+        remove(f->tmp);
+    }
+    free(f->path);
+    free(f->tmp);
+    f->path = f->tmp = NULL;
+    return rc;
+}
+
+void rd_afile_abort(rd_afile *f)
+{
+    if (f->fp) {
+        fclose(f->fp);
+        remove(f->tmp);
+    }
+    free(f->path);
+    free(f->tmp);
+    memset(f, 0, sizeof(*f));
+}

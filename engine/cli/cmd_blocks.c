@@ -1,0 +1,76 @@
+/* cmd_blocks.c - `rotordyn blocks [TYPE]`: the block types, documented from
+ * their own spec tables (so the documentation cannot drift from the code). */
+#include <stdio.h>
+#include <string.h>
+
+#include "blocks/blocks.h"
+#include "netlist/block.h"
+#include "io/node.h"
+
+int rd_cmd_blocks(int argc, char **argv);
+
+static void range_text(const rd_param_spec *p, char *buf, size_t n)
+{
+    const char *u = p->unit ? p->unit : "";
+    switch (p->range) {
+    case RD_RANGE_POSITIVE: snprintf(buf, n, "> 0"); break;
+    case RD_RANGE_NONNEG: snprintf(buf, n, ">= 0"); break;
+    case RD_RANGE_CLOSED: snprintf(buf, n, "%g..%g %s", p->lo, p->hi, u); break;
+    case RD_RANGE_HALFOPEN: snprintf(buf, n, "%g <= v < %g %s", p->lo, p->hi, u); break;
+    default: snprintf(buf, n, "any"); break;
+    }
+}
+
+static void describe(const rd_block_type *t)
+{
+    printf("%s\n  %s\n\nports:\n", t->name, t->doc ? t->doc : "");
+    if (!t->ports)
+        printf("  n0..nN (rotor4: x, y, tx, ty), set by the parameters\n");
+    for (const rd_port_spec *p = t->ports; p && p->name; p++)
+        printf("  %-10s %-7s %s\n", p->name, p->kind == RD_PORT_ROTOR4 ? "rotor4" : "ring2",
+               p->doc ? p->doc : "");
+    printf("\nparameters (unit, default, allowed):\n");
+    for (const rd_param_spec *p = t->params; p && p->name; p++) {
+        char def[48], rng[64];
+        if (p->flags & RD_PF_REQUIRED)
+            snprintf(def, sizeof(def), "required");
+        else if (p->flags & RD_PF_OPTIONAL || p->type == RD_PARAM_CUSTOM)
+            snprintf(def, sizeof(def), "optional");
+        else
+            snprintf(def, sizeof(def), "%g", p->def);
+        range_text(p, rng, sizeof(rng));
+        printf("  %-22s %-10s %-10s %-14s %s\n", p->name, p->unit ? p->unit : "-", def,
+               p->type == RD_PARAM_CUSTOM ? "" : rng, p->doc ? p->doc : "");
+    }
+    printf("\nsignals:\n  x, y [m]       first port's displacement\n"
+           "  fx, fy [N]     force the block exerts on its first port\n"
+           "  PORT.DOF       x y tx ty vx vy vtx vty of any port\n");
+    for (const rd_signal_spec *s = t->signals; s && s->name; s++)
+        printf("  %-14s [%s] %s\n", s->name, s->unit, s->doc ? s->doc : "");
+}
+
+int rd_cmd_blocks(int argc, char **argv)
+{
+    const rd_block_type *const *reg = rd_blocks_builtin();
+    if (argc < 2) {
+        printf("block types (rotordyn blocks TYPE for details):\n");
+        for (const rd_block_type *const *t = reg; *t; t++)
+            printf("  %-22s %.70s%s\n", (*t)->name, (*t)->doc ? (*t)->doc : "",
+                   (*t)->doc && strlen((*t)->doc) > 70 ? "..." : "");
+        return 0;
+    }
+    const rd_block_type *t = rd_block_type_find(rd_blocks_builtin(), argv[1]);
+    if (!t) {
+        const char *names[128];
+        size_t n = 0;
+        for (const rd_block_type *const *p = reg; *p && n < 127; p++)
+            names[n++] = (*p)->name;
+        names[n] = NULL;
+        const char *sug = rd_suggest(argv[1], names);
+        fprintf(stderr, "rotordyn: error: unknown block type '%s'%s%s%s\n", argv[1],
+                sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+        return 2;
+    }
+    describe(t);
+    return 0;
+}

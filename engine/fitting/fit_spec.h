@@ -1,0 +1,51 @@
+/* cmd_fit.h - the `rotordyn fit` command and its spec reader (netlist-schema §6).
+ *
+ * A fit spec names a data file, the roles of its columns and their units, the
+ * model (yield law and/or constitutive law), start values, fixed parameters,
+ * bounds, a robust loss and the fluid file to write. rd_fit_spec_load turns
+ * it into SI data arrays and an rd_fit_problem (solvers/fit.h).
+ */
+#ifndef RD_CMD_FIT_H
+#define RD_CMD_FIT_H
+
+#include <stddef.h>
+
+#include "base/diag.h"
+#include "solvers/fit.h"
+#include "models/mr_fluid.h"
+
+typedef struct rd_fit_spec {
+    char *spec_path;  /* as given (owned) */
+    char *name;       /* fluid name for the file (owned, may be NULL) */
+    char *source;     /* provenance text for the file (owned) */
+    char *fluid_file; /* `file:` relative to the output folder (owned, may be NULL) */
+    size_t m;         /* data points after `where:` */
+    double *H;        /* field [A/m] (owned) */
+    double *gdot;     /* shear rate [1/s] (owned; NULL for yield-stress data) */
+    double *tau;      /* stress [Pa] (owned) */
+    double *w;        /* weights (owned; NULL = 1) */
+    int *line;        /* CSV line of each point (owned) */
+    /* constitutive part written with a yield-stress-only fit (from `initial:`
+     * or the seed paper's values) */
+    rd_constitutive out_constitutive;
+    double out_viscosity, out_core_ratio;
+} rd_fit_spec;
+
+/* rd_fit_spec_load - read the spec at path: data (paths relative to the
+ * spec's folder), conversion to SI, then rd_fit_init on prob and the
+ * initial/fixed/bounds/loss settings. Every error goes to d as
+ * file:line:col. Returns RD_OK or RD_EINVAL/RD_EIO/RD_ENOMEM; on error s and
+ * prob need only rd_fit_spec_free (prob is left freed). */
+int rd_fit_spec_load(const char *path, rd_fit_spec *s, rd_fit_problem *prob, rd_diag *d);
+
+/* rd_fit_spec_free - release s (zeroed c is fine). */
+void rd_fit_spec_free(rd_fit_spec *s);
+
+/* rd_cmd_fit - `rotordyn fit SPEC.yaml [-o DIR] [--quiet]`; argv[0] = "fit".
+ * Writes DIR/{fluid file, fit_data.csv, fit_summary.json, fit.log}
+ * (DIR default out/fit) and prints the report on stdout. Returns the exit
+ * code: 0 success, 1 the fit failed or did not converge or I/O failed, 2 bad
+ * input (netlist-schema §1). */
+int rd_cmd_fit(int argc, char **argv);
+
+#endif

@@ -1,0 +1,33 @@
+/* linearise.h - the linearised system of a model for modal analysis and
+ * unbalance response: M = dr/da, K = dr/dq, C(omega) = C0 + omega G from the
+ * blocks' own Jacobians (analytic or block-local FD) at a linearisation point.
+ *
+ * G is extracted as C(omega = 1) - C(omega = 0), exact when C is affine in
+ * omega (gyroscopic terms). Time-dependent blocks (the ball bearing's cage) are
+ * linearised at t = 0; nonlinear blocks contribute their tangent at the point
+ * (docs/modal.md explains what that means for a bearing inside its clearance
+ * and for an MRD at zero velocity).
+ */
+#ifndef RD_LINEARISE_H
+#define RD_LINEARISE_H
+
+#include "model/model.h"
+#include "solvers/modal.h"
+
+typedef struct rd_linear {
+    int n;
+    double *M, *K, *C0, *G; /* n x n row-major, owned */
+    rd_modal_dof *dofs;     /* n, owned */
+    double *q0;             /* linearisation point (n), owned */
+    rd_modal_system sys;    /* views of the arrays above */
+} rd_linear;
+
+/* rd_linearise - build the linear system about rest (q = 0) or, when
+ * about_static, about the static equilibrium under gravity found by Newton's
+ * method on the residual (RD_ESOLVER when it does not converge). */
+int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size_t errlen);
+
+/* rd_linear_free - release (NULL-safe). */
+void rd_linear_free(rd_linear *lin);
+
+#endif

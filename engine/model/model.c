@@ -1,0 +1,322 @@
+/* model.c - netlist -> blocks -> nets -> numbered DOFs (see model.h). */
+#include "model/model.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/model_internal.h"
+#include "base/rd_status.h"
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *p = malloc(n);
+    if (p)
+        memcpy(p, s, n);
+    return p;
+}
+
+/* ---- union-find over all ports of all blocks ---- */
+static size_t uf_find(size_t *parent, size_t i)
+{
+    while (parent[i] != i) {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    return i;
+}
+
+static void uf_join(size_t *parent, size_t a, size_t b)
+{
+    a = uf_find(parent, a);
+    b = uf_find(parent, b);
+    if (a != b)
+        parent[a < b ? b : a] = a < b ? a : b;
+}
+
+int rd_model_find_block(const rd_model *m, const char *name)
+{
+    for (size_t i = 0; i < m->nblocks; i++)
+        if (strcmp(m->blocks[i].b.name, name) == 0)
+            return (int)i;
+    return -1;
+}
+
+static int find_port(const rd_block *b, const char *port)
+{
+    for (size_t p = 0; p < b->nports; p++)
+        if (strcmp(b->port_name[p], port) == 0)
+            return (int)p;
+    return -1;
+}
+
+/* Instantiate one block: engine-owned instance, parameters, setup, ports. */
+static int block_create(rd_mblock *mb, const rd_netlist *nl, const rd_netlist_block *nb,
+                        const rd_block_type *t, rd_diag *d)
+{
+    rd_block *b = &mb->b;
+    size_t np = 0;
+    while (t->params && t->params[np].name)
+        np++;
+    b->type = t;
+    b->name = dup_str(nb->name);
+    b->inst = calloc(1, t->inst_size ? t->inst_size : 1);
+    b->given = calloc(np + 1, 1);
+    b->nl = nl;
+    if (!b->name || !b->inst || !b->given)
+        return RD_ENOMEM;
+    b->nports = 0;
+    for (const rd_port_spec *p = t->ports; p && p->name; p++) {
+        b->port_kind[b->nports] = p->kind;
+        snprintf(b->port_name[b->nports], sizeof(b->port_name[0]), "%s", p->name);
+        b->nports++;
+    }
+    int rc = rd_params_apply(b, nb->params, nb->entry, d);
+    if (rc == RD_OK && t->setup)
+        rc = t->setup(b, nb->params, d);
+    if (rc != RD_OK)
+        return rc;
+    b->ndof = 0;
+    for (size_t p = 0; p < b->nports; p++)
+        b->ndof += (size_t)b->port_kind[p];
+    return RD_OK;
+}
+
+static int make_blocks(rd_model *m, rd_diag *d)
+{
+    const rd_netlist *nl = m->nl;
+    int rc = RD_OK;
+    m->blocks = calloc(nl->nblocks, sizeof(*m->blocks));
+    if (!m->blocks)
+        return RD_ENOMEM;
+    m->nblocks = nl->nblocks;
+    for (size_t i = 0; i < nl->nblocks; i++) {
+        const rd_block_type *t = rd_block_type_find(nl->types, nl->blocks[i].type);
+        if (!t) {
+            rd_node_error(d, nl->blocks[i].entry, "unknown block type '%s'", nl->blocks[i].type);
+            rc = RD_EINVAL;
+            continue;
+        }
+        if (t->abi != RD_BLOCK_ABI) {
+            rd_node_error(d, nl->blocks[i].entry, "block type '%s' has ABI %d, engine has %d",
+                          t->name, t->abi, RD_BLOCK_ABI);
+            rc = RD_EINVAL;
+            continue;
+        }
+        int brc = block_create(&m->blocks[i], nl, &nl->blocks[i], t, d);
+        if (brc != RD_OK)
+            rc = brc;
+    }
+    return rc;
+}
+
+/* Port-name list for "expected one of" messages. */
+static void port_list(const rd_block *b, char *buf, size_t len)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t p = 0; p < b->nports && used + 20 < len; p++) {
+        if (b->nports > 6 && p == 2) {
+            used += (size_t)snprintf(buf + used, len - used, ", ..., ");
+            p = b->nports - 2;
+        } else if (p > 0) {
+            used += (size_t)snprintf(buf + used, len - used, ", ");
+        }
+        used += (size_t)snprintf(buf + used, len - used, "%s", b->port_name[p]);
+    }
+}
+
+/* Merge connection sets into nets (union-find over ports). */
+static int make_nets(rd_model *m, size_t **port_root_out, bool **ground_out, rd_diag *d)
+{
+    size_t nports = 0;
+    size_t *base = calloc(m->nblocks + 1, sizeof(*base));
+    if (!base)
+        return RD_ENOMEM;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        base[i] = nports;
+        nports += m->blocks[i].b.nports;
+    }
+    base[m->nblocks] = nports;
+    size_t *parent = malloc((nports + 1) * sizeof(*parent));
+    bool *ground = calloc(nports + 1, sizeof(*ground));
+    if (!parent || !ground) {
+        free(base);
+        free(parent);
+        free(ground);
+        return RD_ENOMEM;
+    }
+    for (size_t i = 0; i < nports; i++)
+        parent[i] = i;
+    int rc = RD_OK;
+    const rd_netlist *nl = m->nl;
+    for (size_t c = 0; c < nl->nconns; c++) {
+        const rd_netlist_conn *cs = &nl->conns[c];
+        size_t first = (size_t)-1;
+        for (size_t k = 0; k < cs->n; k++) {
+            const rd_port_ref *pr = &cs->refs[k];
+            if (!pr->block)
+                continue;
+            int bi = rd_model_find_block(m, pr->block);
+            if (bi < 0)
+                continue; /* reported by the loader */
+            const rd_block *b = &m->blocks[bi].b;
+            int p = find_port(b, pr->port);
+            if (p < 0) {
+                char list[256];
+                port_list(b, list, sizeof(list));
+                rd_diag_add(d, RD_SEV_ERROR, nl->path, pr->line, pr->col,
+                            "block '%s' (%s) has no port '%s'; expected one of: %s", b->name,
+                            b->type->name, pr->port, list);
+                rc = RD_EINVAL;
+                continue;
+            }
+            size_t gp = base[bi] + (size_t)p;
+            if (first == (size_t)-1)
+                first = gp;
+            else
+                uf_join(parent, first, gp);
+        }
+        if (cs->ground && first != (size_t)-1)
+            ground[first] = true;
+    }
+    /* propagate ground flags to roots */
+    for (size_t i = 0; i < nports; i++)
+        if (ground[i])
+            ground[uf_find(parent, i)] = true;
+    for (size_t i = 0; i < nports; i++)
+        parent[i] = uf_find(parent, i);
+    /* store per block the root port index temporarily in port_net */
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_mblock *mb = &m->blocks[i];
+        mb->port_net = calloc(mb->b.nports + 1, sizeof(size_t));
+        if (!mb->port_net) {
+            rc = RD_ENOMEM;
+            break;
+        }
+        for (size_t p = 0; p < mb->b.nports; p++)
+            mb->port_net[p] = parent[base[i] + p];
+    }
+    free(base);
+    *port_root_out = parent;
+    *ground_out = ground;
+    return rc;
+}
+
+/* solver.jacobian: auto = analytic where the type has one, block-local finite
+ * differences elsewhere; fd = finite differences everywhere; analytic = every
+ * block must have an analytic Jacobian. */
+static int choose_jacobians(rd_model *m, rd_diag *d)
+{
+    int rc = RD_OK;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_mblock *mb = &m->blocks[i];
+        bool has = mb->b.type->jacobian != NULL;
+        mb->use_fd = m->nl->solver.jacobian == RD_JAC_FD || !has;
+        if (m->nl->solver.jacobian == RD_JAC_ANALYTIC && !has) {
+            rd_diag_add(d, RD_SEV_ERROR, m->nl->path, 0, 0,
+                        "solver.jacobian: analytic, but block '%s' (%s) has no analytic Jacobian; "
+                        "use auto or fd",
+                        mb->b.name, mb->b.type->name);
+            rc = RD_EINVAL;
+        }
+    }
+    return rc;
+}
+
+rd_model *rd_model_build(rd_netlist *nl, rd_diag *d)
+{
+    rd_model *m = calloc(1, sizeof(*m));
+    if (!m) {
+        rd_netlist_free(&nl);
+        return NULL;
+    }
+    m->nl = nl;
+    m->last_bad_block = -1;
+    if (nl->has_gravity) {
+        m->gravity[0] = nl->gravity[0];
+        m->gravity[1] = nl->gravity[1];
+    }
+    size_t *root = NULL;
+    bool *ground = NULL;
+    int rc = make_blocks(m, d);
+    if (rc != RD_OK)
+        goto out_fail;
+    rc = make_nets(m, &root, &ground, d);
+    if (rc != RD_OK)
+        goto out_fail;
+    size_t nports = 0;
+    for (size_t i = 0; i < m->nblocks; i++)
+        nports += m->blocks[i].b.nports;
+    rc = rd__model_number(m, ground, nports, d);
+    if (rc != RD_OK)
+        goto out_fail;
+    rc = rd__model_pattern(m);
+    if (rc != RD_OK)
+        goto out_fail;
+    rc = choose_jacobians(m, d);
+    if (rc != RD_OK)
+        goto out_fail;
+    rc = rd__model_check_mass(m, d);
+    if (rc != RD_OK)
+        goto out_fail;
+    free(root);
+    free(ground);
+    return m;
+out_fail:
+    free(root);
+    free(ground);
+    if (rc == RD_ENOMEM)
+        rd_diag_add(d, RD_SEV_ERROR, nl->path, 0, 0, "out of memory while building the model");
+    rd_model_free(&m);
+    return NULL;
+}
+
+void rd_model_free(rd_model **pm)
+{
+    if (!pm || !*pm)
+        return;
+    rd_model *m = *pm;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_mblock *mb = &m->blocks[i];
+        if (mb->b.type && mb->b.type->destroy && mb->b.inst)
+            mb->b.type->destroy(&mb->b);
+        free(mb->b.name);
+        free(mb->b.inst);
+        free(mb->b.given);
+        free(mb->port_net);
+        free(mb->map);
+        free(mb->q);
+        free(mb->K);
+        free(mb->pattern);
+        free(mb->jpos_q);
+        free(mb->jpos_v);
+    }
+    free(m->blocks);
+    free(m->nets);
+    free(m->dof_kind);
+    free(m->dof_net);
+    free(m->dof_massless);
+    free(m->qbuf);
+    free(m->colptr);
+    free(m->rowind);
+    free(m->jval);
+    free(m->kin_pos_q);
+    free(m->kin_pos_v);
+    rd_netlist_free(&m->nl);
+    free(m);
+    *pm = NULL;
+}
+
+size_t rd_model_port_dof(const rd_model *m, int block, size_t port, size_t dof)
+{
+    const rd_mblock *mb = &m->blocks[block];
+    size_t off = 0;
+    for (size_t p = 0; p < port; p++)
+        off += (size_t)mb->b.port_kind[p];
+    if (dof >= (size_t)mb->b.port_kind[port])
+        return m->ndof;
+    return mb->map[off + dof];
+}

@@ -1,0 +1,98 @@
+/* model.h - a netlist turned into blocks, nets and numbered DOFs, with the
+ * assembly of the residual and Jacobian of the DAE F(t, y, y') = 0.
+ *
+ * Unknowns: every non-ground net DOF i has a displacement q_i and a velocity
+ * v_i; the IDA vector interleaves them, y[2i] = q_i, y[2i+1] = v_i, so the
+ * Jacobian of a chain-like rotor stays banded. Rows: F[2i] = q_i' - v_i
+ * (kinematic), F[2i+1] = sum over blocks of r_i(q, v, a = v') (dynamic).
+ * A DOF with no mass but with damping has an algebraic velocity (first-order
+ * force balance, netlist-schema §4); a DOF with neither is rejected.
+ */
+#ifndef RD_MODEL_H
+#define RD_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "netlist/block.h"
+#include "base/diag.h"
+#include "netlist/netlist.h"
+
+typedef enum { RD_DOF_X, RD_DOF_Y, RD_DOF_TX, RD_DOF_TY } rd_dof_kind;
+
+typedef struct rd_net {
+    size_t ndof;  /* 2 (ring2 only) or 4 (has a rotor4 port); 0 when grounded */
+    size_t first; /* first global DOF */
+    bool grounded;
+    char label[80]; /* "block.port" of the first port in it */
+} rd_net;
+
+typedef struct rd_mblock {
+    rd_block b;
+    size_t *port_net;        /* net of each port */
+    size_t *map;             /* local DOF -> global DOF; ndof_total = trash slot */
+    double *q, *v, *a, *r;   /* local scratch, ndof each */
+    double *K, *C, *M;       /* local Jacobian scratch, ndof^2 each */
+    unsigned char *pattern;  /* ndof^2 */
+    size_t *jpos_q, *jpos_v; /* ndof^2: positions in the CSC value array (trash = nnz) */
+    bool use_fd;             /* no analytic Jacobian, or solver.jacobian: fd */
+} rd_mblock;
+
+typedef struct rd_model {
+    rd_netlist *nl; /* owned */
+    rd_mblock *blocks;
+    size_t nblocks;
+    rd_net *nets;
+    size_t nnets;
+    size_t ndof; /* N: second-order DOFs; IDA has 2N unknowns */
+    rd_dof_kind *dof_kind;
+    size_t *dof_net;
+    bool *dof_massless;                /* velocity is algebraic */
+    double *qbuf, *vbuf, *abuf, *rbuf; /* N + 1 each (last = ground / trash) */
+    /* CSC pattern of the 2N x 2N Jacobian */
+    size_t nnz;
+    size_t *colptr;                /* 2N + 1 */
+    size_t *rowind;                /* nnz */
+    double *jval;                  /* nnz + 1 (last = trash) */
+    size_t *kin_pos_q, *kin_pos_v; /* per DOF: positions of (2i,2i) and (2i,2i+1) */
+    size_t bandwidth;              /* half-bandwidth of the 2N x 2N pattern */
+    double gravity[2];             /* [m/s^2] from environment.gravity */
+    double last_bad_t;             /* NaN guard: time and block of the last non-finite residual */
+    int last_bad_block;
+} rd_model;
+
+/* rd_model_build - instantiate the blocks of a loaded netlist (parameters,
+ * setup), merge connection sets into nets, number DOFs in a bandwidth-reducing
+ * order, build the Jacobian pattern. Takes ownership of nl in all cases.
+ * Returns NULL with every error in d. */
+rd_model *rd_model_build(rd_netlist *nl, rd_diag *d);
+
+/* rd_model_free - free and set *m to NULL; NULL is a no-op. */
+void rd_model_free(rd_model **m);
+
+/* rd_model_find_block - index of the block named name, or -1. */
+int rd_model_find_block(const rd_model *m, const char *name);
+
+/* rd_model_port_dof - global DOF of (block, port index, local dof 0..3), or
+ * m->ndof when grounded or the port has no such DOF. */
+size_t rd_model_port_dof(const rd_model *m, int block, size_t port, size_t dof);
+
+/* rd_model_residual - F (2N) from y, yp (2N) at ctx. Returns 0, a positive
+ * value for a recoverable failure (non-finite residual: the block index and
+ * time are kept in last_bad_*), negative for a fatal block error. */
+int rd_model_residual(rd_model *m, const rd_ctx *c, const double *y, const double *yp, double *F);
+
+/* rd_model_jacobian - dF/dy + cj dF/dy' into m->jval (CSC over colptr/rowind). */
+int rd_model_jacobian(rd_model *m, const rd_ctx *c, const double *y, const double *yp, double cj);
+
+/* rd_model_linearise - dense N x N row-major K = dr/dq, C = dr/dv, M = dr/da of
+ * the summed block residuals at the state (q, v, a) (each N, or NULL = 0). */
+int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const double *v,
+                       const double *a, double *K, double *C, double *M);
+
+/* rd_model_block_eval - gather block bi's local state from global q, v, a (N
+ * each) and evaluate its residual into mb->r. */
+int rd_model_block_eval(rd_model *m, int bi, const rd_ctx *c, const double *q, const double *v,
+                        const double *a);
+
+#endif

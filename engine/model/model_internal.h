@@ -1,0 +1,18 @@
+/* model_internal.h - steps of rd_model_build shared between model*.c files. */
+#ifndef RD_MODEL_INTERNAL_H
+#define RD_MODEL_INTERNAL_H
+
+#include "model/model.h"
+
+/* Nets from union-find roots (stored in port_net; ground[] flags by root), reverse Cuthill-McKee
+ * order, DOF maps, buffers. */
+int rd__model_number(rd_model *m, bool *ground, size_t nports, rd_diag *d);
+/* CSC pattern of the 2N x 2N Jacobian and per-block value positions. */
+int rd__model_pattern(rd_model *m);
+/* Mass/damping per DOF at rest: massless damped DOFs get algebraic velocities,
+ * massless undamped ones are rejected. */
+int rd__model_check_mass(rd_model *m, rd_diag *d);
+/* Local Jacobian of one block into mb->K, C, M (analytic or central FD). */
+int rd__block_jacobian(rd_mblock *mb, const rd_ctx *c);
+
+#endif

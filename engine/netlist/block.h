@@ -1,0 +1,160 @@
+/* block.h - the block-type vtable and what a block sees of the engine.
+ *
+ * Every block type lives in its own file in blocks/ and exports one
+ * `const rd_block_type rd_block_<name>` listed in blocks/registry.c
+ * (ngspice-style static registry). The engine parses parameters from the
+ * type's spec table (unit conversion, dimension and range checks, write at
+ * offsetof into the instance), gathers the block's local DOFs into small
+ * arrays and scatters the block's residual back; blocks never see global
+ * numbering, ground, or IDA.
+ *
+ * Local DOF order: ports in spec order; a ring2 port has (x, y), a rotor4 port
+ * (x, y, tx, ty) with tx = dx/dz, ty = dy/dz (physics-spec §3).
+ *
+ * Residual convention: for each local DOF the block returns
+ *      r = -(generalised force the block exerts on that DOF),
+ * inertia included (a mass returns m*a - m*g). The engine sums r over blocks
+ * and IDA drives the sum to zero: M a + C v + K q - f = 0.
+ */
+#ifndef RD_BLOCK_H
+#define RD_BLOCK_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "base/diag.h"
+#include "netlist/netlist.h"
+#include "io/node.h"
+#include "base/units.h"
+
+#define RD_BLOCK_ABI 1
+#define RD_MAX_PORTS 256 /* shaft: segments + 1 */
+
+typedef enum { RD_PORT_RING2 = 2, RD_PORT_ROTOR4 = 4 } rd_port_kind;
+
+/* Prescribed shaft motion and environment, the same for every block. */
+typedef struct rd_ctx {
+    double t;          /* time [s] */
+    double omega;      /* spin speed [rad/s] */
+    double omega_dot;  /* spin acceleration [rad/s^2] */
+    double phi;        /* spin angle [rad], phi(0) = 0 */
+    double gravity[2]; /* [m/s^2] */
+} rd_ctx;
+
+typedef enum {
+    RD_PARAM_REAL,  /* double, with dimension */
+    RD_PARAM_INT,   /* int, dimensionless integer */
+    RD_PARAM_CUSTOM /* parsed by the block's setup() from the params node */
+} rd_param_type;
+
+typedef enum {
+    RD_RANGE_ANY,      /* any finite number */
+    RD_RANGE_POSITIVE, /* > 0 */
+    RD_RANGE_NONNEG,   /* >= 0 */
+    RD_RANGE_CLOSED,   /* lo <= v <= hi */
+    RD_RANGE_HALFOPEN  /* lo <= v < hi */
+} rd_range;
+
+#define RD_PF_REQUIRED 1u /* no default: must be given */
+#define RD_PF_OPTIONAL 2u /* may be absent and has no default (flag set in *given) */
+
+typedef struct rd_param_spec {
+    const char *name;
+    rd_param_type type;
+    rd_dim dim;       /* for RD_PARAM_REAL */
+    const char *unit; /* display unit for docs, e.g. "N/m" */
+    size_t offset;    /* offsetof(instance, field): double or int */
+    unsigned flags;   /* RD_PF_* */
+    double def;       /* default (SI) unless RD_PF_REQUIRED/RD_PF_OPTIONAL */
+    rd_range range;
+    double lo, hi; /* for RD_RANGE_CLOSED / HALFOPEN */
+    const char *doc;
+} rd_param_spec;
+
+typedef struct rd_port_spec {
+    const char *name;
+    rd_port_kind kind;
+    const char *doc;
+} rd_port_spec;
+
+typedef struct rd_signal_spec {
+    const char *name;
+    const char *unit; /* SI unit for the CSV header */
+    const char *doc;
+} rd_signal_spec;
+
+typedef struct rd_block rd_block;
+typedef struct rd_block_type rd_block_type;
+
+struct rd_block {
+    const rd_block_type *type;
+    char *name;           /* owned by the engine */
+    void *inst;           /* type data, inst_size bytes, zeroed, owned by the engine */
+    unsigned char *given; /* given[i] != 0 when params[i] was written in the netlist */
+    size_t nports;        /* set by the engine from the spec; setup() may change it */
+    rd_port_kind port_kind[RD_MAX_PORTS];
+    char port_name[RD_MAX_PORTS][16];
+    size_t ndof;          /* local DOFs, computed by the engine after setup() */
+    const rd_netlist *nl; /* for paths and `$name`; valid during setup() */
+};
+
+struct rd_block_type {
+    int abi;                       /* RD_BLOCK_ABI */
+    const char *name;              /* "bearing.ball" */
+    const char *doc;               /* one paragraph for `rotordyn blocks TYPE` */
+    const rd_param_spec *params;   /* ended by {NULL} */
+    const rd_port_spec *ports;     /* ended by {NULL}; may be NULL if setup() sets ports */
+    const rd_signal_spec *signals; /* extra signals (besides x, y, fx, fy), ended by {NULL} */
+    size_t inst_size;
+
+    /* setup - after the generic parameters are written: parse RD_PARAM_CUSTOM
+     * keys from params (may be empty map), check cross-parameter rules, set
+     * ports when they depend on parameters, precompute. Report every error in
+     * d with positions; return RD_OK or RD_EINVAL. Optional. */
+    int (*setup)(rd_block *b, const rd_node *params, rd_diag *d);
+
+    /* residual - r[ndof] (zeroed by the engine) from local q, v, a (= dv/dt).
+     * Must be a pure function of (ctx, q, v, a). Returns 0, > 0 for a
+     * recoverable failure (IDA retries with a smaller step), < 0 fatal. */
+    int (*residual)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *r);
+
+    /* jacobian - dr/dq, dr/dv, dr/da, each ndof x ndof row-major, zeroed by
+     * the engine. Optional: without it the engine uses block-local finite
+     * differences. */
+    int (*jacobian)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                    const double *a, double *K, double *C, double *M);
+
+    /* pattern - P[i*ndof + j] = 1 where r_i may depend on DOF j (any of q, v,
+     * a). Optional: without it the local block is taken as dense. */
+    void (*pattern)(const rd_block *b, unsigned char *P);
+
+    /* output - values of the extra signals (spec order) at this state. Optional. */
+    int (*output)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                  const double *a, double *out);
+
+    /* destroy - free what setup() allocated inside inst. Optional. */
+    void (*destroy)(rd_block *b);
+
+    /* port_position - axial position z [m] of a port (shaft nodes, discs),
+     * used for mode shapes; return 0 when known, -1 otherwise. Optional. */
+    int (*port_position)(const rd_block *b, size_t port, double *z);
+};
+
+/* rd_block_type_find - the type named name in the NULL-ended table types, or
+ * NULL. The table is the caller's (blocks/blocks.h: rd_blocks_builtin()). */
+const rd_block_type *rd_block_type_find(const rd_block_type *const *types, const char *name);
+
+/* rd_block_param - value [SI] of a RD_PARAM_REAL or RD_PARAM_INT parameter
+ * of b by name (from the instance, so defaults and overrides included);
+ * false when the type has no such parameter. */
+bool rd_block_param(const rd_block *b, const char *name, double *value);
+
+/* rd_params_apply - write defaults, then every key of params (a map, may be
+ * NULL) that the spec knows: quantity through rd_netlist_quantity, dimension
+ * and range checked, written at offset. Unknown keys get a "did you mean";
+ * missing required ones an error at the block entry. RD_PARAM_CUSTOM keys are
+ * left to setup(). Returns RD_OK or RD_EINVAL (all errors in d). */
+int rd_params_apply(rd_block *b, const rd_node *params, const rd_node *entry, rd_diag *d);
+
+#endif

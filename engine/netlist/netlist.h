@@ -1,0 +1,127 @@
+/* netlist.h - a netlist file (netlist-schema §3) after syntax and structure checks.
+ *
+ * rd_netlist_load parses the YAML, applies command-line overrides, expands
+ * `like:` (references stay references: `$I` copied by `like:` still reads the
+ * top-level parameter), and checks the top-level keys, block entries and
+ * connection sets. Block parameters are checked later against the block
+ * type's spec (rd_params_apply), analyses by their own modules; both resolve
+ * quantities through rd_netlist_quantity so `$name` works everywhere.
+ */
+#ifndef RD_NETLIST_H
+#define RD_NETLIST_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "base/diag.h"
+#include "io/node.h"
+#include "base/units.h"
+
+/* The block types a netlist may use: a NULL-ended table owned by the caller
+ * (the CLI passes blocks/'s built-in table; netlist/block.h defines the type). */
+typedef struct rd_block_type rd_block_type;
+
+typedef struct rd_netlist_param {
+    char *name;           /* without '$' */
+    const rd_node *value; /* scalar (owned by the netlist) */
+} rd_netlist_param;
+
+typedef struct rd_netlist_block {
+    char *name;
+    char *type;
+    const rd_node *entry; /* the block's mapping in the file (for positions) */
+    rd_node *params;      /* merged params map after like: (owned; may have 0 pairs) */
+} rd_netlist_block;
+
+typedef struct rd_port_ref {
+    char *block; /* NULL for ground */
+    char *port;  /* NULL for ground */
+    int line, col;
+} rd_port_ref;
+
+typedef struct rd_netlist_conn {
+    rd_port_ref *refs;
+    size_t n;
+    bool ground; /* the set contains `ground` */
+    int line, col;
+} rd_netlist_conn;
+
+typedef enum { RD_LIN_AUTO, RD_LIN_DENSE, RD_LIN_BAND, RD_LIN_KLU } rd_linear_kind;
+typedef enum { RD_JAC_AUTO, RD_JAC_ANALYTIC, RD_JAC_FD } rd_jac_kind;
+
+typedef struct rd_solver_opts {
+    double rtol;           /* [1e-6] */
+    double atol_disp;      /* m [1e-9] */
+    double atol_rot;       /* rad [1e-8] */
+    double atol_vel;       /* m/s [1e-6] */
+    double atol_angvel;    /* rad/s [1e-5] */
+    rd_linear_kind linear; /* [auto] */
+    rd_jac_kind jacobian;  /* [auto] */
+    double max_step;       /* s, 0 = none */
+    int max_order;         /* 1..5 [5] */
+    double initial_step;   /* s, 0 = IDA's choice */
+    long max_steps;        /* 0 = IDA default (500 per output) -> we use 1e6 */
+} rd_solver_opts;
+
+/* An override from the command line: `NAME=VALUE` (top-level parameter) or
+ * `BLOCK.PARAM=VALUE` (block parameter). */
+typedef struct rd_override {
+    const char *target; /* "I" or "mrd_l.current" */
+    const char *value;  /* "0.3A" or "0.3 A" */
+} rd_override;
+
+typedef struct rd_netlist {
+    char *path;    /* as given */
+    char *dir;     /* folder of the file, for relative input paths */
+    char *title;   /* may be NULL */
+    rd_node *root; /* owned */
+    rd_netlist_param *params;
+    size_t nparams;
+    rd_netlist_block *blocks;
+    size_t nblocks;
+    rd_netlist_conn *conns;
+    size_t nconns;
+    bool has_gravity;
+    double gravity[2]; /* m/s^2 */
+    rd_solver_opts solver;
+    const rd_node **analyses; /* each a mapping; owned by root */
+    size_t nanalyses;
+    rd_node *owned_extra;              /* override scalars live here */
+    const rd_block_type *const *types; /* the caller's block-type table (not owned) */
+} rd_netlist;
+
+/* rd_netlist_load - load and check a netlist file.
+ * types: NULL-ended table of the block types the netlist may name (kept by
+ * pointer: it must outlive the netlist and its model).
+ * ov/nov: command-line overrides (unknown targets are errors).
+ * Returns the netlist, or NULL when any error was found (all are in d). */
+rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
+                            const rd_override *ov, size_t nov, rd_diag *d);
+
+/* rd_netlist_free - free and set *nl to NULL; NULL is a no-op. */
+void rd_netlist_free(rd_netlist **nl);
+
+/* rd_netlist_quantity - resolve a scalar node that is a quantity or a `$name`
+ * reference (followed through parameters, cycles reported) and convert it to
+ * SI with dimension expect. is_rev as in rd_quantity_parse. On error adds a
+ * diagnostic at the node ("expected stiffness [N/m], got \"30 N\"") and
+ * returns RD_EINVAL. */
+int rd_netlist_quantity(const rd_netlist *nl, const rd_node *n, rd_dim expect, double *out,
+                        bool *is_rev, rd_diag *d);
+
+/* rd_netlist_quantity_named - as rd_netlist_quantity, with "what: " in front
+ * of the message ("brg_l.clearance: expected length [m], got \"30 N\" (force
+ * [N])"); what may be NULL. Added for rd_params_apply and the analyses. */
+int rd_netlist_quantity_named(const rd_netlist *nl, const rd_node *n, const char *what,
+                              rd_dim expect, double *out, bool *is_rev, rd_diag *d);
+
+/* rd_netlist_resolve - the scalar a node stands for after following `$name`
+ * references (the node itself when it is not a reference); NULL (with a
+ * diagnostic) for unknown or cyclic references. */
+const rd_node *rd_netlist_resolve(const rd_netlist *nl, const rd_node *n, rd_diag *d);
+
+/* rd_netlist_path - resolve a path written in the netlist against its folder;
+ * returns a malloc'ed string (caller frees). */
+char *rd_netlist_path(const rd_netlist *nl, const char *rel);
+
+#endif

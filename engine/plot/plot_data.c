@@ -1,0 +1,246 @@
+/* plot_data.c - result tables for plotting: columns, display units, groups.
+ *
+ * Values stay SI in the table (schema §2); only the plotted copies are scaled
+ * to the display units chosen in rd_plot_opts (mm/um/m, rpm or rad/s, MPa,
+ * degrees for angles).
+ */
+#include "plot/plot_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+
+#define RD_PI 3.14159265358979323846
+
+static bool column_numeric(const rd_csv *csv, size_t col, double *out)
+{
+    for (size_t r = 0; r < csv->nrows; r++)
+        if (!rd_csv_try_number(csv, r, col, &out[r]))
+            return false;
+    return true;
+}
+
+int rd_plot_table_read(rd_plot_table *t, const char *path)
+{
+    rd_diag d;
+    memset(t, 0, sizeof(*t));
+    rd_diag_init(&d);
+    int rc = rd_csv_read(path, &t->csv, &d);
+    rd_diag_print(&d, stderr);
+    rd_diag_free(&d);
+    if (rc != RD_OK)
+        return rc;
+    t->ncol = t->csv.ncols;
+    t->nrow = t->csv.nrows;
+    t->col = calloc(t->ncol + 1, sizeof(*t->col));
+    if (!t->col)
+        goto nomem;
+    for (size_t k = 0; k < t->ncol; k++) {
+        rd_plot_col *c = &t->col[k];
+        rd_csv_split_unit(t->csv.names[k], c->name, sizeof(c->name), c->unit, sizeof(c->unit));
+        c->v = malloc((t->nrow + 1) * sizeof(double));
+        if (!c->v)
+            goto nomem;
+        if (!column_numeric(&t->csv, k, c->v)) {
+            free(c->v);
+            c->v = NULL;
+        }
+    }
+    return RD_OK;
+nomem:
+    rd_plot_table_free(t);
+    return RD_ENOMEM;
+}
+
+void rd_plot_table_free(rd_plot_table *t)
+{
+    if (t->col)
+        for (size_t k = 0; k < t->ncol; k++)
+            free(t->col[k].v);
+    free(t->col);
+    rd_csv_free(&t->csv);
+    memset(t, 0, sizeof(*t));
+}
+
+int rd_plot_col_find(const rd_plot_table *t, const char *name)
+{
+    for (size_t k = 0; k < t->ncol; k++)
+        if (strcmp(t->col[k].name, name) == 0)
+            return (int)k;
+    return -1;
+}
+
+int rd_plot_col_suffix(const rd_plot_table *t, const char *suffix, int from)
+{
+    size_t ls = strlen(suffix);
+    for (size_t k = from < 0 ? 0 : (size_t)from; k < t->ncol; k++) {
+        size_t ln = strlen(t->col[k].name);
+        if (ln > ls && strcmp(t->col[k].name + ln - ls, suffix) == 0)
+            return (int)k;
+    }
+    return -1;
+}
+
+int rd_plot_col_need(const rd_plot_table *t, const char *name)
+{
+    int k = rd_plot_col_find(t, name);
+    if (k < 0) {
+        fprintf(stderr, "%s: error: no column '%s'\n", t->csv.path, name);
+        return -1;
+    }
+    if (!t->col[k].v) {
+        /* Report the first bad cell at its line:col. */
+        rd_diag d;
+        rd_diag_init(&d);
+        for (size_t r = 0; r < t->nrow; r++) {
+            double v;
+            if (rd_csv_number(&t->csv, r, (size_t)k, &v, &d) != RD_OK)
+                break;
+        }
+        rd_diag_print(&d, stderr);
+        rd_diag_free(&d);
+        return -1;
+    }
+    return k;
+}
+
+double rd_plot_disp_scale(const rd_plot_opts *o, const char *unit, const char **shown)
+{
+    *shown = unit;
+    if (strcmp(unit, "m") == 0) {
+        const char *lu = o->length_unit ? o->length_unit : "mm";
+        if (strcmp(lu, "um") == 0) {
+            *shown = "µm";
+            return 1e6;
+        }
+        if (strcmp(lu, "mm") == 0) {
+            *shown = "mm";
+            return 1e3;
+        }
+        return 1.0;
+    }
+    if (strcmp(unit, "rad/s") == 0 && o->speed_unit && strcmp(o->speed_unit, "rpm") == 0) {
+        *shown = "rpm";
+        return 60.0 / (2.0 * RD_PI);
+    }
+    if (strcmp(unit, "Pa") == 0) {
+        *shown = "MPa";
+        return 1e-6;
+    }
+    if (strcmp(unit, "rad") == 0) {
+        *shown = "deg";
+        return 180.0 / RD_PI;
+    }
+    return 1.0;
+}
+
+void rd_plot_label(const rd_plot_ctx *c, int col, char *label)
+{
+    const rd_plot_col *pc = &c->t->col[col];
+    const char *shown;
+    rd_plot_disp_scale(c->opts, pc->unit, &shown);
+    if (*shown)
+        snprintf(label, RD_PLOT_LABEL_MAX, "%s [%s]", pc->name, shown);
+    else
+        snprintf(label, RD_PLOT_LABEL_MAX, "%s", pc->name);
+}
+
+double *rd_plot_col_disp(const rd_plot_ctx *c, int col, char *label)
+{
+    const rd_plot_col *pc = &c->t->col[col];
+    const char *shown;
+    double s = rd_plot_disp_scale(c->opts, pc->unit, &shown);
+    double *v = malloc((c->t->nrow + 1) * sizeof(double));
+    if (!v)
+        return NULL;
+    for (size_t r = 0; r < c->t->nrow; r++)
+        v[r] = pc->v ? pc->v[r] * s : NAN;
+    if (label)
+        rd_plot_label(c, col, label);
+    return v;
+}
+
+/* Rows are equal when every key cell has the same text: result CSVs are
+ * written with %.17g, so equal values print equally. */
+static bool same_key(const rd_plot_table *t, const int *keys, size_t nk, size_t a, size_t b)
+{
+    for (size_t k = 0; k < nk; k++)
+        if (strcmp(rd_csv_cell(&t->csv, a, (size_t)keys[k]),
+                   rd_csv_cell(&t->csv, b, (size_t)keys[k])) != 0)
+            return false;
+    return true;
+}
+
+static int group_add(rd_plot_rows *g, size_t row, size_t cap)
+{
+    if (!g->row) {
+        g->row = malloc(cap * sizeof(size_t));
+        if (!g->row)
+            return RD_ENOMEM;
+    }
+    g->row[g->n++] = row;
+    return RD_OK;
+}
+
+int rd_plot_group(const rd_plot_table *t, const int *keys, size_t nkeys, rd_plot_rows **groups,
+                  size_t *ngroups)
+{
+    rd_plot_rows *g = calloc(t->nrow + 1, sizeof(*g));
+    size_t ng = 0;
+    if (!g)
+        return RD_ENOMEM;
+    for (size_t r = 0; r < t->nrow; r++) {
+        size_t k = 0;
+        while (k < ng && !same_key(t, keys, nkeys, g[k].row[0], r))
+            k++;
+        if (k == ng)
+            ng++;
+        if (group_add(&g[k], r, t->nrow) != RD_OK) {
+            rd_plot_rows_free(g, ng);
+            return RD_ENOMEM;
+        }
+    }
+    *groups = g;
+    *ngroups = ng;
+    return RD_OK;
+}
+
+void rd_plot_rows_free(rd_plot_rows *groups, size_t ngroups)
+{
+    if (!groups)
+        return;
+    for (size_t k = 0; k < ngroups; k++)
+        free(groups[k].row);
+    free(groups);
+}
+
+void rd_plot_gather(const double *v, const rd_plot_rows *rows, double *out)
+{
+    for (size_t i = 0; i < rows->n; i++)
+        out[i] = v[rows->row[i]];
+}
+
+void rd_plot_group_label(const rd_plot_ctx *c, const int *keys, size_t nkeys, size_t row,
+                         char *label, size_t len)
+{
+    size_t used = 0;
+    label[0] = '\0';
+    for (size_t k = 0; k < nkeys && used < len; k++) {
+        const rd_plot_col *pc = &c->t->col[keys[k]];
+        const char *shown;
+        double s = rd_plot_disp_scale(c->opts, pc->unit, &shown);
+        int w;
+        if (pc->v)
+            w = snprintf(label + used, len - used, "%s%s = %.4g%s%s", k ? ", " : "", pc->name,
+                         pc->v[row] * s, *shown ? " " : "", shown);
+        else
+            w = snprintf(label + used, len - used, "%s%s", k ? ", " : "",
+                         rd_csv_cell(&c->t->csv, row, (size_t)keys[k]));
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}

@@ -1,0 +1,336 @@
+/* plot_kinds.c - figures of the time-domain and rotor-dynamic results
+ * (schema §7): transient, spectrum, poincare, sweep, envelope, campbell,
+ * modal, modes, bifurcation; and the generic column panel they share.
+ */
+#include "plot/plot_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+
+#define PANELS_PER_PAGE 6 /* stacked time traces per figure: readable at 750 px */
+#define MAX_SERIES 64     /* curves per panel; the legend shows the first 16 */
+
+/* ---- generic column panel ---------------------------------------------- */
+
+typedef struct series_buf {
+    rd_plot_series s[MAX_SERIES];
+    double *mem[2 * MAX_SERIES];
+    char label[MAX_SERIES][RD_PLOT_LABEL_MAX];
+    size_t n, nmem;
+} series_buf;
+
+static double *buf_alloc(series_buf *b, size_t n)
+{
+    double *p = malloc((n + 1) * sizeof(double));
+    if (p)
+        b->mem[b->nmem++] = p;
+    return p;
+}
+
+static void buf_free(series_buf *b)
+{
+    for (size_t k = 0; k < b->nmem; k++)
+        free(b->mem[k]);
+    b->nmem = b->n = 0;
+}
+
+/* Append the rows of g of (x, y) display columns as one series. */
+static int buf_add(series_buf *b, const double *x, const double *y, const rd_plot_rows *g,
+                   size_t nrow)
+{
+    if (b->n >= MAX_SERIES)
+        return RD_OK; /* further curves are dropped, not an error */
+    size_t n = g ? g->n : nrow;
+    double *bx = buf_alloc(b, n), *by = buf_alloc(b, n);
+    if (!bx || !by)
+        return RD_ENOMEM;
+    for (size_t i = 0; i < n; i++) {
+        size_t r = g ? g->row[i] : i;
+        bx[i] = x[r];
+        by[i] = y[r];
+    }
+    rd_plot_series *s = &b->s[b->n++];
+    memset(s, 0, sizeof(*s));
+    s->x = bx;
+    s->y = by;
+    s->n = n;
+    return RD_OK;
+}
+
+static void spec_series_style(const rd_plot_panel_spec *p, rd_plot_series *s, size_t g, size_t j,
+                              const char *label)
+{
+    size_t ng = p->groups ? p->ng : 1;
+    s->style = p->style;
+    s->color = (int)((ng > 1 ? g : j) % 9) + 1;
+    if (p->col_style)
+        s->style = p->col_style[j];
+    else if (ng > 1 && j > 0 && p->style != RD_PLOT_POINTS)
+        s->style = RD_PLOT_DASHED;
+    s->label = (ng > 1 || p->nyc > 1) ? label : NULL;
+}
+
+static void spec_label(const rd_plot_ctx *c, const rd_plot_panel_spec *p, size_t g, size_t j,
+                       char *out)
+{
+    size_t ng = p->groups ? p->ng : 1;
+    char glab[RD_PLOT_LABEL_MAX] = "";
+    if (ng > 1 && p->nkeys)
+        rd_plot_group_label(c, p->keys, p->nkeys, p->groups[g].row[0], glab, sizeof(glab));
+    const char *cname = c->t->col[p->ycols[j]].name;
+    /* Labels longer than the legend can show are cut (snprintf result unused). */
+    if (snprintf(out, RD_PLOT_LABEL_MAX, "%s%s%s", p->nyc > 1 ? cname : "",
+                 p->nyc > 1 && *glab ? ", " : "", glab) < 0)
+        out[0] = '\0';
+}
+
+int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spec *p)
+{
+    series_buf *b = calloc(1, sizeof(*b));
+    char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX];
+    double *x = b ? rd_plot_col_disp(c, p->xcol, xl) : NULL;
+    int rc = x ? RD_OK : RD_ENOMEM;
+    size_t ng = p->groups ? p->ng : 1;
+    for (size_t j = 0; rc == RD_OK && j < p->nyc; j++) {
+        double *y = rd_plot_col_disp(c, p->ycols[j], j == 0 ? yl : NULL);
+        if (!y) {
+            rc = RD_ENOMEM;
+            break;
+        }
+        for (size_t g = 0; rc == RD_OK && g < ng; g++) {
+            size_t k = b->n;
+            rc = buf_add(b, x, y, p->groups ? &p->groups[g] : NULL, c->t->nrow);
+            if (rc == RD_OK && b->n > k) {
+                spec_label(c, p, g, j, b->label[k]);
+                spec_series_style(p, &b->s[k], g, j, b->label[k]);
+            }
+        }
+        free(y);
+    }
+    if (rc == RD_OK) {
+        rd_plot_axes ax = p->ax;
+        if (!ax.xlabel)
+            ax.xlabel = xl;
+        if (!ax.ylabel && p->nyc > 1) {
+            /* Several columns: name the unit of the first (e.g. "[mm]"). */
+            const char *shown;
+            rd_plot_disp_scale(c->opts, c->t->col[p->ycols[0]].unit, &shown);
+            snprintf(yl, sizeof(yl), "%s%s%s", *shown ? "[" : "", shown, *shown ? "]" : "");
+        }
+        if (!ax.ylabel)
+            ax.ylabel = yl;
+        ax.legend = ax.legend || b->n > 1;
+        rc = rd_plot_fig_panel(fig, &ax, b->s, b->n);
+        rc = rc == RD_EINVAL ? RD_OK : rc; /* an all-NaN column still gets its panel */
+    }
+    free(x);
+    if (b)
+        buf_free(b);
+    free(b);
+    return rc;
+}
+
+/* Draw panels of spec for each y column in turn (stacked, one per column),
+ * PANELS_PER_PAGE to a figure: BASE.EXT, BASE_2.EXT, ... */
+int rd_plot_stacked(rd_plot_ctx *c, rd_plot_panel_spec *p, const int *ycols, size_t ny,
+                    const char *what)
+{
+    int rc = RD_OK;
+    char title[RD_PLOT_LABEL_MAX], suffix[32];
+    for (size_t first = 0; rc == RD_OK && first < ny; first += PANELS_PER_PAGE) {
+        size_t n = ny - first < PANELS_PER_PAGE ? ny - first : PANELS_PER_PAGE;
+        rd_plot_fig fig;
+        snprintf(suffix, sizeof(suffix), "%zu", first / PANELS_PER_PAGE + 1);
+        rc = rd_plot_open_fig(c, &fig, first ? suffix : NULL, 1, (int)n);
+        if (rc != RD_OK)
+            return rc;
+        rd_plot_title(c, what, title, sizeof(title));
+        for (size_t k = 0; rc == RD_OK && k < n; k++) {
+            p->ycols = &ycols[first + k];
+            p->nyc = 1;
+            p->ax.title = k == 0 ? title : NULL;
+            rc = rd_plot_cols_panel(c, &fig, p);
+        }
+        if (rc != RD_OK) {
+            rd_plot_fig_abort(&fig);
+            return rc;
+        }
+        rc = rd_plot_close_fig(c, &fig);
+    }
+    return rc;
+}
+
+/* One figure holding one panel of spec. */
+int rd_plot_single(rd_plot_ctx *c, const char *suffix, rd_plot_panel_spec *p, const char *what)
+{
+    char title[RD_PLOT_LABEL_MAX];
+    rd_plot_fig fig;
+    int rc = rd_plot_open_fig(c, &fig, suffix, 1, 1);
+    if (rc != RD_OK)
+        return rc;
+    rd_plot_title(c, what, title, sizeof(title));
+    p->ax.title = title;
+    rc = rd_plot_cols_panel(c, &fig, p);
+    if (rc != RD_OK) {
+        rd_plot_fig_abort(&fig);
+        return rc;
+    }
+    return rd_plot_close_fig(c, &fig);
+}
+
+/* Numeric columns other than the ones in skip (names), in file order. */
+size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, size_t nskip, int *out)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < t->ncol; k++) {
+        bool skipped = !t->col[k].v;
+        for (size_t s = 0; s < nskip && !skipped; s++)
+            skipped = strcmp(t->col[k].name, skip[s]) == 0;
+        if (!skipped)
+            out[n++] = (int)k;
+    }
+    return n;
+}
+
+/* ---- transient --------------------------------------------------------- */
+
+static int orbit(rd_plot_ctx *c, int xc, int yc, const char *node)
+{
+    char suffix[RD_PLOT_NAME_MAX + 16], what[RD_PLOT_NAME_MAX + 16];
+    snprintf(suffix, sizeof(suffix), "orbit_%s", node);
+    for (char *s = suffix; *s; s++)
+        if (*s == '/' || *s == ' ')
+            *s = '_';
+    snprintf(what, sizeof(what), "orbit of %s", node);
+    rd_plot_panel_spec p = {.xcol = xc, .ycols = &yc, .nyc = 1, .style = RD_PLOT_LINE};
+    p.ax.equal = true;
+    return rd_plot_single(c, suffix, &p, what);
+}
+
+/* An orbit for every NODE.x / NODE.y pair (disc.x, disc.at.x, ...). */
+static int orbits(rd_plot_ctx *c)
+{
+    int rc = RD_OK;
+    for (int k = rd_plot_col_suffix(c->t, ".x", 0); rc == RD_OK && k >= 0;
+         k = rd_plot_col_suffix(c->t, ".x", k + 1)) {
+        char node[RD_PLOT_NAME_MAX], yname[RD_PLOT_NAME_MAX + 2];
+        size_t n = strlen(c->t->col[k].name) - 2;
+        memcpy(node, c->t->col[k].name, n);
+        node[n] = '\0';
+        snprintf(yname, sizeof(yname), "%s.y", node);
+        int yc = rd_plot_col_find(c->t, yname);
+        if (yc >= 0 && c->t->col[k].v && c->t->col[yc].v)
+            rc = orbit(c, k, yc, node);
+    }
+    return rc;
+}
+
+int rd_plot_draw_transient(rd_plot_ctx *c)
+{
+    int tc = rd_plot_col_need(c->t, "time");
+    if (tc < 0)
+        return RD_EINVAL;
+    int *ys = malloc((c->t->ncol + 1) * sizeof(int));
+    if (!ys)
+        return RD_ENOMEM;
+    static const char *const skip[] = {"time"};
+    size_t ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
+    rd_plot_panel_spec p = {.xcol = tc, .style = RD_PLOT_LINE};
+    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "time traces") : RD_EINVAL;
+    if (!ny)
+        fprintf(stderr, "%s: error: no signal columns to plot\n", c->t->csv.path);
+    free(ys);
+    return rc == RD_OK ? orbits(c) : rc;
+}
+
+/* ---- spectrum, poincare, envelope, bifurcation ------------------------- */
+
+int rd_plot_draw_spectrum(rd_plot_ctx *c)
+{
+    int fc = rd_plot_col_need(c->t, "frequency"), ac = rd_plot_col_need(c->t, "amplitude");
+    if (fc < 0 || ac < 0)
+        return RD_EINVAL;
+    rd_plot_panel_spec p = {.xcol = fc, .ycols = &ac, .nyc = 1, .style = RD_PLOT_LINE};
+    p.ax.logy = true;
+    return rd_plot_single(c, NULL, &p, "spectrum of x + iy (frequency > 0: forward whirl)");
+}
+
+int rd_plot_draw_poincare(rd_plot_ctx *c)
+{
+    if (c->t->ncol < 3 || !c->t->col[1].v || !c->t->col[2].v) {
+        fprintf(stderr, "%s: error: a Poincaré CSV needs rev,X,Y numeric columns\n",
+                c->t->csv.path);
+        return RD_EINVAL;
+    }
+    int yc = 2;
+    rd_plot_panel_spec p = {.xcol = 1, .ycols = &yc, .nyc = 1, .style = RD_PLOT_POINTS};
+    p.ax.equal = true;
+    return rd_plot_single(c, NULL, &p, "Poincaré section (once per revolution)");
+}
+
+int rd_plot_draw_envelope(rd_plot_ctx *c)
+{
+    int sc = rd_plot_col_need(c->t, "speed"), ac = rd_plot_col_need(c->t, "amplitude");
+    if (sc < 0 || ac < 0)
+        return RD_EINVAL;
+    rd_plot_panel_spec p = {.xcol = sc, .ycols = &ac, .nyc = 1, .style = RD_PLOT_LINE};
+    return rd_plot_single(c, NULL, &p, "run-up envelope");
+}
+
+int rd_plot_draw_bifurcation(rd_plot_ctx *c)
+{
+    int *ys = malloc((c->t->ncol + 1) * sizeof(int));
+    if (!ys)
+        return RD_ENOMEM;
+    const char *const skip[] = {c->t->col[0].name, "rev"};
+    size_t ny = c->t->col[0].v ? rd_plot_numeric_cols(c->t, skip, 2, ys) : 0;
+    rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_POINTS};
+    int rc =
+        ny ? rd_plot_stacked(c, &p, ys, ny, "bifurcation diagram (Poincaré samples)") : RD_EINVAL;
+    if (!ny)
+        fprintf(stderr, "%s: error: bifurcation needs a numeric parameter and samples\n",
+                c->t->csv.path);
+    free(ys);
+    return rc;
+}
+
+/* ---- sweep ------------------------------------------------------------- */
+
+int rd_plot_draw_sweep(rd_plot_ctx *c)
+{
+    int sc = rd_plot_col_need(c->t, "speed"), ac = rd_plot_col_need(c->t, "amplitude");
+    if (sc < 0 || ac < 0)
+        return RD_EINVAL;
+    int *ys = malloc((c->t->ncol + 1) * sizeof(int));
+    if (!ys)
+        return RD_ENOMEM;
+    ys[0] = ac;
+    size_t ny = 1;
+    for (int k = rd_plot_col_suffix(c->t, ".peak", 0); k >= 0 && ny < PANELS_PER_PAGE;
+         k = rd_plot_col_suffix(c->t, ".peak", k + 1))
+        if (c->t->col[k].v)
+            ys[ny++] = k;
+    /* Colour the amplitude markers by motion class (period-1, quasi-periodic...). */
+    int cc = rd_plot_col_find(c->t, "class");
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    int rc = cc >= 0 ? rd_plot_group(c->t, &cc, 1, &g, &ng) : RD_OK;
+    if (rc != RD_OK) {
+        free(ys);
+        return rc;
+    }
+    rd_plot_panel_spec p = {.xcol = sc,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = &cc,
+                            .nkeys = 1,
+                            .style = ng > 1 ? RD_PLOT_POINTS : RD_PLOT_LINE_POINTS};
+    rc = rd_plot_stacked(c, &p, ys, ny, "speed sweep (peak radial amplitude)");
+    rd_plot_rows_free(g, ng);
+    free(ys);
+    return rc;
+}

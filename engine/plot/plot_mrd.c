@@ -1,0 +1,356 @@
+/* plot_mrd.c - figures of frequency-response, MRD and study results (schema
+ * §7): unbalance (Bode + polar), mrd characteristics, midplane pressure,
+ * pressure field maps, yield surfaces, parameter sweeps and fits (§6).
+ */
+#include "plot/plot_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+
+#define MAX_SIGNALS 16 /* unbalance signals per figure */
+
+/* Close fig on success, abort it on failure; returns the first error. */
+static int finish(rd_plot_ctx *c, rd_plot_fig *fig, int rc)
+{
+    if (rc == RD_OK)
+        return rd_plot_close_fig(c, fig);
+    rd_plot_fig_abort(fig);
+    return rc;
+}
+
+/* ---- unbalance --------------------------------------------------------- */
+
+static size_t unbalance_signals(const rd_plot_table *t, int *amp, int *ph)
+{
+    size_t n = 0;
+    for (int k = rd_plot_col_suffix(t, ".amplitude", 0); k >= 0 && n < MAX_SIGNALS;
+         k = rd_plot_col_suffix(t, ".amplitude", k + 1)) {
+        char name[RD_PLOT_NAME_MAX + 8];
+        size_t len = strlen(t->col[k].name) - strlen(".amplitude");
+        snprintf(name, sizeof(name), "%.*s.phase", (int)len, t->col[k].name);
+        int p = rd_plot_col_find(t, name);
+        if (p >= 0 && t->col[k].v && t->col[p].v) {
+            amp[n] = k;
+            ph[n++] = p;
+        }
+    }
+    return n;
+}
+
+/* Polar plot of the response phasor A e^{-i phi} (phi = lag behind the force). */
+static int unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t n)
+{
+    rd_plot_series s[MAX_SIGNALS];
+    double *mem[2 * MAX_SIGNALS] = {0};
+    char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX], title[RD_PLOT_LABEL_MAX];
+    const char *shown;
+    double sc = rd_plot_disp_scale(c->opts, c->t->col[amp[0]].unit, &shown);
+    int rc = RD_OK;
+    for (size_t k = 0; k < n && rc == RD_OK; k++) {
+        double *x = mem[2 * k] = malloc((c->t->nrow + 1) * sizeof(double));
+        double *y = mem[2 * k + 1] = malloc((c->t->nrow + 1) * sizeof(double));
+        if (!x || !y) {
+            rc = RD_ENOMEM;
+            break;
+        }
+        for (size_t r = 0; r < c->t->nrow; r++) {
+            double a = c->t->col[amp[k]].v[r] * sc, phi = c->t->col[ph[k]].v[r];
+            x[r] = a * cos(phi);
+            y[r] = -a * sin(phi);
+        }
+        s[k] = (rd_plot_series){
+            x, y, c->t->nrow, c->t->col[amp[k]].name, RD_PLOT_LINE_POINTS, (int)(k % 9) + 1};
+    }
+    rd_plot_fig fig;
+    if (rc == RD_OK)
+        rc = rd_plot_open_fig(c, &fig, "polar", 1, 1);
+    if (rc == RD_OK) {
+        snprintf(xl, sizeof(xl), "Re [%s]", shown);
+        snprintf(yl, sizeof(yl), "Im [%s]", shown);
+        rd_plot_title(c, "polar plot of the unbalance response", title, sizeof(title));
+        rd_plot_axes ax = {xl, yl, title, false, false, true, n > 1};
+        rc = rd_plot_fig_panel(&fig, &ax, s, n);
+        rc = finish(c, &fig, rc == RD_EINVAL ? RD_OK : rc);
+    }
+    for (size_t k = 0; k < 2 * MAX_SIGNALS; k++)
+        free(mem[k]);
+    return rc;
+}
+
+int rd_plot_draw_unbalance(rd_plot_ctx *c)
+{
+    int sc = rd_plot_col_need(c->t, "speed");
+    int amp[MAX_SIGNALS], ph[MAX_SIGNALS];
+    size_t n = unbalance_signals(c->t, amp, ph);
+    if (sc < 0 || n == 0) {
+        if (n == 0)
+            fprintf(stderr, "%s: error: no SIGNAL.amplitude / SIGNAL.phase column pair\n",
+                    c->t->csv.path);
+        return RD_EINVAL;
+    }
+    rd_plot_fig fig;
+    char title[RD_PLOT_LABEL_MAX];
+    int rc = rd_plot_open_fig(c, &fig, NULL, 1, 2);
+    if (rc != RD_OK)
+        return rc;
+    rd_plot_title(c, "unbalance response (Bode)", title, sizeof(title));
+    rd_plot_panel_spec p = {.xcol = sc, .ycols = amp, .nyc = n, .style = RD_PLOT_LINE};
+    p.ax.title = title;
+    p.ax.ylabel = NULL;
+    rc = rd_plot_cols_panel(c, &fig, &p);
+    if (rc == RD_OK) {
+        p.ycols = ph;
+        p.ax.title = NULL;
+        p.ax.ylabel = "phase lag [deg]";
+        rc = rd_plot_cols_panel(c, &fig, &p);
+    }
+    rc = finish(c, &fig, rc);
+    return rc == RD_OK ? unbalance_polar(c, amp, ph, n) : rc;
+}
+
+/* ---- mrd characteristics ------------------------------------------------ */
+
+static size_t distinct(const rd_plot_table *t, int col)
+{
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    if (rd_plot_group(t, &col, 1, &g, &ng) != RD_OK)
+        return 0;
+    rd_plot_rows_free(g, ng);
+    return ng;
+}
+
+int rd_plot_draw_mrd(rd_plot_ctx *c)
+{
+    int ic = rd_plot_col_need(c->t, "current"), ec = rd_plot_col_need(c->t, "eccentricity_ratio");
+    if (ic < 0 || ec < 0)
+        return RD_EINVAL;
+    /* Abscissa: whichever of current / eccentricity ratio varies more; one
+     * curve per value of the other. */
+    bool by_current = distinct(c->t, ic) >= distinct(c->t, ec);
+    int xc = by_current ? ic : ec, kc = by_current ? ec : ic;
+    static const char *const panels[4][2] = {
+        {"p_max", NULL}, {"core_fraction", "full_core_fraction"}, {"K_eq", NULL}, {"C_eq", NULL}};
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    int rc = rd_plot_group(c->t, &kc, 1, &g, &ng);
+    rd_plot_fig fig;
+    if (rc == RD_OK)
+        rc = rd_plot_open_fig(c, &fig, NULL, 2, 2);
+    if (rc != RD_OK) {
+        rd_plot_rows_free(g, ng);
+        return rc;
+    }
+    char title[RD_PLOT_LABEL_MAX];
+    rd_plot_title(c, "MR damper characteristics", title, sizeof(title));
+    for (int k = 0; k < 4 && rc == RD_OK; k++) {
+        int ys[2];
+        size_t ny = 0;
+        for (int j = 0; j < 2; j++) {
+            int col = panels[k][j] ? rd_plot_col_find(c->t, panels[k][j]) : -1;
+            if (col >= 0 && c->t->col[col].v)
+                ys[ny++] = col;
+        }
+        rd_plot_panel_spec p = {.xcol = xc,
+                                .ycols = ys,
+                                .nyc = ny,
+                                .groups = g,
+                                .ng = ng,
+                                .keys = &kc,
+                                .nkeys = 1,
+                                .style = RD_PLOT_LINE_POINTS};
+        p.ax.title = k == 0 ? title : NULL;
+        if (ny == 2 && ng > 1)
+            p.ax.ylabel = "core fraction (dashed: full core)";
+        rc = rd_plot_cols_panel(c, &fig, &p);
+    }
+    rd_plot_rows_free(g, ng);
+    return finish(c, &fig, rc);
+}
+
+/* Columns before `name` (the case keys of MRD distributions). */
+static size_t keys_before(const rd_plot_table *t, const char *name, int *keys)
+{
+    int end = rd_plot_col_find(t, name);
+    size_t n = 0;
+    for (int k = 0; k < end; k++)
+        keys[n++] = k;
+    return n;
+}
+
+int rd_plot_draw_midplane(rd_plot_ctx *c)
+{
+    int tc = rd_plot_col_need(c->t, "theta"), pc = rd_plot_col_need(c->t, "p");
+    if (tc < 0 || pc < 0)
+        return RD_EINVAL;
+    int keys[16];
+    size_t nk = keys_before(c->t, "theta", keys);
+    nk = nk > 16 ? 16 : nk;
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    int rc = nk ? rd_plot_group(c->t, keys, nk, &g, &ng) : RD_OK;
+    if (rc != RD_OK)
+        return rc;
+    rd_plot_panel_spec p = {.xcol = tc,
+                            .ycols = &pc,
+                            .nyc = 1,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = nk,
+                            .style = RD_PLOT_LINE};
+    rc = rd_plot_single(c, NULL, &p, "film pressure at the midplane");
+    rd_plot_rows_free(g, ng);
+    return rc;
+}
+
+int rd_plot_draw_yield_surface(rd_plot_ctx *c)
+{
+    int zc = rd_plot_col_need(c->t, "z"), lo = rd_plot_col_need(c->t, "y_lower");
+    int hi = rd_plot_col_need(c->t, "y_upper");
+    if (zc < 0 || lo < 0 || hi < 0)
+        return RD_EINVAL;
+    int keys[16], ys[2] = {lo, hi};
+    static const rd_plot_style styles[2] = {RD_PLOT_LINE, RD_PLOT_DASHED};
+    size_t nk = keys_before(c->t, "z", keys);
+    nk = nk > 16 ? 16 : nk;
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    int rc = nk ? rd_plot_group(c->t, keys, nk, &g, &ng) : RD_OK;
+    if (rc != RD_OK)
+        return rc;
+    rd_plot_panel_spec p = {.xcol = zc,
+                            .ycols = ys,
+                            .nyc = 2,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = nk,
+                            .col_style = styles};
+    char yl[RD_PLOT_LABEL_MAX];
+    const char *shown;
+    rd_plot_disp_scale(c->opts, c->t->col[lo].unit, &shown);
+    snprintf(yl, sizeof(yl), "y [%s] (solid: lower, dashed: upper)", shown);
+    p.ax.ylabel = yl;
+    rc = rd_plot_single(c, NULL, &p, "yield surfaces across the film");
+    rd_plot_rows_free(g, ng);
+    return rc;
+}
+
+/* ---- parameter sweep ---------------------------------------------------- */
+
+int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
+{
+    if (!c->t->col[0].v) {
+        fprintf(stderr, "%s: error: the first column (the parameter) must be numeric\n",
+                c->t->csv.path);
+        return RD_EINVAL;
+    }
+    int *ys = malloc((c->t->ncol + 1) * sizeof(int));
+    if (!ys)
+        return RD_ENOMEM;
+    const char *const skip[] = {c->t->col[0].name};
+    /* A sweep wrapped in a parameter sweep: omega_c and A_Pc vs the parameter
+     * (the paper's Fig. 12) and nothing else; any other table: every column. */
+    int ws = rd_plot_col_find(c->t, "peak_speed"), wa = rd_plot_col_find(c->t, "peak_amplitude");
+    size_t ny = 0;
+    if (ws >= 0 && wa >= 0 && c->t->col[ws].v && c->t->col[wa].v) {
+        ys[ny++] = ws;
+        ys[ny++] = wa;
+    } else {
+        ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
+    }
+    rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_LINE_POINTS};
+    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "parameter sweep") : RD_EINVAL;
+    if (!ny)
+        fprintf(stderr, "%s: error: no result columns to plot\n", c->t->csv.path);
+    free(ys);
+    return rc;
+}
+
+/* ---- fit ---------------------------------------------------------------- */
+
+/* Column roles of fit_data.csv (helper D): x column(s), data, model,
+ * residual. The data column is `data`/`measured` or the one before `model`;
+ * the abscissa is the last numeric column before it, earlier ones (field
+ * levels of flow curves) name the curves. */
+static int fit_roles(const rd_plot_table *t, int *xc, int *dc, int *mc, int *rc, int *keys,
+                     size_t *nk)
+{
+    *mc = rd_plot_col_need(t, "model");
+    *rc = rd_plot_col_need(t, "residual");
+    if (*mc < 0 || *rc < 0)
+        return RD_EINVAL;
+    *dc = rd_plot_col_find(t, "data");
+    if (*dc < 0)
+        *dc = rd_plot_col_find(t, "measured");
+    if (*dc < 0)
+        *dc = *mc - 1;
+    *xc = -1;
+    *nk = 0;
+    for (int k = 0; k < *dc; k++) {
+        if (!t->col[k].v || k == *mc || k == *rc)
+            continue;
+        if (*xc >= 0 && *nk < 8)
+            keys[(*nk)++] = *xc;
+        *xc = k;
+    }
+    if (*xc < 0 || *dc < 0 || !t->col[*dc].v) {
+        fprintf(stderr, "%s: error: fit data needs x, data, model and residual columns\n",
+                t->csv.path);
+        return RD_EINVAL;
+    }
+    return RD_OK;
+}
+
+int rd_plot_draw_fit(rd_plot_ctx *c)
+{
+    int xc, dc, mc, resc, keys[8];
+    size_t nk;
+    int rc = fit_roles(c->t, &xc, &dc, &mc, &resc, keys, &nk);
+    if (rc != RD_OK)
+        return rc;
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    rc = nk ? rd_plot_group(c->t, keys, nk, &g, &ng) : RD_OK;
+    rd_plot_fig fig;
+    if (rc == RD_OK)
+        rc = rd_plot_open_fig(c, &fig, NULL, 1, 2);
+    if (rc != RD_OK) {
+        rd_plot_rows_free(g, ng);
+        return rc;
+    }
+    char title[RD_PLOT_LABEL_MAX];
+    rd_plot_title(c, "fit: data (markers) and model (lines)", title, sizeof(title));
+    static const rd_plot_style styles[2] = {RD_PLOT_POINTS, RD_PLOT_LINE};
+    int ys[2] = {dc, mc};
+    rd_plot_panel_spec p = {.xcol = xc,
+                            .ycols = ys,
+                            .nyc = 2,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = nk,
+                            .col_style = styles};
+    p.ax.title = title;
+    p.ax.ylabel = NULL;
+    rc = rd_plot_cols_panel(c, &fig, &p);
+    if (rc == RD_OK) {
+        rd_plot_panel_spec r = {.xcol = xc,
+                                .ycols = &resc,
+                                .nyc = 1,
+                                .groups = g,
+                                .ng = ng,
+                                .keys = keys,
+                                .nkeys = nk,
+                                .style = RD_PLOT_POINTS};
+        r.ax.title = "residuals";
+        rc = rd_plot_cols_panel(c, &fig, &r);
+    }
+    rd_plot_rows_free(g, ng);
+    return finish(c, &fig, rc);
+}
