@@ -5,6 +5,11 @@
 # (paths, wall times, the binary's version line) removed, and a checksum of every CSV. Two
 # digests of two builds are compared with `diff` to show that a change of
 # structure left every number as it was (docs/architecture.md, "Refactoring").
+# A CSV's fingerprint is taken over its numbers rounded to 9 significant digits
+# (values below 1e-9 of their column's largest magnitude count as 0): the
+# Campbell and mode-shape eigenvectors differ in the 12th digit between two
+# runs of one binary (LAPACK's kernels round differently with the alignment of
+# the heap blocks the two Campbell threads get), which is not a change.
 # `quick` shortens the paper's Fig. 12/13 sweeps to the test suite's setting.
 set -eu
 # OpenBLAS threads make LAPACK results differ in the last digit between runs.
@@ -15,6 +20,27 @@ mkdir -p "$OUT"; OUT=$(realpath "$OUT"); : > "$OUT/DIGEST"
 cd "$ROOT"
 QS=""
 [ -n "$QUICK" ] && QS="--set rtol=1e-3 --set I_step=0.6A --set sweep_step=250rad/s --set refine=125rad/s --set settle=4rev --set record=2rev"
+fingerprint() { # a checksum of FILE's text with its numbers rounded (see above)
+    python3 - "$1" <<'PY' | sha256sum | cut -c1-16
+import re, sys
+num = re.compile(r'^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$')
+rows = [line.rstrip('\n').split(',') for line in open(sys.argv[1])]
+big = {}
+for r in rows:
+    for i, v in enumerate(r):
+        if num.match(v):
+            big[i] = max(big.get(i, 0.0), abs(float(v)))
+for r in rows:
+    out = []
+    for i, v in enumerate(r):
+        if num.match(v):
+            x = float(v)
+            out.append('%.9g' % (0.0 if abs(x) < 1e-9 * big[i] else x))
+        else:
+            out.append(v)
+    print(','.join(out))
+PY
+}
 one() { # tag, command, args...
     tag=$1; shift
     d="$OUT/$tag"; rm -rf "$d"
@@ -25,7 +51,7 @@ one() { # tag, command, args...
     fi
     [ -f "$d/fit_summary.json" ] && grep -v -E '"(path|wall_s|time_s)"' "$d/fit_summary.json" >>"$OUT/DIGEST"
     for f in $(cd "$d" && ls *.csv *.yaml 2>/dev/null | sort); do
-        echo "$f $(sha256sum < "$d/$f" | cut -c1-16)" >>"$OUT/DIGEST"
+        echo "$f $(fingerprint "$d/$f")" >>"$OUT/DIGEST"
     done
 }
 for f in examples/linear/*.yaml; do one "linear_$(basename "$f" .yaml)" run "$f"; done
