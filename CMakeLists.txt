@@ -115,7 +115,7 @@ add_library(rotordyn_lib STATIC ${RD_LIB_OBJECTS})
 set_target_properties(rotordyn_lib PROPERTIES OUTPUT_NAME rotordyn POSITION_INDEPENDENT_CODE ON)
 target_include_directories(rotordyn_lib PUBLIC
   $<BUILD_INTERFACE:${RD_LAYER_ROOT}/all>
-  $<INSTALL_INTERFACE:include/rotordyn>)
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rotordyn>)
 target_compile_definitions(rotordyn_lib PUBLIC RD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rotordyn_lib PUBLIC
   ${RD_DEPS_io} ${RD_DEPS_solvers} ${RD_DEPS_plot} m)
@@ -144,9 +144,34 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1 DESTINATION ${CMAKE_INSTALL
 install(TARGETS rotordyn rotordyn_lib EXPORT rotordynTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(name ${RD_LIB_LAYERS})
-  file(GLOB hdr ${RD_DIR_${name}}/*.h)
-  install(FILES ${hdr} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotordyn/${name})
+# The public headers: the API of librotordyn.a (docs/architecture.md). They are
+# installed under include/rotordyn/<layer>/, so a program writes
+# #include <rotordyn/model/model.h>; the headers' own includes ("base/diag.h")
+# resolve through include/rotordyn, which rotordyn.pc and the CMake package add.
+# *_impl.h and *_internal.h headers stay private. tests/install checks that an
+# installed tree builds and runs a small program, and that every public header
+# compiles on its own (so this list is closed under #include).
+set(RD_PUBLIC_HEADERS
+  engine/base/rd_status.h engine/base/diag.h engine/base/units.h
+  engine/io/node.h
+  engine/netlist/netlist.h engine/netlist/block.h engine/netlist/fluid_file.h
+  engine/model/model.h engine/model/signals.h engine/model/linearise.h
+  engine/analyses/analysis.h
+  engine/plot/plot.h
+  blocks/blocks.h
+  solvers/ida_driver.h solvers/modal.h solvers/spectrum.h solvers/motion_class.h solvers/fit.h
+  models/mr_fluid.h models/mrd_film.h models/timoshenko.h models/hertz_ball.h)
+foreach(h ${RD_PUBLIC_HEADERS})
+  get_filename_component(layer_dir ${h} DIRECTORY)
+  get_filename_component(layer ${layer_dir} NAME)
+  install(FILES ${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotordyn/${layer})
+endforeach()
+string(REPLACE ";" " " RD_PUBLIC_HEADER_LIST "${RD_PUBLIC_HEADERS}")
+# rotordyn.pc is relocatable: its prefix is found from the file's own folder.
+set(RD_PC_PREFIX "\${pcfiledir}/..")
+string(REPLACE "/" ";" libdir_parts "${CMAKE_INSTALL_LIBDIR}")
+foreach(part ${libdir_parts})
+  string(APPEND RD_PC_PREFIX "/..")
 endforeach()
 configure_file(cmake/rotordyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -22,3 +22,7 @@ endforeach()
 # The layer rule (docs/architecture.md): includes and calls go only down.
 add_test(NAME test_layers
          COMMAND sh ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_BINARY_DIR}/layers/layers.txt)
+# The installed package builds and runs a program of one's own (tests/install/run.sh).
+add_test(NAME test_install
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(test_install PROPERTIES TIMEOUT 600)

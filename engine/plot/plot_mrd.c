@@ -274,7 +274,7 @@ int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
 
 /* ---- fit ---------------------------------------------------------------- */
 
-/* Column roles of fit_data.csv (helper D): x column(s), data, model,
+/* Column roles of fit_data.csv (fitting/): x column(s), data, model,
  * residual. The data column is `data`/`measured` or the one before `model`;
  * the abscissa is the last numeric column before it, earlier ones (field
  * levels of flow curves) name the curves. */
