@@ -45,7 +45,7 @@ set(RD_LAYERS
   "models    models"
   "base      engine/base"
   "io        engine/io        base"
-  "solvers   solvers          base models model netlist io"
+  "solvers   solvers          base models"
   "netlist   engine/netlist   base io models"
   "blocks    blocks           base io models netlist"
   "model     engine/model     base io models netlist solvers"

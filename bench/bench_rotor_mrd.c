@@ -27,7 +27,7 @@
 
 #include "blocks/blocks.h"
 #include "netlist/block.h"
-#include "solvers/ida_driver.h"
+#include "model/rotor_sim.h"
 #include "model/model.h"
 #include "netlist/netlist.h"
 #include "base/rd_status.h"
@@ -178,11 +178,11 @@ static int run_one(const cfg *k, double nrev, result *r)
                .t_from = (nrev - RECORD) * T - 0.25 * T / 64};
     wrap_mrd(m);
     rd_speed sp = {.w0 = SPEED};
-    rd_sim *s = NULL;
+    rd_rotor_sim *s = NULL;
     double t0 = now();
-    int rc = rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false);
+    int rc = rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false);
     if (rc == RD_OK)
-        rc = rd_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
+        rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
     r->wall = now() - t0;
     r->rc = rc;
     r->amplitude = p.peak;
@@ -191,11 +191,11 @@ static int run_one(const cfg *k, double nrev, result *r)
     r->mrd_res_calls = mrd_res_calls;
     r->mrd_jac_calls = mrd_jac_calls;
     if (s)
-        rd_sim_stats_get(s, &r->st);
+        rd_rotor_sim_stats(s, &r->st);
     if (rc != RD_OK)
         fprintf(stderr, "bench_rotor_mrd: %s: %s\n", k->label,
-                s ? rd_sim_error(s) : rd_strerror(rc));
-    rd_sim_free(&s);
+                s ? rd_rotor_sim_errmsg(s) : rd_strerror(rc));
+    rd_rotor_sim_free(&s);
     rd_model_free(&m);
     return rc;
 }

@@ -16,7 +16,7 @@
 #include <time.h>
 
 #include "blocks/blocks.h"
-#include "solvers/ida_driver.h"
+#include "model/rotor_sim.h"
 #include "model/model.h"
 #include "base/rd_status.h"
 
@@ -78,22 +78,22 @@ static int run_one(rd_linear_kind lin, int order, double nrev, result *r)
                   .iy = rd_model_port_dof(m, disc, 0, 1),
                   .t_from = (nrev - 1) * T};
     rd_speed sp = {.w0 = SPEED};
-    rd_sim *s = NULL;
+    rd_rotor_sim *s = NULL;
     double t0 = now();
-    int rc = rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false);
+    int rc = rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false);
     if (rc == RD_OK)
-        rc = rd_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
+        rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
     r->wall = now() - t0;
     r->rc = rc;
     r->order = order;
     r->amplitude = p.peak;
     if (s)
-        rd_sim_stats_get(s, &r->st);
+        rd_rotor_sim_stats(s, &r->st);
     r->linear = r->st.linear ? r->st.linear : "?";
     if (rc != RD_OK)
         fprintf(stderr, "bench_transient: %s order %d: %s\n", r->linear, order,
-                s ? rd_sim_error(s) : rd_strerror(rc));
-    rd_sim_free(&s);
+                s ? rd_rotor_sim_errmsg(s) : rd_strerror(rc));
+    rd_rotor_sim_free(&s);
     rd_model_free(&m);
     return rc;
 }

@@ -1,7 +1,8 @@
 /* test_engine.c - engine-level checks of the model assembly (model.h), the IDA
- * driver (ida_driver.h) and the net rules of netlist-schema §4, against closed
- * forms and finite differences. docs/testing.md lists what each test checks and
- * why each tolerance is what it is; the derivations are in the comments here.
+ * driver (ida_driver.h, on a small DAE of its own and through the model adapter
+ * rotor_sim.h) and the net rules of netlist-schema §4, against closed forms and
+ * finite differences. docs/testing.md lists what each test checks and why each
+ * tolerance is what it is; the derivations are in the comments here.
  *
  * Netlists: the files in tests/data, or small ones written to the build tree.
  */
@@ -15,7 +16,7 @@
 #include "blocks/blocks.h"
 #include "analyses/analysis.h"
 #include "base/fileio.h"
-#include "solvers/ida_driver.h"
+#include "model/rotor_sim.h"
 #include "model/model.h"
 #include "base/rd_status.h"
 #include "model/signals.h"
@@ -162,10 +163,10 @@ static void jeff_run(rd_model *m, double w, double t_settle, int nrev, double ou
                  .t_from = nsettle * T,
                  .dt = T / spr};
     rd_speed sp = {.w0 = w};
-    rd_sim *s = NULL;
-    ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false), RD_OK);
-    int rc = rd_sim_run(s, (nsettle + nrev) * T, f.dt, false, fit_out, NULL, &f);
-    ck_assert_msg(rc == RD_OK, "%s", rd_sim_error(s));
+    rd_rotor_sim *s = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false), RD_OK);
+    int rc = rd_rotor_sim_run(s, (nsettle + nrev) * T, f.dt, false, fit_out, NULL, &f);
+    ck_assert_msg(rc == RD_OK, "%s", rd_rotor_sim_errmsg(s));
     ck_assert_int_eq(f.n, (long)spr * nrev);
     double g = 2.0 / (double)f.n;
     /* x = |X| cos(wt - lag): a = |X| cos lag, b = |X| sin lag;
@@ -175,9 +176,9 @@ static void jeff_run(rd_model *m, double w, double t_settle, int nrev, double ou
     out[2] = g * hypot(f.ay, f.by);
     out[3] = atan2(-f.ay, f.by);
     rd_sim_stats st;
-    rd_sim_stats_get(s, &st);
+    rd_rotor_sim_stats(s, &st);
     *steps = st.steps;
-    rd_sim_free(&s);
+    rd_rotor_sim_free(&s);
 }
 
 /* Steady amplitude and lag below, near and above resonance.
@@ -257,14 +258,14 @@ static double energy_drift(double rtol, long *steps)
     ck_assert_ptr_nonnull(y0);
     y0[2 * e.ix] = q0;
     rd_speed sp = {.w0 = 0};
-    rd_sim *s = NULL;
-    ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_STATE, y0, false), RD_OK);
-    int rc = rd_sim_run(s, 100 * T, T / 16, true, energy_out, NULL, &e);
-    ck_assert_msg(rc == RD_OK, "%s", rd_sim_error(s));
+    rd_rotor_sim *s = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_STATE, y0, NULL, false), RD_OK);
+    int rc = rd_rotor_sim_run(s, 100 * T, T / 16, true, energy_out, NULL, &e);
+    ck_assert_msg(rc == RD_OK, "%s", rd_rotor_sim_errmsg(s));
     rd_sim_stats st;
-    rd_sim_stats_get(s, &st);
+    rd_rotor_sim_stats(s, &st);
     *steps = st.steps;
-    rd_sim_free(&s);
+    rd_rotor_sim_free(&s);
     free(y0);
     rd_model_free(&m);
     return e.max_dev;
@@ -322,15 +323,15 @@ static void solver_trace(int linear, bool use_fd, trace *t, const char **name, d
     t->ix = port_dof(m, "disc", 0, 0);
     t->n = 0;
     rd_speed sp = {.w0 = 250};
-    rd_sim *s = NULL;
-    ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false), RD_OK);
-    int rc = rd_sim_run(s, 0.5, 1e-3, false, trace_out, NULL, t);
-    ck_assert_msg(rc == RD_OK, "%s", rd_sim_error(s));
+    rd_rotor_sim *s = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false), RD_OK);
+    int rc = rd_rotor_sim_run(s, 0.5, 1e-3, false, trace_out, NULL, t);
+    ck_assert_msg(rc == RD_OK, "%s", rd_rotor_sim_errmsg(s));
     rd_sim_stats st;
-    rd_sim_stats_get(s, &st);
+    rd_rotor_sim_stats(s, &st);
     *name = st.linear;
     *eps_steps = (m->nl->solver.rtol + m->nl->solver.atol_disp / 1e-5) * (double)st.steps;
-    rd_sim_free(&s);
+    rd_rotor_sim_free(&s);
     rd_model_free(&m);
 }
 
@@ -649,12 +650,12 @@ START_TEST(test_massless_damped_runs)
     ck_assert(m->dof_massless[rx]);
     ck_assert(!m->dof_massless[nx]);
     rd_speed sp = {.w0 = 200};
-    rd_sim *s = NULL;
-    ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false), RD_OK);
-    int rc = rd_sim_run(s, 0.2, 0, false, NULL, NULL, NULL);
-    ck_assert_msg(rc == RD_OK, "%s", rd_sim_error(s));
+    rd_rotor_sim *s = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false), RD_OK);
+    int rc = rd_rotor_sim_run(s, 0.2, 0, false, NULL, NULL, NULL);
+    ck_assert_msg(rc == RD_OK, "%s", rd_rotor_sim_errmsg(s));
     const double *y, *yp;
-    double t = rd_sim_state(s, &y, &yp);
+    double t = rd_rotor_sim_state(s, &y, &yp);
     ck_assert_double_eq_tol(t, 0.2, 1e-12);
     double k1 = param(m, "k1", "kxx"), c = param(m, "c", "cxx");
     const rd_solver_opts *o = &m->nl->solver;
@@ -666,7 +667,7 @@ START_TEST(test_massless_damped_runs)
             tol, fabs(k1 * (qr - qn)));
     ck_assert_double_gt(fabs(k1 * (qr - qn)), 1e3 * tol); /* the ring does move */
     ck_assert_double_le(fabs(f), tol);
-    rd_sim_free(&s);
+    rd_rotor_sim_free(&s);
     rd_model_free(&m);
 }
 END_TEST
@@ -730,11 +731,11 @@ START_TEST(test_solver_failure)
 {
     rd_model *m = load_ok(DATA "fail_blowup.yaml", NULL, 0);
     rd_speed sp = {.w0 = 100};
-    rd_sim *s = NULL;
-    ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false), RD_OK);
-    int rc = rd_sim_run(s, 0.01, 1e-4, false, NULL, NULL, NULL);
+    rd_rotor_sim *s = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false), RD_OK);
+    int rc = rd_rotor_sim_run(s, 0.01, 1e-4, false, NULL, NULL, NULL);
     ck_assert_int_eq(rc, RD_ESOLVER);
-    const char *msg = rd_sim_error(s);
+    const char *msg = rd_rotor_sim_errmsg(s);
     fprintf(stderr, "blow-up: %s\n", msg);
     ck_assert_ptr_nonnull(strstr(msg, "integration failed at t = "));
     ck_assert_ptr_nonnull(strstr(msg, "IDA_REP_RES_ERR"));
@@ -743,7 +744,7 @@ START_TEST(test_solver_failure)
     /* overflow of e^{7e5 t}: between 0.5 and 2 ms */
     ck_assert_double_gt(t_fail, 5e-4);
     ck_assert_double_lt(t_fail, 2e-3);
-    rd_sim_free(&s);
+    rd_rotor_sim_free(&s);
     rd_model_free(&m);
 
     rd_run_opts o = {.types = rd_blocks_builtin(),
@@ -769,14 +770,14 @@ START_TEST(test_max_steps)
     rd_model *m = load_ok(DATA "fail_max_steps.yaml", NULL, 0);
     ck_assert_int_eq(m->nl->solver.max_steps, 10);
     rd_speed sp = {.w0 = 100};
-    rd_sim *s = NULL;
-    ck_assert_int_eq(rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, false), RD_OK);
-    int rc = rd_sim_run(s, 1.0, 1e-3, false, NULL, NULL, NULL);
+    rd_rotor_sim *s = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false), RD_OK);
+    int rc = rd_rotor_sim_run(s, 1.0, 1e-3, false, NULL, NULL, NULL);
     rd_sim_stats st;
-    rd_sim_stats_get(s, &st);
+    rd_rotor_sim_stats(s, &st);
     ck_assert_msg(rc == RD_ESOLVER, "max_steps 10 ignored: rc %d after %ld steps", rc, st.steps);
-    ck_assert_ptr_nonnull(strstr(rd_sim_error(s), "max_steps"));
-    rd_sim_free(&s);
+    ck_assert_ptr_nonnull(strstr(rd_rotor_sim_errmsg(s), "max_steps"));
+    rd_rotor_sim_free(&s);
     rd_model_free(&m);
 }
 END_TEST

@@ -16,7 +16,7 @@
 #include "blocks/blocks.h"
 #include "io/csv.h"
 #include "models/hertz_ball.h"
-#include "solvers/ida_driver.h"
+#include "model/rotor_sim.h"
 #include "model/model.h"
 #include "solvers/motion_class.h"
 #include "models/mrd_film.h"
@@ -119,16 +119,16 @@ static int run_rec(rd_model *m, double w, double nrev, double rev_from, int spr,
 {
     const double T = 2 * pi / w;
     rd_speed sp = {.w0 = w};
-    rd_sim *s = NULL;
+    rd_rotor_sim *s = NULL;
     r->t_from = rev_from * T - 0.25 * T / spr;
-    int rc = rd_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, poincare);
+    int rc = rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, poincare);
     if (rc == RD_OK)
-        rc = rd_sim_run(s, nrev * T, T / spr, false, rec_out, poincare ? rec_root : NULL, r);
+        rc = rd_rotor_sim_run(s, nrev * T, T / spr, false, rec_out, poincare ? rec_root : NULL, r);
     if (rc != RD_OK)
-        fprintf(stderr, "run failed: %s\n", s ? rd_sim_error(s) : rd_strerror(rc));
+        fprintf(stderr, "run failed: %s\n", s ? rd_rotor_sim_errmsg(s) : rd_strerror(rc));
     if (s && st)
-        rd_sim_stats_get(s, st);
-    rd_sim_free(&s);
+        rd_rotor_sim_stats(s, st);
+    rd_rotor_sim_free(&s);
     return rc;
 }
 
@@ -370,7 +370,7 @@ END_TEST
 
 /* --------------------------------------------------------- Poincaré sampling */
 
-/* Once-per-revolution roots of sin(phi) (solvers/ida_driver.c) sit at t_k = 2 pi k/omega. IDA
+/* Once-per-revolution roots of sin(phi) (engine/model/rotor_sim.c) sit at t_k = 2 pi k/omega. IDA
  * locates a root to 100 uround (|t| + |h|) and phi = omega t itself carries one rounding of
  * phi, so |t_root - t_k| <= 200 eps (t_k + T) with the step h below a revolution T. */
 START_TEST(test_poincare_root_times)

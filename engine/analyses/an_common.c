@@ -111,15 +111,15 @@ int rd_trace_close(rd_trace *tr, int rc, rd_an_report *rep)
     return rc;
 }
 
-void rd_an_finish_sim(const rd_an_env *env, rd_sim *sim, int rc, rd_an_report *rep)
+void rd_an_finish_sim(const rd_an_env *env, rd_rotor_sim *sim, int rc, rd_an_report *rep)
 {
     (void)env;
     if (sim) {
-        rd_sim_stats_get(sim, &rep->stats);
+        rd_rotor_sim_stats(sim, &rep->stats);
         rep->has_stats = true;
     }
     if (rc == RD_EINTR && rep->status[0] != 'f')
         rep->status = "partial";
     else if (rc != RD_OK)
-        rd_report_fail(rep, "%s", sim ? rd_sim_error(sim) : rd_strerror(rc));
+        rd_report_fail(rep, "%s", sim ? rd_rotor_sim_errmsg(sim) : rd_strerror(rc));
 }

@@ -34,7 +34,7 @@ typedef struct rd_trace {
 
 int rd_trace_open(rd_trace *tr, const rd_an_env *env, const char *path, const rd_signal *sig,
                   size_t nsig, double t_total, const char *label);
-/* rd_trace_row - rd_sim_out_fn writing one row; stops on interrupt. */
+/* rd_trace_row - rd_rotor_out_fn writing one row; stops on interrupt. */
 int rd_trace_row(void *user, const rd_ctx *c, const double *y, const double *yp);
 /* rd_trace_close - commit the file (also after a failure or interrupt: the
  * rows so far are complete; the report says failed/partial). Returns rc, or
@@ -42,7 +42,7 @@ int rd_trace_row(void *user, const rd_ctx *c, const double *y, const double *yp)
 int rd_trace_close(rd_trace *tr, int rc, rd_an_report *rep);
 
 /* rd_an_finish_sim - copy statistics into rep; on failure set the message. */
-void rd_an_finish_sim(const rd_an_env *env, rd_sim *sim, int rc, rd_an_report *rep);
+void rd_an_finish_sim(const rd_an_env *env, rd_rotor_sim *sim, int rc, rd_an_report *rep);
 
 /* rd_an_node - `node: [XSIG, YSIG]` (default: the first unbalance's node). */
 int rd_an_node(const rd_an_env *env, const rd_node *an, rd_signal **node, size_t *n, rd_diag *d);

@@ -116,13 +116,13 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
         return rc;
     }
     fprintf(s.env.fp, "speed[rad/s],amplitude[m]\n");
-    rd_sim *sim = NULL;
-    rc = rd_sim_create(&sim, env->m, &c->sp, 0.0, c->initial ? RD_INIT_STATIC : RD_INIT_REST, NULL,
-                       false);
+    rd_rotor_sim *sim = NULL;
+    rc = rd_rotor_sim_create(&sim, env->m, &c->sp, 0.0, c->initial ? RD_INIT_STATIC : RD_INIT_REST,
+                             NULL, NULL, false);
     if (rc == RD_OK)
-        rc = rd_sim_run(sim, c->t_end, c->dt_out, true, ru_row, NULL, &s);
+        rc = rd_rotor_sim_run(sim, c->t_end, c->dt_out, true, ru_row, NULL, &s);
     rd_an_finish_sim(env, sim, rc, rep);
-    rd_sim_free(&sim);
+    rd_rotor_sim_free(&sim);
     rc = rd_trace_close(&s.tr, rc, rep);
     if (rd_afile_commit(&s.env) != RD_OK)
         rc = RD_EIO;

@@ -103,7 +103,7 @@ static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
         return rc;
     }
     rd_report_add_file(rep, c->file, "timeseries");
-    rd_sim *sim = NULL;
+    rd_rotor_sim *sim = NULL;
     double t0 = 0.0;
     if (c->initial == 2) {
         /* continue in time and phase; the state's derivatives are consistent
@@ -112,24 +112,24 @@ static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
         t0 = sp.t0 = c->state.t;
         sp.phi0 = c->state.phi;
         bool same = fabs(sp.w0 - c->state.omega) <= 1e-12 * fmax(1.0, fabs(sp.w0));
-        rc = rd_sim_create_from(&sim, env->m, &sp, t0, RD_INIT_STATE, c->state.y,
-                                same ? c->state.yp : NULL, false);
+        rc = rd_rotor_sim_create(&sim, env->m, &sp, t0, RD_INIT_STATE, c->state.y,
+                                 same ? c->state.yp : NULL, false);
     } else {
-        rc = rd_sim_create(&sim, env->m, &c->sp, 0.0, c->initial ? RD_INIT_STATIC : RD_INIT_REST,
-                           NULL, false);
+        rc = rd_rotor_sim_create(&sim, env->m, &c->sp, 0.0,
+                                 c->initial ? RD_INIT_STATIC : RD_INIT_REST, NULL, NULL, false);
     }
     if (rc == RD_OK)
-        rc = rd_sim_run(sim, t0 + c->t_stop, c->dt_out, true, rd_trace_row, NULL, &tr);
+        rc = rd_rotor_sim_run(sim, t0 + c->t_stop, c->dt_out, true, rd_trace_row, NULL, &tr);
     if (rc == RD_OK && c->state_file) {
         const double *y, *yp;
         rd_ctx cx;
-        rd_sim_ctx(sim, rd_sim_state(sim, &y, &yp), &cx);
+        rd_rotor_sim_ctx(sim, rd_rotor_sim_state(sim, &y, &yp), &cx);
         if (rd_state_write(c->state_file, env->m, cx.t, cx.phi, cx.omega, y, yp) == RD_OK)
             rd_report_add_file(rep, c->state_file, "state");
     }
     rd_an_finish_sim(env, sim, rc, rep);
     rc = rd_trace_close(&tr, rc, rep);
-    rd_sim_free(&sim);
+    rd_rotor_sim_free(&sim);
     if (rep->status[0] != 'f')
         rd_an_plot(env, c->an, c->file, "transient", rep);
     return rc;

@@ -14,8 +14,8 @@
 #include <stddef.h>
 
 #include "base/diag.h"
-#include "solvers/ida_driver.h"
 #include "model/model.h"
+#include "model/rotor_sim.h"
 #include "netlist/netlist.h"
 #include "io/node.h"
 #include "model/signals.h"

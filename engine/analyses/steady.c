@@ -126,18 +126,19 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
                         .rate = (o->speed - o->from_speed) / t_ramp,
                         .t0 = o->t0,
                         .phi0 = o->phi0};
-    rd_sim *sim = NULL;
-    int rc = rd_sim_create_from(&sim, m, &sp, o->t0, o->init, o->y0, o->yp0, o->poincare);
+    rd_rotor_sim *sim = NULL;
+    int rc = rd_rotor_sim_create(&sim, m, &sp, o->t0, o->init, o->y0, o->yp0, o->poincare);
     double t_end = k.t_settle + o->record_rev * T;
     if (rc == RD_OK)
-        rc = rd_sim_run(sim, t_end, r->dt, false, on_sample, o->poincare ? on_root : NULL, &k);
+        rc =
+            rd_rotor_sim_run(sim, t_end, r->dt, false, on_sample, o->poincare ? on_root : NULL, &k);
     if (rc == RD_EINTR && k.err) {
         rc = k.err == RD_ENOMEM ? RD_ENOMEM : RD_ESOLVER;
         snprintf(r->err, sizeof(r->err), "a block failed while evaluating the outputs");
     } else if (rc == RD_EINTR) {
         r->interrupted = true;
     } else if (rc != RD_OK) {
-        snprintf(r->err, sizeof(r->err), "%s", sim ? rd_sim_error(sim) : rd_strerror(rc));
+        snprintf(r->err, sizeof(r->err), "%s", sim ? rd_rotor_sim_errmsg(sim) : rd_strerror(rc));
     }
     /* whole periods only: drop the sample at the window's end */
     size_t want = (size_t)llround(o->record_rev * spr);
@@ -145,14 +146,14 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
         r->ns = want;
     if (sim) {
         const double *y, *yp;
-        r->t_final = rd_sim_state(sim, &y, &yp);
+        r->t_final = rd_rotor_sim_state(sim, &y, &yp);
         double w_end, wd_end;
         rd_speed_eval(&sp, r->t_final, &w_end, &wd_end, &r->phi_final);
         memcpy(r->y_final, y, 2 * m->ndof * sizeof(double));
         memcpy(r->yp_final, yp, 2 * m->ndof * sizeof(double));
-        rd_sim_stats_get(sim, &r->stats);
+        rd_rotor_sim_stats(sim, &r->stats);
     }
-    rd_sim_free(&sim);
+    rd_rotor_sim_free(&sim);
     free(k.val);
     return rc;
 }

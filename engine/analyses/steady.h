@@ -16,8 +16,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "solvers/ida_driver.h"
 #include "model/model.h"
+#include "model/rotor_sim.h"
 #include "model/signals.h"
 
 typedef struct rd_steady_opts {

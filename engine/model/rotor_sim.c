@@ -1,0 +1,252 @@
+/* rotor_sim.c - a model and its speed program as a DAE for the IDA driver
+ * (rotor_sim.h). */
+#include "model/rotor_sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+
+struct rd_rotor_sim {
+    rd_model *m; /* borrowed */
+    rd_speed speed;
+    double *id, *atol; /* 2N each, owned; the DAE points at them */
+    int root_dir;      /* +1: sin(phi) rising through 0 */
+    rd_dae dae;        /* user = this sim */
+    rd_sim *sim;       /* owned */
+    /* the callbacks of the run under way */
+    rd_rotor_out_fn out, on_root;
+    void *user;
+};
+
+void rd_speed_eval(const rd_speed *s, double t, double *omega, double *omega_dot, double *phi)
+{
+    double tau = t - s->t0, phi0 = s->phi0;
+    if (s->rate == 0.0) {
+        *omega = s->w0;
+        *omega_dot = 0.0;
+        *phi = phi0 + s->w0 * tau;
+        return;
+    }
+    double t_ramp = (s->w1 - s->w0) / s->rate; /* duration of the ramp (>= 0) */
+    if (tau <= t_ramp) {
+        *omega = s->w0 + s->rate * tau;
+        *omega_dot = s->rate;
+        *phi = phi0 + s->w0 * tau + 0.5 * s->rate * tau * tau;
+    } else {
+        *omega = s->w1;
+        *omega_dot = 0.0;
+        *phi = phi0 + s->w0 * t_ramp + 0.5 * s->rate * t_ramp * t_ramp + s->w1 * (tau - t_ramp);
+    }
+}
+
+void rd_rotor_sim_ctx(const rd_rotor_sim *s, double t, rd_ctx *c)
+{
+    memset(c, 0, sizeof(*c));
+    c->t = t;
+    rd_speed_eval(&s->speed, t, &c->omega, &c->omega_dot, &c->phi);
+    c->gravity[0] = s->m->gravity[0];
+    c->gravity[1] = s->m->gravity[1];
+}
+
+/* ---- the rd_dae callbacks ---- */
+
+static int dae_residual(void *user, double t, const double *y, const double *yp, double *F)
+{
+    rd_rotor_sim *s = user;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t, &c);
+    return rd_model_residual(s->m, &c, y, yp, F);
+}
+
+static int dae_jacobian(void *user, double t, double cj, const double *y, const double *yp,
+                        double *values)
+{
+    rd_rotor_sim *s = user;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t, &c);
+    int rc = rd_model_jacobian(s->m, &c, y, yp, cj);
+    if (rc == 0)
+        memcpy(values, s->m->jval, s->m->nnz * sizeof(double));
+    return rc;
+}
+
+/* sin(phi) rises through 0 exactly at phi = 2 pi k (root direction +1) */
+static int dae_roots(void *user, double t, const double *y, const double *yp, double *g)
+{
+    (void)y;
+    (void)yp;
+    rd_rotor_sim *s = user;
+    double w, wd, phi;
+    rd_speed_eval(&s->speed, t, &w, &wd, &phi);
+    g[0] = sin(phi);
+    return 0;
+}
+
+/* The block whose residual was last non-finite (rd_model_residual keeps it). */
+static void dae_describe(void *user, char *buf, size_t len)
+{
+    const rd_model *m = ((const rd_rotor_sim *)user)->m;
+    buf[0] = '\0';
+    if (m->last_bad_block >= 0)
+        snprintf(buf, len, "block '%s' (%s) returned a non-finite residual at t = %.9g s",
+                 m->blocks[m->last_bad_block].b.name, m->blocks[m->last_bad_block].b.type->name,
+                 m->last_bad_t);
+}
+
+/* Absolute tolerances per quantity kind; a massless DOF's velocity is algebraic. */
+static void fill_unknowns(rd_rotor_sim *s)
+{
+    const rd_model *m = s->m;
+    const rd_solver_opts *o = &m->nl->solver;
+    for (size_t i = 0; i < m->ndof; i++) {
+        bool rot = m->dof_kind[i] == RD_DOF_TX || m->dof_kind[i] == RD_DOF_TY;
+        s->atol[2 * i] = rot ? o->atol_rot : o->atol_disp;
+        s->atol[2 * i + 1] = rot ? o->atol_angvel : o->atol_vel;
+        s->id[2 * i] = 1.0;
+        s->id[2 * i + 1] = m->dof_massless[i] ? 0.0 : 1.0;
+    }
+}
+
+static void make_dae(rd_rotor_sim *s, bool poincare)
+{
+    const rd_model *m = s->m;
+    s->root_dir = 1;
+    s->dae = (rd_dae){.n = 2 * m->ndof,
+                      .user = s,
+                      .residual = dae_residual,
+                      .jacobian = dae_jacobian,
+                      .colptr = m->colptr,
+                      .rowind = m->rowind,
+                      .nnz = m->nnz,
+                      .bandwidth = m->bandwidth,
+                      .id = s->id,
+                      .atol = s->atol,
+                      .nroots = poincare ? 1 : 0,
+                      .root_dir = &s->root_dir,
+                      .roots = dae_roots,
+                      .describe_failure = dae_describe};
+}
+
+rd_sim_opts rd_rotor_sim_opts(const rd_model *m)
+{
+    const rd_solver_opts *o = &m->nl->solver;
+    rd_sim_opts so = rd_sim_opts_default();
+    so.rtol = o->rtol;
+    so.max_step = o->max_step;
+    so.max_order = o->max_order;
+    so.initial_step = o->initial_step;
+    so.max_steps = o->max_steps;
+    switch (o->linear) {
+    case RD_LIN_DENSE: so.linear = RD_SIM_LINEAR_DENSE; break;
+    case RD_LIN_BAND: so.linear = RD_SIM_LINEAR_BAND; break;
+    case RD_LIN_KLU: so.linear = RD_SIM_LINEAR_KLU; break;
+    default: so.linear = RD_SIM_LINEAR_AUTO; break;
+    }
+    return so;
+}
+
+static void sim_release(rd_rotor_sim *s)
+{
+    rd_sim_free(&s->sim);
+    free(s->id);
+    free(s->atol);
+    free(s);
+}
+
+int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0,
+                        rd_init_kind init, const double *y0, const double *yp0, bool poincare)
+{
+    *out = NULL;
+    rd_rotor_sim *s = calloc(1, sizeof(*s));
+    if (!s)
+        return RD_ENOMEM;
+    s->m = m;
+    s->speed = *sp;
+    s->id = calloc(2 * m->ndof + 1, sizeof(double));
+    s->atol = calloc(2 * m->ndof + 1, sizeof(double));
+    if (!s->id || !s->atol) {
+        sim_release(s);
+        return RD_ENOMEM;
+    }
+    fill_unknowns(s);
+    make_dae(s, poincare);
+    rd_sim_opts o = rd_rotor_sim_opts(m);
+    /* IDACalcIC's time scale: a fraction of a revolution or 1 ms */
+    double w = fabs(sp->w0) > 1.0 ? fabs(sp->w0) : 1.0;
+    o.ic_horizon = fmin(1e-3, 0.1 / w);
+    rd_sim_init ic = RD_SIM_IC_ALGEBRAIC;
+    if (init == RD_INIT_STATIC) {
+        ic = RD_SIM_IC_ALL_Y;
+        o.ic_what = "static equilibrium from q = 0; a rotor held only inside bearing clearances "
+                    "has no stiffness there: start from rest";
+    } else if (init == RD_INIT_STATE && yp0) {
+        /* A continued run starts at the previous run's end time, phase and speed,
+         * from its (y, y'), which IDA left consistent to its Newton tolerance:
+         * IDACalcIC is skipped there, since for stiff, nearly massless DOFs its
+         * line search can fail even from a consistent start. */
+        ic = RD_SIM_IC_GIVEN;
+    }
+    bool state = init == RD_INIT_STATE;
+    int rc = rd_sim_create(&s->sim, &s->dae, &o, t0, ic, state ? y0 : NULL, state ? yp0 : NULL);
+    if (!s->sim) {
+        sim_release(s);
+        return rc;
+    }
+    *out = s;
+    return rc;
+}
+
+static int out_fn(void *user, double t, const double *y, const double *yp)
+{
+    rd_rotor_sim *s = user;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t, &c);
+    return s->out(s->user, &c, y, yp);
+}
+
+static int root_fn(void *user, double t, const double *y, const double *yp)
+{
+    rd_rotor_sim *s = user;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t, &c);
+    return s->on_root(s->user, &c, y, yp);
+}
+
+int rd_rotor_sim_run(rd_rotor_sim *s, double t_end, double dt_out, bool at_start,
+                     rd_rotor_out_fn out, rd_rotor_out_fn on_root, void *user)
+{
+    s->out = out;
+    s->on_root = on_root;
+    s->user = user;
+    int rc = rd_sim_run(s->sim, t_end, dt_out, at_start, out ? out_fn : NULL,
+                        on_root ? root_fn : NULL, s);
+    s->out = s->on_root = NULL;
+    s->user = NULL;
+    return rc;
+}
+
+double rd_rotor_sim_state(const rd_rotor_sim *s, const double **y, const double **yp)
+{
+    return rd_sim_state(s->sim, y, yp);
+}
+
+void rd_rotor_sim_stats(const rd_rotor_sim *s, rd_sim_stats *st)
+{
+    rd_sim_stats_get(s->sim, st);
+}
+
+const char *rd_rotor_sim_errmsg(const rd_rotor_sim *s)
+{
+    return rd_sim_errmsg(s->sim);
+}
+
+void rd_rotor_sim_free(rd_rotor_sim **ps)
+{
+    if (!ps || !*ps)
+        return;
+    sim_release(*ps);
+    *ps = NULL;
+}
