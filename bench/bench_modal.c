@@ -95,7 +95,7 @@ static double time_campbell(const rd_modal_system *sys, const double *sp, const 
             rd_campbell_free(cb);
         double t0 = now();
         if (rd_modal_campbell(sys, sp, NC, MODES, o, cb) != RD_OK) {
-            fprintf(stderr, "%s\n", cb->err);
+            fprintf(stderr, "%s\n", rd_campbell_errmsg(cb));
             exit(1);
         }
         t[k] = now() - t0;
@@ -164,7 +164,7 @@ int main(void)
     for (int k = 0; k < REP; ++k) {
         double t0 = now();
         for (int i = 0; i < NU; ++i)
-            if (rd_unbalance_solve(&sys, &ld, 1, su[i], x, NULL, 0) != RD_OK)
+            if (rd_unbalance_solve(&sys, &ld, 1, su[i], x, NULL) != RD_OK)
                 return 1;
         t[k] = now() - t0;
     }
@@ -174,14 +174,14 @@ int main(void)
             rd_unbalance_result_free(&u);
         double t0 = now();
         if (rd_unbalance_sweep(&sys, &ld, 1, su, NU, out, 2, 4, &u) != RD_OK) {
-            fprintf(stderr, "%s\n", u.err);
+            fprintf(stderr, "%s\n", rd_unbalance_result_errmsg(&u));
             return 1;
         }
         t[k] = now() - t0;
     }
     double t_unb = median(t, REP);
     for (int i = 0; i < NU; i += 7) { /* banded sweep vs the dense zgesv reference */
-        if (rd_unbalance_solve(&sys, &ld, 1, su[i], x, NULL, 0) != RD_OK)
+        if (rd_unbalance_solve(&sys, &ld, 1, su[i], x, NULL) != RD_OK)
             return 1;
         for (int o = 0; o < 2; ++o)
             if (cabs(x[out[o]]) > 0.0)

@@ -54,8 +54,7 @@ typedef struct branch_ctx {
     rd_eig_ws *w;
     rd_eig_set *s;
     const double complex *ref0, *ref1; /* the track's vectors at the bracket ends */
-    char *err;
-    size_t len;
+    char **err;                        /* the Campbell result's message */
     int rc;
 } branch_ctx;
 
@@ -65,9 +64,9 @@ static double branch_excess(branch_ctx *b, double omega)
 {
     if (b->rc != RD_OK)
         return 0.0;
-    b->rc = rd_eig_at(b->sys, b->o, omega, b->w, b->s, b->err, b->len);
+    b->rc = rd_eig_at(b->sys, b->o, omega, b->w, b->s, b->err);
     if (b->rc == RD_OK && b->s->count == 0) {
-        rd_modal_set_err(b->err, b->len, "modal: branch lost at %.6g rad/s", omega);
+        rd_modal_set_err(b->err, "modal: branch lost at %.6g rad/s", omega);
         b->rc = RD_ESOLVER;
     }
     if (b->rc != RD_OK)
@@ -152,7 +151,13 @@ void rd_campbell_free(rd_campbell *cb)
     free(cb->track_mac);
     free(cb->critical);
     free(cb->critical_track);
+    free(cb->errmsg);
     memset(cb, 0, sizeof(*cb));
+}
+
+const char *rd_campbell_errmsg(const rd_campbell *cb)
+{
+    return rd_modal_errmsg(cb->errmsg);
 }
 
 static int campbell_alloc(rd_campbell *cb, int n, int ns, int nm, bool shapes)
@@ -220,8 +225,8 @@ static int check_crossing(camp_run *r, int i, int t)
         return RD_OK;
     int n = r->sys->n;
     branch_ctx bc = {
-        r->sys,  &r->o,           &r->w, &r->s2, r->prev + (size_t)t * n, r->cur + (size_t)t * n,
-        cb->err, sizeof(cb->err), RD_OK};
+        r->sys,      &r->o, &r->w, &r->s2, r->prev + (size_t)t * n, r->cur + (size_t)t * n,
+        &cb->errmsg, RD_OK};
     double root = fb == 0.0 ? b : brent_root(&bc, a, b, fa, fb);
     if (bc.rc != RD_OK)
         return bc.rc;
@@ -292,15 +297,15 @@ static void sort_critical(rd_campbell *cb)
         }
 }
 
-static int check_speeds(const double *speeds, int ns, char *err, size_t len)
+static int check_speeds(const double *speeds, int ns, char **err)
 {
     if (!speeds || ns < 1) {
-        rd_modal_set_err(err, len, "campbell: need at least one speed");
+        rd_modal_set_err(err, "campbell: need at least one speed");
         return RD_EINVAL;
     }
     for (int i = 0; i < ns; ++i)
         if (!isfinite(speeds[i]) || speeds[i] < 0.0 || (i > 0 && speeds[i] <= speeds[i - 1])) {
-            rd_modal_set_err(err, len,
+            rd_modal_set_err(err,
                              "campbell: speeds must be finite, >= 0 and strictly ascending "
                              "(speed %d)",
                              i);
@@ -320,7 +325,7 @@ typedef struct eig_job {
     const double *speeds;
     rd_eig_set *sets;
     int nspeeds, first, stride, rc;
-    char err[200];
+    char *err; /* malloc'ed message of a failure, NULL */
 } eig_job;
 
 static void *eig_worker(void *arg)
@@ -330,13 +335,13 @@ static void *eig_worker(void *arg)
     memset(&w, 0, sizeof(w));
     j->rc = rd_eig_ws_alloc(&w, j->sys);
     for (int i = j->first; i < j->nspeeds && j->rc == RD_OK; i += j->stride)
-        j->rc = rd_eig_at(j->sys, j->o, j->speeds[i], &w, &j->sets[i], j->err, sizeof(j->err));
+        j->rc = rd_eig_at(j->sys, j->o, j->speeds[i], &w, &j->sets[i], &j->err);
     rd_eig_ws_free(&w);
     return NULL;
 }
 
 static int eig_all(const rd_modal_system *sys, const rd_modal_opts *o, const double *speeds,
-                   int nspeeds, rd_eig_set *sets, char *err, size_t errlen)
+                   int nspeeds, rd_eig_set *sets, char **err)
 {
     long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
     int nt = ncpu > 1 ? (int)(ncpu < 8 ? ncpu : 8) : 1;
@@ -358,18 +363,17 @@ static int eig_all(const rd_modal_system *sys, const rd_modal_opts *o, const dou
             started[t] = pthread_create(&tid[t], NULL, eig_worker, &jobs[t]) == 0;
     }
     eig_worker(&jobs[0]);
-    int rc = jobs[0].rc;
-    if (rc != RD_OK)
-        rd_modal_set_err(err, errlen, "%s", jobs[0].err);
-    for (int t = 1; t < nt; ++t) {
-        if (!started[t]) /* no thread: do its share here */
+    int rc = RD_OK;
+    for (int t = 0; t < nt; ++t) {
+        if (t > 0 && !started[t]) /* no thread: do its share here */
             eig_worker(&jobs[t]);
-        else
+        else if (t > 0)
             pthread_join(tid[t], NULL);
         if (rc == RD_OK && jobs[t].rc != RD_OK) {
             rc = jobs[t].rc;
-            rd_modal_set_err(err, errlen, "%s", jobs[t].err);
+            rd_modal_set_err(err, "%s", rd_modal_errmsg(jobs[t].err));
         }
+        free(jobs[t].err);
     }
     return rc;
 }
@@ -391,11 +395,11 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     camp_run r;
     memset(&r, 0, sizeof(r));
     memset(cb, 0, sizeof(*cb));
-    int rc = rd_modal_check_system(sys, cb->err, sizeof(cb->err));
+    int rc = rd_modal_check_system(sys, &cb->errmsg);
     if (rc == RD_OK)
-        rc = check_speeds(speeds, nspeeds, cb->err, sizeof(cb->err));
+        rc = check_speeds(speeds, nspeeds, &cb->errmsg);
     if (rc == RD_OK && modes < 1) {
-        rd_modal_set_err(cb->err, sizeof(cb->err), "campbell: need modes >= 1");
+        rd_modal_set_err(&cb->errmsg, "campbell: need modes >= 1");
         rc = RD_EINVAL;
     }
     if (rc != RD_OK)
@@ -418,7 +422,7 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     r.map = malloc(sizeof(int) * (size_t)modes);
     r.used = malloc(sizeof(bool) * (size_t)cap);
     if (rc != RD_OK || !r.prev || !r.cur || !r.mac || !r.fprev || !r.map || !r.used) {
-        rd_modal_set_err(cb->err, sizeof(cb->err), "campbell: out of memory");
+        rd_modal_set_err(&cb->errmsg, "campbell: out of memory");
         rc = RD_ENOMEM;
         goto out;
     }
@@ -431,7 +435,7 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i)
         rc = rd_eig_set_alloc(&sets[i], n, cap);
     if (rc == RD_OK)
-        rc = eig_all(sys, &r.o, speeds, nspeeds, sets, cb->err, sizeof(cb->err));
+        rc = eig_all(sys, &r.o, speeds, nspeeds, sets, &cb->errmsg);
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i) {
         set_copy(&r.s, &sets[i]);
         record_sorted(&r, i);
@@ -455,10 +459,10 @@ out:
     free(r.map);
     free(r.used);
     if (rc != RD_OK) {
-        char keep[sizeof(cb->err)];
-        memcpy(keep, cb->err, sizeof(keep));
+        char *keep = cb->errmsg;
+        cb->errmsg = NULL;
         rd_campbell_free(cb);
-        memcpy(cb->err, keep, sizeof(keep));
+        cb->errmsg = keep;
     }
     return rc;
 }

@@ -27,14 +27,31 @@
 
 #define RD_TWO_PI 6.283185307179586476925
 
-void rd_modal_set_err(char *err, size_t len, const char *fmt, ...)
+void rd_modal_set_err(char **err, const char *fmt, ...)
 {
+    if (!err)
+        return;
+    free(*err);
     va_list ap;
-    if (!err || len == 0)
+    va_start(ap, fmt);
+    int len = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    *err = len >= 0 ? malloc((size_t)len + 1) : NULL;
+    if (!*err)
         return;
     va_start(ap, fmt);
-    vsnprintf(err, len, fmt, ap);
+    vsnprintf(*err, (size_t)len + 1, fmt, ap);
     va_end(ap);
+}
+
+const char *rd_modal_errmsg(const char *msg)
+{
+    return msg ? msg : "";
+}
+
+const char *rd_modal_result_errmsg(const rd_modal_result *res)
+{
+    return rd_modal_errmsg(res->errmsg);
 }
 
 rd_modal_opts rd_modal_opts_default(void)
@@ -57,21 +74,21 @@ static bool all_finite(const double *a, size_t len)
 }
 
 /* Shared validation of a system: sizes, pointers, finite entries, DOF kinds. */
-int rd_modal_check_system(const rd_modal_system *sys, char *err, size_t len)
+int rd_modal_check_system(const rd_modal_system *sys, char **err)
 {
     if (!sys || sys->n < 1 || !sys->M || !sys->K) {
-        rd_modal_set_err(err, len, "modal: system needs n >= 1 and M, K matrices");
+        rd_modal_set_err(err, "modal: system needs n >= 1 and M, K matrices");
         return RD_EINVAL;
     }
     size_t nn = (size_t)sys->n * (size_t)sys->n;
     if (!all_finite(sys->M, nn) || !all_finite(sys->K, nn) ||
         (sys->C0 && !all_finite(sys->C0, nn)) || (sys->G && !all_finite(sys->G, nn))) {
-        rd_modal_set_err(err, len, "modal: M, K, C0 or G has a non-finite entry");
+        rd_modal_set_err(err, "modal: M, K, C0 or G has a non-finite entry");
         return RD_EINVAL;
     }
     for (int i = 0; sys->dofs && i < sys->n; ++i) {
         if (!strchr("xyab-", sys->dofs[i].kind) || sys->dofs[i].kind == '\0') {
-            rd_modal_set_err(err, len, "modal: DOF %d has kind '%c' (expected x, y, a, b or -)", i,
+            rd_modal_set_err(err, "modal: DOF %d has kind '%c' (expected x, y, a, b or -)", i,
                              sys->dofs[i].kind);
             return RD_EINVAL;
         }
@@ -385,17 +402,17 @@ void rd_eig_collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_w
 }
 
 static int solve_standard(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w,
-                          rd_eig_set *s, char *err, size_t len)
+                          rd_eig_set *s, char **err)
 {
     int n2 = 2 * sys->n;
     if (build_standard(sys, w) != RD_OK) {
-        rd_modal_set_err(err, len, "modal: dgetrs with M failed");
+        rd_modal_set_err(err, "modal: dgetrs with M failed");
         return RD_ESOLVER;
     }
     lapack_int info =
         LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', n2, w->a, n2, w->lr, w->li, NULL, 1, w->vr, n2);
     if (info != 0) {
-        rd_modal_set_err(err, len, "modal: dgeev failed (info %d)", (int)info);
+        rd_modal_set_err(err, "modal: dgeev failed (info %d)", (int)info);
         return RD_ESOLVER;
     }
     for (int j = 0; j < n2; ++j)
@@ -408,7 +425,7 @@ static int solve_standard(const rd_modal_system *sys, const rd_modal_opts *o, rd
 
 /* [[0, I], [-K, -C]] z = lambda [[I, 0], [0, M]] z by QZ (dggev). */
 static int solve_generalised(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w,
-                             rd_eig_set *s, char *err, size_t len)
+                             rd_eig_set *s, char **err)
 {
     int n = sys->n, n2 = 2 * n;
     double *a = w->a, *b = w->b;
@@ -427,7 +444,7 @@ static int solve_generalised(const rd_modal_system *sys, const rd_modal_opts *o,
     lapack_int info = LAPACKE_dggev(LAPACK_ROW_MAJOR, 'N', 'V', n2, a, n2, b, n2, w->ar, w->ai,
                                     w->be, NULL, 1, w->vr, n2);
     if (info != 0) {
-        rd_modal_set_err(err, len, "modal: dggev failed (info %d)", (int)info);
+        rd_modal_set_err(err, "modal: dggev failed (info %d)", (int)info);
         return RD_ESOLVER;
     }
     s->ninf = 0;
@@ -459,19 +476,19 @@ static int solve_generalised(const rd_modal_system *sys, const rd_modal_opts *o,
 
 /* Eigen-analysis at omega: up to s->cap lowest modes into s. */
 int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, rd_eig_ws *w,
-              rd_eig_set *s, char *err, size_t len)
+              rd_eig_set *s, char **err)
 {
     s->count = 0;
     s->ninf = 0;
     if (o->reference)
         damping_at(sys, omega, w->c);
     if (o->method != RD_MODAL_GENERALISED && !w->factored && factor_mass(sys, w) != RD_OK) {
-        rd_modal_set_err(err, len, "modal: LU of M failed");
+        rd_modal_set_err(err, "modal: LU of M failed");
         return RD_ESOLVER;
     }
     bool well = w->factored && w->rcond >= RD_MODAL_RCOND_MIN;
     if (o->method == RD_MODAL_STANDARD && !well) {
-        rd_modal_set_err(err, len,
+        rd_modal_set_err(err,
                          "modal: M is singular or ill conditioned (rcond %.3g): some DOF "
                          "has no mass; "
                          "use the generalised method",
@@ -480,10 +497,10 @@ int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, 
     }
     bool standard = o->method != RD_MODAL_GENERALISED && well;
     if (!o->reference)
-        return rd_eig_fast(sys, o, omega, standard, w, s, err, len);
+        return rd_eig_fast(sys, o, omega, standard, w, s, err);
     if (standard)
-        return solve_standard(sys, o, w, s, err, len);
-    return solve_generalised(sys, o, w, s, err, len);
+        return solve_standard(sys, o, w, s, err);
+    return solve_generalised(sys, o, w, s, err);
 }
 
 int rd_eig_set_alloc(rd_eig_set *s, int n, int cap)
@@ -529,11 +546,11 @@ int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd
 {
     rd_eig_set s;
     memset(res, 0, sizeof(*res));
-    int rc = rd_modal_check_system(sys, res->err, sizeof(res->err));
+    int rc = rd_modal_check_system(sys, &res->errmsg);
     if (rc != RD_OK)
         return rc;
     if (modes < 1 || !isfinite(omega)) {
-        rd_modal_set_err(res->err, sizeof(res->err), "modal: need modes >= 1 and a finite speed");
+        rd_modal_set_err(&res->errmsg, "modal: need modes >= 1 and a finite speed");
         return RD_EINVAL;
     }
     rd_modal_opts o = rd_modal_resolve_opts(opts);
@@ -543,7 +560,7 @@ int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd
     if (rc == RD_OK)
         rc = rd_eig_ws_alloc(&w, sys);
     if (rc == RD_OK) {
-        rc = rd_eig_at(sys, &o, omega, &w, &s, res->err, sizeof(res->err));
+        rc = rd_eig_at(sys, &o, omega, &w, &s, &res->errmsg);
         rd_eig_ws_free(&w);
     }
     if (rc != RD_OK)
@@ -568,12 +585,12 @@ int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd
 out:
     rd_eig_set_free(&s);
     if (rc != RD_OK) {
-        if (rc == RD_ENOMEM && !res->err[0])
-            rd_modal_set_err(res->err, sizeof(res->err), "modal: out of memory");
-        char keep[sizeof(res->err)];
-        memcpy(keep, res->err, sizeof(keep));
+        if (rc == RD_ENOMEM && !res->errmsg)
+            rd_modal_set_err(&res->errmsg, "modal: out of memory");
+        char *keep = res->errmsg;
+        res->errmsg = NULL;
         rd_modal_result_free(res);
-        memcpy(res->err, keep, sizeof(keep));
+        res->errmsg = keep;
     }
     return rc;
 }
@@ -584,6 +601,7 @@ void rd_modal_result_free(rd_modal_result *res)
         return;
     free(res->modes);
     free(res->shape);
+    free(res->errmsg);
     memset(res, 0, sizeof(*res));
 }
 

@@ -10,6 +10,12 @@
  * M may be singular (a massless bearing ring): such DOFs are algebraic and the
  * generalised eigenproblem handles them (docs/modal.md).
  *
+ * Failures: the functions return RD_OK or a negative RD_E* code, and the
+ * result struct keeps why (malloc'ed, freed with the result), read through its
+ * accessor (rd_modal_result_errmsg, rd_campbell_errmsg,
+ * rd_unbalance_result_errmsg), like SQLite's errcode/errmsg. A result is freed
+ * in every case, after a failure too.
+ *
  * Whirl sense (derived in docs/modal.md): for x = Re(X e^{i w t}),
  * y = Re(Y e^{i w t}) with w > 0 the orbit runs from +x towards +y (forward,
  * the spin sense) exactly when Im(conj(X) Y) < 0, e.g. Y = -i X.
@@ -74,7 +80,7 @@ typedef struct rd_modal_mode {
 } rd_modal_mode;
 
 /* Result of one eigen-analysis. Owned by the caller; free with
- * rd_modal_result_free. */
+ * rd_modal_result_free (also after a failure). */
 typedef struct rd_modal_result {
     int n;                 /* DOFs of the system */
     int count;             /* modes found, <= requested */
@@ -83,7 +89,7 @@ typedef struct rd_modal_result {
                               the largest translation is 1 + 0i; NULL unless opts.shapes */
     int method_used;       /* RD_MODAL_STANDARD or RD_MODAL_GENERALISED */
     int infinite;          /* eigenvalues discarded as infinite (massless DOFs) */
-    char err[200];         /* reason of the last failure, "" on success */
+    char *errmsg;          /* why the call failed (malloc'ed), NULL on success */
 } rd_modal_result;
 
 /* rd_modal_opts_default - method AUTO, automatic floor and tolerance, no
@@ -95,15 +101,19 @@ rd_modal_opts rd_modal_opts_default(void);
  * (>= 1) lowest eigenvalues with Im(lambda) > floor, sorted by frequency, with
  * whirl labels (and shapes when opts->shapes). opts may be NULL (defaults).
  * Returns RD_OK, RD_EINVAL (bad sizes, non-finite entries), RD_ENOMEM, or
- * RD_ESOLVER (LAPACK failure); on error res->err says why. res is overwritten
- * (call rd_modal_result_free before reusing one). Fewer than `modes` found is
- * not an error (res->count tells). */
+ * RD_ESOLVER (LAPACK failure); on error rd_modal_result_errmsg(res) says why.
+ * res is overwritten (call rd_modal_result_free before reusing one). Fewer than
+ * `modes` found is not an error (res->count tells). */
 int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd_modal_opts *opts,
                    rd_modal_result *res);
 
-/* rd_modal_result_free - release res's arrays (NULL-safe); res becomes empty.
- */
+/* rd_modal_result_free - release res's arrays and message (NULL-safe); res
+ * becomes empty. */
 void rd_modal_result_free(rd_modal_result *res);
+
+/* rd_modal_result_errmsg - why the last rd_modal_solve into res failed; "" when
+ * it did not. Owned by res. */
+const char *rd_modal_result_errmsg(const rd_modal_result *res);
 
 /* rd_modal_whirl - classify the complex displacement vector v (n entries, DOF
  * order of sys) by the per-node sense s_n = -2 Im(conj(X) Y)/(|X|^2 + |Y|^2)
@@ -139,8 +149,8 @@ typedef struct rd_campbell {
     double *critical;      /* ncritical forward 1x crossings [rad/s], ascending */
     int *critical_track;   /* track of each critical speed */
     int ncritical;
-    int n; /* DOFs */
-    char err[200];
+    int n;        /* DOFs */
+    char *errmsg; /* why the call failed (malloc'ed), NULL on success */
 } rd_campbell;
 
 /* rd_modal_campbell - run rd_modal_solve at each of the nspeeds (>= 1) speeds
@@ -150,13 +160,18 @@ typedef struct rd_campbell {
  * find the forward 1x critical speeds: sign changes of w_d(omega) - omega on a
  * track labelled forward at both ends of a speed interval, refined by Brent's
  * method re-solving the eigenproblem (|d omega| <= 1e-9 omega + 1e-9 rad/s).
- * opts may be NULL. Returns RD_OK or a negative RD_E code (cb->err says why);
- * cb is overwritten; free with rd_campbell_free. */
+ * opts may be NULL. Returns RD_OK or a negative RD_E code (rd_campbell_errmsg
+ * says why); cb is overwritten; free with rd_campbell_free, also after a
+ * failure. */
 int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
                       const rd_modal_opts *opts, rd_campbell *cb);
 
-/* rd_campbell_free - release cb's arrays (NULL-safe). */
+/* rd_campbell_free - release cb's arrays and message (NULL-safe). */
 void rd_campbell_free(rd_campbell *cb);
+
+/* rd_campbell_errmsg - why the last rd_modal_campbell into cb failed; "" when it
+ * did not. Owned by cb. */
+const char *rd_campbell_errmsg(const rd_campbell *cb);
 
 /* Unbalance: mass [kg] x eccentricity [m] at the DOF pair (ix, iy), phase psi
  * [rad]: F_x = m e w^2 cos(w t + psi), F_y = m e w^2 sin(w t + psi). */
@@ -178,17 +193,19 @@ typedef struct rd_unbalance_result {
     double *peak_speed;  /* nout x max_peaks [rad/s] (row o valid up to npeaks[o]) */
     double *peak_amp;    /* nout x max_peaks |X| at the peak */
     int max_peaks;
-    char err[200];
+    char *errmsg; /* why the call failed (malloc'ed), NULL on success */
 } rd_unbalance_result;
 
 /* rd_unbalance_solve - steady harmonic amplitudes at one speed omega [rad/s]:
  * (K - w^2 M + i w C(w)) X = F (LAPACKE_zgesv), F from the nload loads, with
  * F_x = m e w^2 e^{i psi}, F_y = -i m e w^2 e^{i psi}. x gets all n complex
  * amplitudes. Returns RD_OK, RD_EINVAL, RD_ENOMEM or RD_ESOLVER (singular
- * dynamic stiffness: an undamped resonance at exactly omega); err (may be NULL,
- * errlen bytes) gets the reason. */
+ * dynamic stiffness: an undamped resonance at exactly omega). One call without
+ * a result struct, so the reason comes back as in sqlite3_exec: when errmsg is
+ * not NULL, *errmsg is set to NULL on success and to a malloc'ed message on
+ * failure, which the caller frees with free(). */
 int rd_unbalance_solve(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                       double omega, double complex *x, char *err, size_t errlen);
+                       double omega, double complex *x, char **errmsg);
 
 /* rd_unbalance_sweep - rd_unbalance_solve at each speed (ascending, > 0 not
  * required) and the amplitude/phase of the nout DOFs out[]. The phase lag is
@@ -198,13 +215,17 @@ int rd_unbalance_solve(const rd_modal_system *sys, const rd_unbalance_load *load
  * local maxima of |X| on the grid, refined by golden-section search re-solving
  * the harmonic problem inside the two neighbouring grid intervals (speed to
  * 1e-9 relative; up to max_peaks per output). Returns RD_OK or a negative code
- * (res->err says why); res is overwritten; free with rd_unbalance_result_free.
- */
+ * (rd_unbalance_result_errmsg says why); res is overwritten; free with
+ * rd_unbalance_result_free, also after a failure. */
 int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
                        const double *speeds, int nspeeds, const int *out, int nout, int max_peaks,
                        rd_unbalance_result *res);
 
-/* rd_unbalance_result_free - release res's arrays (NULL-safe). */
+/* rd_unbalance_result_free - release res's arrays and message (NULL-safe). */
 void rd_unbalance_result_free(rd_unbalance_result *res);
+
+/* rd_unbalance_result_errmsg - why the last rd_unbalance_sweep into res failed;
+ * "" when it did not. Owned by res. */
+const char *rd_unbalance_result_errmsg(const rd_unbalance_result *res);
 
 #endif

@@ -22,8 +22,7 @@
 #define RD_CLUSTER_TOL 1e-8
 
 /* All 2n eigenvalues of A(omega) (column-major, no transposition in LAPACKE). */
-static int eigvals_standard(const rd_modal_system *sys, double omega, rd_eig_ws *w, char *err,
-                            size_t len)
+static int eigvals_standard(const rd_modal_system *sys, double omega, rd_eig_ws *w, char **err)
 {
     int n = sys->n, n2 = 2 * n;
     double *a = w->a;
@@ -41,7 +40,7 @@ static int eigvals_standard(const rd_modal_system *sys, double omega, rd_eig_ws 
     lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, a, n2, w->lr, w->li, NULL,
                                          1, NULL, 1, w->work, w->lwork);
     if (info != 0) {
-        rd_modal_set_err(err, len, "modal: dgeev (eigenvalues) failed (info %d)", (int)info);
+        rd_modal_set_err(err, "modal: dgeev (eigenvalues) failed (info %d)", (int)info);
         return RD_ESOLVER;
     }
     for (int j = 0; j < n2; ++j)
@@ -52,7 +51,7 @@ static int eigvals_standard(const rd_modal_system *sys, double omega, rd_eig_ws 
 /* All finite eigenvalues of [[0, I], [-K, -C]] z = lambda [[I, 0], [0, M]] z (massless
  * DOFs: beta = 0, discarded exactly as in the full path). */
 static int eigvals_generalised(const rd_modal_system *sys, double omega, rd_eig_ws *w, int *ninf,
-                               char *err, size_t len)
+                               char **err)
 {
     int n = sys->n, n2 = 2 * n;
     double *a = w->a, *b = w->b;
@@ -73,7 +72,7 @@ static int eigvals_generalised(const rd_modal_system *sys, double omega, rd_eig_
     lapack_int info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', n2, a, n2, b, n2, w->ar, w->ai,
                                          w->be, NULL, 1, NULL, 1, w->work, w->lwork);
     if (info != 0) {
-        rd_modal_set_err(err, len, "modal: dggev (eigenvalues) failed (info %d)", (int)info);
+        rd_modal_set_err(err, "modal: dggev (eigenvalues) failed (info %d)", (int)info);
         return RD_ESOLVER;
     }
     *ninf = 0;
@@ -99,8 +98,8 @@ static int eigvals_generalised(const rd_modal_system *sys, double omega, rd_eig_
 /* Vectors of the selected eigenvalues: members of a cluster (relative distance <=
  * RD_CLUSTER_TOL to the previous member) get their own start vector and are kept
  * orthogonal to the earlier members, so together they span the eigenspace. */
-static int vectors(const rd_modal_system *sys, double omega, rd_eig_ws *w, rd_eig_set *s, char *err,
-                   size_t len)
+static int vectors(const rd_modal_system *sys, double omega, rd_eig_ws *w, rd_eig_set *s,
+                   char **err)
 {
     int n = sys->n, c0 = 0;
     for (int k = 0; k < s->count; ++k) {
@@ -113,7 +112,7 @@ static int vectors(const rd_modal_system *sys, double omega, rd_eig_ws *w, rd_ei
         int rc =
             rd_pencil_vector(&w->band, sys, omega, lam, s->vec + (size_t)c0 * n, k - c0, k - c0, v);
         if (rc != RD_OK) {
-            rd_modal_set_err(err, len, "modal: inverse iteration failed at %.6g rad/s", omega);
+            rd_modal_set_err(err, "modal: inverse iteration failed at %.6g rad/s", omega);
             return rc;
         }
     }
@@ -124,15 +123,15 @@ static int vectors(const rd_modal_system *sys, double omega, rd_eig_ws *w, rd_ei
 }
 
 int rd_eig_fast(const rd_modal_system *sys, const rd_modal_opts *o, double omega, bool standard,
-                rd_eig_ws *w, rd_eig_set *s, char *err, size_t len)
+                rd_eig_ws *w, rd_eig_set *s, char **err)
 {
     int ninf = 0;
-    int rc = standard ? eigvals_standard(sys, omega, w, err, len)
-                      : eigvals_generalised(sys, omega, w, &ninf, err, len);
+    int rc = standard ? eigvals_standard(sys, omega, w, err)
+                      : eigvals_generalised(sys, omega, w, &ninf, err);
     if (rc != RD_OK)
         return rc;
     rd_eig_collect(sys, o, w, s, false);
     s->ninf = ninf;
     s->method = standard ? RD_MODAL_STANDARD : RD_MODAL_GENERALISED;
-    return vectors(sys, omega, w, s, err, len);
+    return vectors(sys, omega, w, s, err);
 }

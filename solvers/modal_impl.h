@@ -64,13 +64,17 @@ typedef struct rd_eig_ws {
     bool factored;                  /* lu, rcond (and mk, mc, mg when well conditioned) set */
 } rd_eig_ws;
 
-/* rd_modal_set_err - printf into err (len bytes; NULL or 0 is a no-op). */
-void rd_modal_set_err(char *err, size_t len, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+/* rd_modal_set_err - replace the message *err (malloc'ed or NULL; err NULL is
+ * a no-op) by a malloc'ed one printed from fmt; the old one is freed. When
+ * memory runs out *err becomes NULL (the accessors then give ""). */
+void rd_modal_set_err(char **err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* rd_modal_errmsg - msg, or "" when NULL: the accessors of modal.h. */
+const char *rd_modal_errmsg(const char *msg);
 
 /* rd_modal_check_system - RD_OK, or RD_EINVAL with err set (sizes, NULLs, non-finite
  * entries, unknown DOF kinds). */
-int rd_modal_check_system(const rd_modal_system *sys, char *err, size_t len);
+int rd_modal_check_system(const rd_modal_system *sys, char **err);
 
 /* rd_modal_resolve_opts - opts (NULL = defaults) with the automatic values filled in. */
 rd_modal_opts rd_modal_resolve_opts(const rd_modal_opts *opts);
@@ -88,13 +92,13 @@ void rd_eig_set_free(rd_eig_set *s);
  * vectors by inverse iteration on the pencil (o->reference: dgeev/dggev with every
  * vector). RD_OK or a negative RD_E code with err set. */
 int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, rd_eig_ws *w,
-              rd_eig_set *s, char *err, size_t len);
+              rd_eig_set *s, char **err);
 
 /* rd_eig_fast - the fast path of rd_eig_at (modal_fast.c): eigenvalues by dgeev
  * (standard = true, A(omega) from w->mk, mc, mg) or dggev without vectors, the s->cap
  * lowest selected, their displacement vectors by rd_pencil_vector. */
 int rd_eig_fast(const rd_modal_system *sys, const rd_modal_opts *o, double omega, bool standard,
-                rd_eig_ws *w, rd_eig_set *s, char *err, size_t len);
+                rd_eig_ws *w, rd_eig_set *s, char **err);
 
 /* rd_eig_collect - s gets the eigenvalues w->lr + i w->li (w->fin: finite) with
  * Im > floor, lowest first; with vectors also their displacement vectors from w->vr

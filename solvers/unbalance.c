@@ -49,23 +49,22 @@ static int harm_alloc(harm_ws *h, int n)
 }
 
 static int check_loads(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                       char *err, size_t len)
+                       char **err)
 {
     if (!loads || nload < 1) {
-        rd_modal_set_err(err, len, "unbalance: need at least one unbalance load");
+        rd_modal_set_err(err, "unbalance: need at least one unbalance load");
         return RD_EINVAL;
     }
     for (int k = 0; k < nload; ++k) {
         const rd_unbalance_load *l = &loads[k];
         if (l->ix < 0 || l->ix >= sys->n || l->iy < 0 || l->iy >= sys->n || l->ix == l->iy) {
-            rd_modal_set_err(err, len, "unbalance: load %d has DOFs (%d, %d) outside 0..%d", k,
-                             l->ix, l->iy, sys->n - 1);
+            rd_modal_set_err(err, "unbalance: load %d has DOFs (%d, %d) outside 0..%d", k, l->ix,
+                             l->iy, sys->n - 1);
             return RD_EINVAL;
         }
         if (!isfinite(l->mass) || !isfinite(l->eccentricity) || !isfinite(l->phase) ||
             l->mass < 0.0 || l->eccentricity < 0.0) {
-            rd_modal_set_err(err, len, "unbalance: load %d needs finite mass, eccentricity >= 0",
-                             k);
+            rd_modal_set_err(err, "unbalance: load %d needs finite mass, eccentricity >= 0", k);
             return RD_EINVAL;
         }
     }
@@ -84,7 +83,7 @@ static lapack_int band_solve(const rd_modal_system *sys, double w, harm_ws *h)
 
 /* One harmonic solve at w into h->x (all n DOFs). */
 static int harm_solve(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                      double w, harm_ws *h, char *err, size_t len)
+                      double w, harm_ws *h, char **err)
 {
     int n = sys->n;
     for (int i = 0; i < n; ++i)
@@ -104,42 +103,44 @@ static int harm_solve(const rd_modal_system *sys, const rd_unbalance_load *loads
     lapack_int info = h->band.a ? band_solve(sys, w, h)
                                 : LAPACKE_zgesv(LAPACK_ROW_MAJOR, n, 1, h->d, n, h->ipiv, h->x, 1);
     if (info > 0) {
-        rd_modal_set_err(err, len,
+        rd_modal_set_err(err,
                          "unbalance: dynamic stiffness singular at %.9g rad/s (undamped "
                          "resonance or unsupported rigid-body motion)",
                          w);
         return RD_ESOLVER;
     }
     if (info < 0) {
-        rd_modal_set_err(err, len, "unbalance: zgesv argument %d invalid", (int)-info);
+        rd_modal_set_err(err, "unbalance: zgesv argument %d invalid", (int)-info);
         return RD_ESOLVER;
     }
     for (int i = 0; i < n; ++i)
         if (!isfinite(creal(h->x[i])) || !isfinite(cimag(h->x[i]))) {
-            rd_modal_set_err(err, len, "unbalance: non-finite response at %.9g rad/s", w);
+            rd_modal_set_err(err, "unbalance: non-finite response at %.9g rad/s", w);
             return RD_ESOLVER;
         }
     return RD_OK;
 }
 
 int rd_unbalance_solve(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                       double omega, double complex *x, char *err, size_t errlen)
+                       double omega, double complex *x, char **err)
 {
     harm_ws h;
-    int rc = rd_modal_check_system(sys, err, errlen);
+    if (err)
+        *err = NULL;
+    int rc = rd_modal_check_system(sys, err);
     if (rc == RD_OK)
-        rc = check_loads(sys, loads, nload, err, errlen);
+        rc = check_loads(sys, loads, nload, err);
     if (rc == RD_OK && (!x || !isfinite(omega))) {
-        rd_modal_set_err(err, errlen, "unbalance: need an output vector and a finite speed");
+        rd_modal_set_err(err, "unbalance: need an output vector and a finite speed");
         rc = RD_EINVAL;
     }
     if (rc != RD_OK)
         return rc;
     if (harm_alloc(&h, sys->n) != RD_OK) {
-        rd_modal_set_err(err, errlen, "unbalance: out of memory");
+        rd_modal_set_err(err, "unbalance: out of memory");
         return RD_ENOMEM;
     }
-    rc = harm_solve(sys, loads, nload, omega, &h, err, errlen);
+    rc = harm_solve(sys, loads, nload, omega, &h, err);
     if (rc == RD_OK)
         memcpy(x, h.x, sizeof(double complex) * (size_t)sys->n);
     harm_free(&h);
@@ -157,7 +158,13 @@ void rd_unbalance_result_free(rd_unbalance_result *res)
     free(res->npeaks);
     free(res->peak_speed);
     free(res->peak_amp);
+    free(res->errmsg);
     memset(res, 0, sizeof(*res));
+}
+
+const char *rd_unbalance_result_errmsg(const rd_unbalance_result *res)
+{
+    return rd_modal_errmsg(res->errmsg);
 }
 
 /* Phase of the first load's force in the plane of DOF kind ('y'/'b': F_y = -i F_x). */
@@ -185,7 +192,7 @@ static double amp_at(const rd_modal_system *sys, const rd_unbalance_load *loads,
 {
     if (*rc != RD_OK)
         return 0.0;
-    *rc = harm_solve(sys, loads, nload, w, h, res->err, sizeof(res->err));
+    *rc = harm_solve(sys, loads, nload, w, h, &res->errmsg);
     return *rc == RD_OK ? cabs(h->x[dof]) : 0.0;
 }
 
@@ -240,15 +247,15 @@ static int sweep_alloc(rd_unbalance_result *res, int ns, int nout, int max_peaks
 }
 
 static int check_sweep(const rd_modal_system *sys, const double *speeds, int ns, const int *out,
-                       int nout, int max_peaks, char *err, size_t len)
+                       int nout, int max_peaks, char **err)
 {
     if (!speeds || ns < 1 || !out || nout < 1 || max_peaks < 0) {
-        rd_modal_set_err(err, len, "unbalance: need speeds, output DOFs and max_peaks >= 0");
+        rd_modal_set_err(err, "unbalance: need speeds, output DOFs and max_peaks >= 0");
         return RD_EINVAL;
     }
     for (int i = 0; i < ns; ++i)
         if (!isfinite(speeds[i]) || (i > 0 && speeds[i] <= speeds[i - 1])) {
-            rd_modal_set_err(err, len,
+            rd_modal_set_err(err,
                              "unbalance: speeds must be finite and strictly ascending "
                              "(speed %d)",
                              i);
@@ -256,7 +263,7 @@ static int check_sweep(const rd_modal_system *sys, const double *speeds, int ns,
         }
     for (int o = 0; o < nout; ++o)
         if (out[o] < 0 || out[o] >= sys->n) {
-            rd_modal_set_err(err, len, "unbalance: output %d is DOF %d, outside 0..%d", o, out[o],
+            rd_modal_set_err(err, "unbalance: output %d is DOF %d, outside 0..%d", o, out[o],
                              sys->n - 1);
             return RD_EINVAL;
         }
@@ -296,11 +303,11 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
 {
     harm_ws h = {0};
     memset(res, 0, sizeof(*res));
-    int rc = rd_modal_check_system(sys, res->err, sizeof(res->err));
+    int rc = rd_modal_check_system(sys, &res->errmsg);
     if (rc == RD_OK)
-        rc = check_loads(sys, loads, nload, res->err, sizeof(res->err));
+        rc = check_loads(sys, loads, nload, &res->errmsg);
     if (rc == RD_OK)
-        rc = check_sweep(sys, speeds, nspeeds, out, nout, max_peaks, res->err, sizeof(res->err));
+        rc = check_sweep(sys, speeds, nspeeds, out, nout, max_peaks, &res->errmsg);
     if (rc != RD_OK)
         return rc;
     rc = sweep_alloc(res, nspeeds, nout, max_peaks);
@@ -309,12 +316,12 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
     if (rc == RD_OK)
         rc = rd_band_alloc(&h.band, sys);
     if (rc != RD_OK) {
-        rd_modal_set_err(res->err, sizeof(res->err), "unbalance: out of memory");
+        rd_modal_set_err(&res->errmsg, "unbalance: out of memory");
         goto out;
     }
     memcpy(res->speeds, speeds, sizeof(double) * (size_t)nspeeds);
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i) {
-        rc = harm_solve(sys, loads, nload, speeds[i], &h, res->err, sizeof(res->err));
+        rc = harm_solve(sys, loads, nload, speeds[i], &h, &res->errmsg);
         for (int o = 0; o < nout && rc == RD_OK; ++o) {
             size_t k = (size_t)i * nout + o;
             res->amp[k] = h.x[out[o]];
@@ -328,10 +335,10 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
 out:
     harm_free(&h);
     if (rc != RD_OK) {
-        char keep[sizeof(res->err)];
-        memcpy(keep, res->err, sizeof(keep));
+        char *keep = res->errmsg;
+        res->errmsg = NULL;
         rd_unbalance_result_free(res);
-        memcpy(res->err, keep, sizeof(keep));
+        res->errmsg = keep;
     }
     return rc;
 }

@@ -259,8 +259,7 @@ START_TEST(test_modal_paper)
     rd_diag_free(&d);
     ck_assert_ptr_nonnull(m);
     rd_linear lin;
-    char err[300];
-    ck_assert_int_eq(rd_linearise(m, false, &lin, err, sizeof(err)), RD_OK);
+    ck_assert_int_eq(rd_linearise(m, false, &lin), RD_OK);
     rd_modal_result r;
     ck_assert_int_eq(rd_modal_solve(&lin.sys, 0.0, 4, NULL, &r), RD_OK);
     ck_assert_int_ge(r.count, 4);

@@ -360,7 +360,8 @@ START_TEST(test_jeffcott_modal)
     rd_modal_opts o = rd_modal_opts_default();
     o.method = RD_MODAL_STANDARD;
     ck_assert_int_eq(rd_modal_solve(&s, 0.0, 2, &o, &res), RD_EINVAL);
-    ck_assert_ptr_nonnull(strstr(res.err, "no mass"));
+    ck_assert_ptr_nonnull(strstr(rd_modal_result_errmsg(&res), "no mass"));
+    rd_modal_result_free(&res);
 
     double speeds[41];
     for (int i = 0; i < 41; ++i)
@@ -627,7 +628,7 @@ START_TEST(test_fast_vs_reference)
     ck_assert_int_eq(rd_unbalance_sweep(&s, &ld, 1, su, NU, out, 3, 2, &u), RD_OK);
     for (int i = 0; i < NU; ++i) {
         double complex x[44];
-        ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, su[i], x, NULL, 0), RD_OK);
+        ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, su[i], x, NULL), RD_OK);
         double scale = 0.0, diff = 0.0;
         for (int o = 0; o < 3; ++o) {
             scale = fmax(scale, cabs(x[out[o]]));
@@ -649,29 +650,39 @@ START_TEST(test_bad_input)
     rd_modal_system s = {1, m, k, NULL, NULL, NULL};
     rd_modal_result res;
     ck_assert_int_eq(rd_modal_solve(&s, 0.0, 1, NULL, &res), RD_EINVAL);
-    ck_assert_ptr_nonnull(strstr(res.err, "non-finite"));
+    ck_assert_ptr_nonnull(strstr(rd_modal_result_errmsg(&res), "non-finite"));
+    rd_modal_result_free(&res);
+    ck_assert_str_eq(rd_modal_result_errmsg(&res), "");
     m[0] = 1.0;
     ck_assert_int_eq(rd_modal_solve(&s, 0.0, 0, NULL, &res), RD_EINVAL);
+    ck_assert_ptr_nonnull(strstr(rd_modal_result_errmsg(&res), "modes >= 1"));
+    rd_modal_result_free(&res);
     ck_assert_int_eq(rd_modal_solve(&s, 0.0, 1, NULL, &res), RD_OK);
+    ck_assert_str_eq(rd_modal_result_errmsg(&res), "");
     ck_assert_double_le(fabs(res.modes[0].freq - 1.0), 1e-14);
     ck_assert_int_eq(res.modes[0].whirl, RD_WHIRL_MIXED); /* no DOF description */
     rd_modal_result_free(&res);
     double sp[2] = {1.0, 0.5};
     rd_campbell cb;
     ck_assert_int_eq(rd_modal_campbell(&s, sp, 2, 1, NULL, &cb), RD_EINVAL);
+    ck_assert_ptr_nonnull(strstr(rd_campbell_errmsg(&cb), "strictly ascending"));
+    rd_campbell_free(&cb);
     rd_unbalance_load ld = {0, 0, 1.0, 1.0, 0.0};
     double complex x[1];
-    ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, 1.0, x, NULL, 0), RD_EINVAL);
+    ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, 1.0, x, NULL), RD_EINVAL);
     /* undamped 2-DOF system driven exactly at its resonance: K - w^2 M = 0 exactly */
     double m2[4] = {1, 0, 0, 1}, k2[4] = {4, 0, 0, 4};
     rd_modal_system s2 = {2, m2, k2, NULL, NULL, NULL};
     rd_unbalance_load l2 = {0, 1, 1.0, 1.0, 0.0};
     double complex x2[2];
-    char err[200] = "";
-    ck_assert_int_eq(rd_unbalance_solve(&s2, &l2, 1, 2.0, x2, err, sizeof(err)), RD_ESOLVER);
+    char *err = NULL;
+    ck_assert_int_eq(rd_unbalance_solve(&s2, &l2, 1, 2.0, x2, &err), RD_ESOLVER);
+    ck_assert_ptr_nonnull(err);
     ck_assert_ptr_nonnull(strstr(err, "singular"));
+    free(err);
     /* off resonance: X = m e w^2 / (k - m w^2), Y = -i X */
-    ck_assert_int_eq(rd_unbalance_solve(&s2, &l2, 1, 1.0, x2, err, sizeof(err)), RD_OK);
+    ck_assert_int_eq(rd_unbalance_solve(&s2, &l2, 1, 1.0, x2, &err), RD_OK);
+    ck_assert_ptr_null(err);
     ck_assert_double_le(cabs(x2[0] - 1.0 / 3.0), 1e-15);
     ck_assert_double_le(cabs(x2[1] + I / 3.0), 1e-15);
 }

@@ -142,10 +142,9 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     md_cfg *c = p;
     rd_linear lin;
-    char err[300] = "";
-    int rc = rd_linearise(env->m, c->about == 1, &lin, err, sizeof(err));
+    int rc = rd_linearise(env->m, c->about == 1, &lin);
     if (rc != RD_OK) {
-        rd_report_fail(rep, "linearisation failed: %s", err);
+        rd_report_fail(rep, "linearisation failed: %s", rd_linear_errmsg(&lin));
         return rc;
     }
     rd_modal_opts o = rd_modal_opts_default();
@@ -154,7 +153,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_campbell cb;
     rc = rd_modal_campbell(&lin.sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
     if (rc != RD_OK) {
-        rd_report_fail(rep, "eigen-analysis failed: %s", cb.err);
+        rd_report_fail(rep, "eigen-analysis failed: %s", rd_campbell_errmsg(&cb));
         goto out;
     }
     rc = write_modal(c, &cb);
@@ -188,8 +187,8 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
         if (c->shapes)
             rd_an_plot(env, c->an, c->modes_file, "modes", rep);
     }
-    rd_campbell_free(&cb);
 out:
+    rd_campbell_free(&cb);
     rd_linear_free(&lin);
     return rc;
 }

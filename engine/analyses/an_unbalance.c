@@ -128,11 +128,10 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         return RD_EINVAL;
     }
     rd_linear lin;
-    char err[300] = "";
-    rc = rd_linearise(env->m, c->about == 1, &lin, err, sizeof(err));
+    rc = rd_linearise(env->m, c->about == 1, &lin);
     if (rc != RD_OK) {
         free(loads);
-        rd_report_fail(rep, "linearisation failed: %s", err);
+        rd_report_fail(rep, "linearisation failed: %s", rd_linear_errmsg(&lin));
         return rc;
     }
     int *out = calloc(c->nsig + 1, sizeof(int));
@@ -145,7 +144,7 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rc = rd_unbalance_sweep(&lin.sys, loads, nload, c->speeds, (int)c->nspeeds, out,
                                 (int)c->nsig, 4, &r);
     if (rc != RD_OK)
-        rd_report_fail(rep, "harmonic solve failed: %s", r.err);
+        rd_report_fail(rep, "harmonic solve failed: %s", rd_unbalance_result_errmsg(&r));
     else if ((rc = write_csv(c, &r)) != RD_OK)
         rd_report_fail(rep, "cannot write %s", c->file);
     else {

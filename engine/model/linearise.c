@@ -3,7 +3,6 @@
 
 #include <lapacke.h>
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,7 +25,7 @@ static void net_positions(const rd_model *m, double *z)
 }
 
 /* Newton on r(q, 0, 0) = 0 with the tangent K: the static equilibrium. */
-static int static_point(rd_model *m, rd_linear *lin, double *C, char *err, size_t errlen)
+static int static_point(rd_model *m, rd_linear *lin, double *C)
 {
     int n = lin->n;
     double *r = calloc((size_t)n, sizeof(double));
@@ -63,9 +62,8 @@ static int static_point(rd_model *m, rd_linear *lin, double *C, char *err, size_
             rc = RD_OK;
     }
     if (rc == RD_ESOLVER)
-        snprintf(err, errlen,
-                 "no static equilibrium found (Newton did not converge in 50 "
-                 "iterations; a rotor inside its bearing clearances has none)");
+        lin->errmsg = "no static equilibrium found (Newton did not converge in 50 "
+                      "iterations; a rotor inside its bearing clearances has none)";
     free(r);
     free(J);
     free(piv);
@@ -75,7 +73,7 @@ static int static_point(rd_model *m, rd_linear *lin, double *C, char *err, size_
     return rc;
 }
 
-int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size_t errlen)
+int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
 {
     memset(lin, 0, sizeof(*lin));
     int n = (int)m->ndof;
@@ -91,7 +89,7 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size
     int rc = (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && C1 && z) ? RD_OK
                                                                                         : RD_ENOMEM;
     if (rc == RD_OK && about_static)
-        rc = static_point(m, lin, C1, err, errlen);
+        rc = static_point(m, lin, C1);
     rd_ctx c = {0};
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
@@ -112,14 +110,22 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size
         }
         lin->sys = (rd_modal_system){
             .n = n, .M = lin->M, .K = lin->K, .C0 = lin->C0, .G = lin->G, .dofs = lin->dofs};
-    } else if (rc == RD_ESOLVER && !err[0]) {
-        snprintf(err, errlen, "a block failed to evaluate its Jacobian");
+    } else if (rc == RD_ESOLVER && !lin->errmsg) {
+        lin->errmsg = "a block failed to evaluate its Jacobian";
     }
     free(C1);
     free(z);
-    if (rc != RD_OK)
+    if (rc != RD_OK) {
+        const char *why = lin->errmsg;
         rd_linear_free(lin);
+        lin->errmsg = why;
+    }
     return rc;
+}
+
+const char *rd_linear_errmsg(const rd_linear *lin)
+{
+    return lin->errmsg ? lin->errmsg : "";
 }
 
 void rd_linear_free(rd_linear *lin)

@@ -20,12 +20,19 @@ typedef struct rd_linear {
     rd_modal_dof *dofs;     /* n, owned */
     double *q0;             /* linearisation point (n), owned */
     rd_modal_system sys;    /* views of the arrays above */
+    const char *errmsg;     /* why rd_linearise failed (static text), NULL on success */
 } rd_linear;
 
 /* rd_linearise - build the linear system about rest (q = 0) or, when
  * about_static, about the static equilibrium under gravity found by Newton's
- * method on the residual (RD_ESOLVER when it does not converge). */
-int rd_linearise(rd_model *m, bool about_static, rd_linear *lin, char *err, size_t errlen);
+ * method on the residual. Returns RD_OK, RD_ENOMEM, or RD_ESOLVER (no
+ * convergence, or a block failed) with the reason in rd_linear_errmsg; on
+ * failure lin holds no arrays. */
+int rd_linearise(rd_model *m, bool about_static, rd_linear *lin);
+
+/* rd_linear_errmsg - why the last rd_linearise into lin failed; "" when it did
+ * not (or for lack of memory). */
+const char *rd_linear_errmsg(const rd_linear *lin);
 
 /* rd_linear_free - release (NULL-safe). */
 void rd_linear_free(rd_linear *lin);
