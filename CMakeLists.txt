@@ -155,11 +155,11 @@ set(RD_PUBLIC_HEADERS
   engine/base/rd_status.h engine/base/diag.h engine/base/units.h
   engine/io/node.h
   engine/netlist/netlist.h engine/netlist/block.h engine/netlist/fluid_file.h
-  engine/model/model.h engine/model/signals.h engine/model/linearise.h
+  engine/model/model.h engine/model/signals.h engine/model/linearise.h engine/model/rotor_sim.h
   engine/analyses/analysis.h
   engine/plot/plot.h
   blocks/blocks.h
-  solvers/ida_driver.h solvers/modal.h solvers/spectrum.h solvers/motion_class.h solvers/fit.h
+  solvers/dae.h solvers/ida_driver.h solvers/modal.h solvers/spectrum.h solvers/motion_class.h solvers/fit.h
   models/mr_fluid.h models/mrd_film.h models/timoshenko.h models/hertz_ball.h)
 foreach(h ${RD_PUBLIC_HEADERS})
   get_filename_component(layer_dir ${h} DIRECTORY)
