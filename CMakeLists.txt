@@ -50,7 +50,7 @@ set(RD_LAYERS
   "blocks    blocks           base io models netlist"
   "model     engine/model     base io models netlist solvers"
   "plot      engine/plot      base io"
-  "analyses  engine/analyses  base io models netlist solvers model plot blocks"
+  "analyses  engine/analyses  base io models netlist solvers model plot"
   "fitting   engine/fitting   base io models netlist solvers plot"
   "cli       engine/cli       base io models netlist solvers model plot analyses fitting blocks")
 # Third-party libraries, each used by exactly one layer.

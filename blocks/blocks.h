@@ -52,10 +52,5 @@ extern const rd_block_type rd_block_unbalance;
 extern const rd_block_type rd_block_bearing_ball;
 /* MR squeeze-film damper. */
 extern const rd_block_type rd_block_mrd_squeeze_film;
-/* rd_mrd_squeeze_film_model - the film model (models/mrd_film.h) of an
- * mrd.squeeze_film block after setup (owned by the block), or NULL when b is
- * not such a block. Used by the `mrd` analysis (engine/analyses/an_mrd.c). */
-struct rd_mrd_film;
-const struct rd_mrd_film *rd_mrd_squeeze_film_model(const rd_block *b);
 
 #endif

@@ -247,12 +247,14 @@ static int output(const rd_block *b, const rd_ctx *c, const double *q, const dou
     return 0;
 }
 
-const struct rd_mrd_film *rd_mrd_squeeze_film_model(const rd_block *b)
+static const struct rd_mrd_film *film_model(const rd_block *b, double *current)
 {
-    if (!b || b->type != &rd_block_mrd_squeeze_film || !b->inst)
-        return NULL;
     const mrd_sf *s = b->inst;
-    return s->film.store ? &s->film : NULL;
+    if (!s || !s->film.store)
+        return NULL;
+    if (current)
+        *current = s->current;
+    return &s->film;
 }
 
 const rd_block_type rd_block_mrd_squeeze_film = {
@@ -273,4 +275,5 @@ const rd_block_type rd_block_mrd_squeeze_film = {
     .jacobian = jacobian,
     .output = output,
     .destroy = destroy,
+    .film_model = film_model,
 };

@@ -16,6 +16,7 @@
 
 #include "netlist/block.h"
 #include "blocks/blocks.h"
+#include "base/rd_status.h"
 
 typedef struct unbalance {
     double m;     /* [kg] */
@@ -67,6 +68,16 @@ static void pattern(const rd_block *b, unsigned char *P)
         P[i] = 0;
 }
 
+/* At constant speed the force above is m e omega^2 at angle omega t + psi. */
+static int harmonic_load(const rd_block *b, double omega, rd_harmonic_load *f)
+{
+    const unbalance *s = b->inst;
+    f->port = 0;
+    f->amplitude = s->m * s->e * omega * omega;
+    f->phase = s->phase;
+    return RD_OK;
+}
+
 const rd_block_type rd_block_unbalance = {
     .abi = RD_BLOCK_ABI,
     .name = "unbalance",
@@ -80,4 +91,5 @@ const rd_block_type rd_block_unbalance = {
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
+    .harmonic_load = harmonic_load,
 };

@@ -99,6 +99,12 @@ static const rd_block *block_of(const rd_model *m, const char *name)
     return &m->blocks[bi].b;
 }
 
+/* The film model of b through its type's film_model hook, or NULL. */
+static const rd_mrd_film *film_of(const rd_block *b)
+{
+    return b->type->film_model ? b->type->film_model(b, NULL) : NULL;
+}
+
 /* An independent film with the Sec. 3.1 parameters (the default). */
 static rd_mrd_film reference_film(void)
 {
@@ -286,7 +292,7 @@ START_TEST(test_fluid_sources)
     for (int k = 0; k < 4; k++) {
         snprintf(text, sizeof text, fmt, variants[k]);
         rd_model *m = build_ok(text);
-        const rd_mrd_film *f = rd_mrd_squeeze_film_model(block_of(m, "mrd"));
+        const rd_mrd_film *f = film_of(block_of(m, "mrd"));
         ck_assert_ptr_nonnull(f);
         static const double eta[4] = {0.2, 0.5, 0.3, 0.3}, alpha[4] = {300, 300, 500, 1e6};
         ck_assert(f->p.viscosity == eta[k] && f->p.core_ratio == alpha[k]);
@@ -300,7 +306,7 @@ START_TEST(test_fluid_sources)
             ck_assert(rd_mrd_orbit_characterise(f, &o, &r));
             ck_assert(fabs(r.p_max - 0.93077e6) < 1e-4 * 0.93077e6);
         }
-        ck_assert_ptr_null(rd_mrd_squeeze_film_model(block_of(m, "ring")));
+        ck_assert_ptr_null(film_of(block_of(m, "ring")));
         rd_model_free(&m);
     }
 }

@@ -236,13 +236,20 @@ END_TEST
 
 /* ---------------------------------------------- MRD vs its linear equivalent */
 
+/* The film model of block name (its type's film_model hook). */
+static const rd_mrd_film *film_of(const rd_model *m, const char *name)
+{
+    int bi = rd_model_find_block(m, name);
+    ck_assert_int_ge(bi, 0);
+    const rd_block *b = &m->blocks[bi].b;
+    return b->type->film_model ? b->type->film_model(b, NULL) : NULL;
+}
+
 /* K_eq, C_eq [N/m, N s/m] of block name's film on the circular centred orbit of radius e [m]
  * and whirl w [rad/s] at I = 0 (physics-spec §2.10, table path). */
 static rd_mrd_orbit_result characterise(const rd_model *m, const char *name, double e, double w)
 {
-    int bi = rd_model_find_block(m, name);
-    ck_assert_int_ge(bi, 0);
-    const rd_mrd_film *f = rd_mrd_squeeze_film_model(&m->blocks[bi].b);
+    const rd_mrd_film *f = film_of(m, name);
     ck_assert_ptr_nonnull(f);
     rd_mrd_orbit o = {.e = e, .whirl = w, .current = 0.0};
     rd_mrd_orbit_result res;
@@ -255,7 +262,7 @@ static rd_mrd_orbit_result characterise(const rd_model *m, const char *name, dou
  * the integration uses and the 400-node table path of the characterisation, on the orbit. */
 static double path_difference(const rd_model *m, const char *name, double e, double w, double C)
 {
-    const rd_mrd_film *f = rd_mrd_squeeze_film_model(&m->blocks[rd_model_find_block(m, name)].b);
+    const rd_mrd_film *f = film_of(m, name);
     rd_mrd_state st = {.x = e, .y = 0, .vx = 0, .vy = e * w, .current = 0.0};
     rd_mrd_force F;
     rd_mrd_force_eval(f, RD_MRD_PATH_TIME, &st, &F);

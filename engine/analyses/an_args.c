@@ -278,21 +278,33 @@ char *rd_an_sibling(const char *file, const char *suffix)
     return out;
 }
 
+/* The port a block with the harmonic_load hook forces, or -1. */
+static int forced_port(const rd_block *b)
+{
+    rd_harmonic_load f;
+    if (!b->type->harmonic_load || b->type->harmonic_load(b, 1.0, &f) != RD_OK ||
+        f.port >= b->nports)
+        return -1;
+    return (int)f.port;
+}
+
 int rd_an_default_node(const rd_model *m, rd_signal node[2])
 {
-    int pick = -1;
+    int pick = -1, port = 0;
     for (size_t i = 0; i < m->nblocks && pick < 0; i++)
-        if (strcmp(m->blocks[i].b.type->name, "unbalance") == 0)
+        if ((port = forced_port(&m->blocks[i].b)) >= 0)
             pick = (int)i;
     for (size_t i = 0; i < m->nblocks && pick < 0; i++)
-        if (m->blocks[i].b.nports > 0 && m->blocks[i].b.port_kind[0] == RD_PORT_ROTOR4)
+        if (m->blocks[i].b.nports > 0 && m->blocks[i].b.port_kind[0] == RD_PORT_ROTOR4) {
             pick = (int)i;
+            port = 0;
+        }
     if (pick < 0)
         return RD_EINVAL;
     char name[96], err[200];
     for (int k = 0; k < 2; k++) {
         snprintf(name, sizeof(name), "%s.%s.%s", m->blocks[pick].b.name,
-                 m->blocks[pick].b.port_name[0], k ? "y" : "x");
+                 m->blocks[pick].b.port_name[port], k ? "y" : "x");
         if (rd_signal_parse(m, name, &node[k], err, sizeof(err)) != RD_OK)
             return RD_EINVAL;
     }

@@ -9,7 +9,6 @@
 #include <string.h>
 
 #include "analyses/analysis.h"
-#include "blocks/blocks.h"
 #include "base/fileio.h"
 #include "models/mrd_film.h"
 #include "base/rd_status.h"
@@ -24,6 +23,7 @@
 typedef struct mr_cfg {
     const rd_node *an;
     const rd_mrd_film *film; /* owned by the block */
+    double block_current;    /* the block's own current [A], default of `current:` */
     double whirl;            /* Omega [rad/s] */
     double *cur, *eps, *ang; /* currents [A], eccentricity ratios, angles [rad] */
     size_t ncur, neps, nang; /* nang = 0: the angle of maximum pressure */
@@ -58,6 +58,12 @@ static void mr_free(void *p)
 
 /* ---------------------------------------------------------------- parsing */
 
+/* The squeeze-film model of b and its current, when b's type has the hook. */
+static const rd_mrd_film *film_of(const rd_block *b, double *current)
+{
+    return b->type->film_model ? b->type->film_model(b, current) : NULL;
+}
+
 /* The block named by `block:`, or the model's only mrd.squeeze_film. */
 static int parse_block(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_diag *d)
 {
@@ -65,7 +71,7 @@ static int parse_block(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_di
     const rd_model *m = env->m;
     if (bn) {
         int bi = bn->kind == RD_NODE_SCALAR ? rd_model_find_block(m, bn->text) : -1;
-        c->film = bi >= 0 ? rd_mrd_squeeze_film_model(&m->blocks[bi].b) : NULL;
+        c->film = bi >= 0 ? film_of(&m->blocks[bi].b, &c->block_current) : NULL;
         if (!c->film)
             rd_node_error(d, bn, "block: '%s' is not an mrd.squeeze_film block of this netlist",
                           bn->kind == RD_NODE_SCALAR ? bn->text : "?");
@@ -73,9 +79,12 @@ static int parse_block(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_di
     }
     size_t found = 0;
     for (size_t i = 0; i < m->nblocks; i++) {
-        const rd_mrd_film *f = rd_mrd_squeeze_film_model(&m->blocks[i].b);
-        if (f && found++ == 0)
+        double current = 0.0;
+        const rd_mrd_film *f = film_of(&m->blocks[i].b, &current);
+        if (f && found++ == 0) {
             c->film = f;
+            c->block_current = current;
+        }
     }
     if (found != 1) {
         rd_node_error(d, an, "analysis '%s': %s; name it with 'block:'",
@@ -86,15 +95,6 @@ static int parse_block(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_di
         return RD_EINVAL;
     }
     return RD_OK;
-}
-
-/* The block's own current, as the default of `current:`. */
-static int block_current(const rd_an_env *env, const mr_cfg *c, double *out)
-{
-    for (size_t i = 0; i < env->m->nblocks; i++)
-        if (rd_mrd_squeeze_film_model(&env->m->blocks[i].b) == c->film)
-            return rd_block_param(&env->m->blocks[i].b, "current", out) ? RD_OK : RD_EINVAL;
-    return RD_EINVAL;
 }
 
 static int parse_orbit(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_diag *d)
@@ -191,7 +191,7 @@ static int mr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         if (!(c->cur = malloc(sizeof(double))))
             return RD_ENOMEM;
         c->ncur = 1;
-        rc = block_current(env, c, c->cur);
+        c->cur[0] = c->block_current;
     }
     if (rc == RD_OK)
         rc = check_values(an, c, d);

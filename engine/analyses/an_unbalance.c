@@ -1,6 +1,7 @@
 /* an_unbalance.c - the `unbalance_response` analysis (netlist-schema §7):
- * steady harmonic response of the linearised system to every `unbalance`
- * block, one complex solve per speed (solvers/modal.c). */
+ * steady harmonic response of the linearised system to every block that
+ * forces the rotor synchronously (the harmonic_load hook of block.h: the
+ * `unbalance` block), one complex solve per speed (solvers/unbalance.c). */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -71,28 +72,57 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
 }
 
-/* Unbalance loads of the model: every `unbalance` block at its node. */
-static int collect_loads(const rd_model *m, rd_unbalance_load **loads, int *n)
+/* The harmonic solver (solvers/unbalance.c) scales every load as m e omega^2,
+ * so a block's load is sampled at omega = 1 rad/s (giving m e) and checked to
+ * scale so at omega = 2 rad/s. */
+static int block_load(const rd_model *m, size_t i, rd_unbalance_load *l)
+{
+    const rd_block *b = &m->blocks[i].b;
+    rd_harmonic_load f1, f2;
+    if (b->type->harmonic_load(b, 1.0, &f1) != RD_OK ||
+        b->type->harmonic_load(b, 2.0, &f2) != RD_OK)
+        return RD_EINVAL;
+    if (!(fabs(f2.amplitude - 4.0 * f1.amplitude) <= 1e-12 * fabs(f2.amplitude)) ||
+        f1.phase != f2.phase || f1.port != f2.port || f1.port >= b->nports)
+        return RD_EUNSUP;
+    size_t ix = rd_model_port_dof(m, (int)i, f1.port, 0),
+           iy = rd_model_port_dof(m, (int)i, f1.port, 1);
+    if (ix >= m->ndof || iy >= m->ndof)
+        return RD_EINVAL; /* a load on a clamped node does nothing */
+    l->ix = (int)ix;
+    l->iy = (int)iy;
+    l->mass = f1.amplitude;
+    l->eccentricity = 1.0;
+    l->phase = f1.phase;
+    return RD_OK;
+}
+
+/* Unbalance loads of the model: every block with a harmonic_load hook whose
+ * node is free. A failure is reported in rep. */
+static int collect_loads(const rd_model *m, rd_unbalance_load **loads, int *n, rd_an_report *rep)
 {
     *loads = calloc(m->nblocks + 1, sizeof(**loads));
     *n = 0;
-    if (!*loads)
+    if (!*loads) {
+        rd_report_fail(rep, "out of memory");
         return RD_ENOMEM;
-    for (size_t i = 0; i < m->nblocks; i++) {
-        const rd_block *b = &m->blocks[i].b;
-        if (strcmp(b->type->name, "unbalance") != 0)
-            continue;
-        rd_unbalance_load *l = &(*loads)[*n];
-        size_t ix = rd_model_port_dof(m, (int)i, 0, 0), iy = rd_model_port_dof(m, (int)i, 0, 1);
-        if (ix >= m->ndof || iy >= m->ndof)
-            continue; /* an unbalance on a clamped node does nothing */
-        l->ix = (int)ix;
-        l->iy = (int)iy;
-        rd_block_param(b, "mass", &l->mass);
-        rd_block_param(b, "eccentricity", &l->eccentricity);
-        rd_block_param(b, "phase", &l->phase);
-        (*n)++;
     }
+    for (size_t i = 0; i < m->nblocks; i++) {
+        if (!m->blocks[i].b.type->harmonic_load)
+            continue;
+        int rc = block_load(m, i, &(*loads)[*n]);
+        if (rc == RD_OK)
+            (*n)++;
+        else if (rc == RD_EUNSUP) {
+            rd_report_fail(rep,
+                           "block '%s': its harmonic load is not a mass unbalance "
+                           "(m e omega^2 at a fixed phase)",
+                           m->blocks[i].b.name);
+            return rc;
+        }
+    }
+    if (*n == 0)
+        rd_report_fail(rep, "the model has no unbalance block on a free node");
     return *n > 0 ? RD_OK : RD_EINVAL;
 }
 
@@ -121,10 +151,9 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
     ub_cfg *c = p;
     rd_unbalance_load *loads = NULL;
     int nload = 0;
-    int rc = collect_loads(env->m, &loads, &nload);
+    int rc = collect_loads(env->m, &loads, &nload, rep);
     if (rc != RD_OK) {
         free(loads);
-        rd_report_fail(rep, "the model has no unbalance block on a free node");
         return RD_EINVAL;
     }
     rd_linear lin;

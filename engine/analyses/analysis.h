@@ -129,8 +129,9 @@ char *rd_an_outfile(const rd_an_env *env, const rd_node *an, const char *def);
 /* rd_an_sibling - "dir/a.csv" + "_x" -> "dir/a_x.csv", malloc'ed. */
 char *rd_an_sibling(const char *file, const char *suffix);
 
-/* rd_an_default_node - signals [x, y] of the first unbalance block's node, or
- * of the first rotor node; RD_EINVAL when the model has none. */
+/* rd_an_default_node - signals [x, y] of the node the first block with a
+ * harmonic_load hook (an unbalance) forces, or of the first rotor node;
+ * RD_EINVAL when the model has none. */
 int rd_an_default_node(const rd_model *m, rd_signal node[2]);
 
 /* rd_run - the `rotordyn run|check|mrd` command: load, build, parse every

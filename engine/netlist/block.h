@@ -85,6 +85,15 @@ typedef struct rd_signal_spec {
 
 typedef struct rd_block rd_block;
 typedef struct rd_block_type rd_block_type;
+struct rd_mrd_film; /* models/mrd_film.h */
+
+/* A synchronous (1x) forward-whirling force on the translations (x, y) of one
+ * port: F_x + i F_y = amplitude e^{i(omega t + phase)} (physics-spec §3). */
+typedef struct rd_harmonic_load {
+    size_t port;      /* index into the type's ports */
+    double amplitude; /* |F| [N] at the speed asked for */
+    double phase;     /* psi [rad]: angle of F from +x at t = 0 */
+} rd_harmonic_load;
 
 struct rd_block {
     const rd_block_type *type;
@@ -139,6 +148,23 @@ struct rd_block_type {
     /* port_position - axial position z [m] of a port (shaft nodes, discs),
      * used for mode shapes; return 0 when known, -1 otherwise. Optional. */
     int (*port_position)(const rd_block *b, size_t port, double *z);
+
+    /* Capability hooks: an analysis uses every block that has the hook,
+     * whatever its type. */
+
+    /* harmonic_load - the synchronous force the block exerts on the rotor at
+     * constant spin speed omega [rad/s], into *f. `unbalance_response` solves
+     * for every block with this hook (and defaults its outputs to the first
+     * one's port); its harmonic solver takes the force as a mass unbalance,
+     * amplitude m e omega^2 at a fixed phase. RD_OK, or RD_EINVAL when this
+     * instance exerts none. Optional. */
+    int (*harmonic_load)(const rd_block *b, double omega, rd_harmonic_load *f);
+
+    /* film_model - the squeeze-film model (models/mrd_film.h) of the block
+     * after setup, owned by the block, and its coil current [A] in *current
+     * (current may be NULL); NULL when it has none. Used by the `mrd`
+     * analysis. Optional. */
+    const struct rd_mrd_film *(*film_model)(const rd_block *b, double *current);
 };
 
 /* rd_block_type_find - the type named name in the NULL-ended table types, or
