@@ -141,7 +141,7 @@ static rd_model *build(const cfg *k)
     }
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(NETLIST, rd_blocks_builtin(), ov, nov, &d);
+    rd_netlist *nl = rd_netlist_load(NETLIST, rd_blocks_builtin(), NULL, ov, nov, &d);
     if (nl && k->max_order)
         nl->solver.max_order = k->max_order;
     if (nl && k->atol_scale > 0) {

@@ -60,7 +60,7 @@ static int run_one(rd_linear_kind lin, int order, double nrev, result *r)
 {
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(NETLIST, rd_blocks_builtin(), NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(NETLIST, rd_blocks_builtin(), NULL, NULL, 0, &d);
     if (nl) {
         nl->solver.linear = lin;
         nl->solver.max_order = order;

@@ -155,7 +155,8 @@ static jeff jeff_load(const rd_override *ov, size_t nov)
 {
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(DATA "jeffcott.yaml", rd_blocks_builtin(), ov, nov, &d);
+    rd_netlist *nl = rd_netlist_load(DATA "jeffcott.yaml", rd_blocks_builtin(), rd_analysis_names(),
+                                     ov, nov, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     rd_diag_free(&d);
     ck_assert_ptr_nonnull(m);
@@ -254,7 +255,7 @@ START_TEST(test_modal_paper)
 
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     rd_diag_free(&d);
     ck_assert_ptr_nonnull(m);

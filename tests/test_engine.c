@@ -35,7 +35,7 @@
 static rd_model *load_model(const char *path, const rd_override *ov, size_t nov, int linear,
                             int jac, rd_diag *d)
 {
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), ov, nov, d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), ov, nov, d);
     if (!nl)
         return NULL;
     if (linear >= 0)

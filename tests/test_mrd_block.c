@@ -76,7 +76,7 @@ static rd_model *build(const char *name, const char *text, rd_diag *d)
     char path[512];
     write_text(name, text);
     snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), NULL, 0, d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, d);
     return nl ? rd_model_build(nl, d) : NULL;
 }
 

@@ -18,6 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "analyses/analysis.h"
 #include "blocks/blocks.h"
 #include "netlist/block.h"
 #include "netlist/netlist.h"
@@ -213,7 +214,7 @@ START_TEST(test_broken_netlist)
     free(text);
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(yaml, rd_blocks_builtin(), NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(yaml, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, &d);
     if (nl && apply) {
         for (size_t i = 0; i < nl->nblocks; i++) {
             local_inst inst;
@@ -257,7 +258,7 @@ static rd_netlist *load_good(const rd_override *ov, size_t nov, rd_diag *d)
         return NULL;
     }
     rd_diag_init(d);
-    rd_netlist *nl = rd_netlist_load(GOOD, rd_blocks_builtin(), ov, nov, d);
+    rd_netlist *nl = rd_netlist_load(GOOD, rd_blocks_builtin(), rd_analysis_names(), ov, nov, d);
     if (!nl)
         rd_diag_print(d, stdout);
     ck_assert_ptr_nonnull(nl);
@@ -390,7 +391,7 @@ START_TEST(test_bad_overrides)
     }
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(GOOD, rd_blocks_builtin(), ov, 3, &d);
+    rd_netlist *nl = rd_netlist_load(GOOD, rd_blocks_builtin(), rd_analysis_names(), ov, 3, &d);
     ck_assert_ptr_null(nl);
     char *got = diag_text(&d);
     const char *want =
@@ -426,7 +427,7 @@ START_TEST(test_params_apply_values)
     close(fd);
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), NULL, 0, &d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, &d);
     unlink(path);
     ck_assert_ptr_nonnull(nl);
     local_inst inst;

@@ -37,7 +37,7 @@ static rd_model *load(const char *path, const rd_override *ov, size_t nov)
 {
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), ov, nov, &d);
+    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), ov, nov, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     if (!m)
         rd_diag_print(&d, stderr);

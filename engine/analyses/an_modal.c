@@ -199,4 +199,6 @@ const rd_analysis_type rd_analysis_modal = {
     .parse = md_parse,
     .run = md_run,
     .free_cfg = md_free,
+    .doc =
+        "damped eigenvalues over speeds: whirl, Campbell tracks, 1x critical speeds, mode shapes",
 };

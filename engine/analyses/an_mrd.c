@@ -398,4 +398,5 @@ const rd_analysis_type rd_analysis_mrd = {
     .parse = mr_parse,
     .run = mr_run,
     .free_cfg = mr_free,
+    .doc = "the MR damper alone on circular orbits: pressure, yield surfaces, K_eq, C_eq",
 };

@@ -139,7 +139,9 @@ static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd
     rd_progress_set_default(RD_PROGRESS_QUIET, NULL); /* the parent reports the points */
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = ov ? rd_netlist_load(env->nl->path, env->nl->types, ov, nov + 1, &d) : NULL;
+    rd_netlist *nl = ov ? rd_netlist_load(env->nl->path, env->nl->types, env->nl->analysis_types,
+                                          ov, nov + 1, &d)
+                        : NULL;
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     const rd_node *outer = NULL;
     for (size_t i = 0; m && i < m->nl->nanalyses; i++)
@@ -314,8 +316,11 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     return rc == RD_OK && partial ? RD_EINTR : rc;
 }
 
-const rd_analysis_type rd_analysis_parameter_sweep = {.name = "parameter_sweep",
-                                                      .keys = ps_keys,
-                                                      .parse = ps_parse,
-                                                      .run = ps_run,
-                                                      .free_cfg = ps_free};
+const rd_analysis_type rd_analysis_parameter_sweep = {
+    .name = "parameter_sweep",
+    .keys = ps_keys,
+    .parse = ps_parse,
+    .run = ps_run,
+    .free_cfg = ps_free,
+    .doc = "any analysis over a top-level parameter, points in parallel processes",
+};

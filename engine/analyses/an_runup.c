@@ -135,4 +135,10 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
 }
 
 const rd_analysis_type rd_analysis_runup = {
-    .name = "runup", .keys = ru_keys, .parse = ru_parse, .run = ru_run, .free_cfg = ru_free};
+    .name = "runup",
+    .keys = ru_keys,
+    .parse = ru_parse,
+    .run = ru_run,
+    .free_cfg = ru_free,
+    .doc = "linear speed ramp: time series and the envelope per revolution",
+};

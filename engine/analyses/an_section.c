@@ -263,6 +263,18 @@ static int pc_run(const rd_an_env *env, void *p, rd_an_report *rep)
 }
 
 const rd_analysis_type rd_analysis_spectrum = {
-    .name = "spectrum", .keys = sc_keys, .parse = sp_parse, .run = sp_run, .free_cfg = sc_free};
+    .name = "spectrum",
+    .keys = sc_keys,
+    .parse = sp_parse,
+    .run = sp_run,
+    .free_cfg = sc_free,
+    .doc = "FFT of x + iy over a steady window: forward/backward whirl, orders",
+};
 const rd_analysis_type rd_analysis_poincare = {
-    .name = "poincare", .keys = sc_keys, .parse = pc_parse, .run = pc_run, .free_cfg = sc_free};
+    .name = "poincare",
+    .keys = sc_keys,
+    .parse = pc_parse,
+    .run = pc_run,
+    .free_cfg = sc_free,
+    .doc = "once-per-revolution samples and the motion class (period-N, quasi-periodic, chaotic)",
+};

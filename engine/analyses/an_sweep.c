@@ -368,4 +368,10 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
 }
 
 const rd_analysis_type rd_analysis_sweep = {
-    .name = "sweep", .keys = sw_keys, .parse = sw_parse, .run = sw_run, .free_cfg = sw_free};
+    .name = "sweep",
+    .keys = sw_keys,
+    .parse = sw_parse,
+    .run = sw_run,
+    .free_cfg = sw_free,
+    .doc = "stepped speeds with continuation: peak speed and amplitude, bifurcation diagram",
+};

@@ -141,4 +141,5 @@ const rd_analysis_type rd_analysis_transient = {
     .parse = tr_parse,
     .run = tr_run,
     .free_cfg = tr_free,
+    .doc = "time integration from rest, static equilibrium or a saved state (initial: FILE)",
 };

@@ -202,4 +202,5 @@ const rd_analysis_type rd_analysis_unbalance_response = {
     .parse = ub_parse,
     .run = ub_run,
     .free_cfg = ub_free,
+    .doc = "steady harmonic response to the synchronous loads, one complex solve per speed",
 };

@@ -1,6 +1,11 @@
-/* analyses.c - the static registry of analysis types (analysis.h). To add
- * one: write engine/an_<type>.c exporting `const rd_analysis_type
- * rd_analysis_<type>`, declare it below and list it in the table. */
+/* analyses.c - the static registry of analysis types (analysis.h), ngspice
+ * style like the block types of blocks/registry.c. To add one: write
+ * engine/analyses/an_<type>.c exporting `const rd_analysis_type
+ * rd_analysis_<type>`, declare it below and list it in the table. The table's
+ * order is the order of rd_analysis_names(), which did-you-mean suggestions
+ * follow (netlist.c). */
+#define _POSIX_C_SOURCE 200809L
+#include <pthread.h>
 #include <string.h>
 
 #include "analyses/analysis.h"
@@ -8,33 +13,48 @@
 extern const rd_analysis_type rd_analysis_transient;
 extern const rd_analysis_type rd_analysis_modal;
 extern const rd_analysis_type rd_analysis_unbalance_response;
-extern const rd_analysis_type rd_analysis_mrd;
 extern const rd_analysis_type rd_analysis_spectrum;
 extern const rd_analysis_type rd_analysis_poincare;
 extern const rd_analysis_type rd_analysis_sweep;
 extern const rd_analysis_type rd_analysis_runup;
 extern const rd_analysis_type rd_analysis_parameter_sweep;
+extern const rd_analysis_type rd_analysis_mrd;
 
 static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
     &rd_analysis_modal,
     &rd_analysis_unbalance_response,
-    &rd_analysis_mrd,
     &rd_analysis_spectrum,
     &rd_analysis_poincare,
     &rd_analysis_sweep,
     &rd_analysis_runup,
     &rd_analysis_parameter_sweep,
-    NULL,
+    &rd_analysis_mrd,
+    NULL /* sentinel: keep last */
 };
 
-static const char *const names[] = {
-    "transient", "modal", "unbalance_response", "spectrum", "poincare",
-    "sweep",     "runup", "parameter_sweep",    "mrd",      NULL};
+#define NTYPES (sizeof(table) / sizeof(table[0]) - 1)
+
+/* The names of the table, filled once (the names live in the descriptors of
+ * other files, so they cannot be a constant initializer here). */
+static const char *names[NTYPES + 1];
+static pthread_once_t names_once = PTHREAD_ONCE_INIT;
+
+static void names_fill(void)
+{
+    for (size_t i = 0; i < NTYPES; i++)
+        names[i] = table[i]->name;
+    names[NTYPES] = NULL;
+}
+
+const rd_analysis_type *const *rd_analysis_types(void)
+{
+    return table;
+}
 
 const rd_analysis_type *rd_analysis_find(const char *name)
 {
-    for (size_t i = 0; table[i]; i++)
+    for (size_t i = 0; name && table[i]; i++)
         if (strcmp(table[i]->name, name) == 0)
             return table[i];
     return NULL;
@@ -42,5 +62,6 @@ const rd_analysis_type *rd_analysis_find(const char *name)
 
 const char *const *rd_analysis_names(void)
 {
+    pthread_once(&names_once, names_fill);
     return names;
 }

@@ -74,17 +74,28 @@ typedef struct rd_an_report {
     char message[1024]; /* why it failed */
 } rd_an_report;
 
+/* An analysis type: one file engine/analyses/an_<type>.c exporting
+ * `const rd_analysis_type rd_analysis_<type>`, listed in analyses.c. */
 typedef struct rd_analysis_type {
-    const char *name;
-    const char *const *keys; /* keys besides name, type, file, outputs, plots */
+    const char *name;        /* the `type:` of an analysis entry */
+    const char *const *keys; /* keys besides name, type, file, outputs, plots; NULL-ended */
+    /* parse - validate the entry an into a new private *cfg, every error in d
+     * (also run by `rotordyn check`). RD_OK or RD_EINVAL; *cfg is freed by
+     * free_cfg in both cases. */
     int (*parse)(const rd_an_env *env, const rd_node *an, void **cfg, rd_diag *d);
+    /* run - run it, writing files under env->outdir and filling rep. RD_OK,
+     * RD_EINTR (interrupted: partial results) or a negative code (rep says why). */
     int (*run)(const rd_an_env *env, void *cfg, rd_an_report *rep);
-    void (*free_cfg)(void *cfg);
+    void (*free_cfg)(void *cfg); /* NULL-safe */
+    const char *doc;             /* one line: what it computes */
 } rd_analysis_type;
 
+/* rd_analysis_types - the NULL-ended table of analysis types (static; never NULL). */
+const rd_analysis_type *const *rd_analysis_types(void);
 /* rd_analysis_find - analysis type by name, or NULL. */
 const rd_analysis_type *rd_analysis_find(const char *name);
-/* rd_analysis_names - NULL-ended list of analysis type names. */
+/* rd_analysis_names - NULL-ended list of the names of rd_analysis_types(), in
+ * table order, for rd_netlist_load and suggestions (static; never NULL). */
 const char *const *rd_analysis_names(void);
 
 /* Report helpers (silently drop entries beyond the fixed capacity). */

@@ -134,7 +134,8 @@ int rd_run(const rd_run_opts *o)
     int code = 2;
     planned *p = NULL;
     rd_an_report *reps = NULL;
-    rd_netlist *nl = rd_netlist_load(o->netlist_path, o->types, o->ov, o->nov, &d);
+    rd_netlist *nl =
+        rd_netlist_load(o->netlist_path, o->types, rd_analysis_names(), o->ov, o->nov, &d);
     rd_model *m = NULL;
     if (nl) {
         int sel = check_selection(o, nl, &d);

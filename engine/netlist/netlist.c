@@ -23,9 +23,6 @@ static const char *const top_keys[] = {"netlist", "title",       "parameters",
                                        "blocks",  "connections", "environment",
                                        "solver",  "analyses",    NULL};
 static const char *const block_keys[] = {"name", "type", "params", NULL};
-static const char *const analysis_types[] = {
-    "transient", "modal", "unbalance_response", "spectrum", "poincare",
-    "sweep",     "runup", "parameter_sweep",    "mrd",      NULL};
 
 /* ---- small tree helpers ---- */
 
@@ -483,10 +480,11 @@ static void parse_analyses(rd_netlist *nl, const rd_node *list, rd_diag *d)
             rd_node_error(d, type ? type : a, "analysis needs a 'type'");
             continue;
         }
-        bool known = false;
-        for (size_t k = 0; analysis_types[k] && !known; k++)
-            known = strcmp(analysis_types[k], type->text) == 0;
-        const char *s = known ? NULL : rd_suggest(type->text, analysis_types);
+        const char *const *types = nl->analysis_types;
+        bool known = !types;
+        for (size_t k = 0; types && types[k] && !known; k++)
+            known = strcmp(types[k], type->text) == 0;
+        const char *s = known ? NULL : rd_suggest(type->text, types);
         if (!known && s)
             rd_node_error(d, type, "unknown analysis type '%s'; did you mean '%s'?", type->text, s);
         else if (!known)
@@ -530,7 +528,8 @@ static int load_sections(rd_netlist *nl, const rd_override *ov, size_t nov, rd_d
 }
 
 rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
-                            const rd_override *ov, size_t nov, rd_diag *d)
+                            const char *const *analysis_types, const rd_override *ov, size_t nov,
+                            rd_diag *d)
 {
     size_t errors0 = d->nerrors;
     rd_node *root = rd_yaml_load_file(path, d);
@@ -544,6 +543,7 @@ rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
     }
     nl->root = root;
     nl->types = types;
+    nl->analysis_types = analysis_types;
     nl->path = rd_nl_strdup(path);
     nl->dir = rd_path_dir(path);
     nl->owned_extra = rd_yaml_load_string(RD_CMDLINE, "[]", 2, d);

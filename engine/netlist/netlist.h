@@ -88,15 +88,20 @@ typedef struct rd_netlist {
     size_t nanalyses;
     rd_node *owned_extra;              /* override scalars live here */
     const rd_block_type *const *types; /* the caller's block-type table (not owned) */
+    const char *const *analysis_types; /* the caller's analysis type names (not owned) */
 } rd_netlist;
 
 /* rd_netlist_load - load and check a netlist file.
  * types: NULL-ended table of the block types the netlist may name (kept by
  * pointer: it must outlive the netlist and its model).
+ * analysis_types: NULL-ended names of the analysis types an entry of
+ * `analyses:` may have (analyses/analysis.h: rd_analysis_names()), kept by
+ * pointer like types; NULL = any type (not checked).
  * ov/nov: command-line overrides (unknown targets are errors).
  * Returns the netlist, or NULL when any error was found (all are in d). */
 rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
-                            const rd_override *ov, size_t nov, rd_diag *d);
+                            const char *const *analysis_types, const rd_override *ov, size_t nov,
+                            rd_diag *d);
 
 /* rd_netlist_free - free and set *nl to NULL; NULL is a no-op. */
 void rd_netlist_free(rd_netlist **nl);
