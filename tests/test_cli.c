@@ -27,7 +27,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cli/cli_help.h"
+#include "cli/cli.h"
+#include "plot/plot.h"
 
 #define BIN RD_BINARY_DIR "/rotordyn"
 #define TMP "cli_tmp"
@@ -144,11 +145,11 @@ START_TEST(test_help_every_command)
 {
     proc all = RUN("help_all", "--help");
     ck_assert_int_eq(all.code, 0);
-    for (const rd_cli_help *h = rd_cli_help_table(); h->name; h++) {
+    for (const rd_cli_command *h = rd_cli_commands(); h->name; h++) {
         ck_assert_ptr_nonnull(strstr(all.out, h->synopsis));
-        /* the man page and docs/cli.md rely on these sections (cli_help.c) */
-        ck_assert_msg(strstr(h->text, "\nExit codes:\n"), "%s: no Exit codes section", h->name);
-        ck_assert_msg(strstr(h->text, "\nExamples:\n"), "%s: no Examples section", h->name);
+        /* the man page and docs/cli.md rely on these sections (commands.c) */
+        ck_assert_msg(strstr(h->help, "\nExit codes:\n"), "%s: no Exit codes section", h->name);
+        ck_assert_msg(strstr(h->help, "\nExamples:\n"), "%s: no Examples section", h->name);
         const char *forms[3][2] = {{h->name, "--help"}, {h->name, "-h"}, {"help", h->name}};
         for (int f = 0; f < 3; f++) {
             proc p = RUN("help_one", forms[f][0], forms[f][1]);
@@ -157,7 +158,7 @@ START_TEST(test_help_every_command)
             snprintf(want, sizeof(want), "usage: %s\n", h->synopsis);
             ck_assert_msg(strncmp(p.out, want, strlen(want)) == 0, "%s %s: %.80s", forms[f][0],
                           forms[f][1], p.out);
-            ck_assert_ptr_nonnull(strstr(p.out, h->text));
+            ck_assert_ptr_nonnull(strstr(p.out, h->help));
             proc_free(&p);
         }
     }
@@ -167,6 +168,48 @@ START_TEST(test_help_every_command)
     ck_assert_int_eq(bare.code, 2); /* no command: usage on stderr */
     ck_assert_ptr_nonnull(strstr(bare.err, "usage: rotordyn COMMAND"));
     proc_free(&bare);
+}
+END_TEST
+
+/* [from, to) with every run of spaces and newlines as one space, trimmed. */
+static void squeeze(const char *from, const char *to, char *out, size_t len)
+{
+    size_t n = 0;
+    for (; from < to && n + 1 < len; from++)
+        if (!strchr(" \n", *from))
+            out[n++] = *from;
+        else if (n > 0 && out[n - 1] != ' ')
+            out[n++] = ' ';
+    n -= n > 0 && out[n - 1] == ' ';
+    out[n] = '\0';
+}
+
+/* The --kind list of `rotordyn plot --help` and of the plot usage is the table
+ * of plot kinds, in its order. */
+START_TEST(test_plot_kinds_listed)
+{
+    char help_want[1024] = "", usage_want[1024] = "KIND (default: from the header):", got[1024];
+    for (const rd_plot_kind *k = rd_plot_kinds(); k->name; k++) {
+        size_t n = strlen(help_want);
+        snprintf(help_want + n, sizeof(help_want) - n, "%s%s", k->name,
+                 !k[1].name   ? ""
+                 : !k[2].name ? " or "
+                              : ", ");
+        n = strlen(usage_want);
+        snprintf(usage_want + n, sizeof(usage_want) - n, " %s", k->name);
+    }
+    const char *help = rd_cli_command_find("plot")->help;
+    const char *from = strstr(help, "--kind KIND"), *to = from ? strstr(from, "--title") : NULL;
+    ck_assert_ptr_nonnull(to);
+    squeeze(from + strlen("--kind KIND"), to, got, sizeof(got));
+    ck_assert_str_eq(got, help_want);
+    proc p = RUN("plot_usage", "plot");
+    ck_assert_int_eq(p.code, 2);
+    from = strstr(p.err, "KIND (default");
+    ck_assert_ptr_nonnull(from);
+    squeeze(from, from + strlen(from), got, sizeof(got));
+    ck_assert_str_eq(got, usage_want);
+    proc_free(&p);
 }
 END_TEST
 
@@ -585,6 +628,7 @@ int main(void)
     tcase_set_timeout(tc, 60);
     tcase_add_unchecked_fixture(tc, setup, NULL);
     tcase_add_test(tc, test_help_every_command);
+    tcase_add_test(tc, test_plot_kinds_listed);
     tcase_add_test(tc, test_version);
     tcase_add_test(tc, test_unknown_command_and_options);
     tcase_add_test(tc, test_check_good_examples);

@@ -1,13 +1,13 @@
 /* cmd_blocks.c - `rotordyn blocks [TYPE]`: the block types, documented from
  * their own spec tables (so the documentation cannot drift from the code). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "blocks/blocks.h"
+#include "cli/cli.h"
 #include "netlist/block.h"
 #include "io/node.h"
-
-int rd_cmd_blocks(int argc, char **argv);
 
 static void range_text(const rd_param_spec *p, char *buf, size_t n)
 {
@@ -49,6 +49,21 @@ static void describe(const rd_block_type *t)
         printf("  %-14s [%s] %s\n", s->name, s->unit, s->doc ? s->doc : "");
 }
 
+/* The error for an unknown TYPE, with the closest name of the table. */
+static void unknown_type(const rd_block_type *const *reg, const char *type)
+{
+    size_t n = 0;
+    while (reg[n])
+        n++;
+    const char **names = malloc((n + 1) * sizeof(*names));
+    for (size_t i = 0; names && i <= n; i++)
+        names[i] = reg[i] ? reg[i]->name : NULL;
+    const char *sug = names ? rd_suggest(type, names) : NULL;
+    fprintf(stderr, "rotordyn: error: unknown block type '%s'%s%s%s\n", type,
+            sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+    free(names);
+}
+
 int rd_cmd_blocks(int argc, char **argv)
 {
     const rd_block_type *const *reg = rd_blocks_builtin();
@@ -59,16 +74,9 @@ int rd_cmd_blocks(int argc, char **argv)
                    (*t)->doc && strlen((*t)->doc) > 70 ? "..." : "");
         return 0;
     }
-    const rd_block_type *t = rd_block_type_find(rd_blocks_builtin(), argv[1]);
+    const rd_block_type *t = rd_block_type_find(reg, argv[1]);
     if (!t) {
-        const char *names[128];
-        size_t n = 0;
-        for (const rd_block_type *const *p = reg; *p && n < 127; p++)
-            names[n++] = (*p)->name;
-        names[n] = NULL;
-        const char *sug = rd_suggest(argv[1], names);
-        fprintf(stderr, "rotordyn: error: unknown block type '%s'%s%s%s\n", argv[1],
-                sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+        unknown_type(reg, argv[1]);
         return 2;
     }
     describe(t);

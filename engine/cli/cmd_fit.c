@@ -4,7 +4,7 @@
  * units.h, B -> H by monotone interpolation of a B-H curve, or I -> H with
  * H = I N/(2 gap), physics-spec §2.9), runs the fit (solvers/fit.h) and writes
  * the fluid file, fit_data.csv, fit_summary.json and fit.log into DIR.
- * Spec-reading helpers are in cmd_fit_spec.c. */
+ * Spec-reading helpers are in engine/fitting/fit_spec.c. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/cli.h"
 #include "fitting/fit_spec.h"
 #include "base/fileio.h"
 #include "plot/plot.h"

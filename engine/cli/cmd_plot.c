@@ -9,22 +9,34 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli/cli.h"
 #include "plot/plot.h"
 #include "base/rd_status.h"
 
-int rd_cmd_plot(int argc, char **argv);
-
 #define MAX_INPUTS 256
+
+#define USAGE_WIDTH 80 /* columns of the kind list */
 
 static void usage(FILE *fp)
 {
     fprintf(fp, "usage: rotordyn plot RESULT.csv... [-o DIR] [--format png|svg|pdf]\n"
                 "                     [--units mm|um|m] [--speed-units rad/s|rpm]\n"
                 "                     [--kind KIND] [--title TEXT] [--quiet]\n"
-                "Draws the figures of result CSVs next to them (or into DIR).\n"
-                "KIND (default: from the header): transient spectrum poincare sweep envelope\n"
-                "  campbell modal modes unbalance mrd midplane field yield_surface\n"
-                "  parameter_sweep fit bifurcation\n");
+                "Draws the figures of result CSVs next to them (or into DIR).\n");
+    /* the names of the kind table, filled to USAGE_WIDTH columns */
+    const char *head = "KIND (default: from the header):";
+    fputs(head, fp);
+    size_t col = strlen(head);
+    for (const rd_plot_kind *k = rd_plot_kinds(); k->name; k++) {
+        size_t n = strlen(k->name);
+        if (col + 1 + n > USAGE_WIDTH) {
+            fputs("\n ", fp);
+            col = 1;
+        }
+        fprintf(fp, " %s", k->name);
+        col += 1 + n;
+    }
+    fputc('\n', fp);
 }
 
 /* Value of option `name` given as "--name VALUE" or "--name=VALUE"; NULL when

@@ -1,7 +1,8 @@
 /* plot.c - rd_plot_result: result CSV -> figures of its kind (schema §7).
  *
  * The kind comes from the caller (an analysis knows what it wrote) or from
- * the header, for `rotordyn plot RESULT.csv`. Figures go next to the CSV, or
+ * the header, for `rotordyn plot RESULT.csv`; its drawer from the table of
+ * plot_registry.c. Figures go next to the CSV, or
  * into opts->out_dir, as BASE.EXT and BASE_SUFFIX.EXT.
  */
 #include "plot/plot_impl.h"
@@ -12,45 +13,6 @@
 
 #include "base/fileio.h"
 #include "base/rd_status.h"
-
-typedef int (*draw_fn)(rd_plot_ctx *c);
-
-static const struct kind {
-    const char *name;
-    draw_fn draw;
-} g_kinds[] = {
-    {"transient", rd_plot_draw_transient},
-    {"spectrum", rd_plot_draw_spectrum},
-    {"poincare", rd_plot_draw_poincare},
-    {"sweep", rd_plot_draw_sweep},
-    {"envelope", rd_plot_draw_envelope},
-    {"campbell", rd_plot_draw_campbell},
-    {"modal", rd_plot_draw_modal},
-    {"modes", rd_plot_draw_modes},
-    {"unbalance", rd_plot_draw_unbalance},
-    {"mrd", rd_plot_draw_mrd},
-    {"midplane", rd_plot_draw_midplane},
-    {"field", rd_plot_draw_field},
-    {"yield_surface", rd_plot_draw_yield_surface},
-    {"parameter_sweep", rd_plot_draw_parameter_sweep},
-    {"fit", rd_plot_draw_fit},
-    {"bifurcation", rd_plot_draw_bifurcation},
-};
-
-#define NKINDS (sizeof(g_kinds) / sizeof(g_kinds[0]))
-
-static const struct kind *kind_lookup(const char *name)
-{
-    for (size_t k = 0; name && k < NKINDS; k++)
-        if (strcmp(g_kinds[k].name, name) == 0)
-            return &g_kinds[k];
-    return NULL;
-}
-
-bool rd_plot_kind_known(const char *kind)
-{
-    return kind_lookup(kind) != NULL;
-}
 
 static bool has(const char *const *names, size_t n, const char *name)
 {
@@ -237,7 +199,7 @@ int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *o
     int rc = check_opts(opts);
     if (rc != RD_OK)
         return rc;
-    if (kind && !kind_lookup(kind)) {
+    if (kind && !rd_plot_kind_find(kind)) {
         fprintf(stderr, "rotordyn: error: unknown plot kind '%s'\n", kind);
         return RD_EINVAL;
     }
@@ -265,7 +227,7 @@ int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *o
         goto out;
     }
     rd_plot_ctx c = {&t, opts, base, opts->title ? opts->title : title, 0};
-    rc = kind_lookup(kind)->draw(&c);
+    rc = rd_plot_kind_find(kind)->draw(&c);
 out:
     free(base);
     free(title);

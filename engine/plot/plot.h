@@ -88,13 +88,26 @@ const char *rd_plot_device_for(rd_plot_format fmt);
  * Returns a static string, or NULL when no kind matches. */
 const char *rd_plot_infer_kind(const char *const *names, size_t ncol);
 
+/* A kind of result figure (plot_registry.c). draw is internal (plot_impl.h). */
+struct rd_plot_ctx;
+typedef struct rd_plot_kind {
+    const char *name; /* `--kind`, `plots: [KINDS]`, rd_plot_result's kind */
+    const char *doc;  /* one line: what is drawn */
+    int (*draw)(struct rd_plot_ctx *c);
+} rd_plot_kind;
+
+/* rd_plot_kinds - the table of the kinds rd_plot_result draws, ended by an
+ * entry with a NULL name (static; never NULL). */
+const rd_plot_kind *rd_plot_kinds(void);
+
+/* rd_plot_kind_find - the kind named name, or NULL. */
+const rd_plot_kind *rd_plot_kind_find(const char *name);
+
 /* rd_plot_kind_known - true when kind is one of the kinds rd_plot_result draws. */
 bool rd_plot_kind_known(const char *kind);
 
 /* rd_plot_result - read the result CSV csv_path and draw the figures of
- * `kind` (transient, spectrum, poincare, sweep, envelope, campbell, modal,
- * modes, unbalance, mrd, midplane, field, yield_surface, parameter_sweep, fit,
- * bifurcation; NULL = inferred from the header). opts NULL = defaults.
+ * `kind` (a name of rd_plot_kinds(); NULL = inferred from the header). opts NULL = defaults.
  * Figures are BASE.EXT, plus BASE_SUFFIX.EXT for further figures (orbits,
  * polar plots). Returns RD_OK, RD_EINVAL (bad CSV, unknown kind, bad option:
  * message on stderr), RD_EUNSUP (device not installed), RD_EIO or RD_ENOMEM. */

@@ -104,7 +104,8 @@ int rd_plot_stacked(rd_plot_ctx *c, rd_plot_panel_spec *p, const int *ycols, siz
 size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, size_t nskip,
                             int *out);
 
-/* Kind drawers (plot_kinds.c, plot_kinds2.c): RD_OK or a negative code. */
+/* Kind drawers (plot_kinds.c, plot_modal.c, plot_mrd.c, plot_field.c), listed
+ * in plot_registry.c: RD_OK or a negative code. */
 int rd_plot_draw_transient(rd_plot_ctx *c);
 int rd_plot_draw_spectrum(rd_plot_ctx *c);
 int rd_plot_draw_poincare(rd_plot_ctx *c);

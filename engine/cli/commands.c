@@ -1,5 +1,6 @@
-/* cli_help.c - help texts of every subcommand (cli_help.h), printed by
- * `rotordyn COMMAND --help` and turned into the man page by tools/gen_man.c.
+/* commands.c - the table of rotordyn commands (cli.h): name, synopsis, help
+ * text and main of each. `rotordyn COMMAND --help` prints the synopsis and the
+ * help text, and tools/gen_man.c turns them into the man page.
  *
  * The texts follow a small layout convention that gen_man.c relies on:
  *   - a line at column 0 ending in ':' is a section heading ("Options:",
@@ -11,10 +12,12 @@
  *   - other lines are running text; an empty line ends a paragraph.
  * Keep the lines under about 92 characters (80-column terminals wrap the
  * rare longer ones). The contract is netlist-schema §1; docs/cli.md is the
- * long form of the same texts. */
+ * long form of the same texts. The list of `--kind` values is the table of
+ * plot kinds (engine/plot/plot_registry.c; tests/test_cli.c checks it). */
 #include <stddef.h>
+#include <string.h>
 
-#include "cli/cli_help.h"
+#include "cli/cli.h"
 
 static const char run_text[] =
     "Run the analyses of NETLIST (all of them, or those named by --analysis, in netlist\n"
@@ -164,27 +167,35 @@ static const char plot_text[] =
     "  rotordyn plot out/jeffcott/jeffcott.csv --format svg\n"
     "  rotordyn plot out/paper/rotor/steady.csv --units um --speed-units rpm -o figs\n";
 
-static const rd_cli_help table[] = {
+static const rd_cli_command table[] = {
     {"run",
      "rotordyn run NETLIST [-o DIR] [--analysis NAME]... [--set NAME=VALUE]... "
      "[--report TEMPLATE] [--no-plots] [--quiet]",
-     run_text},
-    {"check", "rotordyn check NETLIST [--set NAME=VALUE]... [--analysis NAME]...", check_text},
-    {"blocks", "rotordyn blocks [TYPE]", blocks_text},
+     run_text, rd_cmd_run},
+    {"check", "rotordyn check NETLIST [--set NAME=VALUE]... [--analysis NAME]...", check_text,
+     rd_cmd_check},
+    {"blocks", "rotordyn blocks [TYPE]", blocks_text, rd_cmd_blocks},
     {"mrd",
      "rotordyn mrd NETLIST [-o DIR] [--analysis NAME]... [--set NAME=VALUE]... "
      "[--report TEMPLATE] [--no-plots] [--quiet]",
-     mrd_text},
-    {"fit", "rotordyn fit SPEC [-o DIR] [--quiet]", fit_text},
+     mrd_text, rd_cmd_mrd},
+    {"fit", "rotordyn fit SPEC [-o DIR] [--quiet]", fit_text, rd_cmd_fit},
     {"plot",
      "rotordyn plot RESULT.csv... [-o DIR] [--format png|svg|pdf] [--units mm|um|m] "
      "[--speed-units rad/s|rpm] [--kind KIND] [--title TEXT] [--quiet]",
-     plot_text},
-    {NULL, NULL, NULL},
+     plot_text, rd_cmd_plot},
+    {NULL, NULL, NULL, NULL} /* sentinel: keep last */
 };
 
-/* rd_cli_help_table - the NULL-ended table above (static storage; do not free). */
-const rd_cli_help *rd_cli_help_table(void)
+const rd_cli_command *rd_cli_commands(void)
 {
     return table;
+}
+
+const rd_cli_command *rd_cli_command_find(const char *name)
+{
+    for (const rd_cli_command *c = table; name && c->name; c++)
+        if (strcmp(c->name, name) == 0)
+            return c;
+    return NULL;
 }
