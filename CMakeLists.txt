@@ -132,7 +132,7 @@ add_subdirectory(tests)
 add_subdirectory(bench)
 
 include(GNUInstallDirs)
-# The man page rotordyn(1), generated from the --help texts (engine/cli/cli_help.c, tools/gen_man.c).
+# The man page rotordyn(1), generated from the table of commands (engine/cli/commands.c, tools/gen_man.c).
 add_executable(rotordyn_gen_man tools/gen_man.c)
 target_link_libraries(rotordyn_gen_man PRIVATE rotordyn_cli)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1

@@ -19,7 +19,8 @@ int main(int argc, char **argv)
     }
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(argv[1], rd_blocks_builtin(), NULL, 0, &d);
+    rd_netlist *nl =
+        rd_netlist_load(argv[1], rd_blocks_builtin(), rd_analysis_names(), NULL, 0, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     if (!m) {
         fprintf(stderr, "demo: %zu error(s) in %s\n", d.nerrors, argv[1]);
