@@ -73,8 +73,10 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
 }
 
 /* The harmonic solver (solvers/unbalance.c) scales every load as m e omega^2,
- * so a block's load is sampled at omega = 1 rad/s (giving m e) and checked to
- * scale so at omega = 2 rad/s. */
+ * so a block's load is sampled at omega = 1 rad/s, which gives m e, and
+ * checked to scale so at omega = 2 rad/s. It is passed as mass = m e,
+ * eccentricity = 1: the solver's product m e omega^2 is then the same number
+ * as with m and e apart (multiplying by 1 is exact). */
 static int block_load(const rd_model *m, size_t i, rd_unbalance_load *l)
 {
     const rd_block *b = &m->blocks[i].b;
