@@ -16,6 +16,7 @@
 #include "blocks/blocks.h"
 #include "analyses/an_common.h"
 #include "analyses/analysis.h"
+#include "cli/cli_out.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "model/linearise.h"
@@ -37,7 +38,7 @@ static const char *jeff_netlist(const char *name, const char *analyses)
 {
     static char path[512];
     char *base = rd_file_read(DATA "jeffcott.yaml", NULL);
-    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
     snprintf(path, sizeof(path), "%s/%s.yaml", TMPDIR, name);
     FILE *fp = fopen(path, "w");
     ck_assert_ptr_nonnull(fp);
@@ -58,7 +59,7 @@ static int run(const char *netlist, const char *outname, const rd_override *ov, 
                      .nov = nov,
                      .no_plots = true,
                      .quiet = true};
-    return rd_run(&o);
+    return rd_cli_run(&o);
 }
 
 static char *out_file(const char *outname, const char *file)
@@ -244,7 +245,7 @@ START_TEST(test_modal_paper)
     *cut = '\0';
     char path[512];
     snprintf(path, sizeof(path), "%s/paper_modal.yaml", TMPDIR);
-    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
     FILE *fp = fopen(path, "w");
     ck_assert_ptr_nonnull(fp);
     fprintf(fp, "%sanalyses:\n%s", base, text);
@@ -656,7 +657,8 @@ static int run_capture(const rd_run_opts *o, char *buf, size_t len)
     ck_assert(saved >= 0 && fd >= 0);
     dup2(fd, 2);
     close(fd);
-    int code = rd_run(o);
+    rd_run_opts cli = *o; /* what the command line shows */
+    int code = rd_cli_run(&cli);
     fflush(stderr);
     dup2(saved, 2);
     close(saved);

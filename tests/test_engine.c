@@ -15,6 +15,7 @@
 
 #include "blocks/blocks.h"
 #include "analyses/analysis.h"
+#include "cli/cli_out.h"
 #include "base/fileio.h"
 #include "model/rotor_sim.h"
 #include "model/model.h"
@@ -61,7 +62,7 @@ static rd_model *load_ok(const char *path, const rd_override *ov, size_t nov)
 static const char *write_tmp(const char *name, const char *text)
 {
     static char path[512];
-    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
     snprintf(path, sizeof(path), "%s/%s", TMPDIR, name);
     FILE *fp = fopen(path, "w");
     ck_assert_ptr_nonnull(fp);
@@ -752,7 +753,7 @@ START_TEST(test_solver_failure)
                      .outdir = TMPDIR "/fail",
                      .no_plots = true,
                      .quiet = true};
-    ck_assert_int_eq(rd_run(&o), 1);
+    ck_assert_int_eq(rd_cli_run(&o), 1);
     static char buf[1 << 16];
     read_text(TMPDIR "/fail/summary.json", buf, sizeof(buf));
     ck_assert_ptr_nonnull(strstr(buf, "\"status\": \"failed\""));

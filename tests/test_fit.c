@@ -8,6 +8,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli/cli_out.h"
+#include "fitting/fit_app.h"
 #include "fitting/fit_spec.h"
 #include "solvers/fit.h"
 #include "base/rd_status.h"
@@ -530,7 +532,8 @@ static double json_number(const char *text, const char *key)
     return strtod(p + strlen(pat), NULL);
 }
 
-/* Run an example; R^2 thresholds are below the values measured at writing
+/* Run an example through the fit application (fitting/fit_app.h, as `rotordyn
+ * fit` does); R^2 thresholds are below the values measured at writing
  * (rational 0.99996, saturating 0.988, flow curves 0.93-0.95) by a margin
  * that allows other BLAS round-off but not a different minimum. */
 static void run_example(const char *name, double r2_min)
@@ -538,8 +541,11 @@ static void run_example(const char *name, double r2_min)
     char spec[512], out[256], sum[512];
     snprintf(spec, sizeof spec, "%s/examples/fit/%s.yaml", RD_SOURCE_DIR, name);
     snprintf(out, sizeof out, "%s/test_fit_out/%s", RD_BINARY_DIR, name);
-    char *argv[] = {"fit", spec, "-o", out, "--quiet", NULL};
-    ck_assert_int_eq(rd_cmd_fit(5, argv), 0);
+    rd_fit_app_opts o = {.spec_path = spec, .outdir = out, .sink = rd_cli_sink()};
+    rd_fit_app fit;
+    ck_assert_int_eq(rd_fit_app_run(&o, &fit), RD_OK);
+    ck_assert(fit.fitted && fit.res.converged);
+    rd_fit_app_free(&fit);
     snprintf(sum, sizeof sum, "%s/fit_summary.json", out);
     FILE *fp = fopen(sum, "r");
     ck_assert_ptr_nonnull(fp);

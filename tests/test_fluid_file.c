@@ -30,7 +30,7 @@ START_TEST(round_trip_each_law)
         f.viscosity = 0.123456789;
         f.core_ratio = 777.5;
         const char *p = out_path("rt.yaml");
-        ck_assert_int_eq(rd_fluid_write(p, &f, "test \"fluid\"", "unit test"), RD_OK);
+        ck_assert_int_eq(rd_fluid_write(p, &f, "test \"fluid\"", "unit test", NULL), RD_OK);
         rd_diag d;
         rd_diag_init(&d);
         char *name, *src;
@@ -70,7 +70,7 @@ START_TEST(write_converts_units)
         f.yield.k = y.k * 1e3 * pow(1e3, -y.n), f.yield.tau_sat = y.tau_sat * 1e3;
         f.yield.h_sat = y.h_sat * 1e3;
         const char *p = out_path("units.yaml");
-        ck_assert_int_eq(rd_fluid_write(p, &f, NULL, NULL), RD_OK);
+        ck_assert_int_eq(rd_fluid_write(p, &f, NULL, NULL, NULL), RD_OK);
         rd_diag d;
         rd_diag_init(&d);
         ck_assert_int_eq(rd_fluid_load(p, &g, NULL, NULL, &d), RD_OK);

@@ -16,6 +16,7 @@
 #include "base/rd_status.h"
 #include "blocks/blocks.h"
 #include "cli/cli.h"
+#include "cli/cli_out.h"
 #include "netlist/block.h"
 #include "netlist/netlist.h"
 #include "plot/plot.h"
@@ -74,7 +75,7 @@ END_TEST
 START_TEST(test_netlist_analysis_types)
 {
     char path[512];
-    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
     snprintf(path, sizeof(path), "%s/types.yaml", TMPDIR);
     FILE *fp = fopen(path, "w");
     ck_assert_ptr_nonnull(fp);
@@ -177,7 +178,7 @@ static const char *netlist_with(const char *name, const char *unb)
     const char *old = "type: unbalance, params: {mass: 10 kg, eccentricity: $ecc}";
     char *at = strstr(text, old);
     ck_assert_ptr_nonnull(at);
-    ck_assert_int_eq(rd_mkdirs(TMPDIR), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
     snprintf(path, sizeof(path), "%s/%s.yaml", TMPDIR, name);
     FILE *fp = fopen(path, "w");
     ck_assert_ptr_nonnull(fp);
@@ -199,7 +200,7 @@ static int run(const char *netlist, const char *out)
                      .outdir = dir,
                      .no_plots = true,
                      .quiet = true};
-    return rd_run(&o);
+    return rd_cli_run(&o);
 }
 
 static char *out_file(const char *out, const char *file)

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "analyses/analysis.h"
+#include "cli/cli_out.h"
 #include "blocks/blocks.h"
 #include "model/model.h"
 #include "models/mrd_film.h"
@@ -354,7 +355,7 @@ static int run_netlist(const char *name, const char *text)
                      .outdir = out,
                      .no_plots = true,
                      .quiet = true};
-    return rd_run(&o);
+    return rd_cli_run(&o);
 }
 
 /* A ring on a squirrel cage with the MRD (I = 0) to ground, dropped under

@@ -17,6 +17,7 @@
 #include "base/fileio.h"
 #include "plot/plot.h"
 #include "plot/plot_impl.h"
+#include "cli/cli_out.h"
 #include "base/rd_status.h"
 
 int rd_cmd_plot(int argc, char **argv);
@@ -44,7 +45,7 @@ static char *out_path(const char *name)
 
 static FILE *csv_open(const char *name)
 {
-    ck_assert_int_eq(rd_mkdirs(OUT), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(OUT, NULL), RD_OK);
     FILE *fp = fopen(out_path(name), "w");
     ck_assert_ptr_nonnull(fp);
     return fp;
@@ -86,6 +87,7 @@ static rd_plot_opts quiet_opts(void)
     rd_plot_opts o;
     rd_plot_opts_default(&o);
     o.quiet = true;
+    o.sink = rd_cli_sink(); /* errors in the test log */
     return o;
 }
 
@@ -95,7 +97,7 @@ static void plot_inferred(const char *name, const char *kind)
     char csv[128];
     snprintf(csv, sizeof(csv), "%s.csv", name);
     rd_plot_table t;
-    ck_assert_int_eq(rd_plot_table_read(&t, out_path(csv)), RD_OK);
+    ck_assert_int_eq(rd_plot_table_read(&t, out_path(csv), NULL), RD_OK);
     const char *names[32];
     for (size_t k = 0; k < t.ncol && k < 32; k++)
         names[k] = t.col[k].name;

@@ -1,5 +1,5 @@
-/* test_progress.c - progress reports (engine/base/progress.h) and the SIGINT flag
- * (engine/base/interrupt.h).
+/* test_progress.c - progress reports (engine/base/progress.h) as the command line draws
+ * them (engine/cli/cli_progress.h), and the SIGINT flag (engine/base/interrupt.h).
  *
  * Progress output goes to a tmpfile (not a terminal), so the plain mode is what a log or CI
  * sees. Counts of lines follow from the rules in progress.h (a line per 10 % mark, a bar
@@ -19,6 +19,7 @@
 #include "base/interrupt.h"
 #include "base/progress.h"
 #include "base/rd_status.h"
+#include "cli/cli_progress.h"
 
 static char g_text[1 << 16];
 
@@ -53,7 +54,9 @@ START_TEST(test_plain_lines_every_tenth)
     FILE *fp = tmpfile();
     ck_assert_ptr_nonnull(fp);
     rd_progress p;
-    rd_progress_start_ex(&p, "transient", 100.0, "steps", RD_PROGRESS_PLAIN, fp);
+    rd_cli_progress r;
+    rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_PLAIN, fp);
+    rd_progress_start(&p, &sk, "transient", 100.0, "steps");
     for (int i = 1; i <= 100; i++)
         rd_progress_update(&p, i);
     rd_progress_finish(&p);
@@ -73,7 +76,9 @@ START_TEST(test_plain_skips_marks_passed_at_once)
 {
     FILE *fp = tmpfile();
     rd_progress p;
-    rd_progress_start_ex(&p, "sweep", 40.0, "speeds", RD_PROGRESS_PLAIN, fp);
+    rd_cli_progress r;
+    rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_PLAIN, fp);
+    rd_progress_start(&p, &sk, "sweep", 40.0, "speeds");
     rd_progress_update(&p, 35.0); /* 87.5 %: marks 10..80 % passed in one step, one line */
     rd_progress_update(&p, 40.0);
     rd_progress_finish(&p);
@@ -87,19 +92,21 @@ START_TEST(test_quiet_prints_nothing)
 {
     FILE *fp = tmpfile();
     rd_progress p;
-    rd_progress_start_ex(&p, "quiet", 10.0, "s", RD_PROGRESS_QUIET, fp);
+    rd_cli_progress r;
+    rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_QUIET, fp);
+    ck_assert(sk.fn == NULL); /* quiet (--quiet): no sink at all */
+    rd_progress_start(&p, &sk, "quiet", 10.0, "s");
+    ck_assert(!p.active);
     for (int i = 0; i <= 10; i++)
         rd_progress_update(&p, i);
     rd_progress_finish(&p);
     ck_assert_str_eq(slurp(fp), "");
-    /* The process-wide default (--quiet) applies to rd_progress_start. */
-    fp = tmpfile();
-    rd_progress_set_default(RD_PROGRESS_QUIET, fp);
-    rd_progress_start(&p, "quiet", 10.0, "s");
+    /* No sink: the library tells nothing and reads no clock. */
+    rd_progress_start(&p, NULL, "none", 10.0, "s");
+    ck_assert(!p.active);
     rd_progress_update(&p, 10.0);
+    ck_assert_uint_eq(p.calls, 0);
     rd_progress_finish(&p);
-    rd_progress_set_default(RD_PROGRESS_AUTO, NULL);
-    ck_assert_str_eq(slurp(fp), "");
 }
 END_TEST
 
@@ -107,8 +114,10 @@ START_TEST(test_auto_on_file_is_plain)
 {
     FILE *fp = tmpfile();
     rd_progress p;
-    rd_progress_start_ex(&p, "auto", 10.0, "s", RD_PROGRESS_AUTO, fp);
-    ck_assert_int_eq(p.mode, RD_PROGRESS_PLAIN); /* a tmpfile is not a terminal */
+    rd_cli_progress r;
+    rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_AUTO, fp);
+    ck_assert_int_eq(r.mode, RD_PROGRESS_PLAIN); /* a tmpfile is not a terminal */
+    rd_progress_start(&p, &sk, "auto", 10.0, "s");
     rd_progress_update(&p, 10.0);
     rd_progress_finish(&p);
     ck_assert_ptr_nonnull(strstr(slurp(fp), "auto: 100%"));
@@ -119,8 +128,10 @@ START_TEST(test_bar_rate_limited)
 {
     FILE *fp = tmpfile();
     rd_progress p;
+    rd_cli_progress r;
+    rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_BAR, fp);
     double t0 = now_s();
-    rd_progress_start_ex(&p, "bar", 1e6, "steps", RD_PROGRESS_BAR, fp);
+    rd_progress_start(&p, &sk, "bar", 1e6, "steps");
     for (int i = 1; i <= 1000000; i++)
         rd_progress_update(&p, i);
     rd_progress_finish(&p);
@@ -140,7 +151,9 @@ START_TEST(test_unknown_total)
 {
     FILE *fp = tmpfile();
     rd_progress p;
-    rd_progress_start_ex(&p, "runup", 0.0, "s", RD_PROGRESS_PLAIN, fp);
+    rd_cli_progress r;
+    rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_PLAIN, fp);
+    rd_progress_start(&p, &sk, "runup", 0.0, "s");
     for (int i = 0; i < 1000; i++)
         rd_progress_update(&p, 1e-3 * i);
     rd_progress_finish(&p);

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "analyses/analysis.h"
+#include "cli/cli_out.h"
 #include "blocks/blocks.h"
 #include "io/csv.h"
 #include "models/hertz_ball.h"
@@ -65,9 +66,11 @@ static void rec_init(recorder *r, rd_model *m, const char *const *names, size_t 
     r->nsig = n;
     ck_assert_uint_le(n, MAXSIG);
     for (size_t j = 0; j < n; j++) {
-        char err[256];
-        int rc = rd_signal_parse(m, names[j], &r->sig[j], err, sizeof err);
-        ck_assert_msg(rc == RD_OK, "%s: %s", names[j], err);
+        rd_diag d;
+        rd_diag_init(&d);
+        int rc = rd_signal_parse(m, names[j], &r->sig[j], &d, NULL);
+        ck_assert_msg(rc == RD_OK, "%s: %s", names[j], d.n ? d.items[0].msg : "");
+        rd_diag_free(&d);
     }
 }
 
@@ -451,7 +454,7 @@ START_TEST(test_poincare_analysis)
                      .outdir = dir,
                      .no_plots = true,
                      .quiet = true};
-    ck_assert_int_eq(rd_run(&o), 0);
+    ck_assert_int_eq(rd_cli_run(&o), 0);
     rd_csv p, tr;
     read_csv(dir, "poincare.csv", &p);
     read_csv(dir, "transient.csv", &tr);
@@ -543,9 +546,8 @@ START_TEST(test_paper_period1)
                         .samples_per_rev = 16,
                         .init = RD_INIT_REST,
                         .poincare = true};
-    char err[256];
-    ck_assert_int_eq(rd_signal_parse(m, "disc.x", &o.node[0], err, sizeof err), RD_OK);
-    ck_assert_int_eq(rd_signal_parse(m, "disc.y", &o.node[1], err, sizeof err), RD_OK);
+    ck_assert_int_eq(rd_signal_parse(m, "disc.x", &o.node[0], NULL, NULL), RD_OK);
+    ck_assert_int_eq(rd_signal_parse(m, "disc.y", &o.node[1], NULL, NULL), RD_OK);
     rd_steady_result res;
     ck_assert_int_eq(rd_steady_run(m, &o, &res), RD_OK);
     ck_assert_uint_ge(res.np, RD_MOTION_MIN_SAMPLES);

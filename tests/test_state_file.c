@@ -9,6 +9,7 @@
 
 #include "blocks/blocks.h"
 #include "analyses/analysis.h"
+#include "cli/cli_out.h"
 #include "base/fileio.h"
 #include "base/rd_status.h"
 #include "model/state_file.h"
@@ -49,7 +50,7 @@ static int run(const char *name)
                      .outdir = TMP "/out",
                      .no_plots = true,
                      .quiet = true};
-    return rd_run(&o);
+    return rd_cli_run(&o);
 }
 
 /* last row of a CSV: time, x, y */
@@ -72,7 +73,7 @@ static void last_row(const char *file, double v[3])
  * from rest or with a wrong phase would differ by O(1). */
 START_TEST(test_continue)
 {
-    ck_assert_int_eq(rd_mkdirs(TMP), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMP, NULL), RD_OK);
     write_netlist("a.yaml", "  - {name: a, type: transient, speed: 200 rad/s, t_stop: 1.5 s,"
                             " dt_out: 0.5 ms, outputs: [disc.x, disc.y], file: a.csv}\n");
     write_netlist("b.yaml", "  - {name: b, type: transient, speed: 200 rad/s, t_stop: 1.5 s,"
@@ -96,7 +97,7 @@ END_TEST
 /* A state of another model is rejected with the reason, at the `initial:` line. */
 START_TEST(test_wrong_model)
 {
-    ck_assert_int_eq(rd_mkdirs(TMP), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMP, NULL), RD_OK);
     char path[512];
     snprintf(path, sizeof(path), "%s/other_state.csv", TMP);
     FILE *fp = fopen(path, "w");

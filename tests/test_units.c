@@ -9,6 +9,12 @@
 
 #define PI 3.14159265358979323846
 
+/* The message of the last diagnostic of d, "" when there is none. */
+static const char *last_msg(const rd_diag *d)
+{
+    return d->n ? d->items[d->n - 1].msg : "";
+}
+
 typedef struct ucase {
     const char *text;
     rd_dim dim;
@@ -98,9 +104,11 @@ START_TEST(test_units_each)
     ucase cc, *c = &cc;
     unit_case((size_t)_i, &cc);
     double v = NAN;
-    char err[256] = "";
-    int rc = rd_quantity_parse(c->text, c->dim, &v, NULL, err, sizeof(err));
-    ck_assert_msg(rc == RD_OK, "'%s': %s", c->text, err);
+    rd_diag d;
+    rd_diag_init(&d);
+    int rc = rd_quantity_parse(c->text, c->dim, &v, NULL, &d, NULL);
+    ck_assert_msg(rc == RD_OK, "'%s': %s", c->text, last_msg(&d));
+    rd_diag_free(&d);
     ck_assert_msg(fabs(v - c->si) <= REL * fabs(c->si), "'%s': %.17g != %.17g", c->text, v, c->si);
 }
 END_TEST
@@ -109,17 +117,20 @@ START_TEST(test_rev_duration)
 {
     bool rev = false;
     double v = 0;
-    char err[256];
-    ck_assert_int_eq(rd_quantity_parse("150 rev", RD_TIME, &v, &rev, err, sizeof(err)), RD_OK);
+    rd_diag d;
+    rd_diag_init(&d);
+    ck_assert_int_eq(rd_quantity_parse("150 rev", RD_TIME, &v, &rev, &d, NULL), RD_OK);
     ck_assert(rev);
     ck_assert_double_eq(v, 150);
-    ck_assert_int_eq(rd_quantity_parse("2 s", RD_TIME, &v, &rev, err, sizeof(err)), RD_OK);
+    ck_assert_int_eq(rd_quantity_parse("2 s", RD_TIME, &v, &rev, &d, NULL), RD_OK);
     ck_assert(!rev);
+    ck_assert_uint_eq(d.n, 0);
     /* without is_rev, rev is an angle and does not fit a time */
-    ck_assert_int_eq(rd_quantity_parse("150 rev", RD_TIME, &v, NULL, err, sizeof(err)), RD_EINVAL);
-    ck_assert_str_eq(err, "expected time [s], got \"150 rev\" (dimensionless)");
+    ck_assert_int_eq(rd_quantity_parse("150 rev", RD_TIME, &v, NULL, &d, NULL), RD_EINVAL);
+    ck_assert_str_eq(last_msg(&d), "expected time [s], got \"150 rev\" (dimensionless)");
     /* with is_rev but another dimension expected: the angle */
-    ck_assert_int_eq(rd_quantity_parse("1 rev", RD_ANGLE, &v, &rev, err, sizeof(err)), RD_OK);
+    ck_assert_int_eq(rd_quantity_parse("1 rev", RD_ANGLE, &v, &rev, &d, NULL), RD_OK);
+    rd_diag_free(&d);
     ck_assert(!rev);
     ck_assert_double_eq_tol(v, 2 * PI, REL * 2 * PI);
 }
@@ -184,9 +195,12 @@ START_TEST(test_units_bad)
     bad bb, *b = &bb;
     bad_case((size_t)_i, &bb);
     double v = 12345;
-    char err[256] = "";
-    ck_assert_int_eq(rd_quantity_parse(b->text, b->dim, &v, NULL, err, sizeof(err)), RD_EINVAL);
-    ck_assert_str_eq(err, b->err);
+    rd_diag d;
+    rd_diag_init(&d);
+    ck_assert_int_eq(rd_quantity_parse(b->text, b->dim, &v, NULL, &d, NULL), RD_EINVAL);
+    ck_assert_uint_eq(d.n, 1);
+    ck_assert_str_eq(last_msg(&d), b->err);
+    rd_diag_free(&d);
     ck_assert_double_eq(v, 12345); /* untouched on error */
 }
 END_TEST
@@ -195,13 +209,15 @@ START_TEST(test_unit_parse_and_factor)
 {
     double f = 0;
     rd_dim d;
-    char err[128];
-    ck_assert_int_eq(rd_unit_parse("N*s/m", &f, &d, err, sizeof(err)), RD_OK);
+    rd_diag dg;
+    rd_diag_init(&dg);
+    ck_assert_int_eq(rd_unit_parse("N*s/m", &f, &d, &dg, NULL), RD_OK);
     ck_assert(rd_dim_eq(d, RD_DAMPING));
-    ck_assert_int_eq(rd_unit_parse("1/s", &f, &d, err, sizeof(err)), RD_OK);
+    ck_assert_int_eq(rd_unit_parse("1/s", &f, &d, &dg, NULL), RD_OK);
     ck_assert(rd_dim_eq(d, RD_SHEAR_RATE));
-    ck_assert_int_eq(rd_unit_parse("", &f, &d, err, sizeof(err)), RD_EINVAL);
-    ck_assert_str_eq(err, "empty unit");
+    ck_assert_int_eq(rd_unit_parse("", &f, &d, &dg, NULL), RD_EINVAL);
+    ck_assert_str_eq(last_msg(&dg), "empty unit");
+    rd_diag_free(&dg);
     ck_assert_int_eq(rd_unit_factor("kPa", RD_PRESSURE, &f), RD_OK);
     ck_assert_double_eq(f, 1e3);
     ck_assert_int_eq(rd_unit_factor("kA/m", RD_FIELD, &f), RD_OK);
@@ -223,14 +239,27 @@ START_TEST(test_quantity_any)
     double v;
     rd_dim d;
     bool bare;
-    char err[128];
-    ck_assert_int_eq(rd_quantity_parse_any("0.3 A", &v, &d, &bare, err, sizeof(err)), RD_OK);
+    rd_diag dg;
+    rd_diag_init(&dg);
+    ck_assert_int_eq(rd_quantity_parse_any("0.3 A", &v, &d, &bare, &dg, NULL), RD_OK);
     ck_assert(rd_dim_eq(d, RD_CURRENT) && !bare);
     ck_assert_double_eq(v, 0.3);
-    ck_assert_int_eq(rd_quantity_parse_any("42", &v, &d, &bare, err, sizeof(err)), RD_OK);
+    ck_assert_int_eq(rd_quantity_parse_any("42", &v, &d, &bare, &dg, NULL), RD_OK);
     ck_assert(rd_dim_eq(d, RD_DIMLESS) && bare);
-    ck_assert_int_eq(rd_quantity_parse_any("3 Q", &v, &d, &bare, err, sizeof(err)), RD_EINVAL);
-    ck_assert_str_eq(err, "expected a quantity, got \"3 Q\" (unknown unit 'Q')");
+    ck_assert_int_eq(rd_quantity_parse_any("3 Q", &v, &d, &bare, &dg, NULL), RD_EINVAL);
+    ck_assert_str_eq(last_msg(&dg), "expected a quantity, got \"3 Q\" (unknown unit 'Q')");
+    /* the place and the text around the message come from the caller */
+    rd_diag_at at = {"n.yaml", 4, 7, "k: ", ", through '$k'"};
+    ck_assert_int_eq(rd_quantity_parse("3 Q", RD_STIFFNESS, &v, NULL, &dg, &at), RD_EINVAL);
+    const rd_diag_item *it = &dg.items[dg.n - 1];
+    ck_assert_str_eq(it->file, "n.yaml");
+    ck_assert_int_eq(it->line, 4);
+    ck_assert_int_eq(it->col, 7);
+    ck_assert_str_eq(it->msg, "k: expected stiffness [N/m], got \"3 Q\" (unknown unit 'Q'), "
+                              "through '$k'");
+    /* no list: no message, the same answer */
+    ck_assert_int_eq(rd_quantity_parse("3 Q", RD_STIFFNESS, &v, NULL, NULL, &at), RD_EINVAL);
+    rd_diag_free(&dg);
 }
 END_TEST
 

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "cli/cli_out.h"
 #include "base/fileio.h"
 #include "base/rd_status.h"
 
@@ -220,7 +221,8 @@ int main(int argc, char **argv)
         return fflush(stdout) == 0 ? 0 : 1;
     }
     rd_afile f;
-    if (rd_afile_open(&f, argv[1]) != RD_OK)
+    rd_sink msg = rd_cli_sink();
+    if (rd_afile_open(&f, argv[1], &msg) != RD_OK)
         return 1;
     put_page(f.fp);
     return rd_afile_commit(&f) == RD_OK ? 0 : 1;

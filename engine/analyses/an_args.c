@@ -212,16 +212,14 @@ int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_s
     int rc = RD_OK;
     for (size_t i = 0; i < node->n; i++) {
         const rd_node *it = node->items[i];
-        char err[300];
         if (it->kind != RD_NODE_SCALAR) {
             rd_node_error(d, it, "expected a signal name like disc.x");
             rc = RD_EINVAL;
             continue;
         }
-        if (rd_signal_parse(env->m, it->text, &(*sigs)[i], err, sizeof(err)) != RD_OK) {
-            rd_node_error(d, it, "%s", err);
+        rd_diag_at at = {it->file, it->line, it->col, NULL, NULL};
+        if (rd_signal_parse(env->m, it->text, &(*sigs)[i], d, &at) != RD_OK)
             rc = RD_EINVAL;
-        }
     }
     *n = node->n;
     return rc;
@@ -301,11 +299,11 @@ int rd_an_default_node(const rd_model *m, rd_signal node[2])
         }
     if (pick < 0)
         return RD_EINVAL;
-    char name[96], err[200];
+    char name[sizeof(node[0].name)];
     for (int k = 0; k < 2; k++) {
         snprintf(name, sizeof(name), "%s.%s.%s", m->blocks[pick].b.name,
                  m->blocks[pick].b.port_name[port], k ? "y" : "x");
-        if (rd_signal_parse(m, name, &node[k], err, sizeof(err)) != RD_OK)
+        if (rd_signal_parse(m, name, &node[k], NULL, NULL) != RD_OK)
             return RD_EINVAL;
     }
     return RD_OK;

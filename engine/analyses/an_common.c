@@ -68,14 +68,14 @@ int rd_trace_open(rd_trace *tr, const rd_an_env *env, const char *path, const rd
     tr->val = calloc(nsig + 1, sizeof(double));
     if (!tr->val)
         return RD_ENOMEM;
-    int rc = rd_afile_open(&tr->f, path);
+    int rc = rd_afile_open(&tr->f, path, &env->sink);
     if (rc != RD_OK) {
         free(tr->val);
         tr->val = NULL;
         return rc;
     }
     rd_csv_signal_header(tr->f.fp, "time[s]", sig, nsig, NULL);
-    rd_progress_start(&tr->prog, label, t_total, "s");
+    rd_progress_start(&tr->prog, &env->progress, label, t_total, "s");
     return RD_OK;
 }
 

@@ -59,13 +59,15 @@ void rd_peak_parabola(const double *x, const double *y, size_t n, double *xp, do
 
 /* Writers of steady records (an_section.c): spectrum CSV (dominant components
  * into rep), orbit CSV `time[s],X[m],Y[m]` from t0, Poincare CSV (motion
- * class into rep under `key`). RD_OK or an error code. */
-int rd_an_write_spectrum(const char *path, const rd_steady_result *r, double speed, int pad,
-                         int peaks, rd_an_report *rep);
-int rd_an_write_orbit(const char *path, const rd_signal node[2], const rd_steady_result *r,
-                      double t0);
-int rd_an_write_poincare(const char *path, const rd_signal node[2], const rd_steady_result *r,
-                         double settle_rev, rd_an_report *rep, const char *key);
+ * class into rep under `key`). RD_OK or an error code (the reason to
+ * env->sink). */
+int rd_an_write_spectrum(const rd_an_env *env, const char *path, const rd_steady_result *r,
+                         double speed, int pad, int peaks, rd_an_report *rep);
+int rd_an_write_orbit(const rd_an_env *env, const char *path, const rd_signal node[2],
+                      const rd_steady_result *r, double t0);
+int rd_an_write_poincare(const rd_an_env *env, const char *path, const rd_signal node[2],
+                         const rd_steady_result *r, double settle_rev, rd_an_report *rep,
+                         const char *key);
 
 /* rd_wall_time - monotonic seconds. */
 double rd_wall_time(void);

@@ -78,10 +78,10 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
 }
 
-static int write_modal(const md_cfg *c, const rd_campbell *cb)
+static int write_modal(const rd_an_env *env, const md_cfg *c, const rd_campbell *cb)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->file);
+    int rc = rd_afile_open(&f, c->file, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s],mode,frequency[rad/s],damping_ratio,log_dec,whirl\n");
@@ -94,10 +94,10 @@ static int write_modal(const md_cfg *c, const rd_campbell *cb)
     return rd_afile_commit(&f);
 }
 
-static int write_campbell(const md_cfg *c, const rd_campbell *cb)
+static int write_campbell(const rd_an_env *env, const md_cfg *c, const rd_campbell *cb)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->campbell_file);
+    int rc = rd_afile_open(&f, c->campbell_file, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s],track,frequency[rad/s],whirl\n");
@@ -111,10 +111,11 @@ static int write_campbell(const md_cfg *c, const rd_campbell *cb)
     return rd_afile_commit(&f);
 }
 
-static int write_shapes(const md_cfg *c, const rd_campbell *cb, const rd_linear *lin)
+static int write_shapes(const rd_an_env *env, const md_cfg *c, const rd_campbell *cb,
+                        const rd_linear *lin)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->modes_file);
+    int rc = rd_afile_open(&f, c->modes_file, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im\n");
@@ -156,15 +157,15 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "eigen-analysis failed: %s", rd_campbell_errmsg(&cb));
         goto out;
     }
-    rc = write_modal(c, &cb);
+    rc = write_modal(env, c, &cb);
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->file, "modal");
-        rc = write_campbell(c, &cb);
+        rc = write_campbell(env, c, &cb);
     }
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->campbell_file, "campbell");
         if (c->shapes) {
-            rc = write_shapes(c, &cb, &lin);
+            rc = write_shapes(env, c, &cb, &lin);
             if (rc == RD_OK)
                 rd_report_add_file(rep, c->modes_file, "mode_shapes");
         }

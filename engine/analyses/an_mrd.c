@@ -271,11 +271,11 @@ static void write_yield(FILE *fp, const mr_cfg *c, const mr_row *rows, size_t nr
         }
 }
 
-static int write_file(const char *path, mr_writer w, const mr_cfg *c, const mr_row *rows,
-                      size_t nrows)
+static int write_file(const rd_an_env *env, const char *path, mr_writer w, const mr_cfg *c,
+                      const mr_row *rows, size_t nrows)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, path);
+    int rc = rd_afile_open(&f, path, &env->sink);
     if (rc != RD_OK)
         return rc;
     w(f.fp, c, rows, nrows);
@@ -362,7 +362,7 @@ static int write_all(const rd_an_env *env, const mr_cfg *c, const mr_row *rows, 
     static const mr_writer writers[4] = {write_table, write_midplane, write_field, write_yield};
     size_t nfiles = c->distributions ? 4 : 1;
     for (size_t k = 0; k < nfiles; k++) {
-        int rc = write_file(paths[k], writers[k], c, rows, nrows);
+        int rc = write_file(env, paths[k], writers[k], c, rows, nrows);
         if (rc != RD_OK) {
             rd_report_fail(rep, "cannot write %s", paths[k]);
             return rc;

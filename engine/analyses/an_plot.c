@@ -41,9 +41,11 @@ void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const 
     snprintf(title, sizeof(title), "%s: %s", base, rd_an_string(an, "name", kind));
     o.title = title;
     o.quiet = true;
+    o.sink = env->sink;
     o.on_file = note_file;
     o.on_file_ctx = rep;
     int rc = rd_plot_result(csv, kind, &o);
     if (rc != RD_OK)
-        fprintf(stderr, "rotordyn: warning: no %s plot for %s: %s\n", kind, csv, rd_strerror(rc));
+        rd_sink_emit(&env->sink, RD_SEV_WARNING, NULL, 0, 0, "no %s plot for %s: %s", kind, csv,
+                     rd_strerror(rc));
 }

@@ -59,7 +59,7 @@ static rd_dim param_dim(const rd_netlist *nl, const rd_node *v, char *unit, size
     double f;
     rd_dim d = RD_DIMLESS;
     if (end && *end)
-        rd_unit_parse(end, &f, &d, NULL, 0);
+        rd_unit_parse(end, &f, &d, NULL, NULL);
     char name[80];
     rd_dim_name(d, name, sizeof(name));
     const char *lb = strchr(name, '['), *rb = lb ? strchr(lb, ']') : NULL;
@@ -136,7 +136,6 @@ static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd
         ov[i] = env->opts->ov[i];
     if (ov)
         ov[nov] = (rd_override){.target = c->param, .value = val};
-    rd_progress_set_default(RD_PROGRESS_QUIET, NULL); /* the parent reports the points */
     rd_diag d;
     rd_diag_init(&d);
     rd_netlist *nl = ov ? rd_netlist_load(env->nl->path, env->nl->types, env->nl->analysis_types,
@@ -157,6 +156,7 @@ static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd
     e2.nl = m ? m->nl : NULL;
     e2.outdir = dir;
     e2.quiet = true;
+    e2.progress = (rd_progress_sink){0}; /* the parent reports the points */
     void *cfg = NULL;
     if (t && t->parse(&e2, inner, &cfg, &d) == RD_OK) {
         rep.status = "ok";
@@ -212,14 +212,14 @@ static void collect(ps_point *pt)
     pt->done = true;
 }
 
-static int write_table(const ps_cfg *c, ps_point *pts, rd_an_report *rep)
+static int write_table(const rd_an_env *env, const ps_cfg *c, ps_point *pts, rd_an_report *rep)
 {
     const rd_an_report *first = NULL;
     for (size_t i = 0; i < c->nvalues && !first; i++)
         if (pts[i].ok)
             first = &pts[i].rep;
     rd_afile f;
-    int rc = rd_afile_open(&f, c->file);
+    int rc = rd_afile_open(&f, c->file, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "%s[%s]", c->param, c->unit);
@@ -261,8 +261,8 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     long stop_after = hook ? strtol(hook, NULL, 10) : -1;
     size_t next = 0, running = 0, finished = 0;
     rd_progress prog;
-    rd_progress_start(&prog, rd_an_string(c->an, "name", "parameter_sweep"), (double)c->nvalues,
-                      "points");
+    rd_progress_start(&prog, &env->progress, rd_an_string(c->an, "name", "parameter_sweep"),
+                      (double)c->nvalues, "points");
     fflush(NULL);
     while ((next < c->nvalues && !rd_interrupted()) || running > 0) {
         while (running < (size_t)c->jobs && next < c->nvalues && !rd_interrupted()) {
@@ -306,7 +306,7 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
         if (pts[i].done && pts[i].rep.status[0] == 'f')
             rd_report_fail(rep, "point %s=%g failed: %s", c->param, c->values[i],
                            pts[i].rep.message);
-    int rc = write_table(c, pts, rep);
+    int rc = write_table(env, c, pts, rep);
     if (partial && rep->status[0] == 'o')
         rep->status = "partial";
     rd_report_num(rep, "points_done", (double)finished, "");

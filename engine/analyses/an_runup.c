@@ -109,7 +109,7 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
     memset(&s, 0, sizeof(s));
     int rc = rd_trace_open(&s.tr, env, c->file, c->sig, c->nsig, c->t_end,
                            rd_an_string(c->an, "name", "runup"));
-    if (rc == RD_OK && (rc = rd_afile_open(&s.env, c->env_file)) != RD_OK)
+    if (rc == RD_OK && (rc = rd_afile_open(&s.env, c->env_file, &env->sink)) != RD_OK)
         rd_trace_close(&s.tr, rc, rep);
     if (rc != RD_OK) {
         rd_report_fail(rep, "cannot write %s", c->file);

@@ -152,8 +152,8 @@ static int run_steady(const rd_an_env *env, sc_cfg *c, rd_steady_result *r, rd_a
 }
 
 /* Spectrum CSV of a steady record; the dominant components into rep. */
-int rd_an_write_spectrum(const char *path, const rd_steady_result *r, double speed, int pad,
-                         int peaks, rd_an_report *rep)
+int rd_an_write_spectrum(const rd_an_env *env, const char *path, const rd_steady_result *r,
+                         double speed, int pad, int peaks, rd_an_report *rep)
 {
     rd_spectrum s;
     memset(&s, 0, sizeof(s));
@@ -164,7 +164,7 @@ int rd_an_write_spectrum(const char *path, const rd_steady_result *r, double spe
         return rc;
     }
     rd_afile f;
-    rc = rd_afile_open(&f, path);
+    rc = rd_afile_open(&f, path, &env->sink);
     if (rc == RD_OK) {
         fprintf(f.fp, "frequency[rad/s],order,amplitude[m]\n");
         for (size_t i = 0; i < s.n_bins; i++)
@@ -189,11 +189,11 @@ int rd_an_write_spectrum(const char *path, const rd_steady_result *r, double spe
 }
 
 /* Orbit CSV (time, x, y) of a steady record. */
-int rd_an_write_orbit(const char *path, const rd_signal node[2], const rd_steady_result *r,
-                      double t0)
+int rd_an_write_orbit(const rd_an_env *env, const char *path, const rd_signal node[2],
+                      const rd_steady_result *r, double t0)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, path);
+    int rc = rd_afile_open(&f, path, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "time[s],%s[m],%s[m]\n", node[0].name, node[1].name);
@@ -203,11 +203,12 @@ int rd_an_write_orbit(const char *path, const rd_signal node[2], const rd_steady
 }
 
 /* Poincare CSV of a steady record and its motion class into rep. */
-int rd_an_write_poincare(const char *path, const rd_signal node[2], const rd_steady_result *r,
-                         double settle_rev, rd_an_report *rep, const char *key)
+int rd_an_write_poincare(const rd_an_env *env, const char *path, const rd_signal node[2],
+                         const rd_steady_result *r, double settle_rev, rd_an_report *rep,
+                         const char *key)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, path);
+    int rc = rd_afile_open(&f, path, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "rev,%s[m],%s[m]\n", node[0].name, node[1].name);
@@ -235,7 +236,7 @@ static int sp_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_steady_result r;
     int rc = run_steady(env, c, &r, rep);
     if (rc == RD_OK)
-        rc = rd_an_write_spectrum(c->file, &r, c->st.speed, c->pad, c->peaks, rep);
+        rc = rd_an_write_spectrum(env, c->file, &r, c->st.speed, c->pad, c->peaks, rep);
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->file, "spectrum");
         rd_report_num(rep, "amplitude", r.amplitude, "m");
@@ -252,7 +253,7 @@ static int pc_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_steady_result r;
     int rc = run_steady(env, c, &r, rep);
     if ((rc == RD_OK || rc == RD_EINTR) &&
-        rd_an_write_poincare(c->file, c->node, &r, c->st.settle_rev, rep, "class") == RD_OK) {
+        rd_an_write_poincare(env, c->file, c->node, &r, c->st.settle_rev, rep, "class") == RD_OK) {
         rd_report_add_file(rep, c->file, "poincare");
         rd_report_num(rep, "amplitude", r.amplitude, "m");
         rd_report_num(rep, "samples", (double)r.np, "");

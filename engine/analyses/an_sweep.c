@@ -190,10 +190,10 @@ void rd_peak_parabola(const double *x, const double *y, size_t n, double *xp, do
     *yp = y0 + d1 * (xv - x0) + a * (xv - x0) * (xv - x1);
 }
 
-static int write_rows(const sw_cfg *c, sw_row *rows, size_t n)
+static int write_rows(const rd_an_env *env, const sw_cfg *c, sw_row *rows, size_t n)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->file);
+    int rc = rd_afile_open(&f, c->file, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s],amplitude[m],class");
@@ -245,15 +245,16 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
     char *poi = rd_an_sibling(c->file, "_peak_poincare");
     if (rc == RD_OK && orb && spc && poi) {
         double t0 = r.t_final - (double)r.ns * r.dt;
-        if (rd_an_write_orbit(orb, c->node, &r, t0) == RD_OK) {
+        if (rd_an_write_orbit(env, orb, c->node, &r, t0) == RD_OK) {
             rd_report_add_file(rep, orb, "peak_orbit");
             rd_an_plot(env, c->an, orb, "transient", rep);
         }
-        if (rd_an_write_spectrum(spc, &r, ws, 1, 5, rep) == RD_OK) {
+        if (rd_an_write_spectrum(env, spc, &r, ws, 1, 5, rep) == RD_OK) {
             rd_report_add_file(rep, spc, "peak_spectrum");
             rd_an_plot(env, c->an, spc, "spectrum", rep);
         }
-        if (rd_an_write_poincare(poi, c->node, &r, st.settle_rev, rep, "peak_class") == RD_OK) {
+        if (rd_an_write_poincare(env, poi, c->node, &r, st.settle_rev, rep, "peak_class") ==
+            RD_OK) {
             rd_report_add_file(rep, poi, "peak_poincare");
             rd_an_plot(env, c->an, poi, "poincare", rep);
         }
@@ -295,10 +296,11 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rep->has_stats = true;
     char *bif_path = rd_an_sibling(c->file, "_bifurcation");
     rd_afile bif = {0};
-    if (bif_path && rd_afile_open(&bif, bif_path) == RD_OK)
+    if (bif_path && rd_afile_open(&bif, bif_path, &env->sink) == RD_OK)
         fprintf(bif.fp, "speed[rad/s],rev,%s[m],%s[m]\n", c->node[0].name, c->node[1].name);
     rd_progress prog;
-    rd_progress_start(&prog, rd_an_string(c->an, "name", "sweep"), (double)c->nspeeds, "speeds");
+    rd_progress_start(&prog, &env->progress, rd_an_string(c->an, "name", "sweep"),
+                      (double)c->nspeeds, "speeds");
     int rc = RD_OK;
     for (size_t i = 0; i < c->nspeeds && rc == RD_OK; i++) {
         const double *y0 = (c->initial == 0 && i > 0) ? &states[(i - 1) * S] : NULL;
@@ -348,7 +350,7 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     free(as);
     if (rc == RD_EINTR)
         rep->status = "partial";
-    int wrc = nrows ? write_rows(c, rows, nrows) : RD_OK;
+    int wrc = nrows ? write_rows(env, c, rows, nrows) : RD_OK;
     if (nrows && wrc == RD_OK) {
         rd_report_add_file(rep, c->file, "sweep");
         rd_an_plot(env, c->an, c->file, "sweep", rep);

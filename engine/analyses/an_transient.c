@@ -48,11 +48,12 @@ static int parse_initial(const rd_an_env *env, const rd_node *an, tr_cfg *c, rd_
         strcmp(n->text, "static") == 0)
         return rd_an_init_kind(an, &c->initial, d);
     char *path = rd_netlist_path(env->nl, n->text);
-    char err[600] = "";
-    int rc = path ? rd_state_read(path, env->m, &c->state, err, sizeof(err)) : RD_ENOMEM;
-    if (rc != RD_OK)
-        rd_node_error(d, n, "initial: expected rest, static or a state file; %s", err);
-    else
+    rd_diag_at at = {n->file, n->line, n->col, "initial: expected rest, static or a state file; ",
+                     NULL};
+    int rc = path ? rd_state_read(path, env->m, &c->state, d, &at) : RD_ENOMEM;
+    if (rc == RD_ENOMEM)
+        rd_node_error(d, n, "initial: expected rest, static or a state file; ");
+    else if (rc == RD_OK)
         c->initial = 2;
     free(path);
     return rc == RD_OK ? RD_OK : RD_EINVAL;
@@ -124,7 +125,8 @@ static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
         const double *y, *yp;
         rd_ctx cx;
         rd_rotor_sim_ctx(sim, rd_rotor_sim_state(sim, &y, &yp), &cx);
-        if (rd_state_write(c->state_file, env->m, cx.t, cx.phi, cx.omega, y, yp) == RD_OK)
+        if (rd_state_write(c->state_file, env->m, cx.t, cx.phi, cx.omega, y, yp, &env->sink) ==
+            RD_OK)
             rd_report_add_file(rep, c->state_file, "state");
     }
     rd_an_finish_sim(env, sim, rc, rep);

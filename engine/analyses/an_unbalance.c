@@ -128,10 +128,10 @@ static int collect_loads(const rd_model *m, rd_unbalance_load **loads, int *n, r
     return *n > 0 ? RD_OK : RD_EINVAL;
 }
 
-static int write_csv(const ub_cfg *c, const rd_unbalance_result *r)
+static int write_csv(const rd_an_env *env, const ub_cfg *c, const rd_unbalance_result *r)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->file);
+    int rc = rd_afile_open(&f, c->file, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s]");
@@ -176,7 +176,7 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
                                 (int)c->nsig, 4, &r);
     if (rc != RD_OK)
         rd_report_fail(rep, "harmonic solve failed: %s", rd_unbalance_result_errmsg(&r));
-    else if ((rc = write_csv(c, &r)) != RD_OK)
+    else if ((rc = write_csv(env, c, &r)) != RD_OK)
         rd_report_fail(rep, "cannot write %s", c->file);
     else {
         rd_report_add_file(rep, c->file, "unbalance_response");

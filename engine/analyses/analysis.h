@@ -14,11 +14,19 @@
 #include <stddef.h>
 
 #include "base/diag.h"
+#include "base/progress.h"
 #include "model/model.h"
 #include "model/rotor_sim.h"
 #include "netlist/netlist.h"
 #include "io/node.h"
 #include "model/signals.h"
+
+struct rd_an_report; /* below */
+
+/* Sizes of the model of a run (`rotordyn check` prints them). */
+typedef struct rd_run_counts {
+    size_t nblocks, nnets, ndof, nanalyses;
+} rd_run_counts;
 
 typedef struct rd_run_opts {
     const char *netlist_path;
@@ -31,8 +39,18 @@ typedef struct rd_run_opts {
     const char *only_type; /* e.g. "mrd" for `rotordyn mrd` */
     const char *report;    /* --report TEMPLATE: write DIR/REPORT.md */
     bool no_plots;
-    bool quiet;
+    bool quiet; /* no "summary in FILE" line */
     bool check_only;
+    /* What the run has to tell, each through a callback of the caller
+     * (zeroed: the run is silent). sink: diagnostics of the netlist,
+     * warnings, errors of a run, "summary in FILE" lines. progress: reports of
+     * the long analyses. on_report: called with each analysis's report when
+     * it has run (report_ctx passed along). */
+    rd_sink sink;
+    rd_progress_sink progress;
+    void (*on_report)(void *ctx, const struct rd_an_report *r);
+    void *report_ctx;
+    rd_run_counts *counts; /* [out] when not NULL: filled once the model is built */
 } rd_run_opts;
 
 typedef struct rd_an_env {
@@ -42,6 +60,8 @@ typedef struct rd_an_env {
     const char *outdir; /* where this analysis writes */
     bool plots;
     bool quiet;
+    rd_sink sink;              /* messages of the analysis (opts->sink) */
+    rd_progress_sink progress; /* its progress reports (opts->progress; none in a sweep point) */
 } rd_an_env;
 
 #define RD_REPORT_MAX_FILES 64

@@ -139,16 +139,17 @@ static bool fill(FILE *out, const char *body, const char *outdir, const rd_an_re
     return r && put_value(out, r, dot + 1, unit);
 }
 
-int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *reps, size_t n)
+int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *reps, size_t n,
+                    const rd_sink *sink)
 {
     char *text = rd_file_read(tmpl, NULL);
     if (!text) {
-        fprintf(stderr, "rotordyn: error: cannot read report template '%s'\n", tmpl);
+        rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0, "cannot read report template '%s'", tmpl);
         return RD_EIO;
     }
     char *path = rd_path_join(outdir, "REPORT.md");
     rd_afile f;
-    int rc = path ? rd_afile_open(&f, path) : RD_ENOMEM;
+    int rc = path ? rd_afile_open(&f, path, sink) : RD_ENOMEM;
     if (rc != RD_OK) {
         free(text);
         free(path);
@@ -165,14 +166,14 @@ int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *re
         size_t len = (size_t)(close - open - 2);
         snprintf(body, sizeof(body), "%.*s", (int)(len < 255 ? len : 255), open + 2);
         if (!fill(f.fp, body, outdir, reps, n)) {
-            fprintf(stderr, "rotordyn: warning: report: cannot fill {{%s}}\n", body);
+            rd_sink_emit(sink, RD_SEV_WARNING, NULL, 0, 0, "report: cannot fill {{%s}}", body);
             fprintf(f.fp, "{{%s}}", body);
         }
         p = close + 2;
     }
     rc = rd_afile_commit(&f);
     if (rc == RD_OK)
-        fprintf(stderr, "rotordyn: report in %s\n", path);
+        rd_sink_emit(sink, RD_SEV_INFO, NULL, 0, 0, "report in %s", path);
     free(text);
     free(path);
     return rc;

@@ -16,7 +16,9 @@
 
 #include "analyses/analysis.h"
 
-/* rd_report_write - read tmpl, write DIR/REPORT.md atomically. RD_OK or RD_EIO. */
-int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *reps, size_t n);
+/* rd_report_write - read tmpl, write DIR/REPORT.md atomically. RD_OK or RD_EIO;
+ * errors, unfilled placeholders and the "report in FILE" line go to sink. */
+int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *reps, size_t n,
+                    const rd_sink *sink);
 
 #endif

@@ -9,7 +9,6 @@
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "io/json.h"
-#include "base/progress.h"
 #include "base/rd_status.h"
 #include "analyses/report.h"
 #include "analyses/summary.h"
@@ -77,25 +76,6 @@ static int parse_all(const rd_an_env *env, planned *p, size_t n, rd_diag *d)
     return rc;
 }
 
-static void print_report(const rd_an_report *r)
-{
-    fprintf(stderr, "rotordyn: %s '%s': %s (%.2f s", r->type, r->name, r->status, r->wall_s);
-    if (r->has_stats)
-        fprintf(stderr, ", %ld steps, %s", r->stats.steps, r->stats.linear);
-    fprintf(stderr, ")\n");
-    for (size_t i = 0; i < r->nres; i++) {
-        const rd_report_value *v = &r->res[i];
-        if (v->is_str)
-            fprintf(stderr, "    %s = %s\n", v->key, v->str);
-        else
-            fprintf(stderr, "    %s = %.6g %s\n", v->key, v->num, v->unit);
-    }
-    if (r->message[0])
-        fprintf(stderr, "rotordyn: error: %s '%s': %s\n", r->type, r->name, r->message);
-    for (size_t i = 0; i < r->nfiles; i++)
-        fprintf(stderr, "    wrote %s\n", r->files[i].path);
-}
-
 static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report *reps, size_t *nrep)
 {
     int exit_code = 0;
@@ -115,12 +95,13 @@ static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report 
             rd_report_fail(r, "%s", rd_strerror(rc));
         if (r->status[0] == 'f')
             exit_code = 1;
-        if (!env->quiet || r->status[0] == 'f')
-            print_report(r);
+        if (env->opts->on_report)
+            env->opts->on_report(env->opts->report_ctx, r);
         if (rd_interrupted()) {
             if (r->status[0] == 'o')
                 r->status = "partial";
-            fprintf(stderr, "rotordyn: interrupted; results so far are kept\n");
+            rd_sink_emit(&env->sink, RD_SEV_INFO, NULL, 0, 0,
+                         "interrupted; results so far are kept");
             break;
         }
     }
@@ -150,7 +131,9 @@ int rd_run(const rd_run_opts *o)
                      .opts = o,
                      .outdir = o->outdir ? o->outdir : "out",
                      .plots = !o->no_plots,
-                     .quiet = o->quiet};
+                     .quiet = o->quiet,
+                     .sink = o->sink,
+                     .progress = o->progress};
     size_t na = m->nl->nanalyses;
     p = calloc(na + 1, sizeof(*p));
     reps = calloc(na + 1, sizeof(*reps));
@@ -158,16 +141,14 @@ int rd_run(const rd_run_opts *o)
         goto out;
     if (parse_all(&env, p, na, &d) != RD_OK)
         goto out;
-    rd_diag_print(&d, stderr); /* warnings */
-    d.n = 0;
+    rd_sink_diag(&o->sink, &d); /* warnings */
+    rd_diag_free(&d);
+    if (o->counts)
+        *o->counts = (rd_run_counts){m->nblocks, m->nnets, m->ndof, na};
     if (o->check_only) {
-        printf("%s: ok: %zu blocks, %zu nets, %zu DOFs (%zu unknowns), %zu analyses\n",
-               o->netlist_path, m->nblocks, m->nnets, m->ndof, 2 * m->ndof, na);
         code = 0;
         goto out;
     }
-    if (o->quiet)
-        rd_progress_set_default(RD_PROGRESS_QUIET, NULL);
     rd_interrupt_install();
     size_t nrep = 0;
     code = run_planned(&env, p, na, reps, &nrep);
@@ -176,15 +157,15 @@ int rd_run(const rd_run_opts *o)
     if (!sp || rd_summary_write(sp, o, m, reps, nrep) != RD_OK)
         code = code ? code : 1;
     else if (!o->quiet)
-        fprintf(stderr, "rotordyn: summary in %s\n", sp);
+        rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "summary in %s", sp);
     free(sp);
-    if (o->report && rd_report_write(o->report, env.outdir, reps, nrep) != RD_OK)
+    if (o->report && rd_report_write(o->report, env.outdir, reps, nrep, &o->sink) != RD_OK)
         code = code ? code : 1;
 out:
-    rd_diag_print(&d, stderr);
+    rd_sink_diag(&o->sink, &d);
     if (code == 2 && rd_diag_has_errors(&d))
-        fprintf(stderr, "rotordyn: %zu error%s; nothing was run\n", d.nerrors,
-                d.nerrors == 1 ? "" : "s");
+        rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "%zu error%s; nothing was run", d.nerrors,
+                     d.nerrors == 1 ? "" : "s");
     for (size_t i = 0; p && m && i < m->nl->nanalyses; i++)
         if (p[i].type && p[i].cfg)
             p[i].type->free_cfg(p[i].cfg);

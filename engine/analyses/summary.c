@@ -207,7 +207,7 @@ int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
                      const rd_an_report *reps, size_t n)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, path);
+    int rc = rd_afile_open(&f, path, &o->sink);
     if (rc != RD_OK)
         return rc;
     rd_json j;

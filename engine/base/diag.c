@@ -1,4 +1,4 @@
-/* diag.c - gcc-style diagnostics collected in a list (diag.h). */
+/* diag.c - gcc-style diagnostics collected in a list, and message sinks (diag.h). */
 #include "base/diag.h"
 
 #include <stdarg.h>
@@ -89,27 +89,98 @@ static const char *sev_name(rd_severity s)
     case RD_SEV_ERROR: return "error";
     case RD_SEV_WARNING: return "warning";
     case RD_SEV_NOTE: return "note";
+    case RD_SEV_INFO: return "";
     }
     return "error";
 }
 
+void rd_diag_add_at(rd_diag *d, rd_severity sev, const rd_diag_at *at, const char *fmt, ...)
+{
+    if (!d)
+        return;
+    static const rd_diag_at nowhere;
+    if (!at)
+        at = &nowhere;
+    va_list ap;
+    va_start(ap, fmt);
+    char *msg = format(fmt, ap);
+    va_end(ap);
+    if (msg)
+        rd_diag_add(d, sev, at->file, at->line, at->col, "%s%s%s", at->pre ? at->pre : "", msg,
+                    at->post ? at->post : "");
+    else if (sev == RD_SEV_ERROR)
+        d->nerrors++; /* dropped, but still counted */
+    free(msg);
+}
+
+int rd_diag_format(const rd_diag_item *it, char *buf, size_t len)
+{
+    const char *file = it->file ? it->file : "rotordyn";
+    char pos[48] = "";
+    if (it->line > 0 && it->col > 0)
+        snprintf(pos, sizeof(pos), ":%d:%d", it->line, it->col);
+    else if (it->line > 0)
+        snprintf(pos, sizeof(pos), ":%d", it->line);
+    if (it->sev == RD_SEV_INFO)
+        return snprintf(buf, len, "%s%s: %s", file, pos, it->msg);
+    return snprintf(buf, len, "%s%s: %s: %s", file, pos, sev_name(it->sev), it->msg);
+}
+
+char *rd_diag_text(const rd_diag_item *it)
+{
+    int n = rd_diag_format(it, NULL, 0);
+    char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (s)
+        rd_diag_format(it, s, (size_t)n + 1);
+    return s;
+}
+
+static void to_file(void *fp, const rd_diag_item *it)
+{
+    char *s = rd_diag_text(it);
+    if (s)
+        fprintf(fp, "%s\n", s);
+    free(s);
+}
+
 void rd_diag_print(const rd_diag *d, FILE *fp)
 {
-    for (size_t i = 0; i < d->n; i++) {
-        const rd_diag_item *it = &d->items[i];
-        const char *file = it->file ? it->file : "rotordyn";
-        if (it->line > 0 && it->col > 0)
-            fprintf(fp, "%s:%d:%d: ", file, it->line, it->col);
-        else if (it->line > 0)
-            fprintf(fp, "%s:%d: ", file, it->line);
-        else
-            fprintf(fp, "%s: ", file);
-        fprintf(fp, "%s: %s\n", sev_name(it->sev), it->msg);
-    }
+    rd_sink s = {to_file, fp};
+    rd_sink_diag(&s, d);
+}
+
+void rd_sink_vemit(const rd_sink *s, rd_severity sev, const char *file, int line, int col,
+                   const char *fmt, va_list ap)
+{
+    if (!s || !s->fn)
+        return;
+    char *msg = format(fmt, ap);
+    if (!msg)
+        return;
+    rd_diag_item it = {sev, (char *)file, line, col, msg};
+    s->fn(s->ctx, &it);
+    free(msg);
+}
+
+void rd_sink_emit(const rd_sink *s, rd_severity sev, const char *file, int line, int col,
+                  const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    rd_sink_vemit(s, sev, file, line, col, fmt, ap);
+    va_end(ap);
+}
+
+void rd_sink_diag(const rd_sink *s, const rd_diag *d)
+{
+    if (!s || !s->fn)
+        return;
+    for (size_t i = 0; i < d->n; i++)
+        s->fn(s->ctx, &d->items[i]);
     size_t max = d->max_items ? d->max_items : RD_DIAG_DEFAULT_MAX;
     if (d->n >= max)
-        fprintf(fp, "rotordyn: note: further diagnostics were dropped (%zu errors in all)\n",
-                d->nerrors);
+        rd_sink_emit(s, RD_SEV_NOTE, NULL, 0, 0,
+                     "further diagnostics were dropped (%zu errors in all)", d->nerrors);
 }
 
 int rd_diag_has_errors(const rd_diag *d)

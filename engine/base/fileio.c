@@ -42,7 +42,7 @@ char *rd_file_read(const char *path, size_t *len)
     return buf;
 }
 
-int rd_mkdirs(const char *dir)
+int rd_mkdirs(const char *dir, const rd_sink *sink)
 {
     if (!dir || !*dir)
         return RD_OK;
@@ -54,8 +54,8 @@ int rd_mkdirs(const char *dir)
             char c = *s;
             *s = '\0';
             if (mkdir(p, 0777) != 0 && errno != EEXIST) {
-                fprintf(stderr, "rotordyn: error: cannot create folder '%s': %s\n", p,
-                        strerror(errno));
+                rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0, "cannot create folder '%s': %s", p,
+                             strerror(errno));
                 free(p);
                 return RD_EIO;
             }
@@ -98,13 +98,13 @@ char *rd_path_dir(const char *path)
     return p;
 }
 
-int rd_afile_open(rd_afile *f, const char *path)
+int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink)
 {
     memset(f, 0, sizeof(*f));
     char *dir = rd_path_dir(path);
     if (!dir)
         return RD_ENOMEM;
-    int rc = rd_mkdirs(dir);
+    int rc = rd_mkdirs(dir, sink);
     free(dir);
     if (rc != RD_OK)
         return rc;
@@ -113,9 +113,12 @@ int rd_afile_open(rd_afile *f, const char *path)
     if (!f->path || !f->tmp)
         goto out_nomem;
     snprintf(f->tmp, strlen(path) + 32, "%s.tmp%ld", path, (long)getpid());
+    if (sink)
+        f->msg = *sink;
     f->fp = fopen(f->tmp, "w");
     if (!f->fp) {
-        fprintf(stderr, "rotordyn: error: cannot write '%s': %s\n", f->tmp, strerror(errno));
+        rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", f->tmp,
+                     strerror(errno));
         free(f->path);
         free(f->tmp);
         memset(f, 0, sizeof(*f));
@@ -142,7 +145,8 @@ int rd_afile_commit(rd_afile *f)
     if (rc == RD_OK && rename(f->tmp, f->path) != 0)
         rc = RD_EIO;
     if (rc != RD_OK) {
-        fprintf(stderr, "rotordyn: error: cannot write '%s': %s\n", f->path, strerror(errno));
+        rd_sink_emit(&f->msg, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", f->path,
+                     strerror(errno));
         remove(f->tmp);
     }
     free(f->path);

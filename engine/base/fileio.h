@@ -9,18 +9,23 @@
 
 #include <stdio.h>
 
+#include "base/diag.h"
+
 typedef struct rd_afile {
-    FILE *fp;   /* write here */
-    char *path; /* final name (owned) */
-    char *tmp;  /* temporary name (owned) */
+    FILE *fp;    /* write here */
+    char *path;  /* final name (owned) */
+    char *tmp;   /* temporary name (owned) */
+    rd_sink msg; /* where a failure to write is told (copied at open) */
 } rd_afile;
 
 /* rd_afile_open - create folders of path as needed and open a temporary file
- * next to it. Returns RD_OK or RD_EIO (message on stderr). */
-int rd_afile_open(rd_afile *f, const char *path);
+ * next to it. Returns RD_OK, RD_ENOMEM or RD_EIO with the reason ("cannot
+ * write 'PATH': strerror") sent to sink (NULL: told nowhere); the sink is
+ * kept for rd_afile_commit. */
+int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink);
 
-/* rd_afile_commit - flush, close and rename into place. RD_OK or RD_EIO.
- * The handle is released either way. */
+/* rd_afile_commit - flush, close and rename into place. RD_OK or RD_EIO
+ * (the reason to the sink given at open). The handle is released either way. */
 int rd_afile_commit(rd_afile *f);
 
 /* rd_afile_abort - close and delete the temporary; no-op on a closed handle. */
@@ -30,8 +35,9 @@ void rd_afile_abort(rd_afile *f);
  * frees); *len (may be NULL) gets its size. NULL when it cannot be read. */
 char *rd_file_read(const char *path, size_t *len);
 
-/* rd_mkdirs - mkdir -p. RD_OK or RD_EIO. */
-int rd_mkdirs(const char *dir);
+/* rd_mkdirs - mkdir -p. RD_OK, RD_ENOMEM or RD_EIO with "cannot create
+ * folder 'DIR': strerror" sent to sink (NULL: told nowhere). */
+int rd_mkdirs(const char *dir, const rd_sink *sink);
 
 /* rd_path_join - dir + "/" + name, malloc'ed (name returned copied when
  * absolute or dir is NULL/empty). */

@@ -311,7 +311,8 @@ static int parse_expr(uparse *u, double *f, int dim[4])
     return rc;
 }
 
-int rd_unit_parse(const char *unit, double *factor, rd_dim *dim, char *err, size_t errlen)
+/* unit_parse - rd_unit_parse with the reason written to err (truncated). */
+static int unit_parse(const char *unit, double *factor, rd_dim *dim, char *err, size_t errlen)
 {
     uparse u = {unit, err, errlen, 0};
     double f = 1;
@@ -410,12 +411,21 @@ static int split_quantity(const char *text, double *v, char *ubuf, size_t ulen, 
     return RD_OK;
 }
 
-int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev, char *err,
-                      size_t errlen)
+int rd_unit_parse(const char *unit, double *factor, rd_dim *dim, rd_diag *d, const rd_diag_at *at)
+{
+    char why[256];
+    int rc = unit_parse(unit, factor, dim, why, sizeof(why));
+    if (rc != RD_OK)
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "%s", why);
+    return rc;
+}
+
+int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev, rd_diag *d,
+                      const rd_diag_at *at)
 {
     char want[64], why[128], ubuf[128];
     double v, f;
-    rd_dim d;
+    rd_dim dm;
     if (is_rev)
         *is_rev = false;
     int rc = split_quantity(text, &v, ubuf, sizeof(ubuf), why, sizeof(why));
@@ -429,9 +439,9 @@ int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev
         return RD_OK;
     }
     if (rc == RD_OK)
-        rc = rd_unit_parse(ubuf, &f, &d, why, sizeof(why));
-    if (rc == RD_OK && !rd_dim_eq(d, expect)) {
-        rd_dim_name(d, why, sizeof(why));
+        rc = unit_parse(ubuf, &f, &dm, why, sizeof(why));
+    if (rc == RD_OK && !rd_dim_eq(dm, expect)) {
+        rd_dim_name(dm, why, sizeof(why));
         rc = RD_EINVAL;
     }
     if (rc == RD_OK && !isfinite(v * f)) {
@@ -439,37 +449,35 @@ int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev
         rc = RD_EINVAL;
     }
     if (rc != RD_OK) {
-        if (err && errlen)
-            snprintf(err, errlen, "expected %s, got \"%s\" (%s)",
-                     rd_dim_name(expect, want, sizeof(want)), text, why);
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "expected %s, got \"%s\" (%s)",
+                       rd_dim_name(expect, want, sizeof(want)), text, why);
         return RD_EINVAL;
     }
     *out = v * f;
     return RD_OK;
 }
 
-int rd_quantity_parse_any(const char *text, double *si, rd_dim *dim, bool *bare, char *err,
-                          size_t errlen)
+int rd_quantity_parse_any(const char *text, double *si, rd_dim *dim, bool *bare, rd_diag *d,
+                          const rd_diag_at *at)
 {
     char why[128], ubuf[128];
     double v, f = 1;
-    rd_dim d = RD_DIMLESS;
+    rd_dim dm = RD_DIMLESS;
     int rc = split_quantity(text, &v, ubuf, sizeof(ubuf), why, sizeof(why));
     if (rc == RD_OK && ubuf[0] != '\0')
-        rc = rd_unit_parse(ubuf, &f, &d, why, sizeof(why));
+        rc = unit_parse(ubuf, &f, &dm, why, sizeof(why));
     if (rc == RD_OK && !isfinite(v * f)) {
         snprintf(why, sizeof(why), "overflows in SI");
         rc = RD_EINVAL;
     }
     if (rc != RD_OK) {
-        if (err && errlen)
-            snprintf(err, errlen, "expected a quantity, got \"%s\" (%s)", text, why);
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "expected a quantity, got \"%s\" (%s)", text, why);
         return RD_EINVAL;
     }
     if (si)
         *si = v * f;
     if (dim)
-        *dim = d;
+        *dim = dm;
     if (bare)
         *bare = ubuf[0] == '\0';
     return RD_OK;
@@ -488,7 +496,7 @@ int rd_unit_factor(const char *unit, rd_dim expect, double *factor)
     }
     double f;
     rd_dim d;
-    if (rd_unit_parse(unit, &f, &d, NULL, 0) != RD_OK || !rd_dim_eq(d, expect))
+    if (unit_parse(unit, &f, &d, NULL, 0) != RD_OK || !rd_dim_eq(d, expect))
         return RD_EINVAL;
     *factor = f;
     return RD_OK;

@@ -11,6 +11,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "base/diag.h"
+
 typedef struct rd_dim {
     signed char m2, kg2, s2, A2; /* exponents times two */
 } rd_dim;
@@ -45,10 +47,14 @@ bool rd_dim_eq(rd_dim a, rd_dim b);
  * or "m^-0.5*kg*s^-2" when it has no name); writes into buf, returns buf. */
 const char *rd_dim_name(rd_dim d, char *buf, size_t len);
 
+/* The parsers below see only the text; on RD_EINVAL they add one error to d
+ * at *at, the place the text was written (d NULL: no message; at NULL:
+ * nowhere). */
+
 /* rd_unit_parse - parse a unit expression ("N*s/m", "N/m^1.5", "kA/m", "rpm")
- * into its SI factor and dimension. Returns RD_OK or RD_EINVAL with a message
- * in err (may be NULL). */
-int rd_unit_parse(const char *unit, double *factor, rd_dim *dim, char *err, size_t errlen);
+ * into its SI factor and dimension. Returns RD_OK or RD_EINVAL ("empty unit",
+ * "unexpected ')' in unit", ...). */
+int rd_unit_parse(const char *unit, double *factor, rd_dim *dim, rd_diag *d, const rd_diag_at *at);
 
 /* rd_quantity_parse - parse "<number>" (SI, any dimension accepted as the
  * expected one) or "<number> <unit>" and convert to SI.
@@ -58,10 +64,10 @@ int rd_unit_parse(const char *unit, double *factor, rd_dim *dim, char *err, size
  *   is_rev   if not NULL and expect is RD_TIME, "N rev" is accepted and
  *            *is_rev is set true with *out = N revolutions (the caller turns
  *            revolutions into seconds at the analysis speed).
- * Returns RD_OK, or RD_EINVAL with err = "expected <dim>, got \"text\"" style
- * text. Rejects NaN and Inf. */
-int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev, char *err,
-                      size_t errlen);
+ * Returns RD_OK, or RD_EINVAL with the error "expected <dim>, got \"text\"
+ * (why)". Rejects NaN and Inf. */
+int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev, rd_diag *d,
+                      const rd_diag_at *at);
 
 /* rd_quantity_parse_any - parse a quantity of whatever dimension it has
  * (added for netlist parameters, whose dimension is known only where they are
@@ -69,9 +75,10 @@ int rd_quantity_parse(const char *text, rd_dim expect, double *out, bool *is_rev
  *   si    the value in SI (may be NULL)
  *   dim   its dimension (RD_DIMLESS for a bare number; may be NULL)
  *   bare  set true when no unit was written (may be NULL)
- * Returns RD_OK, or RD_EINVAL with err = "expected a quantity, got \"text\" (why)". */
-int rd_quantity_parse_any(const char *text, double *si, rd_dim *dim, bool *bare, char *err,
-                          size_t errlen);
+ * Returns RD_OK, or RD_EINVAL with the error "expected a quantity, got
+ * \"text\" (why)". */
+int rd_quantity_parse_any(const char *text, double *si, rd_dim *dim, bool *bare, rd_diag *d,
+                          const rd_diag_at *at);
 
 /* rd_unit_factor - SI factor of a unit string with a required dimension; used
  * by writers and fluid files (e.g. "kPa" -> 1000). RD_EINVAL on mismatch. */

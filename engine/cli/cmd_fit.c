@@ -1,156 +1,22 @@
 /* cmd_fit.c - `rotordyn fit SPEC.yaml [-o DIR] [--quiet]` (netlist-schema §6).
  *
- * Reads a fit spec, loads and converts the data (CSV via csv.h, units via
- * units.h, B -> H by monotone interpolation of a B-H curve, or I -> H with
- * H = I N/(2 gap), physics-spec §2.9), runs the fit (solvers/fit.h) and writes
- * the fluid file, fit_data.csv, fit_summary.json and fit.log into DIR.
- * Spec-reading helpers are in engine/fitting/fit_spec.c. */
+ * The command line of the fit application (fitting/fit_app.h): reads the
+ * arguments, runs the fit with the messages going to stderr, prints the table
+ * of results on stdout and maps the outcome to the exit code. */
 #define _POSIX_C_SOURCE 200809L
 
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
-#include "fitting/fit_spec.h"
-#include "base/fileio.h"
-#include "plot/plot.h"
-#include "solvers/fit.h"
-#include "netlist/fluid_file.h"
-#include "io/json.h"
 #include "base/rd_status.h"
+#include "cli/cli_out.h"
+#include "cli/cli.h"
+#include "fitting/fit_app.h"
 
 static void usage(FILE *fp)
 {
     fprintf(fp, "usage: rotordyn fit SPEC.yaml [-o DIR] [--quiet]\n");
-}
-
-/* --- outputs --- */
-
-static int write_data_csv(const char *path, const rd_fit_spec *s, const rd_fit_problem *prob,
-                          const rd_fit_result *res)
-{
-    rd_afile af;
-    if (rd_afile_open(&af, path) != RD_OK)
-        return RD_EIO;
-    bool flow = prob->kind != RD_FIT_YIELD;
-    fprintf(af.fp, "field[A/m],%s%s[Pa],model[Pa],residual[Pa],weight[-],line[-]\n",
-            flow ? "shear_rate[1/s]," : "", flow ? "shear_stress" : "yield_stress");
-    for (size_t i = 0; i < s->m; i++) {
-        fprintf(af.fp, "%.17g,", s->H[i]);
-        if (flow)
-            fprintf(af.fp, "%.17g,", s->gdot[i]);
-        fprintf(af.fp, "%.17g,%.17g,%.17g,%.17g,%d\n", s->tau[i], res->model[i],
-                res->model[i] - s->tau[i], s->w ? s->w[i] : 1.0, s->line[i]);
-    }
-    return rd_afile_commit(&af);
-}
-
-static void json_params(rd_json *j, const rd_fit_problem *prob)
-{
-    rd_json_key(j, "parameters");
-    rd_json_begin_object(j);
-    for (size_t k = 0; k < prob->np; k++) {
-        const rd_fit_param *p = &prob->p[k];
-        rd_json_key(j, p->name);
-        rd_json_begin_object(j);
-        rd_json_key(j, "value");
-        rd_json_number(j, p->value);
-        rd_json_key(j, "stderr");
-        rd_json_number(j, p->stderr_);
-        rd_json_key(j, "unit");
-        rd_json_string(j, p->unit);
-        rd_json_key(j, "fixed");
-        rd_json_bool(j, p->fixed);
-        rd_json_end_object(j);
-    }
-    rd_json_end_object(j);
-}
-
-static void json_corr_and_ids(rd_json *j, const rd_fit_problem *prob, const rd_fit_result *res)
-{
-    rd_json_key(j, "correlation");
-    rd_json_begin_object(j);
-    rd_json_key(j, "names");
-    rd_json_begin_array(j);
-    for (size_t k = 0; k < prob->np; k++)
-        rd_json_string(j, prob->p[k].name);
-    rd_json_end_array(j);
-    rd_json_key(j, "matrix");
-    rd_json_begin_array(j);
-    for (size_t a = 0; a < prob->np; a++) {
-        rd_json_begin_array(j);
-        for (size_t b = 0; b < prob->np; b++)
-            rd_json_number(j, res->corr[a * prob->np + b]);
-        rd_json_end_array(j);
-    }
-    rd_json_end_array(j);
-    rd_json_end_object(j);
-    rd_json_key(j, "unidentifiable");
-    rd_json_begin_array(j);
-    for (size_t k = 0; k < prob->np; k++)
-        if (prob->p[k].unidentifiable)
-            rd_json_string(j, prob->p[k].name);
-    rd_json_end_array(j);
-    if (prob->nlevels > 0) {
-        rd_json_key(j, "field_levels");
-        rd_json_begin_array(j);
-        for (size_t l = 0; l < prob->nlevels; l++)
-            rd_json_number(j, prob->level_H[l]);
-        rd_json_end_array(j);
-    }
-}
-
-static int write_summary(const char *path, const char *spec_path, const rd_fit_problem *prob,
-                         const rd_fit_result *res)
-{
-    rd_afile af;
-    if (rd_afile_open(&af, path) != RD_OK)
-        return RD_EIO;
-    rd_json j;
-    rd_json_init(&j, af.fp, 2);
-    rd_json_begin_object(&j);
-    rd_json_key(&j, "rotordyn");
-    rd_json_string(&j, RD_VERSION);
-    rd_json_key(&j, "spec");
-    rd_json_string(&j, spec_path);
-    const char *keys[] = {"cost", "rms", "max_residual", "r2"};
-    double vals[] = {res->cost, res->rms, res->max_residual, res->r2};
-    for (int k = 0; k < 4; k++) {
-        rd_json_key(&j, keys[k]);
-        rd_json_number(&j, vals[k]);
-    }
-    rd_json_key(&j, "units");
-    rd_json_begin_object(&j);
-    rd_json_key(&j, "cost");
-    rd_json_string(&j, "Pa^2");
-    rd_json_key(&j, "rms");
-    rd_json_string(&j, "Pa");
-    rd_json_key(&j, "max_residual");
-    rd_json_string(&j, "Pa");
-    rd_json_end_object(&j);
-    rd_json_key(&j, "termination");
-    rd_json_string(&j, res->termination);
-    rd_json_key(&j, "termination_reason");
-    rd_json_string(&j, res->reason);
-    rd_json_key(&j, "converged");
-    rd_json_bool(&j, res->converged);
-    rd_json_key(&j, "iterations");
-    rd_json_int(&j, res->iterations);
-    rd_json_key(&j, "restarts");
-    rd_json_int(&j, res->restarts);
-    rd_json_key(&j, "points");
-    rd_json_int(&j, (long)prob->data.m);
-    rd_json_key(&j, "rank");
-    rd_json_int(&j, res->rank);
-    rd_json_key(&j, "condition");
-    rd_json_number(&j, res->cond);
-    json_params(&j, prob);
-    json_corr_and_ids(&j, prob, res);
-    rd_json_end_object(&j);
-    fputc('\n', af.fp);
-    return rd_afile_commit(&af);
 }
 
 static void print_report(const rd_fit_problem *prob, const rd_fit_result *res)
@@ -204,60 +70,6 @@ static void print_identifiability(const rd_fit_problem *prob)
                     "choose a law with fewer parameters)\n");
 }
 
-/* Data against the fitted model, with residuals, next to fit_data.csv (a
- * plotting problem is a warning: the fit itself succeeded). */
-static void plot_fit(const char *csv, const char *spec_path)
-{
-    rd_plot_opts o;
-    rd_plot_opts_default(&o);
-    const char *base = strrchr(spec_path, '/');
-    o.title = base ? base + 1 : spec_path;
-    o.quiet = true;
-    if (rd_plot_result(csv, "fit", &o) != RD_OK)
-        fprintf(stderr, "rotordyn: warning: no figure for %s\n", csv);
-}
-
-/* Write every output; returns RD_OK or RD_EIO. */
-static int write_outputs(const rd_fit_spec *s, const char *dir, rd_fit_problem *prob,
-                         const rd_fit_result *res)
-{
-    int rc = RD_OK;
-    char *p = rd_path_join(dir, "fit_data.csv");
-    if (!p || write_data_csv(p, s, prob, res) != RD_OK)
-        rc = RD_EIO;
-    else
-        plot_fit(p, s->spec_path);
-    free(p);
-    p = rd_path_join(dir, "fit_summary.json");
-    if (!p || write_summary(p, s->spec_path, prob, res) != RD_OK)
-        rc = RD_EIO;
-    free(p);
-    p = rd_path_join(dir, "fit.log");
-    rd_afile af;
-    if (!p || rd_afile_open(&af, p) != RD_OK)
-        rc = RD_EIO;
-    else {
-        fputs(res->log ? res->log : "", af.fp);
-        if (rd_afile_commit(&af) != RD_OK)
-            rc = RD_EIO;
-    }
-    free(p);
-    if (prob->kind != RD_FIT_LEVELS) {
-        rd_mr_fluid f = prob->fluid;
-        f.yield.clip = true; /* the written law never gives a negative yield stress */
-        if (prob->kind == RD_FIT_YIELD) {
-            f.law = s->out_constitutive;
-            f.viscosity = s->out_viscosity;
-            f.core_ratio = s->out_core_ratio;
-        }
-        p = rd_path_join(dir, s->fluid_file ? s->fluid_file : "fluid.yaml");
-        if (!p || rd_fluid_write(p, &f, s->name ? s->name : "fitted fluid", s->source) != RD_OK)
-            rc = RD_EIO;
-        free(p);
-    }
-    return rc;
-}
-
 static int parse_args(int argc, char **argv, const char **spec, const char **dir, bool *quiet)
 {
     *spec = NULL;
@@ -292,52 +104,25 @@ int rd_cmd_fit(int argc, char **argv)
     int a = parse_args(argc, argv, &spec_path, &dir, &quiet);
     if (a != 0)
         return a == 1 ? 0 : 2;
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_fit_spec s;
-    rd_fit_problem prob;
-    rd_fit_result res;
-    memset(&res, 0, sizeof res);
-    char err[512];
-    int exit_code = 2;
-    int rc = rd_fit_spec_load(spec_path, &s, &prob, &d);
-    rd_diag_print(&d, stderr);
-    if (rc != RD_OK)
-        goto out_spec;
-    rc = rd_fit_start_values(&prob);
-    if (rc != RD_OK) {
-        fprintf(stderr, "%s: error: no start values from the data (%s); give them in 'initial:'\n",
-                spec_path, rd_strerror(rc));
-        goto out;
-    }
-    rc = rd_fit_run(&prob, &res, err, sizeof err);
+    rd_fit_app_opts o = {.spec_path = spec_path, .outdir = dir, .sink = rd_cli_sink()};
+    rd_fit_app fit;
+    int rc = rd_fit_app_run(&o, &fit);
+    int exit_code = 1;
     if (rc == RD_EINVAL) {
-        fprintf(stderr, "%s: error: %s\n", spec_path, err);
-        goto out;
+        exit_code = 2;
+    } else if (rc != RD_OK) {
+        if (fit.fitted)
+            fprintf(stderr, "rotordyn fit: error: cannot write the outputs in '%s'\n", dir);
+    } else {
+        if (!quiet)
+            print_report(&fit.prob, &fit.res);
+        print_identifiability(&fit.prob);
+        if (fit.res.converged)
+            exit_code = 0;
+        else
+            fprintf(stderr, "rotordyn fit: error: the fit did not converge (%s); see %s/fit.log\n",
+                    fit.res.termination, dir);
     }
-    exit_code = 1;
-    if (rc != RD_OK) {
-        fprintf(stderr, "%s: error: %s\n", spec_path, err);
-        goto out;
-    }
-    if (write_outputs(&s, dir, &prob, &res) != RD_OK) {
-        fprintf(stderr, "rotordyn fit: error: cannot write the outputs in '%s'\n", dir);
-        goto out;
-    }
-    if (!quiet)
-        print_report(&prob, &res);
-    print_identifiability(&prob);
-    if (!res.converged) {
-        fprintf(stderr, "rotordyn fit: error: the fit did not converge (%s); see %s/fit.log\n",
-                res.termination, dir);
-        goto out;
-    }
-    exit_code = 0;
-out:
-    rd_fit_result_free(&res);
-    rd_fit_free(&prob);
-out_spec:
-    rd_fit_spec_free(&s);
-    rd_diag_free(&d);
+    rd_fit_app_free(&fit);
     return exit_code;
 }

@@ -12,6 +12,7 @@
 #include "cli/cli.h"
 #include "plot/plot.h"
 #include "base/rd_status.h"
+#include "cli/cli_out.h"
 
 #define MAX_INPUTS 256
 
@@ -129,6 +130,7 @@ int rd_cmd_plot(int argc, char **argv)
     plot_args a;
     memset(&a, 0, sizeof(a));
     rd_plot_opts_default(&a.opts);
+    a.opts.sink = rd_cli_sink();
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             usage(stdout);

@@ -9,6 +9,7 @@
 #include "analyses/analysis.h"
 #include "blocks/blocks.h"
 #include "cli/cli.h"
+#include "cli/cli_out.h"
 
 /* Whether argv[i] is an option that takes a value. */
 static bool takes_value(const char *a)
@@ -89,7 +90,7 @@ static int run_mode(int argc, char **argv, const char *mode)
                 mode);
         goto out;
     }
-    code = rd_run(&o);
+    code = rd_cli_run(&o);
 out:
     free(ov);
     free(only);

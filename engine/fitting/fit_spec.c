@@ -1,5 +1,5 @@
-/* cmd_fit_spec.c - read a fit spec (netlist-schema §6) into SI data and an
- * rd_fit_problem; see cmd_fit.h. Data errors name file:line:col of the cell. */
+/* fit_spec.c - read a fit spec (netlist-schema §6) into SI data and an
+ * rd_fit_problem; see fit_spec.h. Data errors name file:line:col of the cell. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
@@ -314,7 +314,6 @@ static int current_to_field(const rd_node *spec, rd_fit_spec *s, rd_diag *d)
 {
     const rd_node *g = rd_node_get(spec, "gap"), *t = rd_node_get(spec, "coil_turns");
     double gap = 0, turns = 0;
-    char err[160];
     const char *gt = g ? scalar_text(g, "gap", d) : NULL,
                *tt = t ? scalar_text(t, "coil_turns", d) : NULL;
     if (!gt || !tt) {
@@ -323,7 +322,7 @@ static int current_to_field(const rd_node *spec, rd_fit_spec *s, rd_diag *d)
                       "(H = I N/(2 gap))");
         return RD_EINVAL;
     }
-    if (rd_quantity_parse(gt, RD_LENGTH, &gap, NULL, err, sizeof err) != RD_OK || !(gap > 0)) {
+    if (rd_quantity_parse(gt, RD_LENGTH, &gap, NULL, NULL, NULL) != RD_OK || !(gap > 0)) {
         rd_node_error(d, g, "gap must be a length > 0, got '%s'", gt);
         return RD_EINVAL;
     }
@@ -475,7 +474,7 @@ static int param_value(const rd_node *n, const char *name, double *out, rd_diag 
     const char *t = scalar_text(n, name, d);
     if (!t)
         return RD_EINVAL;
-    char *end, err[160];
+    char *end;
     double v = strtod(t, &end);
     bool plain = end != t && *end == '\0' && isfinite(v);
     rd_dim dim = RD_DIMLESS;
@@ -490,8 +489,7 @@ static int param_value(const rd_node *n, const char *name, double *out, rd_diag 
         *out = v;
         return RD_OK;
     }
-    if (rd_dim_eq(dim, RD_DIMLESS) ||
-        rd_quantity_parse(t, dim, &v, NULL, err, sizeof err) != RD_OK) {
+    if (rd_dim_eq(dim, RD_DIMLESS) || rd_quantity_parse(t, dim, &v, NULL, NULL, NULL) != RD_OK) {
         rd_node_error(d, n, "%s: expected a number%s, got '%s'", name,
                       rd_dim_eq(dim, RD_DIMLESS) ? "" : " or a quantity with a unit", t);
         return RD_EINVAL;
@@ -640,10 +638,8 @@ static int apply_loss(const rd_node *spec, rd_fit_problem *prob, rd_diag *d)
     if (prob->loss == RD_FIT_LOSS_NONE)
         return RD_OK;
     const rd_node *sc = rd_node_get(l, "scale");
-    char err[160];
     const char *st = sc ? scalar_text(sc, "loss.scale", d) : NULL;
-    if (!st ||
-        rd_quantity_parse(st, RD_PRESSURE, &prob->loss_scale, NULL, err, sizeof err) != RD_OK ||
+    if (!st || rd_quantity_parse(st, RD_PRESSURE, &prob->loss_scale, NULL, NULL, NULL) != RD_OK ||
         !(prob->loss_scale > 0)) {
         rd_node_error(d, sc ? sc : l, "loss.scale must be a stress > 0 (e.g. \"500 Pa\")");
         return RD_EINVAL;

@@ -1,12 +1,12 @@
-/* cmd_fit.h - the `rotordyn fit` command and its spec reader (netlist-schema §6).
+/* fit_spec.h - the reader of fit specs (netlist-schema §6).
  *
  * A fit spec names a data file, the roles of its columns and their units, the
  * model (yield law and/or constitutive law), start values, fixed parameters,
  * bounds, a robust loss and the fluid file to write. rd_fit_spec_load turns
  * it into SI data arrays and an rd_fit_problem (solvers/fit.h).
  */
-#ifndef RD_CMD_FIT_H
-#define RD_CMD_FIT_H
+#ifndef RD_FIT_SPEC_H
+#define RD_FIT_SPEC_H
 
 #include <stddef.h>
 
@@ -40,12 +40,5 @@ int rd_fit_spec_load(const char *path, rd_fit_spec *s, rd_fit_problem *prob, rd_
 
 /* rd_fit_spec_free - release s (zeroed c is fine). */
 void rd_fit_spec_free(rd_fit_spec *s);
-
-/* rd_cmd_fit - `rotordyn fit SPEC.yaml [-o DIR] [--quiet]`; argv[0] = "fit".
- * Writes DIR/{fluid file, fit_data.csv, fit_summary.json, fit.log}
- * (DIR default out/fit) and prints the report on stdout. Returns the exit
- * code: 0 success, 1 the fit failed or did not converge or I/O failed, 2 bad
- * input (netlist-schema §1). */
-int rd_cmd_fit(int argc, char **argv);
 
 #endif

@@ -39,8 +39,8 @@ static void set_dof_signal(const rd_model *m, int bi, size_t port, int di, rd_si
              di >= 4 ? (rot ? "rad/s" : "m/s") : (rot ? "rad" : "m"));
 }
 
-static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_signal *s, char *err,
-                              size_t errlen)
+static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_signal *s, rd_diag *d,
+                              const rd_diag_at *at)
 {
     const rd_block *b = &m->blocks[bi].b;
     const char *dot = strchr(rest, '.');
@@ -56,16 +56,17 @@ static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_si
                 continue;
             int di = dof_index(dot + 1);
             if (di < 0 || (b->port_kind[p] == RD_PORT_RING2 && di % 4 >= 2)) {
-                snprintf(err, errlen, "'%s': port %s.%s has no DOF '%s' (expected x, y%s)", s->name,
-                         b->name, port, dot + 1,
-                         b->port_kind[p] == RD_PORT_ROTOR4 ? ", tx, ty, vx, vy, vtx, vty"
-                                                           : ", vx, vy");
+                rd_diag_add_at(
+                    d, RD_SEV_ERROR, at, "'%s': port %s.%s has no DOF '%s' (expected x, y%s)",
+                    s->name, b->name, port, dot + 1,
+                    b->port_kind[p] == RD_PORT_ROTOR4 ? ", tx, ty, vx, vy, vtx, vty" : ", vx, vy");
                 return RD_EINVAL;
             }
             set_dof_signal(m, bi, p, di, s);
             return RD_OK;
         }
-        snprintf(err, errlen, "'%s': block '%s' has no port '%s'", s->name, b->name, port);
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "'%s': block '%s' has no port '%s'", s->name, b->name,
+                       port);
         return RD_EINVAL;
     }
     int di = dof_index(rest);
@@ -99,18 +100,20 @@ static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_si
     }
     cands[nc] = NULL;
     const char *sug = rd_suggest(rest, cands);
-    snprintf(err, errlen, "'%s': block '%s' (%s) has no signal '%s'%s%s%s", s->name, b->name,
-             b->type->name, rest, sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+    rd_diag_add_at(d, RD_SEV_ERROR, at, "'%s': block '%s' (%s) has no signal '%s'%s%s%s", s->name,
+                   b->name, b->type->name, rest, sug ? "; did you mean '" : "", sug ? sug : "",
+                   sug ? "'?" : "");
     return RD_EINVAL;
 }
 
-int rd_signal_parse(const rd_model *m, const char *text, rd_signal *s, char *err, size_t errlen)
+int rd_signal_parse(const rd_model *m, const char *text, rd_signal *s, rd_diag *d,
+                    const rd_diag_at *at)
 {
     memset(s, 0, sizeof(*s));
     snprintf(s->name, sizeof(s->name), "%s", text);
     const char *dot = strchr(text, '.');
     if (!dot) {
-        snprintf(err, errlen, "'%s': expected BLOCK.SIGNAL or BLOCK.PORT.DOF", text);
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "'%s': expected BLOCK.SIGNAL or BLOCK.PORT.DOF", text);
         return RD_EINVAL;
     }
     char bname[64];
@@ -125,12 +128,12 @@ int rd_signal_parse(const rd_model *m, const char *text, rd_signal *s, char *err
         for (size_t i = 0; cands && i < m->nblocks; i++)
             cands[i] = m->blocks[i].b.name;
         const char *sug = cands ? rd_suggest(bname, cands) : NULL;
-        snprintf(err, errlen, "'%s': no block named '%s'%s%s%s", text, bname,
-                 sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "'%s': no block named '%s'%s%s%s", text, bname,
+                       sug ? "; did you mean '" : "", sug ? sug : "", sug ? "'?" : "");
         free(cands);
         return RD_EINVAL;
     }
-    return parse_block_signal(m, bi, dot + 1, s, err, errlen);
+    return parse_block_signal(m, bi, dot + 1, s, d, at);
 }
 
 int rd_signals_eval(rd_model *m, const rd_signal *s, size_t n, const rd_ctx *c, const double *y,

@@ -24,8 +24,10 @@ typedef struct rd_signal {
 } rd_signal;
 
 /* rd_signal_parse - resolve text against the model. RD_OK, or RD_EINVAL with
- * a message in err naming what was expected (with a "did you mean"). */
-int rd_signal_parse(const rd_model *m, const char *text, rd_signal *s, char *err, size_t errlen);
+ * an error naming what was expected (with a "did you mean") added to d at
+ * *at, where the text was written (d NULL: no message). */
+int rd_signal_parse(const rd_model *m, const char *text, rd_signal *s, rd_diag *d,
+                    const rd_diag_at *at);
 
 /* rd_signals_eval - values of n signals at a state (y, yp interleaved 2N).
  * Each block is evaluated at most once. Returns 0 or a block's error code. */

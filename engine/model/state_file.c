@@ -19,10 +19,10 @@ static void unknown_name(const rd_model *m, size_t k, char *buf, size_t len)
 }
 
 int rd_state_write(const char *path, const rd_model *m, double t, double phi, double omega,
-                   const double *y, const double *yp)
+                   const double *y, const double *yp, const rd_sink *sink)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, path);
+    int rc = rd_afile_open(&f, path, sink);
     if (rc != RD_OK)
         return rc;
     size_t n = 2 * m->ndof;
@@ -38,18 +38,22 @@ int rd_state_write(const char *path, const rd_model *m, double t, double phi, do
     return rd_afile_commit(&f);
 }
 
-static int fail(char *err, size_t len, int rc, const char *path, int line, const char *what)
+/* The reason names the line of the state file; it is told at *at, the place
+ * in the netlist that asked for the file. */
+static int fail(rd_diag *d, const rd_diag_at *at, int rc, const char *path, int line,
+                const char *what)
 {
-    snprintf(err, len, "%s:%d: %s", path, line, what);
+    rd_diag_add_at(d, RD_SEV_ERROR, at, "%s:%d: %s", path, line, what);
     return rc;
 }
 
-int rd_state_read(const char *path, const rd_model *m, rd_state *s, char *err, size_t errlen)
+int rd_state_read(const char *path, const rd_model *m, rd_state *s, rd_diag *d,
+                  const rd_diag_at *at)
 {
     memset(s, 0, sizeof(*s));
     FILE *fp = fopen(path, "r");
     if (!fp)
-        return fail(err, errlen, RD_EIO, path, 0, "cannot read the state file");
+        return fail(d, at, RD_EIO, path, 0, "cannot read the state file");
     char line[1024];
     size_t n = 0, expect = 2 * m->ndof;
     int ln = 0, rc = RD_OK;
@@ -57,16 +61,16 @@ int rd_state_read(const char *path, const rd_model *m, rd_state *s, char *err, s
     if (!fgets(line, sizeof(line), fp) ||
         sscanf(line, "# rotordyn state 1: t=%lf s, phi=%lf rad, omega=%lf rad/s, unknowns=%zu",
                &s->t, &s->phi, &s->omega, &n) != 4)
-        rc = fail(err, errlen, RD_EINVAL, path, 1,
+        rc = fail(d, at, RD_EINVAL, path, 1,
                   "not a rotordyn state file (expected '# rotordyn state 1: t=... s, phi=... rad, "
                   "omega=... rad/s, unknowns=...')");
     if (rc == RD_OK && n != expect) {
-        snprintf(err, errlen, "%s:1: the state has %zu unknowns, this model has %zu", path, n,
-                 expect);
+        rd_diag_add_at(d, RD_SEV_ERROR, at, "%s:1: the state has %zu unknowns, this model has %zu",
+                       path, n, expect);
         rc = RD_EINVAL;
     }
     if (rc == RD_OK && !fgets(line, sizeof(line), fp))
-        rc = fail(err, errlen, RD_EINVAL, path, 2, "missing the header unknown,net,dof,y,yp");
+        rc = fail(d, at, RD_EINVAL, path, 2, "missing the header unknown,net,dof,y,yp");
     ln = 2;
     s->y = rc == RD_OK ? calloc(n + 1, sizeof(double)) : NULL;
     s->yp = rc == RD_OK ? calloc(n + 1, sizeof(double)) : NULL;
@@ -80,15 +84,15 @@ int rd_state_read(const char *path, const rd_model *m, rd_state *s, char *err, s
             sscanf(line, "%zu,%127[^,],%15[^,],%lf,%lf", &idx, net, dof, &s->y[k], &s->yp[k]) !=
                 5 ||
             idx != k || !isfinite(s->y[k]) || !isfinite(s->yp[k])) {
-            rc = fail(err, errlen, RD_EINVAL, path, ln, "expected unknown,net,dof,y,yp");
+            rc = fail(d, at, RD_EINVAL, path, ln, "expected unknown,net,dof,y,yp");
             break;
         }
         unknown_name(m, k, want, sizeof(want));
         if (strcmp(net, m->nets[m->dof_net[k / 2]].label) != 0 || strcmp(dof, want) != 0) {
-            snprintf(err, errlen,
-                     "%s:%d: unknown %zu is %s.%s in the file but %s.%s in this model "
-                     "(a state of another netlist?)",
-                     path, ln, k, net, dof, m->nets[m->dof_net[k / 2]].label, want);
+            rd_diag_add_at(d, RD_SEV_ERROR, at,
+                           "%s:%d: unknown %zu is %s.%s in the file but %s.%s in this model "
+                           "(a state of another netlist?)",
+                           path, ln, k, net, dof, m->nets[m->dof_net[k / 2]].label, want);
             rc = RD_EINVAL;
         }
     }

@@ -21,14 +21,16 @@ typedef struct rd_state {
 } rd_state;
 
 /* rd_state_write - write (t, phi, omega, y, yp) of model m to path atomically.
- * RD_OK or RD_EIO. */
+ * RD_OK or RD_EIO (the reason to sink, which may be NULL). */
 int rd_state_write(const char *path, const rd_model *m, double t, double phi, double omega,
-                   const double *y, const double *yp);
+                   const double *y, const double *yp, const rd_sink *sink);
 
-/* rd_state_read - read a state file for model m; RD_OK, or RD_EINVAL/RD_EIO with
- * the reason in err (wrong model, malformed line with its number). The caller
- * frees s with rd_state_free. */
-int rd_state_read(const char *path, const rd_model *m, rd_state *s, char *err, size_t errlen);
+/* rd_state_read - read a state file for model m; RD_OK, or RD_EINVAL/RD_EIO
+ * with the reason ("FILE:LINE: what": wrong model, malformed line) added to d
+ * as an error at *at, the place that named the file (d NULL: no message).
+ * The caller frees s with rd_state_free. */
+int rd_state_read(const char *path, const rd_model *m, rd_state *s, rd_diag *d,
+                  const rd_diag_at *at);
 
 /* rd_state_free - release (NULL-safe). */
 void rd_state_free(rd_state *s);

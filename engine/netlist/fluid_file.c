@@ -192,11 +192,9 @@ static int parse_constitutive(const rd_node *map, rd_mr_fluid *f, rd_diag *d)
             f->law = (rd_constitutive)k; /* same order as rd_constitutive */
         }
     }
-    char err[160];
     if ((n = rd_node_get(map, "viscosity")) && scalar(n, "viscosity", d)) {
-        if (rd_quantity_parse(n->text, RD_VISCOSITY, &f->viscosity, NULL, err, sizeof err) !=
-            RD_OK) {
-            rd_node_error(d, n, "viscosity: %s", err);
+        rd_diag_at at = {n->file, n->line, n->col, "viscosity: ", NULL};
+        if (rd_quantity_parse(n->text, RD_VISCOSITY, &f->viscosity, NULL, d, &at) != RD_OK) {
             bad = 1;
         } else if (!(f->viscosity > 0)) {
             rd_node_error(d, n, "viscosity must be > 0, got %g Pa*s", f->viscosity);
@@ -335,11 +333,12 @@ static void write_yield(FILE *fp, const rd_yield_stress *y)
         fprintf(fp, "  clip: %s\n", o.clip ? "true" : "false");
 }
 
-int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, const char *source)
+int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, const char *source,
+                   const rd_sink *sink)
 {
     static const char *const claws[] = {"bilinear", "bingham", "newtonian"};
     rd_afile af;
-    if (rd_afile_open(&af, path) != RD_OK)
+    if (rd_afile_open(&af, path, sink) != RD_OK)
         return RD_EIO;
     FILE *fp = af.fp;
     fprintf(fp, "# MR fluid file (netlist-schema §6), written by rotordyn\nfluid: 1\n");

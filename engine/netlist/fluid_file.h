@@ -31,7 +31,8 @@ int rd_fluid_load(const char *path, rd_mr_fluid *f, char **name, char **source, 
 
 /* rd_fluid_write - write f as a fluid file, atomically (temporary + rename).
  * Coefficients in kA/m and kPa for the rational/saturating/power laws.
- * Returns RD_OK or RD_EIO. */
-int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, const char *source);
+ * Returns RD_OK or RD_EIO (the reason to sink, which may be NULL). */
+int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, const char *source,
+                   const rd_sink *sink);
 
 #endif

@@ -73,6 +73,20 @@ const rd_node *rd_netlist_resolve(const rd_netlist *nl, const rd_node *n, rd_dia
     return cur;
 }
 
+/* joined - a + b + c, malloc'ed; NULL when out of memory (the message then
+ * lacks that part). */
+static char *joined(const char *a, const char *b, const char *c)
+{
+    size_t la = strlen(a), lb = strlen(b), lc = strlen(c);
+    char *s = malloc(la + lb + lc + 1);
+    if (s) {
+        memcpy(s, a, la);
+        memcpy(s + la, b, lb);
+        memcpy(s + la + lb, c, lc + 1);
+    }
+    return s;
+}
+
 int rd_netlist_quantity_named(const rd_netlist *nl, const rd_node *n, const char *what,
                               rd_dim expect, double *out, bool *is_rev, rd_diag *d)
 {
@@ -89,16 +103,16 @@ int rd_netlist_quantity_named(const rd_netlist *nl, const rd_node *n, const char
                       pre, sep, s->kind == RD_NODE_MAP ? "mapping" : "list");
         return RD_EINVAL;
     }
-    char err[512];
-    if (rd_quantity_parse(s->text, expect, out, is_rev, err, sizeof(err)) != RD_OK) {
-        if (s == n) {
-            rd_node_error(d, n, "%s%s%s", pre, sep, err);
-        } else {
-            rd_node_error(d, n, "%s%s%s, through '%s'", pre, sep, err, n->text);
-            rd_diag_add(d, RD_SEV_NOTE, s->file, s->line, s->col, "the value is set here");
-        }
+    /* Through a $reference: the error where it is used, a note where it is set. */
+    char *lead = joined(pre, sep, ""), *via = s != n ? joined(", through '", n->text, "'") : NULL;
+    rd_diag_at at = {n->file, n->line, n->col, lead, via};
+    int rc = rd_quantity_parse(s->text, expect, out, is_rev, d, &at);
+    if (rc != RD_OK && s != n)
+        rd_diag_add(d, RD_SEV_NOTE, s->file, s->line, s->col, "the value is set here");
+    free(lead);
+    free(via);
+    if (rc != RD_OK)
         return RD_EINVAL;
-    }
     return RD_OK;
 }
 
@@ -163,16 +177,17 @@ void rd_nl_check_params(const rd_netlist *nl, rd_diag *d)
     }
     for (size_t i = 0; i < nl->nparams; i++) {
         const rd_node *v = nl->params[i].value;
-        char err[512];
         if (v->kind != RD_NODE_SCALAR) {
             rd_node_error(d, v,
                           "parameter '%s': expected a quantity (a number or "
                           "\"<number> <unit>\")",
                           nl->params[i].name);
             state[i] = 2;
-        } else if (!is_ref(v) &&
-                   rd_quantity_parse_any(v->text, NULL, NULL, NULL, err, sizeof(err)) != RD_OK) {
-            rd_node_error(d, v, "parameter '%s': %s", nl->params[i].name, err);
+        } else if (!is_ref(v)) {
+            char *lead = joined("parameter '", nl->params[i].name, "': ");
+            rd_diag_at at = {v->file, v->line, v->col, lead, NULL};
+            rd_quantity_parse_any(v->text, NULL, NULL, NULL, d, &at);
+            free(lead);
         }
     }
     for (size_t i = 0; i < nl->nparams; i++)

@@ -125,7 +125,7 @@ int rd_plot_close_fig(rd_plot_ctx *c, rd_plot_fig *fig)
     if (rc == RD_OK) {
         c->nfig++;
         if (!c->opts->quiet && path)
-            fprintf(stderr, "rotordyn: wrote %s\n", path);
+            rd_sink_emit(&c->opts->sink, RD_SEV_INFO, NULL, 0, 0, "wrote %s", path);
     }
     free(path);
     return rc;
@@ -168,20 +168,22 @@ static int check_opts(const rd_plot_opts *o)
 {
     const char *lu = o->length_unit, *su = o->speed_unit;
     if (lu && strcmp(lu, "m") != 0 && strcmp(lu, "mm") != 0 && strcmp(lu, "um") != 0) {
-        fprintf(stderr, "rotordyn: error: length unit '%s': expected mm, um or m\n", lu);
+        rd_sink_emit(&o->sink, RD_SEV_ERROR, NULL, 0, 0, "length unit '%s': expected mm, um or m",
+                     lu);
         return RD_EINVAL;
     }
     if (su && strcmp(su, "rad/s") != 0 && strcmp(su, "rpm") != 0) {
-        fprintf(stderr, "rotordyn: error: speed unit '%s': expected rad/s or rpm\n", su);
+        rd_sink_emit(&o->sink, RD_SEV_ERROR, NULL, 0, 0, "speed unit '%s': expected rad/s or rpm",
+                     su);
         return RD_EINVAL;
     }
     if ((unsigned)o->format > RD_PLOT_PDF) {
-        fprintf(stderr, "rotordyn: error: unknown plot format %d\n", (int)o->format);
+        rd_sink_emit(&o->sink, RD_SEV_ERROR, NULL, 0, 0, "unknown plot format %d", (int)o->format);
         return RD_EINVAL;
     }
     if (!rd_plot_device_for(o->format)) {
-        fprintf(stderr, "rotordyn: error: no PLplot device for %s output\n",
-                rd_plot_format_ext(o->format));
+        rd_sink_emit(&o->sink, RD_SEV_ERROR, NULL, 0, 0, "no PLplot device for %s output",
+                     rd_plot_format_ext(o->format));
         return RD_EUNSUP;
     }
     return RD_OK;
@@ -200,23 +202,23 @@ int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *o
     if (rc != RD_OK)
         return rc;
     if (kind && !rd_plot_kind_find(kind)) {
-        fprintf(stderr, "rotordyn: error: unknown plot kind '%s'\n", kind);
+        rd_sink_emit(&opts->sink, RD_SEV_ERROR, NULL, 0, 0, "unknown plot kind '%s'", kind);
         return RD_EINVAL;
     }
     rd_plot_table t;
-    rc = rd_plot_table_read(&t, csv_path);
+    rc = rd_plot_table_read(&t, csv_path, &opts->sink);
     if (rc != RD_OK)
         return rc;
     char *base = NULL, *title = NULL;
     if (!kind)
         kind = infer_from_table(&t);
     if (!kind) {
-        fprintf(stderr, "%s: error: cannot tell the kind of result from the header\n", csv_path);
+        rd_plot_table_msg(&t, RD_SEV_ERROR, "cannot tell the kind of result from the header");
         rc = RD_EINVAL;
         goto out;
     }
     if (t.nrow == 0) {
-        fprintf(stderr, "%s: error: no data rows to plot\n", csv_path);
+        rd_plot_table_msg(&t, RD_SEV_ERROR, "no data rows to plot");
         rc = RD_EINVAL;
         goto out;
     }

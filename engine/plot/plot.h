@@ -17,6 +17,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "base/diag.h"
+
 typedef enum { RD_PLOT_PNG = 0, RD_PLOT_SVG, RD_PLOT_PDF } rd_plot_format;
 
 typedef struct rd_plot_opts {
@@ -26,7 +28,10 @@ typedef struct rd_plot_opts {
     const char *length_unit; /* display unit of lengths: "m", "mm" or "um" ["mm"] */
     const char *speed_unit;  /* display unit of speeds and frequencies: "rad/s" or "rpm" */
     int width, height;       /* page size in pixels [1000 x 750] */
-    bool quiet;              /* true: do not print "wrote FILE" lines on stderr */
+    bool quiet;              /* true: no "wrote FILE" lines to the sink */
+    /* Errors, warnings, notes and "wrote FILE" lines; zeroed (the default):
+     * told nowhere. */
+    rd_sink sink;
     /* Called with the final name of every figure written (e.g. to list it in
      * summary.json); NULL = none. path is only valid during the call. */
     void (*on_file)(void *ctx, const char *path);
@@ -109,8 +114,9 @@ bool rd_plot_kind_known(const char *kind);
 /* rd_plot_result - read the result CSV csv_path and draw the figures of
  * `kind` (a name of rd_plot_kinds(); NULL = inferred from the header). opts NULL = defaults.
  * Figures are BASE.EXT, plus BASE_SUFFIX.EXT for further figures (orbits,
- * polar plots). Returns RD_OK, RD_EINVAL (bad CSV, unknown kind, bad option:
- * message on stderr), RD_EUNSUP (device not installed), RD_EIO or RD_ENOMEM. */
+ * polar plots). Returns RD_OK, RD_EINVAL (bad CSV, unknown kind, bad option),
+ * RD_EUNSUP (device not installed), RD_EIO or RD_ENOMEM; the reason goes to
+ * opts->sink. */
 int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *opts);
 
 /* rd_plot_fig_open - start a figure of nx x ny panels written to path (its

@@ -7,6 +7,7 @@
 #include "plot/plot_impl.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,14 +24,16 @@ static bool column_numeric(const rd_csv *csv, size_t col, double *out)
     return true;
 }
 
-int rd_plot_table_read(rd_plot_table *t, const char *path)
+int rd_plot_table_read(rd_plot_table *t, const char *path, const rd_sink *sink)
 {
     rd_diag d;
     memset(t, 0, sizeof(*t));
     rd_diag_init(&d);
     int rc = rd_csv_read(path, &t->csv, &d);
-    rd_diag_print(&d, stderr);
+    rd_sink_diag(sink, &d);
     rd_diag_free(&d);
+    if (sink)
+        t->sink = *sink;
     if (rc != RD_OK)
         return rc;
     t->ncol = t->csv.ncols;
@@ -53,6 +56,14 @@ int rd_plot_table_read(rd_plot_table *t, const char *path)
 nomem:
     rd_plot_table_free(t);
     return RD_ENOMEM;
+}
+
+void rd_plot_table_msg(const rd_plot_table *t, rd_severity sev, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    rd_sink_vemit(&t->sink, sev, t->csv.path, 0, 0, fmt, ap);
+    va_end(ap);
 }
 
 void rd_plot_table_free(rd_plot_table *t)
@@ -88,7 +99,7 @@ int rd_plot_col_need(const rd_plot_table *t, const char *name)
 {
     int k = rd_plot_col_find(t, name);
     if (k < 0) {
-        fprintf(stderr, "%s: error: no column '%s'\n", t->csv.path, name);
+        rd_plot_table_msg(t, RD_SEV_ERROR, "no column '%s'", name);
         return -1;
     }
     if (!t->col[k].v) {
@@ -100,7 +111,7 @@ int rd_plot_col_need(const rd_plot_table *t, const char *name)
             if (rd_csv_number(&t->csv, r, (size_t)k, &v, &d) != RD_OK)
                 break;
         }
-        rd_diag_print(&d, stderr);
+        rd_sink_diag(&t->sink, &d);
         rd_diag_free(&d);
         return -1;
     }

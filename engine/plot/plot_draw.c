@@ -29,6 +29,9 @@
 
 static bool g_fig_open;  /* PLplot has one stream: one figure at a time */
 static int g_plot_abort; /* set by the plabort handler while a figure is open */
+/* The open figure's sink, for the plabort handler: PLplot's handler gets no
+ * context pointer, and there is one stream, so one figure's sink at a time. */
+static rd_sink g_abort_sink;
 
 /* Colour-blind safe palette (Okabe-Ito) plus grey and dark red. */
 static const int g_palette[RD_PLOT_NCOLORS][3] = {{0, 114, 178},   {213, 94, 0},  {0, 158, 115},
@@ -107,7 +110,7 @@ const char *rd_plot_device_for(rd_plot_format fmt)
 static void on_plabort(PLCHAR_VECTOR msg)
 {
     /* plabort is PLplot's non-fatal error path (bad arguments). */
-    fprintf(stderr, "rotordyn: plot: %s\n", msg ? msg : "PLplot error");
+    rd_sink_emit(&g_abort_sink, RD_SEV_INFO, NULL, 0, 0, "plot: %s", msg ? msg : "PLplot error");
     g_plot_abort = RD_EINVAL;
 }
 
@@ -128,7 +131,7 @@ static int make_tmp(rd_plot_fig *fig, const char *path)
     char *dir = rd_path_dir(path);
     if (!dir)
         return RD_ENOMEM;
-    int rc = rd_mkdirs(dir);
+    int rc = rd_mkdirs(dir, &fig->opts.sink);
     free(dir);
     if (rc != RD_OK)
         return rc;
@@ -140,7 +143,8 @@ static int make_tmp(rd_plot_fig *fig, const char *path)
     snprintf(fig->tmp, n, "%s.tmp%ld", path, (long)getpid());
     FILE *fp = fopen(fig->tmp, "wb");
     if (!fp) {
-        fprintf(stderr, "rotordyn: error: cannot write '%s': %s\n", fig->tmp, strerror(errno));
+        rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", fig->tmp,
+                     strerror(errno));
         return RD_EIO;
     }
     fclose(fp);
@@ -166,9 +170,9 @@ int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opt
         return RD_EINVAL;
     const char *dev = rd_plot_device_for(fig->opts.format);
     if (!dev) {
-        fprintf(stderr,
-                "rotordyn: error: no PLplot device for %s output (install plplot-driver-cairo)\n",
-                rd_plot_format_ext(fig->opts.format));
+        rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0,
+                     "no PLplot device for %s output (install plplot-driver-cairo)",
+                     rd_plot_format_ext(fig->opts.format));
         return RD_EUNSUP;
     }
     int rc = make_tmp(fig, path);
@@ -183,6 +187,7 @@ int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opt
     char geom[48];
     snprintf(geom, sizeof(geom), "%dx%d", w, h);
     g_plot_abort = RD_OK;
+    g_abort_sink = fig->opts.sink;
     plsabort(on_plabort);
     plsdev(dev);
     plsfnam(fig->tmp);
@@ -199,6 +204,7 @@ static void end_page(rd_plot_fig *fig)
     assert(g_fig_open);
     plend();
     plsabort(NULL);
+    g_abort_sink = (rd_sink){0};
     g_fig_open = false;
     if (fig->status == RD_OK)
         fig->status = g_plot_abort;
@@ -210,11 +216,13 @@ int rd_plot_fig_close(rd_plot_fig *fig)
     int rc = fig->status;
     struct stat st;
     if (rc == RD_OK && (stat(fig->tmp, &st) != 0 || st.st_size == 0)) {
-        fprintf(stderr, "rotordyn: error: PLplot wrote nothing to '%s'\n", fig->path);
+        rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0, "PLplot wrote nothing to '%s'",
+                     fig->path);
         rc = RD_EIO;
     }
     if (rc == RD_OK && rename(fig->tmp, fig->path) != 0) {
-        fprintf(stderr, "rotordyn: error: cannot write '%s': %s\n", fig->path, strerror(errno));
+        rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", fig->path,
+                     strerror(errno));
         rc = RD_EIO;
     }
     if (rc != RD_OK)

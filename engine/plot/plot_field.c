@@ -91,8 +91,8 @@ static int field_map(rd_plot_ctx *c, const field_cols *fc, const rd_plot_rows *g
     field_grid fg = {0};
     int rc = grid_fill(fc->th, fc->z, fc->p, g, &fg);
     if (rc == RD_OK && (fg.nth < 2 || fg.nz < 2)) {
-        fprintf(stderr, "%s: error: a pressure map needs at least 2 theta and 2 z values\n",
-                c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR,
+                          "a pressure map needs at least 2 theta and 2 z values");
         rc = RD_EINVAL;
     }
     char suffix[32], what[RD_PLOT_LABEL_MAX], title[2 * RD_PLOT_LABEL_MAX];
@@ -145,8 +145,8 @@ int rd_plot_draw_field(rd_plot_ctx *c)
         ng = 1;
     }
     if (rc == RD_OK && ng > MAX_FIELD_FIGS)
-        fprintf(stderr, "%s: note: maps drawn for the first %d of %zu cases\n", c->t->csv.path,
-                MAX_FIELD_FIGS, ng);
+        rd_plot_table_msg(c->t, RD_SEV_NOTE, "maps drawn for the first %d of %zu cases",
+                          MAX_FIELD_FIGS, ng);
     for (size_t k = 0; rc == RD_OK && k < ng && k < MAX_FIELD_FIGS; k++)
         rc = field_map(c, &fc, &g[k], k);
     if (g == &all)

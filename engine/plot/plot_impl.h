@@ -28,6 +28,7 @@ typedef struct rd_plot_table {
     rd_csv csv;
     size_t ncol, nrow;
     rd_plot_col *col;
+    rd_sink sink; /* where messages about the table go (from rd_plot_opts) */
 } rd_plot_table;
 
 /* A set of row indices (a curve of a long-format table). */
@@ -45,9 +46,13 @@ typedef struct rd_plot_ctx {
     int nfig; /* figures written */
 } rd_plot_ctx;
 
-/* Table (plot_data.c). read: RD_OK, RD_EIO, RD_EINVAL (messages on stderr). */
-int rd_plot_table_read(rd_plot_table *t, const char *path);
+/* Table (plot_data.c). read: RD_OK, RD_EIO, RD_EINVAL (messages to sink,
+ * which the table keeps for rd_plot_table_msg). */
+int rd_plot_table_read(rd_plot_table *t, const char *path, const rd_sink *sink);
 void rd_plot_table_free(rd_plot_table *t);
+/* rd_plot_table_msg - "CSV: severity: message" to the table's sink. */
+void rd_plot_table_msg(const rd_plot_table *t, rd_severity sev, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 int rd_plot_col_find(const rd_plot_table *t, const char *name);
 int rd_plot_col_suffix(const rd_plot_table *t, const char *suffix, int from);
 /* rd_plot_col_need - numeric column `name` or -1 with a message naming the file. */

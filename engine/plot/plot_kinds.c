@@ -242,7 +242,7 @@ int rd_plot_draw_transient(rd_plot_ctx *c)
     rd_plot_panel_spec p = {.xcol = tc, .style = RD_PLOT_LINE};
     int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "time traces") : RD_EINVAL;
     if (!ny)
-        fprintf(stderr, "%s: error: no signal columns to plot\n", c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "no signal columns to plot");
     free(ys);
     return rc == RD_OK ? orbits(c) : rc;
 }
@@ -262,8 +262,7 @@ int rd_plot_draw_spectrum(rd_plot_ctx *c)
 int rd_plot_draw_poincare(rd_plot_ctx *c)
 {
     if (c->t->ncol < 3 || !c->t->col[1].v || !c->t->col[2].v) {
-        fprintf(stderr, "%s: error: a Poincaré CSV needs rev,X,Y numeric columns\n",
-                c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "a Poincaré CSV needs rev,X,Y numeric columns");
         return RD_EINVAL;
     }
     int yc = 2;
@@ -292,8 +291,7 @@ int rd_plot_draw_bifurcation(rd_plot_ctx *c)
     int rc =
         ny ? rd_plot_stacked(c, &p, ys, ny, "bifurcation diagram (Poincaré samples)") : RD_EINVAL;
     if (!ny)
-        fprintf(stderr, "%s: error: bifurcation needs a numeric parameter and samples\n",
-                c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "bifurcation needs a numeric parameter and samples");
     free(ys);
     return rc;
 }

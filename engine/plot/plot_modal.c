@@ -98,7 +98,7 @@ int rd_plot_draw_campbell(rd_plot_ctx *c)
     int sc = rd_plot_col_need(c->t, "speed"), fc = rd_plot_col_need(c->t, "frequency");
     int tc = rd_plot_col_find(c->t, "track"), wc = rd_plot_col_find(c->t, "whirl");
     if (tc < 0)
-        fprintf(stderr, "%s: error: no column 'track'\n", c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "no column 'track'");
     if (sc < 0 || fc < 0 || tc < 0)
         return RD_EINVAL;
     char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX];
@@ -110,8 +110,8 @@ int rd_plot_draw_campbell(rd_plot_ctx *c)
     if (rc == RD_OK && !(b->crit = malloc((c->t->nrow + 1) * sizeof(double))))
         rc = RD_ENOMEM;
     if (rc == RD_OK && ng > MAX_TRACKS)
-        fprintf(stderr, "%s: note: only the first %d of %zu tracks are drawn\n", c->t->csv.path,
-                MAX_TRACKS, ng);
+        rd_plot_table_msg(c->t, RD_SEV_NOTE, "only the first %d of %zu tracks are drawn",
+                          MAX_TRACKS, ng);
     for (size_t k = 0; rc == RD_OK && k < ng && k < MAX_TRACKS; k++)
         rc = campbell_track(c, b, x, y, &g[k], wc);
     if (rc == RD_OK) {

@@ -88,8 +88,7 @@ int rd_plot_draw_unbalance(rd_plot_ctx *c)
     size_t n = unbalance_signals(c->t, amp, ph);
     if (sc < 0 || n == 0) {
         if (n == 0)
-            fprintf(stderr, "%s: error: no SIGNAL.amplitude / SIGNAL.phase column pair\n",
-                    c->t->csv.path);
+            rd_plot_table_msg(c->t, RD_SEV_ERROR, "no SIGNAL.amplitude / SIGNAL.phase column pair");
         return RD_EINVAL;
     }
     rd_plot_fig fig;
@@ -246,8 +245,7 @@ int rd_plot_draw_yield_surface(rd_plot_ctx *c)
 int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
 {
     if (!c->t->col[0].v) {
-        fprintf(stderr, "%s: error: the first column (the parameter) must be numeric\n",
-                c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "the first column (the parameter) must be numeric");
         return RD_EINVAL;
     }
     int *ys = malloc((c->t->ncol + 1) * sizeof(int));
@@ -267,7 +265,7 @@ int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
     rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_LINE_POINTS};
     int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "parameter sweep") : RD_EINVAL;
     if (!ny)
-        fprintf(stderr, "%s: error: no result columns to plot\n", c->t->csv.path);
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "no result columns to plot");
     free(ys);
     return rc;
 }
@@ -300,8 +298,7 @@ static int fit_roles(const rd_plot_table *t, int *xc, int *dc, int *mc, int *rc,
         *xc = k;
     }
     if (*xc < 0 || *dc < 0 || !t->col[*dc].v) {
-        fprintf(stderr, "%s: error: fit data needs x, data, model and residual columns\n",
-                t->csv.path);
+        rd_plot_table_msg(t, RD_SEV_ERROR, "fit data needs x, data, model and residual columns");
         return RD_EINVAL;
     }
     return RD_OK;
