@@ -40,8 +40,7 @@ int rd_capture_output(void (*fn)(void *), void *arg, char **text)
 {
     assert(fn && text);
     *text = NULL;
-    fflush(stdout);
-    fflush(stderr);
+    fflush(NULL); /* every stdio stream: nothing written before lands in the capture */
     FILE *cap = tmpfile();
     if (!cap)
         return RD_EIO;
@@ -50,8 +49,7 @@ int rd_capture_output(void (*fn)(void *), void *arg, char **text)
         rc = RD_EIO;
     } else {
         fn(arg);
-        fflush(stdout); /* std::cout is stdio-synced: this flushes it too */
-        fflush(stderr);
+        fflush(NULL); /* fds 1 and 2 too; std::cout is stdio-synced: this flushes it */
     }
     if (s1 >= 0) {
         dup2(s1, 1);

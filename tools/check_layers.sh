@@ -7,13 +7,23 @@
 #  2. every #include "..." of a layer's files names a layer ("model/model.h"),
 #     one the layer may use (or itself), and no "../";
 #  3. every symbol a layer's objects need (nm -u) that another layer defines is
-#     defined by a layer it may use: no call reaches up.
+#     defined by a layer it may use: no call reaches up;
+#  4. the library never prints: the .c files of every layer but cli (comments
+#     and literals left out) name neither stderr nor stdout and call no printf,
+#     puts or perror, and their objects need none of these symbols. Messages go
+#     to the sinks of base/diag.h and base/progress.h; only cli/ writes to the
+#     terminal (docs/architecture.md).
 # --graph prints the folder-level include graph (layer -> layers it includes).
 # Exit 0 when all hold, 1 with one line per violation otherwise.
 set -eu
 TABLE=$1; GRAPH=${2:-}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# Comments become blank (their newlines kept, so line numbers stay), string and
+# character literals empty.
+STRIP='s{(/\*.*?\*/)|(//[^\n]*)|("(?:\\.|[^"\\\n])*")|(\x27(?:\\.|[^\x27\\\n])*\x27)}{defined $1 ? ($1 =~ tr/\n//cdr) : defined $3 ? q("") : defined $4 ? chr(39) x 2 : ""}gse'
+PRINTS='\b(stderr|stdout)\b|\b(v?printf|puts|perror|putchar)[[:space:]]*\('
+PRINT_SYMS='stderr|stdout|v?printf|puts|perror|putchar|__printf_chk'
 bad=0; seen=""
 while IFS='|' read -r head deps objs; do
     name=$(echo "$head" | awk '{print $1}'); dir=$(echo "$head" | awk '{print $2}')
@@ -49,6 +59,18 @@ while IFS='|' read -r head deps objs; do
         nm -u "$o" | awk '{print $2}' >> "$tmp/und.$name"
     done
     sort -u -o "$tmp/def.$name" "$tmp/def.$name"; sort -u -o "$tmp/und.$name" "$tmp/und.$name"
+    # 4. printing
+    if [ "$name" != cli ]; then
+        for f in "$ROOT/$dir"/*.c; do
+            [ -f "$f" ] || continue
+            perl -0777 -pe "$STRIP" "$f" | grep -nE "$PRINTS" | while IFS= read -r line; do
+                echo "${f#"$ROOT"/}:${line%%:*}: library code prints (only cli/ writes to stdout/stderr): $(echo "${line#*:}" | sed 's/^[[:space:]]*//')"
+            done >> "$tmp/violations" || true
+        done
+        grep -xE "$PRINT_SYMS" "$tmp/und.$name" | while read -r sym; do
+            echo "layers: $name uses $sym: only cli/ writes to stdout/stderr"
+        done >> "$tmp/violations" || true
+    fi
 done < "$TABLE"
 [ -f "$tmp/violations" ] && [ -s "$tmp/violations" ] && { cat "$tmp/violations"; bad=1; }
 for df in "$tmp"/deps.*; do
