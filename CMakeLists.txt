@@ -152,7 +152,7 @@ install(TARGETS rotordyn rotordyn_lib EXPORT rotordynTargets
 # installed tree builds and runs a small program, and that every public header
 # compiles on its own (so this list is closed under #include).
 set(RD_PUBLIC_HEADERS
-  engine/base/rd_status.h engine/base/diag.h engine/base/units.h
+  engine/base/rd_status.h engine/base/diag.h engine/base/units.h engine/base/progress.h
   engine/io/node.h
   engine/netlist/netlist.h engine/netlist/block.h engine/netlist/fluid_file.h
   engine/model/model.h engine/model/signals.h engine/model/linearise.h engine/model/rotor_sim.h
