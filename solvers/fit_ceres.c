@@ -18,23 +18,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "base/fileio.h"
 #include "base/rd_status.h"
-
-/* Read the whole of fp (from the start) into a malloc'ed string. */
-static char *slurp(FILE *fp)
-{
-    if (fseek(fp, 0, SEEK_END) != 0)
-        return NULL;
-    long len = ftell(fp);
-    if (len < 0 || fseek(fp, 0, SEEK_SET) != 0)
-        return NULL;
-    char *buf = malloc((size_t)len + 1);
-    if (!buf)
-        return NULL;
-    size_t got = fread(buf, 1, (size_t)len, fp);
-    buf[got] = '\0';
-    return buf;
-}
 
 int rd_capture_output(void (*fn)(void *), void *arg, char **text)
 {
@@ -59,11 +44,8 @@ int rd_capture_output(void (*fn)(void *), void *arg, char **text)
         dup2(s2, 2);
         close(s2);
     }
-    if (rc == RD_OK) {
-        *text = slurp(cap);
-        if (!*text)
-            rc = RD_ENOMEM;
-    }
+    if (rc == RD_OK)
+        rc = fseek(cap, 0, SEEK_SET) == 0 ? rd_file_read_stream(cap, 0, text, NULL) : RD_EIO;
     fclose(cap);
     return rc;
 }

@@ -23,6 +23,7 @@
 #include "base/interrupt.h"
 #include "base/progress.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 typedef struct ps_cfg {
     const rd_node *an;
@@ -97,10 +98,9 @@ static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
                       sug ? "'?" : "");
         return RD_EINVAL;
     }
-    c->param = malloc(strlen(name) + 1);
+    c->param = rd_strdup(name);
     if (!c->param)
         return RD_ENOMEM;
-    strcpy(c->param, name);
     rd_dim dim = param_dim(env->nl, par->value, c->unit, sizeof(c->unit));
     rc |= rd_an_values(env, an, "values", dim, true, &c->values, &c->nvalues, d);
     double jobs = 2;

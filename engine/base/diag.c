@@ -5,16 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RD_DIAG_DEFAULT_MAX 1000
+#include "base/rd_string.h"
 
-static char *copy_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
+#define RD_DIAG_DEFAULT_MAX 1000
 
 void rd_diag_init(rd_diag *d)
 {
@@ -74,7 +67,7 @@ void rd_diag_add(rd_diag *d, rd_severity sev, const char *file, int line, int co
     va_start(ap, fmt);
     char *msg = format(fmt, ap);
     va_end(ap);
-    char *f = file ? copy_str(file) : NULL;
+    char *f = file ? rd_strdup(file) : NULL;
     if (!msg || (file && !f)) {
         free(msg);
         free(f);

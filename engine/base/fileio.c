@@ -8,14 +8,46 @@
 #include <unistd.h>
 
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
-static char *dup_str(const char *s)
+int rd_file_read_stream(FILE *fp, size_t max, char **text, size_t *len)
 {
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    *text = NULL;
+    if (!buf)
+        return RD_ENOMEM;
+    for (;;) {
+        if (n + 1 == cap) {
+            char *b = realloc(buf, 2 * cap);
+            if (!b) {
+                free(buf);
+                return RD_ENOMEM;
+            }
+            buf = b;
+            cap *= 2;
+        }
+        size_t want = cap - n - 1; /* one byte more than max tells a longer stream */
+        if (max > 0 && want > max + 1 - n)
+            want = max + 1 - n;
+        size_t got = fread(buf + n, 1, want, fp);
+        n += got;
+        if (max > 0 && n > max) {
+            free(buf);
+            return RD_ERANGE;
+        }
+        if (got == 0)
+            break;
+    }
+    if (ferror(fp)) {
+        free(buf);
+        return RD_EIO;
+    }
+    buf[n] = '\0';
+    *text = buf;
+    if (len)
+        *len = n;
+    return RD_OK;
 }
 
 char *rd_file_read(const char *path, size_t *len)
@@ -23,30 +55,17 @@ char *rd_file_read(const char *path, size_t *len)
     FILE *fp = fopen(path, "rb");
     if (!fp)
         return NULL;
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    for (size_t got; buf && (got = fread(buf + n, 1, cap - n - 1, fp)) > 0;) {
-        n += got;
-        if (n + 1 == cap) {
-            char *b = realloc(buf, cap *= 2);
-            if (!b)
-                free(buf);
-            buf = b;
-        }
-    }
+    char *text = NULL;
+    rd_file_read_stream(fp, 0, &text, len);
     fclose(fp);
-    if (buf)
-        buf[n] = '\0';
-    if (buf && len)
-        *len = n;
-    return buf;
+    return text;
 }
 
 int rd_mkdirs(const char *dir, const rd_sink *sink)
 {
     if (!dir || !*dir)
         return RD_OK;
-    char *p = dup_str(dir);
+    char *p = rd_strdup(dir);
     if (!p)
         return RD_ENOMEM;
     for (char *s = p + 1;; s++) {
@@ -71,7 +90,7 @@ int rd_mkdirs(const char *dir, const rd_sink *sink)
 char *rd_path_join(const char *dir, const char *name)
 {
     if (!dir || !*dir || name[0] == '/')
-        return dup_str(name);
+        return rd_strdup(name);
     size_t a = strlen(dir), b = strlen(name);
     char *p = malloc(a + b + 2);
     if (!p)
@@ -86,9 +105,9 @@ char *rd_path_dir(const char *path)
 {
     const char *slash = strrchr(path, '/');
     if (!slash)
-        return dup_str(".");
+        return rd_strdup(".");
     if (slash == path)
-        return dup_str("/");
+        return rd_strdup("/");
     size_t n = (size_t)(slash - path);
     char *p = malloc(n + 1);
     if (!p)
@@ -108,7 +127,7 @@ int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink)
     free(dir);
     if (rc != RD_OK)
         return rc;
-    f->path = dup_str(path);
+    f->path = rd_strdup(path);
     f->tmp = malloc(strlen(path) + 32);
     if (!f->path || !f->tmp)
         goto out_nomem;

@@ -32,8 +32,16 @@ int rd_afile_commit(rd_afile *f);
 void rd_afile_abort(rd_afile *f);
 
 /* rd_file_read - the whole file as a NUL-terminated malloc'ed string (caller
- * frees); *len (may be NULL) gets its size. NULL when it cannot be read. */
+ * frees); *len (may be NULL) gets its size in bytes. NULL when it cannot be
+ * opened or read, or memory runs out. */
 char *rd_file_read(const char *path, size_t *len);
+
+/* rd_file_read_stream - the rest of fp (from its position to the end) as a
+ * NUL-terminated malloc'ed string in *text (caller frees; NULL unless RD_OK),
+ * its size in bytes in *len (may be NULL). max > 0 bounds the size: a longer
+ * stream is RD_ERANGE after reading at most max + 1 bytes. fp stays open.
+ * Returns RD_OK, RD_ENOMEM, RD_EIO (a read error) or RD_ERANGE. */
+int rd_file_read_stream(FILE *fp, size_t max, char **text, size_t *len);
 
 /* rd_mkdirs - mkdir -p. RD_OK, RD_ENOMEM or RD_EIO with "cannot create
  * folder 'DIR': strerror" sent to sink (NULL: told nowhere). */

@@ -12,6 +12,7 @@
 #include "base/fileio.h"
 #include "io/node.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 #include "base/units.h"
 
 enum { R_FIELD, R_FLUX, R_CURRENT, R_YIELD, R_RATE, R_STRESS, R_WEIGHT, R_N };
@@ -28,15 +29,6 @@ static rd_dim role_dim(int r)
     case R_RATE: return RD_SHEAR_RATE;
     default: return RD_DIMLESS;
     }
-}
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
 }
 
 static const char *scalar_text(const rd_node *n, const char *what, rd_diag *d)
@@ -652,11 +644,11 @@ static int spec_strings(const rd_node *spec, rd_fit_spec *s, rd_diag *d)
     const rd_node *n;
     const char *t;
     if ((n = rd_node_get(spec, "file"))) {
-        if (!(t = scalar_text(n, "file", d)) || !(s->fluid_file = dup_str(t)))
+        if (!(t = scalar_text(n, "file", d)) || !(s->fluid_file = rd_strdup(t)))
             return RD_EINVAL;
     }
     if ((n = rd_node_get(spec, "name"))) {
-        if (!(t = scalar_text(n, "name", d)) || !(s->name = dup_str(t)))
+        if (!(t = scalar_text(n, "name", d)) || !(s->name = rd_strdup(t)))
             return RD_EINVAL;
     }
     return RD_OK;
@@ -720,7 +712,7 @@ int rd_fit_spec_load(const char *path, rd_fit_spec *s, rd_fit_problem *prob, rd_
     s->out_constitutive = RD_CONST_BILINEAR;
     s->out_viscosity = 0.3; /* the seed paper's values (physics-spec §7) */
     s->out_core_ratio = 500.0;
-    s->spec_path = dup_str(path);
+    s->spec_path = rd_strdup(path);
     char *dir = rd_path_dir(path);
     rd_node *root = rd_yaml_load_file(path, d);
     int rc = (!s->spec_path || !dir) ? RD_ENOMEM : !root ? RD_EINVAL : RD_OK;

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 /* A growable list of cells of one line (reused between lines). */
 typedef struct cellvec {
@@ -19,15 +20,6 @@ typedef struct cellvec {
     int *col;
     size_t n, cap;
 } cellvec;
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
 
 static int cellvec_push(cellvec *v, char *s, int col)
 {
@@ -229,7 +221,7 @@ int rd_csv_parse(const char *name, const char *text, size_t len, rd_csv *c, rd_d
 {
     assert(c && text && name);
     memset(c, 0, sizeof *c);
-    c->path = dup_str(name);
+    c->path = rd_strdup(name);
     c->buf = malloc(len + 1);
     if (!c->path || !c->buf) {
         rd_csv_free(c);

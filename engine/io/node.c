@@ -15,6 +15,10 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "base/fileio.h"
+#include "base/rd_status.h"
+#include "base/rd_string.h"
+
 #define RD_YAML_MAX_NODES 100000u     /* expanded nodes per document */
 #define RD_YAML_MAX_DEPTH 200         /* nesting depth */
 #define RD_YAML_MAX_BYTES (64u << 20) /* file size */
@@ -37,16 +41,6 @@ typedef struct loader {
     size_t nerrs, caperrs;
     bool fatal; /* out of memory or a bound was hit: stop copying */
 } loader;
-
-static char *copy_mem(const char *s, size_t n)
-{
-    char *p = malloc(n + 1);
-    if (p) {
-        memcpy(p, s, n);
-        p[n] = '\0';
-    }
-    return p;
-}
 
 void rd_node_free(rd_node **np)
 {
@@ -101,7 +95,7 @@ static void add_key_err(loader *L, int line, int col, int fline, int fcol, const
         L->errs = e;
         L->caperrs = cap;
     }
-    char *k = key ? copy_mem(key, strlen(key)) : NULL;
+    char *k = key ? rd_strdup(key) : NULL;
     if (key && !k)
         return;
     L->errs[L->nerrs++] = (key_err){line, col, fline, fcol, k};
@@ -204,7 +198,7 @@ static int convert_map(loader *L, yaml_node_t *y, rd_node *n)
             continue;
         }
         rd_node_pair *p = &n->pairs[n->n];
-        p->key = copy_mem((const char *)k->data.scalar.value, k->data.scalar.length);
+        p->key = rd_strdup_len((const char *)k->data.scalar.value, k->data.scalar.length);
         if (!p->key)
             return -1;
         p->line = kl;
@@ -265,7 +259,7 @@ static rd_node *convert(loader *L, yaml_node_t *y, const char *root_file)
     int rc = 0;
     L->depth++;
     if (kind == RD_NODE_SCALAR) {
-        n->text = copy_mem((const char *)y->data.scalar.value, y->data.scalar.length);
+        n->text = rd_strdup_len((const char *)y->data.scalar.value, y->data.scalar.length);
         n->quoted = y->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
                     y->data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE;
         rc = n->text ? 0 : -1;
@@ -388,38 +382,14 @@ static char *read_all(const char *path, size_t *len, rd_diag *d)
         rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "cannot open: %s", strerror(errno));
         return NULL;
     }
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (n + 1 >= cap) {
-            char *nb = cap >= RD_YAML_MAX_BYTES ? NULL : realloc(buf, 2 * cap);
-            if (!nb) {
-                rd_diag_add(d, RD_SEV_ERROR, path, 0, 0,
-                            "file too large or out of memory (limit %u MiB)",
-                            RD_YAML_MAX_BYTES >> 20);
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = nb;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - 1 - n, fp);
-        n += got;
-        if (got == 0) {
-            if (ferror(fp)) {
-                rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "read error");
-                free(buf);
-                buf = NULL;
-            }
-            break;
-        }
-    }
+    char *buf = NULL;
+    int rc = rd_file_read_stream(fp, RD_YAML_MAX_BYTES, &buf, len);
     fclose(fp);
-    if (buf) {
-        buf[n] = '\0';
-        *len = n;
-    }
+    if (rc == RD_EIO)
+        rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "read error");
+    else if (rc != RD_OK)
+        rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "file too large or out of memory (limit %u MiB)",
+                    RD_YAML_MAX_BYTES >> 20);
     return buf;
 }
 
@@ -443,7 +413,7 @@ static rd_node *clone_rec(const rd_node *s)
     n->col = s->col;
     n->quoted = s->quoted;
     if (s->kind == RD_NODE_SCALAR) {
-        n->text = copy_mem(s->text, strlen(s->text));
+        n->text = rd_strdup(s->text);
         if (!n->text)
             goto fail;
     } else if (s->kind == RD_NODE_MAP) {
@@ -453,8 +423,7 @@ static rd_node *clone_rec(const rd_node *s)
         for (; n->n < s->n; n->n++) {
             const rd_node_pair *sp = &s->pairs[n->n];
             rd_node_pair *p = &n->pairs[n->n];
-            *p = (rd_node_pair){copy_mem(sp->key, strlen(sp->key)), sp->line, sp->col,
-                                clone_rec(sp->val)};
+            *p = (rd_node_pair){rd_strdup(sp->key), sp->line, sp->col, clone_rec(sp->val)};
             if (!p->key || !p->val) {
                 n->n++;
                 goto fail;

@@ -8,15 +8,7 @@
 
 #include "model/model_internal.h"
 #include "base/rd_status.h"
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
+#include "base/rd_string.h"
 
 /* ---- union-find over all ports of all blocks ---- */
 static size_t uf_find(size_t *parent, size_t i)
@@ -61,7 +53,7 @@ static int block_create(rd_mblock *mb, const rd_netlist *nl, const rd_netlist_bl
     while (t->params && t->params[np].name)
         np++;
     b->type = t;
-    b->name = dup_str(nb->name);
+    b->name = rd_strdup(nb->name);
     b->inst = calloc(1, t->inst_size ? t->inst_size : 1);
     b->given = calloc(np + 1, 1);
     b->nl = nl;

@@ -13,6 +13,7 @@
 
 #include "base/fileio.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 #include "base/units.h"
 
 rd_mr_fluid rd_fluid_default(void)
@@ -24,15 +25,6 @@ rd_mr_fluid rd_fluid_default(void)
     f.core_ratio = 500.0;
     f.yield = rd_yield_stress_sg_mrf2035();
     return f;
-}
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
 }
 
 static bool scalar(const rd_node *n, const char *what, rd_diag *d)
@@ -224,7 +216,7 @@ static int copy_text(const rd_node *root, const char *key, char **out, rd_diag *
         return RD_OK;
     if (!scalar(n, key, d))
         return RD_EINVAL;
-    *out = dup_str(n->text);
+    *out = rd_strdup(n->text);
     return *out ? RD_OK : RD_ENOMEM;
 }
 

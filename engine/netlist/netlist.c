@@ -15,6 +15,7 @@
 #include "netlist/netlist.h"
 #include "netlist/netlist_impl.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 #define RD_LIKE_MAX_DEPTH 64 /* like: chains deeper than this are refused */
 #define RD_CMDLINE "command line"
@@ -36,7 +37,7 @@ static rd_node *new_scalar(const char *file, int line, int col, const char *text
     n->file = file;
     n->line = line;
     n->col = col;
-    n->text = rd_nl_strdup(text);
+    n->text = rd_strdup(text);
     if (!n->text) {
         free(n);
         return NULL;
@@ -70,7 +71,7 @@ static int map_set(rd_node *map, const char *key, int line, int col, rd_node *va
         }
     }
     rd_node_pair *p = realloc(map->pairs, (map->n + 1) * sizeof(*p));
-    char *k = rd_nl_strdup(key);
+    char *k = rd_strdup(key);
     if (!p || !k) {
         if (p)
             map->pairs = p;
@@ -162,7 +163,7 @@ static int parse_parameters(rd_netlist *nl, const rd_node *map, rd_diag *d)
         if (!ident_ok(p->key, false))
             rd_diag_add(d, RD_SEV_ERROR, map->file, p->line, p->col,
                         "invalid parameter name '%s' (letters, digits and '_')", p->key);
-        char *name = rd_nl_strdup(p->key);
+        char *name = rd_strdup(p->key);
         if (!name)
             return RD_ENOMEM;
         nl->params[nl->nparams++] = (rd_netlist_param){name, p->val};
@@ -307,13 +308,13 @@ static void parse_block(rd_netlist *nl, size_t i, const rd_node *e, rd_diag *d)
             rd_diag_add(d, RD_SEV_NOTE, first->file, first->line, first->col,
                         "'%s' first defined here", name->text);
         } else {
-            b->name = rd_nl_strdup(name->text);
+            b->name = rd_strdup(name->text);
         }
     }
     if (!type || type->kind != RD_NODE_SCALAR) {
         rd_node_error(d, type ? type : e, "block '%s' needs a 'type'", b->name ? b->name : "?");
     } else {
-        b->type = rd_nl_strdup(type->text);
+        b->type = rd_strdup(type->text);
         if (!rd_block_type_find(nl->types, type->text))
             report_unknown_type(nl, type, type->text, d);
     }
@@ -502,7 +503,7 @@ static int load_sections(rd_netlist *nl, const rd_override *ov, size_t nov, rd_d
     const rd_node *title = rd_node_get(root, "title");
     if (title && title->kind != RD_NODE_SCALAR)
         rd_node_error(d, title, "'title' must be a string");
-    else if (title && !(nl->title = rd_nl_strdup(title->text)))
+    else if (title && !(nl->title = rd_strdup(title->text)))
         return RD_ENOMEM;
     int rc = parse_parameters(nl, rd_node_get(root, "parameters"), d);
     if (rc == RD_OK)
@@ -544,7 +545,7 @@ rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
     nl->root = root;
     nl->types = types;
     nl->analysis_types = analysis_types;
-    nl->path = rd_nl_strdup(path);
+    nl->path = rd_strdup(path);
     nl->dir = rd_path_dir(path);
     nl->owned_extra = rd_yaml_load_string(RD_CMDLINE, "[]", 2, d);
     rd_nl_parse_solver(nl, NULL, d); /* defaults */

@@ -13,6 +13,7 @@
 #include "netlist/netlist.h"
 #include "netlist/netlist_impl.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 typedef struct ref_key {
     const rd_port_ref *r;
@@ -136,8 +137,8 @@ static int add_ref(rd_netlist *nl, rd_netlist_conn *c, const rd_node *it, rd_dia
     }
     if (!check_port(nl, &nl->blocks[b], dot + 1, it, d))
         return RD_OK;
-    r->block = rd_nl_strdup(nl->blocks[b].name);
-    r->port = rd_nl_strdup(dot + 1);
+    r->block = rd_strdup(nl->blocks[b].name);
+    r->port = rd_strdup(dot + 1);
     if (!r->block || !r->port) {
         free(r->block);
         free(r->port);

@@ -5,9 +5,6 @@
 
 #include "netlist/netlist.h"
 
-/* rd_nl_strdup - malloc'ed copy of s (NULL on failure or when s is NULL). */
-char *rd_nl_strdup(const char *s);
-
 /* rd_nl_param_index - index of the top-level parameter name, or -1. */
 long rd_nl_param_index(const rd_netlist *nl, const char *name);
 

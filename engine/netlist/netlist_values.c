@@ -9,17 +9,6 @@
 #include "netlist/netlist_impl.h"
 #include "base/rd_status.h"
 
-char *rd_nl_strdup(const char *s)
-{
-    if (!s)
-        return NULL;
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
-
 static bool is_ref(const rd_node *n)
 {
     return n && n->kind == RD_NODE_SCALAR && n->text[0] == '$';

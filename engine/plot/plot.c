@@ -13,6 +13,7 @@
 
 #include "base/fileio.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 static bool has(const char *const *names, size_t n, const char *name)
 {
@@ -90,11 +91,9 @@ static char *base_path(const char *csv_path, const char *out_dir)
     size_t n = strlen(file);
     if (n > 4 && strcmp(file + n - 4, ".csv") == 0)
         n -= 4;
-    char *stem = malloc(n + 1);
+    char *stem = rd_strdup_len(file, n);
     if (!stem)
         return NULL;
-    memcpy(stem, file, n);
-    stem[n] = '\0';
     char *dir = out_dir ? NULL : rd_path_dir(csv_path);
     char *p = rd_path_join(out_dir ? out_dir : dir, stem);
     free(dir);
@@ -156,12 +155,7 @@ static const char *infer_from_table(const rd_plot_table *t)
 static char *default_title(const char *csv_path)
 {
     const char *slash = strrchr(csv_path, '/');
-    const char *file = slash ? slash + 1 : csv_path;
-    size_t n = strlen(file);
-    char *s = malloc(n + 1);
-    if (s)
-        memcpy(s, file, n + 1);
-    return s;
+    return rd_strdup(slash ? slash + 1 : csv_path);
 }
 
 static int check_opts(const rd_plot_opts *o)

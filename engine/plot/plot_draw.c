@@ -20,6 +20,7 @@
 
 #include "base/fileio.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 #define RD_PLOT_MAX_PANELS 8    /* per side of a page */
 #define RD_PLOT_AXIS_COLOR 1    /* cmap0 index of axes and text */
@@ -37,15 +38,6 @@ static rd_sink g_abort_sink;
 static const int g_palette[RD_PLOT_NCOLORS][3] = {{0, 114, 178},   {213, 94, 0},  {0, 158, 115},
                                                   {204, 121, 167}, {230, 159, 0}, {86, 180, 233},
                                                   {128, 128, 128}, {153, 0, 0},   {0, 0, 0}};
-
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
 
 void rd_plot_opts_default(rd_plot_opts *opts)
 {
@@ -136,7 +128,7 @@ static int make_tmp(rd_plot_fig *fig, const char *path)
     if (rc != RD_OK)
         return rc;
     size_t n = strlen(path) + 32;
-    fig->path = dup_str(path);
+    fig->path = rd_strdup(path);
     fig->tmp = malloc(n);
     if (!fig->path || !fig->tmp)
         return RD_ENOMEM;
