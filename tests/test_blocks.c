@@ -259,25 +259,6 @@ static rd_block *build(int which)
 
 /* ---- tests ------------------------------------------------------------------ */
 
-START_TEST(test_dimi_matches_units)
-{
-    const rd_dim a[] = {RD_DIMI_DIMLESS,   RD_DIMI_LENGTH,   RD_DIMI_MASS,      RD_DIMI_TIME,
-                        RD_DIMI_CURRENT,   RD_DIMI_ANGLE,    RD_DIMI_ANG_SPEED, RD_DIMI_ANG_ACCEL,
-                        RD_DIMI_VELOCITY,  RD_DIMI_ACCEL,    RD_DIMI_FORCE,     RD_DIMI_STIFFNESS,
-                        RD_DIMI_DAMPING,   RD_DIMI_PRESSURE, RD_DIMI_DENSITY,   RD_DIMI_VISCOSITY,
-                        RD_DIMI_HERTZ_K,   RD_DIMI_INERTIA,  RD_DIMI_FIELD,     RD_DIMI_FLUX,
-                        RD_DIMI_SHEAR_RATE};
-    const rd_dim b[] = {RD_DIMLESS,   RD_LENGTH,    RD_MASS,      RD_TIME,     RD_CURRENT,
-                        RD_ANGLE,     RD_ANG_SPEED, RD_ANG_ACCEL, RD_VELOCITY, RD_ACCEL,
-                        RD_FORCE,     RD_STIFFNESS, RD_DAMPING,   RD_PRESSURE, RD_DENSITY,
-                        RD_VISCOSITY, RD_HERTZ_K,   RD_INERTIA,   RD_FIELD,    RD_FLUX,
-                        RD_SHEAR_RATE};
-    ck_assert_uint_eq(sizeof a, sizeof b);
-    for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
-        ck_assert(rd_dim_eq(a[i], b[i]));
-}
-END_TEST
-
 START_TEST(test_registry_and_docs)
 {
     const char *names[] = {"shaft.timoshenko",     "disc.rigid",    "mass.point2", "spring.linear",
@@ -770,7 +751,6 @@ static Suite *suite(void)
     Suite *s = suite_create("blocks");
     TCase *tc = tcase_create("mechanical");
     tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, test_dimi_matches_units);
     tcase_add_test(tc, test_registry_and_docs);
     tcase_add_loop_test(tc, test_jacobian_fd, 0, 10);
     tcase_add_test(tc, test_bearing_reference_table);

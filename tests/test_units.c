@@ -234,6 +234,40 @@ START_TEST(test_unit_parse_and_factor)
 }
 END_TEST
 
+/* Each named dimension against the SI unit it stands for, in a static table:
+ * the RD_DIMI_* spellings are what the blocks' static rd_param_spec tables
+ * use, and this table checks they compile there under -Wpedantic. */
+static const struct {
+    rd_dim dim;
+    const char *unit;
+} named_dims[] = {
+    {RD_DIMI_DIMLESS, "rad"},     {RD_DIMI_LENGTH, "m"},
+    {RD_DIMI_MASS, "kg"},         {RD_DIMI_TIME, "s"},
+    {RD_DIMI_CURRENT, "A"},       {RD_DIMI_ANGLE, "rad"},
+    {RD_DIMI_ANG_SPEED, "rad/s"}, {RD_DIMI_ANG_ACCEL, "rad/s^2"},
+    {RD_DIMI_VELOCITY, "m/s"},    {RD_DIMI_ACCEL, "m/s^2"},
+    {RD_DIMI_FORCE, "N"},         {RD_DIMI_STIFFNESS, "N/m"},
+    {RD_DIMI_DAMPING, "N*s/m"},   {RD_DIMI_PRESSURE, "Pa"},
+    {RD_DIMI_DENSITY, "kg/m^3"},  {RD_DIMI_VISCOSITY, "Pa*s"},
+    {RD_DIMI_HERTZ_K, "N/m^1.5"}, {RD_DIMI_INERTIA, "kg*m^2"},
+    {RD_DIMI_FIELD, "A/m"},       {RD_DIMI_FLUX, "T"},
+    {RD_DIMI_SHEAR_RATE, "1/s"},
+};
+
+START_TEST(test_named_dimensions)
+{
+    for (size_t i = 0; i < sizeof named_dims / sizeof named_dims[0]; i++) {
+        double f = 0;
+        rd_dim d;
+        ck_assert_int_eq(rd_unit_parse(named_dims[i].unit, &f, &d, NULL, 0), RD_OK);
+        ck_assert_msg(rd_dim_eq(d, named_dims[i].dim), "%s", named_dims[i].unit);
+        ck_assert_double_eq(f, 1);
+    }
+    ck_assert(rd_dim_eq(RD_STIFFNESS, named_dims[11].dim)); /* the value form is the same */
+    ck_assert(rd_dim_eq(RD_HERTZ_K, named_dims[16].dim));
+}
+END_TEST
+
 START_TEST(test_quantity_any)
 {
     double v;
@@ -273,6 +307,7 @@ int main(void)
     tcase_add_test(tc, test_rev_duration);
     tcase_add_test(tc, test_unit_parse_and_factor);
     tcase_add_test(tc, test_quantity_any);
+    tcase_add_test(tc, test_named_dimensions);
     suite_add_tcase(s, tc);
     SRunner *sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

@@ -17,28 +17,61 @@ typedef struct rd_dim {
     signed char m2, kg2, s2, A2; /* exponents times two */
 } rd_dim;
 
-#define RD_DIM2(m2, kg2, s2, A2) ((rd_dim){(m2), (kg2), (s2), (A2)})
-#define RD_DIMLESS RD_DIM2(0, 0, 0, 0)
-#define RD_LENGTH RD_DIM2(2, 0, 0, 0)
-#define RD_MASS RD_DIM2(0, 2, 0, 0)
-#define RD_TIME RD_DIM2(0, 0, 2, 0)
-#define RD_CURRENT RD_DIM2(0, 0, 0, 2)
-#define RD_ANGLE RD_DIMLESS
-#define RD_ANG_SPEED RD_DIM2(0, 0, -2, 0)  /* rad/s, 1/s, rpm, Hz */
-#define RD_ANG_ACCEL RD_DIM2(0, 0, -4, 0)  /* rad/s^2 */
-#define RD_VELOCITY RD_DIM2(2, 0, -2, 0)   /* m/s */
-#define RD_ACCEL RD_DIM2(2, 0, -4, 0)      /* m/s^2 */
-#define RD_FORCE RD_DIM2(2, 2, -4, 0)      /* N */
-#define RD_STIFFNESS RD_DIM2(0, 2, -4, 0)  /* N/m */
-#define RD_DAMPING RD_DIM2(0, 2, -2, 0)    /* N*s/m */
-#define RD_PRESSURE RD_DIM2(-2, 2, -4, 0)  /* Pa (also E, G) */
-#define RD_DENSITY RD_DIM2(-6, 2, 0, 0)    /* kg/m^3 */
-#define RD_VISCOSITY RD_DIM2(-2, 2, -2, 0) /* Pa*s */
-#define RD_HERTZ_K RD_DIM2(-1, 2, -4, 0)   /* N/m^1.5 */
-#define RD_INERTIA RD_DIM2(4, 2, 0, 0)     /* kg*m^2 */
-#define RD_FIELD RD_DIM2(-2, 0, 0, 2)      /* A/m */
-#define RD_FLUX RD_DIM2(0, 2, -4, -2)      /* T */
-#define RD_SHEAR_RATE RD_DIM2(0, 0, -2, 0) /* 1/s */
+/* The named dimensions, each defined once, in two spellings:
+ *   RD_DIMI_X  a brace initialiser, for static tables (rd_param_spec.dim): ISO
+ *              C (-Wpedantic) accepts no compound literal in a static
+ *              initialiser;
+ *   RD_X       the same as an rd_dim value (a compound literal), for code.
+ * RD_DIMI()/RD_DIM2() spell any other dimension the same two ways. */
+#define RD_DIMI(m2, kg2, s2, A2)                                                                   \
+    {                                                                                              \
+        (m2), (kg2), (s2), (A2)                                                                    \
+    }
+#define RD_DIM2(m2, kg2, s2, A2) ((rd_dim)RD_DIMI(m2, kg2, s2, A2))
+
+#define RD_DIMI_DIMLESS RD_DIMI(0, 0, 0, 0)
+#define RD_DIMI_LENGTH RD_DIMI(2, 0, 0, 0)      /* m */
+#define RD_DIMI_MASS RD_DIMI(0, 2, 0, 0)        /* kg */
+#define RD_DIMI_TIME RD_DIMI(0, 0, 2, 0)        /* s */
+#define RD_DIMI_CURRENT RD_DIMI(0, 0, 0, 2)     /* A */
+#define RD_DIMI_ANGLE RD_DIMI_DIMLESS           /* rad */
+#define RD_DIMI_ANG_SPEED RD_DIMI(0, 0, -2, 0)  /* rad/s, 1/s, rpm, Hz */
+#define RD_DIMI_ANG_ACCEL RD_DIMI(0, 0, -4, 0)  /* rad/s^2 */
+#define RD_DIMI_VELOCITY RD_DIMI(2, 0, -2, 0)   /* m/s */
+#define RD_DIMI_ACCEL RD_DIMI(2, 0, -4, 0)      /* m/s^2 */
+#define RD_DIMI_FORCE RD_DIMI(2, 2, -4, 0)      /* N */
+#define RD_DIMI_STIFFNESS RD_DIMI(0, 2, -4, 0)  /* N/m */
+#define RD_DIMI_DAMPING RD_DIMI(0, 2, -2, 0)    /* N*s/m */
+#define RD_DIMI_PRESSURE RD_DIMI(-2, 2, -4, 0)  /* Pa (also E, G) */
+#define RD_DIMI_DENSITY RD_DIMI(-6, 2, 0, 0)    /* kg/m^3 */
+#define RD_DIMI_VISCOSITY RD_DIMI(-2, 2, -2, 0) /* Pa*s */
+#define RD_DIMI_HERTZ_K RD_DIMI(-1, 2, -4, 0)   /* N/m^1.5 */
+#define RD_DIMI_INERTIA RD_DIMI(4, 2, 0, 0)     /* kg*m^2 */
+#define RD_DIMI_FIELD RD_DIMI(-2, 0, 0, 2)      /* A/m */
+#define RD_DIMI_FLUX RD_DIMI(0, 2, -4, -2)      /* T */
+#define RD_DIMI_SHEAR_RATE RD_DIMI(0, 0, -2, 0) /* 1/s */
+
+#define RD_DIMLESS ((rd_dim)RD_DIMI_DIMLESS)
+#define RD_LENGTH ((rd_dim)RD_DIMI_LENGTH)
+#define RD_MASS ((rd_dim)RD_DIMI_MASS)
+#define RD_TIME ((rd_dim)RD_DIMI_TIME)
+#define RD_CURRENT ((rd_dim)RD_DIMI_CURRENT)
+#define RD_ANGLE ((rd_dim)RD_DIMI_ANGLE)
+#define RD_ANG_SPEED ((rd_dim)RD_DIMI_ANG_SPEED)
+#define RD_ANG_ACCEL ((rd_dim)RD_DIMI_ANG_ACCEL)
+#define RD_VELOCITY ((rd_dim)RD_DIMI_VELOCITY)
+#define RD_ACCEL ((rd_dim)RD_DIMI_ACCEL)
+#define RD_FORCE ((rd_dim)RD_DIMI_FORCE)
+#define RD_STIFFNESS ((rd_dim)RD_DIMI_STIFFNESS)
+#define RD_DAMPING ((rd_dim)RD_DIMI_DAMPING)
+#define RD_PRESSURE ((rd_dim)RD_DIMI_PRESSURE)
+#define RD_DENSITY ((rd_dim)RD_DIMI_DENSITY)
+#define RD_VISCOSITY ((rd_dim)RD_DIMI_VISCOSITY)
+#define RD_HERTZ_K ((rd_dim)RD_DIMI_HERTZ_K)
+#define RD_INERTIA ((rd_dim)RD_DIMI_INERTIA)
+#define RD_FIELD ((rd_dim)RD_DIMI_FIELD)
+#define RD_FLUX ((rd_dim)RD_DIMI_FLUX)
+#define RD_SHEAR_RATE ((rd_dim)RD_DIMI_SHEAR_RATE)
 
 /* rd_dim_eq - true when both dimensions are the same. */
 bool rd_dim_eq(rd_dim a, rd_dim b);
