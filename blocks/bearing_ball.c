@@ -28,24 +28,32 @@ typedef struct bearing_ball {
     double c;                /* relative damping [N s/m] */
 } bearing_ball;
 
-#define REQ_(name, dim, unit, field, doc)                                                          \
-    {                                                                                              \
-        name, RD_PARAM_REAL, dim, unit, offsetof(bearing_ball, field), RD_PF_REQUIRED, 0.0,        \
-            RD_RANGE_POSITIVE, 0, 0, doc                                                           \
-    }
-
 static const rd_param_spec params[] = {
-    {"balls", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(bearing_ball, balls), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "number of balls N_b (integer >= 1; Sec. 3.2: 8)"},
-    REQ_("r_inner", RD_DIMI_LENGTH, "m", r_inner, "inner raceway radius r_i (Sec. 3.2: 59.2 mm)"),
-    REQ_("r_outer", RD_DIMI_LENGTH, "m", r_outer, "outer raceway radius r_o (Sec. 3.2: 70.9 mm)"),
-    REQ_("contact_stiffness", RD_DIMI_HERTZ_K, "N/m^1.5", cb,
-         "Hertz contact stiffness C_b (Sec. 3.2: 1.33e10 N/m^1.5)"),
-    REQ_("clearance", RD_DIMI_LENGTH, "m", clearance, "radial clearance r_0 (Sec. 3.2: 3e-5 m)"),
-    {"contact_angle", RD_PARAM_REAL, RD_DIMI_ANGLE, "rad", offsetof(bearing_ball, alpha), 0, 0.0,
-     RD_RANGE_HALFOPEN, 0.0, RD_HALF_PI, "contact angle alpha, 0 <= alpha < pi/2 [0]"},
-    {"damping", RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m", offsetof(bearing_ball, c), 0, 0.0,
-     RD_RANGE_NONNEG, 0, 0, "linear damping on the relative velocity, opt-in [0]"},
+    RD_PARAM_INT_SPEC(.name = "balls", .offset = offsetof(bearing_ball, balls),
+                      .flags = RD_PF_REQUIRED, .range = RD_RANGE_POSITIVE,
+                      .doc = "number of balls N_b (integer >= 1; Sec. 3.2: 8)"),
+    RD_PARAM_REAL_SPEC(.name = "r_inner", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(bearing_ball, r_inner), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "inner raceway radius r_i (Sec. 3.2: 59.2 mm)"),
+    RD_PARAM_REAL_SPEC(.name = "r_outer", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(bearing_ball, r_outer), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "outer raceway radius r_o (Sec. 3.2: 70.9 mm)"),
+    RD_PARAM_REAL_SPEC(.name = "contact_stiffness", .dim = RD_DIMI_HERTZ_K, .unit = "N/m^1.5",
+                       .offset = offsetof(bearing_ball, cb), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "Hertz contact stiffness C_b (Sec. 3.2: 1.33e10 N/m^1.5)"),
+    RD_PARAM_REAL_SPEC(.name = "clearance", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(bearing_ball, clearance), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "radial clearance r_0 (Sec. 3.2: 3e-5 m)"),
+    RD_PARAM_REAL_SPEC(.name = "contact_angle", .dim = RD_DIMI_ANGLE, .unit = "rad",
+                       .offset = offsetof(bearing_ball, alpha), .range = RD_RANGE_HALFOPEN,
+                       .hi = RD_HALF_PI, .doc = "contact angle alpha, 0 <= alpha < pi/2 [0]"),
+    RD_PARAM_REAL_SPEC(.name = "damping", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
+                       .offset = offsetof(bearing_ball, c), .range = RD_RANGE_NONNEG,
+                       .doc = "linear damping on the relative velocity, opt-in [0]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {

@@ -13,17 +13,19 @@ typedef struct damper_linear {
     double c[4]; /* cxx cxy cyx cyy [N s/m], row-major */
 } damper_linear;
 
-#define C_(name, i, rng, doc)                                                                      \
-    {                                                                                              \
-        name, RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m",                                             \
-            offsetof(damper_linear, c) + (i) * sizeof(double), 0, 0.0, rng, 0, 0, doc              \
-    }
-
 static const rd_param_spec params[] = {
-    C_("cxx", 0, RD_RANGE_NONNEG, "direct damping, x force per x velocity [0]"),
-    C_("cxy", 1, RD_RANGE_ANY, "cross damping, x force per y velocity [0]"),
-    C_("cyx", 2, RD_RANGE_ANY, "cross damping, y force per x velocity [0]"),
-    C_("cyy", 3, RD_RANGE_NONNEG, "direct damping, y force per y velocity [0]"),
+    RD_PARAM_REAL_SPEC(.name = "cxx", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
+                       .offset = offsetof(damper_linear, c[0]), .range = RD_RANGE_NONNEG,
+                       .doc = "direct damping, x force per x velocity [0]"),
+    RD_PARAM_REAL_SPEC(.name = "cxy", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
+                       .offset = offsetof(damper_linear, c[1]),
+                       .doc = "cross damping, x force per y velocity [0]"),
+    RD_PARAM_REAL_SPEC(.name = "cyx", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
+                       .offset = offsetof(damper_linear, c[2]),
+                       .doc = "cross damping, y force per x velocity [0]"),
+    RD_PARAM_REAL_SPEC(.name = "cyy", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
+                       .offset = offsetof(damper_linear, c[3]), .range = RD_RANGE_NONNEG,
+                       .doc = "direct damping, y force per y velocity [0]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {

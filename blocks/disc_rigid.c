@@ -26,23 +26,29 @@ typedef struct disc_rigid {
 
 enum { P_DIAMETER, P_WIDTH, P_RHO, P_INNER, P_MASS, P_ID, P_IP, P_COUNT };
 
-#define OPT_(name, dim, unit, field, rng, doc)                                                     \
-    {                                                                                              \
-        name, RD_PARAM_REAL, dim, unit, offsetof(disc_rigid, field), RD_PF_OPTIONAL, 0.0, rng, 0,  \
-            0, doc                                                                                 \
-    }
-
 static const rd_param_spec params[] = {
-    OPT_("diameter", RD_DIMI_LENGTH, "m", d, RD_RANGE_POSITIVE, "outer diameter D_d"),
-    OPT_("width", RD_DIMI_LENGTH, "m", w, RD_RANGE_POSITIVE, "axial width B_d"),
-    OPT_("rho", RD_DIMI_DENSITY, "kg/m^3", rho, RD_RANGE_NONNEG, "density"),
-    {"inner_diameter", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(disc_rigid, d_inner), 0, 0.0,
-     RD_RANGE_NONNEG, 0, 0, "bore diameter, < diameter [0: solid disc]"},
-    OPT_("mass", RD_DIMI_MASS, "kg", m, RD_RANGE_POSITIVE, "mass (direct form)"),
-    OPT_("Id", RD_DIMI_INERTIA, "kg*m^2", Id, RD_RANGE_NONNEG,
-         "diametral moment of inertia (direct form)"),
-    OPT_("Ip", RD_DIMI_INERTIA, "kg*m^2", Ip, RD_RANGE_NONNEG,
-         "polar moment of inertia (direct form)"),
+    RD_PARAM_REAL_SPEC(.name = "diameter", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(disc_rigid, d), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE, .doc = "outer diameter D_d"),
+    RD_PARAM_REAL_SPEC(.name = "width", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(disc_rigid, w), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE, .doc = "axial width B_d"),
+    RD_PARAM_REAL_SPEC(.name = "rho", .dim = RD_DIMI_DENSITY, .unit = "kg/m^3",
+                       .offset = offsetof(disc_rigid, rho), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_NONNEG, .doc = "density"),
+    RD_PARAM_REAL_SPEC(.name = "inner_diameter", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(disc_rigid, d_inner), .range = RD_RANGE_NONNEG,
+                       .doc = "bore diameter, < diameter [0: solid disc]"),
+    RD_PARAM_REAL_SPEC(.name = "mass", .dim = RD_DIMI_MASS, .unit = "kg",
+                       .offset = offsetof(disc_rigid, m), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE, .doc = "mass (direct form)"),
+    RD_PARAM_REAL_SPEC(.name = "Id", .dim = RD_DIMI_INERTIA, .unit = "kg*m^2",
+                       .offset = offsetof(disc_rigid, Id), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_NONNEG,
+                       .doc = "diametral moment of inertia (direct form)"),
+    RD_PARAM_REAL_SPEC(.name = "Ip", .dim = RD_DIMI_INERTIA, .unit = "kg*m^2",
+                       .offset = offsetof(disc_rigid, Ip), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_NONNEG, .doc = "polar moment of inertia (direct form)"),
     {NULL}};
 
 static const rd_port_spec ports[] = {{"at", RD_PORT_ROTOR4, "the shaft node carrying the disc"},

@@ -13,8 +13,10 @@ typedef struct mass_point2 {
 } mass_point2;
 
 static const rd_param_spec params[] = {
-    {"mass", RD_PARAM_REAL, RD_DIMI_MASS, "kg", offsetof(mass_point2, m), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "the lumped mass, the same in x and y (outer ring: 0.23 kg)"},
+    RD_PARAM_REAL_SPEC(.name = "mass", .dim = RD_DIMI_MASS, .unit = "kg",
+                       .offset = offsetof(mass_point2, m), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "the lumped mass, the same in x and y (outer ring: 0.23 kg)"),
     {NULL}};
 
 static const rd_port_spec ports[] = {{"p", RD_PORT_RING2, "the node carrying the mass (x, y)"},

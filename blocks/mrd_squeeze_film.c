@@ -40,34 +40,45 @@ typedef struct mrd_sf {
 /* Indices into the spec table (and b->given). */
 enum { P_LENGTH, P_RADIUS, P_CLEARANCE, P_VISC, P_RATIO, P_TURNS, P_CURRENT, P_NODES, P_TABLE };
 
-#define REQ_(name, dim, unit, field, doc)                                                          \
-    {                                                                                              \
-        name, RD_PARAM_REAL, dim, unit, offsetof(mrd_sf, field), RD_PF_REQUIRED, 0.0,              \
-            RD_RANGE_POSITIVE, 0, 0, doc                                                           \
-    }
-
 static const rd_param_spec params[] = {
-    REQ_("length", RD_DIMI_LENGTH, "m", length, "axial length L of the film (Sec. 3.1: 50 mm)"),
-    REQ_("radius", RD_DIMI_LENGTH, "m", radius, "mean radius R of the clearance (Sec. 3.1: 75 mm)"),
-    REQ_("clearance", RD_DIMI_LENGTH, "m", clearance, "mean radial clearance c (Sec. 3.1: 1 mm)"),
-    {"viscosity", RD_PARAM_REAL, RD_DIMI_VISCOSITY, "Pa*s", offsetof(mrd_sf, viscosity),
-     RD_PF_OPTIONAL, 0.0, RD_RANGE_POSITIVE, 0, 0,
-     "post-yield viscosity eta; overrides the fluid's [fluid, else 0.3 Pa*s]"},
-    {"core_viscosity_ratio", RD_PARAM_REAL, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, core_ratio),
-     RD_PF_OPTIONAL, 0.0, RD_RANGE_POSITIVE, 0, 0,
-     "alpha_eta = eta_core/eta, > 1; overrides the fluid's [fluid, else 500]"},
-    {"coil_turns", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, turns), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "coil turns N; H = I N/(2h) (Sec. 3.1: 100)"},
-    {"current", RD_PARAM_REAL, RD_DIMI_CURRENT, "A", offsetof(mrd_sf, current), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_NONNEG, 0, 0, "coil current I >= 0"},
-    {"nodes", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, nodes), 0, RD_MRD_NODES,
-     RD_RANGE_POSITIVE, 0, 0, "circumferential nodes of the time-integration path [64]"},
-    {"table_nodes", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(mrd_sf, table_nodes), 0,
-     RD_MRD_TABLE, RD_RANGE_POSITIVE, 0, 0,
-     "circumferential nodes of the accurate path used by the mrd analysis [400]"},
-    {"fluid", RD_PARAM_CUSTOM, RD_DIMI_DIMLESS, "", 0, 0, 0.0, RD_RANGE_ANY, 0, 0,
-     "{file: PATH} (a fluid file, relative to the netlist) or {yield_stress: {...}} "
-     "[SG-MRF2035, variant R, clip on]"},
+    RD_PARAM_REAL_SPEC(.name = "length", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(mrd_sf, length), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "axial length L of the film (Sec. 3.1: 50 mm)"),
+    RD_PARAM_REAL_SPEC(.name = "radius", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(mrd_sf, radius), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "mean radius R of the clearance (Sec. 3.1: 75 mm)"),
+    RD_PARAM_REAL_SPEC(.name = "clearance", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(mrd_sf, clearance), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "mean radial clearance c (Sec. 3.1: 1 mm)"),
+    RD_PARAM_REAL_SPEC(
+            .name = "viscosity", .dim = RD_DIMI_VISCOSITY, .unit = "Pa*s",
+            .offset = offsetof(mrd_sf, viscosity), .flags = RD_PF_OPTIONAL,
+            .range = RD_RANGE_POSITIVE,
+            .doc = "post-yield viscosity eta; overrides the fluid's [fluid, else 0.3 Pa*s]"),
+    RD_PARAM_REAL_SPEC(
+            .name = "core_viscosity_ratio", .unit = "", .offset = offsetof(mrd_sf, core_ratio),
+            .flags = RD_PF_OPTIONAL, .range = RD_RANGE_POSITIVE,
+            .doc = "alpha_eta = eta_core/eta, > 1; overrides the fluid's [fluid, else 500]"),
+    RD_PARAM_INT_SPEC(.name = "coil_turns", .offset = offsetof(mrd_sf, turns),
+                      .flags = RD_PF_REQUIRED, .range = RD_RANGE_POSITIVE,
+                      .doc = "coil turns N; H = I N/(2h) (Sec. 3.1: 100)"),
+    RD_PARAM_REAL_SPEC(.name = "current", .dim = RD_DIMI_CURRENT, .unit = "A",
+                       .offset = offsetof(mrd_sf, current), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_NONNEG, .doc = "coil current I >= 0"),
+    RD_PARAM_INT_SPEC(.name = "nodes", .offset = offsetof(mrd_sf, nodes), .def = RD_MRD_NODES,
+                      .range = RD_RANGE_POSITIVE,
+                      .doc = "circumferential nodes of the time-integration path [64]"),
+    RD_PARAM_INT_SPEC(
+            .name = "table_nodes", .offset = offsetof(mrd_sf, table_nodes), .def = RD_MRD_TABLE,
+            .range = RD_RANGE_POSITIVE,
+            .doc = "circumferential nodes of the accurate path used by the mrd analysis [400]"),
+    RD_PARAM_CUSTOM_SPEC(
+            .name = "fluid", .unit = "",
+            .doc = "{file: PATH} (a fluid file, relative to the netlist) or {yield_stress: {...}} "
+                   "[SG-MRF2035, variant R, clip on]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {

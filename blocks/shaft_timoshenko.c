@@ -33,27 +33,38 @@ typedef struct shaft {
 enum { P_LENGTH, P_DIAMETER, P_SEGMENTS, P_E, P_NU, P_RHO, P_KAPPA, P_INNER, P_SECTIONS };
 
 static const rd_param_spec params[] = {
-    {"length", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(shaft, length), RD_PF_OPTIONAL, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "total length (uniform form, with diameter and segments)"},
-    {"diameter", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(shaft, diameter), RD_PF_OPTIONAL, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "outer diameter (uniform form)"},
-    {"segments", RD_PARAM_INT, RD_DIMI_DIMLESS, "", offsetof(shaft, segments), RD_PF_OPTIONAL, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "number of equal elements, 1..255 (uniform form)"},
-    {"E", RD_PARAM_REAL, RD_DIMI_PRESSURE, "Pa", offsetof(shaft, E), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "Young's modulus"},
-    {"poisson", RD_PARAM_REAL, RD_DIMI_DIMLESS, "", offsetof(shaft, nu), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_HALFOPEN, 0.0, 0.5, "Poisson's ratio, 0 <= nu < 0.5 (G = E/(2(1+nu)))"},
-    {"rho", RD_PARAM_REAL, RD_DIMI_DENSITY, "kg/m^3", offsetof(shaft, rho), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_NONNEG, 0, 0, "density"},
-    {"shear_coefficient", RD_PARAM_REAL, RD_DIMI_DIMLESS, "", offsetof(shaft, kappa),
-     RD_PF_OPTIONAL, 0.0, RD_RANGE_POSITIVE, 0, 0,
-     "shear coefficient kappa [Cowper: 6(1+nu)/(7+6nu) for a solid section, the tube formula "
-     "for a hollow one]"},
-    {"inner_diameter", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(shaft, d_inner), 0, 0.0,
-     RD_RANGE_NONNEG, 0, 0, "bore diameter, < diameter; the default of every section [0]"},
-    {"sections", RD_PARAM_CUSTOM, RD_DIMI_LENGTH, "m", 0, RD_PF_OPTIONAL, 0.0, RD_RANGE_ANY, 0, 0,
-     "instead of length/diameter/segments: a list of {length, diameter, inner_diameter}, one "
-     "element each (1..255)"},
+    RD_PARAM_REAL_SPEC(.name = "length", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(shaft, length), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "total length (uniform form, with diameter and segments)"),
+    RD_PARAM_REAL_SPEC(.name = "diameter", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(shaft, diameter), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE, .doc = "outer diameter (uniform form)"),
+    RD_PARAM_INT_SPEC(.name = "segments", .offset = offsetof(shaft, segments),
+                      .flags = RD_PF_OPTIONAL, .range = RD_RANGE_POSITIVE,
+                      .doc = "number of equal elements, 1..255 (uniform form)"),
+    RD_PARAM_REAL_SPEC(.name = "E", .dim = RD_DIMI_PRESSURE, .unit = "Pa",
+                       .offset = offsetof(shaft, E), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE, .doc = "Young's modulus"),
+    RD_PARAM_REAL_SPEC(.name = "poisson", .unit = "", .offset = offsetof(shaft, nu),
+                       .flags = RD_PF_REQUIRED, .range = RD_RANGE_HALFOPEN, .hi = 0.5,
+                       .doc = "Poisson's ratio, 0 <= nu < 0.5 (G = E/(2(1+nu)))"),
+    RD_PARAM_REAL_SPEC(.name = "rho", .dim = RD_DIMI_DENSITY, .unit = "kg/m^3",
+                       .offset = offsetof(shaft, rho), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_NONNEG, .doc = "density"),
+    RD_PARAM_REAL_SPEC(.name = "shear_coefficient", .unit = "", .offset = offsetof(shaft, kappa),
+                       .flags = RD_PF_OPTIONAL, .range = RD_RANGE_POSITIVE,
+                       .doc = "shear coefficient kappa [Cowper: 6(1+nu)/(7+6nu) for a solid "
+                              "section, the tube formula "
+                              "for a hollow one]"),
+    RD_PARAM_REAL_SPEC(.name = "inner_diameter", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(shaft, d_inner), .range = RD_RANGE_NONNEG,
+                       .doc = "bore diameter, < diameter; the default of every section [0]"),
+    RD_PARAM_CUSTOM_SPEC(.name = "sections", .dim = RD_DIMI_LENGTH, .unit = "m",
+                         .flags = RD_PF_OPTIONAL,
+                         .doc = "instead of length/diameter/segments: a list of {length, diameter, "
+                                "inner_diameter}, one "
+                                "element each (1..255)"),
     {NULL}};
 
 static const rd_signal_spec signals[] = {{NULL}};

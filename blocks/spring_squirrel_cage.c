@@ -16,11 +16,14 @@ typedef struct squirrel_cage {
 } squirrel_cage;
 
 static const rd_param_spec params[] = {
-    {"stiffness", RD_PARAM_REAL, RD_DIMI_STIFFNESS, "N/m", offsetof(squirrel_cage, k),
-     RD_PF_REQUIRED, 0.0, RD_RANGE_POSITIVE, 0, 0,
-     "radial stiffness k_a, the same in x and y (physics-spec §5: 1e7 N/m)"},
-    {"damping", RD_PARAM_REAL, RD_DIMI_DAMPING, "N*s/m", offsetof(squirrel_cage, c), 0, 0.0,
-     RD_RANGE_NONNEG, 0, 0, "viscous damping in parallel with the stiffness [0]"},
+    RD_PARAM_REAL_SPEC(.name = "stiffness", .dim = RD_DIMI_STIFFNESS, .unit = "N/m",
+                       .offset = offsetof(squirrel_cage, k), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc =
+                           "radial stiffness k_a, the same in x and y (physics-spec §5: 1e7 N/m)"),
+    RD_PARAM_REAL_SPEC(.name = "damping", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
+                       .offset = offsetof(squirrel_cage, c), .range = RD_RANGE_NONNEG,
+                       .doc = "viscous damping in parallel with the stiffness [0]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {

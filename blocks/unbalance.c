@@ -25,12 +25,17 @@ typedef struct unbalance {
 } unbalance;
 
 static const rd_param_spec params[] = {
-    {"mass", RD_PARAM_REAL, RD_DIMI_MASS, "kg", offsetof(unbalance, m), RD_PF_REQUIRED, 0.0,
-     RD_RANGE_POSITIVE, 0, 0, "unbalance mass m (physics-spec §3: the disc mass m_d)"},
-    {"eccentricity", RD_PARAM_REAL, RD_DIMI_LENGTH, "m", offsetof(unbalance, e), RD_PF_REQUIRED,
-     0.0, RD_RANGE_POSITIVE, 0, 0, "radius e of the mass (physics-spec §3: 1.5e-4 m)"},
-    {"phase", RD_PARAM_REAL, RD_DIMI_ANGLE, "rad", offsetof(unbalance, phase), 0, 0.0, RD_RANGE_ANY,
-     0, 0, "angle psi of the mass from +x at phi = 0 [0]"},
+    RD_PARAM_REAL_SPEC(.name = "mass", .dim = RD_DIMI_MASS, .unit = "kg",
+                       .offset = offsetof(unbalance, m), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "unbalance mass m (physics-spec §3: the disc mass m_d)"),
+    RD_PARAM_REAL_SPEC(.name = "eccentricity", .dim = RD_DIMI_LENGTH, .unit = "m",
+                       .offset = offsetof(unbalance, e), .flags = RD_PF_REQUIRED,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "radius e of the mass (physics-spec §3: 1.5e-4 m)"),
+    RD_PARAM_REAL_SPEC(.name = "phase", .dim = RD_DIMI_ANGLE, .unit = "rad",
+                       .offset = offsetof(unbalance, phase),
+                       .doc = "angle psi of the mass from +x at phi = 0 [0]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {

@@ -71,6 +71,28 @@ typedef struct rd_param_spec {
     const char *doc;
 } rd_param_spec;
 
+/* Parameter-spec initialisers, the one way a block writes a table line:
+ * designated, so a line names every field it sets, and a field it leaves out
+ * is 0 (flags 0: the parameter has the default .def; RD_RANGE_ANY; lo = hi = 0).
+ *     RD_PARAM_REAL_SPEC(.name = "kxx", .dim = RD_DIMI_STIFFNESS, .unit = "N/m",
+ *                        .offset = offsetof(spring, k[0]), .range = RD_RANGE_NONNEG,
+ *                        .doc = "direct stiffness, x force per x deflection [0]"),
+ * RD_PARAM_INT_SPEC sets the dimension (none) and the unit ("") itself;
+ * RD_PARAM_CUSTOM_SPEC marks a key that setup() parses (no offset). The table
+ * ends with {NULL}. */
+#define RD_PARAM_REAL_SPEC(...)                                                                    \
+    {                                                                                              \
+        .type = RD_PARAM_REAL, __VA_ARGS__                                                         \
+    }
+#define RD_PARAM_INT_SPEC(...)                                                                     \
+    {                                                                                              \
+        .type = RD_PARAM_INT, .dim = RD_DIMI_DIMLESS, .unit = "", __VA_ARGS__                      \
+    }
+#define RD_PARAM_CUSTOM_SPEC(...)                                                                  \
+    {                                                                                              \
+        .type = RD_PARAM_CUSTOM, __VA_ARGS__                                                       \
+    }
+
 typedef struct rd_port_spec {
     const char *name;
     rd_port_kind kind;
