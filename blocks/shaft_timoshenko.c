@@ -12,6 +12,7 @@
  * rho A l g [1/2, l/12, 1/2, -l/12] (independent of phi, tested).
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "netlist/block.h"
@@ -19,15 +20,18 @@
 #include "base/rd_status.h"
 #include "models/timoshenko.h"
 
-#define MAX_EL (RD_MAX_PORTS - 1)
+/* The engine keeps a block's local matrices dense: 41 n^2 bytes of scratch
+ * for n = 4 (N + 1) local DOFs, 0.66 GB at N = 1000 elements. A longer shaft
+ * is several shaft blocks in a row (their end nodes in one net). */
+#define MAX_EL 1000
 
 typedef struct shaft {
     double length, diameter; /* uniform form [m] */
     int segments;
     double E, nu, rho, kappa, d_inner;
     size_t nel;
-    double l[MAX_EL];           /* element lengths [m] */
-    rd_timo_element el[MAX_EL]; /* K, M, J per element */
+    double *l;           /* [nel] element lengths [m] (owned) */
+    rd_timo_element *el; /* [nel] K, M, J per element (owned) */
 } shaft;
 
 enum { P_LENGTH, P_DIAMETER, P_SEGMENTS, P_E, P_NU, P_RHO, P_KAPPA, P_INNER, P_SECTIONS };
@@ -42,7 +46,7 @@ static const rd_param_spec params[] = {
                        .range = RD_RANGE_POSITIVE, .doc = "outer diameter (uniform form)"),
     RD_PARAM_INT_SPEC(.name = "segments", .offset = offsetof(shaft, segments),
                       .flags = RD_PF_OPTIONAL, .range = RD_RANGE_POSITIVE,
-                      .doc = "number of equal elements, 1..255 (uniform form)"),
+                      .doc = "number of equal elements, 1..1000 (uniform form)"),
     RD_PARAM_REAL_SPEC(.name = "E", .dim = RD_DIMI_PRESSURE, .unit = "Pa",
                        .offset = offsetof(shaft, E), .flags = RD_PF_REQUIRED,
                        .range = RD_RANGE_POSITIVE, .doc = "Young's modulus"),
@@ -64,7 +68,7 @@ static const rd_param_spec params[] = {
                          .flags = RD_PF_OPTIONAL,
                          .doc = "instead of length/diameter/segments: a list of {length, diameter, "
                                 "inner_diameter}, one "
-                                "element each (1..255)"),
+                                "element each (1..1000)"),
     {NULL}};
 
 static const rd_signal_spec signals[] = {{NULL}};
@@ -99,6 +103,14 @@ static int add_element(rd_block *b, size_t e, double l, double dout, double din,
     return RD_OK;
 }
 
+/* Room for n elements (setup runs once per block). RD_OK or RD_ENOMEM. */
+static int alloc_elements(shaft *s, size_t n)
+{
+    s->l = calloc(n, sizeof(*s->l));
+    s->el = calloc(n, sizeof(*s->el));
+    return s->l && s->el ? RD_OK : RD_ENOMEM;
+}
+
 /* A positive length-valued key of a section map; `def` < 0 means required. */
 static int section_length(const rd_block *b, const rd_node *item, const char *key, double def,
                           bool positive, double *out, rd_diag *d)
@@ -130,10 +142,12 @@ static int setup_sections(rd_block *b, const rd_node *list, rd_diag *d)
     if (list->kind != RD_NODE_SEQ || list->n < 1 || list->n > MAX_EL) {
         rd_node_error(d, list,
                       "%s: sections must be a list of 1..%d {length, diameter, "
-                      "inner_diameter} maps",
+                      "inner_diameter} maps (a longer shaft is several shaft blocks)",
                       bname(b), MAX_EL);
         return RD_EINVAL;
     }
+    if (alloc_elements(s, list->n) != RD_OK)
+        return RD_ENOMEM;
     for (size_t e = 0; e < list->n; e++) {
         const rd_node *it = list->items[e];
         double l = 0.0, dout = 0.0, din = 0.0;
@@ -162,10 +176,14 @@ static int setup_uniform(rd_block *b, const rd_node *p, rd_diag *d)
         return RD_EINVAL;
     }
     if (s->segments < 1 || s->segments > MAX_EL) {
-        rd_node_error(d, rd_node_get(p, "segments"), "%s: segments must be 1..%d, got %d", bname(b),
-                      MAX_EL, s->segments);
+        rd_node_error(d, rd_node_get(p, "segments"),
+                      "%s: segments must be 1..%d, got %d (a longer shaft is several shaft "
+                      "blocks)",
+                      bname(b), MAX_EL, s->segments);
         return RD_EINVAL;
     }
+    if (alloc_elements(s, (size_t)s->segments) != RD_OK)
+        return RD_ENOMEM;
     s->nel = (size_t)s->segments;
     for (size_t e = 0; e < s->nel; e++)
         if (add_element(b, e, s->length / s->segments, s->diameter, s->d_inner, p, d) != RD_OK)
@@ -188,12 +206,22 @@ static int setup(rd_block *b, const rd_node *p, rd_diag *d)
     rc = list ? setup_sections(b, list, d) : setup_uniform(b, p, d);
     if (rc != RD_OK)
         return rc;
-    b->nports = s->nel + 1;
-    for (size_t k = 0; k < b->nports; k++) {
-        b->port_kind[k] = RD_PORT_ROTOR4;
-        snprintf(b->port_name[k], sizeof b->port_name[k], "n%u", (unsigned)k);
+    rc = rd_block_set_ports(b, s->nel + 1);
+    for (size_t k = 0; rc == RD_OK && k <= s->nel; k++) {
+        char name[24];
+        snprintf(name, sizeof name, "n%zu", k);
+        rc = rd_block_set_port(b, k, RD_PORT_ROTOR4, name);
     }
-    return RD_OK;
+    return rc;
+}
+
+static void destroy(rd_block *b)
+{
+    shaft *s = b->inst;
+    free(s->l);
+    free(s->el);
+    s->l = NULL;
+    s->el = NULL;
 }
 
 /* Global local-DOF index of element e, plane p (0: x, tx; 1: y, ty), element DOF i. */
@@ -298,5 +326,6 @@ const rd_block_type rd_block_shaft_timoshenko = {
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
+    .destroy = destroy,
     .port_position = port_position,
 };

@@ -67,12 +67,7 @@ static void set(rd_block *b, const char *name, double v)
 /* Ports from the spec, setup(), ndof. Returns setup's code. */
 static int finish(rd_block *b)
 {
-    const rd_port_spec *p = b->type->ports;
-    b->nports = 0;
-    for (; p && p->name; p++, b->nports++) {
-        b->port_kind[b->nports] = p->kind;
-        strcpy(b->port_name[b->nports], p->name);
-    }
+    ck_assert_int_eq(rd_block_spec_ports(b), RD_OK);
     rd_diag d;
     rd_diag_init(&d);
     int rc = b->type->setup ? b->type->setup(b, NULL, &d) : 0;
@@ -87,6 +82,7 @@ static void free_block(rd_block *b)
 {
     if (b->type->destroy)
         b->type->destroy(b);
+    rd_block_free_ports(b);
     free(b->inst);
     free(b->given);
     free(b);
@@ -668,7 +664,7 @@ END_TEST
 
 START_TEST(test_shaft_setup_errors)
 {
-    const double seg[3] = {0, 256, 3};
+    const double seg[3] = {0, 1001, 3}; /* 1..1000 */
     for (int k = 0; k < 3; k++) {
         rd_block *b = new_block(&rd_block_shaft_timoshenko);
         set(b, "E", 210e9), set(b, "poisson", 0.3), set(b, "rho", 7850);
@@ -725,7 +721,7 @@ START_TEST(test_shaft_sections)
             mass += M[i * 12 + j];
     const double ex = 7850 * PI / 4 * ((0.05 * 0.05 - 0.005 * 0.005) * 0.1 + 0.04 * 0.04 * 0.2);
     ck_assert_double_eq_tol(mass, ex, 1e-12 * ex);
-    free(b->inst), free(b->given), free(b);
+    free_block(b);
     const char *bad[] = {
         "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {lenght: 0.1, diameter: 0.05}\n",
         "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {length: 0.1, diameter: 0.05, "
@@ -740,7 +736,7 @@ START_TEST(test_shaft_sections)
         ck_assert_int_ne(sections_block(bad[k], &b, &d), 0);
         ck_assert_uint_ge(d.nerrors, 1);
         ck_assert_int_gt(d.items[0].line, 0); /* located */
-        free(b->inst), free(b->given), free(b);
+        free_block(b);
     }
     rd_diag_free(&d);
 }

@@ -59,17 +59,19 @@ static int block_create(rd_mblock *mb, const rd_netlist *nl, const rd_netlist_bl
     b->nl = nl;
     if (!b->name || !b->inst || !b->given)
         return RD_ENOMEM;
-    b->nports = 0;
-    for (const rd_port_spec *p = t->ports; p && p->name; p++) {
-        b->port_kind[b->nports] = p->kind;
-        snprintf(b->port_name[b->nports], sizeof(b->port_name[0]), "%s", p->name);
-        b->nports++;
-    }
-    int rc = rd_params_apply(b, nb->params, nb->entry, d);
+    int rc = rd_block_spec_ports(b);
+    if (rc != RD_OK)
+        return rc;
+    rc = rd_params_apply(b, nb->params, nb->entry, d);
     if (rc == RD_OK && t->setup)
         rc = t->setup(b, nb->params, d);
     if (rc != RD_OK)
         return rc;
+    if (!rd_block_ports_ok(b)) {
+        rd_node_error(d, nb->entry, "block type '%s' left a port without a kind or a name",
+                      t->name);
+        return RD_EINVAL;
+    }
     b->ndof = 0;
     for (size_t p = 0; p < b->nports; p++)
         b->ndof += (size_t)b->port_kind[p];
@@ -275,6 +277,7 @@ void rd_model_free(rd_model **pm)
         rd_mblock *mb = &m->blocks[i];
         if (mb->b.type && mb->b.type->destroy && mb->b.inst)
             mb->b.type->destroy(&mb->b);
+        rd_block_free_ports(&mb->b);
         free(mb->b.name);
         free(mb->b.inst);
         free(mb->b.given);

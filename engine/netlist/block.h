@@ -28,7 +28,6 @@
 #include "base/units.h"
 
 #define RD_BLOCK_ABI 1
-#define RD_MAX_PORTS 256 /* shaft: segments + 1 */
 
 typedef enum { RD_PORT_RING2 = 2, RD_PORT_ROTOR4 = 4 } rd_port_kind;
 
@@ -119,14 +118,14 @@ typedef struct rd_harmonic_load {
 
 struct rd_block {
     const rd_block_type *type;
-    char *name;           /* owned by the engine */
-    void *inst;           /* type data, inst_size bytes, zeroed, owned by the engine */
-    unsigned char *given; /* given[i] != 0 when params[i] was written in the netlist */
-    size_t nports;        /* set by the engine from the spec; setup() may change it */
-    rd_port_kind port_kind[RD_MAX_PORTS];
-    char port_name[RD_MAX_PORTS][16];
-    size_t ndof;          /* local DOFs, computed by the engine after setup() */
-    const rd_netlist *nl; /* for paths and `$name`; valid during setup() */
+    char *name;              /* owned by the engine */
+    void *inst;              /* type data, inst_size bytes, zeroed, owned by the engine */
+    unsigned char *given;    /* given[i] != 0 when params[i] was written in the netlist */
+    size_t nports;           /* ports: the spec's, or what setup() set (rd_block_set_ports) */
+    rd_port_kind *port_kind; /* [nports], owned by the engine */
+    char **port_name;        /* [nports], owned by the engine */
+    size_t ndof;             /* local DOFs, computed by the engine after setup() */
+    const rd_netlist *nl;    /* for paths and `$name`; valid during setup() */
 };
 
 struct rd_block_type {
@@ -197,6 +196,27 @@ const rd_block_type *rd_block_type_find(const rd_block_type *const *types, const
  * of b by name (from the instance, so defaults and overrides included);
  * false when the type has no such parameter. */
 bool rd_block_param(const rd_block *b, const char *name, double *value);
+
+/* rd_block_set_ports - give b n ports instead of the ones it has (setup() of
+ * a type whose ports depend on its parameters calls it; n may be 0), each
+ * without kind and name until rd_block_set_port sets them: the engine rejects
+ * a block whose setup() leaves one unset. The engine owns and
+ * frees the ports. Returns RD_OK or RD_ENOMEM (then b keeps its old ports). */
+int rd_block_set_ports(rd_block *b, size_t n);
+
+/* rd_block_set_port - kind and name (copied) of port i < b->nports. Returns
+ * RD_OK, RD_EINVAL (i out of range) or RD_ENOMEM (the port is unchanged). */
+int rd_block_set_port(rd_block *b, size_t i, rd_port_kind kind, const char *name);
+
+/* rd_block_spec_ports - the ports of b's type spec (none when it has no spec
+ * table), set by the engine before setup(). RD_OK or RD_ENOMEM. */
+int rd_block_spec_ports(rd_block *b);
+
+/* rd_block_ports_ok - true when every port of b has a kind and a name. */
+bool rd_block_ports_ok(const rd_block *b);
+
+/* rd_block_free_ports - release b's ports (none after); for the engine. */
+void rd_block_free_ports(rd_block *b);
 
 /* rd_params_apply - write defaults, then every key of params (a map, may be
  * NULL) that the spec knows: quantity through rd_netlist_quantity, dimension

@@ -56,18 +56,25 @@ static bool check_port(const rd_netlist *nl, const rd_netlist_block *b, const ch
                       t->name, port);
         return false;
     }
-    const char *names[RD_MAX_PORTS + 1];
+    size_t np = 0;
+    while (t->ports[np].name)
+        np++;
+    const char **names = malloc((np + 1) * sizeof(*names));
     char list[256] = "";
-    size_t n = 0;
-    for (; t->ports[n].name && n < RD_MAX_PORTS; n++) {
-        names[n] = t->ports[n].name;
-        if (strcmp(names[n], port) == 0)
+    for (size_t n = 0; n < np; n++) {
+        if (strcmp(t->ports[n].name, port) == 0) {
+            free(names);
             return true;
+        }
+        if (names)
+            names[n] = t->ports[n].name;
         size_t used = strlen(list);
-        snprintf(list + used, sizeof(list) - used, "%s%s", n ? ", " : "", names[n]);
+        snprintf(list + used, sizeof(list) - used, "%s%s", n ? ", " : "", t->ports[n].name);
     }
-    names[n] = NULL;
-    const char *s = rd_suggest(port, names);
+    if (names)
+        names[np] = NULL;
+    const char *s = names ? rd_suggest(port, names) : NULL;
+    free(names);
     if (s)
         rd_node_error(d, at, "block '%s' (%s) has no port '%s'; did you mean '%s'? (ports: %s)",
                       b->name, t->name, port, s, list);
