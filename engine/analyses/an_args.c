@@ -1,6 +1,5 @@
-/* an_args.c - shared parsing of analysis entries and the report helpers. */
+/* an_args.c - shared parsing of analysis entries. */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,46 +7,6 @@
 #include "analyses/analysis.h"
 #include "base/fileio.h"
 #include "base/rd_status.h"
-
-void rd_report_add_file(rd_an_report *r, const char *path, const char *role)
-{
-    if (r->nfiles >= RD_REPORT_MAX_FILES)
-        return;
-    snprintf(r->files[r->nfiles].path, sizeof(r->files[0].path), "%s", path);
-    snprintf(r->files[r->nfiles].role, sizeof(r->files[0].role), "%s", role);
-    r->nfiles++;
-}
-
-void rd_report_num(rd_an_report *r, const char *key, double v, const char *unit)
-{
-    if (r->nres >= RD_REPORT_MAX_RESULTS)
-        return;
-    rd_report_value *x = &r->res[r->nres++];
-    memset(x, 0, sizeof(*x));
-    snprintf(x->key, sizeof(x->key), "%s", key);
-    x->num = v;
-    snprintf(x->unit, sizeof(x->unit), "%s", unit ? unit : "");
-}
-
-void rd_report_str(rd_an_report *r, const char *key, const char *s)
-{
-    if (r->nres >= RD_REPORT_MAX_RESULTS)
-        return;
-    rd_report_value *x = &r->res[r->nres++];
-    memset(x, 0, sizeof(*x));
-    snprintf(x->key, sizeof(x->key), "%s", key);
-    x->is_str = true;
-    snprintf(x->str, sizeof(x->str), "%s", s);
-}
-
-void rd_report_fail(rd_an_report *r, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(r->message, sizeof(r->message), fmt, ap);
-    va_end(ap);
-    r->status = "failed";
-}
 
 int rd_an_check_keys(const rd_node *an, const char *const *keys, rd_diag *d)
 {

@@ -11,6 +11,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -122,11 +123,39 @@ static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
 }
 
+static int write_full(int fd, const void *buf, size_t n)
+{
+    size_t put = 0;
+    while (put < n) {
+        ssize_t w = write(fd, (const char *)buf + put, n - put);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0)
+            return -1;
+        put += (size_t)w;
+    }
+    return 0;
+}
+
+/* send_report - the encoded report behind its length (a uint64_t). An
+ * unencodable report sends nothing: the parent sees a failed point. */
+static void send_report(int fd, const rd_an_report *rep)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    if (rd_report_encode(rep, &buf, &len) == RD_OK) {
+        uint64_t n = len;
+        if (write_full(fd, &n, sizeof(n)) == 0)
+            write_full(fd, buf, len);
+    }
+    free(buf);
+}
+
 /* Child: reload with PARAM=VALUE, run the wrapped analysis, send the report. */
 static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd)
 {
     rd_an_report rep;
-    memset(&rep, 0, sizeof(rep));
+    rd_report_init(&rep, "", "");
     rep.status = "failed";
     size_t nov = env->opts->nov;
     rd_override *ov = calloc(nov + 1, sizeof(*ov));
@@ -159,21 +188,17 @@ static void ps_child(const rd_an_env *env, const ps_cfg *c, double value, int fd
     e2.progress = (rd_progress_sink){0}; /* the parent reports the points */
     void *cfg = NULL;
     if (t && t->parse(&e2, inner, &cfg, &d) == RD_OK) {
+        free(rep.type);
+        rep.type = rd_strdup(t->name);
         rep.status = "ok";
-        snprintf(rep.type, sizeof(rep.type), "%s", t->name);
         t->run(&e2, cfg, &rep);
     } else {
-        snprintf(rep.message, sizeof(rep.message), "could not set up the point %s=%g", c->param,
-                 value);
+        rd_report_fail(&rep, "could not set up the point %s=%g", c->param, value);
     }
     if (cfg)
         t->free_cfg(cfg);
-    const char *st = rep.status;
-    rep.status = NULL; /* pointers do not cross the pipe: send the status as a char */
-    char code = st ? st[0] : 'f';
-    ssize_t w1 = write(fd, &code, 1), w2 = write(fd, &rep, sizeof(rep));
-    (void)w1;
-    (void)w2;
+    send_report(fd, &rep);
+    rd_report_free(&rep);
     rd_model_free(&m);
     rd_diag_free(&d);
     free(ov);
@@ -200,12 +225,25 @@ typedef struct ps_point {
     rd_an_report rep;
 } ps_point;
 
+/* receive_report - the report send_report wrote, into *rep; false when the
+ * point's process sent none (it crashed) or sent something else. */
+static bool receive_report(int fd, rd_an_report *rep)
+{
+    uint64_t n = 0;
+    if (read_full(fd, &n, sizeof(n)) != 0 || n > SIZE_MAX - 1)
+        return false;
+    char *buf = malloc((size_t)n + 1);
+    bool ok = buf && read_full(fd, buf, (size_t)n) == 0 &&
+              rd_report_decode(buf, (size_t)n, rep) == RD_OK;
+    free(buf);
+    return ok;
+}
+
 static void collect(ps_point *pt)
 {
-    char code = 'f';
-    if (read_full(pt->fd, &code, 1) == 0 && read_full(pt->fd, &pt->rep, sizeof(pt->rep)) == 0)
-        pt->ok = true;
-    pt->rep.status = code == 'o' ? "ok" : code == 'p' ? "partial" : "failed";
+    pt->ok = receive_report(pt->fd, &pt->rep);
+    if (!pt->ok)
+        pt->rep.status = "failed";
     close(pt->fd);
     int st;
     waitpid(pt->pid, &st, 0);
@@ -305,13 +343,15 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     for (size_t i = 0; i < c->nvalues; i++)
         if (pts[i].done && pts[i].rep.status[0] == 'f')
             rd_report_fail(rep, "point %s=%g failed: %s", c->param, c->values[i],
-                           pts[i].rep.message);
+                           pts[i].rep.message ? pts[i].rep.message : "");
     int rc = write_table(env, c, pts, rep);
     if (partial && rep->status[0] == 'o')
         rep->status = "partial";
     rd_report_num(rep, "points_done", (double)finished, "");
     if (rc == RD_OK)
         rd_an_plot(env, c->an, c->file, "parameter_sweep", rep);
+    for (size_t i = 0; i < c->nvalues; i++)
+        rd_report_free(&pts[i].rep);
     free(pts);
     return rc == RD_OK && partial ? RD_EINTR : rc;
 }

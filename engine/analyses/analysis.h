@@ -64,34 +64,35 @@ typedef struct rd_an_env {
     rd_progress_sink progress; /* its progress reports (opts->progress; none in a sweep point) */
 } rd_an_env;
 
-#define RD_REPORT_MAX_FILES 64
-#define RD_REPORT_MAX_RESULTS 96
-
+/* What one analysis run reports (summary.json, REPORT.md, the parameter
+ * sweep's table). Every string and array is owned by the report and sized to
+ * its content; the rd_report_* helpers below fill it and rd_report_free
+ * releases it. */
 typedef struct rd_report_file {
-    char path[512];
-    char role[32];
+    char *path; /* as written */
+    char *role; /* "csv", "plot", a kind name, ... */
 } rd_report_file;
 
 typedef struct rd_report_value {
-    char key[64];
+    char *key;
     bool is_str;
-    double num;
-    char str[64];
-    char unit[24];
+    double num; /* SI, when !is_str */
+    char *str;  /* when is_str, else NULL */
+    char *unit; /* "" when none */
 } rd_report_value;
 
 typedef struct rd_an_report {
-    char name[64];
-    char type[32];
-    const char *status; /* "ok" | "failed" | "partial" */
-    rd_report_file files[RD_REPORT_MAX_FILES];
-    size_t nfiles;
-    rd_report_value res[RD_REPORT_MAX_RESULTS];
-    size_t nres;
+    char *name;
+    char *type;
+    const char *status; /* static "ok" | "failed" | "partial" */
+    rd_report_file *files;
+    size_t nfiles, capfiles;
+    rd_report_value *res;
+    size_t nres, capres;
     bool has_stats;
     rd_sim_stats stats;
     double wall_s;
-    char message[1024]; /* why it failed */
+    char *message; /* why it failed; NULL when it did not */
 } rd_an_report;
 
 /* An analysis type: one file engine/analyses/an_<type>.c exporting
@@ -118,11 +119,45 @@ const rd_analysis_type *rd_analysis_find(const char *name);
  * table order, for rd_netlist_load and suggestions (static; never NULL). */
 const char *const *rd_analysis_names(void);
 
-/* Report helpers (silently drop entries beyond the fixed capacity). */
-void rd_report_add_file(rd_an_report *r, const char *path, const char *role);
-void rd_report_num(rd_an_report *r, const char *key, double v, const char *unit);
-void rd_report_str(rd_an_report *r, const char *key, const char *s);
-void rd_report_fail(rd_an_report *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* ---- the report (an_report.c) ---- */
+
+/* rd_report_init - an empty report (status "ok") of the analysis name of type
+ * type (both copied). RD_OK or RD_ENOMEM; rd_report_free releases it either
+ * way. */
+int rd_report_init(rd_an_report *r, const char *name, const char *type);
+
+/* rd_report_free - release everything r owns and zero it (a zeroed report is
+ * a no-op). */
+void rd_report_free(rd_an_report *r);
+
+/* rd_report_add_file - list a written file (path and role copied). */
+int rd_report_add_file(rd_an_report *r, const char *path, const char *role);
+
+/* rd_report_num - append the result key = v [unit] (SI; unit may be NULL). */
+int rd_report_num(rd_an_report *r, const char *key, double v, const char *unit);
+
+/* rd_report_str - append the text result key = s (NULL counts as ""). */
+int rd_report_str(rd_an_report *r, const char *key, const char *s);
+
+/* rd_report_fail - mark r failed with a printf-formatted message (replacing
+ * any earlier one). The status is "failed" even when the message cannot be
+ * stored. */
+int rd_report_fail(rd_an_report *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* The rd_report_* helpers above return RD_OK, or RD_ENOMEM when memory runs
+ * out (then r is unchanged: nothing is dropped silently). */
+
+/* rd_report_encode - r as bytes, for the parameter sweep's pipe from a point's
+ * process to the parent: every string and array with its length, in this
+ * machine's byte order (both ends are one binary). The solver statistics are
+ * not sent. *buf is malloc'ed (caller frees), *len its size. RD_OK or
+ * RD_ENOMEM. */
+int rd_report_encode(const rd_an_report *r, char **buf, size_t *len);
+
+/* rd_report_decode - the report encoded in the len bytes at buf, into *r
+ * (which the caller frees with rd_report_free). RD_OK, RD_EINVAL for bytes
+ * that are not a whole encoded report (then *r is empty), or RD_ENOMEM. */
+int rd_report_decode(const char *buf, size_t len, rd_an_report *r);
 
 /* ---- argument parsing helpers (an_args.c); all report errors at the node ---- */
 

@@ -84,10 +84,12 @@ static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report 
         if (!p[i].selected || !p[i].type)
             continue;
         rd_an_report *r = &reps[(*nrep)++];
-        memset(r, 0, sizeof(*r));
-        snprintf(r->name, sizeof(r->name), "%s", rd_an_string(p[i].an, "name", ""));
-        snprintf(r->type, sizeof(r->type), "%s", p[i].type->name);
-        r->status = "ok";
+        if (rd_report_init(r, rd_an_string(p[i].an, "name", ""), p[i].type->name) != RD_OK) {
+            rd_report_free(r);
+            (*nrep)--;
+            exit_code = 1;
+            break;
+        }
         double t0 = rd_wall_time();
         int rc = p[i].type->run(env, p[i].cfg, r);
         r->wall_s = rd_wall_time() - t0;
@@ -169,6 +171,8 @@ out:
     for (size_t i = 0; p && m && i < m->nl->nanalyses; i++)
         if (p[i].type && p[i].cfg)
             p[i].type->free_cfg(p[i].cfg);
+    for (size_t i = 0; reps && m && i < m->nl->nanalyses; i++)
+        rd_report_free(&reps[i]);
     free(p);
     free(reps);
     rd_model_free(&m);

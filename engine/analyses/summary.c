@@ -158,7 +158,7 @@ static void report(rd_json *j, const rd_an_report *r)
     rd_json_string(j, r->type);
     rd_json_key(j, "status");
     rd_json_string(j, r->status);
-    if (r->message[0]) {
+    if (r->message && r->message[0]) {
         rd_json_key(j, "message");
         rd_json_string(j, r->message);
     }

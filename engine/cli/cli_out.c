@@ -38,7 +38,7 @@ static void print_report(void *ctx, const rd_an_report *r)
         else
             fprintf(stderr, "    %s = %.6g %s\n", v->key, v->num, v->unit);
     }
-    if (r->message[0])
+    if (r->message && r->message[0])
         fprintf(stderr, "rotordyn: error: %s '%s': %s\n", r->type, r->name, r->message);
     for (size_t i = 0; i < r->nfiles; i++)
         fprintf(stderr, "    wrote %s\n", r->files[i].path);
