@@ -7,10 +7,15 @@ if(RD_SANITIZE)
 else()
   set(RD_CK_MULT 1)
 endif()
+# tests/support: the helpers the runners share (rd_test.h), one copy each.
+add_library(rd_test_support STATIC support/rd_test.c)
+target_include_directories(rd_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rd_test_support PRIVATE RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(rd_test_support PUBLIC rotordyn_lib PkgConfig::CHECK)
 foreach(src ${RD_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rotordyn_cli PkgConfig::CHECK)
+  target_link_libraries(${name} PRIVATE rd_test_support rotordyn_cli PkgConfig::CHECK)
   target_compile_definitions(${name} PRIVATE
     RD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(${name} rotordyn) # test_cli, test_examples spawn the binary

@@ -23,6 +23,7 @@
 #include "solvers/modal.h"
 #include "model/model.h"
 #include "base/rd_status.h"
+#include "support/rd_test.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -154,13 +155,7 @@ static double bparam(const rd_model *m, const char *block, const char *name)
 
 static jeff jeff_load(const rd_override *ov, size_t nov)
 {
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(DATA "jeffcott.yaml", rd_blocks_builtin(), rd_analysis_names(),
-                                     ov, nov, &d);
-    rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
-    rd_diag_free(&d);
-    ck_assert_ptr_nonnull(m);
+    rd_model *m = rd_test_model(DATA "jeffcott.yaml", ov, nov);
     double L = bparam(m, "shaft", "length"), D = bparam(m, "shaft", "diameter");
     double E = bparam(m, "shaft", "E"), nu = bparam(m, "shaft", "poisson");
     double A = M_PI * D * D / 4, Ia = M_PI * pow(D, 4) / 64, G = E / (2 * (1 + nu));
@@ -254,12 +249,7 @@ START_TEST(test_modal_paper)
     ck_assert_int_eq(run(path, "paper_modal", NULL, 0), 0);
     csv c = csv_read("paper_modal", "modal.csv");
 
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, &d);
-    rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
-    rd_diag_free(&d);
-    ck_assert_ptr_nonnull(m);
+    rd_model *m = rd_test_model(path, NULL, 0);
     rd_linear lin;
     ck_assert_int_eq(rd_linearise(m, false, &lin), RD_OK);
     rd_modal_result r;
@@ -718,9 +708,6 @@ static Suite *analyses_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(analyses_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(analyses_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

@@ -13,6 +13,7 @@
 #include "models/hertz_ball.h"
 #include "base/rd_status.h"
 #include "models/timoshenko.h"
+#include "support/rd_test.h"
 
 #define PI 3.14159265358979323846
 
@@ -88,12 +89,6 @@ static void free_block(rd_block *b)
     free(b);
 }
 
-static double urand(unsigned *seed)
-{
-    *seed = *seed * 1103515245u + 12345u;
-    return ((*seed >> 8) & 0xffffff) / (double)0x1000000 * 2.0 - 1.0;
-}
-
 /* ---- finite-difference Jacobian check ------------------------------------ */
 
 /* Central differences of the residual in q, v, a with step h_j = 1e-6 max(|x_j|,
@@ -154,24 +149,14 @@ static void check_jacobian(const rd_block *b, const rd_ctx *c, const double *q, 
     free(R);
 }
 
-/* Random state with displacements ~ dscale, velocities ~ 1e3 dscale/s, a ~ 1e6. */
-static void random_state(size_t n, unsigned *seed, double dscale, double *q, double *v, double *a)
-{
-    for (size_t i = 0; i < n; i++) {
-        q[i] = dscale * urand(seed);
-        v[i] = 1e3 * dscale * urand(seed);
-        a[i] = 1e6 * dscale * urand(seed);
-    }
-}
-
-static rd_ctx random_ctx(unsigned *seed)
+static rd_ctx random_ctx(uint64_t *seed)
 {
     rd_ctx c = {0.0, 0.0, 0.0, 0.0, {0.0, 0.0}};
-    c.t = 0.01 * (1 + urand(seed));
-    c.omega = 500.0 * (1.2 + urand(seed));
-    c.omega_dot = 300.0 * urand(seed);
-    c.phi = 10.0 * urand(seed);
-    c.gravity[0] = 3.0 * urand(seed);
+    c.t = 0.01 * (1 + rd_test_urand(seed, -1, 1));
+    c.omega = 500.0 * (1.2 + rd_test_urand(seed, -1, 1));
+    c.omega_dot = 300.0 * rd_test_urand(seed, -1, 1);
+    c.phi = 10.0 * rd_test_urand(seed, -1, 1);
+    c.gravity[0] = 3.0 * rd_test_urand(seed, -1, 1);
     c.gravity[1] = -9.81;
     return c;
 }
@@ -279,7 +264,7 @@ END_TEST
 /* Every block: analytic Jacobian = central differences at random states. */
 START_TEST(test_jacobian_fd)
 {
-    unsigned seed = 1234u + 17u * (unsigned)_i;
+    uint64_t seed = 1234 + 17 * (uint64_t)_i;
     for (int which = 0; which < 8; which++) {
         rd_block *b = build(which);
         const size_t n = b->ndof;
@@ -287,9 +272,9 @@ START_TEST(test_jacobian_fd)
         rd_ctx c = random_ctx(&seed);
         ck_assert_uint_le(n, 64);
         /* bearing: displacements of 6e-5 m so that some balls are loaded */
-        random_state(n, &seed, which == 7 ? 6e-5 : 1e-4, q, v, a);
+        rd_test_random_state(&seed, n, which == 7 ? 6e-5 : 1e-4, NULL, q, v, a);
         if (which == 7) { /* |d| >= 7e-5 > r0/(cos 22.5 deg cos 0.2): some balls loaded */
-            q[0] = q[4] + 8e-5 + 1e-5 * urand(&seed);
+            q[0] = q[4] + 8e-5 + 1e-5 * rd_test_urand(&seed, -1, 1);
             double nc = 0;
             ck_assert_int_eq(b->type->output(b, &c, q, v, a, &nc), 0);
             ck_assert_double_ge(nc, 1);
@@ -337,11 +322,12 @@ END_TEST
 START_TEST(test_bearing_inside_clearance)
 {
     rd_block *b = sec32_bearing();
-    unsigned seed = 99u;
+    uint64_t seed = 99;
     for (int k = 0; k < 200; k++) {
-        const double rr = 2.999e-5 * fabs(urand(&seed)), th = PI * urand(&seed);
+        const double rr = 2.999e-5 * fabs(rd_test_urand(&seed, -1, 1)),
+                     th = PI * rd_test_urand(&seed, -1, 1);
         const double q[6] = {rr * cos(th), rr * sin(th), 0, 0, 0, 0}, z[6] = {0};
-        const rd_ctx c = {0, 400, 0, 50 * urand(&seed), {0, 0}};
+        const rd_ctx c = {0, 400, 0, 50 * rd_test_urand(&seed, -1, 1), {0, 0}};
         double r[6] = {0}, K[36] = {0}, C[36] = {0}, M[36] = {0}, n = -1;
         ck_assert_int_eq(b->type->residual(b, &c, q, z, z, r), 0);
         ck_assert_int_eq(b->type->jacobian(b, &c, q, z, z, K, C, M), 0);
@@ -472,7 +458,7 @@ END_TEST
  * f_a = -K(q_a - q_b) - C(v_a - v_b); round-off only. */
 START_TEST(test_reciprocity)
 {
-    unsigned seed = 7u;
+    uint64_t seed = 7;
     const int which[3] = {3, 4, 5};
     const double K[3][4] = {{1e7, -2e6, 3e6, 2e7}, {1e7, 0, 0, 1e7}, {0, 0, 0, 0}};
     const double C[3][4] = {{400, 50, -70, 300}, {120, 0, 0, 120}, {400, 50, -70, 300}};
@@ -481,7 +467,7 @@ START_TEST(test_reciprocity)
         for (int rep = 0; rep < 20; rep++) {
             double q[4], v[4], a[4], r[4] = {0};
             rd_ctx c = random_ctx(&seed);
-            random_state(4, &seed, 1e-4, q, v, a);
+            rd_test_random_state(&seed, 4, 1e-4, NULL, q, v, a);
             ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
             for (int i = 0; i < 2; i++) {
                 const double fa = -K[k][2 * i] * (q[0] - q[2]) - K[k][2 * i + 1] * (q[1] - q[3]) -
@@ -769,9 +755,6 @@ static Suite *suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(suite());
-    srunner_run_all(sr, CK_NORMAL);
-    const int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    const int nf = rd_test_run(suite(), CK_FORK_GETENV);
     return nf != 0;
 }

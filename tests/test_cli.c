@@ -29,8 +29,8 @@
 
 #include "cli/cli.h"
 #include "plot/plot.h"
+#include "support/rd_test.h"
 
-#define BIN RD_BINARY_DIR "/rotordyn"
 #define TMP "cli_tmp"
 #define JEFFCOTT RD_SOURCE_DIR "/examples/linear/jeffcott.yaml"
 #define MAX_ARGS 32
@@ -43,52 +43,19 @@ typedef struct proc {
     char *err; /* stderr, malloc'ed */
 } proc;
 
-static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
-{
-    (void)st;
-    (void)flag;
-    (void)ftw;
-    return remove(path);
-}
-
-static void rm_rf(const char *path)
-{
-    nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-}
-
-/* Start BIN with args (NULL-ended) in folder cwd (NULL: ours), stdout and
+/* Start rotordyn with args (NULL-ended) in folder cwd (NULL: ours), stdout and
  * stderr to TMP/<tag>.out/.err; returns the pid. */
 static pid_t start(const char *cwd, const char *tag, const char *const *args)
 {
-    char out[256], err[256]; /* opened before the child changes folder */
+    char out[256], err[256];
     snprintf(out, sizeof(out), TMP "/%s.out", tag);
     snprintf(err, sizeof(err), TMP "/%s.err", tag);
-    const char *argv[MAX_ARGS + 2] = {BIN};
-    int n = 1;
-    for (; n <= MAX_ARGS && args[n - 1]; n++)
-        argv[n] = args[n - 1];
-    argv[n] = NULL;
-    fflush(NULL);
-    pid_t pid = fork();
-    ck_assert_int_ge(pid, 0);
-    if (pid == 0) {
-        int fo = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int fe = open(err, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0 || (cwd && chdir(cwd) != 0))
-            _exit(126);
-        setpgid(0, 0); /* own process group: a Ctrl-C reaches it and its children only */
-        execv(BIN, (char *const *)argv);
-        _exit(127);
-    }
-    return pid;
+    return rd_test_spawn(cwd, out, err, args);
 }
 
 static proc finish(pid_t pid, const char *tag)
 {
-    int st = 0;
-    while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
-        ;
-    proc p = {.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st)};
+    proc p = {.code = rd_test_wait(pid)};
     char path[256];
     snprintf(path, sizeof(path), TMP "/%s.out", tag);
     p.out = rd_file_read(path, NULL);
@@ -237,7 +204,7 @@ static void expect_bad(const char *what, proc p, const char *msg)
 START_TEST(test_unknown_command_and_options)
 {
     const char *fit = RD_SOURCE_DIR "/examples/fit/mrx336ag_rational.yaml";
-    rm_rf(TMP "/bad");
+    rd_test_rm_rf(TMP "/bad");
     expect_bad("command", RUN("bad", "frobnicate"), "unknown command 'frobnicate'");
     const char *cmds[] = {"run", "check", "mrd"};
     for (int i = 0; i < 3; i++) {
@@ -390,7 +357,7 @@ static double jeffcott_amplitude(const char *tag, const char *set1, const char *
 {
     char dir[256];
     snprintf(dir, sizeof(dir), TMP "/%s", tag);
-    rm_rf(dir);
+    rd_test_rm_rf(dir);
     const char *args[16] = {"run", JEFFCOTT, "-o", dir, "--no-plots", "-q"};
     int n = 6;
     const char *sets[2] = {set1, set2};
@@ -466,7 +433,7 @@ START_TEST(test_solver_failure_exit_1)
           "     dt_out: 1 ms, outputs: [m.x, m.y], file: short.csv}\n",
           fp);
     ck_assert_int_eq(fclose(fp), 0);
-    rm_rf(TMP "/max_steps");
+    rd_test_rm_rf(TMP "/max_steps");
     proc p = RUN("max_steps", "run", TMP "/max_steps.yaml", "-o", TMP "/max_steps", "--no-plots");
     ck_assert_msg(p.code == 1, "exit %d: %s", p.code, p.err);
     ck_assert_ptr_nonnull(strstr(p.err, "rotordyn: error: transient 'short'"));
@@ -481,7 +448,7 @@ END_TEST
 
 START_TEST(test_progress_and_quiet)
 {
-    rm_rf(TMP "/progress");
+    rd_test_rm_rf(TMP "/progress");
     proc p = RUN("progress", "run", JEFFCOTT, "-o", TMP "/progress", "--no-plots");
     ck_assert_int_eq(p.code, 0);
     /* stderr is a file: plain lines at every 10 % of the 3 s, no bar */
@@ -500,7 +467,7 @@ START_TEST(test_progress_and_quiet)
     ck_assert_ptr_null(strchr(p.err, '\r'));
     ck_assert_ptr_nonnull(strstr(p.err, "rotordyn: transient 'steady': ok"));
     proc_free(&p);
-    rm_rf(TMP "/quiet");
+    rd_test_rm_rf(TMP "/quiet");
     proc q = RUN("quiet", "run", JEFFCOTT, "-o", TMP "/quiet", "--no-plots", "--quiet");
     ck_assert_int_eq(q.code, 0);
     ck_assert_str_eq(q.err, "");
@@ -520,13 +487,6 @@ static int find_tmp(const char *path, const struct stat *st, int flag, struct FT
     (void)flag;
     tmp_files += strstr(path + ftw->base, ".tmp") != NULL;
     return 0;
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* Jeffcott, four damping values, one point at a time; each point a 20 s
@@ -557,9 +517,9 @@ static void write_sweep_netlist(void)
 static bool wait_for(const char *path)
 {
     const char *mult = getenv("CK_TIMEOUT_MULTIPLIER");
-    double limit = 45 * (mult && atof(mult) >= 1 ? atof(mult) : 1), t0 = now_s();
+    double limit = 45 * (mult && atof(mult) >= 1 ? atof(mult) : 1), t0 = rd_test_now_s();
     while (!exists(path)) {
-        if (now_s() - t0 > limit)
+        if (rd_test_now_s() - t0 > limit)
             return false;
         nanosleep(&(struct timespec){0, 5000000}, NULL);
     }
@@ -588,7 +548,7 @@ static size_t check_sweep_rows(char *csv)
 START_TEST(test_sigint_parameter_sweep)
 {
     write_sweep_netlist();
-    rm_rf(TMP "/sigint");
+    rd_test_rm_rf(TMP "/sigint");
     const char *args[] = {"run", TMP "/sweep.yaml", "-o", TMP "/sigint", "--no-plots", NULL};
     pid_t pid = start(NULL, "sigint", args);
     /* The first point's folder appears when its transient opens its CSV: the
@@ -638,9 +598,6 @@ int main(void)
     tcase_add_test(tc, test_progress_and_quiet);
     tcase_add_test(tc, test_sigint_parameter_sweep);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;
 }

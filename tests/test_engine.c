@@ -21,6 +21,7 @@
 #include "model/model.h"
 #include "base/rd_status.h"
 #include "model/signals.h"
+#include "support/rd_test.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -44,31 +45,6 @@ static rd_model *load_model(const char *path, const rd_override *ov, size_t nov,
     if (jac >= 0)
         nl->solver.jacobian = (rd_jac_kind)jac;
     return rd_model_build(nl, d);
-}
-
-static rd_model *load_ok(const char *path, const rd_override *ov, size_t nov)
-{
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_model *m = load_model(path, ov, nov, -1, -1, &d);
-    if (!m)
-        rd_diag_print(&d, stderr);
-    rd_diag_free(&d);
-    ck_assert_ptr_nonnull(m);
-    return m;
-}
-
-/* Write text to TMPDIR/name and return the path (static buffer). */
-static const char *write_tmp(const char *name, const char *text)
-{
-    static char path[512];
-    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
-    snprintf(path, sizeof(path), "%s/%s", TMPDIR, name);
-    FILE *fp = fopen(path, "w");
-    ck_assert_ptr_nonnull(fp);
-    fputs(text, fp);
-    fclose(fp);
-    return path;
 }
 
 static double param(const rd_model *m, const char *block, const char *name)
@@ -197,7 +173,7 @@ static void jeff_run(rd_model *m, double w, double t_settle, int nrev, double ou
  * of a complex amplitude moves its argument by at most eps). */
 START_TEST(test_jeffcott_steady)
 {
-    rd_model *m = load_ok(DATA "jeffcott.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "jeffcott.yaml", NULL, 0);
     jeff j = jeffcott_of(m);
     double wn = sqrt(j.k / j.m), decay = j.c / (2 * j.m);
     ck_assert_double_eq_tol(wn, 251.2, 0.1); /* the file's comment: is this the test case? */
@@ -249,7 +225,7 @@ static int energy_out(void *user, const rd_ctx *c, const double *y, const double
 /* Relative energy drift over 100 periods from q(0) = q0, v(0) = 0 at rtol. */
 static double energy_drift(double rtol, long *steps)
 {
-    rd_model *m = load_ok(DATA "oscillator.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "oscillator.yaml", NULL, 0);
     m->nl->solver.rtol = rtol;
     energy_acc e = {
         .ix = port_dof(m, "m", 0, 0), .k = param(m, "k", "kxx"), .m = param(m, "m", "mass")};
@@ -394,12 +370,6 @@ END_TEST
 
 /* ---- assembled Jacobian against finite differences of the residual ---- */
 
-static double urand(unsigned long *s)
-{
-    *s = *s * 6364136223846793005UL + 1442695040888963407UL;
-    return (double)(*s >> 11) / 9007199254740992.0 * 2 - 1;
-}
-
 /* Worst ratio err_ij / tol_ij of rd_model_jacobian against central
  * differences of rd_model_residual along (e_j, cj e_j) (= dF/dy + cj dF/dy'),
  * over every (i, j), the entries outside the CSC pattern included (they must
@@ -454,20 +424,27 @@ static double jacobian_error(rd_model *m, const rd_ctx *c, const double *y, cons
     return worst;
 }
 
-/* Random state: displacements ~ dscale, velocities ~ 1e3 dscale / s and
- * accelerations ~ 1e6 dscale / s^2 (a 1 kHz vibration's proportions). */
-static void random_state(const rd_model *m, unsigned long seed, double dscale, double *y,
-                         double *yp, double *scale)
+/* A random first-order state y = (q, v), y' = (v, a) of rd_test_random_state:
+ * displacements ~ dscale (rotations ~ 10 dscale: rad vs m), velocities and
+ * accelerations in a 1 kHz vibration's proportions; scale = |y| scales. */
+static void first_order_state(const rd_model *m, uint64_t seed, double dscale, double *y,
+                              double *yp, double *scale)
 {
-    for (size_t i = 0; i < m->ndof; i++) {
-        double s = m->dof_kind[i] >= RD_DOF_TX ? dscale / 0.1 : dscale; /* rad vs m */
-        y[2 * i] = s * urand(&seed);
-        y[2 * i + 1] = 1e3 * s * urand(&seed);
-        yp[2 * i] = 1e3 * s * urand(&seed);
-        yp[2 * i + 1] = 1e6 * s * urand(&seed);
-        scale[2 * i] = s;
-        scale[2 * i + 1] = 1e3 * s;
+    size_t n = m->ndof;
+    double *rel = malloc(4 * (n + 1) * sizeof(double)), *q = rel + n, *v = q + n, *a = v + n;
+    ck_assert_ptr_nonnull(rel);
+    for (size_t i = 0; i < n; i++)
+        rel[i] = m->dof_kind[i] >= RD_DOF_TX ? 10.0 : 1.0;
+    rd_test_random_state(&seed, n, dscale, rel, q, v, a);
+    for (size_t i = 0; i < n; i++) {
+        y[2 * i] = q[i];
+        y[2 * i + 1] = v[i];
+        yp[2 * i] = v[i];
+        yp[2 * i + 1] = a[i];
+        scale[2 * i] = dscale * rel[i];
+        scale[2 * i + 1] = 1e3 * dscale * rel[i];
     }
+    free(rel);
 }
 
 /* Hertz contact r ~ delta^{3/2}: the truncation of central differences
@@ -475,12 +452,12 @@ static void random_state(const rd_model *m, unsigned long seed, double dscale, d
  * |delta_i| > 1e-7 m (checked) it is below 4e-8, inside the 1e-6 term. */
 START_TEST(test_jacobian_fd_paper)
 {
-    rd_model *m = load_ok(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml", NULL, 0);
+    rd_model *m = rd_test_model(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml", NULL, 0);
     size_t n = 2 * m->ndof;
     double *y = calloc(n, sizeof(double)), *yp = calloc(n, sizeof(double));
     double *sc = calloc(n, sizeof(double));
     ck_assert(y && yp && sc);
-    random_state(m, 12345, 1e-4, y, yp, sc);
+    first_order_state(m, 12345, 1e-4, y, yp, sc);
     rd_ctx c = {.t = 1.234e-3, .omega = 500, .phi = 500 * 1.234e-3};
     double err = jacobian_error(m, &c, y, yp, 3.7e4, sc);
     fprintf(stderr, "paper rotor: Jacobian vs FD, worst err/tol %.3e\n", err);
@@ -509,14 +486,14 @@ static double min_ball_delta(const rd_model *m, const char *brg, const rd_ctx *c
 
 START_TEST(test_jacobian_fd_ball)
 {
-    rd_model *m = load_ok(DATA "ball_rotor.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "ball_rotor.yaml", NULL, 0);
     size_t n = 2 * m->ndof;
     double *y = calloc(n, sizeof(double)), *yp = calloc(n, sizeof(double));
     double *sc = calloc(n, sizeof(double));
     ck_assert(y && yp && sc);
     /* 1e-4 m displacements: relative journal-ring motion of up to ~2e-4 m
      * against a 3e-5 m clearance, so some balls are loaded and some are not */
-    random_state(m, 777, 1e-4, y, yp, sc);
+    first_order_state(m, 777, 1e-4, y, yp, sc);
     rd_ctx c = {.t = 2e-3, .omega = 500, .phi = 1.0};
     double dl = min_ball_delta(m, "brg_l", &c, y), dr = min_ball_delta(m, "brg_r", &c, y);
     ck_assert_double_gt(fmin(dl, dr), 1e-7); /* precondition for the tolerance */
@@ -550,7 +527,8 @@ static rd_model *nets_model(bool pm_on_shaft)
 {
     char text[2048];
     snprintf(text, sizeof(text), nets_text, pm_on_shaft ? "  - [shaft.n1, pm.p]\n" : "");
-    return load_ok(write_tmp(pm_on_shaft ? "nets_a.yaml" : "nets_b.yaml", text), NULL, 0);
+    return rd_test_model(rd_test_write(TMPDIR, pm_on_shaft ? "nets_a.yaml" : "nets_b.yaml", text),
+                         NULL, 0);
 }
 
 START_TEST(test_nets)
@@ -621,7 +599,8 @@ START_TEST(test_massless_undamped_rejected)
     snprintf(text, sizeof(text), massless_text, "", "", ""); /* k1.b: stiffness only */
     rd_diag d;
     rd_diag_init(&d);
-    rd_model *m = load_model(write_tmp("massless_undamped.yaml", text), NULL, 0, -1, -1, &d);
+    rd_model *m =
+        load_model(rd_test_write(TMPDIR, "massless_undamped.yaml", text), NULL, 0, -1, -1, &d);
     ck_assert_ptr_null(m);
     bool found = false;
     for (size_t i = 0; i < d.n; i++)
@@ -646,7 +625,7 @@ START_TEST(test_massless_damped_runs)
     snprintf(text, sizeof(text), massless_text,
              "  - {name: c, type: damper.linear, params: {cxx: 500 N*s/m, cyy: 500 N*s/m}}\n",
              ", c.b", "  - [k1.b, c.a]\n");
-    rd_model *m = load_ok(write_tmp("massless_damped.yaml", text), NULL, 0);
+    rd_model *m = rd_test_model(rd_test_write(TMPDIR, "massless_damped.yaml", text), NULL, 0);
     size_t rx = port_dof(m, "c", 0, 0), nx = port_dof(m, "k1", 0, 0);
     ck_assert(m->dof_massless[rx]);
     ck_assert(!m->dof_massless[nx]);
@@ -682,7 +661,7 @@ END_TEST
  * couple). Any net out of chain order adds at least 8 (one net's 4 DOFs x 2). */
 START_TEST(test_rcm_bandwidth)
 {
-    rd_model *m = load_ok(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml", NULL, 0);
+    rd_model *m = rd_test_model(RD_SOURCE_DIR "/examples/linear/paper_rotor_linear.yaml", NULL, 0);
     fprintf(stderr, "paper rotor: %zu unknowns, half-bandwidth %zu, nnz %zu\n", 2 * m->ndof,
             m->bandwidth, m->nnz);
     ck_assert_uint_le(m->bandwidth, 15);
@@ -706,7 +685,7 @@ START_TEST(test_rcm_bandwidth)
     for (int i = 0; i < 9; i++)
         u += (size_t)snprintf(text + u, sizeof(text) - u, "  - [s%d.n1, s%d.n0]\n", i, i + 1);
     ck_assert_uint_lt(u, sizeof(text));
-    m = load_ok(write_tmp("scrambled_chain.yaml", text), NULL, 0);
+    m = rd_test_model(rd_test_write(TMPDIR, "scrambled_chain.yaml", text), NULL, 0);
     fprintf(stderr, "scrambled chain: %zu unknowns, half-bandwidth %zu\n", 2 * m->ndof,
             m->bandwidth);
     ck_assert_uint_eq(m->ndof, 44);
@@ -717,20 +696,11 @@ END_TEST
 
 /* ---- solver failure reporting ---- */
 
-static void read_text(const char *path, char *buf, size_t len)
-{
-    FILE *fp = fopen(path, "r");
-    ck_assert_msg(fp != NULL, "cannot open %s", path);
-    size_t n = fread(buf, 1, len - 1, fp);
-    fclose(fp);
-    buf[n] = '\0';
-}
-
 /* tests/data/fail_blowup.yaml overflows near t = 1 ms: the message names the
  * time, IDA's flag and the block; rd_run returns 1 and the summary says failed. */
 START_TEST(test_solver_failure)
 {
-    rd_model *m = load_ok(DATA "fail_blowup.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "fail_blowup.yaml", NULL, 0);
     rd_speed sp = {.w0 = 100};
     rd_rotor_sim *s = NULL;
     ck_assert_int_eq(rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false), RD_OK);
@@ -754,11 +724,12 @@ START_TEST(test_solver_failure)
                      .no_plots = true,
                      .quiet = true};
     ck_assert_int_eq(rd_cli_run(&o), 1);
-    static char buf[1 << 16];
-    read_text(TMPDIR "/fail/summary.json", buf, sizeof(buf));
+    char *buf = rd_file_read(TMPDIR "/fail/summary.json", NULL);
+    ck_assert_ptr_nonnull(buf);
     ck_assert_ptr_nonnull(strstr(buf, "\"status\": \"failed\""));
     ck_assert_ptr_nonnull(strstr(buf, "integration failed at t = "));
     ck_assert_ptr_nonnull(strstr(buf, "IDA_REP_RES_ERR"));
+    free(buf);
 }
 END_TEST
 
@@ -768,7 +739,7 @@ END_TEST
  * solver.max_steps itself and names it in the message. */
 START_TEST(test_max_steps)
 {
-    rd_model *m = load_ok(DATA "fail_max_steps.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "fail_max_steps.yaml", NULL, 0);
     ck_assert_int_eq(m->nl->solver.max_steps, 10);
     rd_speed sp = {.w0 = 100};
     rd_rotor_sim *s = NULL;
@@ -806,9 +777,6 @@ static Suite *engine_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(engine_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(engine_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

@@ -13,6 +13,7 @@
 #include <check.h>
 
 #include "base/fileio.h"
+#include "support/rd_test.h"
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -26,7 +27,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#define BIN RD_BINARY_DIR "/rotordyn"
 #define TMP "examples_tmp"
 #define MAX_ARGS 40
 #define MAX_CASES 64
@@ -89,43 +89,17 @@ static const char *const default_runs[] = {"run", NULL, NULL};
 
 /* ---- spawning the binary ---- */
 
-/* Run BIN args... with stdout/stderr in TMP/<tag>.out/.err; the exit code
+/* Run rotordyn args... with stdout/stderr in TMP/<tag>.out/.err; the exit code
  * (128 + signal when killed) and stderr (malloc'ed) in *err. */
 static int run(const char *tag, const char *const *args, char **err)
 {
     char out_p[512], err_p[512];
     snprintf(out_p, sizeof(out_p), TMP "/%s.out", tag);
     snprintf(err_p, sizeof(err_p), TMP "/%s.err", tag);
-    const char *argv[MAX_ARGS + 2] = {BIN};
-    int n = 1;
-    for (; n <= MAX_ARGS && args[n - 1]; n++)
-        argv[n] = args[n - 1];
-    argv[n] = NULL;
-    fflush(NULL);
-    pid_t pid = fork();
-    ck_assert_int_ge(pid, 0);
-    if (pid == 0) {
-        int fo = open(out_p, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int fe = open(err_p, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0)
-            _exit(126);
-        execv(BIN, (char *const *)argv);
-        _exit(127);
-    }
-    int st = 0;
-    while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
-        ;
+    int code = rd_test_wait(rd_test_spawn(NULL, out_p, err_p, args));
     *err = rd_file_read(err_p, NULL);
     ck_assert_ptr_nonnull(*err);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
-
-static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
-{
-    (void)st;
-    (void)flag;
-    (void)ftw;
-    return remove(path);
+    return code;
 }
 
 /* ---- file checks ---- */
@@ -294,13 +268,6 @@ static size_t check_summary(const char *outdir)
 
 /* ---- the test ---- */
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void run_netlist(const example *ex, const char *src, const char *outdir)
 {
     const char *const *runs = default_runs;
@@ -370,13 +337,13 @@ START_TEST(test_example)
     char src[512], outdir[512];
     snprintf(src, sizeof(src), RD_SOURCE_DIR "/examples/%s/%s", ex->dir, ex->file);
     snprintf(outdir, sizeof(outdir), TMP "/%s_%.*s", ex->dir, (int)strlen(ex->file) - 5, ex->file);
-    nftw(outdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-    double t0 = now_s();
+    rd_test_rm_rf(outdir);
+    double t0 = rd_test_now_s();
     if (ex->fit)
         run_fit(ex, src, outdir);
     else
         run_netlist(ex, src, outdir);
-    printf("example %s/%s: %.2f s\n", ex->dir, ex->file, now_s() - t0);
+    printf("example %s/%s: %.2f s\n", ex->dir, ex->file, rd_test_now_s() - t0);
 }
 END_TEST
 
@@ -418,10 +385,7 @@ int main(void)
     tcase_set_timeout(tc, 60);
     tcase_add_loop_test(tc, test_example, 0, (int)ncases);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     /* at least jeffcott, paper_rotor_linear, mrd_characterisation, rotor_mrd
      * and the six fit specs: a missing folder must not pass silently */
     return failed != 0 || ncases < 10;

@@ -13,6 +13,8 @@
 #include "fitting/fit_spec.h"
 #include "solvers/fit.h"
 #include "base/rd_status.h"
+#include "base/fileio.h"
+#include "support/rd_test.h"
 
 #define NPT 60
 
@@ -412,44 +414,24 @@ END_TEST
 
 static char tmpdir[256];
 
-static void write_file(const char *name, const char *text)
-{
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    FILE *fp = fopen(path, "w");
-    ck_assert_ptr_nonnull(fp);
-    fputs(text, fp);
-    fclose(fp);
-}
-
 /* Load spec text against data text; expect failure with msg in the diagnostics. */
 static void expect_error(const char *spec, const char *csv, const char *msg)
 {
     snprintf(tmpdir, sizeof tmpdir, "/tmp/rd_test_fit_XXXXXX");
     ck_assert_ptr_nonnull(mkdtemp(tmpdir));
-    write_file("d.csv", csv);
-    write_file("s.yaml", spec);
+    rd_test_write(tmpdir, "d.csv", csv);
     char path[512];
-    snprintf(path, sizeof path, "%s/s.yaml", tmpdir);
+    snprintf(path, sizeof path, "%s", rd_test_write(tmpdir, "s.yaml", spec));
     rd_diag d;
     rd_diag_init(&d);
     rd_fit_spec s;
     rd_fit_problem p;
     int rc = rd_fit_spec_load(path, &s, &p, &d);
     ck_assert_int_ne(rc, RD_OK);
-    bool found = false;
-    for (size_t k = 0; k < d.n; k++)
-        found = found || strstr(d.items[k].msg, msg) != NULL;
-    if (!found)
-        rd_diag_print(&d, stderr);
-    ck_assert_msg(found, "expected an error containing '%s'", msg);
+    ck_assert_msg(rd_test_diag_has(&d, msg), "expected an error containing '%s'", msg);
     rd_fit_spec_free(&s);
     rd_diag_free(&d);
-    char cmd[600];
-    snprintf(cmd, sizeof cmd, "%s/d.csv", tmpdir);
-    remove(cmd);
-    remove(path);
-    rmdir(tmpdir);
+    rd_test_rm_rf(tmpdir);
 }
 
 #define YSPEC(cols, units, model)                                                                  \
@@ -547,13 +529,11 @@ static void run_example(const char *name, double r2_min)
     ck_assert(fit.fitted && fit.res.converged);
     rd_fit_app_free(&fit);
     snprintf(sum, sizeof sum, "%s/fit_summary.json", out);
-    FILE *fp = fopen(sum, "r");
-    ck_assert_ptr_nonnull(fp);
-    static char text[1 << 16];
-    text[fread(text, 1, sizeof text - 1, fp)] = '\0';
-    fclose(fp);
+    char *text = rd_file_read(sum, NULL);
+    ck_assert_ptr_nonnull(text);
     ck_assert_ptr_nonnull(strstr(text, "\"termination\": \"CONVERGENCE\""));
     ck_assert_double_ge(json_number(text, "r2"), r2_min);
+    free(text);
 }
 
 START_TEST(example_mrx336ag_rational)
@@ -632,9 +612,6 @@ static Suite *fit_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(fit_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(fit_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

@@ -10,6 +10,7 @@
 #include "io/csv.h"
 #include "netlist/fluid_file.h"
 #include "base/rd_status.h"
+#include "support/rd_test.h"
 
 static char *out_path(const char *name)
 {
@@ -100,12 +101,7 @@ static void expect_parse_error(const char *text, const char *msg)
     rd_diag_init(&d);
     rd_mr_fluid f;
     ck_assert_int_ne(parse_text(text, &f, &d), RD_OK);
-    bool found = false;
-    for (size_t k = 0; k < d.n; k++)
-        found = found || strstr(d.items[k].msg, msg) != NULL;
-    if (!found)
-        rd_diag_print(&d, stderr);
-    ck_assert_msg(found, "expected '%s'", msg);
+    ck_assert_msg(rd_test_diag_has(&d, msg), "expected '%s'", msg);
     rd_diag_free(&d);
 }
 
@@ -197,9 +193,6 @@ int main(void)
     tcase_add_test(tc, parse_yield_partial);
     tcase_add_test(tc, csv_reader);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;
 }

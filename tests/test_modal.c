@@ -15,6 +15,7 @@
 #include "solvers/modal.h"
 #include "base/rd_status.h"
 #include "models/timoshenko.h"
+#include "support/rd_test.h"
 
 #define PI 3.14159265358979323846
 
@@ -133,27 +134,6 @@ static void pin_ends(rotor *r, int last)
     rotor_reduce(r, drop);
 }
 
-/* Timoshenko pinned-pinned closed form for k = n pi / L: lower root w^2 of
- * (rho A w^2 - kGA k^2)(rho I w^2 - E I k^2 - kGA) - (kGA k)^2 = 0. */
-static double timo_pinned(double k, double dia, double kappa, double rho, double nu)
-{
-    double E = 210e9, G = E / (2 * (1 + nu)), A = PI * dia * dia / 4, Ia = PI * pow(dia, 4) / 64;
-    double kg = kappa * G * A;
-    double a2 = rho * A * rho * Ia;
-    double a1 = -(rho * A * (E * Ia * k * k + kg) + kg * k * k * rho * Ia);
-    double a0 = kg * k * k * (E * Ia * k * k + kg) - kg * kg * k * k;
-    double big = (-a1 + sqrt(a1 * a1 - 4 * a2 * a0)) / (2 * a2); /* shear branch */
-    return sqrt(a0 / (a2 * big)); /* bending branch = small root, without cancellation */
-}
-
-/* Relative frequency error of cubic Hermite elements with consistent mass,
- * (k h)^4 / 1440 (eigenvalue error (k h)^4/720, frequency half of it), times 2
- * for the shear-deformable interpolation and higher-order terms. */
-static double fe_tol(double kh)
-{
-    return 2.0 * pow(kh, 4) / 1440.0 + 1e-10;
-}
-
 /* Frequencies of a pinned-pinned beam with nel elements (modes 0, 2, 4 of 6). */
 static void pinned_freqs(int nel, double L, double D, double kappa, double rho, double nu,
                          double f[3])
@@ -188,11 +168,11 @@ START_TEST(test_pinned_pinned)
     pinned_freqs(20, L, D, kappa, rho, nu, f20);
     pinned_freqs(40, L, D, kappa, rho, nu, f40);
     for (int m = 1; m <= 3; ++m) {
-        double k = m * PI / L, exact = timo_pinned(k, D, kappa, rho, nu);
+        double k = m * PI / L, exact = rd_test_timo_pinned(k, D, kappa, rho, nu);
         double eb = k * k * sqrt(EI_rA), kh = k * L / 20;
         double cT = 0.5 * (k * rg) * (k * rg) * (1 + 2 * (1 + nu) / kappa);
         double e20 = f20[m - 1] / exact - 1, e40 = f40[m - 1] / exact - 1;
-        double tol = cT * kh * kh / 6 + fe_tol(kh);
+        double tol = cT * kh * kh / 6 + rd_test_fe_tol(kh);
         printf("pinned-pinned L/D=10, mode %d: FE(20 el) %.6f  FE(40 el) %.6f  Timoshenko %.6f "
                "(rel %.2e, %.2e; tol %.1e; order %.2f)  EB %.6f rad/s\n",
                m, f20[m - 1], f40[m - 1], exact, e20, e40, tol, log2(e20 / e40), eb);
@@ -220,7 +200,7 @@ START_TEST(test_pinned_slender_eb)
     for (int m = 1; m <= 3; ++m) {
         double k = m * PI / L, eb = k * k * sqrt(EI_rA), fe = res.modes[2 * (m - 1)].freq;
         double corr = 0.5 * (k * rg) * (k * rg) * (1 + ekg);
-        double tol = fe_tol(k * L / nel) + 2 * corr, err = fe / eb - 1;
+        double tol = rd_test_fe_tol(k * L / nel) + 2 * corr, err = fe / eb - 1;
         printf("pinned-pinned L/D=1000, mode %d: FE %.6f  EB %.6f rad/s (rel %.2e, tol %.1e)\n", m,
                fe, eb, err, tol);
         ck_assert_double_le(fabs(err), tol);
@@ -250,7 +230,7 @@ START_TEST(test_free_free)
     for (int m = 0; m < 3; ++m) {
         double beta = bl[m] / L, eb = beta * beta * sqrt(EI_rA), fe = res.modes[2 * m].freq;
         double corr = 0.5 * (beta * rg) * (beta * rg) * (1 + ekg);
-        double tol = fe_tol(beta * L / nel) + 2 * corr, err = fe / eb - 1;
+        double tol = rd_test_fe_tol(beta * L / nel) + 2 * corr, err = fe / eb - 1;
         printf("free-free L/D=1000, %d el, mode %d: FE %.6f  EB %.6f rad/s (rel %.2e, tol %.1e)\n",
                nel, m + 1, fe, eb, err, tol);
         ck_assert_double_le(fabs(err), tol);
@@ -704,10 +684,6 @@ int main(void)
     tcase_add_test(tc, test_fast_vs_reference);
     tcase_add_test(tc, test_bad_input);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int nf = rd_test_run(s, CK_NOFORK);
     return nf != 0;
 }

@@ -16,6 +16,7 @@
 
 #include "solvers/motion_class.h"
 #include "base/rd_status.h"
+#include "support/rd_test.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
 static const double A = 5e-4; /* orbit radius of the physics-spec example, 0.5 mm */
@@ -27,21 +28,14 @@ typedef struct section {
     double x[KMAX], y[KMAX];
 } section;
 
-/* xorshift64: a fixed, platform-independent sequence keeps the noisy tests reproducible. */
+/* The reproducible sequence of the noisy tests (rd_test_urand). */
 static uint64_t rng_state = 88172645463325252ull;
-
-static double urand(void)
-{
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 7;
-    rng_state ^= rng_state << 17;
-    return (double)(rng_state >> 11) * 0x1.0p-53;
-}
 
 /* A point uniformly distributed in the disc of radius r. */
 static void disc_point(double r, double *dx, double *dy)
 {
-    double rr = r * sqrt(urand()), ph = two_pi * urand();
+    double rr = r * sqrt(rd_test_urand(&rng_state, 0.0, 1.0)),
+           ph = two_pi * rd_test_urand(&rng_state, 0.0, 1.0);
     *dx = rr * cos(ph);
     *dy = rr * sin(ph);
 }
@@ -295,9 +289,6 @@ static Suite *motion_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(motion_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(motion_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "models/mr_fluid.h"
+#include "support/rd_test.h"
 
 #define FD_TOL 1e-6
 
@@ -204,9 +205,6 @@ int main(void)
     tcase_add_test(tc, test_shear_stress);
     tcase_add_test(tc, test_shear_grad_fd);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0 ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -22,6 +22,7 @@
 #include "model/model.h"
 #include "models/mrd_film.h"
 #include "base/rd_status.h"
+#include "support/rd_test.h"
 
 static const double pi = 3.14159265358979323846;
 static char tmpdir[256];
@@ -47,50 +48,29 @@ static const char *const sg_fluid =
     "yield_stress: {law: rational, field_unit: kA/m, stress_unit: kPa, a1: 0.0297, a2: 19.75,\n"
     "               a3: 11020.0, a4: -24820.0, c1: -22.29, c2: 26010.0, clip: true}\n";
 
-static void write_text(const char *name, const char *text)
-{
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    FILE *fp = fopen(path, "w");
-    ck_assert_ptr_nonnull(fp);
-    fputs(text, fp);
-    fclose(fp);
-}
-
 static void setup(void)
 {
     snprintf(tmpdir, sizeof tmpdir, "/tmp/rd_test_mrd_XXXXXX");
     ck_assert_ptr_nonnull(mkdtemp(tmpdir));
-    write_text("fluid.yaml", sg_fluid);
+    rd_test_write(tmpdir, "fluid.yaml", sg_fluid);
 }
 
 static void teardown(void)
 {
-    char cmd[600];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir); /* our own mkdtemp folder */
-    ck_assert_int_eq(system(cmd), 0);
+    rd_test_rm_rf(tmpdir); /* our own mkdtemp folder */
 }
 
 /* Load and build a netlist; NULL on error with the diagnostics in d. */
 static rd_model *build(const char *name, const char *text, rd_diag *d)
 {
-    char path[512];
-    write_text(name, text);
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, d);
+    rd_netlist *nl = rd_netlist_load(rd_test_write(tmpdir, name, text), rd_blocks_builtin(),
+                                     rd_analysis_names(), NULL, 0, d);
     return nl ? rd_model_build(nl, d) : NULL;
 }
 
 static rd_model *build_ok(const char *text)
 {
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_model *m = build("n.yaml", text, &d);
-    if (!m)
-        rd_diag_print(&d, stderr);
-    rd_diag_free(&d);
-    ck_assert_ptr_nonnull(m);
-    return m;
+    return rd_test_model(rd_test_write(tmpdir, "n.yaml", text), NULL, 0);
 }
 
 static const rd_block *block_of(const rd_model *m, const char *name)
@@ -270,11 +250,12 @@ END_TEST
  * inline `yield_stress: {clip: false}` keeps the default coefficients. */
 START_TEST(test_fluid_sources)
 {
-    write_text("thin.yaml", "fluid: 1\n"
-                            "constitutive: {law: bilinear, viscosity: 0.2 Pa*s, "
-                            "core_viscosity_ratio: 300}\n"
-                            "yield_stress: {law: power, field_unit: kA/m, stress_unit: kPa, "
-                            "k: 0.5, n: 1}\n");
+    rd_test_write(tmpdir, "thin.yaml",
+                  "fluid: 1\n"
+                  "constitutive: {law: bilinear, viscosity: 0.2 Pa*s, "
+                  "core_viscosity_ratio: 300}\n"
+                  "yield_stress: {law: power, field_unit: kA/m, stress_unit: kPa, "
+                  "k: 0.5, n: 1}\n");
     static const char *const fmt =
         "netlist: 1\n"
         "blocks:\n"
@@ -347,7 +328,7 @@ static double *read_csv(const char *path, char *header, size_t hlen, size_t *nro
 static int run_netlist(const char *name, const char *text)
 {
     char path[512], out[512];
-    write_text(name, text);
+    rd_test_write(tmpdir, name, text);
     snprintf(path, sizeof path, "%s/%s", tmpdir, name);
     snprintf(out, sizeof out, "%s/out", tmpdir);
     rd_run_opts o = {.types = rd_blocks_builtin(),
@@ -645,9 +626,6 @@ int main(void)
     tcase_add_test(te, test_analysis_table);
     tcase_add_test(te, test_bad_analysis_input);
     suite_add_tcase(s, te);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int nf = rd_test_run(s, CK_FORK_GETENV);
     return nf != 0;
 }

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 
 #include "models/mrd_film.h"
+#include "support/rd_test.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -43,11 +44,20 @@ static double rel(double a, double b)
     return fabs(a - b) / fabs(b);
 }
 
-/* Deterministic uniform numbers (LCG) so failures reproduce. */
-static double urand(unsigned long *st, double lo, double hi)
+/* Random film columns and journal states (physics-spec §2.5), from the
+ * reproducible sequence of rd_test_urand. */
+static void random_column(uint64_t *st, double *h, double *s, double *ty)
 {
-    *st = *st * 6364136223846793005UL + 1442695040888963407UL;
-    return lo + (hi - lo) * (double)(*st >> 11) / 9007199254740992.0;
+    *h = rd_test_urand(st, 1e-4, 2e-3), *s = exp(rd_test_urand(st, log(1e-5), 0.0));
+    *ty = exp(rd_test_urand(st, log(3.0), log(6e4)));
+}
+
+static rd_mrd_state random_orbit_state(uint64_t *st)
+{
+    double r = rd_test_urand(st, 0.0, 0.9e-3), a = rd_test_urand(st, 0.0, 2.0 * pi);
+    double v = exp(rd_test_urand(st, log(1e-6), 0.0)), b = rd_test_urand(st, 0.0, 2.0 * pi);
+    return (rd_mrd_state){r * cos(a), r * sin(a), v * cos(b), v * sin(b),
+                          rd_test_urand(st, 0.0, 3.0)};
 }
 
 START_TEST(test_column_vectors)
@@ -199,10 +209,10 @@ START_TEST(test_profiles_vs_integrals)
      * must equal direct integrals of p(Z) and of the yield-surface gap,
      * computed by graded 5-point Gauss (error ~1e-13, see profile_integral). Tolerance 1e-9. Also
      * p(0) = p_mid, p(L/2) = 0 and continuity of p at Z_c to round-off. */
-    unsigned long st = 12345;
+    uint64_t st = 12345;
     for (int i = 0; i < 300; i++) {
-        double h = urand(&st, 1e-4, 2e-3), s = exp(urand(&st, log(1e-5), 0.0));
-        double ty = exp(urand(&st, log(3.0), log(6e4)));
+        double h, s, ty;
+        random_column(&st, &h, &s, &ty);
         rd_mrd_column c;
         rd_mrd_column_solve(&film, h, s, ty, &c);
         double zc = c.z_c, ip = profile_integral(&c, false), vc = profile_integral(&c, true);
@@ -383,11 +393,10 @@ START_TEST(test_continuity_dissipation)
 {
     /* F . v <= 0 for every state (I_p >= 0, s >= 0 on the arc): exact in
      * floating point up to the rounding of the sum, 1e-12 |F||v|. */
-    unsigned long st = 777;
+    uint64_t st = 777;
     for (int i = 0; i < 300; i++) {
-        double r = urand(&st, 0.0, 0.9e-3), a = urand(&st, 0.0, 2.0 * pi);
-        double vr = exp(urand(&st, log(1e-6), 0.0)), b = urand(&st, 0.0, 2.0 * pi);
-        rd_mrd_state s = {r * cos(a), r * sin(a), vr * cos(b), vr * sin(b), urand(&st, 0.0, 3.0)};
+        rd_mrd_state s = random_orbit_state(&st);
+        double vr = hypot(s.vx, s.vy);
         rd_mrd_force out;
         rd_mrd_force_eval(&film, RD_MRD_PATH_TIME, &s, &out);
         ck_assert(isfinite(out.fx) && isfinite(out.fy));
@@ -497,19 +506,13 @@ END_TEST
 
 /* ------------------------------------------- fast path (closed form) */
 
-static void random_column(unsigned long *st, double *h, double *s, double *ty)
-{
-    *h = urand(st, 1e-4, 2e-3), *s = exp(urand(st, log(1e-5), 0.0));
-    *ty = exp(urand(st, log(3.0), log(6e4)));
-}
-
 /* Largest relative station difference (I_p, p_mid), closed form vs
  * quadrature, over the physics-spec §2.5 sample: worst[0] over all
  * stations, worst[1] over partial cores with U = ln(x_L/p_c) >= 0.3; counts
  * the stations on each side of the series / antiderivative switch (U = 0.4). */
 static void station_worst(const rd_mrd_film *f, int n, double worst[2], int *n_lo, int *n_hi)
 {
-    unsigned long st = 4242;
+    uint64_t st = 4242;
     worst[0] = worst[1] = 0.0;
     *n_lo = *n_hi = 0;
     for (int i = 0; i < n; i++) {
@@ -573,7 +576,7 @@ START_TEST(test_station_gamma)
      * conditioning). 20000 states: worst 9e-8; tolerance 1e-6. The h and
      * tau_y derivatives follow from scaling (I_p = tau_c L^2 G(lambda)/(18 h));
      * check them the same way. */
-    unsigned long st = 99;
+    uint64_t st = 99;
     for (int i = 0; i < 200; i++) {
         double h, s, ty, g, d = 1e-5;
         random_column(&st, &h, &s, &ty);
@@ -594,23 +597,16 @@ START_TEST(test_station_gamma)
 }
 END_TEST
 
-static rd_mrd_state random_state(unsigned long *st)
-{
-    double r = urand(st, 0.0, 0.9e-3), a = urand(st, 0.0, 2.0 * pi);
-    double v = exp(urand(st, log(1e-6), 0.0)), b = urand(st, 0.0, 2.0 * pi);
-    return (rd_mrd_state){r * cos(a), r * sin(a), v * cos(b), v * sin(b), urand(st, 0.0, 3.0)};
-}
-
 START_TEST(test_fast_vs_reference_force)
 {
     /* Same nodes, same weights: the force difference is the station
      * difference (<= 1e-12, test_station_closed_form) summed with positive
      * weights, plus sum rounding ~n eps. Tolerance 1e-10 of |F| on both paths,
      * 300 random states with 0..3 A; p_max and its angle likewise. */
-    unsigned long st = 31337;
+    uint64_t st = 31337;
     const rd_mrd_path paths[2] = {RD_MRD_PATH_TIME, RD_MRD_PATH_TABLE};
     for (int i = 0; i < 300; i++) {
-        rd_mrd_state s = random_state(&st);
+        rd_mrd_state s = random_orbit_state(&st);
         for (int k = 0; k < 2; k++) {
             rd_mrd_force a, b;
             rd_mrd_force_eval(&film, paths[k], &s, &a);
@@ -669,9 +665,9 @@ START_TEST(test_analytic_jacobian)
      * only C1 where a node crosses the full-core boundary, an O(step) FD
      * error there, still < 1e-6 at these steps. The model's own FD
      * (velocity step floor c * 1/s) is as accurate only for |v| >> c * 1/s. */
-    unsigned long st = 2718;
+    uint64_t st = 2718;
     for (int i = 0; i < 100; i++) {
-        rd_mrd_state s = random_state(&st);
+        rd_mrd_state s = random_orbit_state(&st);
         double ja[2][4], jf[2][4];
         rd_mrd_force out, ref;
         rd_mrd_force_eval_jac(&film, RD_MRD_PATH_TIME, &s, &out, ja);
@@ -731,9 +727,6 @@ int main(void)
     tcase_add_test(tc, test_fast_vs_reference_force);
     tcase_add_test(tc, test_analytic_jacobian);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0 ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -24,6 +24,8 @@
 #include "netlist/netlist.h"
 #include "io/node.h"
 #include "base/rd_status.h"
+#include "base/fileio.h"
+#include "support/rd_test.h"
 
 #define CASE_DIR RD_SOURCE_DIR "/tests/netlists"
 #define MAX_CASES 128
@@ -118,32 +120,15 @@ static int apply_local(const rd_netlist *nl, size_t i, local_inst *inst, unsigne
 
 /* ---- helpers ---- */
 
-static char *read_text(const char *path)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
-    if (buf) {
-        n = fread(buf, 1, cap - 1, fp);
-        buf[n] = '\0';
-    }
-    fclose(fp);
-    return buf;
-}
-
 /* diag_text - everything rd_diag_print writes, as one string. */
 static char *diag_text(const rd_diag *d)
 {
     FILE *fp = tmpfile();
     ck_assert_ptr_nonnull(fp);
     rd_diag_print(d, fp);
-    long len = ftell(fp);
     rewind(fp);
-    char *s = calloc((size_t)len + 1, 1);
-    ck_assert_ptr_nonnull(s);
-    ck_assert_uint_eq(fread(s, 1, (size_t)len, fp), (size_t)len);
+    char *s = NULL;
+    ck_assert_int_eq(rd_file_read_stream(fp, 0, &s, NULL), RD_OK);
     fclose(fp);
     return s;
 }
@@ -204,7 +189,7 @@ START_TEST(test_broken_netlist)
     char yaml[256], expect[256], miss[64];
     snprintf(yaml, sizeof(yaml), "%s.yaml", cases[_i]);
     snprintf(expect, sizeof(expect), "%s.expect", cases[_i]);
-    char *text = read_text(yaml);
+    char *text = rd_file_read(yaml, NULL);
     if (missing_type(text, miss, sizeof(miss))) {
         printf("note: %s skipped: block type '%s' is not in the registry yet\n", yaml, miss);
         free(text);
@@ -230,7 +215,7 @@ START_TEST(test_broken_netlist)
         fputs(got, fp);
         fclose(fp);
     }
-    char *want = read_text(expect);
+    char *want = rd_file_read(expect, NULL);
     ck_assert_msg(want != NULL, "%s missing", expect);
     ck_assert_msg(strcmp(got, want) == 0, "%s: diagnostics differ\n--- got:\n%s--- expected:\n%s",
                   yaml, got, want);
@@ -249,7 +234,7 @@ END_TEST
 static rd_netlist *load_good(const rd_override *ov, size_t nov, rd_diag *d)
 {
     char miss[64];
-    char *text = read_text(GOOD);
+    char *text = rd_file_read(GOOD, NULL);
     ck_assert_ptr_nonnull(text);
     const char *m = missing_type(text, miss, sizeof(miss));
     free(text);
@@ -382,7 +367,7 @@ START_TEST(test_bad_overrides)
 {
     const rd_override ov[] = {{"c1", "1"}, {"ce_q.cxx", "1"}, {"m", "0.3 Q"}};
     char miss[64];
-    char *text = read_text(GOOD);
+    char *text = rd_file_read(GOOD, NULL);
     const char *m = missing_type(text, miss, sizeof(miss));
     free(text);
     if (m) {
@@ -663,10 +648,7 @@ int main(void)
     tcase_add_test(ty, test_suggest_and_check_keys);
     tcase_add_test(ty, test_diag_format);
     suite_add_tcase(s, ty);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     for (int i = 0; i < ncases; i++)
         free(cases[i]);
     return failed != 0;

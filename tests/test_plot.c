@@ -19,6 +19,7 @@
 #include "plot/plot_impl.h"
 #include "cli/cli_out.h"
 #include "base/rd_status.h"
+#include "support/rd_test.h"
 
 int rd_cmd_plot(int argc, char **argv);
 
@@ -498,9 +499,6 @@ static Suite *plot_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(plot_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(plot_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

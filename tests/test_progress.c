@@ -20,16 +20,19 @@
 #include "base/progress.h"
 #include "base/rd_status.h"
 #include "cli/cli_progress.h"
+#include "base/fileio.h"
+#include "support/rd_test.h"
 
-static char g_text[1 << 16];
+static char *g_text;
 
-/* Whole content of fp (rewound), NUL-terminated in g_text. */
+/* Whole content of fp (rewound), NUL-terminated in g_text (kept until the
+ * next call); fp is closed. */
 static const char *slurp(FILE *fp)
 {
     fflush(fp);
     rewind(fp);
-    size_t n = fread(g_text, 1, sizeof(g_text) - 1, fp);
-    g_text[n] = '\0';
+    free(g_text);
+    ck_assert_int_eq(rd_file_read_stream(fp, 0, &g_text, NULL), RD_OK);
     fclose(fp);
     return g_text;
 }
@@ -40,13 +43,6 @@ static size_t count(const char *s, const char *needle)
     for (const char *p = s; (p = strstr(p, needle)); p += strlen(needle))
         n++;
     return n;
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 START_TEST(test_plain_lines_every_tenth)
@@ -130,12 +126,12 @@ START_TEST(test_bar_rate_limited)
     rd_progress p;
     rd_cli_progress r;
     rd_progress_sink sk = rd_cli_progress_sink(&r, RD_PROGRESS_BAR, fp);
-    double t0 = now_s();
+    double t0 = rd_test_now_s();
     rd_progress_start(&p, &sk, "bar", 1e6, "steps");
     for (int i = 1; i <= 1000000; i++)
         rd_progress_update(&p, i);
     rd_progress_finish(&p);
-    double el = now_s() - t0;
+    double el = rd_test_now_s() - t0;
     const char *s = slurp(fp);
     /* Redraws: the first at start, then at most one per 0.1 s, then the final line. */
     size_t nr = count(s, "\r");
@@ -240,9 +236,6 @@ static Suite *progress_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(progress_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(progress_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

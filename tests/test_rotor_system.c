@@ -25,6 +25,7 @@
 #include "model/signals.h"
 #include "solvers/spectrum.h"
 #include "analyses/steady.h"
+#include "support/rd_test.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -33,19 +34,6 @@ static const double pi = 3.14159265358979323846;
 #define MAXSIG 12
 
 /* ------------------------------------------------------------------ helpers */
-
-static rd_model *load(const char *path, const rd_override *ov, size_t nov)
-{
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), ov, nov, &d);
-    rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
-    if (!m)
-        rd_diag_print(&d, stderr);
-    rd_diag_free(&d);
-    ck_assert_msg(m != NULL, "cannot build %s", path);
-    return m;
-}
 
 /* Every output sample at t >= t_from of nsig signals: v[k * nsig + j]. */
 typedef struct recorder {
@@ -165,7 +153,7 @@ static void radius_stats(const recorder *r, size_t jx, double *mean, double *lo,
  * N_b (omega - omega_cage) (4.36 omega), or no cage rotation (no tone at all). */
 START_TEST(test_vc_frequency)
 {
-    rd_model *m = load(DATA "rotor_gravity.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "rotor_gravity.yaml", NULL, 0);
     const double w = 500.0, settle = 10, record = 32;
     const int spr = 64;
     static const char *const names[] = {"brg_l.inner.x", "brg_l.inner.y"};
@@ -213,7 +201,7 @@ END_TEST
  * pass trivially): its relative displacement must exceed 1e-8 m, far above atol 1e-9 m. */
 START_TEST(test_zero_force_in_clearance)
 {
-    rd_model *m = load(DATA "rotor_clearance.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "rotor_clearance.yaml", NULL, 0);
     static const char *const names[] = {
         "brg_l.inner.x", "brg_l.inner.y", "brg_l.outer.x", "brg_l.outer.y",  "brg_l.fx",
         "brg_l.fy",      "brg_r.fx",      "brg_r.fy",      "brg_l.contacts", "brg_r.contacts"};
@@ -321,7 +309,7 @@ START_TEST(test_mrd_linear_equivalent)
     const double w = 500.0, settle = 30, record = 10, c = 1e-3;
     const int spr = 64;
     rd_override ov[2] = {{"I", "0 A"}, {"ecc", "0.06 mm"}};
-    rd_model *m = load(DATA "rotor_mrd_small.yaml", ov, 2);
+    rd_model *m = rd_test_model(DATA "rotor_mrd_small.yaml", ov, 2);
     static const char *const names[] = {"disc.x",      "disc.y",      "ring_l.p.x", "ring_l.p.y",
                                         "ring_l.p.vx", "ring_l.p.vy", "ring_r.p.x", "ring_r.p.y",
                                         "ring_r.p.vx", "ring_r.p.vy"};
@@ -358,7 +346,7 @@ START_TEST(test_mrd_linear_equivalent)
     snprintf(cr, sizeof cr, "%.17g N*s/m", q[1].c_eq);
     snprintf(kr, sizeof kr, "%.17g N/m", q[1].k_eq);
     rd_override lv[5] = {{"ecc", "0.06 mm"}, {"C_l", cl}, {"K_l", kl}, {"C_r", cr}, {"K_r", kr}};
-    m = load(DATA "rotor_mrd_linear.yaml", lv, 5);
+    m = rd_test_model(DATA "rotor_mrd_linear.yaml", lv, 5);
     static const char *const lnames[] = {"disc.x", "disc.y", "ring_l.p.x", "ring_l.p.y"};
     rec_init(&r, m, lnames, 4);
     ck_assert_int_eq(run_rec(m, w, settle + record, settle, spr, false, &r, NULL), RD_OK);
@@ -385,7 +373,7 @@ END_TEST
  * phi, so |t_root - t_k| <= 200 eps (t_k + T) with the step h below a revolution T. */
 START_TEST(test_poincare_root_times)
 {
-    rd_model *m = load(DATA "rotor_clearance.yaml", NULL, 0);
+    rd_model *m = rd_test_model(DATA "rotor_clearance.yaml", NULL, 0);
     static const char *const names[] = {"disc.x", "disc.y"};
     recorder r;
     rec_init(&r, m, names, 2);
@@ -494,9 +482,7 @@ START_TEST(test_poincare_analysis)
     fprintf(stderr, "poincare: worst %.3g m, tol %.3g m (A = %.4g m)\n", worst, tol, amax);
     rd_csv_free(&p);
     rd_csv_free(&tr);
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir); /* our own mkdtemp folder */
-    ck_assert_int_eq(system(cmd), 0);
+    rd_test_rm_rf(dir); /* our own mkdtemp folder */
 }
 END_TEST
 
@@ -509,7 +495,7 @@ END_TEST
 START_TEST(test_paper_start)
 {
     rd_override ov[1] = {{"I", "0.3 A"}};
-    rd_model *m = load(PAPER, ov, 1);
+    rd_model *m = rd_test_model(PAPER, ov, 1);
     static const char *const names[] = {"mrd_l.ecc_ratio", "mrd_r.ecc_ratio", "mrd_l.contact",
                                         "mrd_r.contact",   "disc.x",          "disc.y"};
     recorder r;
@@ -539,7 +525,7 @@ END_TEST
 START_TEST(test_paper_period1)
 {
     rd_override ov[1] = {{"I", "0 A"}};
-    rd_model *m = load(PAPER, ov, 1);
+    rd_model *m = rd_test_model(PAPER, ov, 1);
     rd_steady_opts o = {.speed = 400.0,
                         .settle_rev = 40,
                         .record_rev = 20,
@@ -579,9 +565,6 @@ static Suite *suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int nf = rd_test_run(suite(), CK_FORK_GETENV);
     return nf != 0;
 }

@@ -12,6 +12,7 @@
 
 #include "base/rd_status.h"
 #include "solvers/spectrum.h"
+#include "support/rd_test.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -320,9 +321,6 @@ static Suite *spectrum_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(spectrum_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(spectrum_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

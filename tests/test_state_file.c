@@ -13,18 +13,17 @@
 #include "base/fileio.h"
 #include "base/rd_status.h"
 #include "model/state_file.h"
+#include "support/rd_test.h"
 
 #define TMP RD_BINARY_DIR "/tests/state_tmp"
 
 /* The Jeffcott rotor of examples/linear/jeffcott.yaml without its analyses. */
 static char *base_netlist(void)
 {
-    FILE *fp = fopen(RD_SOURCE_DIR "/examples/linear/jeffcott.yaml", "r");
-    ck_assert_ptr_nonnull(fp);
-    static char buf[8192];
-    size_t n = fread(buf, 1, sizeof(buf) - 1, fp);
-    fclose(fp);
-    buf[n] = '\0';
+    static char *buf;
+    free(buf);
+    buf = rd_file_read(RD_SOURCE_DIR "/examples/linear/jeffcott.yaml", NULL);
+    ck_assert_ptr_nonnull(buf);
     char *cut = strstr(buf, "analyses:");
     ck_assert_ptr_nonnull(cut);
     *cut = '\0';
@@ -124,9 +123,6 @@ int main(void)
     tcase_add_test(tc, test_continue);
     tcase_add_test(tc, test_wrong_model);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int nf = rd_test_run(s, CK_FORK_GETENV);
     return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "models/timoshenko.h"
+#include "support/rd_test.h"
 
 #define PI 3.14159265358979323846
 
@@ -410,9 +411,6 @@ static Suite *suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(suite());
-    srunner_run_all(sr, CK_NORMAL);
-    const int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    const int nf = rd_test_run(suite(), CK_FORK_GETENV);
     return nf != 0;
 }

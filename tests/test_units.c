@@ -6,6 +6,7 @@
 
 #include "base/rd_status.h"
 #include "base/units.h"
+#include "support/rd_test.h"
 
 #define PI 3.14159265358979323846
 
@@ -309,9 +310,6 @@ int main(void)
     tcase_add_test(tc, test_quantity_any);
     tcase_add_test(tc, test_named_dimensions);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;
 }

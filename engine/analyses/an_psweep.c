@@ -5,7 +5,8 @@
  * Each point reloads the netlist with `--set PARAM=VALUE` added, so every
  * block that refers to $PARAM (directly or through like:) follows it, and runs
  * in its own forked process (`jobs` at a time [2]); its files go to
- * DIR/NAME/PARAM=VALUE/ and its report comes back through a pipe. A stopped
+ * DIR/NAME/PARAM=VALUE/ and its report comes back through a pipe
+ * (rd_report_encode, with every length written). A stopped
  * sweep (Ctrl-C, or the test hook RD_PSWEEP_STOP_AFTER=k) keeps every finished
  * point and is marked partial. */
 #define _POSIX_C_SOURCE 200809L
@@ -233,8 +234,8 @@ static bool receive_report(int fd, rd_an_report *rep)
     if (read_full(fd, &n, sizeof(n)) != 0 || n > SIZE_MAX - 1)
         return false;
     char *buf = malloc((size_t)n + 1);
-    bool ok = buf && read_full(fd, buf, (size_t)n) == 0 &&
-              rd_report_decode(buf, (size_t)n, rep) == RD_OK;
+    bool ok =
+        buf && read_full(fd, buf, (size_t)n) == 0 && rd_report_decode(buf, (size_t)n, rep) == RD_OK;
     free(buf);
     return ok;
 }

@@ -260,23 +260,26 @@ static const char *status_of(const char *s)
     return NULL;
 }
 
-/* counted - a list count that the remaining bytes can hold (each entry takes
- * at least min bytes), else 0 with an error. */
-static size_t counted(rbuf *b, size_t min)
+/* get_list - a list's count, which the rest of the bytes must be able to
+ * hold at min bytes an entry, and zeroed room for it (*cap entries). NULL
+ * with *count = 0 for an empty list or after an error. */
+static void *get_list(rbuf *b, size_t min, size_t size, size_t *count, size_t *cap)
 {
     uint64_t n = get_u64(b);
     if (b->rc == RD_OK && n > (b->n - b->at) / min)
         b->rc = RD_EINVAL;
-    return b->rc == RD_OK ? (size_t)n : 0;
+    void *p = b->rc == RD_OK && n > 0 ? calloc((size_t)n, size) : NULL;
+    if (b->rc == RD_OK && n > 0 && !p)
+        b->rc = RD_ENOMEM;
+    *count = p ? (size_t)n : 0;
+    *cap = *count;
+    return p;
 }
 
 static void get_files(rbuf *b, rd_an_report *r)
 {
-    size_t n = counted(b, 16);
-    r->files = n ? calloc(n, sizeof(*r->files)) : NULL;
-    if (n && !r->files)
-        b->rc = RD_ENOMEM;
-    r->capfiles = r->files ? n : 0;
+    size_t n;
+    r->files = get_list(b, 16, sizeof(*r->files), &n, &r->capfiles);
     for (size_t i = 0; b->rc == RD_OK && i < n; i++, r->nfiles++) {
         r->files[i].path = get_str(b);
         r->files[i].role = get_str(b);
@@ -287,11 +290,8 @@ static void get_files(rbuf *b, rd_an_report *r)
 
 static void get_values(rbuf *b, rd_an_report *r)
 {
-    size_t n = counted(b, 33);
-    r->res = n ? calloc(n, sizeof(*r->res)) : NULL;
-    if (n && !r->res)
-        b->rc = RD_ENOMEM;
-    r->capres = r->res ? n : 0;
+    size_t n;
+    r->res = get_list(b, 33, sizeof(*r->res), &n, &r->capres);
     for (size_t i = 0; b->rc == RD_OK && i < n; i++, r->nres++) {
         rd_report_value *v = &r->res[i];
         unsigned char is_str = 0;
