@@ -108,13 +108,7 @@ char *rd_path_dir(const char *path)
         return rd_strdup(".");
     if (slash == path)
         return rd_strdup("/");
-    size_t n = (size_t)(slash - path);
-    char *p = malloc(n + 1);
-    if (!p)
-        return NULL;
-    memcpy(p, path, n);
-    p[n] = '\0';
-    return p;
+    return rd_strdup_len(path, (size_t)(slash - path));
 }
 
 int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink)
