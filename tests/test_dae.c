@@ -15,6 +15,7 @@
 
 #include "base/rd_status.h"
 #include "solvers/ida_driver.h"
+#include "support/rd_test.h"
 
 #define K 3.0
 
@@ -183,9 +184,6 @@ static Suite *dae_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(dae_suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(dae_suite(), CK_FORK_GETENV);
     return failed ? 1 : 0;
 }

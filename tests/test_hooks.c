@@ -20,6 +20,7 @@
 #include "netlist/block.h"
 #include "netlist/netlist.h"
 #include "plot/plot.h"
+#include "support/rd_test.h"
 
 #define DATA RD_SOURCE_DIR "/tests/data/"
 #define TMPDIR RD_BINARY_DIR "/tests/hooks_tmp"
@@ -74,15 +75,10 @@ END_TEST
  * suggestion), or not at all without them. */
 START_TEST(test_netlist_analysis_types)
 {
-    char path[512];
-    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
-    snprintf(path, sizeof(path), "%s/types.yaml", TMPDIR);
-    FILE *fp = fopen(path, "w");
-    ck_assert_ptr_nonnull(fp);
-    fputs("netlist: 1\nblocks:\n  - {name: m, type: mass.point2, params: {mass: 1 kg}}\n"
-          "analyses:\n  - {name: a, type: unbalance_respons}\n",
-          fp);
-    fclose(fp);
+    const char *path = rd_test_write(
+        TMPDIR, "types.yaml",
+        "netlist: 1\nblocks:\n  - {name: m, type: mass.point2, params: {mass: 1 kg}}\n"
+        "analyses:\n  - {name: a, type: unbalance_respons}\n");
     rd_diag d;
     rd_diag_init(&d);
     rd_netlist *nl = rd_netlist_load(path, rd_blocks_builtin(), rd_analysis_names(), NULL, 0, &d);
@@ -264,9 +260,6 @@ int main(void)
     tcase_add_test(tc, test_harmonic_load_any_block);
     tcase_add_test(tc, test_harmonic_load_not_unbalance);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;
 }
