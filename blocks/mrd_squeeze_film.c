@@ -75,10 +75,9 @@ static const rd_param_spec params[] = {
             .name = "table_nodes", .offset = offsetof(mrd_sf, table_nodes), .def = RD_MRD_TABLE,
             .range = RD_RANGE_POSITIVE,
             .doc = "circumferential nodes of the accurate path used by the mrd analysis [400]"),
-    RD_PARAM_CUSTOM_SPEC(
-            .name = "fluid", .unit = "",
-            .doc = "{file: PATH} (a fluid file, relative to the netlist) or {yield_stress: {...}} "
-                   "[SG-MRF2035, variant R, clip on]"),
+    RD_PARAM_CUSTOM_SPEC(.name = "fluid", .unit = "",
+                         .doc = "{file: PATH} (a fluid file, relative to the netlist) or "
+                                "{yield_stress: {...}} [SG-MRF2035, variant R, clip on]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {

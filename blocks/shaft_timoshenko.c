@@ -59,16 +59,14 @@ static const rd_param_spec params[] = {
     RD_PARAM_REAL_SPEC(.name = "shear_coefficient", .unit = "", .offset = offsetof(shaft, kappa),
                        .flags = RD_PF_OPTIONAL, .range = RD_RANGE_POSITIVE,
                        .doc = "shear coefficient kappa [Cowper: 6(1+nu)/(7+6nu) for a solid "
-                              "section, the tube formula "
-                              "for a hollow one]"),
+                              "section, the tube formula for a hollow one]"),
     RD_PARAM_REAL_SPEC(.name = "inner_diameter", .dim = RD_DIMI_LENGTH, .unit = "m",
                        .offset = offsetof(shaft, d_inner), .range = RD_RANGE_NONNEG,
                        .doc = "bore diameter, < diameter; the default of every section [0]"),
     RD_PARAM_CUSTOM_SPEC(.name = "sections", .dim = RD_DIMI_LENGTH, .unit = "m",
                          .flags = RD_PF_OPTIONAL,
                          .doc = "instead of length/diameter/segments: a list of {length, diameter, "
-                                "inner_diameter}, one "
-                                "element each (1..1000)"),
+                                "inner_diameter}, one element each (1..1000)"),
     {NULL}};
 
 static const rd_signal_spec signals[] = {{NULL}};

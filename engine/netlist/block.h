@@ -200,8 +200,8 @@ bool rd_block_param(const rd_block *b, const char *name, double *value);
 /* rd_block_set_ports - give b n ports instead of the ones it has (setup() of
  * a type whose ports depend on its parameters calls it; n may be 0), each
  * without kind and name until rd_block_set_port sets them: the engine rejects
- * a block whose setup() leaves one unset. The engine owns and
- * frees the ports. Returns RD_OK or RD_ENOMEM (then b keeps its old ports). */
+ * a block whose setup() leaves one unset. The engine owns and frees the
+ * ports. Returns RD_OK or RD_ENOMEM (then b keeps its old ports). */
 int rd_block_set_ports(rd_block *b, size_t n);
 
 /* rd_block_set_port - kind and name (copied) of port i < b->nports. Returns
