@@ -75,6 +75,11 @@ foreach(entry ${RD_LAYERS})
   list(POP_FRONT entry name dir)
   # the layer's include folder: links to itself and to the layers it may use
   set(inc ${RD_LAYER_ROOT}/${name})
+  # made anew at each configure, so a layer that loses a use loses its link too
+  file(GLOB old_links ${inc}/*)
+  if(old_links)
+    file(REMOVE ${old_links})
+  endif()
   file(MAKE_DIRECTORY ${inc})
   foreach(dep ${name} ${entry})
     if(NOT EXISTS ${inc}/${dep})

@@ -12,7 +12,9 @@
 #     and literals left out) name neither stderr nor stdout and call no printf,
 #     puts or perror, and their objects need none of these symbols. Messages go
 #     to the sinks of base/diag.h and base/progress.h; only cli/ writes to the
-#     terminal (docs/architecture.md).
+#     terminal (docs/architecture.md);
+#  5. each third-party library is included by the one layer that links it
+#     (THIRD_PARTY below; the same table as RD_DEPS_* in CMakeLists.txt).
 # --graph prints the folder-level include graph (layer -> layers it includes).
 # Exit 0 when all hold, 1 with one line per violation otherwise.
 set -eu
@@ -24,6 +26,9 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 STRIP='s{(/\*.*?\*/)|(//[^\n]*)|("(?:\\.|[^"\\\n])*")|(\x27(?:\\.|[^\x27\\\n])*\x27)}{defined $1 ? ($1 =~ tr/\n//cdr) : defined $3 ? q("") : defined $4 ? chr(39) x 2 : ""}gse'
 PRINTS='\b(stderr|stdout)\b|\b(v?printf|puts|perror|putchar)[[:space:]]*\('
 PRINT_SYMS='stderr|stdout|v?printf|puts|perror|putchar|__printf_chk'
+# header prefix -> the one layer that may include it
+THIRD_PARTY="yaml.h:io plplot.h:plot lapacke.h:solvers fftw3.h:solvers ceres/:solvers ida/:solvers
+nvector/:solvers sundials/:solvers sunlinsol/:solvers sunmatrix/:solvers"
 bad=0; seen=""
 while IFS='|' read -r head deps objs; do
     name=$(echo "$head" | awk '{print $1}'); dir=$(echo "$head" | awk '{print $2}')
@@ -52,6 +57,17 @@ while IFS='|' read -r head deps objs; do
             sed 's/.*include[[:space:]]*"\([a-z_]*\)\/.*/\1/' >> "$tmp/inc.$name" || true
     done
     [ -f "$tmp/inc.$name" ] && sort -u "$tmp/inc.$name" | grep -v "^$name\$" | tr '\n' ' ' > "$tmp/graph.$name" || : > "$tmp/graph.$name"
+    # 5. third-party headers
+    for f in "$ROOT/$dir"/*.c "$ROOT/$dir"/*.h; do
+        [ -f "$f" ] || continue
+        for tp in $THIRD_PARTY; do
+            hdr=${tp%%:*}; owner=${tp##*:}
+            [ "$owner" = "$name" ] && continue
+            grep -n "^[[:space:]]*#[[:space:]]*include[[:space:]]*<$hdr" "$f" | while IFS= read -r line; do
+                echo "${f#"$ROOT"/}:${line%%:*}: <$hdr...> belongs to layer $owner, not $name"
+            done >> "$tmp/violations" || true
+        done
+    done
     # 3. symbols
     : > "$tmp/def.$name"; : > "$tmp/und.$name"
     for o in $objs; do

@@ -1,12 +1,12 @@
 /* linearise.c - linearised system of a model (linearise.h). */
 #include "model/linearise.h"
 
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/rd_status.h"
+#include "solvers/linalg.h"
 
 static void net_positions(const rd_model *m, double *z)
 {
@@ -30,10 +30,9 @@ static int static_point(rd_model *m, rd_linear *lin, double *C)
     int n = lin->n;
     double *r = calloc((size_t)n, sizeof(double));
     double *J = malloc((size_t)n * (size_t)n * sizeof(double));
-    lapack_int *piv = malloc((size_t)n * sizeof(lapack_int));
     double *y = calloc(2 * (size_t)n, sizeof(double)), *yp = calloc(2 * (size_t)n, sizeof(double));
     double *F = calloc(2 * (size_t)n, sizeof(double));
-    int rc = (r && J && piv && y && yp && F) ? RD_ESOLVER : RD_ENOMEM;
+    int rc = (r && J && y && yp && F) ? RD_ESOLVER : RD_ENOMEM;
     rd_ctx c = {0};
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
@@ -49,7 +48,7 @@ static int static_point(rd_model *m, rd_linear *lin, double *C)
         }
         if (rd_model_linearise(m, &c, lin->q0, NULL, NULL, J, C, lin->M) != 0)
             break;
-        if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, n, 1, J, n, piv, r, 1) != 0)
+        if (rd_dense_solve((size_t)n, J, r) != RD_OK)
             break;
         for (int i = 0; i < n; i++) {
             lin->q0[i] += r[i];
@@ -66,7 +65,6 @@ static int static_point(rd_model *m, rd_linear *lin, double *C)
                       "iterations; a rotor inside its bearing clearances has none)";
     free(r);
     free(J);
-    free(piv);
     free(y);
     free(yp);
     free(F);
