@@ -6,6 +6,7 @@
 
 #include <assert.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -137,6 +138,8 @@ void rd_fit_free(rd_fit_problem *prob)
         return;
     free(prob->level_H);
     free(prob->level_of);
+    free(prob->errmsg);
+    prob->errmsg = NULL;
     prob->level_H = NULL;
     prob->level_of = NULL;
     prob->nlevels = 0;
@@ -233,18 +236,44 @@ double rd_fit_model(rd_fit_problem *prob, size_t i)
     return rd_fit_point(prob, i, NULL);
 }
 
-int rd_fit_prepare(rd_fit_problem *prob, char *err, size_t errlen)
+/* set_err - replace prob's message by the formatted text (NULL when even
+ * that allocation fails: the caller still has the status code). */
+static void set_err(rd_fit_problem *prob, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void set_err(rd_fit_problem *prob, const char *fmt, ...)
 {
+    free(prob->errmsg);
+    prob->errmsg = NULL;
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    if (n < 0 || !(prob->errmsg = malloc((size_t)n + 1)))
+        return;
+    va_start(ap, fmt);
+    vsnprintf(prob->errmsg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+}
+
+const char *rd_fit_errmsg(const rd_fit_problem *prob)
+{
+    return prob->errmsg ? prob->errmsg : "";
+}
+
+int rd_fit_prepare(rd_fit_problem *prob)
+{
+    free(prob->errmsg);
+    prob->errmsg = NULL;
     prob->nfree = 0;
     for (size_t j = 0; j < prob->np; j++) {
         rd_fit_param *p = &prob->p[j];
         if (!isfinite(p->value)) {
-            snprintf(err, errlen, "parameter '%s' has no finite start value", p->name);
+            set_err(prob, "parameter '%s' has no finite start value", p->name);
             return RD_EINVAL;
         }
         if (p->bounded && !(p->lo <= p->value && p->value <= p->hi)) {
-            snprintf(err, errlen, "parameter '%s' = %g lies outside its bounds [%g, %g]", p->name,
-                     p->value, p->lo, p->hi);
+            set_err(prob, "parameter '%s' = %g lies outside its bounds [%g, %g]", p->name, p->value,
+                    p->lo, p->hi);
             return RD_EINVAL;
         }
         if (p->bounded)
@@ -254,20 +283,20 @@ int rd_fit_prepare(rd_fit_problem *prob, char *err, size_t errlen)
         else
             p->tr = p->positive ? RD_PT_LOG : RD_PT_FREE;
         if ((p->tr == RD_PT_LOG && p->value <= 0) || (p->tr == RD_PT_LOG1 && p->value <= 1)) {
-            snprintf(err, errlen, "parameter '%s' must be %s, start value %g", p->name,
-                     p->tr == RD_PT_LOG ? "> 0" : "> 1", p->value);
+            set_err(prob, "parameter '%s' must be %s, start value %g", p->name,
+                    p->tr == RD_PT_LOG ? "> 0" : "> 1", p->value);
             return RD_EINVAL;
         }
         if (!p->fixed)
             prob->free_idx[prob->nfree++] = j;
     }
     if (prob->nfree == 0) {
-        snprintf(err, errlen, "every parameter is fixed: nothing to fit");
+        set_err(prob, "every parameter is fixed: nothing to fit");
         return RD_EINVAL;
     }
     if (prob->data.m < prob->nfree) {
-        snprintf(err, errlen, "%zu data points for %zu free parameters: too few points",
-                 prob->data.m, prob->nfree);
+        set_err(prob, "%zu data points for %zu free parameters: too few points", prob->data.m,
+                prob->nfree);
         return RD_EINVAL;
     }
     double s = 0;
@@ -468,31 +497,30 @@ static int gn_polish(rd_fit_problem *prob, double *u)
     return rc;
 }
 
-int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res, char *err, size_t errlen)
+int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res)
 {
     memset(res, 0, sizeof *res);
-    int rc = rd_fit_prepare(prob, err, errlen);
+    int rc = rd_fit_prepare(prob);
     if (rc != RD_OK)
         return rc;
     double u[RD_FIT_MAX_PARAMS];
     rd_fit_to_internal(prob, u);
     rc = solve(prob, u, res);
     if (rc == RD_ESOLVER)
-        snprintf(err, errlen, "Ceres failed: %s (%s); see the fit log", res->termination,
-                 res->reason);
+        set_err(prob, "Ceres failed: %s (%s); see the fit log", res->termination, res->reason);
     else if (rc != RD_OK)
-        snprintf(err, errlen, "fit: %s", rd_strerror(rc));
+        set_err(prob, "fit: %s", rd_strerror(rc));
     if (rc != RD_OK)
         return rc;
     if (prob->loss == RD_FIT_LOSS_NONE && gn_polish(prob, u) != RD_OK) {
-        snprintf(err, errlen, "fit: %s", rd_strerror(RD_ENOMEM));
+        set_err(prob, "fit: %s", rd_strerror(RD_ENOMEM));
         return RD_ENOMEM;
     }
     rd_fit_from_internal(prob, u, NULL);
     rd_fit_apply(prob);
     rc = rd_fit_statistics(prob, u, res);
     if (rc != RD_OK)
-        snprintf(err, errlen, "fit statistics: %s", rd_strerror(rc));
+        set_err(prob, "fit statistics: %s", rd_strerror(rc));
     return rc;
 }
 

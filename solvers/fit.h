@@ -81,6 +81,7 @@ typedef struct rd_fit_problem {
     size_t nfree;
     size_t free_idx[RD_FIT_MAX_PARAMS]; /* free parameter -> index in p */
     double scale;                       /* residual scale [Pa] (max |tau|): Ceres sees r / scale */
+    char *errmsg; /* why the last rd_fit_prepare/rd_fit_run failed (owned), NULL after success */
 } rd_fit_problem;
 
 typedef struct rd_fit_result {
@@ -126,8 +127,13 @@ int rd_fit_start_values(rd_fit_problem *prob);
 
 /* rd_fit_prepare - choose transforms and list the free parameters. Returns
  * RD_OK or RD_EINVAL (no free parameter, fewer points than parameters, start
- * value NaN or outside its bounds; the message goes to err). */
-int rd_fit_prepare(rd_fit_problem *prob, char *err, size_t errlen);
+ * value NaN or outside its bounds; why: rd_fit_errmsg). */
+int rd_fit_prepare(rd_fit_problem *prob);
+
+/* rd_fit_errmsg - why the last rd_fit_prepare or rd_fit_run on prob failed,
+ * "" when it did not (owned by prob, valid until its next call or
+ * rd_fit_free). */
+const char *rd_fit_errmsg(const rd_fit_problem *prob);
 
 /* rd_fit_to_internal / rd_fit_from_internal - user values <-> internal
  * vector u (nfree entries) through the transforms. from_internal writes
@@ -149,8 +155,9 @@ double rd_fit_model(rd_fit_problem *prob, size_t i);
  * statistics into res (owned buffers; release with rd_fit_result_free).
  * Values of the parameters and prob->fluid are the fitted ones afterwards.
  * Returns RD_OK (even when not converged: see res->converged), RD_EINVAL
- * (setup; err), RD_ESOLVER (Ceres failed or evaluation failed), RD_ENOMEM. */
-int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res, char *err, size_t errlen);
+ * (setup), RD_ESOLVER (Ceres failed or evaluation failed), RD_ENOMEM; why:
+ * rd_fit_errmsg(prob). */
+int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res);
 
 /* rd_fit_result_free - release res's buffers; safe on a zeroed res. */
 void rd_fit_result_free(rd_fit_result *res);

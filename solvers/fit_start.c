@@ -271,9 +271,8 @@ static int joint_start(rd_fit_problem *prob, double *eta, double *alpha, double 
         return rc;
     rc = rd_fit_start_values(&sub);
     rd_fit_result res;
-    char err[256];
     if (rc == RD_OK)
-        rc = rd_fit_run(&sub, &res, err, sizeof err);
+        rc = rd_fit_run(&sub, &res);
     if (rc == RD_OK) {
         *eta = rd_fit_param_find(&sub, "viscosity")->value;
         rd_fit_param *pa = rd_fit_param_find(&sub, "core_viscosity_ratio");

@@ -71,10 +71,9 @@ static rd_yield_stress law(rd_yield_law l)
 
 static void fit_ok(rd_fit_problem *p, rd_fit_result *r)
 {
-    char err[256] = "";
     ck_assert_int_eq(rd_fit_start_values(p), RD_OK);
-    int rc = rd_fit_run(p, r, err, sizeof err);
-    ck_assert_msg(rc == RD_OK, "fit failed: %s", err);
+    int rc = rd_fit_run(p, r);
+    ck_assert_msg(rc == RD_OK, "fit failed: %s", rd_fit_errmsg(p));
 }
 
 static double param(rd_fit_problem *p, const char *name)
@@ -278,8 +277,7 @@ END_TEST
  * a safe bound that still catches a wrong chain-rule factor. */
 static void check_jacobian(rd_fit_problem *p)
 {
-    char err[256];
-    ck_assert_int_eq(rd_fit_prepare(p, err, sizeof err), RD_OK);
+    ck_assert_int_eq(rd_fit_prepare(p), RD_OK);
     size_t m = p->data.m, n = p->nfree;
     double u[RD_FIT_MAX_PARAMS], *J = malloc(m * n * sizeof *J), *rp = malloc(m * sizeof *rp),
                                  *rm = malloc(m * sizeof *rm), *r0 = malloc(m * sizeof *r0);

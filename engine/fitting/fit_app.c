@@ -238,10 +238,9 @@ int rd_fit_app_run(const rd_fit_app_opts *o, rd_fit_app *a)
     int rc = prepare(o, a);
     if (rc != RD_OK)
         return rc;
-    char err[512];
-    rc = rd_fit_run(&a->prob, &a->res, err, sizeof err);
+    rc = rd_fit_run(&a->prob, &a->res);
     if (rc != RD_OK) {
-        rd_sink_emit(&o->sink, RD_SEV_ERROR, o->spec_path, 0, 0, "%s", err);
+        rd_sink_emit(&o->sink, RD_SEV_ERROR, o->spec_path, 0, 0, "%s", rd_fit_errmsg(&a->prob));
         return rc;
     }
     a->fitted = true;
