@@ -24,6 +24,11 @@
 
 #define RD_MOTION_MIN_SAMPLES 16 /* below this a period or a curve cannot be told from chance */
 
+/* The class of a steady state that did not meet the settling criterion
+ * (analyses/steady.h): its section is a transient's, so no class above is given
+ * to it (netlist-schema §9). */
+#define RD_MOTION_UNSETTLED "unsettled"
+
 typedef enum { RD_MOTION_PERIODIC, RD_MOTION_QUASI_PERIODIC, RD_MOTION_CHAOTIC } rd_motion_kind;
 
 typedef struct rd_motion_opts {

@@ -52,17 +52,35 @@ int rd_an_node(const rd_an_env *env, const rd_node *an, rd_signal **node, size_t
 int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *st, double settle,
                        double record, rd_diag *d);
 
+/* rd_an_settle_parse - `settle_max` (rev or time at speed w; default 10 x
+ * st->settle_rev, which must be parsed first) and `settle_tol` (default
+ * RD_STEADY_SETTLE_TOL) into st. RD_OK or RD_EINVAL (errors in d). */
+int rd_an_settle_parse(const rd_an_env *env, const rd_node *an, double w, rd_steady_opts *st,
+                       rd_diag *d);
+
+/* rd_an_report_steady - the vibration statistics and the settling of a
+ * steady run into rep, each key prefixed by prefix ("" or e.g. "peak_run_"):
+ * vib_amplitude, semi_major, semi_minor, mean_x, mean_y [m], settled
+ * ("true"/"false"), settle_revolutions [rev], settle_change. */
+void rd_an_report_steady(rd_an_report *rep, const char *prefix, const rd_steady_result *r);
+
+/* rd_an_warn_unsettled - a warning to env->sink when r did not settle
+ * (analysis an, options st, at speed [rad/s]); nothing when it did. */
+void rd_an_warn_unsettled(const rd_an_env *env, const rd_node *an, const rd_steady_opts *st,
+                          const rd_steady_result *r, double speed);
+
 /* rd_peak_parabola - the largest y of n samples (x ascending) refined by the
  * vertex of the parabola through it and its two neighbours (the sample
  * itself at either end, or when the three points are not concave). */
 void rd_peak_parabola(const double *x, const double *y, size_t n, double *xp, double *yp);
 
-/* Writers of steady records (an_section.c): spectrum CSV (dominant components
+/* Writers of steady records (an_section.c): spectrum CSV (of z minus its mean
+ * when detrend; the dominant components, never f = 0, and static_offset_x/_y
  * into rep), orbit CSV `time[s],X[m],Y[m]` from t0, Poincare CSV (motion
- * class into rep under `key`). RD_OK or an error code (the reason to
- * env->sink). */
+ * class into rep under `key`; `unsettled` when r did not settle). RD_OK or an error code (the
+ * reason to env->sink). */
 int rd_an_write_spectrum(const rd_an_env *env, const char *path, const rd_steady_result *r,
-                         double speed, int pad, int peaks, rd_an_report *rep);
+                         double speed, int pad, int peaks, bool detrend, rd_an_report *rep);
 int rd_an_write_orbit(const rd_an_env *env, const char *path, const rd_signal node[2],
                       const rd_steady_result *r, double t0);
 int rd_an_write_poincare(const rd_an_env *env, const char *path, const rd_signal node[2],

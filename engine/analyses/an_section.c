@@ -20,13 +20,15 @@ typedef struct sc_cfg {
     rd_steady_opts st;
     rd_signal *node; /* 2 */
     size_t nnode;
-    int pad;   /* spectrum zero padding */
-    int peaks; /* dominant components reported */
+    int pad;      /* spectrum zero padding */
+    int peaks;    /* dominant components reported */
+    bool detrend; /* `detrend: mean`: the spectrum of x + i y minus its mean */
     char *file;
 } sc_cfg;
 
-static const char *const sc_keys[] = {"speed",           "settle", "record", "initial", "node",
-                                      "samples_per_rev", "pad",    "peaks",  NULL};
+static const char *const sc_keys[] = {"speed", "settle",     "record",     "initial",
+                                      "node",  "settle_max", "settle_tol", "samples_per_rev",
+                                      "pad",   "peaks",      "detrend",    NULL};
 
 static void sc_free(void *p)
 {
@@ -75,6 +77,23 @@ int rd_an_node(const rd_an_env *env, const rd_node *an, rd_signal **node, size_t
     return RD_OK;
 }
 
+int rd_an_settle_parse(const rd_an_env *env, const rd_node *an, double w, rd_steady_opts *st,
+                       rd_diag *d)
+{
+    int rc = revs(env, an, "settle_max", 10 * st->settle_rev, w, &st->settle_max_rev, d);
+    rc |= rd_an_quantity(env, an, "settle_tol", RD_DIMLESS, false, RD_STEADY_SETTLE_TOL,
+                         &st->settle_tol, NULL, d);
+    if (rc == RD_OK && st->settle_max_rev < st->settle_rev) {
+        rd_node_error(d, rd_node_get(an, "settle_max"), "settle_max must be >= settle");
+        rc = RD_EINVAL;
+    }
+    if (rc == RD_OK && !(st->settle_tol > 0 && st->settle_tol < 1)) {
+        rd_node_error(d, rd_node_get(an, "settle_tol"), "settle_tol must be in (0, 1)");
+        rc = RD_EINVAL;
+    }
+    return rc ? RD_EINVAL : RD_OK;
+}
+
 int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *st, double settle,
                        double record, rd_diag *d)
 {
@@ -87,6 +106,8 @@ int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *
     double w = st->speed > 0 ? st->speed : 1;
     rc |= revs(env, an, "settle", settle, w, &st->settle_rev, d);
     rc |= revs(env, an, "record", record, w, &st->record_rev, d);
+    if (rc == RD_OK)
+        rc |= rd_an_settle_parse(env, an, w, st, d);
     double spr = 64;
     rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
     if (rc == RD_OK && (spr < 8 || spr > 4096 || spr != floor(spr))) {
@@ -121,6 +142,10 @@ static int sc_parse_common(const rd_an_env *env, const rd_node *an, void **out, 
     rc |= rd_an_quantity(env, an, "peaks", RD_DIMLESS, false, 5, &peaks, NULL, d);
     c->pad = (int)pad;
     c->peaks = (int)peaks;
+    static const char *const detrend[] = {"none", "mean", NULL};
+    int dt = 0;
+    rc |= rd_an_choice(an, "detrend", detrend, 0, &dt, d);
+    c->detrend = dt == 1;
     if (c->node && c->nnode == 2) {
         c->st.node[0] = c->node[0];
         c->st.node[1] = c->node[1];
@@ -148,16 +173,51 @@ static int run_steady(const rd_an_env *env, sc_cfg *c, rd_steady_result *r, rd_a
         rep->status = "partial";
     else if (rc != RD_OK)
         rd_report_fail(rep, "%s", r->err);
+    if (rc == RD_OK) {
+        rd_an_report_steady(rep, "", r);
+        rd_an_warn_unsettled(env, c->an, &c->st, r, c->st.speed);
+    }
     return rc;
+}
+
+void rd_an_report_steady(rd_an_report *rep, const char *prefix, const rd_steady_result *r)
+{
+    static const char *const keys[] = {"vib_amplitude", "semi_major", "semi_minor", "mean_x",
+                                       "mean_y"};
+    const double v[] = {r->vib_amplitude, r->semi_major, r->semi_minor, r->mean_x, r->mean_y};
+    char key[96];
+    for (size_t i = 0; i < 5; i++) {
+        snprintf(key, sizeof(key), "%s%s", prefix, keys[i]);
+        rd_report_num(rep, key, v[i], "m");
+    }
+    snprintf(key, sizeof(key), "%ssettled", prefix);
+    rd_report_str(rep, key, r->settled ? "true" : "false");
+    snprintf(key, sizeof(key), "%ssettle_revolutions", prefix);
+    rd_report_num(rep, key, r->settle_used, "rev");
+    snprintf(key, sizeof(key), "%ssettle_change", prefix);
+    rd_report_num(rep, key, r->settle_change, "");
+}
+
+void rd_an_warn_unsettled(const rd_an_env *env, const rd_node *an, const rd_steady_opts *st,
+                          const rd_steady_result *r, double speed)
+{
+    if (r->settled)
+        return;
+    rd_sink_emit(&env->sink, RD_SEV_WARNING, NULL, 0, 0,
+                 "%s at %g rad/s: not settled after %g rev discarded (window change %.3g of the "
+                 "orbit size, settle_tol %g); its class is `unsettled`: raise settle or settle_max",
+                 rd_an_string(an, "name", "?"), speed, r->settle_used, r->settle_change,
+                 st->settle_tol > 0 ? st->settle_tol : RD_STEADY_SETTLE_TOL);
 }
 
 /* Spectrum CSV of a steady record; the dominant components into rep. */
 int rd_an_write_spectrum(const rd_an_env *env, const char *path, const rd_steady_result *r,
-                         double speed, int pad, int peaks, rd_an_report *rep)
+                         double speed, int pad, int peaks, bool detrend, rd_an_report *rep)
 {
-    rd_spectrum s;
+    rd_spectrum s, sd;
     memset(&s, 0, sizeof(s));
-    rd_spectrum_opts so = {.pad = (unsigned)(pad > 0 ? pad : 1), .remove_mean = false};
+    memset(&sd, 0, sizeof(sd));
+    rd_spectrum_opts so = {.pad = (unsigned)(pad > 0 ? pad : 1), .remove_mean = detrend};
     int rc = rd_spectrum_compute(r->x, r->y, r->ns, r->dt, speed, &so, &s);
     if (rc != RD_OK) {
         rd_report_fail(rep, "spectrum: %s", s.why);
@@ -171,11 +231,29 @@ int rd_an_write_spectrum(const rd_an_env *env, const char *path, const rd_steady
             fprintf(f.fp, "%.10g,%.10g,%.10g\n", s.frequency[i], s.order[i], s.amplitude[i]);
         rc = rd_afile_commit(&f);
     }
-    rd_spectral_peak pk[16];
-    size_t np = 0;
+    /* The static offset (the orbit's mean) is reported as such, never as a
+     * dominant component: the peaks come from the spectrum of z minus its mean,
+     * and a remnant within half a native bin of f = 0 (a slow drift) is
+     * skipped (docs/postprocessing.md §4). */
+    rd_report_num(rep, "static_offset_x", r->mean_x, "m");
+    rd_report_num(rep, "static_offset_y", r->mean_y, "m");
+    rd_spectral_peak pk[18];
+    size_t np = 0, nk = 0;
     size_t want = peaks > 0 && peaks <= 16 ? (size_t)peaks : 5;
-    if (rc == RD_OK && rd_spectrum_peaks(&s, want, 1e-3, pk, &np) == RD_OK)
-        for (size_t k = 0; k < np; k++) {
+    rd_spectrum_opts sdo = {.pad = so.pad, .remove_mean = true};
+    const rd_spectrum *sp = &s;
+    if (rc == RD_OK && !detrend &&
+        rd_spectrum_compute(r->x, r->y, r->ns, r->dt, speed, &sdo, &sd) == RD_OK)
+        sp = &sd;
+    double bin = 2 * M_PI / ((double)r->ns * r->dt);
+    if (rc == RD_OK && rd_spectrum_peaks(sp, want + 2, 1e-3, pk, &np) == RD_OK)
+        for (size_t k = 0; k < np && nk < want; k++) {
+            if (fabs(pk[k].frequency) < 0.5 * bin)
+                continue;
+            pk[nk++] = pk[k];
+        }
+    for (size_t k = 0; k < nk; k++) {
+        {
             char key[64];
             snprintf(key, sizeof(key), "dominant_%zu_frequency", k + 1);
             rd_report_num(rep, key, pk[k].frequency, "rad/s");
@@ -184,7 +262,9 @@ int rd_an_write_spectrum(const rd_an_env *env, const char *path, const rd_steady
             snprintf(key, sizeof(key), "dominant_%zu_amplitude", k + 1);
             rd_report_num(rep, key, pk[k].amplitude, "m");
         }
+    }
     rd_spectrum_free(&s);
+    rd_spectrum_free(&sd);
     return rc;
 }
 
@@ -212,13 +292,15 @@ int rd_an_write_poincare(const rd_an_env *env, const char *path, const rd_signal
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "rev,%s[m],%s[m]\n", node[0].name, node[1].name);
-    double first = ceil(settle_rev - 1e-9);
+    double first = ceil(fmax(settle_rev, r->settle_used) - 1e-9); /* revolutions discarded */
     for (size_t i = 0; i < r->np; i++)
         fprintf(f.fp, "%.0f,%.12g,%.12g\n", first + (double)i, r->px[i], r->py[i]);
     rc = rd_afile_commit(&f);
     rd_motion_class mc;
-    if (r->np >= RD_MOTION_MIN_SAMPLES &&
-        rd_motion_classify(r->px, r->py, r->np, r->amplitude, NULL, &mc) == RD_OK) {
+    if (!r->settled) {
+        rd_report_str(rep, key, RD_MOTION_UNSETTLED);
+    } else if (r->np >= RD_MOTION_MIN_SAMPLES &&
+               rd_motion_classify(r->px, r->py, r->np, r->amplitude, NULL, &mc) == RD_OK) {
         rd_report_str(rep, key, mc.label);
         char k2[80];
         snprintf(k2, sizeof(k2), "%s_rel_spread", key);
@@ -236,7 +318,7 @@ static int sp_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_steady_result r;
     int rc = run_steady(env, c, &r, rep);
     if (rc == RD_OK)
-        rc = rd_an_write_spectrum(env, c->file, &r, c->st.speed, c->pad, c->peaks, rep);
+        rc = rd_an_write_spectrum(env, c->file, &r, c->st.speed, c->pad, c->peaks, c->detrend, rep);
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->file, "spectrum");
         rd_report_num(rep, "amplitude", r.amplitude, "m");

@@ -24,6 +24,9 @@
 
 typedef struct sw_row {
     double speed, amplitude;
+    double vib, semi_major, semi_minor, mean_x, mean_y; /* steady.h */
+    bool settled;
+    double settle_used, settle_change;
     char cls[24];
     double *peaks; /* nout */
 } sw_row;
@@ -41,9 +44,9 @@ typedef struct sw_cfg {
     char *file;
 } sw_cfg;
 
-static const char *const sw_keys[] = {"speed",       "settle",  "record",
-                                      "initial",     "node",    "samples_per_rev",
-                                      "refine_step", "at_peak", NULL};
+static const char *const sw_keys[] = {"speed",      "settle",          "record",      "initial",
+                                      "node",       "samples_per_rev", "refine_step", "at_peak",
+                                      "settle_max", "settle_tol",      NULL};
 
 static void sw_free(void *p)
 {
@@ -76,6 +79,7 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rev = true;
     rc |= rd_an_quantity(env, an, "record", RD_TIME, false, 50, &v, &rev, d);
     c->st.record_rev = rev ? v : v * c->st.speed / (2 * M_PI);
+    rc |= rd_an_settle_parse(env, an, c->st.speed, &c->st, d);
     double spr = 64;
     rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
     c->st.samples_per_rev = (int)spr;
@@ -128,10 +132,20 @@ static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0,
     int rc = rd_steady_run(env->m, &st, &r);
     row->speed = w;
     row->amplitude = r.amplitude;
+    row->vib = r.vib_amplitude;
+    row->semi_major = r.semi_major;
+    row->semi_minor = r.semi_minor;
+    row->mean_x = r.mean_x;
+    row->mean_y = r.mean_y;
+    row->settled = r.settled;
+    row->settle_used = r.settle_used;
+    row->settle_change = r.settle_change;
     snprintf(row->cls, sizeof(row->cls), "unknown");
     rd_motion_class mc;
-    if (rc == RD_OK && r.np >= RD_MOTION_MIN_SAMPLES &&
-        rd_motion_classify(r.px, r.py, r.np, r.amplitude, NULL, &mc) == RD_OK)
+    if (rc == RD_OK && !r.settled)
+        snprintf(row->cls, sizeof(row->cls), "%s", RD_MOTION_UNSETTLED);
+    else if (rc == RD_OK && r.np >= RD_MOTION_MIN_SAMPLES &&
+             rd_motion_classify(r.px, r.py, r.np, r.amplitude, NULL, &mc) == RD_OK)
         snprintf(row->cls, sizeof(row->cls), "%s", mc.label);
     for (size_t k = 0; k < c->nout; k++)
         row->peaks[k] = r.out_peak ? r.out_peak[k] : NAN;
@@ -199,12 +213,16 @@ static int write_rows(const rd_an_env *env, const sw_cfg *c, sw_row *rows, size_
     fprintf(f.fp, "speed[rad/s],amplitude[m],class");
     for (size_t k = 0; k < c->nout; k++)
         fprintf(f.fp, ",%s.peak[%s]", c->outs[k].name, c->outs[k].unit);
-    fputc('\n', f.fp);
+    fprintf(f.fp, ",vib_amplitude[m],semi_major[m],semi_minor[m],mean_x[m],mean_y[m],settled,"
+                  "settle_revolutions[rev],settle_change\n");
     for (size_t i = 0; i < n; i++) {
-        fprintf(f.fp, "%.10g,%.10g,%s", rows[i].speed, rows[i].amplitude, rows[i].cls);
+        const sw_row *w = &rows[i];
+        fprintf(f.fp, "%.10g,%.10g,%s", w->speed, w->amplitude, w->cls);
         for (size_t k = 0; k < c->nout; k++)
-            fprintf(f.fp, ",%.10g", rows[i].peaks[k]);
-        fputc('\n', f.fp);
+            fprintf(f.fp, ",%.10g", w->peaks[k]);
+        fprintf(f.fp, ",%.10g,%.10g,%.10g,%.10g,%.10g,%s,%.10g,%.6g\n", w->vib, w->semi_major,
+                w->semi_minor, w->mean_x, w->mean_y, w->settled ? "true" : "false", w->settle_used,
+                w->settle_change);
     }
     return rd_afile_commit(&f);
 }
@@ -249,7 +267,7 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
             rd_report_add_file(rep, orb, "peak_orbit");
             rd_an_plot(env, c->an, orb, "transient", rep);
         }
-        if (rd_an_write_spectrum(env, spc, &r, ws, 1, 5, rep) == RD_OK) {
+        if (rd_an_write_spectrum(env, spc, &r, ws, 1, 5, false, rep) == RD_OK) {
             rd_report_add_file(rep, spc, "peak_spectrum");
             rd_an_plot(env, c->an, spc, "spectrum", rep);
         }
@@ -259,6 +277,8 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
             rd_an_plot(env, c->an, poi, "poincare", rep);
         }
         rd_report_num(rep, "peak_run_amplitude", r.amplitude, "m");
+        rd_an_report_steady(rep, "peak_run_", &r);
+        rd_an_warn_unsettled(env, c->an, &st, &r, ws);
         /* The steady run at the refined peak speed measures A_Pc directly; it
          * replaces the parabola's vertex value, which under-reads a peak that is
          * sharper than the refinement step resolves. */
@@ -273,6 +293,40 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
     free(poi);
     rd_steady_free(&r);
     return rc;
+}
+
+/* The vibration about the orbit mean (peak_vib_amplitude, peak_vib_speed:
+ * the same parabola refinement as the amplitude's) and the settling of the
+ * points: unsettled_points, and a warning naming their speeds. xs, as are
+ * scratch arrays of nrows. */
+static void sw_report_vib(const rd_an_env *env, const sw_cfg *c, const sw_row *rows, size_t nrows,
+                          double *xs, double *as, rd_an_report *rep)
+{
+    size_t nu = 0;
+    for (size_t i = 0; i < nrows; i++) {
+        xs[i] = rows[i].speed;
+        as[i] = rows[i].vib;
+        nu += !rows[i].settled;
+    }
+    double ws, am;
+    rd_peak_parabola(xs, as, nrows, &ws, &am);
+    rd_report_num(rep, "peak_vib_amplitude", am, "m");
+    rd_report_num(rep, "peak_vib_speed", ws, "rad/s");
+    rd_report_num(rep, "unsettled_points", (double)nu, "");
+    rd_report_str(rep, "settled", nu ? "false" : "true");
+    if (!nu)
+        return;
+    char list[256] = "";
+    size_t len = 0;
+    for (size_t i = 0; i < nrows && len + 16 < sizeof(list); i++)
+        if (!rows[i].settled)
+            len += (size_t)snprintf(list + len, sizeof(list) - len, "%s%g", len ? ", " : "",
+                                    rows[i].speed);
+    rd_sink_emit(&env->sink, RD_SEV_WARNING, NULL, 0, 0,
+                 "%s: %zu of %zu speeds not settled within settle_max = %g rev (settle_tol %g), "
+                 "class `unsettled`: %s rad/s",
+                 rd_an_string(c->an, "name", "sweep"), nu, nrows, c->st.settle_max_rev,
+                 c->st.settle_tol, list);
 }
 
 static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
@@ -343,6 +397,7 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
                 k = i;
         rd_report_str(rep, "class", rows[k].cls);
         rd_report_num(rep, "points", (double)nrows, "");
+        sw_report_vib(env, c, rows, nrows, xs, as, rep);
         if (c->at_peak && rc == RD_OK)
             rc = sw_at_peak(env, c, ws, states, rep);
     }

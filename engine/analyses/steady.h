@@ -9,6 +9,18 @@
  * record_rev samples (the window's end point is left out, so an FFT sees whole
  * periods), and Poincaré samples are taken exactly at
  * phi = 2 pi k by IDA's root finding.
+ *
+ * Settling (docs/postprocessing.md §4): the record window is compared with the
+ * window of min(record_rev, settle_rev) revolutions before it: the orbit mean,
+ * the vibration amplitude (largest distance from the mean) and the Poincaré
+ * section's centroid and RMS spread. When the largest change exceeds
+ * settle_tol x the orbit size (the larger peak radial amplitude of the two
+ * windows), the run goes on by record_rev revolutions and compares again (the
+ * old record window becomes the earlier one), while the revolutions discarded
+ * stay <= settle_max_rev. A period-N section (N > 1, from the motion class of
+ * the record window) is compared over the last whole multiple of N
+ * revolutions of each window, so a period-3 orbit in a 16-revolution window is
+ * not taken for a drift. The result says whether the criterion was met.
  */
 #ifndef RD_STEADY_H
 #define RD_STEADY_H
@@ -23,6 +35,8 @@
 typedef struct rd_steady_opts {
     double speed;          /* [rad/s] > 0 */
     double settle_rev;     /* revolutions discarded */
+    double settle_max_rev; /* most revolutions discarded while unsettled (>= settle_rev) */
+    double settle_tol;     /* settled when the window change < settle_tol x orbit size [0.01] */
     double record_rev;     /* revolutions recorded (> 0) */
     int samples_per_rev;   /* >= 8 [64] */
     rd_init_kind init;     /* rest, static or state (y0) */
@@ -39,10 +53,27 @@ typedef struct rd_steady_opts {
     bool poincare;     /* keep once-per-revolution samples */
 } rd_steady_opts;
 
+/* RD_STEADY_SETTLE_TOL - the default settle_tol: half the motion classifier's
+ * spread tolerance (0.02, motion_class.h), so that a drift large enough to
+ * change the class is caught, and above the window-to-window scatter of a
+ * steady orbit on ball bearings (its Poincaré loop, ~0.2 % of the orbit, and
+ * the 0.12 % under-read of 64 samples a revolution). */
+#define RD_STEADY_SETTLE_TOL 0.01
+
 typedef struct rd_steady_result {
     double amplitude; /* peak radial amplitude over the record [m] */
-    double *out_peak; /* nout peak absolute values */
-    double *x, *y;    /* ns samples (keep_samples) */
+    /* Vibration about the orbit's mean (docs/postprocessing.md §4): the mean
+     * of the record samples, the largest distance of a sample from it, and the
+     * semi-axes of the first-harmonic (1X) ellipse: with X1, Y1 the complex
+     * 1X Fourier coefficients of x, y over the record (whole revolutions),
+     * F = (X1 + i Y1)/2, B = (conj X1 + i conj Y1)/2 (forward and backward
+     * whirl radii), semi_major = |F| + |B|, semi_minor = ||F| - |B||. */
+    double mean_x, mean_y, vib_amplitude, semi_major, semi_minor; /* [m] */
+    bool settled;         /* the settling criterion was met */
+    double settle_used;   /* revolutions discarded before the record */
+    double settle_change; /* last window change / orbit size (NAN: no earlier window) */
+    double *out_peak;     /* nout peak absolute values */
+    double *x, *y;        /* ns samples (keep_samples) */
     size_t ns;
     double dt;       /* sample interval [s] */
     double *px, *py; /* np Poincaré samples (poincare) */

@@ -308,6 +308,19 @@ int rd_plot_draw_sweep(rd_plot_ctx *c)
         return RD_ENOMEM;
     ys[0] = ac;
     size_t ny = 1;
+    /* With gravity or a static load the orbit is off the bearing centre line:
+     * then the vibration about the orbit's mean (vib_amplitude) gets its own
+     * panel under the distance from the centre line (amplitude), and the title
+     * says which is which. "Off" means a mean offset above 1 % of the amplitude. */
+    int vc = rd_plot_col_find(c->t, "vib_amplitude"), mx = rd_plot_col_find(c->t, "mean_x"),
+        my = rd_plot_col_find(c->t, "mean_y");
+    bool offset = false;
+    for (size_t i = 0; vc >= 0 && mx >= 0 && my >= 0 && c->t->col[mx].v && c->t->col[my].v &&
+                       c->t->col[ac].v && i < c->t->nrow;
+         i++)
+        offset |= hypot(c->t->col[mx].v[i], c->t->col[my].v[i]) > 0.01 * c->t->col[ac].v[i];
+    if (offset && c->t->col[vc].v)
+        ys[ny++] = vc;
     for (int k = rd_plot_col_suffix(c->t, ".peak", 0); k >= 0 && ny < PANELS_PER_PAGE;
          k = rd_plot_col_suffix(c->t, ".peak", k + 1))
         if (c->t->col[k].v)
@@ -327,7 +340,10 @@ int rd_plot_draw_sweep(rd_plot_ctx *c)
                             .keys = &cc,
                             .nkeys = 1,
                             .style = ng > 1 ? RD_PLOT_POINTS : RD_PLOT_LINE_POINTS};
-    rc = rd_plot_stacked(c, &p, ys, ny, "speed sweep (peak radial amplitude)");
+    rc = rd_plot_stacked(c, &p, ys, ny,
+                         offset ? "speed sweep (amplitude: from the bearing centre line; "
+                                  "vib_amplitude: about the orbit mean)"
+                                : "speed sweep (peak radial amplitude)");
     rd_plot_rows_free(g, ng);
     free(ys);
     return rc;
