@@ -414,7 +414,10 @@ START_TEST(test_sweep_peak)
                  "rad/s}, settle: 60 rev, record: 4 rev, initial: rest, file: sweep.csv}\n");
     ck_assert_int_eq(run(nl, "sweep", NULL, 0), 0);
     csv c = csv_read("sweep", "sweep.csv");
-    ck_assert_str_eq(c.header, "speed[rad/s],amplitude[m],class");
+    /* the columns of netlist-schema §7 first, the §9 extensions after them */
+    ck_assert_str_eq(c.header, "speed[rad/s],amplitude[m],class,vib_amplitude[m],semi_major[m],"
+                               "semi_minor[m],mean_x[m],mean_y[m],settled,"
+                               "settle_revolutions[rev],settle_change");
     ck_assert_uint_eq(c.rows, 7);
     double xs[7], exact[7];
     for (size_t r = 0; r < 7; r++) {
@@ -575,7 +578,7 @@ START_TEST(test_poincare)
     snprintf(text, sizeof(text),
              "  - {name: pc, type: poincare, speed: 240 rad/s, settle: 20 rev, record: 20 rev, "
              "node: [disc.x, disc.y], file: poincare.csv}\n"
-             "  - {name: tr, type: transient, speed: 240 rad/s, t_stop: 40 rev, dt_out: %.17g s, "
+             "  - {name: tr, type: transient, speed: 240 rad/s, t_stop: 80 rev, dt_out: %.17g s, "
              "outputs: [disc.x, disc.y], file: tr.csv}\n",
              T);
     const char *nl = jeff_netlist("poincare", text);
@@ -583,19 +586,25 @@ START_TEST(test_poincare)
     csv p = csv_read("poincare", "poincare.csv"), t = csv_read("poincare", "tr.csv");
     ck_assert_str_eq(p.header, "rev,disc.x[m],disc.y[m]");
     ck_assert_uint_eq(p.rows, 20); /* >= RD_MOTION_MIN_SAMPLES for a class */
-    ck_assert_uint_eq(t.rows, 41);
+    ck_assert_uint_eq(t.rows, 81);
+    /* 20 rev from rest near w_n (zeta 0.04) do not settle to 1 %: the run goes on
+     * by whole windows of 20 rev (steady.h) and the rev column says where the
+     * record starts */
+    char *js = out_file("poincare", "summary.json");
+    double first = json_num(js, "settle_revolutions");
+    ck_assert(first == 20.0 || first == 40.0 || first == 60.0);
     double amp = hypot(CSV(t, 40, 1), CSV(t, 40, 2));
     double tol = 10 * (1e-8 * amp + 1e-13);
     double worst = 0;
     for (size_t r = 0; r < p.rows; r++) {
         size_t k = (size_t)CSV(p, r, 0);
-        ck_assert_double_eq_tol(CSV(p, r, 0), 20.0 + (double)r, 1e-9);
+        ck_assert_double_eq_tol(CSV(p, r, 0), first + (double)r, 1e-9);
         ck_assert_double_eq_tol(CSV(t, k, 0), (double)k * T, 1e-11); /* %.12g in the CSV */
         worst = fmax(worst, hypot(CSV(p, r, 1) - CSV(t, k, 1), CSV(p, r, 2) - CSV(t, k, 2)));
     }
     fprintf(stderr, "poincare vs transient at t_k: worst %.3e m (tol %.3e)\n", worst, tol);
     ck_assert_double_le(worst, tol);
-    char *js = out_file("poincare", "summary.json");
+    ck_assert_ptr_nonnull(strstr(js, "\"settled\": \"true\""));
     ck_assert_ptr_nonnull(strstr(js, "\"class\": \"period-1\""));
     free(js);
     free(p.v);

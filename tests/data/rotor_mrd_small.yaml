@@ -39,8 +39,9 @@ connections:
   - [ground, ce_l.b, ce_r.b, cage_l.b, cage_r.b, mrd_l.housing, mrd_r.housing]
 solver: {rtol: 1e-6, max_order: 2}
 analyses:
-  # Poincaré sampling check: the section and a finely sampled transient of the same run.
-  - {name: sec, type: poincare, speed: $speed, settle: 4 rev, record: 16 rev,
+  # Poincaré sampling check: the section and a finely sampled transient of the same run
+  # (settle_max = settle: the check is of the sampling, the 4 rev are not a steady state).
+  - {name: sec, type: poincare, speed: $speed, settle: 4 rev, settle_max: 4 rev, record: 16 rev,
      node: [disc.x, disc.y], file: poincare.csv}
   - {name: tr, type: transient, speed: $speed, t_stop: 20.5 rev, dt_out: 0.05 ms,
      outputs: [disc.x, disc.y, disc.vx, disc.vy], file: transient.csv}
