@@ -30,4 +30,8 @@ add_test(NAME test_layers
 # The installed package builds and runs a program of one's own (tests/install/run.sh).
 add_test(NAME test_install
          COMMAND sh ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(test_install PROPERTIES TIMEOUT 600)
+set(RD_INSTALL_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/.ci/lsan.supp")
+if(RD_SANITIZE)
+  list(APPEND RD_INSTALL_ENV "RD_INSTALL_FLAGS=-fsanitize=address,undefined")
+endif()
+set_tests_properties(test_install PROPERTIES TIMEOUT 600 ENVIRONMENT "${RD_INSTALL_ENV}")

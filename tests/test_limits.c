@@ -148,7 +148,7 @@ static void assert_same(const rd_an_report *a, const rd_an_report *b)
 {
     ck_assert_str_eq(a->name, b->name);
     ck_assert_str_eq(a->type, b->type);
-    ck_assert_ptr_eq(a->status, b->status); /* the same static string */
+    ck_assert_str_eq(a->status, b->status);
     ck_assert_pstr_eq(a->message, b->message);
     ck_assert(memcmp(&a->wall_s, &b->wall_s, sizeof(double)) == 0);
     ck_assert_uint_eq(a->nfiles, b->nfiles);

@@ -47,10 +47,10 @@ one() { # tag, command, args...
     "$BIN" "$@" -o "$d" --quiet >"$d.log" 2>&1 || echo "exit $? in $tag" >>"$OUT/DIGEST"
     echo "== $tag" >>"$OUT/DIGEST"
     if [ -f "$d/summary.json" ]; then
-        grep -v -E '"(path|wall_s|rotordyn|netlist|output_dir|cpu_s)"' "$d/summary.json" >>"$OUT/DIGEST"
+        grep -v -E '"(path|wall_s|[a-z0-9_]*_wall_s|rotordyn|netlist|output_dir|cpu_s)"' "$d/summary.json" >>"$OUT/DIGEST"
     fi
     [ -f "$d/fit_summary.json" ] && grep -v -E '"(path|wall_s|time_s)"' "$d/fit_summary.json" >>"$OUT/DIGEST"
-    for f in $(cd "$d" && ls *.csv *.yaml 2>/dev/null | sort); do
+    for f in $(cd "$d" && find . -name '*.csv' -o -name '*.yaml' | sed 's|^\./||' | sort); do
         echo "$f $(fingerprint "$d/$f")" >>"$OUT/DIGEST"
     done
 }
