@@ -138,6 +138,22 @@ static int output(const rd_block *b, const rd_ctx *c, const double *q, const dou
     return 0;
 }
 
+/* Inside the clearance every ball is unloaded: the tangent is zero, and a
+ * linear model there is a rotor without this support. */
+static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *q, const double *v)
+{
+    const bearing_ball *s = b->inst;
+    const rd_hertz_ball h = hertz_of(s);
+    double F[2];
+    int n = 0;
+    (void)v;
+    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, NULL, &n) != 0)
+        return "its contact law cannot be evaluated here";
+    return n == 0 ? "inside its clearance: every ball is unloaded, so it has no stiffness "
+                    "here (use about: static with gravity, or a load that seats the rotor)"
+                  : NULL;
+}
+
 const rd_block_type rd_block_bearing_ball = {
     .abi = RD_BLOCK_ABI,
     .name = "bearing.ball",
@@ -155,4 +171,5 @@ const rd_block_type rd_block_bearing_ball = {
     .jacobian = jacobian,
     .pattern = pattern,
     .output = output,
+    .smoothness = smoothness,
 };

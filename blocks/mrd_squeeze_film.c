@@ -267,6 +267,27 @@ static const struct rd_mrd_film *film_model(const rd_block *b, double *current)
     return &s->film;
 }
 
+/* The film force is homogeneous of degree 1 in the squeeze velocity with a
+ * pi-film cut that turns with its direction, plus a yield-stress part that
+ * does not vanish with it: at zero relative velocity it is not differentiable,
+ * and at zero eccentricity it has no stiffness either. */
+static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *q, const double *v)
+{
+    const mrd_sf *s = b->inst;
+    (void)c;
+    rd_mrd_state st = rel_state(s, q, v);
+    if (hypot(st.vx, st.vy) > 0)
+        return NULL;
+    if (hypot(st.x, st.y) <= 1e-6 * s->clearance)
+        return "at zero eccentricity and velocity: the film force (pi-film cavitation, "
+               "yield stress) is not differentiable there and has no stiffness; its tangent is "
+               "not the damping of any orbit (use the mrd analysis's k_eq, c_eq or a "
+               "time-domain run)";
+    return "at zero velocity: the film force (pi-film cavitation, yield stress) is not "
+           "differentiable there; its tangent is not the damping of any orbit (use the mrd "
+           "analysis's k_eq, c_eq or a time-domain run)";
+}
+
 const rd_block_type rd_block_mrd_squeeze_film = {
     .abi = RD_BLOCK_ABI,
     .name = "mrd.squeeze_film",
@@ -286,4 +307,5 @@ const rd_block_type rd_block_mrd_squeeze_film = {
     .output = output,
     .destroy = destroy,
     .film_model = film_model,
+    .smoothness = smoothness,
 };

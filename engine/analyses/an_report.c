@@ -36,6 +36,9 @@ void rd_report_free(rd_an_report *r)
     free(r->name);
     free(r->type);
     free(r->message);
+    for (size_t i = 0; i < r->nwarn; i++)
+        free(r->warnings[i]);
+    free(r->warnings);
     memset(r, 0, sizeof(*r));
 }
 
@@ -113,13 +116,36 @@ int rd_report_fail(rd_an_report *r, const char *fmt, ...)
     return RD_OK;
 }
 
+int rd_report_warn(rd_an_report *r, const rd_sink *sink, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!msg)
+        return RD_ENOMEM;
+    va_start(ap, fmt);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    rd_sink_emit(sink, RD_SEV_WARNING, NULL, 0, 0, "%s '%s': %s", r->type ? r->type : "",
+                 r->name ? r->name : "", msg);
+    if (grow((void **)&r->warnings, r->nwarn, &r->capwarn, sizeof(*r->warnings)) != RD_OK) {
+        free(msg);
+        return RD_ENOMEM;
+    }
+    r->warnings[r->nwarn++] = msg;
+    return RD_OK;
+}
+
 /* ---- the encoding ----
  * "RDR1", then name, type, status, message (strings), wall_s (f64), nfiles
- * (u64) x {path, role}, nres (u64) x {key, is_str (u8), num (f64), str, unit}.
+ * (u64) x {path, role}, nres (u64) x {key, is_str (u8), num (f64), str, unit},
+ * nwarn (u64) x warning (string).
  * A string is a u64 length and its bytes, without the NUL; NO_STR stands for
  * NULL. Numbers are their native bytes. */
 
-#define MAGIC "RDR1"
+#define MAGIC "RDR2"
 #define NO_STR UINT64_MAX
 
 typedef struct wbuf {
@@ -190,6 +216,9 @@ int rd_report_encode(const rd_an_report *r, char **buf, size_t *len)
         put_str(&w, v->str);
         put_str(&w, v->unit);
     }
+    put_u64(&w, r->nwarn);
+    for (size_t i = 0; i < r->nwarn; i++)
+        put_str(&w, r->warnings[i]);
     if (w.oom) {
         free(w.p);
         *buf = NULL;
@@ -306,6 +335,17 @@ static void get_values(rbuf *b, rd_an_report *r)
     }
 }
 
+static void get_warnings(rbuf *b, rd_an_report *r)
+{
+    size_t n;
+    r->warnings = get_list(b, 8, sizeof(*r->warnings), &n, &r->capwarn);
+    for (size_t i = 0; b->rc == RD_OK && i < n; i++, r->nwarn++) {
+        r->warnings[i] = get_str(b);
+        if (b->rc == RD_OK && !r->warnings[i])
+            b->rc = RD_EINVAL;
+    }
+}
+
 int rd_report_decode(const char *buf, size_t len, rd_an_report *r)
 {
     rbuf b = {buf, len, 0, RD_OK};
@@ -325,6 +365,7 @@ int rd_report_decode(const char *buf, size_t len, rd_an_report *r)
         b.rc = RD_EINVAL;
     get_files(&b, r);
     get_values(&b, r);
+    get_warnings(&b, r);
     if (b.rc == RD_OK && b.at != len)
         b.rc = RD_EINVAL; /* trailing bytes: not one report */
     if (b.rc != RD_OK)

@@ -92,7 +92,9 @@ typedef struct rd_an_report {
     bool has_stats;
     rd_sim_stats stats;
     double wall_s;
-    char *message; /* why it failed; NULL when it did not */
+    char *message;   /* why it failed; NULL when it did not */
+    char **warnings; /* what may make a result unreliable (summary.json "warnings") */
+    size_t nwarn, capwarn;
 } rd_an_report;
 
 /* An analysis type: one file engine/analyses/an_<type>.c exporting
@@ -143,6 +145,12 @@ int rd_report_str(rd_an_report *r, const char *key, const char *s);
  * any earlier one). The status is "failed" even when the message cannot be
  * stored. */
 int rd_report_fail(rd_an_report *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* rd_report_warn - a printf-formatted warning: sent to sink (may be NULL) as
+ * "TYPE 'NAME': MSG" and kept in r (summary.json lists it under "warnings"),
+ * so a result that may be unreliable says so in both places. */
+int rd_report_warn(rd_an_report *r, const rd_sink *sink, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 /* The rd_report_* helpers above return RD_OK, or RD_ENOMEM when memory runs
  * out (then r is unchanged: nothing is dropped silently). */

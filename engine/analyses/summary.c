@@ -162,6 +162,11 @@ static void report(rd_json *j, const rd_an_report *r)
         rd_json_key(j, "message");
         rd_json_string(j, r->message);
     }
+    rd_json_key(j, "warnings");
+    rd_json_begin_array(j);
+    for (size_t i = 0; i < r->nwarn; i++)
+        rd_json_string(j, r->warnings[i]);
+    rd_json_end_array(j);
     rd_json_key(j, "files");
     rd_json_begin_array(j);
     for (size_t i = 0; i < r->nfiles; i++) {

@@ -2,6 +2,7 @@
 #include "model/linearise.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,51 +25,25 @@ static void net_positions(const rd_model *m, double *z)
     }
 }
 
-/* Newton on r(q, 0, 0) = 0 with the tangent K: the static equilibrium. */
-static int static_point(rd_model *m, rd_linear *lin, double *C)
+/* The smoothness hook of every block at the state (q0, v = 0). */
+static int collect_notes(rd_model *m, const rd_ctx *c, rd_linear *lin)
 {
-    int n = lin->n;
-    double *r = calloc((size_t)n, sizeof(double));
-    double *J = malloc((size_t)n * (size_t)n * sizeof(double));
-    double *y = calloc(2 * (size_t)n, sizeof(double)), *yp = calloc(2 * (size_t)n, sizeof(double));
-    double *F = calloc(2 * (size_t)n, sizeof(double));
-    int rc = (r && J && y && yp && F) ? RD_ESOLVER : RD_ENOMEM;
-    rd_ctx c = {0};
-    c.gravity[0] = m->gravity[0];
-    c.gravity[1] = m->gravity[1];
-    for (int it = 0; it < 50 && rc == RD_ESOLVER; it++) {
-        for (int i = 0; i < n; i++)
-            y[2 * i] = lin->q0[i];
-        if (rd_model_residual(m, &c, y, yp, F) != 0)
-            break;
-        double norm = 0, scale = 0;
-        for (int i = 0; i < n; i++) {
-            r[i] = -F[2 * i + 1];
-            norm = fmax(norm, fabs(r[i]));
+    lin->notes = calloc(m->nblocks + 1, sizeof(*lin->notes));
+    if (!lin->notes)
+        return RD_ENOMEM;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_mblock *mb = &m->blocks[i];
+        if (!mb->b.type->smoothness)
+            continue;
+        for (size_t k = 0; k < mb->b.ndof; k++) {
+            mb->q[k] = mb->map[k] < m->ndof ? lin->q0[mb->map[k]] : 0.0;
+            mb->v[k] = 0.0;
         }
-        if (rd_model_linearise(m, &c, lin->q0, NULL, NULL, J, C, lin->M) != 0)
-            break;
-        if (rd_dense_solve((size_t)n, J, r) != RD_OK)
-            break;
-        for (int i = 0; i < n; i++) {
-            lin->q0[i] += r[i];
-            scale = fmax(scale, fabs(lin->q0[i]));
-        }
-        double step = 0;
-        for (int i = 0; i < n; i++)
-            step = fmax(step, fabs(r[i]));
-        if (step <= 1e-12 * fmax(scale, 1e-9) || norm == 0)
-            rc = RD_OK;
+        const char *why = mb->b.type->smoothness(&mb->b, c, mb->q, mb->v);
+        if (why)
+            lin->notes[lin->nnotes++] = (rd_linear_note){mb->b.name, why};
     }
-    if (rc == RD_ESOLVER)
-        lin->errmsg = "no static equilibrium found (Newton did not converge in 50 "
-                      "iterations; a rotor inside its bearing clearances has none)";
-    free(r);
-    free(J);
-    free(y);
-    free(yp);
-    free(F);
-    return rc;
+    return RD_OK;
 }
 
 int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
@@ -86,11 +61,17 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
     double *C1 = calloc(nn, sizeof(double)), *z = calloc(m->nnets + 1, sizeof(double));
     int rc = (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && C1 && z) ? RD_OK
                                                                                         : RD_ENOMEM;
-    if (rc == RD_OK && about_static)
-        rc = static_point(m, lin, C1);
     rd_ctx c = {0};
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
+    lin->about_static = about_static;
+    if (rc == RD_OK && about_static) {
+        rc = rd_static_solve(m, &c, lin->q0, &lin->stat, lin->errbuf, sizeof(lin->errbuf));
+        if (rc != RD_OK)
+            lin->errmsg = lin->errbuf;
+    }
+    if (rc == RD_OK)
+        rc = collect_notes(m, &c, lin);
     if (rc == RD_OK && rd_model_linearise(m, &c, lin->q0, NULL, NULL, lin->K, lin->C0, lin->M))
         rc = RD_ESOLVER;
     c.omega = 1.0;
@@ -114,9 +95,12 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
     free(C1);
     free(z);
     if (rc != RD_OK) {
-        const char *why = lin->errmsg;
+        char buf[sizeof(lin->errbuf)];
+        snprintf(buf, sizeof(buf), "%s", lin->errmsg ? lin->errmsg : "");
+        bool had = lin->errmsg != NULL;
         rd_linear_free(lin);
-        lin->errmsg = why;
+        memcpy(lin->errbuf, buf, sizeof(buf));
+        lin->errmsg = had ? lin->errbuf : NULL;
     }
     return rc;
 }
@@ -136,5 +120,6 @@ void rd_linear_free(rd_linear *lin)
     free(lin->G);
     free(lin->dofs);
     free(lin->q0);
+    free(lin->notes);
     memset(lin, 0, sizeof(*lin));
 }

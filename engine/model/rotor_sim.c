@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "base/rd_status.h"
+#include "model/static_eq.h"
 
 struct rd_rotor_sim {
     rd_model *m; /* borrowed */
@@ -19,6 +20,7 @@ struct rd_rotor_sim {
     /* the callbacks of the run under way */
     rd_rotor_out_fn out, on_root;
     void *user;
+    char err[400]; /* a failure before the driver exists (the static solve) */
 };
 
 void rd_speed_eval(const rd_speed *s, double t, double *omega, double *omega_dot, double *phi)
@@ -148,6 +150,25 @@ rd_sim_opts rd_rotor_sim_opts(const rd_model *m)
     return so;
 }
 
+/* The static equilibrium at t0 as an IDA vector (q, v = 0) in *ys; the reason
+ * in s->err when there is none. */
+static int static_start(rd_rotor_sim *s, rd_model *m, double t0, double **ys)
+{
+    double *q = calloc(m->ndof + 1, sizeof(double));
+    *ys = calloc(2 * m->ndof + 1, sizeof(double));
+    if (!q || !*ys) {
+        free(q);
+        return RD_ENOMEM;
+    }
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t0, &c);
+    int rc = rd_static_solve(m, &c, q, NULL, s->err, sizeof(s->err));
+    for (size_t i = 0; rc == RD_OK && i < m->ndof; i++)
+        (*ys)[2 * i] = q[i];
+    free(q);
+    return rc;
+}
+
 static void sim_release(rd_rotor_sim *s)
 {
     rd_sim_free(&s->sim);
@@ -178,10 +199,22 @@ int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, dou
     double w = fabs(sp->w0) > 1.0 ? fabs(sp->w0) : 1.0;
     o.ic_horizon = fmin(1e-3, 0.1 / w);
     rd_sim_init ic = RD_SIM_IC_ALGEBRAIC;
+    double *ys = NULL;
     if (init == RD_INIT_STATIC) {
-        ic = RD_SIM_IC_ALL_Y;
-        o.ic_what = "static equilibrium from q = 0; a rotor held only inside bearing clearances "
-                    "has no stiffness there: start from rest";
+        /* the static equilibrium under the loads at t0 by continuation in the
+         * load (static_eq.h); it is consistent with v = y' = 0 to the solve's
+         * tolerance, so IDACalcIC is skipped */
+        int src = static_start(s, m, t0, &ys);
+        if (src != RD_OK) {
+            free(ys);
+            if (src == RD_ENOMEM)
+                snprintf(s->err, sizeof(s->err), "out of memory for the static equilibrium");
+            *out = s;
+            return src;
+        }
+        ic = RD_SIM_IC_GIVEN;
+        y0 = ys;
+        yp0 = NULL;
     } else if (init == RD_INIT_STATE && yp0) {
         /* A continued run starts at the previous run's end time, phase and speed,
          * from its (y, y'), which IDA left consistent to its Newton tolerance:
@@ -189,8 +222,9 @@ int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, dou
          * line search can fail even from a consistent start. */
         ic = RD_SIM_IC_GIVEN;
     }
-    bool state = init == RD_INIT_STATE;
+    bool state = init == RD_INIT_STATE || ys;
     int rc = rd_sim_create(&s->sim, &s->dae, &o, t0, ic, state ? y0 : NULL, state ? yp0 : NULL);
+    free(ys);
     if (!s->sim) {
         sim_release(s);
         return rc;
@@ -235,12 +269,15 @@ double rd_rotor_sim_state(const rd_rotor_sim *s, const double **y, const double 
 
 void rd_rotor_sim_stats(const rd_rotor_sim *s, rd_sim_stats *st)
 {
-    rd_sim_stats_get(s->sim, st);
+    if (s->sim)
+        rd_sim_stats_get(s->sim, st);
+    else
+        memset(st, 0, sizeof(*st));
 }
 
 const char *rd_rotor_sim_errmsg(const rd_rotor_sim *s)
 {
-    return rd_sim_errmsg(s->sim);
+    return s->err[0] || !s->sim ? s->err : rd_sim_errmsg(s->sim);
 }
 
 void rd_rotor_sim_free(rd_rotor_sim **ps)

@@ -40,7 +40,8 @@ void rd_speed_eval(const rd_speed *s, double t, double *omega, double *omega_dot
 typedef enum {
     RD_INIT_REST,  /* q = v = 0, then consistent algebraic velocities and accelerations */
     RD_INIT_STATE, /* the given y0 (2N); with yp0 too (continuation) it is taken as consistent */
-    RD_INIT_STATIC /* the static equilibrium under the loads at t0 (IDACalcIC, Y_INIT) */
+    RD_INIT_STATIC /* the static equilibrium under the loads at t0 (rd_static_solve of
+                      static_eq.h: continuation in the load, cages at their angle of t0) */
 } rd_init_kind;
 
 /* Called at each output time and root with the spin state c (c->t the time)
@@ -58,8 +59,9 @@ typedef struct rd_rotor_sim rd_rotor_sim;
  *   poincare  enable the once-per-revolution root
  * Returns RD_OK; RD_ENOMEM or RD_EINVAL with *s = NULL when the run could not
  * be set up; RD_ESOLVER (or RD_ENOMEM) with *s set and the reason in
- * rd_rotor_sim_errmsg when IDA's setup or IDACalcIC failed. Free *s in every
- * case. */
+ * rd_rotor_sim_errmsg when IDA's setup or IDACalcIC failed, or when
+ * RD_INIT_STATIC finds no static equilibrium (the reason says why). Free *s in
+ * every case. */
 int rd_rotor_sim_create(rd_rotor_sim **s, rd_model *m, const rd_speed *sp, double t0,
                         rd_init_kind init, const double *y0, const double *yp0, bool poincare);
 

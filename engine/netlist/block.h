@@ -186,6 +186,14 @@ struct rd_block_type {
      * (current may be NULL); NULL when it has none. Used by the `mrd`
      * analysis. Optional. */
     const struct rd_mrd_film *(*film_model)(const rd_block *b, double *current);
+
+    /* smoothness - why the block's tangent at the local state (q, v) is no
+     * good as a linear model there: NULL when it is smooth and stiff enough,
+     * else a static sentence ("inside its clearance: every ball unloaded, no
+     * stiffness"). The linear analyses (modal, unbalance_response) call it at
+     * their linearisation point and warn with it. Optional: without it a block
+     * is taken as smooth. */
+    const char *(*smoothness)(const rd_block *b, const rd_ctx *c, const double *q, const double *v);
 };
 
 /* rd_block_type_find - the type named name in the NULL-ended table types, or
