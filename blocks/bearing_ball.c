@@ -10,6 +10,7 @@
  * the inner ring, the opposite on the outer. Residual r = -(force):
  *     r_inner = F + c dv,   r_outer = -F - c dv.
  */
+#include <math.h>
 #include <stddef.h>
 
 #include "netlist/block.h"
@@ -144,14 +145,20 @@ static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *
 {
     const bearing_ball *s = b->inst;
     const rd_hertz_ball h = hertz_of(s);
-    double F[2];
+    double F[2], k[2][2];
     int n = 0;
     (void)v;
-    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, NULL, &n) != 0)
+    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, k, &n) != 0)
         return "its contact law cannot be evaluated here";
-    return n == 0 ? "inside its clearance: every ball is unloaded, so it has no stiffness "
-                    "here (use about: static with gravity, or a load that seats the rotor)"
-                  : NULL;
+    if (n == 0)
+        return "inside its clearance: every ball is unloaded, so it has no stiffness here (use "
+               "about: static with gravity, or a load that seats the rotor)";
+    /* one loaded ball (or all in a line): rank-one tangent, no stiffness across the load */
+    double tr = k[0][0] + k[1][1], det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
+    if (!(fabs(det) > 1e-9 * tr * tr))
+        return "with its balls loaded along one line only: no stiffness across the load here "
+               "(the tangent depends on the cage angle)";
+    return NULL;
 }
 
 const rd_block_type rd_block_bearing_ball = {

@@ -200,6 +200,10 @@ static void record_sorted(camp_run *r, int i)
     rd_campbell *cb = r->cb;
     int n = r->sys->n, cnt = r->s.count < cb->nmodes ? r->s.count : cb->nmodes;
     cb->sorted_count[i] = cnt;
+    if (r->s.ndropped > cb->dropped)
+        cb->dropped = r->s.ndropped;
+    cb->dropped_max = fmax(cb->dropped_max, r->s.max_dropped);
+    cb->floor_max = fmax(cb->floor_max, r->s.floor_used);
     for (int k = 0; k < cnt; ++k) {
         const double complex *v = r->s.vec + (size_t)k * n;
         rd_modal_fill_mode(r->sys, r->o.whirl_tol, r->s.re[k], r->s.im[k], v,
@@ -383,6 +387,9 @@ static void set_copy(rd_eig_set *dst, const rd_eig_set *src)
     dst->count = src->count;
     dst->method = src->method;
     dst->ninf = src->ninf;
+    dst->ndropped = src->ndropped;
+    dst->max_dropped = src->max_dropped;
+    dst->floor_used = src->floor_used;
     memcpy(dst->re, src->re, sizeof(double) * (size_t)src->cap);
     memcpy(dst->im, src->im, sizeof(double) * (size_t)src->cap);
     memcpy(dst->vec, src->vec, sizeof(double complex) * (size_t)src->cap * (size_t)src->n);

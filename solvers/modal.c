@@ -165,6 +165,7 @@ int rd_eig_ws_alloc(rd_eig_ws *w, const rd_modal_system *sys)
     w->ipiv = malloc(sizeof(lapack_int) * n1);
     w->fin = malloc(sizeof(bool) * n2);
     w->tmp = malloc(sizeof(double complex) * n1);
+    w->rigid = -1;
     if (!w->a || !w->b || !w->vr || !w->rhs || !w->lr || !w->li || !w->ar || !w->ai || !w->be ||
         !w->c || !w->lu || !w->ipiv || !w->fin || !w->tmp || !w->mk || !w->mc || !w->mg) {
         rd_eig_ws_free(w);
@@ -368,9 +369,42 @@ void rd_modal_split_degenerate(const rd_modal_system *sys, rd_eig_set *s, double
     }
 }
 
-/* Keep the eigenvalues w->lr + i w->li with li > floor (auto floor from the
- * largest finite |lambda|); with vectors, the displacement half of columns j, j+1
- * of vr is the vector (degenerate pairs are then split). */
+int rd_modal_rigid_count(const rd_modal_system *sys)
+{
+    int n = sys->n;
+    double *a = malloc(sizeof(double) * (size_t)n * (size_t)n),
+           *mu = malloc(sizeof(double) * (size_t)n);
+    double *d = malloc(sizeof(double) * (size_t)n);
+    int count = -1;
+    if (!a || !mu || !d)
+        goto out;
+    for (int i = 0; i < n; ++i) {
+        double k = fabs(sys->K[i * n + i]);
+        d[i] = k > 0.0 ? 1.0 / sqrt(k) : 1.0;
+    }
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            a[i * n + j] = 0.5 * (sys->K[i * n + j] + sys->K[j * n + i]) * d[i] * d[j];
+    if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'N', 'U', n, a, n, mu) != 0)
+        goto out;
+    count = 0;
+    for (int i = 0; i < n; ++i)
+        count += fabs(mu[i]) <= RD_MODAL_RIGID_TOL;
+out:
+    free(a);
+    free(mu);
+    free(d);
+    return count;
+}
+
+/* Keep the eigenvalues w->lr + i w->li with li > floor; count the complex pairs
+ * dropped. The automatic floor (o->freq_floor <= 0) is 1e-6 of the largest
+ * finite |lambda| when K has a rigid-body direction, whose zero eigenvalue
+ * pairs rounding splits by ~sqrt(eps) |lambda|_max (a Jordan pair), and 0
+ * otherwise: then no eigenvalue is near zero by rounding, and a floor tied to
+ * |lambda|_max would drop real modes of models with stiff, nearly massless DOFs.
+ * With vectors, the displacement half of columns j, j+1 of vr is the vector
+ * (degenerate pairs are then split). */
 void rd_eig_collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_ws *w, rd_eig_set *s,
                     bool vectors)
 {
@@ -379,8 +413,14 @@ void rd_eig_collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_w
     for (int j = 0; j < n2; ++j)
         if (w->fin[j])
             lmax = fmax(lmax, hypot(w->lr[j], w->li[j]));
-    if (floor_ <= 0.0)
-        floor_ = 1e-6 * lmax; /* rigid-body zeros split by ~sqrt(eps) lmax (Jordan pair) */
+    if (floor_ <= 0.0) {
+        if (w->rigid < 0)
+            w->rigid = rd_modal_rigid_count(sys);
+        floor_ = w->rigid != 0 ? 1e-6 * lmax : 0.0; /* unknown (-1): as if rigid */
+    }
+    s->ndropped = 0;
+    s->max_dropped = 0.0;
+    s->floor_used = floor_;
     for (int j = 0; j < n2; ++j) {
         if (w->li[j] == 0.0 || !w->fin[j])
             continue; /* real (overdamped, rigid) or infinite */
@@ -394,6 +434,9 @@ void rd_eig_collect(const rd_modal_system *sys, const rd_modal_opts *o, rd_eig_w
                 w->tmp[d] = w->vr[d * n2 + j] + I * w->vr[d * n2 + j + 1];
             rd_modal_normalise(sys, w->tmp);
             rd_eig_set_insert(s, w->lr[j], w->li[j], w->tmp);
+        } else if (w->li[j] > 0.0) {
+            s->ndropped++;
+            s->max_dropped = fmax(s->max_dropped, hypot(w->lr[j], w->li[j]));
         }
         ++j; /* LAPACK stores a conjugate pair in consecutive columns, Im > 0 first */
     }
@@ -577,6 +620,9 @@ int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd
     res->count = s.count;
     res->method_used = s.method;
     res->infinite = s.ninf;
+    res->dropped = s.ndropped;
+    res->dropped_max = s.max_dropped;
+    res->floor_used = s.floor_used;
     for (int k = 0; k < s.count; ++k)
         rd_modal_fill_mode(sys, o.whirl_tol, s.re[k], s.im[k], s.vec + (size_t)k * sys->n,
                            &res->modes[k]);

@@ -58,8 +58,9 @@ typedef enum {
 typedef struct rd_modal_opts {
     rd_modal_method method;
     double freq_floor; /* eigenvalues with Im(lambda) <= floor [rad/s] are not
-                          modes (rigid-body zeros); <= 0: 1e-6 x the largest
-                          finite |lambda| */
+                          modes (rigid-body zeros); <= 0: automatic, 1e-6 x the
+                          largest finite |lambda| when K has a rigid-body
+                          direction (rd_modal_rigid_count > 0), else 0 */
     double whirl_tol;  /* |s_n| below this counts as planar at a node (s_n in [-1,
                           1],  see rd_modal_whirl); <= 0: 1e-3 */
     bool shapes;       /* keep the complex mode shapes */
@@ -89,12 +90,25 @@ typedef struct rd_modal_result {
                               the largest translation is 1 + 0i; NULL unless opts.shapes */
     int method_used;       /* RD_MODAL_STANDARD or RD_MODAL_GENERALISED */
     int infinite;          /* eigenvalues discarded as infinite (massless DOFs) */
+    int dropped;           /* complex pairs below the frequency floor, not reported */
+    double dropped_max;    /* their largest |lambda| [1/s] (0 when none) */
+    double floor_used;     /* the frequency floor applied [rad/s] */
     char *errmsg;          /* why the call failed (malloc'ed), NULL on success */
 } rd_modal_result;
 
 /* rd_modal_opts_default - method AUTO, automatic floor and tolerance, no
  * shapes. */
 rd_modal_opts rd_modal_opts_default(void);
+
+/* The scaled stiffness D^-1/2 sym(K) D^-1/2 (D = diag |K_ii|, 1 where 0) has
+ * an eigenvalue of |mu| <= this per rigid-body direction; a stiff but real
+ * support keeps its eigenvalues orders of magnitude above. */
+#define RD_MODAL_RIGID_TOL 1e-9
+
+/* rd_modal_rigid_count - rigid-body directions of sys->K: eigenvalues of the
+ * diagonally scaled symmetric part with |mu| <= RD_MODAL_RIGID_TOL (LAPACKE
+ * dsyev). -1 when it cannot be found (out of memory, LAPACK failure). */
+int rd_modal_rigid_count(const rd_modal_system *sys);
 
 /* rd_modal_solve - eigen-analysis of sys at spin speed omega [rad/s]: the
  * `modes`
@@ -149,8 +163,11 @@ typedef struct rd_campbell {
     double *critical;      /* ncritical forward 1x crossings [rad/s], ascending */
     int *critical_track;   /* track of each critical speed */
     int ncritical;
-    int n;        /* DOFs */
-    char *errmsg; /* why the call failed (malloc'ed), NULL on success */
+    int dropped;        /* most complex pairs below the floor at one speed */
+    double dropped_max; /* their largest |lambda| over the speeds [1/s] */
+    double floor_max;   /* the largest floor applied [rad/s] */
+    int n;              /* DOFs */
+    char *errmsg;       /* why the call failed (malloc'ed), NULL on success */
 } rd_campbell;
 
 /* rd_modal_campbell - run rd_modal_solve at each of the nspeeds (>= 1) speeds

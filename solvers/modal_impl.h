@@ -13,6 +13,9 @@ typedef struct rd_eig_set {
     double *re, *im;
     double complex *vec; /* cap x n */
     int method, ninf;
+    int ndropped;       /* complex pairs with 0 < Im <= the frequency floor */
+    double max_dropped; /* their largest |lambda| [1/s] */
+    double floor_used;  /* the floor applied [rad/s] */
 } rd_eig_set;
 
 /* Banded complex LU of s2 M + s1 C(omega) + K (modal_band.c). */
@@ -62,6 +65,7 @@ typedef struct rd_eig_ws {
     double complex *tmp;            /* n */
     double rcond;                   /* of M (standard form), 0 if not factored */
     bool factored;                  /* lu, rcond (and mk, mc, mg when well conditioned) set */
+    int rigid; /* rigid-body directions of K (rd_modal_rigid_count); -1 unknown */
 } rd_eig_ws;
 
 /* rd_modal_set_err - replace the message *err (malloc'ed or NULL; err NULL is

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analyses/an_linear.h"
 #include "analyses/analysis.h"
 #include "base/fileio.h"
 #include "model/linearise.h"
@@ -20,7 +21,7 @@ typedef struct md_cfg {
     int about; /* 0 rest, 1 static */
     bool shapes;
     double floor; /* frequency_floor [rad/s], 0 = automatic */
-    char *file, *campbell_file, *modes_file;
+    char *file, *campbell_file, *modes_file, *peaks_file;
 } md_cfg;
 
 static const char *const md_keys[] = {"speeds",      "speed",           "modes", "about",
@@ -35,6 +36,7 @@ static void md_free(void *p)
     free(c->file);
     free(c->campbell_file);
     free(c->modes_file);
+    free(c->peaks_file);
     free(c);
 }
 
@@ -63,9 +65,10 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
     rc |= rd_an_choice(an, "mode_shapes", tf, 0, &shapes, d);
     c->shapes = shapes == 1;
-    /* Eigenvalues below the floor are not modes. The automatic floor (1e-6 of the
-     * largest |lambda|) hides the rigid-body zeros but also real modes of models
-     * with nearly massless, stiff DOFs (docs/modal.md): set it explicitly there. */
+    /* Eigenvalues below the floor are not modes. The automatic floor is 1e-6 of
+     * the largest |lambda| only when K has a rigid-body direction (whose zero
+     * pairs rounding splits), else 0 (solvers/modal.h); every dropped pair is
+     * counted and warned about (docs/modal.md). */
     rc |= rd_an_quantity(env, an, "frequency_floor", RD_ANG_SPEED, false, 0, &c->floor, NULL, d);
     for (size_t i = 1; rc == RD_OK && i < c->nspeeds; i++)
         if (c->speeds[i] < c->speeds[i - 1]) {
@@ -75,7 +78,8 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     c->file = rd_an_outfile(env, an, "modal.csv");
     c->campbell_file = c->file ? rd_an_sibling(c->file, "_campbell") : NULL;
     c->modes_file = c->file ? rd_an_sibling(c->file, "_modes") : NULL;
-    return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
+    c->peaks_file = c->file ? rd_an_sibling(c->file, "_peaks") : NULL;
+    return rc == RD_OK && c->file && c->peaks_file ? RD_OK : RD_EINVAL;
 }
 
 static int write_modal(const rd_an_env *env, const md_cfg *c, const rd_campbell *cb)
@@ -139,6 +143,35 @@ static int write_shapes(const rd_an_env *env, const md_cfg *c, const rd_campbell
     return rd_afile_commit(&f);
 }
 
+/* NAME_peaks.csv: every refined 1x critical speed with its track, and the
+ * tracked mode's damping there. */
+static int write_peaks(const rd_an_env *env, const md_cfg *c, const rd_campbell *cb)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->peaks_file, &env->sink);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "critical,speed[rad/s],track\n");
+    for (int k = 0; k < cb->ncritical; k++)
+        fprintf(f.fp, "%d,%.12g,%d\n", k + 1, cb->critical[k], cb->critical_track[k] + 1);
+    return rd_afile_commit(&f);
+}
+
+/* Pairs below the frequency floor are never dropped silently. */
+static void report_floor(const rd_an_env *env, const rd_campbell *cb, rd_an_report *rep)
+{
+    rd_report_num(rep, "frequency_floor", cb->floor_max, "rad/s");
+    rd_report_num(rep, "dropped_modes", cb->dropped, NULL);
+    rd_report_num(rep, "dropped_max_lambda", cb->dropped_max, "rad/s");
+    if (cb->dropped > 0)
+        rd_report_warn(rep, &env->sink,
+                       "%d eigenvalue pair(s) at or below the frequency floor %.4g rad/s were "
+                       "dropped at some speed (largest |lambda| %.4g rad/s): rigid-body zeros "
+                       "when the model has no support in some direction, else real modes "
+                       "(set frequency_floor lower to see them)",
+                       cb->dropped, cb->floor_max, cb->dropped_max);
+}
+
 static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     md_cfg *c = p;
@@ -148,6 +181,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "linearisation failed: %s", rd_linear_errmsg(&lin));
         return rc;
     }
+    rd_an_linear_point(env, &lin, rep);
     rd_modal_opts o = rd_modal_opts_default();
     o.shapes = c->shapes;
     o.freq_floor = c->floor;
@@ -164,6 +198,10 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->campbell_file, "campbell");
+        if ((rc = write_peaks(env, c, &cb)) == RD_OK)
+            rd_report_add_file(rep, c->peaks_file, "peaks");
+    }
+    if (rc == RD_OK) {
         if (c->shapes) {
             rc = write_shapes(env, c, &cb, &lin);
             if (rc == RD_OK)
@@ -175,6 +213,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
         snprintf(key, sizeof(key), "critical_speed_%d", k + 1);
         rd_report_num(rep, key, cb.critical[k], "rad/s");
     }
+    report_floor(env, &cb, rep);
     if (cb.nspeeds > 0)
         for (int k = 0; k < cb.sorted_count[0] && k < 6; k++) {
             char key[40];

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analyses/an_linear.h"
 #include "analyses/analysis.h"
 #include "base/fileio.h"
 #include "model/linearise.h"
@@ -20,7 +21,7 @@ typedef struct ub_cfg {
     int about;
     rd_signal *sig;
     size_t nsig;
-    char *file;
+    char *file, *peaks_file;
 } ub_cfg;
 
 static const char *const ub_keys[] = {"speed", "about", NULL};
@@ -33,6 +34,7 @@ static void ub_free(void *p)
     free(c->speeds);
     free(c->sig);
     free(c->file);
+    free(c->peaks_file);
     free(c);
 }
 
@@ -69,7 +71,8 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
             rc = RD_EINVAL;
         }
     c->file = rd_an_outfile(env, an, "unbalance_response.csv");
-    return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
+    c->peaks_file = c->file ? rd_an_sibling(c->file, "_peaks") : NULL;
+    return rc == RD_OK && c->file && c->peaks_file ? RD_OK : RD_EINVAL;
 }
 
 /* The harmonic solver (solvers/unbalance.c) scales every load as m e omega^2,
@@ -148,6 +151,74 @@ static int write_csv(const rd_an_env *env, const ub_cfg *c, const rd_unbalance_r
     return rd_afile_commit(&f);
 }
 
+/* |X| of one output DOF at one speed, for the half-power search. */
+typedef struct amp_ctx {
+    const rd_modal_system *sys;
+    const rd_unbalance_load *loads;
+    int nload, dof;
+    double complex *x; /* n */
+} amp_ctx;
+
+static double amp_at(void *user, double w)
+{
+    amp_ctx *a = user;
+    if (rd_unbalance_solve(a->sys, a->loads, a->nload, w, a->x, NULL) != RD_OK)
+        return NAN;
+    return cabs(a->x[a->dof]);
+}
+
+/* The grid step around speed w: the larger of the two intervals next to it. */
+static double grid_step(const ub_cfg *c, double w)
+{
+    double h = 0;
+    for (size_t i = 1; i < c->nspeeds; i++)
+        if (c->speeds[i - 1] <= w && w <= c->speeds[i]) {
+            h = c->speeds[i] - c->speeds[i - 1];
+            if (i >= 2)
+                h = fmax(h, c->speeds[i - 1] - c->speeds[i - 2]);
+            if (i + 1 < c->nspeeds)
+                h = fmax(h, c->speeds[i + 1] - c->speeds[i]);
+        }
+    return h;
+}
+
+/* NAME_peaks.csv: every refined peak of every output with its half-power
+ * bandwidth, and a warning where the grid step exceeds it (the grid's own
+ * maximum then understates the peak). */
+static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance_result *r,
+                       amp_ctx *a, rd_an_report *rep)
+{
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->peaks_file, &env->sink);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "output,peak,speed[rad/s],amplitude,unit,grid_amplitude,half_power_bandwidth"
+                  "[rad/s],damping_ratio,grid_step[rad/s],resolved\n");
+    for (size_t k = 0; k < c->nsig; k++)
+        for (int j = 0; j < r->npeaks[k]; j++) {
+            size_t at = k * (size_t)r->max_peaks + (size_t)j;
+            double wp = r->peak_speed[at], ap = r->peak_amp[at], grid = 0;
+            for (int i = 0; i < r->nspeeds; i++)
+                if (fabs(r->speeds[i] - wp) <= grid_step(c, wp))
+                    grid = fmax(grid, r->amplitude[i * r->nout + (int)k]);
+            a->dof = (int)c->sig[k].dof;
+            double bw = rd_an_half_power(wp, ap, amp_at, a), h = grid_step(c, wp);
+            bool ok = !(h > bw);
+            fprintf(f.fp, "%s,%d,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", c->sig[k].name,
+                    j + 1, wp, ap, c->sig[k].unit, grid, bw, bw / (2 * wp), h,
+                    ok ? "true" : "false");
+            if (!ok)
+                rd_report_warn(rep, &env->sink,
+                               "%s: the peak at %.6g rad/s (%.4g %s refined) is narrower than the "
+                               "speed grid: half-power bandwidth %.3g rad/s < step %.3g rad/s, "
+                               "so the grid's largest value is %.4g %s (%.0f %% low); see %s or "
+                               "refine the grid",
+                               c->sig[k].name, wp, ap, c->sig[k].unit, bw, h, grid, c->sig[k].unit,
+                               100 * (1 - grid / ap), c->peaks_file);
+        }
+    return rd_afile_commit(&f);
+}
+
 static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     ub_cfg *c = p;
@@ -166,20 +237,24 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         return rc;
     }
     int *out = calloc(c->nsig + 1, sizeof(int));
+    rd_an_linear_point(env, &lin, rep);
     rd_unbalance_result r;
     memset(&r, 0, sizeof(r));
-    rc = out ? RD_OK : RD_ENOMEM;
+    amp_ctx ac = {&lin.sys, loads, nload, 0, calloc((size_t)lin.n + 1, sizeof(double complex))};
+    rc = out && ac.x ? RD_OK : RD_ENOMEM;
     for (size_t k = 0; out && k < c->nsig; k++)
         out[k] = (int)c->sig[k].dof;
     if (rc == RD_OK)
         rc = rd_unbalance_sweep(&lin.sys, loads, nload, c->speeds, (int)c->nspeeds, out,
-                                (int)c->nsig, 4, &r);
+                                (int)c->nsig, 16, &r);
     if (rc != RD_OK)
         rd_report_fail(rep, "harmonic solve failed: %s", rd_unbalance_result_errmsg(&r));
     else if ((rc = write_csv(env, c, &r)) != RD_OK)
         rd_report_fail(rep, "cannot write %s", c->file);
     else {
         rd_report_add_file(rep, c->file, "unbalance_response");
+        if (write_peaks(env, c, &r, &ac, rep) == RD_OK)
+            rd_report_add_file(rep, c->peaks_file, "peaks");
         for (size_t k = 0; k < c->nsig; k++)
             for (int j = 0; j < r.npeaks[k] && j < 2; j++) {
                 char key[200];
@@ -192,6 +267,7 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_an_plot(env, c->an, c->file, "unbalance", rep);
     }
     rd_unbalance_result_free(&r);
+    free(ac.x);
     free(out);
     free(loads);
     rd_linear_free(&lin);

@@ -1,0 +1,53 @@
+/* an_linear.c - notes of the linear analyses (an_linear.h). */
+#include "analyses/an_linear.h"
+
+#include <math.h>
+
+void rd_an_linear_point(const rd_an_env *env, const rd_linear *lin, rd_an_report *rep)
+{
+    for (int i = 0; i < lin->nnotes; i++)
+        rd_report_warn(rep, &env->sink,
+                       "block '%s' is linearised %s %s; the linear results do not describe it",
+                       lin->notes[i].block,
+                       lin->about_static ? "at the static equilibrium" : "at rest (q = 0)",
+                       lin->notes[i].reason);
+    if (!lin->about_static)
+        return;
+    rd_report_str(rep, "static_cage_angle", "t = 0");
+    rd_report_num(rep, "static_residual", lin->stat.residual, "N");
+    rd_report_num(rep, "static_steps", lin->stat.steps, NULL);
+}
+
+/* One side: bisection for amp = level between the peak wp and the far end w1,
+ * where amp < level (checked by the caller). */
+static double crossing(double wp, double w1, double level, double (*amp)(void *, double),
+                       void *user)
+{
+    double a = wp, b = w1;
+    for (int it = 0; it < 60 && fabs(b - a) > 1e-10 * wp; it++) {
+        double m = 0.5 * (a + b);
+        if (amp(user, m) >= level)
+            a = m;
+        else
+            b = m;
+    }
+    return 0.5 * (a + b);
+}
+
+double rd_an_half_power(double wp, double ap, double (*amp)(void *user, double w), void *user)
+{
+    double level = ap / sqrt(2.0);
+    double lo = NAN, hi = NAN;
+    /* the nearest speeds below the level on each side, by doubling the distance */
+    for (double d = 1e-4 * wp; d <= 0.5 * wp; d *= 2)
+        if (amp(user, wp - d) < level) {
+            lo = crossing(wp, wp - d, level, amp, user);
+            break;
+        }
+    for (double d = 1e-4 * wp; d <= wp; d *= 2)
+        if (amp(user, wp + d) < level) {
+            hi = crossing(wp, wp + d, level, amp, user);
+            break;
+        }
+    return hi - lo;
+}
