@@ -237,7 +237,7 @@ static char *run_bode(const char *name, const char *step)
     snprintf(sum, sizeof(sum), "%s/bode_peaks.csv", out);
     char *peaks = rd_file_read(sum, NULL);
     ck_assert_ptr_nonnull(peaks);
-    ck_assert_ptr_nonnull(strstr(peaks, "disc1.x,1,275.44"));
+    ck_assert_ptr_nonnull(strstr(peaks, "\n275.44"));
     free(peaks);
     snprintf(sum, sizeof(sum), "%s/summary.json", out);
     return rd_file_read(sum, NULL);

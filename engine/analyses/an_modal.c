@@ -151,9 +151,9 @@ static int write_peaks(const rd_an_env *env, const md_cfg *c, const rd_campbell 
     int rc = rd_afile_open(&f, c->peaks_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "critical,speed[rad/s],track\n");
+    fprintf(f.fp, "speed[rad/s],critical,track\n");
     for (int k = 0; k < cb->ncritical; k++)
-        fprintf(f.fp, "%d,%.12g,%d\n", k + 1, cb->critical[k], cb->critical_track[k] + 1);
+        fprintf(f.fp, "%.12g,%d,%d\n", cb->critical[k], k + 1, cb->critical_track[k] + 1);
     return rd_afile_commit(&f);
 }
 
@@ -198,7 +198,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->campbell_file, "campbell");
-        if ((rc = write_peaks(env, c, &cb)) == RD_OK)
+        if (cb.ncritical > 0 && (rc = write_peaks(env, c, &cb)) == RD_OK)
             rd_report_add_file(rep, c->peaks_file, "peaks");
     }
     if (rc == RD_OK) {

@@ -192,7 +192,7 @@ static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance
     int rc = rd_afile_open(&f, c->peaks_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "output,peak,speed[rad/s],amplitude,unit,grid_amplitude,half_power_bandwidth"
+    fprintf(f.fp, "speed[rad/s],output,peak,amplitude,unit,grid_amplitude,half_power_bandwidth"
                   "[rad/s],damping_ratio,grid_step[rad/s],resolved\n");
     for (size_t k = 0; k < c->nsig; k++)
         for (int j = 0; j < r->npeaks[k]; j++) {
@@ -204,9 +204,8 @@ static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance
             a->dof = (int)c->sig[k].dof;
             double bw = rd_an_half_power(wp, ap, amp_at, a), h = grid_step(c, wp);
             bool ok = !(h > bw);
-            fprintf(f.fp, "%s,%d,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", c->sig[k].name,
-                    j + 1, wp, ap, c->sig[k].unit, grid, bw, bw / (2 * wp), h,
-                    ok ? "true" : "false");
+            fprintf(f.fp, "%.10g,%s,%d,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", wp, c->sig[k].name,
+                    j + 1, ap, c->sig[k].unit, grid, bw, bw / (2 * wp), h, ok ? "true" : "false");
             if (!ok)
                 rd_report_warn(rep, &env->sink,
                                "%s: the peak at %.6g rad/s (%.4g %s refined) is narrower than the "
@@ -253,7 +252,10 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "cannot write %s", c->file);
     else {
         rd_report_add_file(rep, c->file, "unbalance_response");
-        if (write_peaks(env, c, &r, &ac, rep) == RD_OK)
+        int npk = 0;
+        for (size_t k = 0; k < c->nsig; k++)
+            npk += r.npeaks[k];
+        if (npk > 0 && write_peaks(env, c, &r, &ac, rep) == RD_OK)
             rd_report_add_file(rep, c->peaks_file, "peaks");
         for (size_t k = 0; k < c->nsig; k++)
             for (int j = 0; j < r.npeaks[k] && j < 2; j++) {
