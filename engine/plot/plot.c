@@ -222,7 +222,7 @@ int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *o
         rc = RD_ENOMEM;
         goto out;
     }
-    rd_plot_ctx c = {&t, opts, base, opts->title ? opts->title : title, 0};
+    rd_plot_ctx c = {&t, opts, base, opts->title ? opts->title : title, 0, csv_path};
     rc = rd_plot_kind_find(kind)->draw(&c);
 out:
     free(base);

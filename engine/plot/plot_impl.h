@@ -43,7 +43,8 @@ typedef struct rd_plot_ctx {
     const rd_plot_opts *opts;
     const char *base; /* output path without extension (owned by the caller) */
     const char *title;
-    int nfig; /* figures written */
+    int nfig;             /* figures written */
+    const char *csv_path; /* the result CSV (siblings such as NAME_peaks.csv are next to it) */
 } rd_plot_ctx;
 
 /* Table (plot_data.c). read: RD_OK, RD_EIO, RD_EINVAL (messages to sink,
@@ -95,6 +96,8 @@ typedef struct rd_plot_panel_spec {
     rd_plot_style style;
     const rd_plot_style *col_style; /* per y column style (overrides style); NULL = none */
     rd_plot_axes ax;                /* NULL labels = from the columns */
+    const rd_plot_series *extra; /* drawn after the columns' series (display units); may be NULL */
+    size_t nextra;
 } rd_plot_panel_spec;
 
 int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spec *p);

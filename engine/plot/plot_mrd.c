@@ -81,6 +81,46 @@ static int unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t
     return rc;
 }
 
+/* The refined peaks of NAME_peaks.csv next to the result (an_unbalance.c), as
+ * markers on the amplitude panel: a grid too coarse for a peak then shows the
+ * true top above the curve. Absent or unreadable: no markers (a CSV plotted by
+ * itself has none). x, y get the display values (malloc'ed). */
+static size_t refined_peaks(const rd_plot_ctx *c, int amp0, double **x, double **y)
+{
+    *x = *y = NULL;
+    size_t len = c->csv_path ? strlen(c->csv_path) : 0;
+    if (len < 5 || strcmp(c->csv_path + len - 4, ".csv") != 0)
+        return 0;
+    char *path = malloc(len + 8);
+    if (!path)
+        return 0;
+    snprintf(path, len + 8, "%.*s_peaks.csv", (int)(len - 4), c->csv_path);
+    FILE *fp = fopen(path, "r");
+    rd_plot_table t;
+    size_t n = 0;
+    if (fp) {
+        fclose(fp);
+        rd_sink quiet = {0};
+        if (rd_plot_table_read(&t, path, &quiet) == RD_OK) {
+            int sc = rd_plot_col_find(&t, "speed"), ac = rd_plot_col_find(&t, "amplitude");
+            *x = malloc((t.nrow + 1) * sizeof(double));
+            *y = malloc((t.nrow + 1) * sizeof(double));
+            if (sc >= 0 && ac >= 0 && t.col[sc].v && t.col[ac].v && *x && *y) {
+                const char *shown;
+                double xs = rd_plot_disp_scale(c->opts, "rad/s", &shown);
+                double ys = rd_plot_disp_scale(c->opts, c->t->col[amp0].unit, &shown);
+                for (size_t r = 0; r < t.nrow; r++) {
+                    (*x)[n] = t.col[sc].v[r] * xs;
+                    (*y)[n++] = t.col[ac].v[r] * ys;
+                }
+            }
+            rd_plot_table_free(&t);
+        }
+    }
+    free(path);
+    return n;
+}
+
 int rd_plot_draw_unbalance(rd_plot_ctx *c)
 {
     int sc = rd_plot_col_need(c->t, "speed");
@@ -100,7 +140,18 @@ int rd_plot_draw_unbalance(rd_plot_ctx *c)
     rd_plot_panel_spec p = {.xcol = sc, .ycols = amp, .nyc = n, .style = RD_PLOT_LINE};
     p.ax.title = title;
     p.ax.ylabel = NULL;
+    double *px, *py;
+    size_t npk = refined_peaks(c, amp[0], &px, &py);
+    rd_plot_series pk = {px, py, npk, "refined peaks", RD_PLOT_POINTS, 1};
+    p.extra = npk ? &pk : NULL;
+    p.nextra = npk ? 1 : 0;
+    p.ax.legend = npk > 0;
     rc = rd_plot_cols_panel(c, &fig, &p);
+    free(px);
+    free(py);
+    p.extra = NULL;
+    p.nextra = 0;
+    p.ax.legend = false;
     if (rc == RD_OK) {
         p.ycols = ph;
         p.ax.title = NULL;
