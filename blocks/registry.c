@@ -11,6 +11,7 @@ static const rd_block_type *const registry[] = {
     &rd_block_mass_point2,
     &rd_block_spring_linear,
     &rd_block_spring_squirrel_cage,
+    &rd_block_spring_cubic,
     &rd_block_damper_linear,
     &rd_block_unbalance,
     &rd_block_bearing_ball,

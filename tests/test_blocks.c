@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "netlist/block.h"
+#include "io/node.h"
 #include "blocks/blocks.h"
 #include "models/hertz_ball.h"
 #include "base/rd_status.h"
@@ -200,6 +201,19 @@ static rd_block *disc32(void)
     return b;
 }
 
+/* Run b's setup() again on the params map in yaml (e.g. "law: x"); its code. */
+static int cubic_law(rd_block *b, const char *yaml)
+{
+    rd_diag d;
+    rd_diag_init(&d);
+    rd_node *n = rd_yaml_load_string("params", yaml, strlen(yaml), &d);
+    ck_assert_ptr_nonnull(n);
+    int rc = b->type->setup(b, n, &d);
+    rd_node_free(&n);
+    rd_diag_free(&d);
+    return rc;
+}
+
 static rd_block *build(int which)
 {
     rd_block *b = NULL;
@@ -232,6 +246,14 @@ static rd_block *build(int which)
         set(b, "damping", 250.0);
         set(b, "contact_angle", 0.2);
         return b;
+    case 8: /* spring.cubic, law radial (default): k3 r^2 ~ k at r = 1e-4 m */
+    case 9: /* spring.cubic, law x */
+        b = new_block(&rd_block_spring_cubic);
+        set(b, "k", 1e6), set(b, "k3", 1e14);
+        ck_assert_int_eq(finish(b), 0);
+        if (which == 9)
+            ck_assert_int_eq(cubic_law(b, "law: x"), RD_OK);
+        return b;
     default: ck_abort_msg("no block %d", which);
     }
     ck_assert_int_eq(finish(b), 0);
@@ -242,8 +264,9 @@ static rd_block *build(int which)
 
 START_TEST(test_registry_and_docs)
 {
-    const char *names[] = {"shaft.timoshenko",     "disc.rigid",    "mass.point2", "spring.linear",
-                           "spring.squirrel_cage", "damper.linear", "unbalance",   "bearing.ball"};
+    const char *names[] = {"shaft.timoshenko", "disc.rigid",           "mass.point2",
+                           "spring.linear",    "spring.squirrel_cage", "damper.linear",
+                           "unbalance",        "bearing.ball",         "spring.cubic"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         const rd_block_type *t = rd_block_type_find(rd_blocks_builtin(), names[k]);
         ck_assert_ptr_nonnull(t);
@@ -265,7 +288,7 @@ END_TEST
 START_TEST(test_jacobian_fd)
 {
     uint64_t seed = 1234 + 17 * (uint64_t)_i;
-    for (int which = 0; which < 8; which++) {
+    for (int which = 0; which < 10; which++) {
         rd_block *b = build(which);
         const size_t n = b->ndof;
         double q[64], v[64], a[64];
@@ -478,6 +501,36 @@ START_TEST(test_reciprocity)
         }
         free_block(b);
     }
+}
+END_TEST
+
+/* spring.cubic: the two laws against their formulas (netlist-schema §9),
+ * f_b = -f_a, and a bad `law` rejected. Round-off only. */
+START_TEST(test_spring_cubic)
+{
+    uint64_t seed = 11;
+    const double k = 1e6, k3 = 1e14;
+    for (int which = 8; which <= 9; which++) {
+        rd_block *b = build(which);
+        for (int rep = 0; rep < 20; rep++) {
+            double q[4], v[4], a[4], r[4] = {0};
+            rd_ctx c = random_ctx(&seed);
+            rd_test_random_state(&seed, 4, 1e-4, NULL, q, v, a);
+            ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+            const double d[2] = {q[0] - q[2], q[1] - q[3]}, r2 = d[0] * d[0] + d[1] * d[1];
+            for (int i = 0; i < 2; i++) {
+                const double fa =
+                    which == 8 ? -(k + k3 * r2) * d[i] : -(k * d[i] + k3 * d[i] * d[i] * d[i]);
+                ck_assert(r[i] == -r[2 + i]);
+                ck_assert_double_eq_tol(r[i], -fa, 1e-12 * (fabs(fa) + 1e2));
+            }
+        }
+        free_block(b);
+    }
+    rd_block *b = build(8);
+    ck_assert_int_eq(cubic_law(b, "law: radial"), RD_OK);
+    ck_assert_int_eq(cubic_law(b, "law: y"), RD_EINVAL);
+    free_block(b);
 }
 END_TEST
 
@@ -741,6 +794,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_hertz_closed_form);
     tcase_add_test(tc, test_unbalance_closed_form);
     tcase_add_test(tc, test_reciprocity);
+    tcase_add_test(tc, test_spring_cubic);
     tcase_add_test(tc, test_mass_point);
     tcase_add_test(tc, test_disc_whirl);
     tcase_add_test(tc, test_disc_spin_acceleration);

@@ -108,6 +108,7 @@ static const named_dim dim_names[] = {
     {D(-3, 1, 0, 0), "density [kg/m^3]"},
     {D(-1, 1, -1, 0), "viscosity [Pa*s]"},
     {{-1, 2, -4, 0}, "Hertz contact stiffness [N/m^1.5]"},
+    {D(-2, 1, -2, 0), "cubic stiffness [N/m^3]"},
     {D(2, 1, 0, 0), "moment of inertia [kg*m^2]"},
     {D(-1, 0, 0, 1), "magnetic field [A/m]"},
     {D(0, 1, -2, -1), "flux density [T]"},
