@@ -8,7 +8,21 @@
  * below it; then a parabola through the largest sample and its neighbours. For
  * a smooth peak the parabola's vertex errs by O(h^2) in speed and O(h^2) in
  * amplitude (h the finest step, relative to the peak's half-power width); the
- * Jeffcott test measures it (tests/test_engine_sweep.c). */
+ * Jeffcott test measures it (tests/test_analyses.c).
+ *
+ * Direction and jumps (netlist-schema §9): `direction: up|down|both` sweeps the
+ * speeds ascending, descending, or up then down (the down pass continued from
+ * the up pass's last state), so a rotor with coexisting branches (a hardening
+ * support) shows its hysteresis. Between neighbouring rows of one pass an
+ * amplitude jump is an interval j whose change is both large and not explained
+ * by the local slope (sw_jumps):
+ *   |dA_j| > jump_tol * max(A_j, A_j+1)            (a large relative change), and
+ *   |dA_j| / h_j > JUMP_SLOPE * min(s_j-1, s_j+1)  (s = |dA|/h of the neighbours).
+ * On a curve the grid resolves, neighbouring slopes differ by h |A''| / |A'|,
+ * well under a factor JUMP_SLOPE; taking the smaller neighbour keeps a second
+ * jump next to the first (an isolated outlier) from hiding it. A jump is
+ * located to within its interval (one grid step). The refinement parabola is
+ * never fitted across a jump: the peak is then the largest sample. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,8 +42,13 @@ typedef struct sw_row {
     bool settled;
     double settle_used, settle_change;
     char cls[24];
+    int dir;       /* 0 up, 1 down: the pass that produced the row */
+    int jump;      /* 0 none, 1 a jump starts here, 2 a jump ends here (sweep order) */
     double *peaks; /* nout */
 } sw_row;
+
+/* The slope factor of the jump test (file comment). */
+#define JUMP_SLOPE 3.0
 
 typedef struct sw_cfg {
     const rd_node *an;
@@ -39,6 +58,8 @@ typedef struct sw_cfg {
     int initial; /* 0 previous, 1 rest */
     double refine_step;
     bool at_peak;
+    int direction;   /* 0 up, 1 down, 2 both */
+    double jump_tol; /* relative amplitude change of a jump */
     rd_signal *node, *outs;
     size_t nnode, nout;
     char *file;
@@ -46,7 +67,8 @@ typedef struct sw_cfg {
 
 static const char *const sw_keys[] = {"speed",      "settle",          "record",      "initial",
                                       "node",       "samples_per_rev", "refine_step", "at_peak",
-                                      "settle_max", "settle_tol",      NULL};
+                                      "settle_max", "settle_tol",      "direction",   "jump_tol",
+                                      NULL};
 
 static void sw_free(void *p)
 {
@@ -90,6 +112,13 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     int at_peak = 0;
     rc |= rd_an_choice(an, "at_peak", tf, 0, &at_peak, d);
     c->at_peak = at_peak == 1;
+    static const char *const dirs[] = {"up", "down", "both", NULL};
+    rc |= rd_an_choice(an, "direction", dirs, 0, &c->direction, d);
+    rc |= rd_an_quantity(env, an, "jump_tol", RD_DIMLESS, false, 0.2, &c->jump_tol, NULL, d);
+    if (!(c->jump_tol > 0 && c->jump_tol < 1)) {
+        rd_node_error(d, rd_node_get(an, "jump_tol"), "sweep jump_tol must be in (0, 1)");
+        rc = RD_EINVAL;
+    }
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     rc |= rd_an_signals(env, an, "outputs", &c->outs, &c->nout, d);
     for (size_t i = 0; rc == RD_OK && i < c->nspeeds; i++)
@@ -173,10 +202,44 @@ static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0,
     return rc;
 }
 
+/* Sweep order: the up pass ascending, then the down pass descending. */
 static int cmp_row(const void *a, const void *b)
 {
     const sw_row *x = a, *y = b;
-    return (x->speed > y->speed) - (x->speed < y->speed);
+    if (x->dir != y->dir)
+        return x->dir - y->dir;
+    int up = (x->speed > y->speed) - (x->speed < y->speed);
+    return x->dir ? -up : up;
+}
+
+/* |dA|/h of the interval rows[j], rows[j+1]. */
+static double sw_slope(const sw_row *r, size_t j)
+{
+    return fabs(r[j + 1].amplitude - r[j].amplitude) / fabs(r[j + 1].speed - r[j].speed);
+}
+
+/* sw_jumps - mark the jumps among the n rows of one pass (sweep order) with
+ * the test of the file comment; rows[j].jump = 1 and rows[j+1].jump = 2 for a
+ * jump in interval j. Returns the number of jumps. */
+static size_t sw_jumps(const sw_cfg *c, sw_row *r, size_t n)
+{
+    size_t nj = 0;
+    for (size_t j = 0; j + 1 < n; j++) {
+        double da = fabs(r[j + 1].amplitude - r[j].amplitude);
+        if (!(da > c->jump_tol * fmax(r[j].amplitude, r[j + 1].amplitude)))
+            continue;
+        double s = sw_slope(r, j), loc = INFINITY;
+        if (j > 0)
+            loc = sw_slope(r, j - 1);
+        if (j + 2 < n)
+            loc = fmin(loc, sw_slope(r, j + 1));
+        if (isfinite(loc) && !(s > JUMP_SLOPE * loc))
+            continue;
+        r[j].jump = r[j].jump ? r[j].jump : 1;
+        r[j + 1].jump = 2;
+        nj++;
+    }
+    return nj;
 }
 
 /* Vertex of the parabola through the largest row and its neighbours. */
@@ -204,7 +267,7 @@ void rd_peak_parabola(const double *x, const double *y, size_t n, double *xp, do
     *yp = y0 + d1 * (xv - x0) + a * (xv - x0) * (xv - x1);
 }
 
-static int write_rows(const rd_an_env *env, const sw_cfg *c, sw_row *rows, size_t n)
+static int write_rows(const rd_an_env *env, const sw_cfg *c, sw_row *rows, size_t n, bool jumps)
 {
     rd_afile f;
     int rc = rd_afile_open(&f, c->file, &env->sink);
@@ -214,15 +277,22 @@ static int write_rows(const rd_an_env *env, const sw_cfg *c, sw_row *rows, size_
     for (size_t k = 0; k < c->nout; k++)
         fprintf(f.fp, ",%s.peak[%s]", c->outs[k].name, c->outs[k].unit);
     fprintf(f.fp, ",vib_amplitude[m],semi_major[m],semi_minor[m],mean_x[m],mean_y[m],settled,"
-                  "settle_revolutions[rev],settle_change\n");
+                  "settle_revolutions[rev],settle_change");
+
+    fprintf(f.fp, "%s%s\n", c->direction == 2 ? ",direction" : "", jumps ? ",jump" : "");
     for (size_t i = 0; i < n; i++) {
         const sw_row *w = &rows[i];
         fprintf(f.fp, "%.10g,%.10g,%s", w->speed, w->amplitude, w->cls);
         for (size_t k = 0; k < c->nout; k++)
             fprintf(f.fp, ",%.10g", w->peaks[k]);
-        fprintf(f.fp, ",%.10g,%.10g,%.10g,%.10g,%.10g,%s,%.10g,%.6g\n", w->vib, w->semi_major,
+        fprintf(f.fp, ",%.10g,%.10g,%.10g,%.10g,%.10g,%s,%.10g,%.6g", w->vib, w->semi_major,
                 w->semi_minor, w->mean_x, w->mean_y, w->settled ? "true" : "false", w->settle_used,
                 w->settle_change);
+
+        static const char *const jw[] = {"smooth", "jump from", "jump to"};
+        fprintf(f.fp, "%s%s%s%s\n", c->direction == 2 ? "," : "",
+                c->direction == 2 ? (rows[i].dir ? "down" : "up") : "", jumps ? "," : "",
+                jumps ? jw[rows[i].jump] : "");
     }
     return rd_afile_commit(&f);
 }
@@ -302,14 +372,21 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
 static void sw_report_vib(const rd_an_env *env, const sw_cfg *c, const sw_row *rows, size_t nrows,
                           double *xs, double *as, rd_an_report *rep)
 {
-    size_t nu = 0;
+    size_t nu = 0, np = 0, k = 0;
     for (size_t i = 0; i < nrows; i++) {
-        xs[i] = rows[i].speed;
-        as[i] = rows[i].vib;
         nu += !rows[i].settled;
+        k = rows[i].vib > rows[k].vib ? i : k;
+    }
+    /* the parabola on the pass of the largest row, speeds ascending */
+    for (size_t i = 0; i < nrows; i++) {
+        size_t r = rows[k].dir ? nrows - 1 - i : i;
+        if (rows[r].dir == rows[k].dir) {
+            xs[np] = rows[r].speed;
+            as[np++] = rows[r].vib;
+        }
     }
     double ws, am;
-    rd_peak_parabola(xs, as, nrows, &ws, &am);
+    rd_peak_parabola(xs, as, np, &ws, &am);
     rd_report_num(rep, "peak_vib_amplitude", am, "m");
     rd_report_num(rep, "peak_vib_speed", ws, "rad/s");
     rd_report_num(rep, "unsettled_points", (double)nu, "");
@@ -329,14 +406,147 @@ static void sw_report_vib(const rd_an_env *env, const sw_cfg *c, const sw_row *r
                  c->st.settle_tol, list);
 }
 
+/* Coarse passes: speeds ascending (dir 0) or descending (dir 1); pass p keeps
+ * its end states in states[(p * nspeeds + i) * S]. The down pass of `both`
+ * starts from the up pass's last state. Rows are appended at *nrows. */
+static int sw_passes(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrows, double *states,
+                     FILE *bif, rd_an_report *rep, rd_progress *prog)
+{
+    size_t n = c->nspeeds, S = 4 * env->m->ndof + 2, npass = c->direction == 2 ? 2 : 1;
+    int rc = RD_OK;
+    for (size_t p = 0; p < npass; p++) {
+        int dir = c->direction == 1 || p == 1;
+        for (size_t i = 0; i < n && rc == RD_OK; i++) {
+            size_t at = dir ? n - 1 - i : i, prev = dir ? at + 1 : at - 1;
+            const double *y0 = NULL;
+            double w_prev = 0.0;
+            if (c->initial == 0 && i > 0) {
+                y0 = &states[(p * n + prev) * S];
+                w_prev = c->speeds[prev];
+            } else if (c->initial == 0 && p == 1) { /* continue the up pass */
+                y0 = &states[(n - 1) * S];
+                w_prev = c->speeds[n - 1];
+            }
+            rows[*nrows].dir = dir;
+            rc = sw_point(env, c, c->speeds[at], y0, w_prev, &rows[*nrows],
+                          &states[(p * n + at) * S], bif, rep);
+            *nrows += rc == RD_OK;
+            rd_progress_update(prog, (double)(p * n + i + 1));
+        }
+    }
+    return rc;
+}
+
+/* The refinement sweep (`refine_step`) over the two coarse intervals around
+ * the largest coarse row kmax, in that row's direction, continued from the
+ * coarse state one step before it in sweep order. */
+static int sw_refine(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrows, size_t cap,
+                     const double *states, double *y, FILE *bif, rd_an_report *rep)
+{
+    size_t n = c->nspeeds, S = 4 * env->m->ndof + 2, kmax = 0, ncoarse = *nrows;
+    for (size_t i = 1; i < ncoarse; i++)
+        if (rows[i].amplitude > rows[kmax].amplitude)
+            kmax = i;
+    if (!ncoarse)
+        return RD_OK;
+    int dir = rows[kmax].dir;
+    size_t at = 0;
+    while (at < n && c->speeds[at] != rows[kmax].speed)
+        at++;
+    size_t nref = refine_count(c, at);
+    if (!nref)
+        return RD_OK;
+    size_t p = c->direction == 2 ? (size_t)dir : 0, before = dir ? at + 1 : at - 1;
+    memcpy(y, &states[(p * n + before) * S], S * sizeof(double));
+    double w_prev = c->speeds[before], sign = dir ? -1.0 : 1.0;
+    int rc = RD_OK;
+    for (size_t j = 1; j <= nref && rc == RD_OK && *nrows < cap; j++) {
+        double w = c->speeds[before] + sign * (double)j * c->refine_step;
+        if (fabs(w - c->speeds[at]) < 1e-9 * w)
+            continue;
+        rows[*nrows].dir = dir;
+        rc = sw_point(env, c, w, y, w_prev, &rows[*nrows], y, bif, rep);
+        *nrows += rc == RD_OK;
+        w_prev = w;
+    }
+    return rc;
+}
+
+/* Jumps of each pass into results (jump_K_*, jumps; for `both` the largest
+ * jump's speed of each pass and the hysteresis width). Rows in sweep order. */
+static size_t sw_report_jumps(const sw_cfg *c, sw_row *rows, size_t nrows, rd_an_report *rep)
+{
+    size_t nj = 0, b = 0;
+    double wbig[2] = {NAN, NAN}, abig[2] = {0, 0};
+    for (size_t e = 1; e <= nrows; e++)
+        if (e == nrows || rows[e].dir != rows[b].dir) {
+            sw_jumps(c, rows + b, e - b);
+            b = e;
+        }
+    for (size_t j = 1; j < nrows; j++) {
+        const sw_row *r0 = &rows[j - 1], *r1 = &rows[j];
+        if (r1->jump != 2 || r1->dir != r0->dir)
+            continue;
+        char key[48];
+        double w = 0.5 * (r0->speed + r1->speed);
+        double da = fabs(r1->amplitude - r0->amplitude);
+        int d = r0->dir;
+        nj++;
+        snprintf(key, sizeof key, "jump_%zu_speed", nj);
+        rd_report_num(rep, key, w, "rad/s");
+        snprintf(key, sizeof key, "jump_%zu_step", nj);
+        rd_report_num(rep, key, fabs(r1->speed - r0->speed), "rad/s");
+        snprintf(key, sizeof key, "jump_%zu_from", nj);
+        rd_report_num(rep, key, r0->amplitude, "m");
+        snprintf(key, sizeof key, "jump_%zu_to", nj);
+        rd_report_num(rep, key, r1->amplitude, "m");
+        snprintf(key, sizeof key, "jump_%zu_direction", nj);
+        rd_report_str(rep, key, d ? "down" : "up");
+        if (da > abig[d])
+            abig[d] = da, wbig[d] = w;
+    }
+    rd_report_num(rep, "jumps", (double)nj, "");
+    if (c->direction == 2 && isfinite(wbig[0]) && isfinite(wbig[1])) {
+        rd_report_num(rep, "up_sweep_jump_speed", wbig[0], "rad/s");
+        rd_report_num(rep, "down_sweep_jump_speed", wbig[1], "rad/s");
+        rd_report_num(rep, "hysteresis_width", fabs(wbig[0] - wbig[1]), "rad/s");
+    }
+    return nj;
+}
+
+/* Peak speed and amplitude: the largest row, refined by the parabola through
+ * it and its neighbours of the same pass unless a jump borders it. */
+static void sw_peak(const sw_row *rows, size_t nrows, double *ws, double *am, size_t *kout)
+{
+    size_t k = 0;
+    for (size_t i = 1; i < nrows; i++)
+        if (rows[i].amplitude > rows[k].amplitude)
+            k = i;
+    *kout = k;
+    *ws = rows[k].speed;
+    *am = rows[k].amplitude;
+    if (k == 0 || k + 1 >= nrows || rows[k - 1].dir != rows[k].dir ||
+        rows[k + 1].dir != rows[k].dir || rows[k].jump || rows[k - 1].jump == 1)
+        return;
+    bool down = rows[k].dir == 1;
+    double xs[3], as[3];
+    for (int i = 0; i < 3; i++) {
+        const sw_row *r = &rows[down ? k + 1 - (size_t)i : k - 1 + (size_t)i];
+        xs[i] = r->speed;
+        as[i] = r->amplitude;
+    }
+    rd_peak_parabola(xs, as, 3, ws, am);
+}
+
 static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     sw_cfg *c = p;
-    size_t N2 = 2 * env->m->ndof, cap = c->nspeeds + 2048, nrows = 0;
+    size_t N2 = 2 * env->m->ndof, npass = c->direction == 2 ? 2 : 1;
+    size_t cap = npass * c->nspeeds + 2048, nrows = 0;
     sw_row *rows = calloc(cap, sizeof(*rows));
     double *pk = calloc(cap * (c->nout + 1), sizeof(double));
-    size_t S = 2 * N2 + 2;                                       /* a state slot: y, yp, t, phi */
-    double *states = calloc(c->nspeeds * S + 1, sizeof(double)); /* end state per coarse speed */
+    size_t S = 2 * N2 + 2; /* a state slot: y, yp, t, phi */
+    double *states = calloc(npass * c->nspeeds * S + 1, sizeof(double)); /* per coarse speed */
     double *y = calloc(S + 1, sizeof(double));
     if (!rows || !pk || !states || !y) {
         free(rows);
@@ -354,58 +564,32 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
         fprintf(bif.fp, "speed[rad/s],rev,%s[m],%s[m]\n", c->node[0].name, c->node[1].name);
     rd_progress prog;
     rd_progress_start(&prog, &env->progress, rd_an_string(c->an, "name", "sweep"),
-                      (double)c->nspeeds, "speeds");
-    int rc = RD_OK;
-    for (size_t i = 0; i < c->nspeeds && rc == RD_OK; i++) {
-        const double *y0 = (c->initial == 0 && i > 0) ? &states[(i - 1) * S] : NULL;
-        rc = sw_point(env, c, c->speeds[i], y0, i > 0 ? c->speeds[i - 1] : 0.0, &rows[nrows],
-                      &states[i * S], bif.fp, rep);
-        if (rc == RD_OK || rc == RD_EINTR)
-            nrows += rc == RD_OK;
-        rd_progress_update(&prog, (double)(i + 1));
-    }
-    size_t ncoarse = nrows, kmax = 0;
-    for (size_t i = 1; i < ncoarse; i++)
-        if (rows[i].amplitude > rows[kmax].amplitude)
-            kmax = i;
-    size_t nref = rc == RD_OK ? refine_count(c, kmax) : 0;
-    memcpy(y, &states[(kmax ? kmax - 1 : 0) * S], S * sizeof(double));
-    double w_prev = c->speeds[kmax ? kmax - 1 : 0];
-    for (size_t j = 1; j <= nref && rc == RD_OK && nrows < cap; j++) {
-        double w = c->speeds[kmax - 1] + (double)j * c->refine_step;
-        if (fabs(w - c->speeds[kmax]) < 1e-9 * w)
-            continue;
-        rc = sw_point(env, c, w, y, w_prev, &rows[nrows], y, bif.fp, rep);
-        nrows += rc == RD_OK;
-        w_prev = w;
-    }
+                      (double)(npass * c->nspeeds), "speeds");
+    int rc = sw_passes(env, c, rows, &nrows, states, bif.fp, rep, &prog);
+    if (rc == RD_OK)
+        rc = sw_refine(env, c, rows, &nrows, cap, states, y, bif.fp, rep);
     rd_progress_finish(&prog);
     qsort(rows, nrows, sizeof(*rows), cmp_row);
-    double *xs = calloc(nrows + 1, sizeof(double)), *as = calloc(nrows + 1, sizeof(double));
-    if (xs && as && nrows > 0) {
-        for (size_t i = 0; i < nrows; i++) {
-            xs[i] = rows[i].speed;
-            as[i] = rows[i].amplitude;
-        }
+    size_t njumps = sw_report_jumps(c, rows, nrows, rep);
+    if (nrows > 0) {
         double ws, am;
-        rd_peak_parabola(xs, as, nrows, &ws, &am);
+        size_t k;
+        sw_peak(rows, nrows, &ws, &am, &k);
         rd_report_num(rep, "peak_speed", ws, "rad/s");
         rd_report_num(rep, "peak_amplitude", am, "m");
-        size_t k = 0;
-        for (size_t i = 1; i < nrows; i++)
-            if (as[i] > as[k])
-                k = i;
         rd_report_str(rep, "class", rows[k].cls);
         rd_report_num(rep, "points", (double)nrows, "");
-        sw_report_vib(env, c, rows, nrows, xs, as, rep);
+        double *xs = calloc(nrows, sizeof(double)), *as = calloc(nrows, sizeof(double));
+        if (xs && as)
+            sw_report_vib(env, c, rows, nrows, xs, as, rep);
+        free(xs);
+        free(as);
         if (c->at_peak && rc == RD_OK)
             rc = sw_at_peak(env, c, ws, states, rep);
     }
-    free(xs);
-    free(as);
     if (rc == RD_EINTR)
         rep->status = "partial";
-    int wrc = nrows ? write_rows(env, c, rows, nrows) : RD_OK;
+    int wrc = nrows ? write_rows(env, c, rows, nrows, njumps > 0) : RD_OK;
     if (nrows && wrc == RD_OK) {
         rd_report_add_file(rep, c->file, "sweep");
         rd_an_plot(env, c->an, c->file, "sweep", rep);

@@ -327,11 +327,17 @@ int rd_plot_draw_sweep(rd_plot_ctx *c)
          k = rd_plot_col_suffix(c->t, ".peak", k + 1))
         if (c->t->col[k].v)
             ys[ny++] = k;
-    /* Colour the amplitude markers by motion class (period-1, quasi-periodic...). */
-    int cc = rd_plot_col_find(c->t, "class");
+    /* Colour the amplitude markers by motion class (period-1, quasi-periodic...),
+     * and by sweep direction and jump mark when the CSV has them (schema §9):
+     * the rows either side of an amplitude jump get markers of their own. */
+    int keys[3], nk = 0;
+    const char *const kn[] = {"class", "direction", "jump"};
+    for (int i = 0; i < 3; i++)
+        if ((keys[nk] = rd_plot_col_find(c->t, kn[i])) >= 0)
+            nk++;
     rd_plot_rows *g = NULL;
     size_t ng = 0;
-    int rc = cc >= 0 ? rd_plot_group(c->t, &cc, 1, &g, &ng) : RD_OK;
+    int rc = nk ? rd_plot_group(c->t, keys, (size_t)nk, &g, &ng) : RD_OK;
     if (rc != RD_OK) {
         free(ys);
         return rc;
@@ -339,8 +345,8 @@ int rd_plot_draw_sweep(rd_plot_ctx *c)
     rd_plot_panel_spec p = {.xcol = sc,
                             .groups = g,
                             .ng = ng,
-                            .keys = &cc,
-                            .nkeys = 1,
+                            .keys = keys,
+                            .nkeys = (size_t)nk,
                             .style = ng > 1 ? RD_PLOT_POINTS : RD_PLOT_LINE_POINTS};
     rc = rd_plot_stacked(c, &p, ys, ny,
                          offset ? "speed sweep (amplitude: from the bearing centre line; "
