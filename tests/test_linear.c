@@ -216,6 +216,59 @@ END_TEST
  * bandwidth 0.70 rad/s): a 1 rad/s grid does not resolve the peak and the run says so in
  * summary.json; a 0.1 rad/s grid does, and says nothing. Both list the peak in the peaks
  * file. */
+/* The rotor of the issue: ROSS's conical test rotor (ross/tests/test_rotor_assembly.py,
+ * rotor_conical: 0.5 m, 4 elements tapering from 100 mm to 10 mm, 1e20 N/m supports) with
+ * each tapered element replaced by a cylinder of its mean diameter, so not ROSS's rotor:
+ * ROSS's tapered elements give 1630.75 rad/s (test_rotor_conical_frequencies), this stepped
+ * shaft 1333.58 rad/s. The old automatic floor reported 64,044 rad/s as its lowest mode.
+ * The automatic floor must find exactly the modes of an explicit 1 rad/s floor (the same
+ * eigen-solve; only the selection differs), and drop nothing. */
+START_TEST(test_floor_conical_stepped)
+{
+    const char *path = rd_test_write(TMPDIR, "conical.yaml",
+                                     "netlist: 1\n"
+                                     "blocks:\n"
+                                     "  - name: s\n"
+                                     "    type: shaft.timoshenko\n"
+                                     "    params:\n"
+                                     "      E: 211 GPa\n"
+                                     "      poisson: 0.2992610837\n"
+                                     "      rho: 7810 kg/m^3\n"
+                                     "      sections:\n"
+                                     "        - {length: 0.125 m, diameter: 88.75 mm}\n"
+                                     "        - {length: 0.125 m, diameter: 66.25 mm}\n"
+                                     "        - {length: 0.125 m, diameter: 43.75 mm}\n"
+                                     "        - {length: 0.125 m, diameter: 21.25 mm}\n"
+                                     "  - {name: a, type: spring.linear, params: {kxx: 1e20 N/m, "
+                                     "kyy: 1e20 N/m}}\n"
+                                     "  - {name: b, type: spring.linear, params: {like: a}}\n"
+                                     "connections:\n"
+                                     "  - [s.n0, a.a]\n"
+                                     "  - [s.n4, b.a]\n"
+                                     "  - [ground, a.b, b.b]\n");
+    rd_model *m = rd_test_model(path, NULL, 0);
+    rd_linear lin;
+    ck_assert_int_eq(rd_linearise(m, false, &lin), RD_OK);
+    double speed = 0;
+    rd_campbell a, b;
+    rd_modal_opts o = rd_modal_opts_default();
+    ck_assert_int_eq(rd_modal_campbell(&lin.sys, &speed, 1, 4, &o, &a), RD_OK);
+    o.freq_floor = 1.0;
+    ck_assert_int_eq(rd_modal_campbell(&lin.sys, &speed, 1, 4, &o, &b), RD_OK);
+    fprintf(stderr, "stepped conical rotor, 1e20 N/m: lowest %.6f rad/s (1 rad/s floor: %.6f)\n",
+            a.sorted[0].freq, b.sorted[0].freq);
+    ck_assert_int_eq(a.sorted_count[0], b.sorted_count[0]);
+    for (int k = 0; k < a.sorted_count[0]; k++)
+        ck_assert_double_eq_tol(a.sorted[k].freq, b.sorted[k].freq, 1e-12 * b.sorted[k].freq);
+    ck_assert_int_eq(a.dropped, 0);
+    ck_assert_double_lt(a.sorted[0].freq, 2000.0); /* not the 64,044 rad/s of the old floor */
+    rd_campbell_free(&a);
+    rd_campbell_free(&b);
+    rd_linear_free(&lin);
+    rd_model_free(&m);
+}
+END_TEST
+
 static char *run_bode(const char *name, const char *step)
 {
     char *base = rd_file_read(DATA "rotor_linear_user.yaml", NULL);
@@ -264,6 +317,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_static_none);
     tcase_add_test(tc, test_clearance_warning);
     tcase_add_test(tc, test_floor_stiff_supports);
+    tcase_add_test(tc, test_floor_conical_stepped);
     tcase_add_test(tc, test_unbalance_grid_warning);
     suite_add_tcase(s, tc);
     return s;
