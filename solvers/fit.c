@@ -14,6 +14,7 @@
 #include <lapacke.h>
 
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 /* Coefficient units of the yield laws as the fluid file writes them. */
 static const char *yield_unit(rd_yield_law law, size_t k)
@@ -243,15 +244,9 @@ static void set_err(rd_fit_problem *prob, const char *fmt, ...)
 static void set_err(rd_fit_problem *prob, const char *fmt, ...)
 {
     free(prob->errmsg);
-    prob->errmsg = NULL;
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    if (n < 0 || !(prob->errmsg = malloc((size_t)n + 1)))
-        return;
-    va_start(ap, fmt);
-    vsnprintf(prob->errmsg, (size_t)n + 1, fmt, ap);
+    prob->errmsg = rd_vasprintf(fmt, ap);
     va_end(ap);
 }
 

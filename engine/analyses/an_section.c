@@ -172,7 +172,7 @@ static int run_steady(const rd_an_env *env, sc_cfg *c, rd_steady_result *r, rd_a
     if (rc == RD_EINTR)
         rep->status = "partial";
     else if (rc != RD_OK)
-        rd_report_fail(rep, "%s", r->err);
+        rd_report_fail(rep, "%s", rd_steady_errmsg(r));
     if (rc == RD_OK) {
         rd_an_report_steady(rep, "", r);
         rd_an_warn_unsettled(env, c->an, &c->st, r, c->st.speed);

@@ -197,7 +197,7 @@ static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0,
     rep->stats.linear = r.stats.linear;
     rep->stats.unknowns = r.stats.unknowns;
     if (rc != RD_OK && rc != RD_EINTR)
-        rd_report_fail(rep, "at %g rad/s: %s", w, r.err);
+        rd_report_fail(rep, "at %g rad/s: %s", w, rd_steady_errmsg(&r));
     rd_steady_free(&r);
     return rc;
 }
@@ -356,7 +356,7 @@ static int sw_at_peak(const rd_an_env *env, sw_cfg *c, double ws, const double *
             if (strcmp(rep->res[i].key, "peak_amplitude") == 0 && r.amplitude > rep->res[i].num)
                 rep->res[i].num = r.amplitude;
     } else if (rc != RD_OK && rc != RD_EINTR) {
-        rd_report_fail(rep, "at the peak speed %g rad/s: %s", ws, r.err);
+        rd_report_fail(rep, "at the peak speed %g rad/s: %s", ws, rd_steady_errmsg(&r));
     }
     free(orb);
     free(spc);

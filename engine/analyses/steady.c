@@ -2,6 +2,7 @@
 #include "analyses/steady.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,7 +10,21 @@
 #include "base/interrupt.h"
 #include "base/rd_math.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 #include "solvers/motion_class.h"
+
+/* set_err - keep the formatted reason of a failure on r (NULL when even that
+ * allocation fails: the status code still says what happened). */
+static void set_err(rd_steady_result *r, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void set_err(rd_steady_result *r, const char *fmt, ...)
+{
+    free(r->errmsg);
+    va_list ap;
+    va_start(ap, fmt);
+    r->errmsg = rd_vasprintf(fmt, ap);
+    va_end(ap);
+}
 
 /* Samples kept from the start of the earlier comparison window on: rows of
  * (t, x, y, outs...) and Poincaré points (t, x, y). */
@@ -274,11 +289,11 @@ static int advance(rd_rotor_sim *sim, rec *k, double t_end)
     int rc = rd_rotor_sim_run(sim, t_end, r->dt, false, on_sample, on_root, k);
     if (rc == RD_EINTR && k->err) {
         rc = k->err == RD_ENOMEM ? RD_ENOMEM : RD_ESOLVER;
-        snprintf(r->err, sizeof(r->err), "a block failed while evaluating the outputs");
+        set_err(r, "a block failed while evaluating the outputs");
     } else if (rc == RD_EINTR) {
         r->interrupted = true;
     } else if (rc != RD_OK) {
-        snprintf(r->err, sizeof(r->err), "%s", rd_rotor_sim_errmsg(sim));
+        set_err(r, "%s", rd_rotor_sim_errmsg(sim));
     }
     return rc;
 }
@@ -288,7 +303,7 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     memset(r, 0, sizeof(*r));
     r->settle_change = NAN;
     if (!(o->speed > 0) || !(o->record_rev > 0) || o->settle_rev < 0) {
-        snprintf(r->err, sizeof(r->err), "steady run needs speed > 0 and record > 0");
+        set_err(r, "steady run needs speed > 0 and record > 0");
         return RD_EINVAL;
     }
     int spr = o->samples_per_rev >= 8 ? o->samples_per_rev : 64;
@@ -325,7 +340,7 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     /* the once-per-revolution root always: the settling criterion compares sections */
     int rc = rd_rotor_sim_create(&sim, m, &sp, o->t0, o->init, o->y0, o->yp0, true);
     if (rc != RD_OK)
-        snprintf(r->err, sizeof(r->err), "%s", sim ? rd_rotor_sim_errmsg(sim) : rd_strerror(rc));
+        set_err(r, "%s", sim ? rd_rotor_sim_errmsg(sim) : rd_strerror(rc));
     double used = o->settle_rev;
     if (rc == RD_OK)
         rc = advance(sim, &k, ws + k_rev * T);
@@ -368,10 +383,16 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     return rc;
 }
 
+const char *rd_steady_errmsg(const rd_steady_result *r)
+{
+    return r->errmsg ? r->errmsg : "";
+}
+
 void rd_steady_free(rd_steady_result *r)
 {
     if (!r)
         return;
+    free(r->errmsg);
     free(r->out_peak);
     free(r->x);
     free(r->y);

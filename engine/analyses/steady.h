@@ -83,13 +83,16 @@ typedef struct rd_steady_result {
     double t_final, phi_final; /* time and spin angle at the end */
     rd_sim_stats stats;
     bool interrupted;
-    char err[1024];
+    char *errmsg; /* why the run failed (owned; rd_steady_errmsg), NULL on success */
 } rd_steady_result;
 
 /* rd_steady_run - see above. Returns RD_OK, RD_EINTR (stopped by the user:
- * r holds what was recorded), RD_ESOLVER (r->err says why), RD_ENOMEM. The
- * caller frees r with rd_steady_free. */
+ * r holds what was recorded), RD_ESOLVER (rd_steady_errmsg says why),
+ * RD_ENOMEM. The caller frees r with rd_steady_free, after a failure too. */
 int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r);
+
+/* rd_steady_errmsg - why the run of r failed, "" when it did not (owned by r). */
+const char *rd_steady_errmsg(const rd_steady_result *r);
 
 /* rd_steady_free - release r's arrays (NULL-safe). */
 void rd_steady_free(rd_steady_result *r);

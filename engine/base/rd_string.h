@@ -6,6 +6,7 @@
 #ifndef RD_STRING_H
 #define RD_STRING_H
 
+#include <stdarg.h>
 #include <stddef.h>
 
 /* rd_strdup - a malloc'ed copy of the NUL-terminated string s; the caller
@@ -16,5 +17,10 @@ char *rd_strdup(const char *s);
  * need not be terminated; a NUL inside is copied like any byte, unlike
  * strndup); the caller frees it. Returns NULL when memory runs out. */
 char *rd_strdup_len(const char *s, size_t n);
+
+/* rd_asprintf / rd_vasprintf - a malloc'ed string formatted as printf would
+ * (the caller frees it), or NULL when out of memory or the format fails. */
+char *rd_asprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+char *rd_vasprintf(const char *fmt, va_list ap) __attribute__((format(printf, 1, 0)));
 
 #endif
