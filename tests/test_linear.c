@@ -221,8 +221,10 @@ END_TEST
  * each tapered element replaced by a cylinder of its mean diameter, so not ROSS's rotor:
  * ROSS's tapered elements give 1630.75 rad/s (test_rotor_conical_frequencies), this stepped
  * shaft 1333.58 rad/s. The old automatic floor reported 64,044 rad/s as its lowest mode.
- * The automatic floor must find exactly the modes of an explicit 1 rad/s floor (the same
- * eigen-solve; only the selection differs), and drop nothing. */
+ * The automatic floor must find the modes of an explicit 1 rad/s floor, and drop nothing.
+ * The two solves differ only in rounding (LAPACK's kernels and the Campbell threads), which
+ * the 1e20 N/m entries amplify: two runs of the same solve differ by 4e-10 relative in the
+ * lowest mode (measured, also under valgrind); 1e-6 keeps the test about selection. */
 START_TEST(test_floor_conical_stepped)
 {
     const char *path = rd_test_write(TMPDIR, "conical.yaml",
@@ -259,7 +261,8 @@ START_TEST(test_floor_conical_stepped)
             a.sorted[0].freq, b.sorted[0].freq);
     ck_assert_int_eq(a.sorted_count[0], b.sorted_count[0]);
     for (int k = 0; k < a.sorted_count[0]; k++)
-        ck_assert_double_eq_tol(a.sorted[k].freq, b.sorted[k].freq, 1e-12 * b.sorted[k].freq);
+        ck_assert_msg(fabs(a.sorted[k].freq / b.sorted[k].freq - 1) <= 1e-6,
+                      "mode %d: %.17g vs %.17g", k + 1, a.sorted[k].freq, b.sorted[k].freq);
     ck_assert_int_eq(a.dropped, 0);
     ck_assert_double_lt(a.sorted[0].freq, 2000.0); /* not the 64,044 rad/s of the old floor */
     rd_campbell_free(&a);
