@@ -116,6 +116,7 @@ void rd_an_finish_sim(const rd_an_env *env, rd_rotor_sim *sim, int rc, rd_an_rep
     (void)env;
     if (sim) {
         rd_rotor_sim_stats(sim, &rep->stats);
+        rep->sauto = *rd_rotor_sim_auto(sim);
         rep->has_stats = true;
     }
     if (rc == RD_EINTR && rep->status[0] != 'f')

@@ -168,6 +168,7 @@ static int run_steady(const rd_an_env *env, sc_cfg *c, rd_steady_result *r, rd_a
 {
     int rc = rd_steady_run(env->m, &c->st, r);
     rep->stats = r->stats;
+    rep->sauto = r->sauto;
     rep->has_stats = true;
     if (rc == RD_EINTR)
         rep->status = "partial";

@@ -196,6 +196,7 @@ static int sw_point(const rd_an_env *env, sw_cfg *c, double w, const double *y0,
         rep->stats.order_hist[k] += r.stats.order_hist[k];
     rep->stats.linear = r.stats.linear;
     rep->stats.unknowns = r.stats.unknowns;
+    rep->sauto = r.sauto; /* the last speed's choice (the atols scale with the speed) */
     if (rc != RD_OK && rc != RD_EINTR)
         rd_report_fail(rep, "at %g rad/s: %s", w, rd_steady_errmsg(&r));
     rd_steady_free(&r);

@@ -91,6 +91,8 @@ typedef struct rd_an_report {
     size_t nres, capres;
     bool has_stats;
     rd_sim_stats stats;
+    rd_solver_auto sauto; /* with has_stats: the solver options of the (last) run and what
+                             was chosen automatically (summary.json "solver_auto") */
     double wall_s;
     char *message;   /* why it failed; NULL when it did not */
     char **warnings; /* what may make a result unreliable (summary.json "warnings") */

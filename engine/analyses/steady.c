@@ -375,6 +375,7 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
         memcpy(r->y_final, y, 2 * m->ndof * sizeof(double));
         memcpy(r->yp_final, yp, 2 * m->ndof * sizeof(double));
         rd_rotor_sim_stats(sim, &r->stats);
+        r->sauto = *rd_rotor_sim_auto(sim);
     }
     rd_rotor_sim_free(&sim);
     free(k.val);

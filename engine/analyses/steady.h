@@ -82,6 +82,7 @@ typedef struct rd_steady_result {
     double *yp_final;          /* 2N derivatives at the end */
     double t_final, phi_final; /* time and spin angle at the end */
     rd_sim_stats stats;
+    rd_solver_auto sauto; /* the solver options of the run, and the automatic choices */
     bool interrupted;
     char *errmsg; /* why the run failed (owned; rd_steady_errmsg), NULL on success */
 } rd_steady_result;

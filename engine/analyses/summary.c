@@ -82,6 +82,52 @@ void rd_json_stats(rd_json *j, const rd_sim_stats *st)
     rd_json_end_object(j);
 }
 
+/* "solver_auto": the settings a time-domain run used that the netlist did not
+ * write, chosen from the model (model/solver_auto.h), with the reasons; the
+ * keys it wrote are listed under "given". */
+void rd_json_solver_auto(rd_json *j, const rd_solver_auto *a)
+{
+    static const struct {
+        unsigned bit;
+        const char *key;
+    } keys[] = {{RD_SOLVER_GIVEN_RTOL, "rtol"},
+                {RD_SOLVER_GIVEN_ATOL_DISP, "atol.displacement"},
+                {RD_SOLVER_GIVEN_ATOL_ROT, "atol.rotation"},
+                {RD_SOLVER_GIVEN_ATOL_VEL, "atol.velocity"},
+                {RD_SOLVER_GIVEN_ATOL_ANGVEL, "atol.angular_velocity"},
+                {RD_SOLVER_GIVEN_MAX_ORDER, "max_order"}};
+    const rd_solver_opts *o = &a->opts;
+    const double val[] = {o->rtol,     o->atol_disp,   o->atol_rot,
+                          o->atol_vel, o->atol_angvel, (double)o->max_order};
+    rd_json_begin_object(j);
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        if (a->chosen & keys[i].bit) {
+            rd_json_key(j, keys[i].key);
+            rd_json_number(j, val[i]);
+        }
+    if (a->chosen & RD_SOLVER_GIVEN_MAX_ORDER) {
+        rd_json_key(j, "max_order_reason");
+        rd_json_string(j, a->order_reason);
+    }
+    if (a->chosen & ~(RD_SOLVER_GIVEN_MAX_ORDER | RD_SOLVER_GIVEN_RTOL)) {
+        rd_json_key(j, "length_scale_m");
+        rd_json_number(j, a->length);
+        rd_json_key(j, "length_from");
+        rd_json_string(j, a->length_from);
+        rd_json_key(j, "span_m");
+        rd_json_number(j, a->span);
+    }
+    rd_json_key(j, "excitation_rad_s");
+    rd_json_number(j, a->excitation);
+    rd_json_key(j, "given");
+    rd_json_begin_array(j);
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        if (o->given & keys[i].bit)
+            rd_json_string(j, keys[i].key);
+    rd_json_end_array(j);
+    rd_json_end_object(j);
+}
+
 static void block_params(rd_json *j, const rd_netlist *nl, const rd_mblock *mb,
                          const rd_netlist_block *nb)
 {
@@ -184,6 +230,10 @@ static void report(rd_json *j, const rd_an_report *r)
     else {
         rd_json_begin_object(j);
         rd_json_end_object(j);
+    }
+    if (r->has_stats) {
+        rd_json_key(j, "solver_auto");
+        rd_json_solver_auto(j, &r->sauto);
     }
     rd_json_key(j, "results");
     rd_json_begin_object(j);

@@ -15,6 +15,11 @@ int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
 /* rd_json_stats - solver statistics as a JSON object value. */
 void rd_json_stats(rd_json *j, const rd_sim_stats *st);
 
+/* rd_json_solver_auto - the automatic solver choices of a run as a JSON object
+ * value: each chosen key with its value, max_order_reason, length_scale_m,
+ * length_from, span_m, excitation_rad_s and the list of given keys. */
+void rd_json_solver_auto(rd_json *j, const rd_solver_auto *a);
+
 /* rd_json_node - a netlist node as JSON, `$name` references resolved,
  * numeric scalars as numbers. */
 void rd_json_node(rd_json *j, const rd_netlist *nl, const rd_node *n);

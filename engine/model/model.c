@@ -1,5 +1,6 @@
 /* model.c - netlist -> blocks -> nets -> numbered DOFs (see model.h). */
 #include "model/model.h"
+#include "model/solver_auto.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -294,6 +295,7 @@ void rd_model_free(rd_model **pm)
     free(m->dof_kind);
     free(m->dof_net);
     free(m->dof_massless);
+    rd_solver_cache_free(m);
     free(m->qbuf);
     free(m->colptr);
     free(m->rowind);

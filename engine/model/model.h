@@ -59,6 +59,8 @@ typedef struct rd_model {
     double gravity[2];             /* [m/s^2] from environment.gravity */
     double last_bad_t;             /* NaN guard: time and block of the last non-finite residual */
     int last_bad_block;
+    struct rd_solver_cache *solver_cache; /* model/solver_auto.c: the linear system at rest and
+                                             its modes, made on first use; NULL before */
 } rd_model;
 
 /* rd_model_build - instantiate the blocks of a loaded netlist (parameters,

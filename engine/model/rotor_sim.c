@@ -17,6 +17,7 @@ struct rd_rotor_sim {
     int root_dir;      /* +1: sin(phi) rising through 0 */
     rd_dae dae;        /* user = this sim */
     rd_sim *sim;       /* owned */
+    rd_solver_auto sauto; /* the options in effect and why (solver_auto.h) */
     /* the callbacks of the run under way */
     rd_rotor_out_fn out, on_root;
     void *user;
@@ -102,7 +103,7 @@ static void dae_describe(void *user, char *buf, size_t len)
 static void fill_unknowns(rd_rotor_sim *s)
 {
     const rd_model *m = s->m;
-    const rd_solver_opts *o = &m->nl->solver;
+    const rd_solver_opts *o = &s->sauto.opts;
     for (size_t i = 0; i < m->ndof; i++) {
         bool rot = m->dof_kind[i] == RD_DOF_TX || m->dof_kind[i] == RD_DOF_TY;
         s->atol[2 * i] = rot ? o->atol_rot : o->atol_disp;
@@ -132,9 +133,8 @@ static void make_dae(rd_rotor_sim *s, bool poincare)
                       .describe_failure = dae_describe};
 }
 
-rd_sim_opts rd_rotor_sim_opts(const rd_model *m)
+static rd_sim_opts sim_opts(const rd_solver_opts *o)
 {
-    const rd_solver_opts *o = &m->nl->solver;
     rd_sim_opts so = rd_sim_opts_default();
     so.rtol = o->rtol;
     so.max_step = o->max_step;
@@ -148,6 +148,16 @@ rd_sim_opts rd_rotor_sim_opts(const rd_model *m)
     default: so.linear = RD_SIM_LINEAR_AUTO; break;
     }
     return so;
+}
+
+rd_sim_opts rd_rotor_sim_opts(const rd_model *m)
+{
+    return sim_opts(&m->nl->solver);
+}
+
+const rd_solver_auto *rd_rotor_sim_auto(const rd_rotor_sim *s)
+{
+    return &s->sauto;
 }
 
 /* The static equilibrium at t0 as an IDA vector (q, v = 0) in *ys; the reason
@@ -192,9 +202,12 @@ int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, dou
         sim_release(s);
         return RD_ENOMEM;
     }
+    /* settings the netlist left open are chosen for the highest speed of the program */
+    rd_solver_auto_choose(m, fmax(fabs(sp->w0), sp->rate != 0.0 ? fabs(sp->w1) : 0.0),
+                          &s->sauto);
     fill_unknowns(s);
     make_dae(s, poincare);
-    rd_sim_opts o = rd_rotor_sim_opts(m);
+    rd_sim_opts o = sim_opts(&s->sauto.opts);
     /* IDACalcIC's time scale: a fraction of a revolution or 1 ms */
     double w = fabs(sp->w0) > 1.0 ? fabs(sp->w0) : 1.0;
     o.ic_horizon = fmin(1e-3, 0.1 / w);

@@ -4,8 +4,9 @@
  *
  * The speed is a ramp omega(t) = w0 + rate (t - t0) up to w1 and then
  * constant; phi(t) is its exact integral. Unknowns and rows are the model's
- * (model.h: y[2i] = q_i, y[2i+1] = v_i). The netlist's `solver:` options
- * become the driver's rd_sim_opts, its quantity-kind tolerances the DAE's
+ * (model.h: y[2i] = q_i, y[2i+1] = v_i). The netlist's `solver:` options,
+ * with the keys it did not write chosen from the model for the run's highest
+ * speed (solver_auto.h), become the driver's rd_sim_opts, its quantity-kind tolerances the DAE's
  * per-unknown ones, massless DOFs its algebraic unknowns. With poincare the
  * DAE has one root function, sin(phi(t)), rising through 0 exactly at
  * phi = 2 pi k: once per revolution.
@@ -21,6 +22,7 @@
 #include <stdbool.h>
 
 #include "model/model.h"
+#include "model/solver_auto.h"
 #include "solvers/ida_driver.h"
 
 typedef struct rd_speed {
@@ -92,7 +94,12 @@ const char *rd_rotor_sim_errmsg(const rd_rotor_sim *s);
 void rd_rotor_sim_free(rd_rotor_sim **s);
 
 /* rd_rotor_sim_opts - the netlist's `solver:` options of m as driver options
- * (the tolerances per quantity kind go into the DAE, not here). */
+ * (the tolerances per quantity kind go into the DAE, not here), as written:
+ * without the automatic choices of solver_auto.h (a run uses those). */
 rd_sim_opts rd_rotor_sim_opts(const rd_model *m);
+
+/* rd_rotor_sim_auto - the options the run of s uses and which of them were
+ * chosen from the model, and why (owned by s). */
+const rd_solver_auto *rd_rotor_sim_auto(const rd_rotor_sim *s);
 
 #endif

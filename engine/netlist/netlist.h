@@ -61,7 +61,17 @@ typedef struct rd_solver_opts {
     int max_order;         /* 1..5 [5] */
     double initial_step;   /* s, 0 = IDA's choice */
     long max_steps;        /* 0 = IDA default (500 per output) -> we use 1e6 */
+    unsigned given;        /* RD_SOLVER_GIVEN_* of the keys written in the netlist: the
+                              others may be chosen from the model (model/solver_auto.h) */
 } rd_solver_opts;
+
+/* Bits of rd_solver_opts.given: which `solver:` keys the netlist wrote. */
+#define RD_SOLVER_GIVEN_RTOL 0x01u
+#define RD_SOLVER_GIVEN_ATOL_DISP 0x02u
+#define RD_SOLVER_GIVEN_ATOL_ROT 0x04u
+#define RD_SOLVER_GIVEN_ATOL_VEL 0x08u
+#define RD_SOLVER_GIVEN_ATOL_ANGVEL 0x10u
+#define RD_SOLVER_GIVEN_MAX_ORDER 0x20u
 
 /* An override from the command line: `NAME=VALUE` (top-level parameter) or
  * `BLOCK.PARAM=VALUE` (block parameter). */

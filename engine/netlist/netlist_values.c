@@ -271,6 +271,11 @@ static void parse_atol(const rd_netlist *nl, const rd_node *atol, rd_solver_opts
     get_positive(nl, atol, "velocity", "solver.atol.velocity", RD_VELOCITY, &o->atol_vel, d);
     get_positive(nl, atol, "angular_velocity", "solver.atol.angular_velocity", RD_ANG_SPEED,
                  &o->atol_angvel, d);
+    static const unsigned bits[] = {RD_SOLVER_GIVEN_ATOL_DISP, RD_SOLVER_GIVEN_ATOL_ROT,
+                                    RD_SOLVER_GIVEN_ATOL_VEL, RD_SOLVER_GIVEN_ATOL_ANGVEL};
+    for (int i = 0; i < 4; i++)
+        if (rd_node_get(atol, keys[i]))
+            o->given |= bits[i];
 }
 
 void rd_nl_parse_solver(rd_netlist *nl, const rd_node *map, rd_diag *d)
@@ -281,7 +286,7 @@ void rd_nl_parse_solver(rd_netlist *nl, const rd_node *map, rd_diag *d)
     static const char *const lin[] = {"auto", "dense", "band", "klu", NULL};
     static const char *const jac[] = {"auto", "analytic", "fd", NULL};
     rd_solver_opts *o = &nl->solver;
-    *o = (rd_solver_opts){1e-6, 1e-9, 1e-8, 1e-6, 1e-5, RD_LIN_AUTO, RD_JAC_AUTO, 0, 5, 0, 1000000};
+    *o = (rd_solver_opts){1e-6, 1e-9, 1e-8, 1e-6, 1e-5, RD_LIN_AUTO, RD_JAC_AUTO, 0, 5, 0, 1000000, 0};
     if (!map)
         return;
     if (map->kind != RD_NODE_MAP) {
@@ -291,6 +296,8 @@ void rd_nl_parse_solver(rd_netlist *nl, const rd_node *map, rd_diag *d)
     rd_node_check_keys(map, keys, "solver", d);
     get_positive(nl, map, "rtol", "solver.rtol", RD_DIMLESS, &o->rtol, d);
     const rd_node *rt = rd_node_get(map, "rtol");
+    if (rt)
+        o->given |= RD_SOLVER_GIVEN_RTOL;
     if (rt && o->rtol >= 1)
         rd_node_error(d, rt, "solver.rtol: must be < 1, got %g", o->rtol);
     const rd_node *atol = rd_node_get(map, "atol");
@@ -307,6 +314,8 @@ void rd_nl_parse_solver(rd_netlist *nl, const rd_node *map, rd_diag *d)
     long order = o->max_order;
     get_count(nl, map, "max_order", 1, 5, &order, d);
     o->max_order = (int)order;
+    if (rd_node_get(map, "max_order"))
+        o->given |= RD_SOLVER_GIVEN_MAX_ORDER;
     get_count(nl, map, "max_steps", 1, 2000000000L, &o->max_steps, d);
 }
 
