@@ -161,7 +161,7 @@ set(RD_PUBLIC_HEADERS
   engine/io/node.h
   engine/netlist/netlist.h engine/netlist/block.h engine/netlist/fluid_file.h
   engine/model/model.h engine/model/signals.h engine/model/linearise.h engine/model/rotor_sim.h
-  engine/model/static_eq.h
+  engine/model/static_eq.h engine/model/solver_auto.h
   engine/analyses/analysis.h
   engine/plot/plot.h
   blocks/blocks.h

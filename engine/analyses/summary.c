@@ -117,6 +117,10 @@ void rd_json_solver_auto(rd_json *j, const rd_solver_auto *a)
         rd_json_key(j, "span_m");
         rd_json_number(j, a->span);
     }
+    if (a->chosen & RD_SOLVER_GIVEN_RTOL) {
+        rd_json_key(j, "amplification");
+        rd_json_number(j, a->amplification);
+    }
     rd_json_key(j, "excitation_rad_s");
     rd_json_number(j, a->excitation);
     rd_json_key(j, "given");

@@ -15,6 +15,7 @@
 /* The defaults of this file; docs/solver-defaults.md derives and measures them. */
 #define AUTO_RTOL 1e-4      /* relative tolerance when none is given */
 #define AUTO_RESOLVE 0.1    /* atol = rtol x AUTO_RESOLVE x L */
+#define AUTO_AMPL 2.0 /* rtol = AUTO_RTOL / max(1, D / AUTO_AMPL), D the amplification */
 #define AUTO_FAST 10.0      /* a mode is fast above AUTO_FAST x the excitation frequency */
 
 /* cos(alpha_k) of the A(alpha)-stability wedge of BDF order k = 3, 4, 5
@@ -121,6 +122,21 @@ static void min_block_length(const rd_model *m, const char *name, const char *wh
     }
 }
 
+/* Translating mass: the sum of M over the x rows and x columns (a consistent
+ * mass matrix keeps the total), and the unbalance m e over the loads. */
+static double unbalance_ratio(const struct rd_solver_cache *c)
+{
+    double mt = 0, me = 0;
+    int n = c->lin.n;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; c->lin.dofs[i].kind == 'x' && j < n; j++)
+            if (c->lin.dofs[j].kind == 'x')
+                mt += c->lin.M[(size_t)i * (size_t)n + (size_t)j];
+    for (int k = 0; k < c->nload; k++)
+        me += fabs(c->loads[k].mass * c->loads[k].eccentricity);
+    return mt > 0 ? me / mt : 0;
+}
+
 /* Largest translation amplitude of the linear unbalance response at w [rad/s]. */
 static double unbalance_amplitude(const struct rd_solver_cache *c, double w)
 {
@@ -199,14 +215,18 @@ void rd_solver_auto_choose(rd_model *m, double w_max, rd_solver_auto *a)
         a->chosen |= RD_SOLVER_GIVEN_MAX_ORDER;
     } else
         snprintf(a->order_reason, sizeof(a->order_reason), "given");
+    /* the dynamic amplification D = |X| / (m e / m_total) of the linear response at
+     * the excitation: the steady amplitude error measures ~ rtol x D (docs) */
+    double au = c ? unbalance_amplitude(c, wx) : 0;
+    double ue = c && c->lin_ok ? unbalance_ratio(c) : 0;
+    a->amplification = au > 0 && ue > 0 ? au / ue : 0;
     if (!(given & RD_SOLVER_GIVEN_RTOL)) {
-        o->rtol = AUTO_RTOL;
+        o->rtol = AUTO_RTOL / fmax(1.0, a->amplification / AUTO_AMPL);
         a->chosen |= RD_SOLVER_GIVEN_RTOL;
     }
     /* L: clearances, then the linear unbalance amplitude, then eccentricities */
     double L = INFINITY;
     min_block_length(m, "clearance", "clearance", &L, a->length_from, sizeof(a->length_from));
-    double au = c ? unbalance_amplitude(c, wx) : 0;
     if (au > 0 && au < L) {
         L = au;
         snprintf(a->length_from, sizeof(a->length_from),

@@ -9,7 +9,9 @@
  *              |arg(-lambda)| <= alpha_k exactly when zeta >= cos(alpha_k);
  *              alpha_3..5 = 86.03, 73.35, 51.84 deg. BDF2 is A-stable, so the
  *              choice is never below 2.
- *   rtol       1e-4 (docs/solver-defaults.md gives the measured amplitude errors).
+ *   rtol       1e-4 / max(1, D / 10), D the dynamic amplification |X| / (m_u e /
+ *              m_total) of the linear unbalance response at the excitation: the
+ *              steady amplitude error measures ~ rtol x D (docs/solver-defaults.md).
  *   atol       rtol x L / 10 for displacements, L the smallest length that
  *              matters: the clearances of the blocks (bearing.ball, MRD) and
  *              the largest linear unbalance-response amplitude at the
@@ -36,6 +38,8 @@ typedef struct rd_solver_auto {
     double excitation;   /* [rad/s] the frequency the choice was made for */
     double length;       /* [m] L of the tolerances, 0 when none was found */
     double span;         /* [m] axial span for the rotations */
+    double amplification; /* D = |X| / (m_u e / m_total) of the linear unbalance response at
+                             the excitation, 0 when unknown */
     char length_from[96];       /* what set L ("clearance of brg_l", ...) */
     double fast_freq, fast_zeta; /* least damped fast mode [rad/s], its damping ratio;
                                     0, NAN when there is none */

@@ -24,6 +24,9 @@ connections:
   - [ground, damper.b, pin_l.b, pin_r.b]
 solver:
   rtol: 1e-7
+  # BDF5 (the automatic choice, docs/solver-defaults.md, would be 2 for the shaft's undamped
+  # end rotations, which this symmetric rotor does not excite): 20x smaller global error here.
+  max_order: 5
   atol: {displacement: 1e-10 m, rotation: 1e-9 rad, velocity: 1e-7 m/s, angular_velocity: 1e-6 rad/s}
 analyses:
   - {name: steady, type: transient, speed: $speed, t_stop: 3 s, dt_out: 0.5 ms,

@@ -26,6 +26,9 @@ connections:
   - [ground, damper.b, pin_l.b, pin_r.b]
 solver:
   rtol: 1e-8
+  # BDF5 kept on purpose (the automatic choice would be 2 for the undamped rotations): the
+  # tolerances of tests/test_analyses.c and test_engine.c are derived from its global error.
+  max_order: 5
   # Tight on translations (|X| >= 5e-5 m in the tests, so rtol dominates), loose on the
   # rotations: the end slopes of the nearly massless shaft are undamped modes far above 1e7
   # rad/s, and tight absolute tolerances on them trap BDF in tiny steps (physics-spec §6
