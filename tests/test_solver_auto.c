@@ -90,9 +90,11 @@ static void paper_case(const char *current, double w)
     rd_model *aut = rd_test_model(DATA "paper_rotor_defaults.yaml", &ov, 1);
     run_out a = run(tuned, w, 60, 20), b = run(aut, w, 60, 20);
     double spr_a = (double)a.st.steps / 60, spr_b = (double)b.st.steps / 60;
-    fprintf(stderr, "paper D %.3g %s %g rad/s: tuned %.9e m (%.0f steps/rev), auto %.9e m (%.0f steps/rev, "
-                    "order %d: %s)\n",
-            b.sa.amplification, current, w, a.peak, spr_a, b.peak, spr_b, b.sa.opts.max_order, b.sa.order_reason);
+    fprintf(stderr,
+            "paper D %.3g %s %g rad/s: tuned %.9e m (%.0f steps/rev), auto %.9e m (%.0f steps/rev, "
+            "order %d: %s)\n",
+            b.sa.amplification, current, w, a.peak, spr_a, b.peak, spr_b, b.sa.opts.max_order,
+            b.sa.order_reason);
     ck_assert_uint_eq(b.sa.chosen & RD_SOLVER_GIVEN_MAX_ORDER, RD_SOLVER_GIVEN_MAX_ORDER);
     ck_assert_int_eq(b.sa.opts.max_order, 2);
     ck_assert_double_le(spr_b, 2 * spr_a);
@@ -144,9 +146,9 @@ START_TEST(test_given_wins)
     ck_assert_int_eq(a.opts.max_order, 3);
     ck_assert_double_eq(a.opts.rtol, 1e-6);
     ck_assert_double_eq(a.opts.atol_vel, 1e-3);
-    ck_assert_uint_eq(a.chosen & (RD_SOLVER_GIVEN_MAX_ORDER | RD_SOLVER_GIVEN_RTOL |
-                                  RD_SOLVER_GIVEN_ATOL_VEL),
-                      0);
+    ck_assert_uint_eq(
+        a.chosen & (RD_SOLVER_GIVEN_MAX_ORDER | RD_SOLVER_GIVEN_RTOL | RD_SOLVER_GIVEN_ATOL_VEL),
+        0);
     /* displacement atol chosen from the written rtol: rtol x L / 10 */
     ck_assert(a.chosen & RD_SOLVER_GIVEN_ATOL_DISP);
     ck_assert_double_eq_tol(a.opts.atol_disp, 1e-6 * 0.1 * a.length, 1e-12 * a.opts.atol_disp);

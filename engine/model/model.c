@@ -1,6 +1,5 @@
 /* model.c - netlist -> blocks -> nets -> numbered DOFs (see model.h). */
 #include "model/model.h"
-#include "model/solver_auto.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -8,6 +7,7 @@
 #include <string.h>
 
 #include "model/model_internal.h"
+#include "model/solver_auto.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
 

@@ -13,10 +13,10 @@
 struct rd_rotor_sim {
     rd_model *m; /* borrowed */
     rd_speed speed;
-    double *id, *atol; /* 2N each, owned; the DAE points at them */
-    int root_dir;      /* +1: sin(phi) rising through 0 */
-    rd_dae dae;        /* user = this sim */
-    rd_sim *sim;       /* owned */
+    double *id, *atol;    /* 2N each, owned; the DAE points at them */
+    int root_dir;         /* +1: sin(phi) rising through 0 */
+    rd_dae dae;           /* user = this sim */
+    rd_sim *sim;          /* owned */
     rd_solver_auto sauto; /* the options in effect and why (solver_auto.h) */
     /* the callbacks of the run under way */
     rd_rotor_out_fn out, on_root;
@@ -203,8 +203,7 @@ int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, dou
         return RD_ENOMEM;
     }
     /* settings the netlist left open are chosen for the highest speed of the program */
-    rd_solver_auto_choose(m, fmax(fabs(sp->w0), sp->rate != 0.0 ? fabs(sp->w1) : 0.0),
-                          &s->sauto);
+    rd_solver_auto_choose(m, fmax(fabs(sp->w0), sp->rate != 0.0 ? fabs(sp->w1) : 0.0), &s->sauto);
     fill_unknowns(s);
     make_dae(s, poincare);
     rd_sim_opts o = sim_opts(&s->sauto.opts);

@@ -13,10 +13,10 @@
 #include "solvers/modal.h"
 
 /* The defaults of this file; docs/solver-defaults.md derives and measures them. */
-#define AUTO_RTOL 1e-4      /* relative tolerance when none is given */
-#define AUTO_RESOLVE 0.1    /* atol = rtol x AUTO_RESOLVE x L */
-#define AUTO_AMPL 2.0 /* rtol = AUTO_RTOL / max(1, D / AUTO_AMPL), D the amplification */
-#define AUTO_FAST 10.0      /* a mode is fast above AUTO_FAST x the excitation frequency */
+#define AUTO_RTOL 1e-4   /* relative tolerance when none is given */
+#define AUTO_RESOLVE 0.1 /* atol = rtol x AUTO_RESOLVE x L */
+#define AUTO_AMPL 2.0    /* rtol = AUTO_RTOL / max(1, D / AUTO_AMPL), D the amplification */
+#define AUTO_FAST 10.0   /* a mode is fast above AUTO_FAST x the excitation frequency */
 
 /* cos(alpha_k) of the A(alpha)-stability wedge of BDF order k = 3, 4, 5
  * (alpha = 86.03, 73.35, 51.84 deg; Hairer & Wanner, Solving ODEs II, Table V.2.3). */
@@ -61,9 +61,11 @@ static void collect_loads(const rd_model *m, struct rd_solver_cache *c)
         size_t iy = rd_model_port_dof(m, (int)i, f.port, 1);
         if (ix >= m->ndof || iy >= m->ndof)
             continue;
-        c->loads[c->nload++] = (rd_unbalance_load){
-            .ix = (int)ix, .iy = (int)iy, .mass = f.amplitude, .eccentricity = 1.0,
-            .phase = f.phase};
+        c->loads[c->nload++] = (rd_unbalance_load){.ix = (int)ix,
+                                                   .iy = (int)iy,
+                                                   .mass = f.amplitude,
+                                                   .eccentricity = 1.0,
+                                                   .phase = f.phase};
     }
 }
 
@@ -229,8 +231,8 @@ void rd_solver_auto_choose(rd_model *m, double w_max, rd_solver_auto *a)
     min_block_length(m, "clearance", "clearance", &L, a->length_from, sizeof(a->length_from));
     if (au > 0 && au < L) {
         L = au;
-        snprintf(a->length_from, sizeof(a->length_from),
-                 "linear unbalance response at %.4g rad/s", wx);
+        snprintf(a->length_from, sizeof(a->length_from), "linear unbalance response at %.4g rad/s",
+                 wx);
     }
     if (!isfinite(L))
         min_block_length(m, "eccentricity", "eccentricity", &L, a->length_from,

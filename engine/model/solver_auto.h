@@ -33,14 +33,14 @@
 
 /* What was chosen for one run, and why. */
 typedef struct rd_solver_auto {
-    rd_solver_opts opts; /* the options in effect (given keys untouched) */
-    unsigned chosen;     /* RD_SOLVER_GIVEN_* bits of the keys chosen here */
-    double excitation;   /* [rad/s] the frequency the choice was made for */
-    double length;       /* [m] L of the tolerances, 0 when none was found */
-    double span;         /* [m] axial span for the rotations */
-    double amplification; /* D = |X| / (m_u e / m_total) of the linear unbalance response at
-                             the excitation, 0 when unknown */
-    char length_from[96];       /* what set L ("clearance of brg_l", ...) */
+    rd_solver_opts opts;         /* the options in effect (given keys untouched) */
+    unsigned chosen;             /* RD_SOLVER_GIVEN_* bits of the keys chosen here */
+    double excitation;           /* [rad/s] the frequency the choice was made for */
+    double length;               /* [m] L of the tolerances, 0 when none was found */
+    double span;                 /* [m] axial span for the rotations */
+    double amplification;        /* D = |X| / (m_u e / m_total) of the linear unbalance response at
+                                    the excitation, 0 when unknown */
+    char length_from[96];        /* what set L ("clearance of brg_l", ...) */
     double fast_freq, fast_zeta; /* least damped fast mode [rad/s], its damping ratio;
                                     0, NAN when there is none */
     char order_reason[240];      /* why max_order is what it is */
