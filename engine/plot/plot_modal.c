@@ -93,6 +93,34 @@ static int campbell_draw(rd_plot_ctx *c, campbell_buf *b, const char *xl, const 
     return rd_plot_close_fig(c, &fig);
 }
 
+/* The refined critical speeds of NAME_peaks.csv (an_modal.c) beside
+ * NAME_campbell.csv, into crit (display units, at most cap); 0 when there is
+ * no such file (a Campbell CSV plotted by itself). */
+static size_t refined_criticals(const rd_plot_ctx *c, double *crit, size_t cap)
+{
+    static const char tail[] = "_campbell.csv";
+    size_t len = c->csv_path ? strlen(c->csv_path) : 0, lt = sizeof(tail) - 1, n = 0;
+    if (len <= lt || strcmp(c->csv_path + len - lt, tail) != 0)
+        return 0;
+    char *path = malloc(len + 1);
+    if (!path)
+        return 0;
+    snprintf(path, len + 1, "%.*s_peaks.csv", (int)(len - lt), c->csv_path);
+    FILE *fp = fopen(path, "r");
+    rd_plot_table t;
+    rd_sink quiet = {0};
+    if (fp && (fclose(fp), rd_plot_table_read(&t, path, &quiet) == RD_OK)) {
+        int sc = rd_plot_col_find(&t, "speed");
+        const char *shown;
+        double xs = rd_plot_disp_scale(c->opts, "rad/s", &shown);
+        for (size_t r = 0; sc >= 0 && t.col[sc].v && r < t.nrow && n < cap; r++)
+            crit[n++] = t.col[sc].v[r] * xs;
+        rd_plot_table_free(&t);
+    }
+    free(path);
+    return n;
+}
+
 int rd_plot_draw_campbell(rd_plot_ctx *c)
 {
     int sc = rd_plot_col_need(c->t, "speed"), fc = rd_plot_col_need(c->t, "frequency");
@@ -123,9 +151,16 @@ int rd_plot_draw_campbell(rd_plot_ctx *c)
         b->line_x[0] = b->line_y[0] = lo;
         b->line_x[1] = b->line_y[1] = hi;
         b->s[b->ns++] = (rd_plot_series){b->line_x, b->line_y, 2, "1x", RD_PLOT_DASHED, 9};
+        /* the modal analysis's refined values when they are beside the CSV, else the
+         * crossings of the grid's tracks */
+        size_t nref = refined_criticals(c, b->crit, c->t->nrow);
+        if (nref)
+            b->ncrit = nref;
         if (b->ncrit)
             b->s[b->ns++] = (rd_plot_series){
-                b->crit, b->crit, b->ncrit, "forward critical speeds", RD_PLOT_POINTS, 8};
+                b->crit,        b->crit,
+                b->ncrit,       nref ? "critical speeds (refined)" : "forward critical speeds",
+                RD_PLOT_POINTS, 8};
         rc = campbell_draw(c, b, xl, yl);
     }
     if (b) {
