@@ -56,7 +56,29 @@ typedef struct branch_ctx {
     const double complex *ref0, *ref1; /* the track's vectors at the bracket ends */
     char **err;                        /* the Campbell result's message */
     int rc;
+    /* a speed-dependent system: linear interpolation between the systems of
+     * the bracket ends (speeds a, b) into isys, which the search solves */
+    const rd_modal_system *s0, *s1;
+    double a, b;
+    rd_modal_system *isys;
 } branch_ctx;
+
+/* isys = the system interpolated linearly in omega between s0 at a and s1 at
+ * b (the entries; the arrays of isys are the caller's scratch). */
+static void interp_system(branch_ctx *bc, double omega)
+{
+    double t = bc->b > bc->a ? (omega - bc->a) / (bc->b - bc->a) : 0.0;
+    size_t nn = (size_t)bc->s0->n * (size_t)bc->s0->n;
+    const double *a[4] = {bc->s0->M, bc->s0->K, bc->s0->C0, bc->s0->G};
+    const double *b[4] = {bc->s1->M, bc->s1->K, bc->s1->C0, bc->s1->G};
+    double *o[4] = {(double *)bc->isys->M, (double *)bc->isys->K, (double *)bc->isys->C0,
+                    (double *)bc->isys->G};
+    for (int m = 0; m < 4; m++)
+        for (size_t k = 0; k < nn; k++) {
+            double x = a[m] ? a[m][k] : 0.0, y = b[m] ? b[m][k] : 0.0;
+            o[m][k] = x + t * (y - x);
+        }
+}
 
 /* w_d(omega) - omega on the branch whose vector best matches either bracket
  * end. */
@@ -64,6 +86,16 @@ static double branch_excess(branch_ctx *b, double omega)
 {
     if (b->rc != RD_OK)
         return 0.0;
+    if (b->isys) { /* a new system: a fresh workspace (it caches M's factors) */
+        interp_system(b, omega);
+        rd_eig_ws_free(b->w);
+        b->rc = rd_eig_ws_alloc(b->w, b->isys);
+        if (b->rc != RD_OK) {
+            rd_modal_set_err(b->err, "campbell: out of memory");
+            return 0.0;
+        }
+        b->sys = b->isys;
+    }
     b->rc = rd_eig_at(b->sys, b->o, omega, b->w, b->s, b->err);
     if (b->rc == RD_OK && b->s->count == 0) {
         rd_modal_set_err(b->err, "modal: branch lost at %.6g rad/s", omega);
@@ -184,6 +216,8 @@ static int campbell_alloc(rd_campbell *cb, int n, int ns, int nm, bool shapes)
 /* Working state of one Campbell run. */
 typedef struct camp_run {
     const rd_modal_system *sys;
+    const rd_modal_system *each; /* nspeeds systems (rd_modal_campbell_each), or NULL */
+    rd_modal_system isys;        /* interpolation scratch with each */
     rd_modal_opts o;
     rd_campbell *cb;
     rd_eig_ws w;
@@ -228,9 +262,26 @@ static int check_crossing(camp_run *r, int i, int t)
     if (!fwd || !((fa > 0.0 && fb <= 0.0) || (fa < 0.0 && fb >= 0.0)))
         return RD_OK;
     int n = r->sys->n;
-    branch_ctx bc = {
-        r->sys,      &r->o, &r->w, &r->s2, r->prev + (size_t)t * n, r->cur + (size_t)t * n,
-        &cb->errmsg, RD_OK};
+    branch_ctx bc = {r->sys,
+                     &r->o,
+                     &r->w,
+                     &r->s2,
+                     r->prev + (size_t)t * n,
+                     r->cur + (size_t)t * n,
+                     &cb->errmsg,
+                     RD_OK,
+                     NULL,
+                     NULL,
+                     0.0,
+                     0.0,
+                     NULL};
+    if (r->each) {
+        bc.s0 = &r->each[i - 1];
+        bc.s1 = &r->each[i];
+        bc.a = a;
+        bc.b = b;
+        bc.isys = &r->isys;
+    }
     double root = fb == 0.0 ? b : brent_root(&bc, a, b, fa, fb);
     if (bc.rc != RD_OK)
         return bc.rc;
@@ -325,6 +376,7 @@ static int check_speeds(const double *speeds, int ns, char **err)
  * would compute (bit for bit: the same calls on the same data). */
 typedef struct eig_job {
     const rd_modal_system *sys;
+    bool each; /* sys holds one system per speed */
     const rd_modal_opts *o;
     const double *speeds;
     rd_eig_set *sets;
@@ -338,14 +390,21 @@ static void *eig_worker(void *arg)
     rd_eig_ws w;
     memset(&w, 0, sizeof(w));
     j->rc = rd_eig_ws_alloc(&w, j->sys);
-    for (int i = j->first; i < j->nspeeds && j->rc == RD_OK; i += j->stride)
-        j->rc = rd_eig_at(j->sys, j->o, j->speeds[i], &w, &j->sets[i], &j->err);
+    for (int i = j->first; i < j->nspeeds && j->rc == RD_OK; i += j->stride) {
+        const rd_modal_system *sys = j->each ? &j->sys[i] : j->sys;
+        if (j->each && i != j->first) { /* the workspace caches the factors of M */
+            rd_eig_ws_free(&w);
+            j->rc = rd_eig_ws_alloc(&w, sys);
+        }
+        if (j->rc == RD_OK)
+            j->rc = rd_eig_at(sys, j->o, j->speeds[i], &w, &j->sets[i], &j->err);
+    }
     rd_eig_ws_free(&w);
     return NULL;
 }
 
-static int eig_all(const rd_modal_system *sys, const rd_modal_opts *o, const double *speeds,
-                   int nspeeds, rd_eig_set *sets, char **err)
+static int eig_all(const rd_modal_system *sys, bool each, const rd_modal_opts *o,
+                   const double *speeds, int nspeeds, rd_eig_set *sets, char **err)
 {
     long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
     int nt = ncpu > 1 ? (int)(ncpu < 8 ? ncpu : 8) : 1;
@@ -356,6 +415,7 @@ static int eig_all(const rd_modal_system *sys, const rd_modal_opts *o, const dou
     bool started[8] = {false};
     for (int t = 0; t < nt; ++t) {
         jobs[t] = (eig_job){.sys = sys,
+                            .each = each,
                             .o = o,
                             .speeds = speeds,
                             .sets = sets,
@@ -395,8 +455,8 @@ static void set_copy(rd_eig_set *dst, const rd_eig_set *src)
     memcpy(dst->vec, src->vec, sizeof(double complex) * (size_t)src->cap * (size_t)src->n);
 }
 
-int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
-                      const rd_modal_opts *opts, rd_campbell *cb)
+static int campbell_run(const rd_modal_system *sys, bool each, const double *speeds, int nspeeds,
+                        int modes, const rd_modal_opts *opts, rd_campbell *cb)
 {
     rd_eig_set *sets = NULL;
     camp_run r;
@@ -405,6 +465,13 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     int rc = rd_modal_check_system(sys, &cb->errmsg);
     if (rc == RD_OK)
         rc = check_speeds(speeds, nspeeds, &cb->errmsg);
+    for (int i = 1; each && rc == RD_OK && i < nspeeds; i++) {
+        rc = rd_modal_check_system(&sys[i], &cb->errmsg);
+        if (rc == RD_OK && sys[i].n != sys[0].n) {
+            rd_modal_set_err(&cb->errmsg, "campbell: the systems differ in size");
+            rc = RD_EINVAL;
+        }
+    }
     if (rc == RD_OK && modes < 1) {
         rd_modal_set_err(&cb->errmsg, "campbell: need modes >= 1");
         rc = RD_EINVAL;
@@ -412,6 +479,7 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     if (rc != RD_OK)
         return rc;
     r.sys = sys;
+    r.each = each ? sys : NULL;
     r.o = rd_modal_resolve_opts(opts);
     r.cb = cb;
     int n = sys->n, cap = modes + RD_MODAL_EXTRA;
@@ -428,7 +496,15 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     r.fprev = malloc(sizeof(double) * (size_t)modes);
     r.map = malloc(sizeof(int) * (size_t)modes);
     r.used = malloc(sizeof(bool) * (size_t)cap);
-    if (rc != RD_OK || !r.prev || !r.cur || !r.mac || !r.fprev || !r.map || !r.used) {
+    double *iarr = each ? calloc(4 * (size_t)n * (size_t)n, sizeof(double)) : NULL;
+    r.isys = *sys;
+    if (iarr) {
+        size_t nn = (size_t)n * (size_t)n;
+        r.isys.M = iarr, r.isys.K = iarr + nn, r.isys.C0 = iarr + 2 * nn;
+        r.isys.G = iarr + 3 * nn;
+    }
+    if (rc != RD_OK || (each && !iarr) || !r.prev || !r.cur || !r.mac || !r.fprev || !r.map ||
+        !r.used) {
         rd_modal_set_err(&cb->errmsg, "campbell: out of memory");
         rc = RD_ENOMEM;
         goto out;
@@ -442,7 +518,7 @@ int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspe
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i)
         rc = rd_eig_set_alloc(&sets[i], n, cap);
     if (rc == RD_OK)
-        rc = eig_all(sys, &r.o, speeds, nspeeds, sets, &cb->errmsg);
+        rc = eig_all(sys, each, &r.o, speeds, nspeeds, sets, &cb->errmsg);
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i) {
         set_copy(&r.s, &sets[i]);
         record_sorted(&r, i);
@@ -465,6 +541,7 @@ out:
     free(r.fprev);
     free(r.map);
     free(r.used);
+    free(iarr);
     if (rc != RD_OK) {
         char *keep = cb->errmsg;
         cb->errmsg = NULL;
@@ -472,4 +549,16 @@ out:
         cb->errmsg = keep;
     }
     return rc;
+}
+
+int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
+                      const rd_modal_opts *opts, rd_campbell *cb)
+{
+    return campbell_run(sys, false, speeds, nspeeds, modes, opts, cb);
+}
+
+int rd_modal_campbell_each(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
+                           const rd_modal_opts *opts, rd_campbell *cb)
+{
+    return campbell_run(sys, true, speeds, nspeeds, modes, opts, cb);
 }

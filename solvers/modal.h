@@ -183,6 +183,15 @@ typedef struct rd_campbell {
 int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
                       const rd_modal_opts *opts, rd_campbell *cb);
 
+/* rd_modal_campbell_each - rd_modal_campbell for a system that depends on the
+ * speed (the describing-function linearisation about the orbit of each
+ * speed, docs/modal.md): sys[i] (nspeeds systems of equal size and DOF table)
+ * is solved at speeds[i]; a critical speed between two grid speeds is
+ * refined on the system interpolated linearly in omega between them (so it
+ * carries the interpolation error of the grid, O(h^2) for smooth entries). */
+int rd_modal_campbell_each(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
+                           const rd_modal_opts *opts, rd_campbell *cb);
+
 /* rd_campbell_free - release cb's arrays and message (NULL-safe). */
 void rd_campbell_free(rd_campbell *cb);
 

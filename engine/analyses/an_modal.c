@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "analyses/an_linear.h"
+#include "analyses/an_orbit.h"
 #include "analyses/analysis.h"
 #include "base/fileio.h"
 #include "model/linearise.h"
@@ -18,14 +19,16 @@ typedef struct md_cfg {
     double *speeds;
     size_t nspeeds;
     int modes;
-    int about; /* 0 rest, 1 static */
+    int about;       /* 0 rest, 1 static, 2 orbit */
+    rd_an_orbit orb; /* about: orbit */
     bool shapes;
     double floor; /* frequency_floor [rad/s], 0 = automatic */
-    char *file, *campbell_file, *modes_file, *peaks_file;
+    char *file, *campbell_file, *modes_file, *peaks_file, *orbit_file;
 } md_cfg;
 
-static const char *const md_keys[] = {"speeds",      "speed",           "modes", "about",
-                                      "mode_shapes", "frequency_floor", NULL};
+static const char *const md_keys[] = {"speeds",      "speed",           "modes",          "about",
+                                      "mode_shapes", "frequency_floor", RD_AN_ORBIT_KEYS, NULL};
+static const char *const orbit_keys[] = {RD_AN_ORBIT_KEYS, NULL};
 
 static void md_free(void *p)
 {
@@ -37,6 +40,8 @@ static void md_free(void *p)
     free(c->campbell_file);
     free(c->modes_file);
     free(c->peaks_file);
+    free(c->orbit_file);
+    rd_an_orbit_free(&c->orb);
     free(c);
 }
 
@@ -59,10 +64,18 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         rc = RD_EINVAL;
     }
     c->modes = (int)modes;
-    static const char *const about[] = {"rest", "static", NULL};
+    static const char *const about[] = {"rest", "static", "orbit", NULL};
     static const char *const tf[] = {"false", "true", NULL};
     int shapes = 0;
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
+    if (c->about == 2 && c->nspeeds)
+        rc |= rd_an_orbit_parse(env, an, c->speeds[0], &c->orb, d);
+    for (int k = 0; c->about != 2 && orbit_keys[k]; k++)
+        if (rd_node_get(an, orbit_keys[k])) {
+            rd_node_error(d, rd_node_get(an, orbit_keys[k]), "'%s' applies to about: orbit only",
+                          orbit_keys[k]);
+            rc = RD_EINVAL;
+        }
     rc |= rd_an_choice(an, "mode_shapes", tf, 0, &shapes, d);
     c->shapes = shapes == 1;
     /* Eigenvalues below the floor are not modes. The automatic floor is 1e-6 of
@@ -79,6 +92,7 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     c->campbell_file = c->file ? rd_an_sibling(c->file, "_campbell") : NULL;
     c->modes_file = c->file ? rd_an_sibling(c->file, "_modes") : NULL;
     c->peaks_file = c->file ? rd_an_sibling(c->file, "_peaks") : NULL;
+    c->orbit_file = c->file ? rd_an_sibling(c->file, "_orbit") : NULL;
     return rc == RD_OK && c->file && c->peaks_file ? RD_OK : RD_EINVAL;
 }
 
@@ -172,21 +186,50 @@ static void report_floor(const rd_an_env *env, const rd_campbell *cb, rd_an_repo
                        cb->dropped, cb->floor_max, cb->dropped_max);
 }
 
+/* The linear systems: one about rest or the static equilibrium, or one per
+ * speed about its settled orbit (*nlin = nspeeds). */
+static int md_linearise(const rd_an_env *env, const md_cfg *c, rd_linear **lins, size_t *nlin,
+                        rd_an_report *rep)
+{
+    *nlin = c->about == 2 ? c->nspeeds : 1;
+    *lins = calloc(*nlin, sizeof(**lins));
+    if (!*lins) {
+        rd_report_fail(rep, "out of memory");
+        return RD_ENOMEM;
+    }
+    if (c->about == 2)
+        return rd_an_orbit_linearise(env, c->an, &c->orb, c->speeds, c->nspeeds, *lins,
+                                     c->orbit_file, rep);
+    rd_report_str(rep, "about", c->about == 1 ? "static" : "rest");
+    int rc = rd_linearise(env->m, c->about == 1, *lins);
+    if (rc != RD_OK)
+        rd_report_fail(rep, "linearisation failed: %s", rd_linear_errmsg(*lins));
+    else
+        rd_an_linear_point(env, *lins, rep);
+    return rc;
+}
+
 static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     md_cfg *c = p;
-    rd_linear lin;
-    int rc = rd_linearise(env->m, c->about == 1, &lin);
-    if (rc != RD_OK) {
-        rd_report_fail(rep, "linearisation failed: %s", rd_linear_errmsg(&lin));
-        return rc;
-    }
-    rd_an_linear_point(env, &lin, rep);
+    rd_linear *lins = NULL;
+    rd_modal_system *sys = NULL;
+    size_t nlin = 0;
+    rd_campbell cb;
+    memset(&cb, 0, sizeof(cb));
+    int rc = md_linearise(env, c, &lins, &nlin, rep);
+    if (rc == RD_OK && !(sys = calloc(nlin, sizeof(*sys))))
+        rc = RD_ENOMEM;
+    if (rc != RD_OK)
+        goto out;
+    for (size_t i = 0; i < nlin; i++)
+        sys[i] = lins[i].sys;
+    rd_linear lin = lins[0]; /* the DOF table (the same for every speed) */
     rd_modal_opts o = rd_modal_opts_default();
     o.shapes = c->shapes;
     o.freq_floor = c->floor;
-    rd_campbell cb;
-    rc = rd_modal_campbell(&lin.sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
+    rc = c->about == 2 ? rd_modal_campbell_each(sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb)
+                       : rd_modal_campbell(sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
     if (rc != RD_OK) {
         rd_report_fail(rep, "eigen-analysis failed: %s", rd_campbell_errmsg(&cb));
         goto out;
@@ -229,7 +272,10 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
 out:
     rd_campbell_free(&cb);
-    rd_linear_free(&lin);
+    for (size_t i = 0; lins && i < nlin; i++)
+        rd_linear_free(&lins[i]);
+    free(lins);
+    free(sys);
     return rc;
 }
 

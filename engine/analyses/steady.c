@@ -33,7 +33,8 @@ typedef struct rec {
     rd_steady_result *r;
     rd_model *m;
     double t_collect; /* first time kept */
-    size_t stride;    /* 3 + nout */
+    size_t stride;    /* 3 + nout (+ 2N with keep_states) */
+    size_t nout;      /* outputs in a row */
     double *rows;
     size_t nrows, cap_rows;
     double *pts;
@@ -84,8 +85,10 @@ static int on_sample(void *user, const rd_ctx *c, const double *y, const double 
         all[i] = o->outs[i - 2];
     k->val[0] = c->t;
     k->err = rd_signals_eval(k->m, all, n, c, y, yp, k->val + 1);
-    for (size_t i = n + 1; i < k->stride; i++)
+    for (size_t i = n + 1; i < 3 + k->nout; i++)
         k->val[i] = 0;
+    if (o->keep_states)
+        memcpy(k->val + 3 + k->nout, y, 2 * k->m->ndof * sizeof(double));
     if (!k->err)
         k->err = push(&k->rows, &k->nrows, &k->cap_rows, k->val, k->stride);
     return k->err ? 1 : 0;
@@ -219,7 +222,7 @@ static int fill_record(rec *k, double ws, double we, double w)
     const rd_steady_opts *o = k->o;
     rd_steady_result *r = k->r;
     double h = 0.5 * r->dt;
-    size_t nout = k->stride - 3, nsel = 0;
+    size_t nout = k->nout, nsel = 0;
     for (size_t i = 0; i < k->nrows; i++) {
         const double *v = k->rows + i * k->stride;
         if (v[0] < ws - h)
@@ -256,11 +259,16 @@ static int fill_record(rec *k, double ws, double we, double w)
     if (o->keep_samples && nsel) {
         r->x = malloc(nsel * sizeof(double));
         r->y = malloc(nsel * sizeof(double));
-        if (!r->x || !r->y)
+        if (o->keep_states)
+            r->states = malloc(nsel * 2 * k->m->ndof * sizeof(double));
+        if (!r->x || !r->y || (o->keep_states && !r->states))
             return RD_ENOMEM;
         for (size_t i = 0; i < k->nrows; i++) {
             const double *v = k->rows + i * k->stride;
             if (v[0] >= ws - h && v[0] < we - h) {
+                if (r->states)
+                    memcpy(r->states + r->ns * 2 * k->m->ndof, v + 3 + nout,
+                           2 * k->m->ndof * sizeof(double));
                 r->x[r->ns] = v[1];
                 r->y[r->ns] = v[2];
                 r->ns++;
@@ -323,7 +331,12 @@ int rd_steady_run(rd_model *m, const rd_steady_opts *o, rd_steady_result *r)
     double k_rev = o->record_rev, pre = fmin(k_rev, o->settle_rev);
     double ws = o->t0 + t_ramp + o->settle_rev * T; /* record window start */
     size_t nout = o->nout < 64 ? o->nout : 64;
-    rec k = {.o = o, .r = r, .m = m, .t_collect = ws - pre * T, .stride = 3 + nout};
+    rec k = {.o = o,
+             .r = r,
+             .m = m,
+             .t_collect = ws - pre * T,
+             .stride = 3 + nout + (o->keep_states ? 2 * m->ndof : 0),
+             .nout = nout};
     k.val = calloc(k.stride + 1, sizeof(double));
     if (!r->out_peak || !r->y_final || !r->yp_final || !k.val) {
         free(k.val);
@@ -397,6 +410,7 @@ void rd_steady_free(rd_steady_result *r)
     free(r->out_peak);
     free(r->x);
     free(r->y);
+    free(r->states);
     free(r->px);
     free(r->py);
     free(r->y_final);

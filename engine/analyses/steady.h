@@ -51,6 +51,7 @@ typedef struct rd_steady_opts {
     size_t nout;
     bool keep_samples; /* keep x, y samples of the record window */
     bool poincare;     /* keep once-per-revolution samples */
+    bool keep_states;  /* keep the full 2N state (y, interleaved q, v) of each record sample */
 } rd_steady_opts;
 
 /* RD_STEADY_SETTLE_TOL - the default settle_tol: half the motion classifier's
@@ -76,6 +77,7 @@ typedef struct rd_steady_result {
     double *x, *y;        /* ns samples (keep_samples) */
     size_t ns;
     double dt;       /* sample interval [s] */
+    double *states;  /* ns x 2N states of the record samples (keep_states), with x, y */
     double *px, *py; /* np Poincaré samples (poincare) */
     size_t np;
     double *y_final;           /* 2N state at the end (for continuation) */

@@ -1,12 +1,14 @@
 /* linearise.c - linearised system of a model (linearise.h). */
 #include "model/linearise.h"
 
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/rd_status.h"
+#include "model/model_internal.h"
 #include "solvers/linalg.h"
 
 static void net_positions(const rd_model *m, double *z)
@@ -122,4 +124,302 @@ void rd_linear_free(rd_linear *lin)
     free(lin->q0);
     free(lin->notes);
     memset(lin, 0, sizeof(*lin));
+}
+
+/* ---- about a periodic orbit (rd_linearise_orbit) ---- */
+
+/* Scratch of one orbit linearisation. */
+typedef struct orb {
+    rd_model *m;
+    const rd_orbit_samples *o;
+    rd_linear *lin;
+    double *q, *v;        /* N + 1: one sample's state */
+    double *Kt, *Ct, *Mt; /* nmax^2: a block's tangent */
+    double *Ka, *Ca, *Ma; /* nmax^2: a reference tangent */
+    double *Kz, *Cz;      /* nmax^2: the tangent at the mean at omega = 0 */
+    double *d, *r;        /* 2 x ns: relative displacement, residual on port a */
+} orb;
+
+static rd_ctx orb_ctx(const orb *w, size_t s)
+{
+    rd_ctx c = {0};
+    c.omega = w->o->omega;
+    c.t = w->o->t0 + (double)s * w->o->dt;
+    c.phi = w->o->phi0 + w->o->omega * (double)s * w->o->dt;
+    c.gravity[0] = w->m->gravity[0];
+    c.gravity[1] = w->m->gravity[1];
+    return c;
+}
+
+/* Sample s's q, v into w->q, w->v (s = ns: the mean, v = 0). */
+static void orb_state(orb *w, size_t s)
+{
+    size_t N = w->m->ndof;
+    for (size_t i = 0; i < N; i++) {
+        w->q[i] = s < w->o->ns ? w->o->y[s * 2 * N + 2 * i] : w->lin->q0[i];
+        w->v[i] = s < w->o->ns ? w->o->y[s * 2 * N + 2 * i + 1] : 0.0;
+    }
+    w->q[N] = w->v[N] = 0.0;
+}
+
+static void load_local(rd_mblock *mb, const double *q, const double *v)
+{
+    for (size_t k = 0; k < mb->b.ndof; k++) {
+        mb->q[k] = q[mb->map[k]];
+        mb->v[k] = v[mb->map[k]];
+        mb->a[k] = 0.0;
+    }
+}
+
+/* Block mb's tangent at the current w->q, w->v into K, C, M (ndof^2 each). */
+static int orb_tangent(orb *w, rd_mblock *mb, const rd_ctx *c, double *K, double *C, double *M)
+{
+    size_t nn = mb->b.ndof * mb->b.ndof;
+    load_local(mb, w->q, w->v);
+    if (rd__block_jacobian(mb, c) != 0)
+        return RD_ESOLVER;
+    memcpy(K, mb->K, nn * sizeof(double));
+    memcpy(C, mb->C, nn * sizeof(double));
+    memcpy(M, mb->M, nn * sizeof(double));
+    return RD_OK;
+}
+
+/* G += scale x local (global row-major N x N). */
+static void stamp(const rd_model *m, const rd_mblock *mb, const double *loc, double scale,
+                  double *G)
+{
+    size_t n = mb->b.ndof, N = m->ndof;
+    for (size_t k = 0; k < n; k++)
+        for (size_t l = 0; l < n; l++)
+            if (mb->map[k] < N && mb->map[l] < N)
+                G[mb->map[k] * N + mb->map[l]] += scale * loc[k * n + l];
+}
+
+static double max_abs(const double *a, size_t n)
+{
+    double x = 0;
+    for (size_t i = 0; i < n; i++)
+        x = fmax(x, fabs(a[i]));
+    return x;
+}
+
+/* Is the block's tangent the same at the mean (in Ka, Ca, Ma) and at four
+ * samples? */
+static int orb_is_linear(orb *w, rd_mblock *mb, bool *linear)
+{
+    size_t nn = mb->b.ndof * mb->b.ndof;
+    double scale = fmax(max_abs(w->Ka, nn), fmax(max_abs(w->Ca, nn), max_abs(w->Ma, nn)));
+    *linear = true;
+    for (int j = 0; j < 4 && *linear; j++) {
+        size_t s = (size_t)j * w->o->ns / 4;
+        rd_ctx c = orb_ctx(w, s);
+        orb_state(w, s);
+        int rc = orb_tangent(w, mb, &c, w->Kt, w->Ct, w->Mt);
+        if (rc != RD_OK)
+            return rc;
+        for (size_t k = 0; k < nn && *linear; k++)
+            *linear = fabs(w->Kt[k] - w->Ka[k]) <= 1e-9 * scale &&
+                      fabs(w->Ct[k] - w->Ca[k]) <= 1e-9 * scale &&
+                      fabs(w->Mt[k] - w->Ma[k]) <= 1e-9 * scale;
+    }
+    return RD_OK;
+}
+
+/* The period-averaged tangent K, C of the block at speed omega into K, C0. */
+static int orb_averaged(orb *w, rd_mblock *mb)
+{
+    size_t nn = mb->b.ndof * mb->b.ndof, ns = w->o->ns;
+    memset(w->Ka, 0, nn * sizeof(double));
+    memset(w->Ca, 0, nn * sizeof(double));
+    for (size_t s = 0; s < ns; s++) {
+        rd_ctx c = orb_ctx(w, s);
+        orb_state(w, s);
+        int rc = orb_tangent(w, mb, &c, w->Kt, w->Ct, w->Mt);
+        if (rc != RD_OK)
+            return rc;
+        for (size_t k = 0; k < nn; k++) {
+            w->Ka[k] += w->Kt[k] / (double)ns;
+            w->Ca[k] += w->Ct[k] / (double)ns;
+        }
+    }
+    stamp(w->m, mb, w->Ka, 1.0, w->lin->K);
+    stamp(w->m, mb, w->Ca, 1.0, w->lin->C0);
+    w->lin->ndf_fallback++;
+    return RD_OK;
+}
+
+/* First Fourier coefficient (2/ns) sum x_s e^{-i omega s dt} (whole periods:
+ * exact for the first harmonic, blind to the others below the Nyquist rate). */
+static double complex first_harmonic(const double *x, size_t ns, double wdt)
+{
+    double complex z = 0;
+    for (size_t s = 0; s < ns; s++)
+        z += x[s] * cexp(-I * wdt * (double)s);
+    return 2.0 * z / (double)ns;
+}
+
+/* The describing function of block bi (rd_linearise_orbit's contract); falls
+ * back to the averaged tangent when it does not apply. */
+static int orb_describe(orb *w, int bi)
+{
+    rd_model *m = w->m;
+    rd_mblock *mb = &m->blocks[bi];
+    size_t ns = w->o->ns, np = mb->b.nports, n = mb->b.ndof;
+    size_t offb = np == 2 ? (size_t)mb->b.port_kind[0] : 0;
+    if (np < 1 || np > 2 || (np == 2 && offb + (size_t)mb->b.port_kind[1] != n) ||
+        (np == 1 && (size_t)mb->b.port_kind[0] != n))
+        return orb_averaged(w, mb);
+    double rmax = 0, rsum = 0;
+    for (size_t s = 0; s < ns; s++) {
+        rd_ctx c = orb_ctx(w, s);
+        orb_state(w, s);
+        load_local(mb, w->q, w->v);
+        memset(mb->r, 0, n * sizeof(double));
+        if (mb->b.type->residual(&mb->b, &c, mb->q, mb->v, mb->a, mb->r) != 0)
+            return RD_ESOLVER;
+        for (int j = 0; j < 2; j++) {
+            w->d[j * ns + s] = mb->q[j] - (np == 2 ? mb->q[offb + j] : 0.0);
+            w->r[j * ns + s] = mb->r[j];
+            rmax = fmax(rmax, fabs(mb->r[j]));
+            if (np == 2)
+                rsum = fmax(rsum, fabs(mb->r[j] + mb->r[offb + j]));
+        }
+    }
+    double complex D[2], R[2];
+    for (int j = 0; j < 2; j++) {
+        D[j] = first_harmonic(w->d + j * ns, ns, w->o->omega * w->o->dt);
+        R[j] = first_harmonic(w->r + j * ns, ns, w->o->omega * w->o->dt);
+    }
+    double dmax = fmax(cabs(D[0]), cabs(D[1]));
+    if (!(dmax > 0) || cabs(D[0]) <= 1e-6 * dmax || cabs(D[1]) <= 1e-6 * dmax || rsum > 1e-9 * rmax)
+        return orb_averaged(w, mb);
+    /* two-port stamp of diag(K_eq) and diag(C_eq) on the x, y DOFs of a and b */
+    memset(w->Kt, 0, n * n * sizeof(double));
+    memset(w->Ct, 0, n * n * sizeof(double));
+    for (int j = 0; j < 2; j++) {
+        double complex H = R[j] / D[j];
+        size_t a = (size_t)j, b = offb + (size_t)j;
+        w->Kt[a * n + a] = creal(H);
+        w->Ct[a * n + a] = cimag(H) / w->o->omega;
+        if (np == 2) {
+            w->Kt[b * n + b] = creal(H);
+            w->Kt[a * n + b] = w->Kt[b * n + a] = -creal(H);
+            w->Ct[b * n + b] = cimag(H) / w->o->omega;
+            w->Ct[a * n + b] = w->Ct[b * n + a] = -cimag(H) / w->o->omega;
+        }
+    }
+    stamp(m, mb, w->Kt, 1.0, w->lin->K);
+    stamp(m, mb, w->Ct, 1.0, w->lin->C0);
+    w->lin->ndf++;
+    return RD_OK;
+}
+
+/* One block into lin: its tangent when linear, else its describing function. */
+static int orb_block(orb *w, int bi)
+{
+    rd_mblock *mb = &w->m->blocks[bi];
+    size_t nn = mb->b.ndof * mb->b.ndof;
+    rd_ctx c = orb_ctx(w, 0);
+    c.omega = 0.0;
+    orb_state(w, w->o->ns);
+    int rc = orb_tangent(w, mb, &c, w->Kz, w->Cz, w->Ma);
+    if (rc != RD_OK)
+        return rc;
+    stamp(w->m, mb, w->Ma, 1.0, w->lin->M);
+    /* linearity is judged at the orbit's speed: the reference tangent there */
+    c.omega = w->o->omega;
+    rc = orb_tangent(w, mb, &c, w->Ka, w->Ca, w->Ma);
+    bool linear = false;
+    if (rc == RD_OK)
+        rc = orb_is_linear(w, mb, &linear);
+    if (rc != RD_OK)
+        return rc;
+    if (!linear)
+        return orb_describe(w, bi);
+    /* linear: as rd_linearise, K and C0 at omega = 0, G = C(1) - C(0) */
+    c.omega = 1.0;
+    orb_state(w, w->o->ns);
+    rc = orb_tangent(w, mb, &c, w->Kt, w->Ct, w->Mt);
+    if (rc != RD_OK)
+        return rc;
+    for (size_t k = 0; k < nn; k++)
+        w->Ct[k] -= w->Cz[k];
+    stamp(w->m, mb, w->Kz, 1.0, w->lin->K);
+    stamp(w->m, mb, w->Cz, 1.0, w->lin->C0);
+    stamp(w->m, mb, w->Ct, 1.0, w->lin->G);
+    return RD_OK;
+}
+
+static void dof_table(rd_model *m, rd_linear *lin, double *z)
+{
+    net_positions(m, z);
+    static const char kinds[] = {'x', 'y', 'a', 'b'};
+    for (int i = 0; i < lin->n; i++) {
+        lin->dofs[i].node = (int)m->dof_net[i];
+        lin->dofs[i].kind = kinds[m->dof_kind[i]];
+        lin->dofs[i].z = z[m->dof_net[i]];
+    }
+    lin->sys = (rd_modal_system){
+        .n = lin->n, .M = lin->M, .K = lin->K, .C0 = lin->C0, .G = lin->G, .dofs = lin->dofs};
+}
+
+int rd_linearise_orbit(rd_model *m, const rd_orbit_samples *o, rd_linear *lin)
+{
+    memset(lin, 0, sizeof(*lin));
+    lin->about_orbit = true;
+    if (!(o->omega > 0) || o->ns < 4 || !o->y) {
+        lin->errmsg = "about: orbit needs a speed > 0 and a sampled orbit";
+        return RD_EINVAL;
+    }
+    size_t N = m->ndof, nn = N * N, nmax = 1, ns = o->ns;
+    for (size_t i = 0; i < m->nblocks; i++)
+        nmax = m->blocks[i].b.ndof > nmax ? m->blocks[i].b.ndof : nmax;
+    size_t lm = nmax * nmax;
+    lin->n = (int)N;
+    lin->M = calloc(nn + 1, sizeof(double));
+    lin->K = calloc(nn + 1, sizeof(double));
+    lin->C0 = calloc(nn + 1, sizeof(double));
+    lin->G = calloc(nn + 1, sizeof(double));
+    lin->dofs = calloc(N + 1, sizeof(*lin->dofs));
+    lin->q0 = calloc(N + 1, sizeof(double));
+    orb w = {.m = m, .o = o, .lin = lin};
+    w.q = calloc(N + 1, sizeof(double));
+    w.v = calloc(N + 1, sizeof(double));
+    double *buf = calloc(8 * lm + 4 * ns, sizeof(double)),
+           *z = calloc(m->nnets + 1, sizeof(double));
+    int rc =
+        (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && w.q && w.v && buf && z)
+            ? RD_OK
+            : RD_ENOMEM;
+    if (rc == RD_OK) {
+        w.Kt = buf, w.Ct = buf + lm, w.Mt = buf + 2 * lm, w.Ka = buf + 3 * lm;
+        w.Ca = buf + 4 * lm, w.Ma = buf + 5 * lm, w.Kz = buf + 6 * lm, w.Cz = buf + 7 * lm;
+        w.d = buf + 8 * lm, w.r = w.d + 2 * ns;
+        for (size_t s = 0; s < ns; s++)
+            for (size_t i = 0; i < N; i++)
+                lin->q0[i] += o->y[s * 2 * N + 2 * i] / (double)ns;
+    }
+    for (size_t i = 0; rc == RD_OK && i < m->nblocks; i++) {
+        rc = orb_block(&w, (int)i);
+        if (rc == RD_ESOLVER) {
+            snprintf(lin->errbuf, sizeof(lin->errbuf), "block %s failed to evaluate on the orbit",
+                     m->blocks[i].b.name);
+            lin->errmsg = lin->errbuf;
+        }
+    }
+    if (rc == RD_OK)
+        dof_table(m, lin, z);
+    free(w.q);
+    free(w.v);
+    free(buf);
+    free(z);
+    if (rc != RD_OK) {
+        char keep[sizeof(lin->errbuf)];
+        snprintf(keep, sizeof(keep), "%s", lin->errmsg ? lin->errmsg : "");
+        rd_linear_free(lin);
+        memcpy(lin->errbuf, keep, sizeof(keep));
+        lin->errmsg = keep[0] ? lin->errbuf : NULL;
+        lin->about_orbit = true;
+    }
+    return rc;
 }

@@ -34,7 +34,39 @@ typedef struct rd_linear {
     bool about_static;   /* q0 is the static equilibrium (static_eq.h) */
     rd_static_info stat; /* its solve, when about_static */
     char errbuf[400];    /* errmsg's text when it is not static */
+    bool about_orbit;    /* built by rd_linearise_orbit: q0 is the orbit's mean */
+    int ndf;             /* blocks replaced by their describing function */
+    int ndf_fallback;    /* of those, (block, direction) pairs that fell back to the
+                            period-averaged tangent (no motion in that direction) */
 } rd_linear;
+
+/* A settled periodic orbit at constant speed, sampled uniformly over whole
+ * periods T = 2 pi / omega (steady.h: keep_states). */
+typedef struct rd_orbit_samples {
+    double omega;    /* spin speed [rad/s] > 0 */
+    const double *y; /* ns x 2N states, interleaved (q_i, v_i) as the DAE's y */
+    size_t ns;       /* samples, a whole number of periods */
+    double dt;       /* sample interval [s] */
+    double t0, phi0; /* time [s] and spin angle [rad] of sample 0 */
+} rd_orbit_samples;
+
+/* rd_linearise_orbit - the linear system about a periodic orbit
+ * (docs/modal.md, "about: orbit"): q0 = the orbit's mean; every block whose
+ * tangent (K, C, M) is the same at the mean and at four samples of the orbit
+ * (1e-9 of its largest entry) is linear and enters with that tangent (C0 at
+ * omega = 0, G = C(1) - C(0), as rd_linearise); every other block is replaced
+ * by its first-harmonic describing function: with d(t) its relative x, y
+ * displacement (port a minus port b, or port a alone) and r(t) its residual
+ * on port a (a = 0), component-wise H_j = R1_j / D1_j, R1, D1 the first
+ * Fourier coefficients over the samples, K_eq = Re H, C_eq = Im H / omega,
+ * stamped as a two-port (blocks/two_port.h) into C0 (the block's G is then
+ * part of C_eq at this speed); its inertia is its tangent at the mean. A
+ * direction without first-harmonic motion (|D1_j| <= 1e-6 of the larger), and
+ * a block that is not one or two x, y ports with r_b = -r_a, take the
+ * period-averaged tangent instead (counted in ndf_fallback). Returns RD_OK,
+ * RD_EINVAL (omega <= 0, no samples), RD_ENOMEM, RD_ESOLVER (a block failed;
+ * rd_linear_errmsg says which). */
+int rd_linearise_orbit(rd_model *m, const rd_orbit_samples *o, rd_linear *lin);
 
 /* rd_linearise - build the linear system about rest (q = 0) or, when
  * about_static, about the static equilibrium under gravity (rd_static_solve at
