@@ -197,14 +197,15 @@ START_TEST(test_radial_both)
     fprintf(stderr, "radial both: folds %.3f %.3f; jumps up sweep %.3f, down sweep %.3f; tol %g\n",
             w_hi, w_lo, up, down, h);
     ck_assert(strtod(json_at(js, "jumps"), NULL) == 2);
-    ck_assert_double_eq_tol(up, w_hi, h);
-    ck_assert_double_eq_tol(down, w_lo, h);
+    /* bisected JUMP_BISECT = 3 times: located to within h / 8 */
+    ck_assert_double_eq_tol(up, w_hi, h / 8);
+    ck_assert_double_eq_tol(down, w_lo, h / 8);
     ck_assert_double_eq_tol(strtod(json_at(js, "hysteresis_width"), NULL), up - down, 1e-9);
     ck_assert(strncmp(json_at(js, "jump_1_direction"), "\"up\"", 4) == 0);
     free(js);
     row r[64];
     size_t n = read_rows("both", r, 64), checked = 0;
-    ck_assert_uint_eq(n, 26);
+    ck_assert_uint_eq(n, 26 + 2 * 3); /* 13 speeds each way + 3 bisection rows per jump */
     double worst = 0;
     for (size_t i = 0; i < n; i++) {
         ck_assert_int_ge(r[i].dir, 0);
@@ -220,6 +221,29 @@ START_TEST(test_radial_both)
     fprintf(stderr, "radial both: %zu settled rows, worst relative error %.2e (tol 2e-5)\n",
             checked, worst);
     ck_assert_uint_ge(checked, 16);
+}
+END_TEST
+
+/* A steep flank is not a jump: the linear rotor (k3 = 0) with zeta = 0.005
+ * (half-power bandwidth 2 zeta w_n = 1 rad/s) swept at 2 rad/s through its
+ * resonance. The grid under-resolves the peak, so the intervals 98-100 and
+ * 100-102 rad/s change by 75 % with a slope six times their neighbours' (the
+ * candidate test fires), but the response is continuous: bisected three
+ * times, the last sub-interval keeps about 1/6 of the change, under
+ * JUMP_KEEP = 1/2. No jump may be reported, and the peak is the parabola's. */
+START_TEST(test_flank_not_jump)
+{
+    const char *const subs[] = {"k3: $k3}", "k3: 0 N/m^3}", "cxx: 10 N*s/m, cyy: 10 N*s/m",
+                                "cxx: 1 N*s/m, cyy: 1 N*s/m", NULL};
+    ck_assert_int_eq(run("flank", subs,
+                         "  - {name: sw, type: sweep, speed: {from: 90 rad/s, to: 110 rad/s, step: "
+                         "2 rad/s}, settle: 40 rev, record: 2 rev, file: sweep.csv}\n"),
+                     0);
+    char *js = out_file("flank", "summary.json");
+    double nj = strtod(json_at(js, "jumps"), NULL);
+    fprintf(stderr, "flank: %g jumps, peak at %s", nj, json_at(js, "peak_speed"));
+    ck_assert(nj == 0);
+    free(js);
 }
 END_TEST
 
@@ -277,6 +301,7 @@ static Suite *suite(void)
     TCase *tc = tcase_create("cubic");
     tcase_set_timeout(tc, 300);
     tcase_add_test(tc, test_radial_both);
+    tcase_add_test(tc, test_flank_not_jump);
     tcase_add_test(tc, test_x_duffing);
     suite_add_tcase(s, tc);
     return s;

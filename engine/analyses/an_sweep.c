@@ -21,7 +21,17 @@
  * On a curve the grid resolves, neighbouring slopes differ by h |A''| / |A'|,
  * well under a factor JUMP_SLOPE; taking the smaller neighbour keeps a second
  * jump next to the first (an isolated outlier) from hiding it. A jump is
- * located to within its interval (one grid step). The refinement parabola is
+ * only a candidate: a steep but continuous flank (a lightly damped peak the
+ * grid samples coarsely) can pass both tests. Each candidate is bisected
+ * JUMP_BISECT times, each midpoint continued from the state on the side that
+ * comes first in sweep order, keeping the half with the larger change
+ * (sw_confirm). A discontinuity keeps its whole change as the interval
+ * shrinks; a continuous flank keeps about 2^-JUMP_BISECT of it, times the
+ * variation of its slope over the interval (under the factor JUMP_SLOPE
+ * that made it a candidate). So a candidate is a jump when its final
+ * sub-interval still holds more than JUMP_KEEP of the change: a jump is then
+ * located to within 2^-JUMP_BISECT of its grid step, and the bisection
+ * points are rows of the CSV like the others. The refinement parabola is
  * never fitted across a jump: the peak is then the largest sample. */
 #include <math.h>
 #include <stdlib.h>
@@ -45,10 +55,15 @@ typedef struct sw_row {
     int dir;       /* 0 up, 1 down: the pass that produced the row */
     int jump;      /* 0 none, 1 a jump starts here, 2 a jump ends here (sweep order) */
     double *peaks; /* nout */
+    size_t sidx;   /* its final state: slot sidx of the row-state array */
 } sw_row;
 
-/* The slope factor of the jump test (file comment). */
+/* The slope factor of the jump test, the bisections of a candidate and the
+ * share of its change a jump keeps after them (file comment): with
+ * JUMP_BISECT = 3 a continuous flank keeps at most about 3/8 of its change. */
 #define JUMP_SLOPE 3.0
+#define JUMP_BISECT 3
+#define JUMP_KEEP 0.5
 
 typedef struct sw_cfg {
     const rd_node *an;
@@ -411,7 +426,7 @@ static void sw_report_vib(const rd_an_env *env, const sw_cfg *c, const sw_row *r
  * its end states in states[(p * nspeeds + i) * S]. The down pass of `both`
  * starts from the up pass's last state. Rows are appended at *nrows. */
 static int sw_passes(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrows, double *states,
-                     FILE *bif, rd_an_report *rep, rd_progress *prog)
+                     double *rst, FILE *bif, rd_an_report *rep, rd_progress *prog)
 {
     size_t n = c->nspeeds, S = 4 * env->m->ndof + 2, npass = c->direction == 2 ? 2 : 1;
     int rc = RD_OK;
@@ -431,7 +446,11 @@ static int sw_passes(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrow
             rows[*nrows].dir = dir;
             rc = sw_point(env, c, c->speeds[at], y0, w_prev, &rows[*nrows],
                           &states[(p * n + at) * S], bif, rep);
-            *nrows += rc == RD_OK;
+            if (rc == RD_OK) {
+                memcpy(&rst[*nrows * S], &states[(p * n + at) * S], S * sizeof(double));
+                rows[*nrows].sidx = *nrows;
+                (*nrows)++;
+            }
             rd_progress_update(prog, (double)(p * n + i + 1));
         }
     }
@@ -442,7 +461,7 @@ static int sw_passes(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrow
  * the largest coarse row kmax, in that row's direction, continued from the
  * coarse state one step before it in sweep order. */
 static int sw_refine(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrows, size_t cap,
-                     const double *states, double *y, FILE *bif, rd_an_report *rep)
+                     const double *states, double *rst, double *y, FILE *bif, rd_an_report *rep)
 {
     size_t n = c->nspeeds, S = 4 * env->m->ndof + 2, kmax = 0, ncoarse = *nrows;
     for (size_t i = 1; i < ncoarse; i++)
@@ -467,23 +486,86 @@ static int sw_refine(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrow
             continue;
         rows[*nrows].dir = dir;
         rc = sw_point(env, c, w, y, w_prev, &rows[*nrows], y, bif, rep);
-        *nrows += rc == RD_OK;
+        if (rc == RD_OK) {
+            memcpy(&rst[*nrows * S], y, S * sizeof(double));
+            rows[*nrows].sidx = *nrows;
+            (*nrows)++;
+        }
         w_prev = w;
     }
     return rc;
 }
 
-/* Jumps of each pass into results (jump_K_*, jumps; for `both` the largest
- * jump's speed of each pass and the hysteresis width). Rows in sweep order. */
-static size_t sw_report_jumps(const sw_cfg *c, sw_row *rows, size_t nrows, rd_an_report *rep)
+/* sw_bisect - bisect the candidate interval (lo, hi) (row indices, lo first in
+ * sweep order) JUMP_BISECT times, appending the midpoints as rows; a jump
+ * when the last sub-interval keeps more than JUMP_KEEP of the change: mark it.
+ * Returns RD_OK or the first failure of a run. */
+static int sw_bisect(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrows, size_t cap,
+                     double *rst, size_t lo, size_t hi, rd_an_report *rep)
 {
-    size_t nj = 0, b = 0;
-    double wbig[2] = {NAN, NAN}, abig[2] = {0, 0};
-    for (size_t e = 1; e <= nrows; e++)
-        if (e == nrows || rows[e].dir != rows[b].dir) {
+    size_t S = 4 * env->m->ndof + 2;
+    double da0 = fabs(rows[hi].amplitude - rows[lo].amplitude);
+    for (int k = 0; k < JUMP_BISECT && *nrows < cap; k++) {
+        size_t m = *nrows;
+        double wm = 0.5 * (rows[lo].speed + rows[hi].speed);
+        rows[m].dir = rows[lo].dir;
+        int rc = sw_point(env, c, wm, &rst[rows[lo].sidx * S], rows[lo].speed, &rows[m],
+                          &rst[m * S], NULL, rep);
+        if (rc != RD_OK)
+            return rc;
+        rows[m].sidx = m;
+        (*nrows)++;
+        if (fabs(rows[m].amplitude - rows[lo].amplitude) >=
+            fabs(rows[hi].amplitude - rows[m].amplitude))
+            hi = m;
+        else
+            lo = m;
+    }
+    if (fabs(rows[hi].amplitude - rows[lo].amplitude) > JUMP_KEEP * da0) {
+        rows[lo].jump = rows[lo].jump ? rows[lo].jump : 1;
+        rows[hi].jump = 2;
+    }
+    return RD_OK;
+}
+
+/* sw_confirm - find the jump candidates of each pass (sw_jumps on the rows
+ * in sweep order), clear the marks, and bisect each candidate: only the
+ * confirmed jumps stay marked. Leaves the rows in sweep order. */
+static int sw_confirm(const rd_an_env *env, sw_cfg *c, sw_row *rows, size_t *nrows, size_t cap,
+                      double *rst, rd_an_report *rep)
+{
+    size_t n0 = *nrows, b = 0, ncand = 0;
+    qsort(rows, n0, sizeof(*rows), cmp_row);
+    for (size_t e = 1; e <= n0; e++)
+        if (e == n0 || rows[e].dir != rows[b].dir) {
             sw_jumps(c, rows + b, e - b);
             b = e;
         }
+    size_t *cand = calloc(2 * n0 + 1, sizeof(size_t));
+    if (!cand)
+        return RD_ENOMEM;
+    for (size_t j = 1; j < n0; j++)
+        if (rows[j].jump == 2 && rows[j].dir == rows[j - 1].dir) {
+            cand[2 * ncand] = j - 1;
+            cand[2 * ncand++ + 1] = j;
+        }
+    for (size_t j = 0; j < n0; j++)
+        rows[j].jump = 0;
+    int rc = RD_OK;
+    for (size_t i = 0; i < ncand && rc == RD_OK; i++)
+        rc = sw_bisect(env, c, rows, nrows, cap, rst, cand[2 * i], cand[2 * i + 1], rep);
+    free(cand);
+    qsort(rows, *nrows, sizeof(*rows), cmp_row);
+    return rc;
+}
+
+/* Jumps of each pass into results (jump_K_*, jumps; for `both` the largest
+ * jump's speed of each pass and the hysteresis width). Rows in sweep order,
+ * marked by sw_confirm. */
+static size_t sw_report_jumps(const sw_cfg *c, sw_row *rows, size_t nrows, rd_an_report *rep)
+{
+    size_t nj = 0;
+    double wbig[2] = {NAN, NAN}, abig[2] = {0, 0};
     for (size_t j = 1; j < nrows; j++) {
         const sw_row *r0 = &rows[j - 1], *r1 = &rows[j];
         if (r1->jump != 2 || r1->dir != r0->dir)
@@ -549,11 +631,13 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     size_t S = 2 * N2 + 2; /* a state slot: y, yp, t, phi */
     double *states = calloc(npass * c->nspeeds * S + 1, sizeof(double)); /* per coarse speed */
     double *y = calloc(S + 1, sizeof(double));
-    if (!rows || !pk || !states || !y) {
+    double *rst = calloc(cap * S + 1, sizeof(double)); /* per row */
+    if (!rows || !pk || !states || !y || !rst) {
         free(rows);
         free(pk);
         free(states);
         free(y);
+        free(rst);
         return RD_ENOMEM;
     }
     for (size_t i = 0; i < cap; i++)
@@ -566,11 +650,14 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_progress prog;
     rd_progress_start(&prog, &env->progress, rd_an_string(c->an, "name", "sweep"),
                       (double)(npass * c->nspeeds), "speeds");
-    int rc = sw_passes(env, c, rows, &nrows, states, bif.fp, rep, &prog);
+    int rc = sw_passes(env, c, rows, &nrows, states, rst, bif.fp, rep, &prog);
     if (rc == RD_OK)
-        rc = sw_refine(env, c, rows, &nrows, cap, states, y, bif.fp, rep);
+        rc = sw_refine(env, c, rows, &nrows, cap, states, rst, y, bif.fp, rep);
     rd_progress_finish(&prog);
-    qsort(rows, nrows, sizeof(*rows), cmp_row);
+    if (rc == RD_OK)
+        rc = sw_confirm(env, c, rows, &nrows, cap, rst, rep);
+    else
+        qsort(rows, nrows, sizeof(*rows), cmp_row);
     size_t njumps = sw_report_jumps(c, rows, nrows, rep);
     if (nrows > 0) {
         double ws, am;
@@ -606,6 +693,7 @@ static int sw_run(const rd_an_env *env, void *p, rd_an_report *rep)
     free(pk);
     free(states);
     free(y);
+    free(rst);
     return rc != RD_OK ? rc : wrc;
 }
 
