@@ -12,6 +12,7 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "netlist/block.h"
 #include "blocks/blocks.h"
@@ -20,6 +21,9 @@
 
 #define RD_HALF_PI 1.57079632679489661923
 
+/* Trapezoidal nodes over one ball pitch for `cage: averaged` (see above). */
+#define CAGE_NODES 64
+
 typedef struct bearing_ball {
     int balls;
     double r_inner, r_outer; /* raceway radii [m] */
@@ -27,6 +31,7 @@ typedef struct bearing_ball {
     double clearance;        /* r_0 [m] */
     double alpha;            /* contact angle [rad] */
     double c;                /* relative damping [N s/m] */
+    int averaged;            /* cage: averaged (1) or rotating (0), from setup() */
 } bearing_ball;
 
 static const rd_param_spec params[] = {
@@ -55,6 +60,10 @@ static const rd_param_spec params[] = {
     RD_PARAM_REAL_SPEC(.name = "damping", .dim = RD_DIMI_DAMPING, .unit = "N*s/m",
                        .offset = offsetof(bearing_ball, c), .range = RD_RANGE_NONNEG,
                        .doc = "linear damping on the relative velocity, opt-in [0]"),
+    RD_PARAM_CUSTOM_SPEC(.name = "cage", .unit = "",
+                         .doc = "rotating: balls at the cage angle r_i/(r_i + r_o) phi; averaged: "
+                                "the contact force averaged over the cage angle (one ball pitch, "
+                                "independent of phi; required by `periodic`) [rotating]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {
@@ -65,24 +74,59 @@ static const rd_port_spec ports[] = {
 static const rd_signal_spec signals[] = {{"contacts", "1", "number of loaded balls (delta_i > 0)"},
                                          {NULL}};
 
-static rd_hertz_ball hertz_of(const bearing_ball *s)
+/* setup - parse `cage` (rotating or averaged). */
+static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
 {
-    return (rd_hertz_ball){s->balls, s->cb, s->clearance, s->alpha};
+    bearing_ball *s = b->inst;
+    s->averaged = 0;
+    const rd_node *n = pn ? rd_node_get(pn, "cage") : NULL;
+    if (!n || (n->kind == RD_NODE_SCALAR && strcmp(n->text, "rotating") == 0))
+        return RD_OK;
+    if (n->kind == RD_NODE_SCALAR && strcmp(n->text, "averaged") == 0) {
+        s->averaged = 1;
+        return RD_OK;
+    }
+    rd_node_error(d, n, "%s.cage: expected rotating or averaged", b->name);
+    return RD_EINVAL;
 }
 
-static double cage_angle(const bearing_ball *s, const rd_ctx *c)
+/* The contact force of relative displacement (dx, dy) at spin angle phi:
+ * the rotating cage's balls, or the cage-angle average as the equivalent
+ * bearing of N_b CAGE_NODES balls (see the top of the file). */
+static int contact(const bearing_ball *s, const rd_ctx *c, double dx, double dy, double F[2],
+                   double dF[2][2], int *contacts)
 {
-    return rd_hertz_ball_cage_ratio(s->r_inner, s->r_outer) * c->phi;
+    if (s->averaged) {
+        const rd_hertz_ball h = {s->balls * CAGE_NODES, s->cb / CAGE_NODES, s->clearance, s->alpha};
+        int rc = rd_hertz_ball_force(&h, dx, dy, 0.0, F, dF, contacts);
+        if (contacts) /* loaded balls of the real bearing, on average */
+            *contacts = (*contacts + CAGE_NODES / 2) / CAGE_NODES;
+        return rc;
+    }
+    const rd_hertz_ball h = {s->balls, s->cb, s->clearance, s->alpha};
+    const double cage = rd_hertz_ball_cage_ratio(s->r_inner, s->r_outer) * c->phi;
+    return rd_hertz_ball_force(&h, dx, dy, cage, F, dF, contacts);
+}
+
+/* The ball passes of a rotating cage come at N_b omega r_i/(r_i + r_o),
+ * incommensurate with omega in general: no strictly periodic forcing. */
+static const char *spin_model(const rd_block *b, bool *periodic)
+{
+    const bearing_ball *s = b->inst;
+    *periodic = s->averaged != 0;
+    return s->averaged ? "cage: averaged (contact forces averaged over one ball pitch)"
+                       : "cage: rotating (the ball passes at N_b r_i/(r_i + r_o) omega make the "
+                         "forcing quasi-periodic; set `cage: averaged` in its params for a "
+                         "periodic orbit)";
 }
 
 static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                     const double *a, double *r)
 {
     const bearing_ball *s = b->inst;
-    const rd_hertz_ball h = hertz_of(s);
     double F[2];
     (void)a;
-    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, NULL, NULL) != 0)
+    if (contact(s, c, q[0] - q[4], q[1] - q[5], F, NULL, NULL) != 0)
         return RD_EINVAL;
     for (int i = 0; i < 2; i++) {
         const double f = F[i] + s->c * (v[i] - v[4 + i]);
@@ -98,11 +142,10 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
                     const double *a, double *K, double *C, double *M)
 {
     const bearing_ball *s = b->inst;
-    const rd_hertz_ball h = hertz_of(s);
     static const int idx[2][2] = {{0, 1}, {4, 5}};
     double F[2], k[2][2];
     (void)v, (void)a, (void)M;
-    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, k, NULL) != 0)
+    if (contact(s, c, q[0] - q[4], q[1] - q[5], F, k, NULL) != 0)
         return RD_EINVAL;
     for (int p = 0; p < 2; p++)
         for (int o = 0; o < 2; o++) {
@@ -129,11 +172,10 @@ static int output(const rd_block *b, const rd_ctx *c, const double *q, const dou
                   const double *a, double *out)
 {
     const bearing_ball *s = b->inst;
-    const rd_hertz_ball h = hertz_of(s);
     double F[2];
     int n = 0;
     (void)v, (void)a;
-    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, NULL, &n) != 0)
+    if (contact(s, c, q[0] - q[4], q[1] - q[5], F, NULL, &n) != 0)
         return RD_EINVAL;
     out[0] = n;
     return 0;
@@ -144,11 +186,10 @@ static int output(const rd_block *b, const rd_ctx *c, const double *q, const dou
 static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *q, const double *v)
 {
     const bearing_ball *s = b->inst;
-    const rd_hertz_ball h = hertz_of(s);
     double F[2], k[2][2];
     int n = 0;
     (void)v;
-    if (rd_hertz_ball_force(&h, q[0] - q[4], q[1] - q[5], cage_angle(s, c), F, k, &n) != 0)
+    if (contact(s, c, q[0] - q[4], q[1] - q[5], F, k, &n) != 0)
         return "its contact law cannot be evaluated here";
     if (n == 0)
         return "inside its clearance: every ball is unloaded, so it has no stiffness here (use "
@@ -174,9 +215,11 @@ const rd_block_type rd_block_bearing_ball = {
     .ports = ports,
     .signals = signals,
     .inst_size = sizeof(bearing_ball),
+    .setup = setup,
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
     .output = output,
     .smoothness = smoothness,
+    .spin_model = spin_model,
 };

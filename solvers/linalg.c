@@ -18,3 +18,30 @@ int rd_dense_solve(size_t n, double *A, double *b)
     free(piv);
     return info == 0 ? RD_OK : info > 0 ? RD_ERANGE : RD_EINVAL;
 }
+
+int rd_dense_lstsq(size_t n, double *A, double *b, double rcond, size_t *rank)
+{
+    if (n == 0)
+        return RD_EINVAL;
+    double *sv = malloc(n * sizeof(*sv));
+    if (!sv)
+        return RD_ENOMEM;
+    lapack_int nn = (lapack_int)n, r = 0;
+    lapack_int info = LAPACKE_dgelsd(LAPACK_ROW_MAJOR, nn, nn, 1, A, nn, b, 1, sv, rcond, &r);
+    free(sv);
+    if (rank)
+        *rank = info == 0 ? (size_t)r : 0;
+    return info == 0 ? RD_OK : info > 0 ? RD_ERANGE : RD_EINVAL;
+}
+
+int rd_dense_eig(size_t n, double *A, double *re, double *im)
+{
+    if (n == 0)
+        return RD_EINVAL;
+    lapack_int nn = (lapack_int)n;
+    lapack_int info =
+        LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', nn, A, nn, re, im, NULL, 1, NULL, 1);
+    if (info == 0)
+        return RD_OK;
+    return info > 0 ? RD_ERANGE : info == LAPACK_WORK_MEMORY_ERROR ? RD_ENOMEM : RD_EINVAL;
+}

@@ -11,4 +11,20 @@
  * singular (a zero pivot), RD_EINVAL for n == 0, or RD_ENOMEM. */
 int rd_dense_solve(size_t n, double *A, double *b);
 
+/* rd_dense_lstsq - the minimum-norm least-squares solution of A x = b for a
+ * dense row-major n x n matrix A (LAPACK dgelsd, SVD): singular values below
+ * rcond x the largest count as zero, so a singular or nearly singular A (a
+ * Newton matrix at a fold, a family of solutions) gives the shortest step
+ * instead of a huge one. A is overwritten, b (n values) becomes x; *rank (may
+ * be NULL) gets the effective rank. Returns RD_OK, RD_EINVAL for n == 0,
+ * RD_ERANGE when the SVD does not converge, or RD_ENOMEM. */
+int rd_dense_lstsq(size_t n, double *A, double *b, double rcond, size_t *rank);
+
+/* rd_dense_eig - the eigenvalues (re[k], im[k], k < n) of a dense row-major
+ * n x n real matrix A (LAPACK dgeev, no vectors); A is overwritten. Complex
+ * pairs are adjacent, the positive imaginary part first. Returns RD_OK,
+ * RD_EINVAL for n == 0, RD_ERANGE when the QR algorithm does not converge, or
+ * RD_ENOMEM. */
+int rd_dense_eig(size_t n, double *A, double *re, double *im);
+
 #endif

@@ -1,6 +1,7 @@
 /* test_blocks.c - the mechanical block types called through their vtables on
  * hand-built rd_blocks: analytic Jacobians against central differences, the
  * ball-bearing reference table of physics-spec §4, closed forms, reciprocity. */
+#define _DEFAULT_SOURCE /* M_PI */
 #include <check.h>
 #include <stdio.h>
 #include <float.h>
@@ -781,6 +782,60 @@ START_TEST(test_shaft_sections)
 }
 END_TEST
 
+
+/* cage: averaged = the cage-angle average of the rotating bearing's force over
+ * one ball pitch: the same at every spin angle phi (to round-off), and equal
+ * to the average of the rotating residual over one pitch of phi (2 pi /
+ * (N_b ratio)) by a 4096-node trapezoidal rule, within the block's 64-node
+ * quadrature error. That error is O((N_b 64)^-2.5) of the one-ball force
+ * scale C_b delta^1.5 (bearing_ball.c); measured below and bounded by
+ * 10 (N_b 64)^-2.5 C_b delta_max^1.5 (measured: 0.9 of it). Its Jacobian is
+ * rd_hertz_ball_force's of the equivalent 512-ball bearing (tested above);
+ * central differences are no check here: their step crosses the onsets of
+ * many of the 512 balls. */
+START_TEST(test_bearing_cage_averaged)
+{
+    rd_block *rot = sec32_bearing(), *avg = sec32_bearing();
+    ck_assert_int_eq(cubic_law(avg, "cage: averaged"), RD_OK);
+    ck_assert_int_ne(cubic_law(rot, "cage: spinning"), RD_OK);
+    ck_assert_int_eq(cubic_law(rot, "cage: rotating"), RD_OK);
+    bool per = true;
+    ck_assert(rot->type->spin_model(rot, &per) && !per);
+    ck_assert(strstr(avg->type->spin_model(avg, &per), "averaged") && per);
+    const double ratio = 0.0592 / (0.0592 + 0.0709), pitch = 2 * M_PI / (8 * ratio);
+    const double dxy[3][2] = {{5e-5, 0}, {3e-5, 4.5e-5}, {-2e-5, -4.2e-5}};
+    for (int k = 0; k < 3; k++) {
+        double q[6] = {dxy[k][0], dxy[k][1], 0, 0, 0, 0}, v[6] = {0}, a[6] = {0}, r[6];
+        double ref[2] = {0, 0}, avg0[2] = {0, 0};
+        const int nref = 4096;
+        rd_ctx c = {0};
+        for (int i = 0; i < nref; i++) {
+            c.phi = pitch * i / nref;
+            memset(r, 0, sizeof r);
+            ck_assert_int_eq(rot->type->residual(rot, &c, q, v, a, r), 0);
+            ref[0] += r[0] / nref;
+            ref[1] += r[1] / nref;
+        }
+        for (int i = 0; i < 7; i++) {
+            c.phi = 0.37 * i * i + 0.1;
+            memset(r, 0, sizeof r);
+            ck_assert_int_eq(avg->type->residual(avg, &c, q, v, a, r), 0);
+            if (i == 0)
+                avg0[0] = r[0], avg0[1] = r[1];
+            ck_assert(fabs(r[0] - avg0[0]) + fabs(r[1] - avg0[1]) <= 1e-12 * hypot(r[0], r[1]));
+        }
+        double dmax = hypot(dxy[k][0], dxy[k][1]) - 3e-5;
+        double bound = 10 * pow(8 * 64, -2.5) * 1.33e10 * pow(dmax, 1.5);
+        double err = hypot(avg0[0] - ref[0], avg0[1] - ref[1]);
+        fprintf(stderr, "cage averaged: |F| %.6g N, error vs 4096 nodes %.2e N, bound %.2e N\n",
+                hypot(ref[0], ref[1]), err, bound);
+        ck_assert(err <= bound);
+    }
+    free_block(rot);
+    free_block(avg);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("blocks");
@@ -790,6 +845,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, test_jacobian_fd, 0, 10);
     tcase_add_test(tc, test_bearing_reference_table);
     tcase_add_test(tc, test_bearing_inside_clearance);
+    tcase_add_test(tc, test_bearing_cage_averaged);
     tcase_add_test(tc, test_bearing_contact_onset);
     tcase_add_test(tc, test_hertz_closed_form);
     tcase_add_test(tc, test_unbalance_closed_form);

@@ -19,6 +19,7 @@ extern const rd_analysis_type rd_analysis_sweep;
 extern const rd_analysis_type rd_analysis_runup;
 extern const rd_analysis_type rd_analysis_parameter_sweep;
 extern const rd_analysis_type rd_analysis_mrd;
+extern const rd_analysis_type rd_analysis_periodic;
 
 static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
@@ -30,6 +31,7 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_runup,
     &rd_analysis_parameter_sweep,
     &rd_analysis_mrd,
+    &rd_analysis_periodic,
     NULL /* sentinel: keep last */
 };
 

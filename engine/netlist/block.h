@@ -194,6 +194,14 @@ struct rd_block_type {
      * their linearisation point and warn with it. Optional: without it a block
      * is taken as smooth. */
     const char *(*smoothness)(const rd_block *b, const rd_ctx *c, const double *q, const double *v);
+
+    /* spin_model - how the block's residual depends on the spin angle phi:
+     * a static phrase naming its model (e.g. "cage: averaged") that the
+     * periodic analyses print in every output, and in *periodic whether the
+     * residual is 2 pi-periodic in phi at constant speed (a T-periodic orbit
+     * can exist). When *periodic is false the phrase says why and the fix.
+     * Optional: without it a block is taken as periodic and is not named. */
+    const char *(*spin_model)(const rd_block *b, bool *periodic);
 };
 
 /* rd_block_type_find - the type named name in the NULL-ended table types, or
