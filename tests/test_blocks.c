@@ -787,9 +787,11 @@ END_TEST
  * one ball pitch: the same at every spin angle phi (to round-off), and equal
  * to the average of the rotating residual over one pitch of phi (2 pi /
  * (N_b ratio)) by a 4096-node trapezoidal rule, within the block's 64-node
- * quadrature error. That error is O((N_b 64)^-2.5) of the one-ball force
- * scale C_b delta^1.5 (bearing_ball.c); measured below and bounded by
- * 10 (N_b 64)^-2.5 C_b delta_max^1.5 (measured: 0.9 of it). Its Jacobian is
+ * quadrature error. That error is O((N_b 64)^-2.5) (bearing_ball.c): near
+ * a ball's onset theta_0, delta = rho cos(theta - theta_d) - r_0 grows like
+ * rho sin(theta_0 - theta_d) (theta - theta_0), rho = |d|, so the x_+^1.5
+ * singularity has the scale C_b rho^1.5 at most; bound 10 (N_b 64)^-2.5
+ * C_b rho^1.5 (measured: 0.23..0.35 of it). Its Jacobian is
  * rd_hertz_ball_force's of the equivalent 512-ball bearing (tested above);
  * central differences are no check here: their step crosses the onsets of
  * many of the 512 balls. */
@@ -824,8 +826,8 @@ START_TEST(test_bearing_cage_averaged)
                 avg0[0] = r[0], avg0[1] = r[1];
             ck_assert(fabs(r[0] - avg0[0]) + fabs(r[1] - avg0[1]) <= 1e-12 * hypot(r[0], r[1]));
         }
-        double dmax = hypot(dxy[k][0], dxy[k][1]) - 3e-5;
-        double bound = 10 * pow(8 * 64, -2.5) * 1.33e10 * pow(dmax, 1.5);
+        double rho = hypot(dxy[k][0], dxy[k][1]);
+        double bound = 10 * pow(8 * 64, -2.5) * 1.33e10 * pow(rho, 1.5);
         double err = hypot(avg0[0] - ref[0], avg0[1] - ref[1]);
         fprintf(stderr, "cage averaged: |F| %.6g N, error vs 4096 nodes %.2e N, bound %.2e N\n",
                 hypot(ref[0], ref[1]), err, bound);
