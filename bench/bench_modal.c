@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "solvers/modal.h"
 #include "base/rd_status.h"
 #include "models/timoshenko.h"
@@ -22,13 +23,6 @@
 
 static double M[NDOF * NDOF], K[NDOF * NDOF], C0[NDOF * NDOF], G[NDOF * NDOF];
 static rd_modal_dof dofs[NDOF];
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 /* Assembly in the x, y, tx, ty order with G[x row, y col] = +J (physics-spec §3). */
 static int build_seed(void)
@@ -93,12 +87,12 @@ static double time_campbell(const rd_modal_system *sys, const double *sp, const 
     for (int k = 0; k < reps; ++k) {
         if (k > 0)
             rd_campbell_free(cb);
-        double t0 = now();
+        double t0 = rd_bench_now();
         if (rd_modal_campbell(sys, sp, NC, MODES, o, cb) != RD_OK) {
             fprintf(stderr, "%s\n", rd_campbell_errmsg(cb));
             exit(1);
         }
-        t[k] = now() - t0;
+        t[k] = rd_bench_now() - t0;
     }
     return median(t, reps);
 }
@@ -139,13 +133,13 @@ int main(void)
     double t_ref = 0.0, t_fast = 0.0;
     for (int pass = 0; pass < 2; ++pass) {
         for (int k = 0; k < REP; ++k) {
-            double t0 = now();
+            double t0 = rd_bench_now();
             for (int q = 0; q < 20; ++q) {
                 if (rd_modal_solve(&sys, 500.0, MODES, pass ? &fast : &ref, &r) != RD_OK)
                     return 1;
                 rd_modal_result_free(&r);
             }
-            t[k] = (now() - t0) / 20;
+            t[k] = (rd_bench_now() - t0) / 20;
         }
         *(pass ? &t_fast : &t_ref) = median(t, REP);
     }
@@ -162,22 +156,22 @@ int main(void)
     rd_unbalance_result u;
     double complex x[NDOF];
     for (int k = 0; k < REP; ++k) {
-        double t0 = now();
+        double t0 = rd_bench_now();
         for (int i = 0; i < NU; ++i)
             if (rd_unbalance_solve(&sys, &ld, 1, su[i], x, NULL) != RD_OK)
                 return 1;
-        t[k] = now() - t0;
+        t[k] = rd_bench_now() - t0;
     }
     double t_dense = median(t, REP), dmax = 0.0;
     for (int k = 0; k < REP; ++k) {
         if (k > 0)
             rd_unbalance_result_free(&u);
-        double t0 = now();
+        double t0 = rd_bench_now();
         if (rd_unbalance_sweep(&sys, &ld, 1, su, NU, out, 2, 4, &u) != RD_OK) {
             fprintf(stderr, "%s\n", rd_unbalance_result_errmsg(&u));
             return 1;
         }
-        t[k] = now() - t0;
+        t[k] = rd_bench_now() - t0;
     }
     double t_unb = median(t, REP);
     for (int i = 0; i < NU; i += 7) { /* banded sweep vs the dense zgesv reference */

@@ -18,19 +18,13 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "models/mrd_film.h"
 
 #define NSTATES 256
 #define MIN_SECONDS 0.25 /* per timing, long enough to swamp clock overheads */
 
 static const double pi = 3.14159265358979323846;
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Newtonian short pi-film force for a circular orbit state (baseline). */
 static void newtonian(const rd_mrd_params *p, const rd_mrd_state *s, double *fx, double *fy)
@@ -113,19 +107,19 @@ static double rate(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *s
                    double *sink)
 {
     long calls = 0;
-    double t0 = now(), t;
+    double t0 = rd_bench_now(), t;
     do {
         for (int i = 0; i < NSTATES; i++)
             *sink += one_call(f, path, &st[i], v);
         calls += NSTATES;
-    } while ((t = now() - t0) < MIN_SECONDS);
+    } while ((t = rd_bench_now() - t0) < MIN_SECONDS);
     return (double)calls / t;
 }
 
 static double baseline(const rd_mrd_params *p, const rd_mrd_state *st, double *sink)
 {
     long calls = 0;
-    double t0 = now(), t;
+    double t0 = rd_bench_now(), t;
     do {
         for (int r = 0; r < 100; r++)
             for (int i = 0; i < NSTATES; i++) {
@@ -134,7 +128,7 @@ static double baseline(const rd_mrd_params *p, const rd_mrd_state *st, double *s
                 *sink += fx + fy;
             }
         calls += 100 * NSTATES;
-    } while ((t = now() - t0) < MIN_SECONDS);
+    } while ((t = rd_bench_now() - t0) < MIN_SECONDS);
     return (double)calls / t;
 }
 

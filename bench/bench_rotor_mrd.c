@@ -25,6 +25,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "blocks/blocks.h"
 #include "netlist/block.h"
 #include "model/rotor_sim.h"
@@ -63,19 +64,12 @@ static rd_block_type mrd_timed;
 static double mrd_time;
 static long mrd_res_calls, mrd_jac_calls;
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int timed_residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                           const double *a, double *r)
 {
-    double t0 = now();
+    double t0 = rd_bench_now();
     int rc = mrd_orig->residual(b, c, q, v, a, r);
-    mrd_time += now() - t0;
+    mrd_time += rd_bench_now() - t0;
     mrd_res_calls++;
     return rc;
 }
@@ -83,9 +77,9 @@ static int timed_residual(const rd_block *b, const rd_ctx *c, const double *q, c
 static int timed_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                           const double *a, double *K, double *C, double *M)
 {
-    double t0 = now();
+    double t0 = rd_bench_now();
     int rc = mrd_orig->jacobian(b, c, q, v, a, K, C, M);
-    mrd_time += now() - t0;
+    mrd_time += rd_bench_now() - t0;
     mrd_jac_calls++;
     return rc;
 }
@@ -179,11 +173,11 @@ static int run_one(const cfg *k, double nrev, result *r)
     wrap_mrd(m);
     rd_speed sp = {.w0 = SPEED};
     rd_rotor_sim *s = NULL;
-    double t0 = now();
+    double t0 = rd_bench_now();
     int rc = rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false);
     if (rc == RD_OK)
         rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
-    r->wall = now() - t0;
+    r->wall = rd_bench_now() - t0;
     r->rc = rc;
     r->amplitude = p.peak;
     r->ecc_max = p.ecc;
@@ -204,13 +198,13 @@ static int run_one(const cfg *k, double nrev, result *r)
 static double timer_overhead(void)
 {
     const int n = 200000;
-    double acc = 0, t0 = now();
+    double acc = 0, t0 = rd_bench_now();
     for (int i = 0; i < n; i++) {
-        double a = now();
-        acc += now() - a;
+        double a = rd_bench_now();
+        acc += rd_bench_now() - a;
     }
     (void)acc;
-    return (now() - t0) / n;
+    return (rd_bench_now() - t0) / n;
 }
 
 static void print_row(const cfg *k, const result *r, const result *base, const result *ref,

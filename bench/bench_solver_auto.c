@@ -17,6 +17,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "base/rd_status.h"
 #include "blocks/blocks.h"
 #include "model/model.h"
@@ -38,27 +39,6 @@ typedef struct result {
     int rc;
 } result;
 
-typedef struct probe {
-    size_t ix, iy;
-    double t_from, peak;
-} probe;
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int on_out(void *user, const rd_ctx *c, const double *y, const double *yp)
-{
-    (void)yp;
-    probe *p = user;
-    if (c->t >= p->t_from)
-        p->peak = fmax(p->peak, hypot(y[2 * p->ix], y[2 * p->iy]));
-    return 0;
-}
-
 static int run_one(const char *path, const char *current, double w, double nrev, result *r)
 {
     memset(r, 0, sizeof(*r));
@@ -74,16 +54,16 @@ static int run_one(const char *path, const char *current, double w, double nrev,
         return r->rc = RD_EINVAL;
     int disc = rd_model_find_block(m, "disc");
     const double T = 2 * M_PI / w;
-    probe p = {.ix = rd_model_port_dof(m, disc, 0, 0),
-               .iy = rd_model_port_dof(m, disc, 0, 1),
-               .t_from = (nrev - RECORD) * T - 0.25 * T / 64};
+    rd_bench_peak p = {.ix = rd_model_port_dof(m, disc, 0, 0),
+                       .iy = rd_model_port_dof(m, disc, 0, 1),
+                       .t_from = (nrev - RECORD) * T - 0.25 * T / 64};
     rd_speed sp = {.w0 = w};
     rd_rotor_sim *s = NULL;
-    double t0 = now();
+    double t0 = rd_bench_now();
     int rc = rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false);
     if (rc == RD_OK)
-        rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
-    r->wall = now() - t0;
+        rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, rd_bench_peak_out, NULL, &p);
+    r->wall = rd_bench_now() - t0;
     r->rc = rc;
     r->amplitude = p.peak;
     if (s) {

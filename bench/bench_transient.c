@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "blocks/blocks.h"
 #include "model/rotor_sim.h"
 #include "model/model.h"
@@ -35,27 +36,6 @@ typedef struct result {
     int rc;
 } result;
 
-typedef struct peak_acc {
-    size_t ix, iy;
-    double t_from, peak;
-} peak_acc;
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int on_out(void *user, const rd_ctx *c, const double *y, const double *yp)
-{
-    (void)yp;
-    peak_acc *p = user;
-    if (c->t >= p->t_from)
-        p->peak = fmax(p->peak, hypot(y[2 * p->ix], y[2 * p->iy]));
-    return 0;
-}
-
 static int run_one(rd_linear_kind lin, int order, double nrev, result *r)
 {
     rd_diag d;
@@ -74,16 +54,16 @@ static int run_one(rd_linear_kind lin, int order, double nrev, result *r)
     rd_diag_free(&d);
     int disc = rd_model_find_block(m, "disc");
     double T = 2 * M_PI / SPEED;
-    peak_acc p = {.ix = rd_model_port_dof(m, disc, 0, 0),
-                  .iy = rd_model_port_dof(m, disc, 0, 1),
-                  .t_from = (nrev - 1) * T};
+    rd_bench_peak p = {.ix = rd_model_port_dof(m, disc, 0, 0),
+                       .iy = rd_model_port_dof(m, disc, 0, 1),
+                       .t_from = (nrev - 1) * T};
     rd_speed sp = {.w0 = SPEED};
     rd_rotor_sim *s = NULL;
-    double t0 = now();
+    double t0 = rd_bench_now();
     int rc = rd_rotor_sim_create(&s, m, &sp, 0.0, RD_INIT_REST, NULL, NULL, false);
     if (rc == RD_OK)
-        rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, on_out, NULL, &p);
-    r->wall = now() - t0;
+        rc = rd_rotor_sim_run(s, nrev * T, T / 64, false, rd_bench_peak_out, NULL, &p);
+    r->wall = rd_bench_now() - t0;
     r->rc = rc;
     r->order = order;
     r->amplitude = p.peak;

@@ -30,52 +30,12 @@ static const double M = 1.0, K = 1e4, K3 = 4e9, C = 10.0, MU_E = 1e-4;
  * TMPDIR/name. Returns the run's code. */
 static int run(const char *name, const char *const *subs, const char *analyses)
 {
-    char *text = rd_file_read(DATA "cubic_jeffcott.yaml", NULL);
-    ck_assert_ptr_nonnull(text);
-    for (size_t i = 0; subs && subs[i]; i += 2) {
-        const char *at = strstr(text, subs[i]);
-        ck_assert_msg(at != NULL, "no %s in the netlist", subs[i]);
-        char *t = malloc(strlen(text) + strlen(subs[i + 1]) + 1);
-        ck_assert_ptr_nonnull(t);
-        sprintf(t, "%.*s%s%s", (int)(at - text), text, subs[i + 1], at + strlen(subs[i]));
-        free(text);
-        text = t;
-    }
-    char *full = malloc(strlen(text) + strlen(analyses) + 16);
-    ck_assert_ptr_nonnull(full);
-    sprintf(full, "%sanalyses:\n%s", text, analyses);
-    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
-    char file[64], out[512];
-    snprintf(file, sizeof file, "%s.yaml", name);
-    const char *path = rd_test_write(TMPDIR, file, full);
-    snprintf(out, sizeof out, "%s/%s", TMPDIR, name);
-    rd_run_opts o = {.types = rd_blocks_builtin(),
-                     .netlist_path = path,
-                     .outdir = out,
-                     .no_plots = true,
-                     .quiet = true};
-    free(text);
-    free(full);
-    return rd_cli_run(&o);
+    return rd_test_run_netlist(DATA "cubic_jeffcott.yaml", TMPDIR, name, subs, analyses);
 }
 
 static char *out_file(const char *name, const char *file)
 {
-    char path[768];
-    snprintf(path, sizeof path, "%s/%s/%s", TMPDIR, name, file);
-    char *s = rd_file_read(path, NULL);
-    ck_assert_msg(s != NULL, "no %s", path);
-    return s;
-}
-
-/* A result of summary.json: the text after "key": (first match). */
-static const char *json_at(const char *json, const char *key)
-{
-    char pat[160];
-    snprintf(pat, sizeof pat, "\"%s\": ", key);
-    const char *p = strstr(json, pat);
-    ck_assert_msg(p != NULL, "no %s in summary.json", key);
-    return p + strlen(pat);
+    return rd_test_read_out(TMPDIR, name, file);
 }
 
 /* The sweep CSV rows: speed, amplitude, direction (0 up, 1 down, -1 absent),
@@ -192,16 +152,16 @@ START_TEST(test_radial_both)
                      0);
     const double w_lo = fold(100, 120), w_hi = fold(120, 140);
     char *js = out_file("both", "summary.json");
-    double up = strtod(json_at(js, "up_sweep_jump_speed"), NULL);
-    double down = strtod(json_at(js, "down_sweep_jump_speed"), NULL);
+    double up = strtod(rd_test_json_at(js, "up_sweep_jump_speed"), NULL);
+    double down = strtod(rd_test_json_at(js, "down_sweep_jump_speed"), NULL);
     fprintf(stderr, "radial both: folds %.3f %.3f; jumps up sweep %.3f, down sweep %.3f; tol %g\n",
             w_hi, w_lo, up, down, h);
-    ck_assert(strtod(json_at(js, "jumps"), NULL) == 2);
+    ck_assert(strtod(rd_test_json_at(js, "jumps"), NULL) == 2);
     /* bisected JUMP_BISECT = 3 times: located to within h / 8 */
     ck_assert_double_eq_tol(up, w_hi, h / 8);
     ck_assert_double_eq_tol(down, w_lo, h / 8);
-    ck_assert_double_eq_tol(strtod(json_at(js, "hysteresis_width"), NULL), up - down, 1e-9);
-    ck_assert(strncmp(json_at(js, "jump_1_direction"), "\"up\"", 4) == 0);
+    ck_assert_double_eq_tol(strtod(rd_test_json_at(js, "hysteresis_width"), NULL), up - down, 1e-9);
+    ck_assert(strncmp(rd_test_json_at(js, "jump_1_direction"), "\"up\"", 4) == 0);
     free(js);
     row r[64];
     size_t n = read_rows("both", r, 64), checked = 0;
@@ -240,8 +200,8 @@ START_TEST(test_flank_not_jump)
                          "2 rad/s}, settle: 40 rev, record: 2 rev, file: sweep.csv}\n"),
                      0);
     char *js = out_file("flank", "summary.json");
-    double nj = strtod(json_at(js, "jumps"), NULL);
-    fprintf(stderr, "flank: %g jumps, peak at %s", nj, json_at(js, "peak_speed"));
+    double nj = strtod(rd_test_json_at(js, "jumps"), NULL);
+    fprintf(stderr, "flank: %g jumps, peak at %s", nj, rd_test_json_at(js, "peak_speed"));
     ck_assert(nj == 0);
     free(js);
 }

@@ -27,52 +27,12 @@ static const double M = 1.0, K = 1e4, K3 = 4e9, C = 10.0, MU_E = 1e-4;
  * TMPDIR/name. Returns the run's code. */
 static int run(const char *name, const char *const *subs, const char *analyses)
 {
-    char *text = rd_file_read(DATA "cubic_jeffcott.yaml", NULL);
-    ck_assert_ptr_nonnull(text);
-    for (size_t i = 0; subs && subs[i]; i += 2) {
-        const char *at = strstr(text, subs[i]);
-        ck_assert_msg(at != NULL, "no %s in the netlist", subs[i]);
-        char *t = malloc(strlen(text) + strlen(subs[i + 1]) + 1);
-        ck_assert_ptr_nonnull(t);
-        sprintf(t, "%.*s%s%s", (int)(at - text), text, subs[i + 1], at + strlen(subs[i]));
-        free(text);
-        text = t;
-    }
-    char *full = malloc(strlen(text) + strlen(analyses) + 16);
-    ck_assert_ptr_nonnull(full);
-    sprintf(full, "%sanalyses:\n%s", text, analyses);
-    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
-    char file[64], out[512];
-    snprintf(file, sizeof file, "%s.yaml", name);
-    const char *path = rd_test_write(TMPDIR, file, full);
-    snprintf(out, sizeof out, "%s/%s", TMPDIR, name);
-    rd_run_opts o = {.types = rd_blocks_builtin(),
-                     .netlist_path = path,
-                     .outdir = out,
-                     .no_plots = true,
-                     .quiet = true};
-    free(text);
-    free(full);
-    return rd_cli_run(&o);
+    return rd_test_run_netlist(DATA "cubic_jeffcott.yaml", TMPDIR, name, subs, analyses);
 }
 
 static char *out_file(const char *name, const char *file)
 {
-    char path[768];
-    snprintf(path, sizeof path, "%s/%s/%s", TMPDIR, name, file);
-    char *s = rd_file_read(path, NULL);
-    ck_assert_msg(s != NULL, "no %s", path);
-    return s;
-}
-
-/* A result of summary.json: the text after "key": (first match). */
-static const char *json_at(const char *json, const char *key)
-{
-    char pat[160];
-    snprintf(pat, sizeof pat, "\"%s\": ", key);
-    const char *p = strstr(json, pat);
-    ck_assert_msg(p != NULL, "no %s in summary.json", key);
-    return p + strlen(pat);
+    return rd_test_read_out(TMPDIR, name, file);
 }
 
 /* modal.csv: frequency and damping ratio of mode `mode` at speed w. */
@@ -146,7 +106,7 @@ START_TEST(test_radial_secant)
     char *js = out_file("radial", "summary.json");
     ck_assert_ptr_nonnull(strstr(js, "\"about\": \"orbit\""));
     ck_assert_ptr_nonnull(strstr(js, "\"settled\": \"true\""));
-    ck_assert(strtod(json_at(js, "describing_function_blocks"), NULL) == 1);
+    ck_assert(strtod(rd_test_json_at(js, "describing_function_blocks"), NULL) == 1);
     free(js);
 }
 END_TEST
@@ -185,7 +145,7 @@ START_TEST(test_linear_unchanged)
     free(a);
     free(b);
     char *js = out_file("linear", "summary.json");
-    ck_assert(strtod(json_at(js, "describing_function_blocks"), NULL) == 0);
+    ck_assert(strtod(rd_test_json_at(js, "describing_function_blocks"), NULL) == 0);
     free(js);
 }
 END_TEST
@@ -200,7 +160,7 @@ START_TEST(test_unsettled_flagged)
                      0);
     char *js = out_file("unsettled", "summary.json");
     ck_assert_ptr_nonnull(strstr(js, "\"settled\": \"false\""));
-    ck_assert(strtod(json_at(js, "unsettled_points"), NULL) == 1);
+    ck_assert(strtod(rd_test_json_at(js, "unsettled_points"), NULL) == 1);
     ck_assert_ptr_nonnull(strstr(js, "not settled within settle_max"));
     free(js);
 }

@@ -18,6 +18,7 @@
 #include "base/fileio.h"
 #include "base/rd_status.h"
 #include "blocks/blocks.h"
+#include "cli/cli_out.h"
 
 #ifndef RD_BINARY_DIR
 #error "RD_BINARY_DIR: the build folder (tests/CMakeLists.txt)"
@@ -151,4 +152,53 @@ double rd_test_timo_pinned(double k, double dia, double kappa, double rho, doubl
 double rd_test_fe_tol(double kh)
 {
     return 2.0 * pow(kh, 4) / 1440.0 + 1e-10;
+}
+
+int rd_test_run_netlist(const char *src, const char *dir, const char *name, const char *const *subs,
+                        const char *analyses)
+{
+    char *text = rd_file_read(src, NULL);
+    ck_assert_ptr_nonnull(text);
+    for (size_t i = 0; subs && subs[i]; i += 2) {
+        const char *at = strstr(text, subs[i]);
+        ck_assert_msg(at != NULL, "no %s in %s", subs[i], src);
+        char *t = malloc(strlen(text) + strlen(subs[i + 1]) + 1);
+        ck_assert_ptr_nonnull(t);
+        sprintf(t, "%.*s%s%s", (int)(at - text), text, subs[i + 1], at + strlen(subs[i]));
+        free(text);
+        text = t;
+    }
+    char *full = malloc(strlen(text) + strlen(analyses) + 16);
+    ck_assert_ptr_nonnull(full);
+    sprintf(full, "%sanalyses:\n%s", text, analyses);
+    char file[256], out[1024];
+    snprintf(file, sizeof file, "%s.yaml", name);
+    const char *path = rd_test_write(dir, file, full);
+    snprintf(out, sizeof out, "%s/%s", dir, name);
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = path,
+                     .outdir = out,
+                     .no_plots = true,
+                     .quiet = true};
+    free(text);
+    free(full);
+    return rd_cli_run(&o);
+}
+
+char *rd_test_read_out(const char *dir, const char *name, const char *file)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s/%s", dir, name, file);
+    char *s = rd_file_read(path, NULL);
+    ck_assert_msg(s != NULL, "no %s", path);
+    return s;
+}
+
+const char *rd_test_json_at(const char *json, const char *key)
+{
+    char pat[256];
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *p = strstr(json, pat);
+    ck_assert_msg(p != NULL, "no %s in summary.json", key);
+    return p + strlen(pat);
 }

@@ -67,6 +67,21 @@ bool rd_test_diag_has(const rd_diag *d, const char *msg);
  * fails when that does not work. Free with rd_model_free. */
 rd_model *rd_test_model(const char *path, const rd_override *ov, size_t nov);
 
+/* rd_test_run_netlist - the netlist file src with each pair subs[2i] ->
+ * subs[2i+1] replaced (first match, asserted; subs NULL-ended, may be NULL)
+ * and the text `analyses` appended under `analyses:`, written to
+ * dir/name.yaml and run as `rotordyn run -q --no-plots` into dir/name.
+ * Returns the run's exit code. */
+int rd_test_run_netlist(const char *src, const char *dir, const char *name, const char *const *subs,
+                        const char *analyses);
+
+/* rd_test_read_out - the text of dir/name/file (malloc'ed; asserts it exists). */
+char *rd_test_read_out(const char *dir, const char *name, const char *file);
+
+/* rd_test_json_at - the text after `"key": ` in json (the first match; asserts
+ * there is one); read it with strtod or strncmp. */
+const char *rd_test_json_at(const char *json, const char *key);
+
 /* rd_test_run - run every test of s (fork mode fork, e.g. CK_FORK_GETENV:
  * Check's default, or CK_NOFORK) and return the number of failures. */
 int rd_test_run(Suite *s, enum fork_status fork);
