@@ -87,6 +87,29 @@ int rd_mkdirs(const char *dir, const rd_sink *sink)
     return RD_OK;
 }
 
+bool rd_path_confined(const char *name, const char **why)
+{
+    const char *w = NULL;
+    size_t n = strlen(name);
+    if (n == 0)
+        w = "it is empty";
+    else if (name[0] == '/')
+        w = "it is an absolute path";
+    else if (name[n - 1] == '/')
+        w = "it ends in '/' (a folder)";
+    for (const char *c = name; !w && *c;) {
+        size_t len = strcspn(c, "/");
+        if (len == 2 && c[0] == '.' && c[1] == '.')
+            w = "it has a '..' component";
+        else if (len == 1 && c[0] == '.' && c[1] == '\0')
+            w = "it names a folder ('.')";
+        c += len + (c[len] == '/');
+    }
+    if (why)
+        *why = w;
+    return w == NULL;
+}
+
 char *rd_path_join(const char *dir, const char *name)
 {
     if (!dir || !*dir || name[0] == '/')

@@ -7,6 +7,7 @@
 #ifndef RD_FILEIO_H
 #define RD_FILEIO_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "base/diag.h"
@@ -46,6 +47,13 @@ int rd_file_read_stream(FILE *fp, size_t max, char **text, size_t *len);
 /* rd_mkdirs - mkdir -p. RD_OK, RD_ENOMEM or RD_EIO with "cannot create
  * folder 'DIR': strerror" sent to sink (NULL: told nowhere). */
 int rd_mkdirs(const char *dir, const rd_sink *sink);
+
+/* rd_path_confined - whether name may name an output inside an output folder
+ * (netlist-schema §9): a relative path of one or more components, with no
+ * '..' component, not empty, not ending in '/' and not naming a folder ('.'
+ * as last component), so that dir + "/" + name stays under dir. When it may
+ * not, *why (if why is not NULL) says why, as a static phrase. */
+bool rd_path_confined(const char *name, const char **why);
 
 /* rd_path_join - dir + "/" + name, malloc'ed (name returned copied when
  * absolute or dir is NULL/empty). */

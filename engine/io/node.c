@@ -260,6 +260,12 @@ static rd_node *convert(loader *L, yaml_node_t *y, const char *root_file)
     L->depth++;
     if (kind == RD_NODE_SCALAR) {
         n->text = rd_strdup_len((const char *)y->data.scalar.value, y->data.scalar.length);
+        /* a "\0" escape would silently cut the C string that every user of
+         * the tree reads: refuse it (e.g. a file name "a\0b" would write "a") */
+        if (memchr(y->data.scalar.value, '\0', y->data.scalar.length)) {
+            load_error(L, line, col, "a string must not contain a NUL byte ('\\0')%s", "");
+            L->nerr++;
+        }
         n->quoted = y->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
                     y->data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE;
         rc = n->text ? 0 : -1;

@@ -441,6 +441,24 @@ static int parse_blocks(rd_netlist *nl, const rd_node *root, rd_diag *d)
 
 /* ---- analyses ---- */
 
+/* An analysis's `file` names its outputs (and their siblings) inside -o DIR:
+ * a netlist is untrusted input, so a name that could leave DIR is refused
+ * here, where `rotordyn check` reports it with every other error. */
+static void check_outfile(const rd_node *a, rd_diag *d)
+{
+    const rd_node *f = rd_node_get(a, "file");
+    const char *why = NULL;
+    if (!f)
+        return;
+    if (f->kind != RD_NODE_SCALAR)
+        rd_node_error(d, f, "'file' must be a file name relative to the output folder");
+    else if (!rd_path_confined(f->text, &why))
+        rd_node_error(d, f,
+                      "output file name '%s' is not allowed: %s; use a relative path inside "
+                      "the output folder, like 'sub/name.csv'",
+                      f->text, why);
+}
+
 static void parse_analyses(rd_netlist *nl, const rd_node *list, rd_diag *d)
 {
     if (!list || (list->kind == RD_NODE_SCALAR && list->text[0] == '\0' && !list->quoted))
@@ -477,6 +495,7 @@ static void parse_analyses(rd_netlist *nl, const rd_node *list, rd_diag *d)
                 }
             }
         }
+        check_outfile(a, d);
         if (!type || type->kind != RD_NODE_SCALAR) {
             rd_node_error(d, type ? type : a, "analysis needs a 'type'");
             continue;
