@@ -34,10 +34,15 @@ typedef struct bearing_ball {
     int averaged;            /* cage: averaged (1) or rotating (0), from setup() */
 } bearing_ball;
 
+/* Upper bound on N_b: real bearings have tens of balls, and every force
+ * evaluation costs O(N_b) (64 N_b with cage: averaged), so a netlist from
+ * someone else cannot make `check` or a run spin for minutes. */
+#define RD_BALL_MAX 1000
+
 static const rd_param_spec params[] = {
     RD_PARAM_INT_SPEC(.name = "balls", .offset = offsetof(bearing_ball, balls),
                       .flags = RD_PF_REQUIRED, .range = RD_RANGE_POSITIVE,
-                      .doc = "number of balls N_b (integer >= 1; Sec. 3.2: 8)"),
+                      .doc = "number of balls N_b (integer in [1, 1000]; Sec. 3.2: 8)"),
     RD_PARAM_REAL_SPEC(.name = "r_inner", .dim = RD_DIMI_LENGTH, .unit = "m",
                        .offset = offsetof(bearing_ball, r_inner), .flags = RD_PF_REQUIRED,
                        .range = RD_RANGE_POSITIVE,
@@ -79,6 +84,14 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
 {
     bearing_ball *s = b->inst;
     s->averaged = 0;
+    if (s->balls > RD_BALL_MAX) {
+        const rd_node *at = pn ? rd_node_get(pn, "balls") : NULL;
+        rd_node_error(d, at ? at : pn,
+                      "%s.balls: at most %d, got %d (a rolling bearing has tens of balls; each "
+                      "force evaluation loops over all of them)",
+                      b->name, RD_BALL_MAX, s->balls);
+        return RD_EINVAL;
+    }
     const rd_node *n = pn ? rd_node_get(pn, "cage") : NULL;
     if (!n || (n->kind == RD_NODE_SCALAR && strcmp(n->text, "rotating") == 0))
         return RD_OK;

@@ -335,6 +335,32 @@ START_TEST(test_check_broken_netlists)
 }
 END_TEST
 
+/* Bounded loaders (issue 19 item 2): `balls` has an upper bound (1e9 balls
+ * took > 60 s in check) and a signal listed twice in `outputs` is an error
+ * (2000 copies wrote 334 PNGs); both reported by check with file:line:col. */
+START_TEST(test_check_bounds)
+{
+    const char *dir = RD_SOURCE_DIR "/tests/data";
+    proc p = run_in(dir, "check_balls", "check", "balls_too_many.yaml", (const char *)NULL);
+    ck_assert_int_eq(p.code, 2);
+    ck_assert_str_eq(p.err, "balls_too_many.yaml:7:53: error: brg.balls: at most 1000, got "
+                            "1000000000 (a rolling bearing has tens of balls; each force "
+                            "evaluation loops over all of them)\n"
+                            "rotordyn: 1 error; nothing was run\n");
+    proc_free(&p);
+    p = run_in(dir, "check_outs", "check", "outputs_repeated.yaml", (const char *)NULL);
+    ck_assert_int_eq(p.code, 2);
+    ck_assert_str_eq(p.err, "outputs_repeated.yaml:32:32: error: 'disc.x' is listed twice in "
+                            "'outputs'\n"
+                            "outputs_repeated.yaml:32:16: note: first listed here\n"
+                            "outputs_repeated.yaml:32:51: error: 'disc.y' is listed twice in "
+                            "'outputs'\n"
+                            "outputs_repeated.yaml:32:24: note: first listed here\n"
+                            "rotordyn: 2 errors; nothing was run\n");
+    proc_free(&p);
+}
+END_TEST
+
 /* ---- run: --set, solver failure, progress ---- */
 
 /* Largest radial amplitude sqrt(x^2 + y^2) of disc.x/disc.y (columns 1, 2)
@@ -592,6 +618,7 @@ int main(void)
     tcase_add_test(tc, test_version);
     tcase_add_test(tc, test_unknown_command_and_options);
     tcase_add_test(tc, test_check_good_examples);
+    tcase_add_test(tc, test_check_bounds);
     tcase_add_test(tc, test_check_broken_netlists);
     tcase_add_test(tc, test_set_changes_result);
     tcase_add_test(tc, test_solver_failure_exit_1);

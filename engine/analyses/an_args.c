@@ -179,6 +179,17 @@ int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_s
         rd_diag_at at = {it->file, it->line, it->col, NULL, NULL};
         if (rd_signal_parse(env->m, it->text, &(*sigs)[i], d, &at) != RD_OK)
             rc = RD_EINVAL;
+        /* a repeated signal is a repeated column (and figure): refused, so a
+         * list of 2000 copies costs nothing (issue 19) */
+        for (size_t j = 0; j < i; j++) {
+            const rd_node *o = node->items[j];
+            if (o->kind == RD_NODE_SCALAR && strcmp(o->text, it->text) == 0) {
+                rd_node_error(d, it, "'%s' is listed twice in '%s'", it->text, key);
+                rd_diag_add(d, RD_SEV_NOTE, o->file, o->line, o->col, "first listed here");
+                rc = RD_EINVAL;
+                break;
+            }
+        }
     }
     *n = node->n;
     return rc;
