@@ -11,6 +11,7 @@
 #include <check.h>
 
 #include "base/fileio.h"
+#include "base/rd_status.h"
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -361,6 +362,45 @@ START_TEST(test_check_bounds)
 }
 END_TEST
 
+/* An output never follows or replaces a symlink, device or folder at its
+ * path (issue 19 item 1): rd_afile_open refuses it and leaves it as it was;
+ * a regular file is replaced through the temporary file. */
+START_TEST(test_output_not_followed)
+{
+    char victim[] = TMP "/victim.csv", link[] = TMP "/out/link.csv", reg[] = TMP "/out/reg.csv";
+    ck_assert_int_eq(rd_mkdirs(TMP "/out", NULL), RD_OK);
+    FILE *fp = fopen(victim, "w");
+    ck_assert_ptr_nonnull(fp);
+    fputs("keep\n", fp);
+    fclose(fp);
+    unlink(link);
+    ck_assert_int_eq(symlink("../victim.csv", link), 0);
+    rd_afile f;
+    ck_assert_int_eq(rd_afile_open(&f, link, NULL), RD_EIO);
+    ck_assert_int_eq(rd_afile_open(&f, TMP "/out", NULL), RD_EIO); /* a folder */
+    struct stat st;
+    ck_assert_int_eq(lstat(link, &st), 0);
+    ck_assert(S_ISLNK(st.st_mode));
+    char *text = rd_file_read(victim, NULL);
+    ck_assert_str_eq(text, "keep\n");
+    free(text);
+    /* a symlink at the temporary name is removed, not written through */
+    char tmp[256];
+    snprintf(tmp, sizeof(tmp), "%s.tmp%ld", reg, (long)getpid());
+    unlink(tmp);
+    ck_assert_int_eq(symlink("../victim.csv", tmp), 0);
+    ck_assert_int_eq(rd_afile_open(&f, reg, NULL), RD_OK);
+    fputs("new\n", f.fp);
+    ck_assert_int_eq(rd_afile_commit(&f), RD_OK);
+    text = rd_file_read(reg, NULL);
+    ck_assert_str_eq(text, "new\n");
+    free(text);
+    text = rd_file_read(victim, NULL);
+    ck_assert_str_eq(text, "keep\n");
+    free(text);
+}
+END_TEST
+
 /* ---- run: --set, solver failure, progress ---- */
 
 /* Largest radial amplitude sqrt(x^2 + y^2) of disc.x/disc.y (columns 1, 2)
@@ -619,6 +659,7 @@ int main(void)
     tcase_add_test(tc, test_unknown_command_and_options);
     tcase_add_test(tc, test_check_good_examples);
     tcase_add_test(tc, test_check_bounds);
+    tcase_add_test(tc, test_output_not_followed);
     tcase_add_test(tc, test_check_broken_netlists);
     tcase_add_test(tc, test_set_changes_result);
     tcase_add_test(tc, test_solver_failure_exit_1);

@@ -2,6 +2,7 @@
 #include "base/fileio.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -134,6 +135,33 @@ char *rd_path_dir(const char *path)
     return rd_strdup_len(path, (size_t)(slash - path));
 }
 
+int rd_out_create(const char *path, const char *tmp, const char *mode, const rd_sink *sink,
+                  FILE **fp)
+{
+    struct stat st;
+    *fp = NULL;
+    if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0,
+                     "cannot write '%s': it exists and is not a regular file (an output never "
+                     "replaces a link, device or folder)",
+                     path);
+        return RD_EIO;
+    }
+    unlink(tmp); /* a stale one (ENOENT is the usual case) */
+    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0666);
+    if (fd >= 0 && !(*fp = fdopen(fd, mode))) {
+        int e = errno;
+        close(fd);
+        unlink(tmp);
+        errno = e;
+    }
+    if (!*fp) {
+        rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", tmp, strerror(errno));
+        return RD_EIO;
+    }
+    return RD_OK;
+}
+
 int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink)
 {
     memset(f, 0, sizeof(*f));
@@ -151,10 +179,7 @@ int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink)
     snprintf(f->tmp, strlen(path) + 32, "%s.tmp%ld", path, (long)getpid());
     if (sink)
         f->msg = *sink;
-    f->fp = fopen(f->tmp, "w");
-    if (!f->fp) {
-        rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", f->tmp,
-                     strerror(errno));
+    if (rd_out_create(path, f->tmp, "w", sink, &f->fp) != RD_OK) {
         free(f->path);
         free(f->tmp);
         memset(f, 0, sizeof(*f));

@@ -19,6 +19,15 @@ typedef struct rd_afile {
     rd_sink msg; /* where a failure to write is told (copied at open) */
 } rd_afile;
 
+/* rd_out_create - create tmp, the temporary file that will be renamed to the
+ * output path, as a new regular file opened with mode ("w" or "wb"), without
+ * following a symbolic link at tmp (a stale tmp is removed first). An existing
+ * path that is not a regular file (a symlink, a device, a folder, a FIFO) is
+ * refused: an output never replaces one. Returns RD_OK with *fp open, or
+ * RD_EIO with "cannot write 'PATH': why" sent to sink (NULL: told nowhere). */
+int rd_out_create(const char *path, const char *tmp, const char *mode, const rd_sink *sink,
+                  FILE **fp);
+
 /* rd_afile_open - create folders of path as needed and open a temporary file
  * next to it. Returns RD_OK, RD_ENOMEM or RD_EIO with the reason ("cannot
  * write 'PATH': strerror") sent to sink (NULL: told nowhere); the sink is

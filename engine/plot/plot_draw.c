@@ -133,12 +133,9 @@ static int make_tmp(rd_plot_fig *fig, const char *path)
     if (!fig->path || !fig->tmp)
         return RD_ENOMEM;
     snprintf(fig->tmp, n, "%s.tmp%ld", path, (long)getpid());
-    FILE *fp = fopen(fig->tmp, "wb");
-    if (!fp) {
-        rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", fig->tmp,
-                     strerror(errno));
+    FILE *fp;
+    if (rd_out_create(path, fig->tmp, "wb", &fig->opts.sink, &fp) != RD_OK)
         return RD_EIO;
-    }
     fclose(fp);
     return RD_OK;
 }
