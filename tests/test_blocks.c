@@ -782,7 +782,6 @@ START_TEST(test_shaft_sections)
 }
 END_TEST
 
-
 /* cage: averaged = the cage-angle average of the rotating bearing's force over
  * one ball pitch: the same at every spin angle phi (to round-off), and equal
  * to the average of the rotating residual over one pitch of phi (2 pi /

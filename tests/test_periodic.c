@@ -33,57 +33,17 @@ static const double M = 1.0, K = 1e4, K3 = 4e9, C = 10.0, MU_E = 1e-4, RTOL = 1e
  * TMPDIR/name. Returns the run's code. */
 static int run(const char *name, const char *const *subs, const char *analyses)
 {
-    char *text = rd_file_read(DATA "cubic_jeffcott.yaml", NULL);
-    ck_assert_ptr_nonnull(text);
-    for (size_t i = 0; subs && subs[i]; i += 2) {
-        const char *at = strstr(text, subs[i]);
-        ck_assert_msg(at != NULL, "no %s in the netlist", subs[i]);
-        char *t = malloc(strlen(text) + strlen(subs[i + 1]) + 1);
-        ck_assert_ptr_nonnull(t);
-        sprintf(t, "%.*s%s%s", (int)(at - text), text, subs[i + 1], at + strlen(subs[i]));
-        free(text);
-        text = t;
-    }
-    char *full = malloc(strlen(text) + strlen(analyses) + 16);
-    ck_assert_ptr_nonnull(full);
-    sprintf(full, "%sanalyses:\n%s", text, analyses);
-    ck_assert_int_eq(rd_mkdirs(TMPDIR, NULL), RD_OK);
-    char file[64], out[512];
-    snprintf(file, sizeof file, "%s.yaml", name);
-    const char *path = rd_test_write(TMPDIR, file, full);
-    snprintf(out, sizeof out, "%s/%s", TMPDIR, name);
-    rd_run_opts o = {.types = rd_blocks_builtin(),
-                     .netlist_path = path,
-                     .outdir = out,
-                     .no_plots = true,
-                     .quiet = true};
-    free(text);
-    free(full);
-    return rd_cli_run(&o);
+    return rd_test_run_netlist(DATA "cubic_jeffcott.yaml", TMPDIR, name, subs, analyses);
 }
 
 static char *out_file(const char *name, const char *file)
 {
-    char path[768];
-    snprintf(path, sizeof path, "%s/%s/%s", TMPDIR, name, file);
-    char *s = rd_file_read(path, NULL);
-    ck_assert_msg(s != NULL, "no %s", path);
-    return s;
-}
-
-/* A result of summary.json: the text after "key": (first match). */
-static const char *json_at(const char *json, const char *key)
-{
-    char pat[160];
-    snprintf(pat, sizeof pat, "\"%s\": ", key);
-    const char *p = strstr(json, pat);
-    ck_assert_msg(p != NULL, "no %s in summary.json", key);
-    return p + strlen(pat);
+    return rd_test_read_out(TMPDIR, name, file);
 }
 
 static double num(const char *js, const char *key)
 {
-    return strtod(json_at(js, key), NULL);
+    return strtod(rd_test_json_at(js, key), NULL);
 }
 
 /* The multipliers CSV rows (re, im), largest |mu| first; their count. */
@@ -121,9 +81,9 @@ START_TEST(test_linear_multipliers)
     ck_assert_int_eq(
         run("linear", subs, "  - {name: po, type: periodic, speed: 80 rad/s, settle: 5 rev}\n"), 0);
     char *js = out_file("linear", "summary.json");
-    ck_assert(strncmp(json_at(js, "converged"), "\"true\"", 6) == 0);
-    ck_assert(strncmp(json_at(js, "stable"), "\"true\"", 6) == 0);
-    ck_assert(strncmp(json_at(js, "critical_kind"), "\"Neimark", 8) == 0);
+    ck_assert(strncmp(rd_test_json_at(js, "converged"), "\"true\"", 6) == 0);
+    ck_assert(strncmp(rd_test_json_at(js, "stable"), "\"true\"", 6) == 0);
+    ck_assert(strncmp(rd_test_json_at(js, "critical_kind"), "\"Neimark", 8) == 0);
     ck_assert(num(js, "free_dofs") == 2 && num(js, "shooting_unknowns") == 4);
     double tol = num(js, "multiplier_tolerance");
     ck_assert(tol < 1e-3);
@@ -138,7 +98,8 @@ START_TEST(test_linear_multipliers)
     fprintf(stderr,
             "linear: |mu| %.8f (exact %.8f), worst multiplier error %.2e, tol %.2e; amplitude "
             "error %.2e; residual history %.60s\n",
-            hypot(re[0], im[0]), cabs(mu), worst, tol, a / A - 1, json_at(js, "residual_history"));
+            hypot(re[0], im[0]), cabs(mu), worst, tol, a / A - 1,
+            rd_test_json_at(js, "residual_history"));
     ck_assert(worst < tol);
     ck_assert(fabs(a / A - 1) < num(js, "tol") + 300 * 1e-8);
     free(js);
@@ -176,11 +137,11 @@ START_TEST(test_duffing_stable)
             "duffing x: semi_major %.8g vs HB %.8g (error %.2e, tol %.2e); peak %.8g vs A + A3 "
             "%.8g (error %.2e); |mu| %.6f; history %.60s\n",
             sm, A, sm / A - 1, hb + 2e-5, a, A + A3, a / (A + A3) - 1, mu,
-            json_at(js, "residual_history"));
-    ck_assert(strncmp(json_at(js, "converged"), "\"true\"", 6) == 0);
+            rd_test_json_at(js, "residual_history"));
+    ck_assert(strncmp(rd_test_json_at(js, "converged"), "\"true\"", 6) == 0);
     ck_assert(fabs(sm / A - 1) < hb + 2e-5);
     ck_assert(fabs(a / (A + A3) - 1) < hb + 2e-5 + 4e-5);
-    ck_assert(mu < 1 && strncmp(json_at(js, "stable"), "\"true\"", 6) == 0);
+    ck_assert(mu < 1 && strncmp(rd_test_json_at(js, "stable"), "\"true\"", 6) == 0);
     ck_assert(eps < 0.04);
     free(js);
 }
@@ -236,13 +197,13 @@ START_TEST(test_radial_middle_branch)
             "radial middle branch: R %.8g vs closed form %.8g (error %.2e); critical multiplier "
             "%.6f %+.2ei (%s); history %.60s\n",
             a, R, a / R - 1, mu, num(js, "critical_multiplier_im"), "fold",
-            json_at(js, "residual_history"));
-    ck_assert(strncmp(json_at(js, "converged"), "\"true\"", 6) == 0);
+            rd_test_json_at(js, "residual_history"));
+    ck_assert(strncmp(rd_test_json_at(js, "converged"), "\"true\"", 6) == 0);
     ck_assert(fabs(a / R - 1) < num(js, "tol") + 100 * RTOL);
     ck_assert(mu > 1 + num(js, "multiplier_tolerance"));
     ck_assert(fabs(num(js, "critical_multiplier_im")) <= num(js, "multiplier_tolerance"));
-    ck_assert(strncmp(json_at(js, "critical_kind"), "\"fold", 5) == 0);
-    ck_assert(strncmp(json_at(js, "stable"), "\"false\"", 7) == 0);
+    ck_assert(strncmp(rd_test_json_at(js, "critical_kind"), "\"fold", 5) == 0);
+    ck_assert(strncmp(rd_test_json_at(js, "stable"), "\"false\"", 7) == 0);
     free(js);
 }
 END_TEST

@@ -103,14 +103,10 @@ int rd_report_fail(rd_an_report *r, const char *fmt, ...)
     r->status = "failed";
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
+    char *msg = rd_vasprintf(fmt, ap);
     va_end(ap);
-    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
     if (!msg)
         return RD_ENOMEM;
-    va_start(ap, fmt);
-    vsnprintf(msg, (size_t)n + 1, fmt, ap);
-    va_end(ap);
     free(r->message);
     r->message = msg;
     return RD_OK;
@@ -120,14 +116,10 @@ int rd_report_warn(rd_an_report *r, const rd_sink *sink, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
+    char *msg = rd_vasprintf(fmt, ap);
     va_end(ap);
-    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
     if (!msg)
         return RD_ENOMEM;
-    va_start(ap, fmt);
-    vsnprintf(msg, (size_t)n + 1, fmt, ap);
-    va_end(ap);
     rd_sink_emit(sink, RD_SEV_WARNING, NULL, 0, 0, "%s '%s': %s", r->type ? r->type : "",
                  r->name ? r->name : "", msg);
     if (grow((void **)&r->warnings, r->nwarn, &r->capwarn, sizeof(*r->warnings)) != RD_OK) {
