@@ -8,12 +8,16 @@ FULL ?=
 RUN_FLAGS = $(if $(FULL),--set sweep_step=5rad/s --set refine=1rad/s --set settle=150rev \
 	--set record=50rev --set I_step=0.05A,)
 
-.PHONY: all deps configure build run test sanitize bench install clean
+.PHONY: all deps deps-test configure build run test sanitize bench install clean
 
 all: build
 
 deps:
 	@./.ci/deps.sh
+
+# Test-only tools (fuzzing compiler, Python, MPI, browser) come with `make test` only.
+deps-test:
+	@./.ci/deps.sh test
 
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
@@ -28,11 +32,11 @@ run: build
 	./$(BUILD)/rotordyn run examples/paper/rotor_mrd.yaml -o $(OUT)/paper \
 		--report examples/paper/REPORT.template.md $(RUN_FLAGS)
 
-test: build
+test: deps-test build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # Tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
-sanitize: deps
+sanitize: deps-test
 	cmake -S . -B $(BUILD)-asan -DRD_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 	cmake --build $(BUILD)-asan -j$(JOBS)
 	ctest --test-dir $(BUILD)-asan --output-on-failure -j$(JOBS)

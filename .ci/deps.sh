@@ -1,9 +1,19 @@
 #!/bin/sh
 # Install the Debian 12 packages rotordyn needs, when any is missing.
+#   .ci/deps.sh        what building and `make run` need
+#   .ci/deps.sh test   that, plus the tools only the tests use (`make test`)
 # As root: apt-get. Otherwise: print the exact command and fail.
 set -eu
 PKGS="build-essential cmake pkg-config libceres-dev libsundials-dev libsuitesparse-dev libyaml-dev
 check libfftw3-dev liblapacke-dev libplplot-dev plplot-driver-cairo"
+# Test-only tools, one variable per feature so that each line has one owner.
+PKGS_TEST_FUZZ=""
+PKGS_TEST_PYTHON=""
+PKGS_TEST_MPI=""
+PKGS_TEST_BROWSER=""
+if [ "${1:-}" = test ]; then
+    PKGS="$PKGS $PKGS_TEST_FUZZ $PKGS_TEST_PYTHON $PKGS_TEST_MPI $PKGS_TEST_BROWSER"
+fi
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
