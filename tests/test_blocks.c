@@ -14,191 +14,47 @@
 #include "blocks/blocks.h"
 #include "models/hertz_ball.h"
 #include "base/rd_status.h"
-#include "models/timoshenko.h"
 #include "support/rd_test.h"
+#include "support/rd_test_block.h"
 
 #define PI 3.14159265358979323846
-
-/* ---- hand-built blocks --------------------------------------------------- */
-
-static size_t nparams(const rd_block_type *t)
-{
-    size_t n = 0;
-    while (t->params && t->params[n].name)
-        n++;
-    return n;
-}
-
-/* A block with the defaults written as rd_params_apply would (no netlist). */
-static rd_block *new_block(const rd_block_type *t)
-{
-    rd_block *b = calloc(1, sizeof *b);
-    ck_assert_ptr_nonnull(b);
-    b->type = t;
-    b->name = "test";
-    b->inst = calloc(1, t->inst_size);
-    b->given = calloc(nparams(t) + 1, 1);
-    ck_assert(b->inst && b->given);
-    for (size_t i = 0; i < nparams(t); i++) {
-        const rd_param_spec *s = &t->params[i];
-        if (s->flags & (RD_PF_REQUIRED | RD_PF_OPTIONAL))
-            continue;
-        if (s->type == RD_PARAM_REAL)
-            *(double *)((char *)b->inst + s->offset) = s->def;
-        else if (s->type == RD_PARAM_INT)
-            *(int *)((char *)b->inst + s->offset) = (int)s->def;
-    }
-    return b;
-}
-
-static void set(rd_block *b, const char *name, double v)
-{
-    for (size_t i = 0; i < nparams(b->type); i++) {
-        const rd_param_spec *s = &b->type->params[i];
-        if (strcmp(s->name, name) != 0)
-            continue;
-        if (s->type == RD_PARAM_INT)
-            *(int *)((char *)b->inst + s->offset) = (int)v;
-        else
-            *(double *)((char *)b->inst + s->offset) = v;
-        b->given[i] = 1;
-        return;
-    }
-    ck_abort_msg("no parameter %s in %s", name, b->type->name);
-}
-
-/* Ports from the spec, setup(), ndof. Returns setup's code. */
-static int finish(rd_block *b)
-{
-    ck_assert_int_eq(rd_block_spec_ports(b), RD_OK);
-    rd_diag d;
-    rd_diag_init(&d);
-    int rc = b->type->setup ? b->type->setup(b, NULL, &d) : 0;
-    rd_diag_free(&d);
-    b->ndof = 0;
-    for (size_t k = 0; k < b->nports; k++)
-        b->ndof += (size_t)b->port_kind[k];
-    return rc;
-}
-
-static void free_block(rd_block *b)
-{
-    if (b->type->destroy)
-        b->type->destroy(b);
-    rd_block_free_ports(b);
-    free(b->inst);
-    free(b->given);
-    free(b);
-}
-
-/* ---- finite-difference Jacobian check ------------------------------------ */
-
-/* Central differences of the residual in q, v, a with step h_j = 1e-6 max(|x_j|,
- * scale). Truncation h^2 r'''/6 is ~1e-12 of the entries for these smooth (or C^1
- * with bounded r''' away from onset) residuals; round-off is bounded by the ~24
- * products summed per entry: 24 eps sum|terms|, sum|terms| <~ 10 max|r|, so
- * 500 eps max|r| / h per difference. 1e-6 of the largest entry plus that bound still
- * catches any wrong coefficient. */
-static void check_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                           const double *a, double scale)
-{
-    const size_t n = b->ndof;
-    double *J[3], *R = calloc(2 * n, sizeof(double));
-    for (int k = 0; k < 3; k++)
-        J[k] = calloc(n * n, sizeof(double));
-    double *x[3] = {calloc(n, sizeof(double)), calloc(n, sizeof(double)),
-                    calloc(n, sizeof(double))};
-    ck_assert(R && J[0] && J[1] && J[2] && x[0] && x[1] && x[2]);
-    memcpy(x[0], q, n * sizeof(double));
-    memcpy(x[1], v, n * sizeof(double));
-    memcpy(x[2], a, n * sizeof(double));
-    ck_assert_int_eq(b->type->jacobian(b, c, q, v, a, J[0], J[1], J[2]), 0);
-    for (int k = 0; k < 3; k++) {
-        double big = 0.0;
-        for (size_t i = 0; i < n * n; i++)
-            big = fmax(big, fabs(J[k][i]));
-        for (size_t j = 0; j < n; j++) {
-            const double x0 = x[k][j], h = 1e-6 * fmax(fabs(x0), scale);
-            memset(R, 0, 2 * n * sizeof(double));
-            x[k][j] = x0 + h;
-            ck_assert_int_eq(b->type->residual(b, c, x[0], x[1], x[2], R), 0);
-            x[k][j] = x0 - h;
-            ck_assert_int_eq(b->type->residual(b, c, x[0], x[1], x[2], R + n), 0);
-            x[k][j] = x0;
-            double rmax = 0.0;
-            for (size_t i = 0; i < 2 * n; i++)
-                rmax = fmax(rmax, fabs(R[i]));
-            for (size_t i = 0; i < n; i++) {
-                const double fd = (R[i] - R[n + i]) / (2 * h);
-                ck_assert_msg(fabs(fd - J[k][i * n + j]) <=
-                                  1e-6 * big + 500 * DBL_EPSILON * rmax / h,
-                              "%s: d r%zu/d %c%zu analytic %.10g fd %.10g", b->type->name, i,
-                              "qva"[k], j, J[k][i * n + j], fd);
-            }
-        }
-    }
-    if (b->type->pattern) { /* entries outside the pattern are zero */
-        unsigned char *P = calloc(n * n, 1);
-        ck_assert_ptr_nonnull(P);
-        b->type->pattern(b, P);
-        for (size_t i = 0; i < n * n; i++)
-            if (!P[i])
-                ck_assert(J[0][i] == 0.0 && J[1][i] == 0.0 && J[2][i] == 0.0);
-        free(P);
-    }
-    for (int k = 0; k < 3; k++)
-        free(J[k]), free(x[k]);
-    free(R);
-}
-
-static rd_ctx random_ctx(uint64_t *seed)
-{
-    rd_ctx c = {0.0, 0.0, 0.0, 0.0, {0.0, 0.0}};
-    c.t = 0.01 * (1 + rd_test_urand(seed, -1, 1));
-    c.omega = 500.0 * (1.2 + rd_test_urand(seed, -1, 1));
-    c.omega_dot = 300.0 * rd_test_urand(seed, -1, 1);
-    c.phi = 10.0 * rd_test_urand(seed, -1, 1);
-    c.gravity[0] = 3.0 * rd_test_urand(seed, -1, 1);
-    c.gravity[1] = -9.81;
-    return c;
-}
 
 /* ---- block builders ------------------------------------------------------- */
 
 static rd_block *sec32_bearing(void)
 {
-    rd_block *b = new_block(&rd_block_bearing_ball);
-    set(b, "balls", 8);
-    set(b, "r_inner", 0.0592);
-    set(b, "r_outer", 0.0709);
-    set(b, "contact_stiffness", 1.33e10);
-    set(b, "clearance", 3e-5);
-    ck_assert_int_eq(finish(b), 0);
+    rd_block *b = rd_test_block_new(&rd_block_bearing_ball);
+    rd_test_block_set(b, "balls", 8);
+    rd_test_block_set(b, "r_inner", 0.0592);
+    rd_test_block_set(b, "r_outer", 0.0709);
+    rd_test_block_set(b, "contact_stiffness", 1.33e10);
+    rd_test_block_set(b, "clearance", 3e-5);
+    ck_assert_int_eq(rd_test_block_finish(b), 0);
     ck_assert_uint_eq(b->ndof, 6);
     return b;
 }
 
 static rd_block *shaft3(void)
 {
-    rd_block *b = new_block(&rd_block_shaft_timoshenko);
-    set(b, "length", 0.18);
-    set(b, "diameter", 0.05);
-    set(b, "segments", 3);
-    set(b, "E", 210e9);
-    set(b, "poisson", 0.4);
-    set(b, "rho", 7850.0);
-    set(b, "shear_coefficient", 0.9);
-    ck_assert_int_eq(finish(b), 0);
+    rd_block *b = rd_test_block_new(&rd_block_shaft_timoshenko);
+    rd_test_block_set(b, "length", 0.18);
+    rd_test_block_set(b, "diameter", 0.05);
+    rd_test_block_set(b, "segments", 3);
+    rd_test_block_set(b, "E", 210e9);
+    rd_test_block_set(b, "poisson", 0.4);
+    rd_test_block_set(b, "rho", 7850.0);
+    rd_test_block_set(b, "shear_coefficient", 0.9);
+    ck_assert_int_eq(rd_test_block_finish(b), 0);
     return b;
 }
 
 static rd_block *disc32(void)
 {
-    rd_block *b = new_block(&rd_block_disc_rigid);
-    set(b, "diameter", 0.4);
-    set(b, "width", 0.03);
-    set(b, "rho", 7850.0);
-    ck_assert_int_eq(finish(b), 0);
+    rd_block *b = rd_test_block_new(&rd_block_disc_rigid);
+    rd_test_block_set(b, "diameter", 0.4);
+    rd_test_block_set(b, "width", 0.03);
+    rd_test_block_set(b, "rho", 7850.0);
+    ck_assert_int_eq(rd_test_block_finish(b), 0);
     return b;
 }
 
@@ -222,42 +78,46 @@ static rd_block *build(int which)
     case 0: return shaft3();
     case 1: return disc32();
     case 2:
-        b = new_block(&rd_block_mass_point2);
-        set(b, "mass", 0.23);
+        b = rd_test_block_new(&rd_block_mass_point2);
+        rd_test_block_set(b, "mass", 0.23);
         break;
     case 3:
-        b = new_block(&rd_block_spring_linear);
-        set(b, "kxx", 1e7), set(b, "kxy", -2e6), set(b, "kyx", 3e6), set(b, "kyy", 2e7);
-        set(b, "cxx", 400), set(b, "cxy", 50), set(b, "cyx", -70), set(b, "cyy", 300);
+        b = rd_test_block_new(&rd_block_spring_linear);
+        rd_test_block_set(b, "kxx", 1e7), rd_test_block_set(b, "kxy", -2e6),
+            rd_test_block_set(b, "kyx", 3e6), rd_test_block_set(b, "kyy", 2e7);
+        rd_test_block_set(b, "cxx", 400), rd_test_block_set(b, "cxy", 50),
+            rd_test_block_set(b, "cyx", -70), rd_test_block_set(b, "cyy", 300);
         break;
     case 4:
-        b = new_block(&rd_block_spring_squirrel_cage);
-        set(b, "stiffness", 1e7), set(b, "damping", 120);
+        b = rd_test_block_new(&rd_block_spring_squirrel_cage);
+        rd_test_block_set(b, "stiffness", 1e7), rd_test_block_set(b, "damping", 120);
         break;
     case 5:
-        b = new_block(&rd_block_damper_linear);
-        set(b, "cxx", 400), set(b, "cxy", 50), set(b, "cyx", -70), set(b, "cyy", 300);
+        b = rd_test_block_new(&rd_block_damper_linear);
+        rd_test_block_set(b, "cxx", 400), rd_test_block_set(b, "cxy", 50),
+            rd_test_block_set(b, "cyx", -70), rd_test_block_set(b, "cyy", 300);
         break;
     case 6:
-        b = new_block(&rd_block_unbalance);
-        set(b, "mass", 29.594), set(b, "eccentricity", 1.5e-4), set(b, "phase", 0.3);
+        b = rd_test_block_new(&rd_block_unbalance);
+        rd_test_block_set(b, "mass", 29.594), rd_test_block_set(b, "eccentricity", 1.5e-4),
+            rd_test_block_set(b, "phase", 0.3);
         break;
     case 7:
         b = sec32_bearing();
-        set(b, "damping", 250.0);
-        set(b, "contact_angle", 0.2);
+        rd_test_block_set(b, "damping", 250.0);
+        rd_test_block_set(b, "contact_angle", 0.2);
         return b;
     case 8: /* spring.cubic, law radial (default): k3 r^2 ~ k at r = 1e-4 m */
     case 9: /* spring.cubic, law x */
-        b = new_block(&rd_block_spring_cubic);
-        set(b, "k", 1e6), set(b, "k3", 1e14);
-        ck_assert_int_eq(finish(b), 0);
+        b = rd_test_block_new(&rd_block_spring_cubic);
+        rd_test_block_set(b, "k", 1e6), rd_test_block_set(b, "k3", 1e14);
+        ck_assert_int_eq(rd_test_block_finish(b), 0);
         if (which == 9)
             ck_assert_int_eq(cubic_law(b, "law: x"), RD_OK);
         return b;
     default: ck_abort_msg("no block %d", which);
     }
-    ck_assert_int_eq(finish(b), 0);
+    ck_assert_int_eq(rd_test_block_finish(b), 0);
     return b;
 }
 
@@ -274,7 +134,7 @@ START_TEST(test_registry_and_docs)
         ck_assert_int_eq(t->abi, RD_BLOCK_ABI);
         ck_assert_str_eq(t->name, names[k]);
         ck_assert(t->doc && strlen(t->doc) > 40 && t->residual && t->jacobian && t->signals);
-        for (size_t i = 0; i < nparams(t); i++) {
+        for (size_t i = 0; i < rd_test_block_nparams(t); i++) {
             const rd_param_spec *s = &t->params[i];
             ck_assert_msg(s->doc && *s->doc && s->unit, "%s.%s", t->name, s->name);
             if (s->type == RD_PARAM_INT)
@@ -293,7 +153,7 @@ START_TEST(test_jacobian_fd)
         rd_block *b = build(which);
         const size_t n = b->ndof;
         double q[64], v[64], a[64];
-        rd_ctx c = random_ctx(&seed);
+        rd_ctx c = rd_test_random_ctx(&seed);
         ck_assert_uint_le(n, 64);
         /* bearing: displacements of 6e-5 m so that some balls are loaded */
         rd_test_random_state(&seed, n, which == 7 ? 6e-5 : 1e-4, NULL, q, v, a);
@@ -303,8 +163,8 @@ START_TEST(test_jacobian_fd)
             ck_assert_int_eq(b->type->output(b, &c, q, v, a, &nc), 0);
             ck_assert_double_ge(nc, 1);
         }
-        check_jacobian(b, &c, q, v, a, which == 7 ? 1e-5 : 1e-4);
-        free_block(b);
+        rd_test_check_jacobian(b, &c, q, v, a, which == 7 ? 1e-5 : 1e-4);
+        rd_test_block_free(b);
     }
 }
 END_TEST
@@ -337,7 +197,7 @@ START_TEST(test_bearing_reference_table)
         ck_assert_int_eq(b->type->output(b, &c, q, z, z, &n), 0);
         ck_assert(k == 4 ? n == 0 : n >= 1);
     }
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -362,7 +222,7 @@ START_TEST(test_bearing_inside_clearance)
             ck_assert(K[i] == 0.0);
         ck_assert(n == 0);
     }
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -399,7 +259,7 @@ START_TEST(test_bearing_contact_onset)
     for (int i = 0; i < 6; i++)
         ck_assert_double_le(fabs((R[i] - R[6 + i]) / (2 * h) - K1[i * 6]),
                             1.33e10 * sqrt(h) / 2 * 1.01 + 1e-6 * big);
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -474,7 +334,7 @@ START_TEST(test_unbalance_closed_form)
         ck_assert_double_eq_tol(-r[0], m * e * (w0 * w0 * cos(ph) + al[k] * sin(ph)), 1e-9);
         ck_assert_double_eq_tol(-r[1], m * e * (w0 * w0 * sin(ph) - al[k] * cos(ph)), 1e-9);
     }
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -490,7 +350,7 @@ START_TEST(test_reciprocity)
         rd_block *b = build(which[k]);
         for (int rep = 0; rep < 20; rep++) {
             double q[4], v[4], a[4], r[4] = {0};
-            rd_ctx c = random_ctx(&seed);
+            rd_ctx c = rd_test_random_ctx(&seed);
             rd_test_random_state(&seed, 4, 1e-4, NULL, q, v, a);
             ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
             for (int i = 0; i < 2; i++) {
@@ -500,7 +360,7 @@ START_TEST(test_reciprocity)
                 ck_assert_double_eq_tol(r[i], -fa, 1e-12 * (fabs(fa) + 1e3));
             }
         }
-        free_block(b);
+        rd_test_block_free(b);
     }
 }
 END_TEST
@@ -515,7 +375,7 @@ START_TEST(test_spring_cubic)
         rd_block *b = build(which);
         for (int rep = 0; rep < 20; rep++) {
             double q[4], v[4], a[4], r[4] = {0};
-            rd_ctx c = random_ctx(&seed);
+            rd_ctx c = rd_test_random_ctx(&seed);
             rd_test_random_state(&seed, 4, 1e-4, NULL, q, v, a);
             ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
             const double d[2] = {q[0] - q[2], q[1] - q[3]}, r2 = d[0] * d[0] + d[1] * d[1];
@@ -526,12 +386,12 @@ START_TEST(test_spring_cubic)
                 ck_assert_double_eq_tol(r[i], -fa, 1e-12 * (fabs(fa) + 1e2));
             }
         }
-        free_block(b);
+        rd_test_block_free(b);
     }
     rd_block *b = build(8);
     ck_assert_int_eq(cubic_law(b, "law: radial"), RD_OK);
     ck_assert_int_eq(cubic_law(b, "law: y"), RD_EINVAL);
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -544,7 +404,7 @@ START_TEST(test_mass_point)
     ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
     ck_assert_double_eq_tol(r[0], 0.23 * (10 - 1.5), 1e-14);
     ck_assert_double_eq_tol(r[1], 0.23 * (-20 + 9.81), 1e-14);
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -569,7 +429,7 @@ START_TEST(test_disc_whirl)
     ck_assert_double_eq_tol(m, 29.594, 5e-4);
     ck_assert_double_eq_tol(Id, 0.2982, 5e-5);
     ck_assert_double_eq_tol(Ip, 0.5919, 5e-5);
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -580,11 +440,11 @@ END_TEST
  * (h = 1e-6 s: truncation h^2 (w1^3, al w2^2)/6 ~ 1e-7 of the terms). */
 START_TEST(test_disc_spin_acceleration)
 {
-    rd_block *b = new_block(&rd_block_disc_rigid);
+    rd_block *b = rd_test_block_new(&rd_block_disc_rigid);
     const double m = 3.0, Id = 0.05, Ip = 0.09, A = 0.01, B = 0.02, w1 = 40, w2 = 65;
     const double w0 = 300, al = 4000, t = 0.013, h = 1e-6;
-    set(b, "mass", m), set(b, "Id", Id), set(b, "Ip", Ip);
-    ck_assert_int_eq(finish(b), 0);
+    rd_test_block_set(b, "mass", m), rd_test_block_set(b, "Id", Id), rd_test_block_set(b, "Ip", Ip);
+    ck_assert_int_eq(rd_test_block_finish(b), 0);
     double H[2][2];
     for (int s = 0; s < 2; s++) {
         const double tt = t + (2 * s - 1) * h, om = w0 + al * tt;
@@ -603,28 +463,29 @@ START_TEST(test_disc_spin_acceleration)
     const double scale = Ip * (w0 + al * t) * A * w1;
     ck_assert_double_eq_tol(r[2], Ty, 1e-6 * scale);
     ck_assert_double_eq_tol(r[3], -Tx, 1e-6 * scale);
-    free_block(b);
+    rd_test_block_free(b);
 }
 END_TEST
 
 START_TEST(test_disc_forms)
 {
-    rd_block *b = new_block(&rd_block_disc_rigid);
-    set(b, "diameter", 0.4), set(b, "mass", 3.0);
-    ck_assert_int_eq(finish(b), RD_EINVAL); /* both forms */
-    free_block(b);
-    b = new_block(&rd_block_disc_rigid);
-    set(b, "mass", 3.0), set(b, "Id", 0.1);
-    ck_assert_int_eq(finish(b), RD_EINVAL); /* Ip missing */
-    free_block(b);
-    b = new_block(&rd_block_disc_rigid);
-    set(b, "diameter", 0.4), set(b, "width", 0.03), set(b, "rho", 7850);
-    set(b, "inner_diameter", 0.5);
-    ck_assert_int_eq(finish(b), RD_EINVAL); /* bore > diameter */
-    free_block(b);
-    b = new_block(&rd_block_disc_rigid);
-    ck_assert_int_eq(finish(b), RD_EINVAL); /* nothing */
-    free_block(b);
+    rd_block *b = rd_test_block_new(&rd_block_disc_rigid);
+    rd_test_block_set(b, "diameter", 0.4), rd_test_block_set(b, "mass", 3.0);
+    ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* both forms */
+    rd_test_block_free(b);
+    b = rd_test_block_new(&rd_block_disc_rigid);
+    rd_test_block_set(b, "mass", 3.0), rd_test_block_set(b, "Id", 0.1);
+    ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* Ip missing */
+    rd_test_block_free(b);
+    b = rd_test_block_new(&rd_block_disc_rigid);
+    rd_test_block_set(b, "diameter", 0.4), rd_test_block_set(b, "width", 0.03),
+        rd_test_block_set(b, "rho", 7850);
+    rd_test_block_set(b, "inner_diameter", 0.5);
+    ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* bore > diameter */
+    rd_test_block_free(b);
+    b = rd_test_block_new(&rd_block_disc_rigid);
+    ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* nothing */
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -660,125 +521,7 @@ START_TEST(test_shaft_ports_and_gravity)
     ck_assert_int_eq(b->type->port_position(b, 3, &zpos), 0);
     ck_assert_double_eq_tol(zpos, 0.18, 1e-15);
     ck_assert_int_eq(b->type->port_position(b, 4, &zpos), -1);
-    free_block(b);
-}
-END_TEST
-
-/* The block's plane coupling is the model's: r_x-plane = +omega J v_y-plane +
- * omega_dot J q_y-plane and r_y-plane = -omega J v_x-plane - omega_dot J q_x-plane
- * (physics-spec §3), checked on one element with a y-only and an x-only state. */
-START_TEST(test_shaft_gyroscopic_sign)
-{
-    rd_block *b = new_block(&rd_block_shaft_timoshenko);
-    set(b, "length", 0.06), set(b, "diameter", 0.05), set(b, "segments", 1);
-    set(b, "E", 210e9), set(b, "poisson", 0.4), set(b, "rho", 7850),
-        set(b, "shear_coefficient", 0.9);
-    ck_assert_int_eq(finish(b), 0);
-    rd_timo_element e;
-    const rd_timo_section s = {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9};
-    ck_assert_int_eq(rd_timoshenko_element(&s, &e), 0);
-    const int px[4] = {0, 2, 4, 6}, py[4] = {1, 3, 5, 7};
-    const double w2[4] = {0.3, -1.0, 0.7, 2.0}, q2[4] = {1e-4, 2e-3, -3e-4, 1e-3};
-    const rd_ctx c = {0, 1000, 200, 0, {0, 0}};
-    for (int plane = 0; plane < 2; plane++) {
-        const int *src = plane == 0 ? py : px, *dst = plane == 0 ? px : py;
-        const double sg = plane == 0 ? 1.0 : -1.0;
-        double q[8] = {0}, v[8] = {0}, a[8] = {0}, r[8] = {0}, qk[8] = {0};
-        for (int i = 0; i < 4; i++)
-            v[src[i]] = w2[i], q[src[i]] = q2[i];
-        ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
-        for (int i = 0; i < 4; i++) {
-            double ex = 0, kq = 0;
-            for (int j = 0; j < 4; j++) {
-                ex += sg * e.J[i][j] * (1000 * w2[j] + 200 * q2[j]);
-                kq += e.K[i][j] * q2[j];
-            }
-            qk[i] = kq;
-            ck_assert_double_eq_tol(r[dst[i]], ex, 1e-12 * (fabs(ex) + 1));
-            ck_assert_double_eq_tol(r[src[i]], qk[i], 1e-12 * (fabs(kq) + 1));
-        }
-    }
-    free_block(b);
-}
-END_TEST
-
-START_TEST(test_shaft_setup_errors)
-{
-    const double seg[3] = {0, 1001, 3}; /* 1..1000 */
-    for (int k = 0; k < 3; k++) {
-        rd_block *b = new_block(&rd_block_shaft_timoshenko);
-        set(b, "E", 210e9), set(b, "poisson", 0.3), set(b, "rho", 7850);
-        set(b, "segments", seg[k]), set(b, "length", 0.6);
-        if (k < 2)
-            set(b, "diameter", 0.05); /* k = 2: diameter missing */
-        ck_assert_int_eq(finish(b), RD_EINVAL);
-        free_block(b);
-    }
-    rd_block *b = new_block(&rd_block_shaft_timoshenko);
-    set(b, "E", 210e9), set(b, "poisson", 0.3), set(b, "rho", 7850);
-    set(b, "segments", 2), set(b, "length", 0.6), set(b, "diameter", 0.05);
-    set(b, "inner_diameter", 0.05);
-    ck_assert_int_eq(finish(b), RD_EINVAL);
-    free_block(b);
-}
-END_TEST
-
-/* sections: parsed from a YAML tree through rd_params_apply (b->nl = NULL). */
-static int sections_block(const char *yaml, rd_block **out, rd_diag *d)
-{
-    rd_node *root = rd_yaml_load_string("t.yaml", yaml, strlen(yaml), d);
-    ck_assert_ptr_nonnull(root);
-    rd_block *b = new_block(&rd_block_shaft_timoshenko);
-    free(b->given);
-    b->given = NULL;
-    int rc = rd_params_apply(b, root, root, d);
-    if (rc == 0)
-        rc = b->type->setup(b, root, d);
-    b->ndof = 4 * b->nports;
-    rd_node_free(&root);
-    *out = b;
-    return rc;
-}
-
-START_TEST(test_shaft_sections)
-{
-    rd_diag d;
-    rd_diag_init(&d);
-    rd_block *b = NULL;
-    const char *good = "E: 210 GPa\npoisson: 0.3\nrho: 7850 kg/m^3\ninner_diameter: 5 mm\n"
-                       "sections:\n  - {length: 100 mm, diameter: 50 mm}\n"
-                       "  - {length: 0.2, diameter: 0.04, inner_diameter: 0}\n";
-    ck_assert_int_eq(sections_block(good, &b, &d), 0);
-    ck_assert_uint_eq(d.nerrors, 0);
-    ck_assert_uint_eq(b->nports, 3);
-    static double K[144], C[144], M[144];
-    const double z[12] = {0};
-    const rd_ctx c = {0, 0, 0, 0, {0, 0}};
-    ck_assert_int_eq(b->type->jacobian(b, &c, z, z, z, K, C, M), 0);
-    double mass = 0; /* u^T M u over the x translations: the total mass */
-    for (int i = 0; i < 12; i += 4)
-        for (int j = 0; j < 12; j += 4)
-            mass += M[i * 12 + j];
-    const double ex = 7850 * PI / 4 * ((0.05 * 0.05 - 0.005 * 0.005) * 0.1 + 0.04 * 0.04 * 0.2);
-    ck_assert_double_eq_tol(mass, ex, 1e-12 * ex);
-    free_block(b);
-    const char *bad[] = {
-        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {lenght: 0.1, diameter: 0.05}\n",
-        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {length: 0.1, diameter: 0.05, "
-        "inner_diameter: 0.06}\n",
-        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections:\n  - {length: 30 N, diameter: 0.05}\n",
-        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsegments: 2\nsections:\n  - {length: 0.1, "
-        "diameter: 0.05}\n",
-        "E: 210 GPa\npoisson: 0.3\nrho: 7850\nsections: []\n"};
-    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
-        rd_diag_free(&d);
-        rd_diag_init(&d);
-        ck_assert_int_ne(sections_block(bad[k], &b, &d), 0);
-        ck_assert_uint_ge(d.nerrors, 1);
-        ck_assert_int_gt(d.items[0].line, 0); /* located */
-        free_block(b);
-    }
-    rd_diag_free(&d);
+    rd_test_block_free(b);
 }
 END_TEST
 
@@ -832,8 +575,8 @@ START_TEST(test_bearing_cage_averaged)
                 hypot(ref[0], ref[1]), err, bound);
         ck_assert(err <= bound);
     }
-    free_block(rot);
-    free_block(avg);
+    rd_test_block_free(rot);
+    rd_test_block_free(avg);
 }
 END_TEST
 
@@ -857,9 +600,6 @@ static Suite *suite(void)
     tcase_add_test(tc, test_disc_spin_acceleration);
     tcase_add_test(tc, test_disc_forms);
     tcase_add_test(tc, test_shaft_ports_and_gravity);
-    tcase_add_test(tc, test_shaft_gyroscopic_sign);
-    tcase_add_test(tc, test_shaft_setup_errors);
-    tcase_add_test(tc, test_shaft_sections);
     suite_add_tcase(s, tc);
     return s;
 }
