@@ -45,10 +45,11 @@ static const rd_param_spec params[] = {
     RD_PARAM_REAL_SPEC(.name = "Id", .dim = RD_DIMI_INERTIA, .unit = "kg*m^2",
                        .offset = offsetof(disc_rigid, Id), .flags = RD_PF_OPTIONAL,
                        .range = RD_RANGE_NONNEG,
-                       .doc = "diametral moment of inertia (direct form)"),
+                       .doc = "diametral moment of inertia (direct form) [0]"),
     RD_PARAM_REAL_SPEC(.name = "Ip", .dim = RD_DIMI_INERTIA, .unit = "kg*m^2",
                        .offset = offsetof(disc_rigid, Ip), .flags = RD_PF_OPTIONAL,
-                       .range = RD_RANGE_NONNEG, .doc = "polar moment of inertia (direct form)"),
+                       .range = RD_RANGE_NONNEG,
+                       .doc = "polar moment of inertia (direct form) [0]"),
     {NULL}};
 
 static const rd_port_spec ports[] = {{"at", RD_PORT_ROTOR4, "the shaft node carrying the disc"},
@@ -61,7 +62,7 @@ static bool given(const rd_block *b, int i)
     return b->given != NULL && b->given[i] != 0;
 }
 
-/* Exactly one form: {diameter, width, rho [, inner_diameter]} or {mass, Id, Ip}. */
+/* Exactly one form: {diameter, width, rho [, inner_diameter]} or {mass [, Id, Ip]}. */
 static int setup(rd_block *b, const rd_node *p, rd_diag *d)
 {
     disc_rigid *s = b->inst;
@@ -75,14 +76,24 @@ static int setup(rd_block *b, const rd_node *p, rd_diag *d)
                       nm);
         return RD_EINVAL;
     }
-    if (ndir > 0 && ndir < 3) {
-        rd_node_error(d, p, "%s: the direct form needs all of mass, Id, Ip", nm);
+    /* The direct form needs the mass; Id and Ip default to 0, so {mass} alone is a
+     * point mass on the node's translations (no inertia on the slopes). */
+    if (ndir > 0 && !given(b, P_MASS)) {
+        rd_node_error(d, p,
+                      "%s: the direct form needs mass (Id and Ip are optional, 0 when not "
+                      "given: a point mass)",
+                      nm);
         return RD_EINVAL;
     }
-    if (ndir == 3)
+    if (ndir > 0) {
+        if (!given(b, P_ID))
+            s->Id = 0.0;
+        if (!given(b, P_IP))
+            s->Ip = 0.0;
         return RD_OK;
+    }
     if (ngeo < 3) {
-        rd_node_error(d, p, "%s: give diameter, width and rho (or mass, Id, Ip)", nm);
+        rd_node_error(d, p, "%s: give diameter, width and rho (or mass [, Id, Ip])", nm);
         return RD_EINVAL;
     }
     if (!(s->d_inner < s->d)) {
@@ -139,7 +150,7 @@ const rd_block_type rd_block_disc_rigid = {
            "the slopes tx, ty, gyroscopic coupling Ip omega and the spin-acceleration term "
            "Ip omega_dot (physics-spec §3). Give diameter, width, rho [, inner_diameter] "
            "(m = rho pi (r^2 - r_i^2) w, Id = m (3(r^2 + r_i^2) + w^2)/12, Ip = m (r^2 + r_i^2)/2) "
-           "or mass, Id, Ip directly.",
+           "or mass [, Id, Ip] directly (mass alone: a point mass, Id = Ip = 0).",
     .params = params,
     .ports = ports,
     .signals = signals,

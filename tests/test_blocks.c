@@ -474,8 +474,22 @@ START_TEST(test_disc_forms)
     ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* both forms */
     rd_test_block_free(b);
     b = rd_test_block_new(&rd_block_disc_rigid);
-    rd_test_block_set(b, "mass", 3.0), rd_test_block_set(b, "Id", 0.1);
-    ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* Ip missing */
+    rd_test_block_set(b, "Id", 0.1), rd_test_block_set(b, "Ip", 0.2);
+    ck_assert_int_eq(rd_test_block_finish(b), RD_EINVAL); /* mass missing */
+    rd_test_block_free(b);
+    /* {mass} alone: a point mass. r = m a (+ gravity) on x, y, nothing on the
+     * slopes, whatever the spin (Id = Ip = 0), exactly. */
+    b = rd_test_block_new(&rd_block_disc_rigid);
+    rd_test_block_set(b, "mass", 20.0);
+    ck_assert_int_eq(rd_test_block_finish(b), RD_OK);
+    const double q[4] = {1e-4, -2e-4, 3e-3, -1e-3}, v[4] = {0.1, 0.2, -3.0, 5.0},
+                 a[4] = {2.0, -1.0, 40.0, -70.0};
+    const rd_ctx c = {0, 900, 50, 0.4, {0.0, -9.81}};
+    double r[4] = {0};
+    ck_assert_int_eq(b->type->residual(b, &c, q, v, a, r), 0);
+    ck_assert(r[2] == 0.0 && r[3] == 0.0);
+    ck_assert_double_eq_tol(r[0], 20.0 * 2.0, 1e-12);
+    ck_assert_double_eq_tol(r[1], 20.0 * (-1.0 + 9.81), 1e-12);
     rd_test_block_free(b);
     b = rd_test_block_new(&rd_block_disc_rigid);
     rd_test_block_set(b, "diameter", 0.4), rd_test_block_set(b, "width", 0.03),
