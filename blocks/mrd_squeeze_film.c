@@ -25,6 +25,7 @@
 #include "blocks/blocks.h"
 #include "netlist/fluid_file.h"
 #include "models/mrd_film.h"
+#include "base/fileio.h"
 #include "base/rd_status.h"
 
 typedef struct mrd_sf {
@@ -103,9 +104,10 @@ static int fluid_from_file(const rd_block *b, const rd_node *fn, rd_mr_fluid *fl
     if (!path)
         return RD_ENOMEM;
     int rc = RD_OK;
-    FILE *fp = fopen(path, "r");
+    const char *why = NULL;
+    FILE *fp = rd_file_open_input(path, &why);
     if (!fp) {
-        rd_node_error(d, fn, "%s.fluid.file: cannot read '%s': %s", b->name, path, strerror(errno));
+        rd_node_error(d, fn, "%s.fluid.file: cannot read '%s': %s", b->name, path, why);
         rc = RD_EINVAL;
     } else {
         fclose(fp);

@@ -165,6 +165,8 @@ int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_s
         rd_node_error(d, node, "'%s' must be a list of signals like [disc.x, disc.y]", key);
         return RD_EINVAL;
     }
+    if (node->n == 0) /* `outputs: []`: the analysis's default (nothing to free) */
+        return RD_OK;
     *sigs = calloc(node->n + 1, sizeof(rd_signal));
     if (!*sigs)
         return RD_ENOMEM;

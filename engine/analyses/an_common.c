@@ -39,13 +39,23 @@ int rd_an_init_kind(const rd_node *an, int *kind, rd_diag *d)
     return rd_an_choice(an, "initial", choices, 0, kind, d);
 }
 
-int rd_an_default_outputs(const rd_model *m, rd_signal **sig, size_t *n)
+int rd_an_default_outputs(const rd_model *m, const rd_node *an, rd_signal **sig, size_t *n,
+                          rd_diag *d)
 {
+    free(*sig); /* `outputs: []` may have left an empty array */
     *sig = calloc(2, sizeof(rd_signal));
+    *n = 0;
     if (!*sig)
         return RD_ENOMEM;
+    if (rd_an_default_node(m, *sig) != RD_OK) {
+        rd_node_error(d, an,
+                      "analysis '%s': no outputs given and the model has no rotor node to "
+                      "record by default; list signals in 'outputs:'",
+                      rd_an_string(an, "name", "?"));
+        return RD_EINVAL;
+    }
     *n = 2;
-    return rd_an_default_node(m, *sig);
+    return RD_OK;
 }
 
 void rd_csv_signal_header(FILE *fp, const char *first, const rd_signal *sig, size_t n,

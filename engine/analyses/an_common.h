@@ -16,8 +16,11 @@ double rd_rev_to_time(const rd_speed *sp, double nrev);
 /* rd_an_init_kind - `initial: rest|static` into *kind (0 rest, 1 static). */
 int rd_an_init_kind(const rd_node *an, int *kind, rd_diag *d);
 
-/* rd_an_default_outputs - x, y of the default node (rd_an_default_node). */
-int rd_an_default_outputs(const rd_model *m, rd_signal **sig, size_t *n);
+/* rd_an_default_outputs - x, y of the default node (rd_an_default_node) into
+ * *sig (malloc'ed; an earlier *sig is freed), *n = 2. A model without a node
+ * to record is RD_EINVAL with an error at the analysis entry an in d. */
+int rd_an_default_outputs(const rd_model *m, const rd_node *an, rd_signal **sig, size_t *n,
+                          rd_diag *d);
 
 /* A CSV of `time[s]` + signals, written row by row into an atomic file. */
 typedef struct rd_trace {

@@ -124,7 +124,7 @@ static int pe_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
     if (rc == RD_OK && c->nsig == 0)
-        rc = rd_an_default_outputs(env->m, &c->sig, &c->nsig);
+        rc = rd_an_default_outputs(env->m, an, &c->sig, &c->nsig, d);
     rc |= rd_shoot_spin_models(env->m, an, "periodic", &c->bearing, d);
     c->file = rd_an_outfile(env, an, "periodic.csv");
     c->mult_file = c->file ? rd_an_sibling(c->file, "_multipliers") : NULL;

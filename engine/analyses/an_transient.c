@@ -86,7 +86,7 @@ static int tr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         rc = RD_EINVAL;
     }
     if (rc == RD_OK && c->nsig == 0)
-        rc = rd_an_default_outputs(env->m, &c->sig, &c->nsig);
+        rc = rd_an_default_outputs(env->m, an, &c->sig, &c->nsig, d);
     c->file = rd_an_outfile(env, an, "transient.csv");
     c->state_file = c->file ? rd_an_sibling(c->file, "_state") : NULL;
     *out = c;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analyses/an_common.h"
 #include "analyses/an_linear.h"
 #include "analyses/analysis.h"
 #include "base/fileio.h"
@@ -50,14 +51,8 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     static const char *const about[] = {"rest", "static", NULL};
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
-    if (rc == RD_OK && c->nsig == 0) {
-        c->sig = calloc(2, sizeof(rd_signal));
-        c->nsig = 2;
-        if (!c->sig || rd_an_default_node(env->m, c->sig) != RD_OK) {
-            rd_node_error(d, an, "unbalance_response needs outputs (no rotor node to default to)");
-            rc = RD_EINVAL;
-        }
-    }
+    if (rc == RD_OK && c->nsig == 0)
+        rc = rd_an_default_outputs(env->m, an, &c->sig, &c->nsig, d);
     for (size_t i = 0; rc == RD_OK && i < c->nsig; i++)
         if (c->sig[i].kind != RD_SIG_Q) {
             rd_node_error(d, rd_node_get(an, "outputs"),

@@ -60,6 +60,20 @@ static int check_selection(const rd_run_opts *o, const rd_netlist *nl, rd_diag *
     return rc;
 }
 
+/* --report TEMPLATE is read before anything runs, so a missing or
+ * non-regular template is an input error found by check, not after the run. */
+static int check_report_template(const rd_run_opts *o, rd_diag *d)
+{
+    const char *why = NULL;
+    FILE *fp = o->report ? rd_file_open_input(o->report, &why) : NULL;
+    if (fp)
+        fclose(fp);
+    if (!o->report || fp)
+        return RD_OK;
+    rd_diag_add(d, RD_SEV_ERROR, o->report, 0, 0, "--report: cannot read the template: %s", why);
+    return RD_EINVAL;
+}
+
 static int parse_all(const rd_an_env *env, planned *p, size_t n, rd_diag *d)
 {
     int rc = RD_OK;
@@ -141,7 +155,7 @@ int rd_run(const rd_run_opts *o)
     reps = calloc(na + 1, sizeof(*reps));
     if (!p || !reps)
         goto out;
-    if (parse_all(&env, p, na, &d) != RD_OK)
+    if (parse_all(&env, p, na, &d) != RD_OK || check_report_template(o, &d) != RD_OK)
         goto out;
     rd_sink_diag(&o->sink, &d); /* warnings */
     rd_diag_free(&d);
@@ -151,8 +165,10 @@ int rd_run(const rd_run_opts *o)
         code = 0;
         goto out;
     }
-    rd_interrupt_install();
     size_t nrep = 0;
+    if (rd_out_confine(env.outdir) != RD_OK)
+        goto out;
+    rd_interrupt_install();
     code = run_planned(&env, p, na, reps, &nrep);
     rd_interrupt_uninstall();
     char *sp = rd_path_join(env.outdir, "summary.json");
@@ -177,5 +193,6 @@ out:
     free(reps);
     rd_model_free(&m);
     rd_diag_free(&d);
+    rd_out_confine(NULL);
     return code;
 }

@@ -51,15 +51,83 @@ int rd_file_read_stream(FILE *fp, size_t max, char **text, size_t *len)
     return RD_OK;
 }
 
+FILE *rd_file_open_input(const char *path, const char **why)
+{
+    /* O_NONBLOCK: open(2) of a FIFO without a writer would wait forever */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    struct stat st;
+    const char *w = NULL;
+    if (fd < 0)
+        w = strerror(errno);
+    else if (fstat(fd, &st) != 0)
+        w = strerror(errno);
+    else if (!S_ISREG(st.st_mode))
+        w = S_ISDIR(st.st_mode) ? "it is a folder, not a regular file"
+                                : "not a regular file (a FIFO, device or socket is not read)";
+    else if (fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) != 0)
+        w = strerror(errno);
+    FILE *fp = w ? NULL : fdopen(fd, "rb");
+    if (!w && !fp)
+        w = strerror(errno);
+    if (!fp && fd >= 0)
+        close(fd);
+    if (why)
+        *why = w;
+    return fp;
+}
+
 char *rd_file_read(const char *path, size_t *len)
 {
-    FILE *fp = fopen(path, "rb");
+    FILE *fp = rd_file_open_input(path, NULL);
     if (!fp)
         return NULL;
     char *text = NULL;
     rd_file_read_stream(fp, 0, &text, len);
     fclose(fp);
     return text;
+}
+
+/* The output folder whose subfolders are never followed through a link
+ * (rd_out_confine); NULL: none. */
+static char *g_root;
+static size_t g_root_len;
+
+int rd_out_confine(const char *dir)
+{
+    free(g_root);
+    g_root = NULL;
+    g_root_len = 0;
+    if (!dir || !*dir)
+        return RD_OK;
+    if (!(g_root = rd_strdup(dir)))
+        return RD_ENOMEM;
+    g_root_len = strlen(g_root);
+    while (g_root_len > 1 && g_root[g_root_len - 1] == '/') /* "out/" is "out" */
+        g_root[--g_root_len] = '\0';
+    return RD_OK;
+}
+
+/* below_root - the length of the confined folder's prefix of p when p lies
+ * below it (p = ROOT "/" ...), else 0. */
+static size_t below_root(const char *p)
+{
+    if (!g_root || strncmp(p, g_root, g_root_len) != 0 || p[g_root_len] != '/')
+        return 0;
+    return g_root_len;
+}
+
+/* linked_folder - whether the folder prefix p (NUL-ended, below the root) is a
+ * symbolic link; told to sink as the reason nothing is written below it. */
+static bool linked_folder(const char *p, const rd_sink *sink)
+{
+    struct stat st;
+    if (lstat(p, &st) != 0 || !S_ISLNK(st.st_mode))
+        return false;
+    rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0,
+                 "cannot write below '%s': it is a symbolic link (outputs stay inside the output "
+                 "folder and never follow one)",
+                 p);
+    return true;
 }
 
 int rd_mkdirs(const char *dir, const rd_sink *sink)
@@ -69,10 +137,17 @@ int rd_mkdirs(const char *dir, const rd_sink *sink)
     char *p = rd_strdup(dir);
     if (!p)
         return RD_ENOMEM;
+    size_t root = below_root(p);
     for (char *s = p + 1;; s++) {
         if (*s == '/' || *s == '\0') {
             char c = *s;
             *s = '\0';
+            /* below the confined output folder each component is checked
+             * before it is used, so mkdir never goes through a link */
+            if (root && (size_t)(s - p) > root && linked_folder(p, sink)) {
+                free(p);
+                return RD_EIO;
+            }
             if (mkdir(p, 0777) != 0 && errno != EEXIST) {
                 rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0, "cannot create folder '%s': %s", p,
                              strerror(errno));
@@ -86,6 +161,23 @@ int rd_mkdirs(const char *dir, const rd_sink *sink)
     }
     free(p);
     return RD_OK;
+}
+
+/* folders_unlinked - no folder of path below the confined root is a link. */
+static bool folders_unlinked(const char *path, const rd_sink *sink)
+{
+    size_t root = below_root(path);
+    if (!root)
+        return true;
+    char *p = rd_strdup(path);
+    bool ok = p != NULL;
+    for (char *s = p ? p + root + 1 : NULL; ok && (s = strchr(s, '/')); s++) {
+        *s = '\0';
+        ok = !linked_folder(p, sink);
+        *s = '/';
+    }
+    free(p);
+    return ok;
 }
 
 bool rd_path_confined(const char *name, const char **why)
@@ -140,6 +232,8 @@ int rd_out_create(const char *path, const char *tmp, const char *mode, const rd_
 {
     struct stat st;
     *fp = NULL;
+    if (!folders_unlinked(path, sink))
+        return RD_EIO;
     if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
         rd_sink_emit(sink, RD_SEV_ERROR, NULL, 0, 0,
                      "cannot write '%s': it exists and is not a regular file (an output never "

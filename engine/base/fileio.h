@@ -23,7 +23,8 @@ typedef struct rd_afile {
  * output path, as a new regular file opened with mode ("w" or "wb"), without
  * following a symbolic link at tmp (a stale tmp is removed first). An existing
  * path that is not a regular file (a symlink, a device, a folder, a FIFO) is
- * refused: an output never replaces one. Returns RD_OK with *fp open, or
+ * refused: an output never replaces one; nor is a path written through a
+ * symbolic link to a folder below the rd_out_confine folder. Returns RD_OK with *fp open, or
  * RD_EIO with "cannot write 'PATH': why" sent to sink (NULL: told nowhere). */
 int rd_out_create(const char *path, const char *tmp, const char *mode, const rd_sink *sink,
                   FILE **fp);
@@ -41,9 +42,18 @@ int rd_afile_commit(rd_afile *f);
 /* rd_afile_abort - close and delete the temporary; no-op on a closed handle. */
 void rd_afile_abort(rd_afile *f);
 
+/* rd_file_open_input - open path for reading ("rb") as an input file: the
+ * open does not block (a FIFO or a device given as a netlist cannot stall
+ * it) and anything but a regular file is refused. Returns the stream (caller
+ * fcloses; blocking reads again) or NULL with *why (if not NULL) set to a
+ * static phrase: strerror(errno), or "not a regular file" for a FIFO,
+ * device, socket or folder. */
+FILE *rd_file_open_input(const char *path, const char **why);
+
 /* rd_file_read - the whole file as a NUL-terminated malloc'ed string (caller
  * frees); *len (may be NULL) gets its size in bytes. NULL when it cannot be
- * opened or read, or memory runs out. */
+ * opened (rd_file_open_input: regular files only) or read, or memory runs
+ * out. */
 char *rd_file_read(const char *path, size_t *len);
 
 /* rd_file_read_stream - the rest of fp (from its position to the end) as a
@@ -53,7 +63,17 @@ char *rd_file_read(const char *path, size_t *len);
  * Returns RD_OK, RD_ENOMEM, RD_EIO (a read error) or RD_ERANGE. */
 int rd_file_read_stream(FILE *fp, size_t max, char **text, size_t *len);
 
-/* rd_mkdirs - mkdir -p. RD_OK, RD_ENOMEM or RD_EIO with "cannot create
+/* rd_out_confine - name dir (copied; NULL or "" clears) as the output folder
+ * of this process: from now on no folder below it is followed through a
+ * symbolic link, by rd_mkdirs or rd_out_create (so rd_afile_open and the
+ * figures), for paths written as dir + "/" + name. With rd_path_confined
+ * names this keeps every output inside dir even when a link to a folder
+ * elsewhere was planted in it. RD_OK or RD_ENOMEM. Not thread-safe: set it
+ * before the work starts. */
+int rd_out_confine(const char *dir);
+
+/* rd_mkdirs - mkdir -p (below the rd_out_confine folder: refusing a symbolic
+ * link among the folders). RD_OK, RD_ENOMEM or RD_EIO with "cannot create
  * folder 'DIR': strerror" sent to sink (NULL: told nowhere). */
 int rd_mkdirs(const char *dir, const rd_sink *sink);
 

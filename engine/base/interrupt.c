@@ -1,4 +1,4 @@
-/* interrupt.c - SIGINT flag (see interrupt.h). */
+/* interrupt.c - SIGINT/SIGTERM/SIGHUP flag (see interrupt.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "base/interrupt.h"
 
@@ -8,18 +8,27 @@
 
 #include "base/rd_status.h"
 
+/* The signals that stop a run at the next safe point: Ctrl-C, and what
+ * `timeout`, `kill`, batch schedulers (SIGTERM) and a closed terminal
+ * (SIGHUP) send, so every one of them ends with summary.json and no
+ * temporary files (issue 19). */
+static const int g_sigs[] = {SIGINT, SIGTERM, SIGHUP};
+#define NSIGS (sizeof(g_sigs) / sizeof(g_sigs[0]))
+
 static volatile sig_atomic_t g_flag;
-static struct sigaction g_saved;
+static struct sigaction g_saved[NSIGS];
 static bool g_installed;
 
-static void on_sigint(int sig)
+static void on_stop_signal(int sig)
 {
     /* Only async-signal-safe calls here: set the flag, write(2) a note. */
-    static const char msg[] =
+    static const char msg_int[] =
         "\nrotordyn: interrupted, stopping at the next safe point (Ctrl-C again to abort)\n";
-    (void)sig;
+    static const char msg_other[] =
+        "\nrotordyn: asked to stop (SIGTERM/SIGHUP), stopping at the next safe point\n";
     g_flag = 1;
-    ssize_t w = write(STDERR_FILENO, msg, sizeof(msg) - 1);
+    ssize_t w = sig == SIGINT ? write(STDERR_FILENO, msg_int, sizeof(msg_int) - 1)
+                              : write(STDERR_FILENO, msg_other, sizeof(msg_other) - 1);
     (void)w;
 }
 
@@ -27,14 +36,15 @@ int rd_interrupt_install(void)
 {
     struct sigaction sa;
     memset(&sa, 0, sizeof(sa));
-    sa.sa_handler = on_sigint;
+    sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
-    /* SA_RESETHAND: the handler runs once, a second SIGINT is the default
+    /* SA_RESETHAND: the handler runs once, a second signal is the default
      * action (terminate). SA_RESTART keeps blocking I/O of the run going. */
     sa.sa_flags = SA_RESETHAND | SA_RESTART;
     g_flag = 0;
-    if (sigaction(SIGINT, &sa, g_installed ? NULL : &g_saved) != 0)
-        return RD_EIO;
+    for (size_t i = 0; i < NSIGS; i++)
+        if (sigaction(g_sigs[i], &sa, g_installed ? NULL : &g_saved[i]) != 0)
+            return RD_EIO;
     g_installed = true;
     return RD_OK;
 }
@@ -43,7 +53,8 @@ void rd_interrupt_uninstall(void)
 {
     if (!g_installed)
         return;
-    sigaction(SIGINT, &g_saved, NULL);
+    for (size_t i = 0; i < NSIGS; i++)
+        sigaction(g_sigs[i], &g_saved[i], NULL);
     g_installed = false;
 }
 

@@ -1,17 +1,19 @@
-/* interrupt.h - Ctrl-C handling for long runs.
+/* interrupt.h - Ctrl-C (and SIGTERM, SIGHUP) handling for long runs.
  *
- * rd_interrupt_install() sets a SIGINT handler that only raises a flag
+ * rd_interrupt_install() sets a handler for SIGINT, SIGTERM and SIGHUP that
+ * only raises a flag
  * (volatile sig_atomic_t), so a run can stop at a safe point, keep partial
  * results and return RD_EINTR. The handler is installed with SA_RESETHAND:
- * a second Ctrl-C gets the default action and ends the process at once.
+ * a second signal of the same kind gets the default action and ends the
+ * process at once.
  */
 #ifndef RD_INTERRUPT_H
 #define RD_INTERRUPT_H
 
 #include <stdbool.h>
 
-/* rd_interrupt_install - clear the flag and install the SIGINT handler,
- * saving the previous action. Returns RD_OK or RD_EIO (sigaction failed).
+/* rd_interrupt_install - clear the flag and install the handler of SIGINT,
+ * SIGTERM and SIGHUP, saving the previous actions. Returns RD_OK or RD_EIO (sigaction failed).
  * Calling it again while installed only clears the flag and re-arms. */
 int rd_interrupt_install(void);
 
@@ -19,7 +21,7 @@ int rd_interrupt_install(void);
  * not installed). The flag keeps its value. */
 void rd_interrupt_uninstall(void);
 
-/* rd_interrupted - true once SIGINT arrived (or rd_interrupt_request was
+/* rd_interrupted - true once SIGINT, SIGTERM or SIGHUP arrived (or rd_interrupt_request was
  * called) since the last install/clear. Async-signal-safe read, cheap. */
 bool rd_interrupted(void);
 

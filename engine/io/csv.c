@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/fileio.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
 
@@ -244,9 +245,10 @@ int rd_csv_read(const char *path, rd_csv *c, rd_diag *d)
 {
     assert(path && c);
     memset(c, 0, sizeof *c);
-    FILE *fp = fopen(path, "rb");
+    const char *why = NULL;
+    FILE *fp = rd_file_open_input(path, &why);
     if (!fp) {
-        rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "cannot open: %s", strerror(errno));
+        rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "cannot open: %s", why);
         return RD_EIO;
     }
     size_t cap = 1 << 16, len = 0;

@@ -4,6 +4,9 @@
  * so a "billion laughs" document is small in memory but huge once copied. The
  * copy counts every node it makes and stops at RD_YAML_MAX_NODES; it also
  * bounds the nesting depth (a self-referencing anchor would never end).
+ * Before that, a pass over libyaml's event stream (prescan) bounds the depth
+ * and the node count as written while reading, so a hostile document is
+ * refused in time proportional to what was read.
  * Duplicate keys, which libyaml accepts, are found here: all are reported,
  * each with a note at the first occurrence.
  */
@@ -235,6 +238,7 @@ static rd_node *convert(loader *L, yaml_node_t *y, const char *root_file)
     int line = (int)y->start_mark.line + 1, col = (int)y->start_mark.column + 1;
     if (L->fatal)
         return NULL;
+    /* the prescan bounded the nodes as written: only aliases can get here */
     if (++L->count > RD_YAML_MAX_NODES) {
         load_error(L, line, col, "document too large: more than %s nodes after alias expansion",
                    "100000");
@@ -345,6 +349,69 @@ static bool check_single_document(yaml_parser_t *p, const char *name, const char
     return ok;
 }
 
+/* prescan_event - account for one event of the stream in *depth (enclosing
+ * collections) and *nodes; false, with the error in d, when a bound is hit. */
+static bool prescan_event(const yaml_event_t *e, const char *name, int *depth, size_t *nodes,
+                          rd_diag *d)
+{
+    int line = (int)e->start_mark.line + 1, col = (int)e->start_mark.column + 1;
+    switch (e->type) {
+    case YAML_SEQUENCE_END_EVENT:
+    case YAML_MAPPING_END_EVENT: --*depth; return true;
+    case YAML_ALIAS_EVENT: /* one node until expanded */
+    case YAML_SCALAR_EVENT:
+    case YAML_SEQUENCE_START_EVENT:
+    case YAML_MAPPING_START_EVENT: break;
+    default: return true;
+    }
+    if (++*nodes > RD_YAML_MAX_NODES) {
+        rd_diag_add(d, RD_SEV_ERROR, name, line, col, "document too large: more than %u nodes",
+                    RD_YAML_MAX_NODES);
+        return false;
+    }
+    if (*depth >= RD_YAML_MAX_DEPTH) {
+        rd_diag_add(d, RD_SEV_ERROR, name, line, col,
+                    "document nested too deeply (more than %d levels)", RD_YAML_MAX_DEPTH);
+        return false;
+    }
+    if (e->type == YAML_SEQUENCE_START_EVENT || e->type == YAML_MAPPING_START_EVENT)
+        ++*depth;
+    return true;
+}
+
+/* prescan - read the event stream once before loading, bounding the nesting
+ * depth and the node count as the events arrive: libyaml's loader builds the
+ * whole document first, and its scanner slows down with the flow nesting
+ * depth (100k levels, a 200 KB file, took 195 s), so a document past a bound
+ * is refused after reading only up to the point where it crossed it. A
+ * syntax error is reported here too. Returns true when the document may be
+ * loaded. */
+static bool prescan(const char *name, const char *text, size_t len, rd_diag *d)
+{
+    yaml_parser_t p;
+    yaml_event_t e;
+    if (!yaml_parser_initialize(&p)) {
+        rd_diag_add(d, RD_SEV_ERROR, name, 0, 0, "out of memory");
+        return false;
+    }
+    yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
+    int depth = 0;
+    size_t nodes = 0;
+    bool ok = true, end = false;
+    while (ok && !end) {
+        if (!yaml_parser_parse(&p, &e)) {
+            report_parse_error(&p, name, text, len, d);
+            ok = false;
+            break;
+        }
+        ok = prescan_event(&e, name, &depth, &nodes, d);
+        end = e.type == YAML_STREAM_END_EVENT;
+        yaml_event_delete(&e);
+    }
+    yaml_parser_delete(&p);
+    return ok;
+}
+
 rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_diag *d)
 {
     yaml_parser_t p;
@@ -352,6 +419,8 @@ rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_
     rd_node *root = NULL;
     if (!name)
         name = "<string>";
+    if (!prescan(name, text, len, d))
+        return NULL;
     if (!yaml_parser_initialize(&p)) {
         rd_diag_add(d, RD_SEV_ERROR, name, 0, 0, "out of memory");
         return NULL;
@@ -383,9 +452,10 @@ done:
 /* read_all - the whole file in a malloc'ed buffer (NUL added), or NULL. */
 static char *read_all(const char *path, size_t *len, rd_diag *d)
 {
-    FILE *fp = fopen(path, "rb");
+    const char *why = NULL;
+    FILE *fp = rd_file_open_input(path, &why);
     if (!fp) {
-        rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "cannot open: %s", strerror(errno));
+        rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "cannot open: %s", why);
         return NULL;
     }
     char *buf = NULL;

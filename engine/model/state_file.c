@@ -51,7 +51,7 @@ int rd_state_read(const char *path, const rd_model *m, rd_state *s, rd_diag *d,
                   const rd_diag_at *at)
 {
     memset(s, 0, sizeof(*s));
-    FILE *fp = fopen(path, "r");
+    FILE *fp = rd_file_open_input(path, NULL);
     if (!fp)
         return fail(d, at, RD_EIO, path, 0, "cannot read the state file");
     char line[1024];

@@ -1,0 +1,332 @@
+/* test_hostile.c - hostile input and faults (issue 19, docs/security.md): a
+ * netlist is untrusted input, and a run is stopped, starved or lied to.
+ * Each test is the regression test of one defect the issue reproduced:
+ *   item 1  outputs never go through a symbolic link to a folder inside -o;
+ *           --report's template is checked before anything runs;
+ *   item 2  nesting depth and node count are bounded while parsing (100k
+ *           levels refused in well under a second), the "after alias
+ *           expansion" message only with aliases, a FIFO as the netlist is
+ *           refused instead of blocking open(2);
+ *   item 3  SIGTERM and SIGHUP stop a run like Ctrl-C: results kept, status
+ *           partial, summary.json written, no NAME.tmpPID left;
+ *   item 5  a transient without outputs on a model without a rotor node says
+ *           why instead of exiting 2 in silence;
+ *   item 9  `outputs: []` leaks nothing (seen by LeakSanitizer in the
+ *           sanitizer build).
+ * Outputs go to BUILD/tests/hostile_tmp. */
+#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw */
+#include <check.h>
+
+#include <ftw.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "base/fileio.h"
+#include "base/rd_status.h"
+#include "io/node.h"
+#include "support/rd_test.h"
+
+#define TMP "hostile_tmp"
+#define JEFFCOTT RD_SOURCE_DIR "/examples/linear/jeffcott.yaml"
+
+static void setup(void)
+{
+    mkdir(TMP, 0755);
+}
+
+/* The limit on the time a step that is supposed to be instant may take:
+ * 1 s, times the sanitizer build's slow-down (CK_TIMEOUT_MULTIPLIER). */
+static double instant_s(void)
+{
+    const char *m = getenv("CK_TIMEOUT_MULTIPLIER");
+    return m && atof(m) >= 1 ? atof(m) : 1;
+}
+
+/* Wait for pid at most limit seconds; its exit code, or -1 after killing it
+ * (its process group) when it did not end in time. */
+static int wait_limited(pid_t pid, double limit)
+{
+    double t0 = rd_test_now_s();
+    int st;
+    while (waitpid(pid, &st, WNOHANG) == 0) {
+        if (rd_test_now_s() - t0 > limit) {
+            kill(-pid, SIGKILL);
+            waitpid(pid, &st, 0);
+            return -1;
+        }
+        nanosleep(&(struct timespec){0, 5000000}, NULL);
+    }
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+static int tmp_files;
+
+static int find_tmp(const char *path, const struct stat *st, int flag, struct FTW *ftw)
+{
+    (void)st;
+    (void)flag;
+    tmp_files += strstr(path + ftw->base, ".tmp") != NULL;
+    return 0;
+}
+
+/* Jeffcott with its transient made long (t_stop) into TMP/name.yaml. */
+static const char *jeffcott_with(const char *name, const char *from, const char *to)
+{
+    char *j = rd_file_read(JEFFCOTT, NULL);
+    ck_assert_ptr_nonnull(j);
+    char *at = strstr(j, from);
+    ck_assert_ptr_nonnull(at);
+    char *t = malloc(strlen(j) + strlen(to) + 1);
+    ck_assert_ptr_nonnull(t);
+    sprintf(t, "%.*s%s%s", (int)(at - j), j, to, at + strlen(from));
+    char file[128];
+    snprintf(file, sizeof(file), "%s.yaml", name);
+    const char *path = rd_test_write(TMP, file, t);
+    free(j);
+    free(t);
+    return path;
+}
+
+/* ---- item 2: bounded loaders ---- */
+
+/* 100,000 nested flow sequences (a 200 KB file) took 195 s: the depth was
+ * checked only after libyaml had built the whole document. */
+START_TEST(test_deep_nesting_refused_fast)
+{
+    size_t levels = 100000, len = 0;
+    char *text = malloc(2 * levels + 64);
+    ck_assert_ptr_nonnull(text);
+    len += (size_t)sprintf(text, "netlist: 1\nblocks: ");
+    memset(text + len, '[', levels);
+    memset(text + len + levels, ']', levels);
+    len += 2 * levels;
+    text[len] = '\0';
+    rd_diag d;
+    rd_diag_init(&d);
+    double t0 = rd_test_now_s();
+    rd_node *root = rd_yaml_load_string("deep.yaml", text, len, &d);
+    double dt = rd_test_now_s() - t0;
+    ck_assert_ptr_null(root);
+    ck_assert(rd_test_diag_has(&d, "nested too deeply (more than 200 levels)"));
+    ck_assert_int_eq(d.items[0].line, 2);
+    ck_assert_int_eq(d.items[0].col, 8 + 200); /* the 201st '[' */
+    ck_assert_msg(dt < 0.1 * instant_s(), "refused after %.3f s", dt);
+    rd_diag_free(&d);
+    free(text);
+}
+END_TEST
+
+/* More than 100,000 nodes as written: refused while reading, and the message
+ * speaks of alias expansion only when there are aliases. */
+START_TEST(test_node_count_message)
+{
+    size_t n = 100001;
+    char *text = malloc(2 * n + 64);
+    ck_assert_ptr_nonnull(text);
+    size_t len = (size_t)sprintf(text, "netlist: 1\nblocks: [");
+    for (size_t i = 0; i < n; i++)
+        len += (size_t)sprintf(text + len, "%s1", i ? "," : "");
+    len += (size_t)sprintf(text + len, "]\n");
+    rd_diag d;
+    rd_diag_init(&d);
+    ck_assert_ptr_null(rd_yaml_load_string("big.yaml", text, len, &d));
+    ck_assert(rd_test_diag_has(&d, "document too large: more than 100000 nodes"));
+    ck_assert_ptr_null(strstr(d.items[0].msg, "alias"));
+    rd_diag_free(&d);
+    free(text);
+    /* with aliases the expansion is what is too large */
+    const char *bomb = "netlist: 1\na: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n"
+                       "b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+                       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n"
+                       "e: &e [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+                       "f: [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n";
+    rd_diag_init(&d);
+    ck_assert_ptr_null(rd_yaml_load_string("bomb.yaml", bomb, strlen(bomb), &d));
+    ck_assert(rd_test_diag_has(&d, "more than 100000 nodes after alias expansion"));
+    rd_diag_free(&d);
+}
+END_TEST
+
+/* A FIFO given as the netlist blocked in open(2) for ever; now it is
+ * refused at once, as is a folder. */
+START_TEST(test_fifo_netlist_refused)
+{
+    const char *fifo = TMP "/fifo.yaml";
+    unlink(fifo);
+    ck_assert_int_eq(mkfifo(fifo, 0600), 0);
+    const char *args[] = {"check", fifo, NULL};
+    pid_t pid = rd_test_spawn(NULL, TMP "/fifo.out", TMP "/fifo.err", args);
+    int code = wait_limited(pid, 5 * instant_s());
+    ck_assert_msg(code != -1, "check blocked on a FIFO");
+    ck_assert_int_eq(code, 2);
+    char *err = rd_file_read(TMP "/fifo.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_ptr_nonnull(strstr(err, "fifo.yaml: error: cannot open: not a regular file"));
+    free(err);
+    ck_assert_ptr_null(rd_file_read(fifo, NULL));
+    ck_assert_ptr_null(rd_file_read(TMP, NULL)); /* a folder */
+    unlink(fifo);
+}
+END_TEST
+
+/* ---- item 1: outputs stay inside -o ---- */
+
+/* A symbolic link to a folder elsewhere, planted inside the output folder:
+ * `file: sub/x.csv` wrote through it; now nothing is written below it. */
+START_TEST(test_linked_folder_not_followed)
+{
+    rd_test_rm_rf(TMP "/linked");
+    rd_test_rm_rf(TMP "/elsewhere");
+    ck_assert_int_eq(rd_mkdirs(TMP "/linked", NULL), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(TMP "/elsewhere", NULL), RD_OK);
+    ck_assert_int_eq(symlink("../elsewhere", TMP "/linked/sub"), 0);
+    const char *nl = jeffcott_with("linked", "file: jeffcott.csv", "file: sub/deeper/j.csv");
+    const char *args[] = {"run", nl, "-o", TMP "/linked", "--no-plots", NULL};
+    pid_t pid = rd_test_spawn(NULL, TMP "/linked.out", TMP "/linked.err", args);
+    ck_assert_int_eq(rd_test_wait(pid), 1);
+    char *err = rd_file_read(TMP "/linked.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, "cannot write below '" TMP "/linked/sub': it is a symbolic link"),
+                  "%s", err);
+    free(err);
+    struct stat st;
+    ck_assert_int_ne(stat(TMP "/elsewhere/deeper", &st), 0);
+    /* the library call, for a file directly in the linked folder */
+    ck_assert_int_eq(rd_out_confine(TMP "/linked/"), RD_OK);
+    rd_afile f;
+    ck_assert_int_eq(rd_afile_open(&f, TMP "/linked/sub/x.csv", NULL), RD_EIO);
+    ck_assert_int_ne(stat(TMP "/elsewhere/x.csv", &st), 0);
+    ck_assert_int_eq(rd_afile_open(&f, TMP "/linked/real/x.csv", NULL), RD_OK);
+    fputs("x\n", f.fp);
+    ck_assert_int_eq(rd_afile_commit(&f), RD_OK);
+    ck_assert_int_eq(rd_out_confine(NULL), RD_OK);
+}
+END_TEST
+
+/* --report names a template on the command line: one that cannot be read
+ * is an input error before the run (it failed after the whole run). */
+START_TEST(test_report_template_checked)
+{
+    const char *args[] = {"check", JEFFCOTT, "--report", TMP, NULL};
+    pid_t pid = rd_test_spawn(NULL, TMP "/rep.out", TMP "/rep.err", args);
+    ck_assert_int_eq(rd_test_wait(pid), 2);
+    char *err = rd_file_read(TMP "/rep.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_ptr_nonnull(strstr(err, TMP ": error: --report: cannot read the template: it is a "
+                                          "folder"));
+    free(err);
+}
+END_TEST
+
+/* ---- item 3: SIGTERM and SIGHUP ---- */
+
+/* A 200 s transient (tens of seconds of work) is stopped by sig once its
+ * temporary CSV exists: exit 0, "partial" in summary.json, no .tmp file. */
+static void stop_with(int sig, const char *tag)
+{
+    char dir[128], out[160], err[160], csvtmp[192];
+    snprintf(dir, sizeof(dir), TMP "/%s", tag);
+    snprintf(out, sizeof(out), "%s.out", dir);
+    snprintf(err, sizeof(err), "%s.err", dir);
+    rd_test_rm_rf(dir);
+    const char *nl = jeffcott_with(tag, "t_stop: 3 s", "t_stop: 200 s");
+    const char *args[] = {"run", nl, "-o", dir, "--no-plots", NULL};
+    pid_t pid = rd_test_spawn(NULL, out, err, args);
+    snprintf(csvtmp, sizeof(csvtmp), "%s/jeffcott.csv.tmp%ld", dir, (long)pid);
+    double t0 = rd_test_now_s();
+    struct stat st;
+    while (stat(csvtmp, &st) != 0 && rd_test_now_s() - t0 < 30 * instant_s())
+        nanosleep(&(struct timespec){0, 5000000}, NULL);
+    ck_assert_msg(stat(csvtmp, &st) == 0, "%s never appeared", csvtmp);
+    ck_assert_int_eq(kill(pid, sig), 0);
+    int code = wait_limited(pid, 30 * instant_s());
+    char *e = rd_file_read(err, NULL);
+    ck_assert_ptr_nonnull(e);
+    ck_assert_msg(code == 0, "%s: exit %d: %s", tag, code, e);
+    ck_assert_ptr_nonnull(strstr(e, "interrupted; results so far are kept"));
+    free(e);
+    char path[256];
+    snprintf(path, sizeof(path), "%s/summary.json", dir);
+    char *js = rd_file_read(path, NULL);
+    ck_assert_ptr_nonnull(js);
+    ck_assert_ptr_nonnull(strstr(js, "\"status\": \"partial\""));
+    free(js);
+    snprintf(path, sizeof(path), "%s/jeffcott.csv", dir);
+    ck_assert_int_eq(stat(path, &st), 0);
+    tmp_files = 0;
+    ck_assert_int_eq(nftw(dir, find_tmp, 16, FTW_PHYS), 0);
+    ck_assert_int_eq(tmp_files, 0);
+}
+
+START_TEST(test_sigterm_like_sigint)
+{
+    stop_with(SIGTERM, "sigterm");
+}
+END_TEST
+
+START_TEST(test_sighup_like_sigint)
+{
+    stop_with(SIGHUP, "sighup");
+}
+END_TEST
+
+/* ---- items 5 and 9: default outputs ---- */
+
+/* `outputs: []` means the default outputs (and leaked the empty array); on a
+ * model without a rotor node there is no default: an error says so at the
+ * analysis (exit 2 printed nothing). */
+START_TEST(test_default_outputs)
+{
+    const char *an = "  - {name: t, type: transient, speed: 100 rad/s, t_stop: 0.01 s, "
+                     "outputs: []}\n";
+    ck_assert_int_eq(rd_test_run_netlist(RD_SOURCE_DIR "/tests/data/jeffcott.yaml", TMP,
+                                         "empty_outputs", NULL, an),
+                     0);
+    char *csv = rd_test_read_out(TMP, "empty_outputs", "transient.csv");
+    ck_assert(strncmp(csv, "time[s],unb.at.x[m],unb.at.y[m]\n", 32) == 0);
+    free(csv);
+    const char *nl = rd_test_write(TMP, "no_rotor.yaml",
+                                   "netlist: 1\nblocks:\n"
+                                   "  - {name: m, type: mass.point2, params: {mass: 1 kg}}\n"
+                                   "  - {name: k, type: spring.linear, params: {kxx: 1e4 N/m, "
+                                   "kyy: 1e4 N/m}}\n"
+                                   "connections: [[m.p, k.a], [ground, k.b]]\n"
+                                   "analyses:\n"
+                                   "  - {name: t, type: transient, speed: 0 rad/s, t_stop: 1 s}\n");
+    const char *args[] = {"check", nl, NULL};
+    pid_t pid = rd_test_spawn(NULL, TMP "/norotor.out", TMP "/norotor.err", args);
+    ck_assert_int_eq(rd_test_wait(pid), 2);
+    char *err = rd_file_read(TMP "/norotor.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, "no_rotor.yaml:7:5: error: analysis 't': no outputs given and the "
+                              "model has no rotor node"),
+                  "%s", err);
+    free(err);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("hostile");
+    TCase *tc = tcase_create("hostile");
+    tcase_set_timeout(tc, 60);
+    tcase_add_unchecked_fixture(tc, setup, NULL);
+    tcase_add_test(tc, test_deep_nesting_refused_fast);
+    tcase_add_test(tc, test_node_count_message);
+    tcase_add_test(tc, test_fifo_netlist_refused);
+    tcase_add_test(tc, test_linked_folder_not_followed);
+    tcase_add_test(tc, test_report_template_checked);
+    tcase_add_test(tc, test_sigterm_like_sigint);
+    tcase_add_test(tc, test_sighup_like_sigint);
+    tcase_add_test(tc, test_default_outputs);
+    suite_add_tcase(s, tc);
+    int failed = rd_test_run(s, CK_FORK_GETENV);
+    return failed != 0;
+}
