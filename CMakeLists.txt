@@ -4,6 +4,9 @@ cmake_minimum_required(VERSION 3.20)
 project(rotordyn VERSION 0.1.0 LANGUAGES C CXX)
 
 option(RD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# tests/fuzz: the libFuzzer harnesses of the four loaders (clang only; the
+# whole build then gets coverage instrumentation and ASan+UBSan; `make fuzz`).
+option(RD_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang, ASan+UBSan)" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -16,9 +19,23 @@ add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wall> $<$<COMPILE_LANGUAGE:C>:-Wext
 # -Wformat-truncation (part of -Wall) guesses at every bounded snprintf, and its
 # guesses change with the optimisation level and sanitizers; truncating a
 # message or a label to its buffer is the intended behaviour of those calls.
-add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wno-format-truncation>)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wno-format-truncation>)
+else()
+  # clang (the fuzz build): the tables end with {NULL}, a sentinel whose other
+  # fields are zero on purpose, which clang's -Wextra flags (gcc's does not).
+  add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wno-missing-field-initializers>)
+endif()
 if(RD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RD_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RD_FUZZ needs clang (CC=clang-14 CXX=clang++-14; `make fuzz` sets them)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -135,6 +152,9 @@ target_link_libraries(rotordyn PRIVATE rotordyn_cli)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(RD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(GNUInstallDirs)
 # The man page rotordyn(1), generated from the table of commands (engine/cli/commands.c, tools/gen_man.c).

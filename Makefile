@@ -8,7 +8,7 @@ FULL ?=
 RUN_FLAGS = $(if $(FULL),--set sweep_step=5rad/s --set refine=1rad/s --set settle=150rev \
 	--set record=50rev --set I_step=0.05A,)
 
-.PHONY: all deps deps-test configure build run test sanitize bench install clean
+.PHONY: all deps deps-test configure build run test sanitize fuzz bench install clean
 
 all: build
 
@@ -41,6 +41,18 @@ sanitize: deps-test
 	cmake --build $(BUILD)-asan -j$(JOBS)
 	ctest --test-dir $(BUILD)-asan --output-on-failure -j$(JOBS)
 
+# libFuzzer on the netlist, fluid-file, fit-spec and CSV loaders (tests/fuzz,
+# clang-14 from PKGS_TEST_FUZZ), FUZZ_TIME seconds each; .ci/run uses 15.
+FUZZ_TIME ?= 300
+fuzz: deps-test
+	@if ! command -v clang-14 >/dev/null 2>&1; then \
+		echo "fuzz: clang-14 is not installed (apt-get install clang-14 libclang-rt-14-dev): skipped"; \
+		exit 0; fi; \
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -DRD_FUZZ=ON \
+		-DCMAKE_BUILD_TYPE=RelWithDebInfo && \
+	cmake --build $(BUILD)-fuzz -j$(JOBS) --target fuzz_all && \
+	tests/fuzz/run.sh $(BUILD)-fuzz $(FUZZ_TIME)
+
 bench: build
 	./bench/run $(BUILD)
 
@@ -48,4 +60,4 @@ install: build
 	cmake --install $(BUILD)
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz

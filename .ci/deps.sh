@@ -7,7 +7,7 @@ set -eu
 PKGS="build-essential cmake pkg-config libceres-dev libsundials-dev libsuitesparse-dev libyaml-dev
 check libfftw3-dev liblapacke-dev libplplot-dev plplot-driver-cairo"
 # Test-only tools, one variable per feature so that each line has one owner.
-PKGS_TEST_FUZZ=""
+PKGS_TEST_FUZZ="clang-14 libclang-rt-14-dev"
 PKGS_TEST_PYTHON=""
 PKGS_TEST_MPI=""
 PKGS_TEST_BROWSER=""
