@@ -319,6 +319,67 @@ START_TEST(test_unbalance_and_set)
 }
 END_TEST
 
+/* API 684 margins of the Jeffcott peak. The half-power points of |X| = m_u e w^2
+ * / |k - m w^2 + i c w| solve |X|^2 = A^2/2 exactly: with u = w^2,
+ * (A^2 m^2 - 2 (m_u e)^2) u^2 + A^2 (c^2 - 2 k m) u + A^2 k^2 = 0, A the peak
+ * amplitude. AF = w_p / (w_2 - w_1). Tolerance: the model bound on the
+ * amplitude (1e-7, check_ub) moves each half-power crossing by ~1e-7 of the
+ * bandwidth and the peak speed by 1e-7, so AF by at most ~3e-7; the engine's
+ * bisection stops at 1e-10 w_p per side (1.3e-9 of the bandwidth): 1e-6. The
+ * margins then follow from API 684's formulas exactly (checked on the engine's
+ * own AF, to round-off, and against the closed form with AF's tolerance). */
+static double jeff_af(const jeff *j)
+{
+    double wp, A;
+    jeff_peak(j, &wp, &A);
+    const double a = A * A * j->m * j->m - 2 * j->me * j->me,
+                 b = A * A * (j->c * j->c - 2 * j->k * j->m), cc = A * A * j->k * j->k,
+                 disc = sqrt(b * b - 4 * a * cc);
+    const double u1 = (-b - disc) / (2 * a), u2 = (-b + disc) / (2 * a);
+    return wp / fabs(sqrt(u2) - sqrt(u1));
+}
+
+START_TEST(test_unbalance_api684)
+{
+    const jeff j = jeff_load(NULL, 0);
+    double wp, A;
+    jeff_peak(&j, &wp, &A);
+    const double af = jeff_af(&j), base = 17 * (1 - 1 / (af - 1.5));
+    /* a range above the peak (margin 16.1 % >= 15.5 %: ok) and one below it
+     * (4.8 % < 10 + 15.5 %: a warning) */
+    const char *ranges[2] = {"[300 rad/s, 400 rad/s]", "[100 rad/s, 240 rad/s]"};
+    for (int k = 0; k < 2; k++) {
+        char text[512], name[32];
+        snprintf(
+            text, sizeof(text),
+            "  - {name: ub, type: unbalance_response, speed: {from: 200 rad/s, to: 300 "
+            "rad/s, step: 1 rad/s}, outputs: [disc.at.x], file: ub.csv, operating_speed: %s}\n",
+            ranges[k]);
+        snprintf(name, sizeof(name), "ub_api%d", k);
+        ck_assert_int_eq(run(jeff_netlist(name, text), name, NULL, 0), 0);
+        char *js = out_file(name, "summary.json");
+        const double afe = json_num(js, "disc.at.x.amplification_factor_1"),
+                     sm = json_num(js, "disc.at.x.separation_margin_1"),
+                     req = json_num(js, "disc.at.x.required_margin_1"),
+                     ws = json_num(js, "disc.at.x.peak_speed_1");
+        fprintf(stderr, "API 684 (%s): AF %.9g (closed %.9g), margin %.5f, required %.5f\n",
+                ranges[k], afe, af, sm, req);
+        ck_assert_double_eq_tol(afe / af, 1.0, 1e-6);
+        const double sm_ex = k == 0 ? (300 - ws) / 300 : (ws - 240) / 240;
+        ck_assert_double_eq_tol(sm, sm_ex, 1e-12);
+        ck_assert_double_eq_tol(req, (k == 0 ? 0.0 : 0.10) + 0.17 * (1 - 1 / (afe - 1.5)), 1e-12);
+        ck_assert_double_eq_tol(req, (k == 0 ? 0.0 : 0.10) + base / 100, 1e-6);
+        const bool warned = strstr(js, "API 684 requires") != NULL;
+        ck_assert(warned == (k == 1));
+        free(js);
+        csv c = csv_read(name, "ub_peaks.csv");
+        ck_assert_ptr_nonnull(strstr(c.header, ",amplification_factor,separation_margin[%],"
+                                               "required_margin[%],margin_ok"));
+        free(c.v);
+    }
+}
+END_TEST
+
 /* The table of a parameter_sweep of c over unbalance_response: the header
  * names the parameter with its unit, then the wrapped analysis's results, then
  * status; each row equals the closed form at its c (tolerance as check_ub). */
@@ -333,7 +394,8 @@ START_TEST(test_parameter_sweep)
     csv c = csv_read("psweep", "ps.csv");
     fprintf(stderr, "parameter_sweep header: %s\n", c.header);
     ck_assert_str_eq(c.header, "c[N*s/m],disc.at.x.peak_speed_1[rad/s],"
-                               "disc.at.x.peak_amplitude_1[m],status");
+                               "disc.at.x.peak_amplitude_1[m],disc.at.x.amplification_factor_1,"
+                               "status");
     ck_assert_uint_eq(c.rows, 3);
     static const double cs[3] = {100, 200, 400};
     for (size_t r = 0; r < 3; r++) {
@@ -346,6 +408,7 @@ START_TEST(test_parameter_sweep)
         ck_assert_double_eq_tol(CSV(c, r, 0), cs[r], 1e-9);
         ck_assert_double_eq_tol(CSV(c, r, 1) / wp, 1.0, 1e-7);
         ck_assert_double_eq_tol(CSV(c, r, 2) / ap, 1.0, 1e-7);
+        ck_assert_double_eq_tol(CSV(c, r, 3) / jeff_af(&j), 1.0, 1e-6); /* test_unbalance_api684 */
     }
     free(c.v);
     /* each point's own files */
@@ -701,6 +764,7 @@ static Suite *analyses_suite(void)
     tcase_add_test(tc, test_modal_jeffcott);
     tcase_add_test(tc, test_modal_paper);
     tcase_add_test(tc, test_unbalance_and_set);
+    tcase_add_test(tc, test_unbalance_api684);
     tcase_add_test(tc, test_parameter_sweep);
     tcase_add_test(tc, test_parameter_sweep_interrupted);
     tcase_add_test(tc, test_sweep_peak);

@@ -2,6 +2,7 @@
 #include "analyses/an_linear.h"
 
 #include <math.h>
+#include <stdbool.h>
 
 void rd_an_linear_point(const rd_an_env *env, const rd_linear *lin, rd_an_report *rep)
 {
@@ -50,4 +51,28 @@ double rd_an_half_power(double wp, double ap, double (*amp)(void *user, double w
             break;
         }
     return hi - lo;
+}
+
+/* API 684 §2.8 (2nd ed.): a peak with AF < 2.5 is critically damped and needs no
+ * margin; above it the required margin grows with AF towards 17 % below the
+ * operating range and 27 % above it. */
+rd_api684 rd_an_api684(double nc, double bw, double nmin, double nmax)
+{
+    rd_api684 r = {NAN, 0.0, 0.0, nc < nmin, false};
+    if (bw > 0 && isfinite(bw))
+        r.af = nc / bw;
+    if (nc < nmin)
+        r.margin = 100.0 * (nmin - nc) / nmin;
+    else if (nc > nmax)
+        r.margin = 100.0 * (nc - nmax) / nmax;
+    else
+        r.margin = -100.0 * fmin(nc - nmin, nmax - nc) / nmax;
+    if (!isfinite(r.af))
+        return r;
+    if (r.af >= 2.5) {
+        const double base = 17.0 * (1.0 - 1.0 / (r.af - 1.5));
+        r.required = r.below ? base : 10.0 + base;
+    }
+    r.ok = r.af < 2.5 || r.margin >= r.required;
+    return r;
 }

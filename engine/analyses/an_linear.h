@@ -21,4 +21,23 @@ void rd_an_linear_point(const rd_an_env *env, const rd_linear *lin, rd_an_report
  * NaN when a side is not found. */
 double rd_an_half_power(double wp, double ap, double (*amp)(void *user, double w), void *user);
 
+/* API 684 (2nd ed., 2005, §2.8; the same rule as API 617 7th ed., 2002, §2.6.2.10)
+ * amplification factor and separation margin of one response peak. */
+typedef struct rd_api684 {
+    double af;       /* N_c / (N_2 - N_1), the half-power amplification factor; NaN if unknown */
+    double margin;   /* separation margin [%] from the nearer end of the operating range:
+                        100 (N_min - N_c)/N_min below, 100 (N_c - N_max)/N_max above, negative
+                        when the peak is inside the range */
+    double required; /* the margin API 684 requires [%]: 0 when af < 2.5 (critically damped),
+                        else 17 (1 - 1/(af - 1.5)) below the range, 10 + 17 (1 - 1/(af - 1.5))
+                        above it; the larger (above) rule inside the range */
+    bool below;      /* the peak lies below the operating range */
+    bool ok;         /* margin >= required (af < 2.5: always; NaN af: false) */
+} rd_api684;
+
+/* rd_an_api684 - the amplification factor of a peak at speed nc [rad/s] with
+ * half-power bandwidth bw [rad/s], and its separation margin against the
+ * operating range [nmin, nmax] [rad/s] (0 < nmin <= nmax). Pure function. */
+rd_api684 rd_an_api684(double nc, double bw, double nmin, double nmax);
+
 #endif

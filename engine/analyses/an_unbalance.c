@@ -4,6 +4,8 @@
  * `unbalance` block), one complex solve per speed (solvers/unbalance.c). */
 #include <complex.h>
 #include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -23,9 +25,11 @@ typedef struct ub_cfg {
     rd_signal *sig;
     size_t nsig;
     char *file, *peaks_file;
+    double op[2]; /* operating speed range [rad/s] (API 684 margins) when has_op */
+    bool has_op;
 } ub_cfg;
 
-static const char *const ub_keys[] = {"speed", "about", NULL};
+static const char *const ub_keys[] = {"speed", "about", "operating_speed", NULL};
 
 static void ub_free(void *p)
 {
@@ -37,6 +41,28 @@ static void ub_free(void *p)
     free(c->file);
     free(c->peaks_file);
     free(c);
+}
+
+/* `operating_speed`: one speed (the operating point) or [min, max], for the
+ * API 684 separation margins of NAME_peaks.csv. */
+static int parse_operating(const rd_an_env *env, const rd_node *an, ub_cfg *c, rd_diag *d)
+{
+    double *v = NULL;
+    size_t n = 0;
+    int rc = rd_an_values(env, an, "operating_speed", RD_ANG_SPEED, false, &v, &n, d);
+    if (rc == RD_OK && n > 0) {
+        c->op[0] = v[0];
+        c->op[1] = v[n - 1];
+        c->has_op = true;
+        if (n > 2 || !(c->op[0] > 0) || c->op[1] < c->op[0]) {
+            rd_node_error(d, rd_node_get(an, "operating_speed"),
+                          "operating_speed must be one speed > 0 or [min, max] with 0 < min <= "
+                          "max");
+            rc = RD_EINVAL;
+        }
+    }
+    free(v);
+    return rc;
 }
 
 static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
@@ -65,6 +91,7 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
                           c->sig[i].name);
             rc = RD_EINVAL;
         }
+    rc |= parse_operating(env, an, c, d);
     c->file = rd_an_outfile(env, an, "unbalance_response.csv");
     c->peaks_file = c->file ? rd_an_sibling(c->file, "_peaks") : NULL;
     return rc == RD_OK && c->file && c->peaks_file ? RD_OK : RD_EINVAL;
@@ -177,18 +204,68 @@ static double grid_step(const ub_cfg *c, double w)
     return h;
 }
 
+/* The API 684 margins of the peak at wp with half-power bandwidth bw: for one
+ * speed only the amplification factor means anything. */
+static rd_api684 api684_of(const ub_cfg *c, double wp, double bw)
+{
+    return rd_an_api684(wp, bw, c->has_op ? c->op[0] : wp, c->has_op ? c->op[1] : wp);
+}
+
+/* The API 684 columns of one peak in NAME_peaks.csv (amplification factor;
+ * with operating_speed the separation margin, the required one, the verdict). */
+static void write_api684(const ub_cfg *c, double wp, double bw, FILE *fp)
+{
+    const rd_api684 a = api684_of(c, wp, bw);
+    fprintf(fp, ",%.10g", a.af);
+    if (c->has_op)
+        fprintf(fp, ",%.6g,%.6g,%s", a.margin, a.required, a.ok ? "true" : "false");
+    fputc('\n', fp);
+}
+
+/* The results of peak j of output k (the first two per output): speed,
+ * amplitude, amplification factor, margins (fractions), and a warning when
+ * the margin falls short of API 684's. */
+static void report_peak(const rd_an_env *env, const ub_cfg *c, size_t k, int j, double wp,
+                        double ap, double bw, rd_an_report *rep)
+{
+    char key[200];
+    const char *nm = c->sig[k].name;
+    snprintf(key, sizeof(key), "%s.peak_speed_%d", nm, j + 1);
+    rd_report_num(rep, key, wp, "rad/s");
+    snprintf(key, sizeof(key), "%s.peak_amplitude_%d", nm, j + 1);
+    rd_report_num(rep, key, ap, c->sig[k].unit);
+    const rd_api684 a = api684_of(c, wp, bw);
+    snprintf(key, sizeof(key), "%s.amplification_factor_%d", nm, j + 1);
+    rd_report_num(rep, key, a.af, NULL);
+    if (!c->has_op)
+        return;
+    snprintf(key, sizeof(key), "%s.separation_margin_%d", nm, j + 1);
+    rd_report_num(rep, key, a.margin / 100.0, NULL);
+    snprintf(key, sizeof(key), "%s.required_margin_%d", nm, j + 1);
+    rd_report_num(rep, key, a.required / 100.0, NULL);
+    if (!a.ok)
+        rd_report_warn(rep, &env->sink,
+                       "%s: the peak at %.6g rad/s (amplification factor %.3g) is %s the operating "
+                       "range [%g, %g] rad/s with a separation margin of %.3g %%; API 684 requires "
+                       "%.3g %%",
+                       nm, wp, a.af, a.margin < 0 ? "inside" : (a.below ? "below" : "above"),
+                       c->op[0], c->op[1], a.margin, a.required);
+}
+
 /* NAME_peaks.csv: every refined peak of every output with its half-power
  * bandwidth, and a warning where the grid step exceeds it (the grid's own
  * maximum then understates the peak). */
 static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance_result *r,
-                       amp_ctx *a, rd_an_report *rep)
+                       amp_ctx *a, double *bws, rd_an_report *rep)
 {
     rd_afile f;
     int rc = rd_afile_open(&f, c->peaks_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "speed[rad/s],output,peak,amplitude,unit,grid_amplitude,half_power_bandwidth"
-                  "[rad/s],damping_ratio,grid_step[rad/s],resolved\n");
+    fprintf(f.fp,
+            "speed[rad/s],output,peak,amplitude,unit,grid_amplitude,half_power_bandwidth"
+            "[rad/s],damping_ratio,grid_step[rad/s],resolved,amplification_factor%s\n",
+            c->has_op ? ",separation_margin[%],required_margin[%],margin_ok" : "");
     for (size_t k = 0; k < c->nsig; k++)
         for (int j = 0; j < r->npeaks[k]; j++) {
             size_t at = k * (size_t)r->max_peaks + (size_t)j;
@@ -199,8 +276,10 @@ static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance
             a->dof = (int)c->sig[k].dof;
             double bw = rd_an_half_power(wp, ap, amp_at, a), h = grid_step(c, wp);
             bool ok = !(h > bw);
-            fprintf(f.fp, "%.10g,%s,%d,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", wp, c->sig[k].name,
+            fprintf(f.fp, "%.10g,%s,%d,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s", wp, c->sig[k].name,
                     j + 1, ap, c->sig[k].unit, grid, bw, bw / (2 * wp), h, ok ? "true" : "false");
+            write_api684(c, wp, bw, f.fp);
+            bws[at] = bw;
             if (!ok)
                 rd_report_warn(rep, &env->sink,
                                "%s: the peak at %.6g rad/s (%.4g %s refined) is narrower than the "
@@ -250,17 +329,21 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         int npk = 0;
         for (size_t k = 0; k < c->nsig; k++)
             npk += r.npeaks[k];
-        if (npk > 0 && write_peaks(env, c, &r, &ac, rep) == RD_OK)
+        double *bws = malloc((c->nsig * (size_t)r.max_peaks + 1) * sizeof(double));
+        for (size_t i = 0; bws && i < c->nsig * (size_t)r.max_peaks; i++)
+            bws[i] = NAN;
+        if (npk > 0 && bws && write_peaks(env, c, &r, &ac, bws, rep) == RD_OK)
             rd_report_add_file(rep, c->peaks_file, "peaks");
-        for (size_t k = 0; k < c->nsig; k++)
+        for (size_t k = 0; bws && k < c->nsig; k++)
             for (int j = 0; j < r.npeaks[k] && j < 2; j++) {
-                char key[200];
-                snprintf(key, sizeof(key), "%s.peak_speed_%d", c->sig[k].name, j + 1);
-                rd_report_num(rep, key, r.peak_speed[k * (size_t)r.max_peaks + (size_t)j], "rad/s");
-                snprintf(key, sizeof(key), "%s.peak_amplitude_%d", c->sig[k].name, j + 1);
-                rd_report_num(rep, key, r.peak_amp[k * (size_t)r.max_peaks + (size_t)j],
-                              c->sig[k].unit);
+                const size_t at = k * (size_t)r.max_peaks + (size_t)j;
+                report_peak(env, c, k, j, r.peak_speed[at], r.peak_amp[at], bws[at], rep);
             }
+        if (!bws) {
+            rd_report_fail(rep, "out of memory for the peaks");
+            rc = RD_ENOMEM;
+        }
+        free(bws);
         rd_an_plot(env, c->an, c->file, "unbalance", rep);
     }
     rd_unbalance_result_free(&r);
