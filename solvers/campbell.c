@@ -183,6 +183,8 @@ void rd_campbell_free(rd_campbell *cb)
     free(cb->track_mac);
     free(cb->critical);
     free(cb->critical_track);
+    free(cb->critical_backward);
+    free(cb->critical_backward_track);
     free(cb->errmsg);
     memset(cb, 0, sizeof(*cb));
 }
@@ -205,10 +207,13 @@ static int campbell_alloc(rd_campbell *cb, int n, int ns, int nm, bool shapes)
     cb->track_mac = calloc(cells, sizeof(double));
     cb->critical = malloc(sizeof(double) * cells);
     cb->critical_track = malloc(sizeof(int) * cells);
+    cb->critical_backward = malloc(sizeof(double) * cells);
+    cb->critical_backward_track = malloc(sizeof(int) * cells);
     if (shapes)
         cb->shape = calloc(cells * (size_t)n, sizeof(double complex));
     if (!cb->speeds || !cb->sorted || !cb->sorted_count || !cb->track || !cb->track_mac ||
-        !cb->critical || !cb->critical_track || (shapes && !cb->shape))
+        !cb->critical || !cb->critical_track || !cb->critical_backward ||
+        !cb->critical_backward_track || (shapes && !cb->shape))
         return RD_ENOMEM;
     return RD_OK;
 }
@@ -247,7 +252,8 @@ static void record_sorted(camp_run *r, int i)
     }
 }
 
-/* Forward 1x crossing of track t between speeds i-1 and i: refine and record.
+/* 1x crossing of track t between speeds i-1 and i, forward or backward (the
+ * track's label at both ends): refine and record.
  */
 static int check_crossing(camp_run *r, int i, int t)
 {
@@ -259,7 +265,8 @@ static int check_crossing(camp_run *r, int i, int t)
     /* at zero speed a degenerate pair may carry either label (netlist-schema §7)
      */
     bool fwd = m1->whirl == RD_WHIRL_FORWARD && (m0->whirl == RD_WHIRL_FORWARD || a == 0.0);
-    if (!fwd || !((fa > 0.0 && fb <= 0.0) || (fa < 0.0 && fb >= 0.0)))
+    bool bwd = m1->whirl == RD_WHIRL_BACKWARD && (m0->whirl == RD_WHIRL_BACKWARD || a == 0.0);
+    if (!(fwd || bwd) || !((fa > 0.0 && fb <= 0.0) || (fa < 0.0 && fb >= 0.0)))
         return RD_OK;
     int n = r->sys->n;
     branch_ctx bc = {r->sys,
@@ -285,8 +292,13 @@ static int check_crossing(camp_run *r, int i, int t)
     double root = fb == 0.0 ? b : brent_root(&bc, a, b, fa, fb);
     if (bc.rc != RD_OK)
         return bc.rc;
-    cb->critical[cb->ncritical] = root;
-    cb->critical_track[cb->ncritical++] = t;
+    if (fwd) {
+        cb->critical[cb->ncritical] = root;
+        cb->critical_track[cb->ncritical++] = t;
+    } else {
+        cb->critical_backward[cb->ncritical_backward] = root;
+        cb->critical_backward_track[cb->ncritical_backward++] = t;
+    }
     return RD_OK;
 }
 
@@ -313,6 +325,11 @@ static int advance_tracks(camp_run *r, int i)
         }
         const double complex *v = r->s.vec + (size_t)c * n;
         rd_modal_fill_mode(r->sys, r->o.whirl_tol, r->s.re[c], r->s.im[c], v, &cb->track[at]);
+        const double f0 = r->fprev[t], f1 = cb->track[at].freq;
+        if (f0 > 0 && f1 > 0 && (f1 > RD_TRACK_JUMP * f0 || f0 > RD_TRACK_JUMP * f1)) {
+            if (cb->track_jumps++ == 0)
+                cb->track_jump_speed = cb->speeds[i];
+        }
         cb->track_mac[at] = r->mac[t * nc + c];
         memcpy(r->cur + (size_t)t * n, v, sizeof(double complex) * n);
     }
@@ -339,17 +356,23 @@ static void start_tracks(camp_run *r)
     memcpy(r->prev, r->s.vec, sizeof(double complex) * (size_t)cb->ntracks * n);
 }
 
+static void sort_speeds(double *w, int *track, int n)
+{
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && w[j - 1] > w[j]; --j) {
+            double s = w[j];
+            int t = track[j];
+            w[j] = w[j - 1];
+            track[j] = track[j - 1];
+            w[j - 1] = s;
+            track[j - 1] = t;
+        }
+}
+
 static void sort_critical(rd_campbell *cb)
 {
-    for (int i = 1; i < cb->ncritical; ++i)
-        for (int j = i; j > 0 && cb->critical[j - 1] > cb->critical[j]; --j) {
-            double s = cb->critical[j];
-            int t = cb->critical_track[j];
-            cb->critical[j] = cb->critical[j - 1];
-            cb->critical_track[j] = cb->critical_track[j - 1];
-            cb->critical[j - 1] = s;
-            cb->critical_track[j - 1] = t;
-        }
+    sort_speeds(cb->critical, cb->critical_track, cb->ncritical);
+    sort_speeds(cb->critical_backward, cb->critical_backward_track, cb->ncritical_backward);
 }
 
 static int check_speeds(const double *speeds, int ns, char **err)

@@ -163,12 +163,23 @@ typedef struct rd_campbell {
     double *critical;      /* ncritical forward 1x crossings [rad/s], ascending */
     int *critical_track;   /* track of each critical speed */
     int ncritical;
-    int dropped;        /* most complex pairs below the floor at one speed */
-    double dropped_max; /* their largest |lambda| over the speeds [1/s] */
-    double floor_max;   /* the largest floor applied [rad/s] */
-    int n;              /* DOFs */
-    char *errmsg;       /* why the call failed (malloc'ed), NULL on success */
+    double *critical_backward;    /* ncritical_backward backward 1x crossings [rad/s], ascending */
+    int *critical_backward_track; /* track of each */
+    int ncritical_backward;
+    int track_jumps;         /* steps where a track's frequency changed by more than a factor
+                                RD_TRACK_JUMP between neighbouring speeds (tracking lost or a
+                                grid too coarse: the tracks and critical speeds are suspect) */
+    double track_jump_speed; /* the first such step's upper speed [rad/s] */
+    int dropped;             /* most complex pairs below the floor at one speed */
+    double dropped_max;      /* their largest |lambda| over the speeds [1/s] */
+    double floor_max;        /* the largest floor applied [rad/s] */
+    int n;                   /* DOFs */
+    char *errmsg;            /* why the call failed (malloc'ed), NULL on success */
 } rd_campbell;
+
+/* A tracked frequency that changes by more than this factor from one speed of
+ * the grid to the next is a jump (rd_campbell.track_jumps). */
+#define RD_TRACK_JUMP 1.5
 
 /* rd_modal_campbell - run rd_modal_solve at each of the nspeeds (>= 1) speeds
  * [rad/s] (ascending, >= 0), track the `modes` lowest modes of the first speed
@@ -176,7 +187,8 @@ typedef struct rd_campbell {
  * assignment of the largest MAC among the modes + 4 lowest candidates), and
  * find the forward 1x critical speeds: sign changes of w_d(omega) - omega on a
  * track labelled forward at both ends of a speed interval, refined by Brent's
- * method re-solving the eigenproblem (|d omega| <= 1e-9 omega + 1e-9 rad/s).
+ * method re-solving the eigenproblem (|d omega| <= 1e-9 omega + 1e-9 rad/s);
+ * the backward ones likewise on tracks labelled backward (critical_backward).
  * opts may be NULL. Returns RD_OK or a negative RD_E code (rd_campbell_errmsg
  * says why); cb is overwritten; free with rd_campbell_free, also after a
  * failure. */

@@ -227,6 +227,59 @@ START_TEST(test_modal_jeffcott_light_shaft)
 }
 END_TEST
 
+/* The backward 1x critical speed of the Jeffcott's disc tilt (disc at mid-span
+ * of a symmetric shaft: tilt and translation decouple). Tilt (undamped):
+ * Id w^2 -+ Ip W w - k_t = 0, so the backward branch meets w = W at
+ * W = sqrt(k_t / (Id + Ip)) and the forward one never when Ip > Id (here 0.1 >
+ * 0.05). k_t is the mid-span couple stiffness of the pinned Timoshenko shaft by
+ * Castigliano (moment M x/L, shear M/L, pin reactions M/L): 1/k_t = L/(12 E I) +
+ * 1/(kappa G A L) + 2/(k_pin L^2), exact for the element (static nodal loads).
+ * Tolerance: the shaft's mass moving in the antisymmetric shape, ~ rho A L
+ * (L/8)^2 / (Id + Ip) (4e-6 at 1 kg/m^3), x 5; Brent's 1e-9. (The translational
+ * pair, split only ~1e-8 by the shaft's own gyroscopics, loses its tracks to
+ * the end-slope modes on this grid: the run warns `track_jumps`; docs/modal.md.) */
+START_TEST(test_modal_backward_critical)
+{
+    const jeff j = jeff_load(&RHO1, 1);
+    const char *nl = jeff_netlist("modal_bw", "  - {name: m, type: modal, speeds: {from: 0 rad/s, "
+                                              "to: 800 rad/s, step: 20 rad/s}, modes: 4}\n");
+    ck_assert_int_eq(run(nl, "modal_bw", &RHO1, 1), 0);
+    rd_model *m = rd_test_model(DATA "jeffcott.yaml", &RHO1, 1);
+    const double L = bparam(m, "shaft", "length"), D = bparam(m, "shaft", "diameter");
+    const double E = bparam(m, "shaft", "E"), nu = bparam(m, "shaft", "poisson");
+    const double A = M_PI * D * D / 4, Ia = M_PI * pow(D, 4) / 64, G = E / (2 * (1 + nu));
+    const double kappa = 6 * (1 + nu) / (7 + 6 * nu), kp = bparam(m, "pin_l", "kxx");
+    const double kt = 1 / (L / (12 * E * Ia) + 1 / (kappa * G * A * L) + 2 / (kp * L * L));
+    const double Id = bparam(m, "disc", "Id"), Ip = bparam(m, "disc", "Ip");
+    const double wtilt = sqrt(kt / (Id + Ip));
+    rd_model_free(&m);
+    char *js = out_file("modal_bw", "summary.json");
+    const double tol_r = 5 * j.shaft_mass * (L / 8) * (L / 8) / (Id + Ip) + 1e-9;
+    /* the backward tilt crossing among the backward ones; no forward one near it */
+    double best = INFINITY;
+    for (int k = 1; k <= 4; k++) {
+        char key[48];
+        snprintf(key, sizeof(key), "\"critical_speed_backward_%d\"", k);
+        if (strstr(js, key)) {
+            snprintf(key, sizeof(key), "critical_speed_backward_%d", k);
+            const double b = json_num(js, key);
+            fprintf(stderr, "backward critical speed %d: %.9f rad/s (tilt closed form %.9f)\n", k,
+                    b, wtilt);
+            if (fabs(b / wtilt - 1) < fabs(best / wtilt - 1))
+                best = b;
+        }
+        snprintf(key, sizeof(key), "\"critical_speed_%d\"", k);
+        if (strstr(js, key)) {
+            snprintf(key, sizeof(key), "critical_speed_%d", k);
+            ck_assert_double_gt(fabs(json_num(js, key) / wtilt - 1), 0.1);
+        }
+    }
+    ck_assert_double_eq_tol(best / wtilt, 1.0, tol_r);
+    ck_assert_ptr_nonnull(strstr(js, "\"track_jumps\": 2")); /* the warning above, not silent */
+    free(js);
+}
+END_TEST
+
 /* Paper rotor on 1e7 N/m supports: the first frequency 482.19 rad/s, and
  * modal.csv equals solvers/modal on the engine's own linearisation to the 10
  * digits the CSV keeps (same numbers; 1e-9 relative). */
@@ -774,6 +827,7 @@ static Suite *analyses_suite(void)
     tcase_add_test(tc, test_summary_keys);
     tcase_add_test(tc, test_exit_codes_and_check);
     tcase_add_test(tc, test_modal_jeffcott_light_shaft);
+    tcase_add_test(tc, test_modal_backward_critical);
     tcase_add_test(tc, test_sweep_continuation_light_shaft);
     suite_add_tcase(s, tc);
     return s;

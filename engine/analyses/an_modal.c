@@ -256,7 +256,21 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
         snprintf(key, sizeof(key), "critical_speed_%d", k + 1);
         rd_report_num(rep, key, cb.critical[k], "rad/s");
     }
+    for (int k = 0; k < cb.ncritical_backward; k++) {
+        char key[48];
+        snprintf(key, sizeof(key), "critical_speed_backward_%d", k + 1);
+        rd_report_num(rep, key, cb.critical_backward[k], "rad/s");
+    }
     report_floor(env, &cb, rep);
+    rd_report_num(rep, "track_jumps", cb.track_jumps, NULL);
+    if (cb.track_jumps > 0)
+        rd_report_warn(rep, &env->sink,
+                       "%d Campbell track step(s) changed frequency by more than a factor %g "
+                       "between neighbouring speeds (first at %.6g rad/s): the tracking followed "
+                       "another mode or the speed grid is too coarse, so the tracks and the "
+                       "critical speeds found on them are suspect; refine the speed grid or "
+                       "compare modal.csv (rank order)",
+                       cb.track_jumps, RD_TRACK_JUMP, cb.track_jump_speed);
     if (cb.nspeeds > 0)
         for (int k = 0; k < cb.sorted_count[0] && k < 6; k++) {
             char key[40];
