@@ -218,6 +218,13 @@ double rd_fluid_shear_stress(const rd_mr_fluid *f, double tau_y, double gdot)
         return sign_of(gdot) * (tau_y + eta * fabs(gdot));
     case RD_CONST_BINGHAM: return sign_of(gdot) * (tau_y + eta * fabs(gdot));
     case RD_CONST_NEWTONIAN: return eta * gdot;
+    case RD_CONST_HB:
+    case RD_CONST_CASSON:
+        return rd_flow_stress(f->law,
+                              &(rd_flow_params){tau_y, f->consistency.c[0], f->flow_index.c[0], eta,
+                                                f->core_ratio,
+                                                f->shear_rate_ref > 0.0 ? f->shear_rate_ref : 1.0},
+                              gdot, NULL);
     }
     return 0.0;
 }
@@ -238,5 +245,16 @@ void rd_fluid_shear_stress_grad(const rd_mr_fluid *f, double tau_y, double gdot,
         break;
     case RD_CONST_BINGHAM: break;
     case RD_CONST_NEWTONIAN: g[2] = 0.0; break;
+    case RD_CONST_HB:
+    case RD_CONST_CASSON: {
+        double g5[RD_FLOW_NGRAD];
+        rd_flow_stress(f->law,
+                       &(rd_flow_params){tau_y, f->consistency.c[0], f->flow_index.c[0],
+                                         f->viscosity, f->core_ratio,
+                                         f->shear_rate_ref > 0.0 ? f->shear_rate_ref : 1.0},
+                       gdot, g5);
+        g[0] = g5[3], g[1] = g5[4], g[2] = g5[0];
+        break;
+    }
     }
 }

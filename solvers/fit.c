@@ -83,54 +83,143 @@ static int find_levels(rd_fit_problem *prob)
     return RD_OK;
 }
 
-int rd_fit_init(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
-                const rd_fit_data *data)
+const char *const *rd_fit_field_law_names(char q, rd_field_law_kind law)
 {
-    assert(prob && data);
-    memset(prob, 0, sizeof *prob);
-    if (data->m == 0 || !data->H || !data->tau || (kind != RD_FIT_YIELD && !data->gdot))
-        return RD_EINVAL;
-    prob->kind = kind;
-    prob->data = *data;
-    prob->max_restarts = 4;
+    static const char *const names[2][3][4] = {
+        {{"K0", NULL}, {"K0", "Kk", "Ke", NULL}, {"K0", "Ks", "Kh", NULL}},
+        {{"n0", NULL}, {"n0", "nk", "ne", NULL}, {"n0", "ns", "nh", NULL}}};
+    int law_i = law == RD_FLAW_POWER ? 1 : law == RD_FLAW_SATURATING ? 2 : 0;
+    return names[q == 'n'][law_i];
+}
+
+/* The coefficients of a field law: c0 in the quantity's unit (positive),
+ * the power law's c1 [unit/(kA/m)^c2] free and c2 > 0, the saturating law's
+ * c1 [unit] free and c2 [kA/m] > 0. */
+static void add_field_law(rd_fit_problem *prob, char q, rd_field_law_kind law)
+{
+    const char *u = q == 'K' ? "Pa" : "-";
+    const char *const *names = rd_fit_field_law_names(q, law);
+    add_param(prob, names[0], u, true);
+    if (law == RD_FLAW_POWER) {
+        add_param(prob, names[1], q == 'K' ? "Pa/(kA/m)^e" : "1/(kA/m)^e", false);
+        add_param(prob, names[2], "-", true);
+    } else if (law == RD_FLAW_SATURATING) {
+        add_param(prob, names[1], u, false);
+        add_param(prob, names[2], "kA/m", true);
+    }
+}
+
+static bool uses_viscosity(rd_constitutive cl)
+{
+    return cl != RD_CONST_HB;
+}
+
+static bool uses_core(rd_constitutive cl)
+{
+    return cl == RD_CONST_BILINEAR || cl == RD_CONST_HB || cl == RD_CONST_CASSON;
+}
+
+/* Per-level parameters NAME_1..NAME_L; RD_EINVAL when they do not fit. */
+static int add_level_params(rd_fit_problem *prob, const char *name, const char *unit)
+{
+    for (size_t l = 0; l < prob->nlevels; l++) {
+        if (prob->np >= RD_FIT_MAX_PARAMS)
+            return RD_EINVAL;
+        char nm[RD_FIT_NAME_LEN];
+        snprintf(nm, sizeof nm, "%s_%zu", name, l + 1);
+        add_param(prob, nm, unit, true);
+    }
+    return RD_OK;
+}
+
+static void fluid_defaults(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl,
+                           rd_constitutive cl, rd_field_law_kind klaw, rd_field_law_kind nlaw)
+{
     prob->fluid.law = kind == RD_FIT_YIELD ? RD_CONST_BILINEAR : cl;
     prob->fluid.viscosity = 0.3;
     prob->fluid.core_ratio = cl == RD_CONST_BINGHAM ? RD_BINGHAM_RATIO : 500;
+    prob->fluid.shear_rate_ref = 1.0;
+    prob->fluid.consistency.law = kind == RD_FIT_JOINT ? klaw : RD_FLAW_CONSTANT;
+    prob->fluid.flow_index.law = kind == RD_FIT_JOINT ? nlaw : RD_FLAW_CONSTANT;
+    prob->fluid.consistency.field_unit = prob->fluid.flow_index.field_unit = 1000.0;
+    prob->fluid.consistency.c[0] = 0.3;
+    prob->fluid.flow_index.c[0] = 1.0;
     rd_yield_stress *y = &prob->fluid.yield;
     y->law = kind == RD_FIT_LEVELS ? RD_YIELD_ZERO : yl;
     y->field_unit = 1000.0; /* kA/m and kPa: the fluid file's units */
     y->stress_unit = 1000.0;
     y->clip = false; /* a smooth model while fitting; the file gets clip: true */
+}
+
+/* The constitutive parameters of a flow fit, in the order fit.h states. */
+static int add_flow_params(rd_fit_problem *prob, rd_fit_kind kind, rd_constitutive cl,
+                           rd_field_law_kind klaw, rd_field_law_kind nlaw)
+{
+    int rc = RD_OK;
+    if (kind == RD_FIT_JOINT && cl == RD_CONST_HB) {
+        prob->i_K = prob->np;
+        add_field_law(prob, 'K', klaw);
+        prob->i_n = prob->np;
+        add_field_law(prob, 'n', nlaw);
+    }
+    if (uses_viscosity(cl)) {
+        prob->i_visc = prob->np;
+        add_param(prob, "viscosity", "Pa*s", true);
+    }
+    if (uses_core(cl)) {
+        prob->i_alpha = prob->np;
+        add_param(prob, "core_viscosity_ratio", "-", true)->tr = RD_PT_LOG1;
+    }
+    if (kind == RD_FIT_LEVELS) {
+        prob->i_tau_y = prob->np;
+        rc = add_level_params(prob, "tau_y", "Pa");
+        if (rc == RD_OK && cl == RD_CONST_HB) {
+            prob->i_K = prob->np;
+            rc = add_level_params(prob, "K", "Pa");
+            prob->i_n = prob->np;
+            if (rc == RD_OK)
+                rc = add_level_params(prob, "n", "-");
+        }
+    }
+    return rc;
+}
+
+int rd_fit_init_laws(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
+                     rd_field_law_kind klaw, rd_field_law_kind nlaw, const rd_fit_data *data)
+{
+    assert(prob && data);
+    memset(prob, 0, sizeof *prob);
+    if (data->m == 0 || !data->H || !data->tau || (kind != RD_FIT_YIELD && !data->gdot))
+        return RD_EINVAL;
+    if (kind != RD_FIT_YIELD && cl == RD_CONST_NEWTONIAN)
+        return RD_EINVAL;
+    prob->kind = kind;
+    prob->data = *data;
+    prob->max_restarts = 4;
+    fluid_defaults(prob, kind, yl, cl, klaw, nlaw);
     if (kind != RD_FIT_LEVELS) {
-        const char *const *names = rd_yield_param_names(y->law);
+        const char *const *names = rd_yield_param_names(prob->fluid.yield.law);
         for (size_t k = 0; names[k]; k++) {
             bool pos = strcmp(names[k], "k") == 0 || strcmp(names[k], "tau_sat") == 0 ||
                        strcmp(names[k], "h_sat") == 0;
-            add_param(prob, names[k], yield_unit(y->law, k), pos);
+            add_param(prob, names[k], yield_unit(prob->fluid.yield.law, k), pos);
         }
     }
-    if (kind != RD_FIT_YIELD) {
-        add_param(prob, "viscosity", "Pa*s", true);
-        if (cl == RD_CONST_BILINEAR)
-            add_param(prob, "core_viscosity_ratio", "-", true)->tr = RD_PT_LOG1;
-    }
+    prob->i_visc = prob->i_alpha = prob->i_tau_y = prob->i_K = prob->i_n = RD_FIT_MAX_PARAMS;
     int rc = kind == RD_FIT_YIELD ? RD_OK : find_levels(prob);
+    if (rc == RD_OK && kind != RD_FIT_YIELD)
+        rc = add_flow_params(prob, kind, cl, klaw, nlaw);
     if (rc != RD_OK) {
         rd_fit_free(prob);
         return rc;
     }
-    if (kind == RD_FIT_LEVELS) {
-        for (size_t l = 0; l < prob->nlevels; l++) {
-            if (prob->np >= RD_FIT_MAX_PARAMS) {
-                rd_fit_free(prob);
-                return RD_EINVAL;
-            }
-            char nm[RD_FIT_NAME_LEN];
-            snprintf(nm, sizeof nm, "tau_y_%zu", l + 1);
-            add_param(prob, nm, "Pa", true);
-        }
-    }
     return RD_OK;
+}
+
+int rd_fit_init(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
+                const rd_fit_data *data)
+{
+    return rd_fit_init_laws(prob, kind, yl, cl, RD_FLAW_CONSTANT, RD_FLAW_CONSTANT, data);
 }
 
 void rd_fit_free(rd_fit_problem *prob)
@@ -154,15 +243,6 @@ rd_fit_param *rd_fit_param_find(rd_fit_problem *prob, const char *name)
     return NULL;
 }
 
-/* Index of the first per-level tau_y, viscosity and ratio (or np). */
-static size_t index_of(const rd_fit_problem *prob, const char *name)
-{
-    for (size_t j = 0; j < prob->np; j++)
-        if (strcmp(prob->p[j].name, name) == 0)
-            return j;
-    return prob->np;
-}
-
 void rd_fit_apply(rd_fit_problem *prob)
 {
     rd_mr_fluid *f = &prob->fluid;
@@ -176,6 +256,14 @@ void rd_fit_apply(rd_fit_problem *prob)
         else if (strcmp(p->name, "core_viscosity_ratio") == 0)
             f->core_ratio = p->value;
     }
+    if (prob->kind == RD_FIT_JOINT && f->law == RD_CONST_HB) {
+        size_t nk = rd_field_law_ncoef(f->consistency.law),
+               nn = rd_field_law_ncoef(f->flow_index.law);
+        for (size_t k = 0; k < nk; k++)
+            f->consistency.c[k] = prob->p[prob->i_K + k].value;
+        for (size_t k = 0; k < nn; k++)
+            f->flow_index.c[k] = prob->p[prob->i_n + k].value;
+    }
 }
 
 /* Number of yield-law parameters (they come first in p). */
@@ -188,6 +276,68 @@ static size_t n_yield(const rd_fit_problem *prob)
     while (names[n])
         n++;
     return n;
+}
+
+/* One local constitutive value and its derivatives d value/d p[idx[k]]. */
+typedef struct dep {
+    double v;
+    size_t n, idx[8];
+    double d[8];
+} dep;
+
+static void dep_one(dep *q, const rd_fit_problem *prob, size_t j)
+{
+    q->n = 0;
+    if (j < prob->np) {
+        q->v = prob->p[j].value;
+        q->n = 1, q->idx[0] = j, q->d[0] = 1.0;
+    }
+}
+
+/* A field law's value at the level and its coefficient derivatives. */
+static void dep_law(dep *q, const rd_field_law *l, double H, size_t first)
+{
+    double g[3];
+    q->v = rd_field_law_eval(l, H);
+    q->n = rd_field_law_grad(l, H, g);
+    for (size_t k = 0; k < q->n; k++)
+        q->idx[k] = first + k, q->d[k] = g[k];
+}
+
+/* The five local parameters of the level of a flow point (rd_flow_params
+ * order: tau_y, K, n, eta, alpha). */
+static void level_deps(const rd_fit_problem *prob, size_t l, dep q[RD_FLOW_NGRAD])
+{
+    const rd_mr_fluid *f = &prob->fluid;
+    double Hl = prob->level_H[l];
+    for (int k = 0; k < RD_FLOW_NGRAD; k++)
+        q[k].n = 0, q[k].v = 0.0;
+    q[2].v = 1.0;
+    q[3].v = f->viscosity;
+    q[4].v = f->core_ratio;
+    if (prob->kind == RD_FIT_JOINT) {
+        double gy[8];
+        q[0].v = rd_yield_stress_eval(&f->yield, Hl);
+        q[0].n = rd_yield_param_grad(&f->yield, Hl, gy);
+        for (size_t k = 0; k < q[0].n; k++)
+            q[0].idx[k] = k, q[0].d[k] = gy[k] * 1.0;
+        if (f->law == RD_CONST_HB) {
+            dep_law(&q[1], &f->consistency, Hl, prob->i_K);
+            dep_law(&q[2], &f->flow_index, Hl, prob->i_n);
+        }
+    } else {
+        dep_one(&q[0], prob, prob->i_tau_y + l);
+        if (f->law == RD_CONST_HB) {
+            dep_one(&q[1], prob, prob->i_K + l);
+            dep_one(&q[2], prob, prob->i_n + l);
+        }
+    }
+    dep_one(&q[3], prob, prob->i_visc);
+    if (prob->i_visc >= prob->np)
+        q[3].v = f->viscosity;
+    dep_one(&q[4], prob, prob->i_alpha);
+    if (prob->i_alpha >= prob->np)
+        q[4].v = f->core_ratio;
 }
 
 double rd_fit_point(rd_fit_problem *prob, size_t i, double *g)
@@ -205,29 +355,16 @@ double rd_fit_point(rd_fit_problem *prob, size_t i, double *g)
         }
         return rd_yield_stress_eval(&f->yield, d->H[i]);
     }
-    size_t l = prob->level_of[i];
-    double tau_y;
-    if (prob->kind == RD_FIT_JOINT) {
-        tau_y = rd_yield_stress_eval(&f->yield, prob->level_H[l]);
-        rd_yield_param_grad(&f->yield, prob->level_H[l], gy);
-    } else {
-        tau_y =
-            prob->p[index_of(prob, "viscosity") + (f->law == RD_CONST_BILINEAR ? 2 : 1) + l].value;
-    }
-    double g3[3];
-    rd_fluid_shear_stress_grad(f, tau_y, d->gdot[i], g3);
-    if (g) {
-        size_t iv = index_of(prob, "viscosity");
-        g[iv] = g3[0];
-        if (f->law == RD_CONST_BILINEAR)
-            g[iv + 1] = g3[1];
-        if (prob->kind == RD_FIT_JOINT)
-            for (size_t k = 0; k < ny; k++)
-                g[k] = g3[2] * gy[k];
-        else
-            g[iv + (f->law == RD_CONST_BILINEAR ? 2 : 1) + l] = g3[2];
-    }
-    return rd_fluid_shear_stress(f, tau_y, d->gdot[i]);
+    dep q[RD_FLOW_NGRAD];
+    level_deps(prob, prob->level_of[i], q);
+    rd_flow_params fp = {q[0].v, q[1].v, q[2].v, q[3].v, q[4].v, f->shear_rate_ref};
+    double g5[RD_FLOW_NGRAD];
+    double tau = rd_flow_stress(f->law, &fp, d->gdot[i], g ? g5 : NULL);
+    for (int k = 0; g && k < RD_FLOW_NGRAD; k++)
+        for (size_t j = 0; j < q[k].n; j++)
+            if (q[k].d[j] != 0.0 && g5[k] != 0.0) /* 0 * inf (Casson at tau_y = 0) is 0 */
+                g[q[k].idx[j]] += g5[k] * q[k].d[j];
+    return tau;
 }
 
 double rd_fit_model(rd_fit_problem *prob, size_t i)
@@ -354,13 +491,23 @@ void rd_fit_from_internal(rd_fit_problem *prob, const double *u, double *dxdu)
     }
 }
 
+/* Values a log-space parameter reaches by under/overflow make no model. */
+static bool fluid_usable(const rd_fit_problem *prob, const rd_mr_fluid *f)
+{
+    if (prob->kind == RD_FIT_YIELD)
+        return f->viscosity > 0;
+    if (prob->i_visc < prob->np && !(f->viscosity > 0))
+        return false;
+    return prob->i_alpha >= prob->np || f->core_ratio > 1.0;
+}
+
 int rd_fit_residuals(rd_fit_problem *prob, const double *u, double *r, double *J)
 {
     double dxdu[RD_FIT_MAX_PARAMS], g[RD_FIT_MAX_PARAMS];
     rd_fit_from_internal(prob, u, dxdu);
     rd_fit_apply(prob);
     const rd_mr_fluid *f = &prob->fluid;
-    if (!(f->viscosity > 0) || (f->law == RD_CONST_BILINEAR && !(f->core_ratio > 1.0)))
+    if (!fluid_usable(prob, f))
         return RD_ERANGE; /* exp under/overflow of a log-space parameter */
     const rd_fit_data *d = &prob->data;
     for (size_t i = 0; i < d->m; i++) {
@@ -384,7 +531,7 @@ static int eval_point(void *ctx, size_t i, const double *u, double *r, double *j
     rd_fit_from_internal(prob, u, dxdu);
     rd_fit_apply(prob);
     const rd_mr_fluid *f = &prob->fluid;
-    if (!(f->viscosity > 0) || (f->law == RD_CONST_BILINEAR && !(f->core_ratio > 1.0)))
+    if (!fluid_usable(prob, f))
         return RD_ERANGE;
     const rd_fit_data *d = &prob->data;
     double sw = sqrt(d->w ? d->w[i] : 1.0) / prob->scale;
@@ -445,44 +592,68 @@ static int solve(rd_fit_problem *prob, double *u, rd_fit_result *res)
     return strcmp(res->termination, "FAILURE") == 0 ? RD_ESOLVER : RD_OK;
 }
 
+/* Sum of squared scaled residuals at u (NAN when the model fails there). */
+static double sumsq_at(rd_fit_problem *prob, const double *u, double *r)
+{
+    if (rd_fit_residuals(prob, u, r, NULL) != RD_OK)
+        return NAN;
+    double c = 0;
+    for (size_t i = 0; i < prob->data.m; i++)
+        c += r[i] * r[i];
+    return c;
+}
+
+/* The Gauss-Newton step b (n values) at u from J (m x n); RD_OK or not. */
+static int gn_step(rd_fit_problem *prob, const double *r, const double *J, double *Jc, double *b)
+{
+    size_t m = prob->data.m, n = prob->nfree;
+    for (size_t i = 0; i < m; i++) {
+        b[i] = -r[i];
+        for (size_t k = 0; k < n; k++)
+            Jc[k * m + i] = J[i * n + k];
+    }
+    double sv[RD_FIT_MAX_PARAMS];
+    lapack_int rank;
+    /* rcond 1e-10: drop near-null directions instead of stepping along them */
+    return LAPACKE_dgelss(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)n, 1, Jc, (lapack_int)m, b,
+                          (lapack_int)m, sv, 1e-10, &rank) == 0
+               ? RD_OK
+               : RD_ESOLVER;
+}
+
 /* Gauss-Newton polish after Ceres (plain least squares only): Ceres stops on
  * its relative function tolerance (1e-6), which on exact or nearly exact data
- * leaves the parameters ~1e-8 off; a few full Gauss-Newton steps, each kept
- * only if it lowers the cost, converge quadratically from there. */
+ * leaves the parameters ~1e-8 off; Gauss-Newton steps converge quadratically
+ * from there. A step is halved (up to 30 times) until it lowers the cost:
+ * where the bi-viscous laws switch branch the model is only piecewise smooth
+ * and a full step can overshoot. At most 20 steps. */
 static int gn_polish(rd_fit_problem *prob, double *u)
 {
     size_t m = prob->data.m, n = prob->nfree;
     double *r = malloc(m * sizeof *r), *J = malloc(m * n * sizeof *J), *b = malloc(m * sizeof *b);
     double *Jc = malloc(m * n * sizeof *Jc);
     int rc = (r && J && b && Jc) ? RD_OK : RD_ENOMEM;
-    for (int it = 0; rc == RD_OK && it < 5; it++) {
+    for (int it = 0; rc == RD_OK && it < 20; it++) {
         if (rd_fit_residuals(prob, u, r, J) != RD_OK)
             break;
-        double c0 = 0, c1 = 0, ut[RD_FIT_MAX_PARAMS], step = 0;
-        for (size_t i = 0; i < m; i++) {
-            c0 += r[i] * r[i];
-            b[i] = -r[i];
-            for (size_t k = 0; k < n; k++)
-                Jc[k * m + i] = J[i * n + k];
-        }
-        double sv[RD_FIT_MAX_PARAMS];
-        lapack_int rank;
-        /* rcond 1e-10: drop near-null directions instead of stepping along them */
-        if (LAPACKE_dgelss(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)n, 1, Jc, (lapack_int)m, b,
-                           (lapack_int)m, sv, 1e-10, &rank) != 0)
-            break;
-        for (size_t k = 0; k < n; k++) {
-            ut[k] = u[k] + b[k];
-            step = fmax(step, fabs(b[k]) / (1 + fabs(u[k])));
-        }
-        if (rd_fit_residuals(prob, ut, r, NULL) != RD_OK)
-            break;
+        double c0 = 0, ut[RD_FIT_MAX_PARAMS], step = 0, t = 1.0, c1 = NAN;
         for (size_t i = 0; i < m; i++)
-            c1 += r[i] * r[i];
+            c0 += r[i] * r[i];
+        if (gn_step(prob, r, J, Jc, b) != RD_OK)
+            break;
+        for (int half = 0; half <= 30; half++, t *= 0.5) {
+            for (size_t k = 0; k < n; k++)
+                ut[k] = u[k] + t * b[k];
+            c1 = sumsq_at(prob, ut, r);
+            if (c1 < c0)
+                break;
+        }
         if (!(c1 < c0))
             break;
+        for (size_t k = 0; k < n; k++)
+            step = fmax(step, fabs(t * b[k]) / (1 + fabs(u[k])));
         memcpy(u, ut, n * sizeof *u);
-        if (step < 1e-14)
+        if (step < 1e-14 || c0 - c1 <= 1e-15 * c0)
             break;
     }
     free(r);
@@ -514,8 +685,12 @@ int rd_fit_run(rd_fit_problem *prob, rd_fit_result *res)
     rd_fit_from_internal(prob, u, NULL);
     rd_fit_apply(prob);
     rc = rd_fit_statistics(prob, u, res);
+    if (rc == RD_OK)
+        rc = rd_fit_weak_directions(prob, u, res);
     if (rc != RD_OK)
         set_err(prob, "fit statistics: %s", rd_strerror(rc));
+    else
+        rd_fit_explain(prob, res);
     return rc;
 }
 

@@ -82,7 +82,24 @@ typedef struct rd_fit_problem {
     size_t free_idx[RD_FIT_MAX_PARAMS]; /* free parameter -> index in p */
     double scale;                       /* residual scale [Pa] (max |tau|): Ceres sees r / scale */
     char *errmsg; /* why the last rd_fit_prepare/rd_fit_run failed (owned), NULL after success */
+    /* indices into p of the constitutive parameters (np when absent), set by
+     * rd_fit_init: viscosity, core ratio, first tau_y_l, first K (K_l or the
+     * consistency law's K0), first n (n_l or n0) */
+    size_t i_visc, i_alpha, i_tau_y, i_K, i_n;
 } rd_fit_problem;
+
+/* A combination the data determine while its parameters alone run away
+ * along a weak direction: |x_a| / |x_b|^exponent (exponent from the weak
+ * singular vector, so that the combination does not change along it). */
+typedef struct rd_fit_combination {
+    size_t a, b;                         /* parameter indices into p */
+    double exponent;                     /* r in x_a / x_b^r */
+    double value;                        /* |x_a| / |x_b|^r in the parameters' units */
+    double stderr_;                      /* its standard error (delta method) */
+    char expr[2 * RD_FIT_NAME_LEN + 16]; /* "tau_sat/h_sat^1" */
+} rd_fit_combination;
+
+#define RD_FIT_MAX_COMB 4
 
 typedef struct rd_fit_result {
     double cost;          /* 1/2 sum rho(r_i^2) [Pa^2] (no loss: 1/2 sum w r^2) */
@@ -102,6 +119,9 @@ typedef struct rd_fit_result {
     double *corr;  /* np x np correlation, NAN for fixed/unidentifiable (owned) */
     double *model; /* m model values [Pa] (owned) */
     char *log;     /* captured Ceres output of every run (owned) */
+    size_t ncomb;  /* determined combinations of runaway parameters */
+    rd_fit_combination comb[RD_FIT_MAX_COMB];
+    char why[320]; /* why the fit did not converge ("" when it did), agreeing with termination */
 } rd_fit_result;
 
 /* rd_fit_init - set up prob for kind with the given laws (yield law
@@ -110,6 +130,25 @@ typedef struct rd_fit_result {
  * and finds the field levels. Returns RD_OK, RD_EINVAL (no data) or RD_ENOMEM. */
 int rd_fit_init(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
                 const rd_fit_data *data);
+
+/* rd_fit_init_laws - rd_fit_init with the field laws of the Herschel-Bulkley
+ * consistency (klaw) and flow index (nlaw) for an RD_FIT_JOINT fit with cl =
+ * RD_CONST_HB (rd_fit_init uses constants); ignored otherwise. Parameters:
+ *   per level (RD_FIT_LEVELS): tau_y_l [Pa], and for HB K_l [Pa], n_l [-];
+ *   joint HB: the yield law's, then K0 [Pa] (+ Kk [Pa], Ke [-] power, or Ks
+ *   [Pa], Kh [kA/m] saturating), then n0 (+ nk, ne or ns, nh), as
+ *   rd_field_law c[0..2];
+ *   viscosity [Pa s] for bilinear, Bingham and Casson (eta_C);
+ *   core_viscosity_ratio for bilinear, HB and Casson.
+ * The HB reference shear rate is prob->fluid.shear_rate_ref [1 1/s], set by
+ * the caller before fitting. */
+int rd_fit_init_laws(rd_fit_problem *prob, rd_fit_kind kind, rd_yield_law yl, rd_constitutive cl,
+                     rd_field_law_kind klaw, rd_field_law_kind nlaw, const rd_fit_data *data);
+
+/* rd_fit_field_law_names - the fit's names of the coefficients c[0..2] of a
+ * field law of quantity q ('K' or 'n'): {"K0", "Kk", "Ke"} (power), {"K0",
+ * "Ks", "Kh"} (saturating), {"K0"} (constant); NULL-ended, static. */
+const char *const *rd_fit_field_law_names(char q, rd_field_law_kind law);
 
 /* rd_fit_free - release what rd_fit_init allocated; NULL is a no-op. */
 void rd_fit_free(rd_fit_problem *prob);
@@ -182,6 +221,20 @@ int rd_fit_statistics(rd_fit_problem *prob, const double *u, rd_fit_result *res)
  * rd_yield_param_names order; keep may be NULL) are set. RD_OK or RD_EINVAL. */
 int rd_fit_yield_start(rd_yield_stress *y, const double *H, const double *tau, size_t n,
                        const bool *keep);
+
+/* rd_fit_weak_directions - after rd_fit_statistics: parameters that run away
+ * along a weak (not numerically null) direction of the column-scaled
+ * Jacobian at u. A singular direction whose large components (> 0.2) all
+ * belong to parameters with a relative standard error above
+ * RD_FIT_RUNAWAY_RSE is reported: those parameters become unidentifiable (no
+ * standard error) and the combination of its two largest components that
+ * the direction leaves unchanged goes into res->comb (fit_ident.c). */
+#define RD_FIT_RUNAWAY_RSE 10.0
+int rd_fit_weak_directions(rd_fit_problem *prob, const double *u, rd_fit_result *res);
+
+/* rd_fit_explain - res->why: "" when converged, else why not, in words
+ * that agree with Ceres' termination (fit_ident.c). */
+void rd_fit_explain(const rd_fit_problem *prob, rd_fit_result *res);
 
 /* --- Ceres wrapper (fit_ceres.c) --- */
 

@@ -142,7 +142,10 @@ END_TEST
 
 START_TEST(test_shear_stress)
 {
-    rd_mr_fluid f = {RD_CONST_BILINEAR, 0.3, 500.0, rd_yield_stress_sg_mrf2035()};
+    rd_mr_fluid f = {.law = RD_CONST_BILINEAR,
+                     .viscosity = 0.3,
+                     .core_ratio = 500.0,
+                     .yield = rd_yield_stress_sg_mrf2035()};
     double ty = 2e4, tc = rd_fluid_core_stress(ty, 500.0);
     ck_assert_double_eq_tol(tc, 500.0 * ty / 499.0, 1e-15 * tc);
     /* Continuity at the core boundary |gdot| = tau_c/eta_c (physics-spec §2.2):
@@ -184,7 +187,10 @@ static void check_shear_grad(rd_mr_fluid f, double ty, double gdot)
 START_TEST(test_shear_grad_fd)
 {
     const double gd[] = {-3e3, -0.1, 0.05, 100.0, 5e4};
-    rd_mr_fluid f = {RD_CONST_BILINEAR, 0.3, 500.0, rd_yield_stress_sg_mrf2035()};
+    rd_mr_fluid f = {.law = RD_CONST_BILINEAR,
+                     .viscosity = 0.3,
+                     .core_ratio = 500.0,
+                     .yield = rd_yield_stress_sg_mrf2035()};
     for (int law = 0; law < 3; law++) {
         f.law = (rd_constitutive)law;
         for (size_t i = 0; i < sizeof gd / sizeof gd[0]; i++)

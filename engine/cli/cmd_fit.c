@@ -55,7 +55,7 @@ static void print_report(const rd_fit_problem *prob, const rd_fit_result *res)
     }
 }
 
-static void print_identifiability(const rd_fit_problem *prob)
+static void print_identifiability(const rd_fit_problem *prob, const rd_fit_result *res)
 {
     size_t n = 0;
     for (size_t k = 0; k < prob->np; k++)
@@ -66,8 +66,11 @@ static void print_identifiability(const rd_fit_problem *prob)
     for (size_t k = 0; k < prob->np; k++)
         if (prob->p[k].unidentifiable)
             fprintf(stderr, " %s", prob->p[k].name);
-    fprintf(stderr, "\n  (near-null directions of the Jacobian: fix some of them with `fixed:`, or "
-                    "choose a law with fewer parameters)\n");
+    fprintf(stderr, "\n  (near-null or runaway directions of the Jacobian: fix some of them with "
+                    "`fixed:` or `bounds:`, or choose a law with fewer parameters)\n");
+    for (size_t k = 0; k < res->ncomb; k++)
+        fprintf(stderr, "  only the combination %s = %.6g +- %.3g is determined\n",
+                res->comb[k].expr, res->comb[k].value, res->comb[k].stderr_);
 }
 
 static int parse_args(int argc, char **argv, const char **spec, const char **dir, bool *quiet)
@@ -116,12 +119,14 @@ int rd_cmd_fit(int argc, char **argv)
     } else {
         if (!quiet)
             print_report(&fit.prob, &fit.res);
-        print_identifiability(&fit.prob);
+        print_identifiability(&fit.prob, &fit.res);
         if (fit.res.converged)
             exit_code = 0;
         else
-            fprintf(stderr, "rotordyn fit: error: the fit did not converge (%s); see %s/fit.log\n",
-                    fit.res.termination, dir);
+            fprintf(stderr,
+                    "rotordyn fit: error: the fit did not converge: %s; the best point found is "
+                    "in %s/fit_summary.json, Ceres' log in %s/fit.log\n",
+                    fit.res.why, dir, dir);
     }
     rd_fit_app_free(&fit);
     return exit_code;

@@ -84,6 +84,26 @@ static void json_corr_and_ids(rd_json *j, const rd_fit_problem *prob, const rd_f
         if (prob->p[k].unidentifiable)
             rd_json_string(j, prob->p[k].name);
     rd_json_end_array(j);
+    rd_json_key(j, "identified");
+    rd_json_begin_array(j);
+    for (size_t k = 0; k < res->ncomb; k++) {
+        const rd_fit_combination *c = &res->comb[k];
+        rd_json_begin_object(j);
+        rd_json_key(j, "combination");
+        rd_json_string(j, c->expr);
+        rd_json_key(j, "numerator");
+        rd_json_string(j, prob->p[c->a].name);
+        rd_json_key(j, "denominator");
+        rd_json_string(j, prob->p[c->b].name);
+        rd_json_key(j, "exponent");
+        rd_json_number(j, c->exponent);
+        rd_json_key(j, "value");
+        rd_json_number(j, c->value);
+        rd_json_key(j, "stderr");
+        rd_json_number(j, c->stderr_);
+        rd_json_end_object(j);
+    }
+    rd_json_end_array(j);
     if (prob->nlevels > 0) {
         rd_json_key(j, "field_levels");
         rd_json_begin_array(j);
@@ -127,6 +147,8 @@ static int write_summary(const char *path, const char *spec_path, const rd_fit_p
     rd_json_string(&j, res->reason);
     rd_json_key(&j, "converged");
     rd_json_bool(&j, res->converged);
+    rd_json_key(&j, "convergence");
+    rd_json_string(&j, res->converged ? "converged" : res->why);
     rd_json_key(&j, "iterations");
     rd_json_int(&j, res->iterations);
     rd_json_key(&j, "restarts");

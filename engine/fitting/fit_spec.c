@@ -407,55 +407,101 @@ static int load_data(const rd_node *spec, const char *dir, rd_fit_spec *s, bool 
 
 /* --- model and parameter settings --- */
 
-static int parse_model(const rd_node *spec, rd_fit_kind *kind, rd_yield_law *yl,
-                       rd_constitutive *cl, rd_diag *d)
+/* The model as the spec states it (netlist-schema §6, §9). */
+typedef struct model_choice {
+    rd_fit_kind kind;
+    rd_yield_law yl;
+    rd_constitutive cl;
+    rd_field_law_kind klaw, nlaw;
+    double gdot_ref; /* [1/s] */
+} model_choice;
+
+static const char *const claws[] = {"bilinear", "bingham", "herschel_bulkley",
+                                    "casson",   "none",    NULL};
+static const rd_constitutive claw_of[] = {RD_CONST_BILINEAR, RD_CONST_BINGHAM, RD_CONST_HB,
+                                          RD_CONST_CASSON};
+#define CLAW_NONE 4
+
+/* Index of t in names, or an error at n with a suggestion (-1). */
+static int pick(const rd_node *n, const char *t, const char *const *names, const char *what,
+                rd_diag *d)
 {
-    static const char *const keys[] = {"yield_stress", "constitutive", NULL};
+    for (int k = 0; names[k]; k++)
+        if (strcmp(names[k], t) == 0)
+            return k;
+    const char *sg = rd_suggest(t, names);
+    char list[160] = "";
+    for (int k = 0; names[k]; k++)
+        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", k ? ", " : "", names[k]);
+    rd_node_error(d, n, "unknown %s '%s'%s%s%s (%s)", what, t, sg ? "; did you mean '" : "",
+                  sg ? sg : "", sg ? "'?" : "", list);
+    return -1;
+}
+
+static int field_law_key(const rd_node *m, const char *key, rd_field_law_kind *out, rd_diag *d)
+{
+    static const char *const laws[] = {"constant", "power", "saturating", NULL};
+    const rd_node *n = rd_node_get(m, key);
+    *out = RD_FLAW_CONSTANT;
+    if (!n)
+        return RD_OK;
+    const char *t = scalar_text(n, key, d);
+    int k = t ? pick(n, t, laws, "field law", d) : -1;
+    if (k < 0)
+        return RD_EINVAL;
+    *out = (rd_field_law_kind)k; /* same order as rd_field_law_kind */
+    return RD_OK;
+}
+
+static int parse_model(const rd_node *spec, model_choice *mc, rd_diag *d)
+{
+    static const char *const keys[] = {"yield_stress", "constitutive",   "consistency",
+                                       "flow_index",   "shear_rate_ref", NULL};
     static const char *const ylaws[] = {"rational", "power", "saturating", NULL};
-    static const char *const claws[] = {"bilinear", "bingham", "none", NULL};
     const rd_node *m = rd_node_get(spec, "model");
     if (!m || m->kind != RD_NODE_MAP) {
         rd_node_error(d, m ? m : spec,
-                      "'model: {yield_stress: rational|power|saturating, "
-                      "constitutive: bilinear|bingham|none}' is required");
+                      "'model: {yield_stress: rational|power|saturating, constitutive: "
+                      "bilinear|bingham|herschel_bulkley|casson|none}' is required");
         return RD_EINVAL;
     }
     if (rd_node_check_keys(m, keys, "model", d) > 0)
         return RD_EINVAL;
     const rd_node *y = rd_node_get(m, "yield_stress"), *c = rd_node_get(m, "constitutive");
-    int yi = -1, ci = 2;
+    int yi = -1, ci = CLAW_NONE;
     const char *t;
-    if (y && (t = scalar_text(y, "model.yield_stress", d))) {
-        for (yi = 0; ylaws[yi] && strcmp(ylaws[yi], t) != 0; yi++)
-            ;
-        if (!ylaws[yi]) {
-            const char *sg = rd_suggest(t, ylaws);
-            rd_node_error(d, y, "unknown yield-stress law '%s'%s%s%s", t,
-                          sg ? "; did you mean '" : "",
-                          sg ? sg : " (rational, power or saturating)", sg ? "'?" : "");
-            return RD_EINVAL;
-        }
-    } else if (y) {
+    if (y && (!(t = scalar_text(y, "model.yield_stress", d)) ||
+              (yi = pick(y, t, ylaws, "yield-stress law", d)) < 0))
         return RD_EINVAL;
-    }
-    if (c && (t = scalar_text(c, "model.constitutive", d))) {
-        for (ci = 0; claws[ci] && strcmp(claws[ci], t) != 0; ci++)
-            ;
-        if (!claws[ci]) {
-            rd_node_error(d, c, "unknown constitutive law '%s' (bilinear, bingham or none)", t);
-            return RD_EINVAL;
-        }
-    } else if (c) {
+    if (c && (!(t = scalar_text(c, "model.constitutive", d)) ||
+              (ci = pick(c, t, claws, "constitutive law", d)) < 0))
         return RD_EINVAL;
-    }
-    if (ci == 2 && yi < 0) {
+    if (ci == CLAW_NONE && yi < 0) {
         rd_node_error(d, m, "nothing to fit: give model.yield_stress, model.constitutive or both");
         return RD_EINVAL;
     }
-    *yl = yi < 0 ? RD_YIELD_ZERO : (rd_yield_law)yi;
-    *cl = ci == 1 ? RD_CONST_BINGHAM : RD_CONST_BILINEAR;
-    *kind = ci == 2 ? RD_FIT_YIELD : yi < 0 ? RD_FIT_LEVELS : RD_FIT_JOINT;
-    return RD_OK;
+    mc->yl = yi < 0 ? RD_YIELD_ZERO : (rd_yield_law)yi;
+    mc->cl = ci == CLAW_NONE ? RD_CONST_BILINEAR : claw_of[ci];
+    mc->kind = ci == CLAW_NONE ? RD_FIT_YIELD : yi < 0 ? RD_FIT_LEVELS : RD_FIT_JOINT;
+    int bad = field_law_key(m, "consistency", &mc->klaw, d) != RD_OK;
+    bad |= field_law_key(m, "flow_index", &mc->nlaw, d) != RD_OK;
+    const rd_node *hbk[] = {rd_node_get(m, "consistency"), rd_node_get(m, "flow_index"),
+                            rd_node_get(m, "shear_rate_ref")};
+    for (int k = 0; k < 3; k++)
+        if (hbk[k] && (mc->cl != RD_CONST_HB || (k < 2 && mc->kind != RD_FIT_JOINT))) {
+            rd_node_error(d, hbk[k], "model.%s belongs to a joint herschel_bulkley fit",
+                          keys[k + 2]);
+            bad = 1;
+        }
+    if (hbk[2] && mc->cl == RD_CONST_HB) {
+        const char *gt = scalar_text(hbk[2], "shear_rate_ref", d);
+        if (!gt || rd_quantity_parse(gt, RD_SHEAR_RATE, &mc->gdot_ref, NULL, NULL, NULL) != RD_OK ||
+            !(mc->gdot_ref > 0)) {
+            rd_node_error(d, hbk[2], "shear_rate_ref must be a shear rate > 0 (e.g. \"1 1/s\")");
+            bad = 1;
+        }
+    }
+    return bad ? RD_EINVAL : RD_OK;
 }
 
 /* A parameter value: yield coefficients as plain numbers in the fluid file's
@@ -473,7 +519,9 @@ static int param_value(const rd_node *n, const char *name, double *out, rd_diag 
     double scale = 1.0;
     if (strcmp(name, "tau_sat") == 0 || strncmp(name, "tau_y_", 6) == 0)
         dim = RD_PRESSURE, scale = name[4] == 's' ? 1000.0 : 1.0;
-    else if (strcmp(name, "h_sat") == 0)
+    else if (strncmp(name, "K_", 2) == 0 || strcmp(name, "K0") == 0 || strcmp(name, "Ks") == 0)
+        dim = RD_PRESSURE;
+    else if (strcmp(name, "h_sat") == 0 || strcmp(name, "Kh") == 0 || strcmp(name, "nh") == 0)
         dim = RD_FIELD, scale = 1000.0;
     else if (strcmp(name, "viscosity") == 0)
         dim = RD_VISCOSITY;
@@ -670,18 +718,20 @@ static int load_root(const rd_node *root, const char *dir, rd_fit_spec *s, rd_fi
         rd_node_error(d, v ? v : root, "a fit spec starts with 'fit: 1'");
         bad = 1;
     }
-    rd_fit_kind kind;
-    rd_yield_law yl;
-    rd_constitutive cl;
-    if (parse_model(root, &kind, &yl, &cl, d) != RD_OK || bad)
+    model_choice mc = {RD_FIT_YIELD,     RD_YIELD_ZERO,    RD_CONST_BILINEAR,
+                       RD_FLAW_CONSTANT, RD_FLAW_CONSTANT, 1.0};
+    if (parse_model(root, &mc, d) != RD_OK || bad)
         return RD_EINVAL;
+    rd_fit_kind kind = mc.kind;
     int rc = load_data(root, dir, s, kind != RD_FIT_YIELD, d);
     if (rc == RD_OK)
         rc = spec_strings(root, s, d);
     if (rc != RD_OK)
         return rc;
     rd_fit_data data = {s->m, s->H, s->gdot, s->tau, s->w};
-    rc = rd_fit_init(prob, kind, yl, cl, &data);
+    rc = rd_fit_init_laws(prob, kind, mc.yl, mc.cl, mc.klaw, mc.nlaw, &data);
+    if (rc == RD_OK)
+        prob->fluid.shear_rate_ref = mc.gdot_ref;
     if (rc != RD_OK) {
         rd_node_error(d, root, "cannot set up the fit (%s)", rd_strerror(rc));
         return rc;

@@ -162,10 +162,110 @@ int rd_fluid_parse_yield(const rd_node *map, rd_yield_stress *y, rd_diag *d)
     return bad ? RD_EINVAL : RD_OK;
 }
 
+/* A field law `{law: constant|power|saturating, field_unit, NAME0, ...}` of
+ * quantity q ('K' [Pa] or 'n' [-]); coefficient names as `rotordyn fit`
+ * gives them (K0, Kk, Ke / K0, Ks, Kh; n0, ...). The law must stay positive
+ * for every field: c0 > 0, and c1 >= 0 (power) or c0 + c1 > 0
+ * (saturating), with c2 > 0. */
+static int parse_field_law(const rd_node *map, char q, rd_field_law *l, rd_diag *d)
+{
+    static const char *const laws[] = {"constant", "power", "saturating", NULL};
+    const char *what = q == 'K' ? "consistency" : "flow_index";
+    if (!map || map->kind != RD_NODE_MAP) {
+        rd_node_error(d, map, "%s must be a mapping {law, %c0, ...}", what, q);
+        return RD_EINVAL;
+    }
+    memset(l, 0, sizeof *l);
+    l->field_unit = 1000.0;
+    const rd_node *n = rd_node_get(map, "law");
+    if (n && scalar(n, "law", d)) {
+        int k = 0;
+        while (laws[k] && strcmp(laws[k], n->text) != 0)
+            k++;
+        if (!laws[k]) {
+            rd_node_error(d, n, "unknown %s law '%s' (constant, power or saturating)", what,
+                          n->text);
+            return RD_EINVAL;
+        }
+        l->law = (rd_field_law_kind)k;
+    }
+    char n0[4] = {q, '0', 0}, n1[4] = {q, l->law == RD_FLAW_POWER ? 'k' : 's', 0},
+         n2[4] = {q, l->law == RD_FLAW_POWER ? 'e' : 'h', 0};
+    const char *keys[] = {"law", "field_unit", n0, n1, n2, NULL};
+    if (l->law == RD_FLAW_CONSTANT)
+        keys[3] = NULL;
+    int bad = rd_node_check_keys(map, keys, what, d) > 0;
+    if ((n = rd_node_get(map, "field_unit")) &&
+        parse_unit(n, RD_FIELD, "field_unit", &l->field_unit, d))
+        bad = 1;
+    size_t nc = rd_field_law_ncoef(l->law);
+    for (size_t k = 0; k < nc; k++) {
+        const rd_node *c = rd_node_get(map, keys[2 + k]);
+        if (!c) {
+            rd_node_error(d, map, "%s: missing coefficient '%s'", what, keys[2 + k]);
+            bad = 1;
+        } else if (parse_number(c, keys[2 + k], &l->c[k], d) != RD_OK)
+            bad = 1;
+    }
+    if (bad)
+        return RD_EINVAL;
+    bool ok = l->c[0] > 0 && (nc == 1 || l->c[2] > 0);
+    ok = ok && (l->law != RD_FLAW_POWER || l->c[1] >= 0);
+    ok = ok && (l->law != RD_FLAW_SATURATING || l->c[0] + l->c[1] > 0);
+    if (!ok) {
+        rd_node_error(d, map,
+                      "%s must stay > 0 at every field: %c0 > 0, the exponent or field scale > "
+                      "0, and %s",
+                      what, q,
+                      l->law == RD_FLAW_POWER ? "the power coefficient >= 0"
+                                              : "the saturated value > 0");
+        return RD_EINVAL;
+    }
+    return RD_OK;
+}
+
+/* The Herschel-Bulkley keys: consistency and flow_index are required. */
+static int parse_hb(const rd_node *map, rd_mr_fluid *f, rd_diag *d)
+{
+    int bad = 0;
+    const rd_node *n;
+    f->shear_rate_ref = 1.0;
+    if ((n = rd_node_get(map, "shear_rate_ref")) && scalar(n, "shear_rate_ref", d)) {
+        rd_diag_at at = {n->file, n->line, n->col, "shear_rate_ref: ", NULL};
+        if (rd_quantity_parse(n->text, RD_SHEAR_RATE, &f->shear_rate_ref, NULL, d, &at) != RD_OK)
+            bad = 1;
+        else if (!(f->shear_rate_ref > 0)) {
+            rd_node_error(d, n, "shear_rate_ref must be > 0");
+            bad = 1;
+        }
+    }
+    const char *need[] = {"consistency", "flow_index"};
+    rd_field_law *laws[] = {&f->consistency, &f->flow_index};
+    for (int k = 0; k < 2; k++) {
+        if (!(n = rd_node_get(map, need[k]))) {
+            rd_node_error(d, map, "a herschel_bulkley fluid needs '%s'", need[k]);
+            bad = 1;
+        } else if (parse_field_law(n, need[k][0] == 'c' ? 'K' : 'n', laws[k], d) != RD_OK)
+            bad = 1;
+    }
+    if (rd_node_get(map, "viscosity")) {
+        rd_node_error(d, rd_node_get(map, "viscosity"),
+                      "herschel_bulkley has no 'viscosity': its consistency K0 at "
+                      "shear_rate_ref sets the scale (core viscosity alpha K0/shear_rate_ref)");
+        bad = 1;
+    }
+    if (!bad) /* for readers of eta: the n = 1 equivalent at zero field */
+        f->viscosity = rd_field_law_eval(&f->consistency, 0.0) / f->shear_rate_ref;
+    return bad ? RD_EINVAL : RD_OK;
+}
+
 static int parse_constitutive(const rd_node *map, rd_mr_fluid *f, rd_diag *d)
 {
-    static const char *const keys[] = {"law", "viscosity", "core_viscosity_ratio", NULL};
-    static const char *const laws[] = {"bilinear", "bingham", "newtonian", NULL};
+    static const char *const keys[] = {"law",         "viscosity",  "core_viscosity_ratio",
+                                       "consistency", "flow_index", "shear_rate_ref",
+                                       NULL};
+    static const char *const laws[] = {"bilinear",         "bingham", "newtonian",
+                                       "herschel_bulkley", "casson",  NULL};
     if (!map || map->kind != RD_NODE_MAP) {
         rd_node_error(d, map, "constitutive must be a mapping");
         return RD_EINVAL;
@@ -177,14 +277,26 @@ static int parse_constitutive(const rd_node *map, rd_mr_fluid *f, rd_diag *d)
         while (laws[k] && strcmp(laws[k], n->text) != 0)
             k++;
         if (!laws[k]) {
-            rd_node_error(d, n, "unknown constitutive law '%s' (bilinear, bingham or newtonian)",
+            rd_node_error(d, n,
+                          "unknown constitutive law '%s' (bilinear, bingham, newtonian, "
+                          "herschel_bulkley or casson)",
                           n->text);
             bad = 1;
         } else {
             f->law = (rd_constitutive)k; /* same order as rd_constitutive */
         }
     }
-    if ((n = rd_node_get(map, "viscosity")) && scalar(n, "viscosity", d)) {
+    if (f->law == RD_CONST_HB) {
+        if (parse_hb(map, f, d) != RD_OK)
+            bad = 1;
+    } else {
+        for (int k = 3; k < 6; k++)
+            if ((n = rd_node_get(map, keys[k]))) {
+                rd_node_error(d, n, "'%s' belongs to a herschel_bulkley fluid", keys[k]);
+                bad = 1;
+            }
+    }
+    if (f->law != RD_CONST_HB && (n = rd_node_get(map, "viscosity")) && scalar(n, "viscosity", d)) {
         rd_diag_at at = {n->file, n->line, n->col, "viscosity: ", NULL};
         if (rd_quantity_parse(n->text, RD_VISCOSITY, &f->viscosity, NULL, d, &at) != RD_OK) {
             bad = 1;
@@ -325,10 +437,30 @@ static void write_yield(FILE *fp, const rd_yield_stress *y)
         fprintf(fp, "  clip: %s\n", o.clip ? "true" : "false");
 }
 
+/* A field law in kA/m (the coefficients c2 of the power law and of the
+ * saturating law scale with the field unit). */
+static void write_field_law(FILE *fp, char q, const rd_field_law *l)
+{
+    static const char *const laws[] = {"constant", "power", "saturating"};
+    double s = (l->field_unit > 0 ? l->field_unit : 1000.0) / 1000.0, c[3];
+    memcpy(c, l->c, sizeof c);
+    if (l->law == RD_FLAW_POWER)
+        c[1] = l->c[1] * pow(s, -l->c[2]);
+    else if (l->law == RD_FLAW_SATURATING)
+        c[2] = l->c[2] * s;
+    fprintf(fp, "  %s:\n    law: %s\n    field_unit: kA/m\n",
+            q == 'K' ? "consistency" : "flow_index", laws[l->law]);
+    char n1 = l->law == RD_FLAW_POWER ? 'k' : 's', n2 = l->law == RD_FLAW_POWER ? 'e' : 'h';
+    fprintf(fp, "    %c0: %.17g%s\n", q, c[0], q == 'K' ? "  # Pa" : "");
+    if (l->law != RD_FLAW_CONSTANT)
+        fprintf(fp, "    %c%c: %.17g\n    %c%c: %.17g\n", q, n1, c[1], q, n2, c[2]);
+}
+
 int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, const char *source,
                    const rd_sink *sink)
 {
-    static const char *const claws[] = {"bilinear", "bingham", "newtonian"};
+    static const char *const claws[] = {"bilinear", "bingham", "newtonian", "herschel_bulkley",
+                                        "casson"};
     rd_afile af;
     if (rd_afile_open(&af, path, sink) != RD_OK)
         return RD_EIO;
@@ -344,8 +476,15 @@ int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, con
         put_string(fp, source);
         fputc('\n', fp);
     }
-    fprintf(fp, "constitutive:\n  law: %s\n  viscosity: %.17g\n", claws[f->law], f->viscosity);
-    if (f->law == RD_CONST_BILINEAR)
+    fprintf(fp, "constitutive:\n  law: %s\n", claws[f->law]);
+    if (f->law == RD_CONST_HB) {
+        fprintf(fp, "  shear_rate_ref: %.17g  # 1/s\n", f->shear_rate_ref);
+        write_field_law(fp, 'K', &f->consistency);
+        write_field_law(fp, 'n', &f->flow_index);
+    } else {
+        fprintf(fp, "  viscosity: %.17g\n", f->viscosity);
+    }
+    if (f->law == RD_CONST_BILINEAR || f->law == RD_CONST_HB || f->law == RD_CONST_CASSON)
         fprintf(fp, "  core_viscosity_ratio: %.17g\n", f->core_ratio);
     write_yield(fp, &f->yield);
     if (ferror(fp)) {
