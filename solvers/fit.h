@@ -228,7 +228,8 @@ int rd_fit_yield_start(rd_yield_stress *y, const double *H, const double *tau, s
  * belong to parameters with a relative standard error above
  * RD_FIT_RUNAWAY_RSE is reported: those parameters become unidentifiable (no
  * standard error) and the combination of its two largest components that
- * the direction leaves unchanged goes into res->comb (fit_ident.c). */
+ * the direction leaves unchanged goes into res->comb; so does that of a
+ * null direction with two or more large components (fit_ident.c). */
 #define RD_FIT_RUNAWAY_RSE 10.0
 int rd_fit_weak_directions(rd_fit_problem *prob, const double *u, rd_fit_result *res);
 

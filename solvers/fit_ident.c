@@ -153,11 +153,15 @@ int rd_fit_weak_directions(rd_fit_problem *prob, const double *u, rd_fit_result 
         }
     /* weakest non-null directions first; stop at the first that is not a runaway */
     for (size_t k = n; k-- > 0;) {
-        if (!(sv[k] > 1e-8 * sv[0]))
-            continue;
-        size_t mem[RD_FIT_MAX_PARAMS], cnt = runaway_members(prob, vt, k, mem);
-        if (cnt == 0)
+        size_t mem[RD_FIT_MAX_PARAMS], cnt;
+        if (!(sv[k] > 1e-8 * sv[0])) { /* null: flagged by rd_fit_statistics already */
+            cnt = 0;
+            for (size_t a = 0; a < n; a++)
+                if (fabs(vt[k * n + a]) > 0.2)
+                    mem[cnt++] = a;
+        } else if ((cnt = runaway_members(prob, vt, k, mem)) == 0) {
             break;
+        }
         report_direction(prob, vt, colnorm, k, mem, cnt, dxdu, cov, res);
     }
 out:

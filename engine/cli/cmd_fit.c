@@ -73,6 +73,41 @@ static void print_identifiability(const rd_fit_problem *prob, const rd_fit_resul
                 res->comb[k].expr, res->comb[k].value, res->comb[k].stderr_);
 }
 
+/* The comparison table; returns the exit code (0 when every law converged). */
+static int report_compare(const rd_fit_app *a, bool quiet, const char *dir)
+{
+    int code = 0;
+    if (!quiet) {
+        printf("model comparison: %zu points; AIC and BIC %s\n", a->spec.m,
+               a->aic_valid ? "from the Gaussian likelihood (loss: none)"
+                            : "not defined (robust loss)");
+        printf("  %-18s %4s %12s %10s %12s %12s %10s %10s  %s\n", "law", "k", "SS [Pa^2]", "R^2",
+               "AIC", "BIC", "rank AIC", "rank BIC", "converged");
+    }
+    for (size_t i = 0; i < a->ncompare; i++) {
+        const rd_fit_compare_entry *e = &a->cmp[i];
+        if (!e->fitted) {
+            code = 1;
+            if (!quiet)
+                printf("  %-18s (not fitted)\n", rd_fit_law_name(e->law));
+            continue;
+        }
+        if (!quiet)
+            printf("  %-18s %4zu %12.6g %10.6f %12.6g %12.6g %10d %10d  %s\n",
+                   rd_fit_law_name(e->law), e->k, e->ss, e->res.r2, e->aic, e->bic, e->rank_aic,
+                   e->rank_bic, e->res.converged ? "yes" : "NO");
+        print_identifiability(&e->prob, &e->res);
+        if (!e->res.converged) {
+            code = 1;
+            fprintf(stderr, "rotordyn fit: error: %s did not converge: %s\n",
+                    rd_fit_law_name(e->law), e->res.why);
+        }
+    }
+    if (!quiet)
+        printf("  table: %s/fit_compare.csv, data and models: %s/fit_compare_data.csv\n", dir, dir);
+    return code;
+}
+
 static int parse_args(int argc, char **argv, const char **spec, const char **dir, bool *quiet)
 {
     *spec = NULL;
@@ -116,6 +151,8 @@ int rd_cmd_fit(int argc, char **argv)
     } else if (rc != RD_OK) {
         if (fit.fitted)
             fprintf(stderr, "rotordyn fit: error: cannot write the outputs in '%s'\n", dir);
+    } else if (fit.ncompare > 0) {
+        exit_code = report_compare(&fit, quiet, dir);
     } else {
         if (!quiet)
             print_report(&fit.prob, &fit.res);

@@ -38,7 +38,7 @@ static int write_data_csv(const char *path, const rd_fit_spec *s, const rd_fit_p
     return rd_afile_commit(&af);
 }
 
-static void json_params(rd_json *j, const rd_fit_problem *prob)
+void rd_fit_json_params(rd_json *j, const rd_fit_problem *prob)
 {
     rd_json_key(j, "parameters");
     rd_json_begin_object(j);
@@ -159,7 +159,7 @@ static int write_summary(const char *path, const char *spec_path, const rd_fit_p
     rd_json_int(&j, res->rank);
     rd_json_key(&j, "condition");
     rd_json_number(&j, res->cond);
-    json_params(&j, prob);
+    rd_fit_json_params(&j, prob);
     json_corr_and_ids(&j, prob, res);
     rd_json_end_object(&j);
     fputc('\n', af.fp);
@@ -228,6 +228,11 @@ void rd_fit_app_free(rd_fit_app *a)
         return;
     rd_fit_result_free(&a->res);
     rd_fit_free(&a->prob);
+    for (size_t i = 0; i < a->ncompare; i++) {
+        rd_fit_result_free(&a->cmp[i].res);
+        rd_fit_free(&a->cmp[i].prob);
+    }
+    a->ncompare = 0;
     rd_fit_spec_free(&a->spec);
 }
 
@@ -243,6 +248,8 @@ static int prepare(const rd_fit_app_opts *o, rd_fit_app *a)
         memset(&a->prob, 0, sizeof(a->prob)); /* left freed by the loader */
         return RD_EINVAL;
     }
+    if (a->spec.ncompare > 0) /* each law finds its own start values */
+        return RD_OK;
     rc = rd_fit_start_values(&a->prob);
     if (rc != RD_OK) {
         rd_sink_emit(&o->sink, RD_SEV_ERROR, o->spec_path, 0, 0,
@@ -260,6 +267,8 @@ int rd_fit_app_run(const rd_fit_app_opts *o, rd_fit_app *a)
     int rc = prepare(o, a);
     if (rc != RD_OK)
         return rc;
+    if (a->spec.ncompare > 0)
+        return rd_fit_compare_run(o, dir, a);
     rc = rd_fit_run(&a->prob, &a->res);
     if (rc != RD_OK) {
         rd_sink_emit(&o->sink, RD_SEV_ERROR, o->spec_path, 0, 0, "%s", rd_fit_errmsg(&a->prob));

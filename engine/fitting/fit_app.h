@@ -15,6 +15,7 @@
 #include <stdbool.h>
 
 #include "base/diag.h"
+#include "io/json.h"
 #include "fitting/fit_spec.h"
 #include "solvers/fit.h"
 
@@ -24,12 +25,29 @@ typedef struct rd_fit_app_opts {
     rd_sink sink;          /* diagnostics, warnings and errors; zeroed: told nowhere */
 } rd_fit_app_opts;
 
+/* One law of a model comparison (fit_compare.c). */
+typedef struct rd_fit_compare_entry {
+    rd_constitutive law;
+    rd_fit_problem prob;
+    rd_fit_result res;
+    int rc;                          /* RD_OK when it was fitted */
+    bool fitted;                     /* prob and res hold its results */
+    size_t k;                        /* free parameters */
+    double ss;                       /* weighted residual sum of squares [Pa^2] */
+    double aic, bic;                 /* NAN unless loss: none */
+    int rank_aic, rank_bic, rank_r2; /* 1 = best; 0 = not fitted or not defined */
+} rd_fit_compare_entry;
+
 /* A fit and what it was made from (owned; rd_fit_app_free). */
 typedef struct rd_fit_app {
     rd_fit_spec spec;
     rd_fit_problem prob; /* parameters with values, errors and flags after the fit */
     rd_fit_result res;   /* res.converged: the fitter's own convergence check */
     bool fitted;         /* the fit ran to its end: prob and res hold its results */
+    /* model comparison (spec.ncompare > 0): prob/res above are unused */
+    size_t ncompare;
+    rd_fit_compare_entry cmp[RD_FIT_SPEC_MAX_COMPARE];
+    bool aic_valid; /* loss: none, so AIC and BIC are defined */
 } rd_fit_app;
 
 /* rd_fit_app_run - read o->spec_path, fit, write the outputs into o->outdir.
@@ -46,5 +64,17 @@ int rd_fit_app_run(const rd_fit_app_opts *o, rd_fit_app *a);
 
 /* rd_fit_app_free - release a (NULL or zeroed is fine). */
 void rd_fit_app_free(rd_fit_app *a);
+
+/* rd_fit_compare_run - the comparison of a loaded spec (fit_compare.c): fit
+ * every law, rank, write fit_compare.csv, fit_compare_data.csv (+ figure),
+ * fit_summary.json and fit.log into dir. RD_OK, RD_EIO (an output), or
+ * RD_ESOLVER (no law could be fitted). */
+int rd_fit_compare_run(const rd_fit_app_opts *o, const char *dir, rd_fit_app *a);
+
+/* rd_fit_law_name - the spec's name of a constitutive law ("herschel_bulkley"). */
+const char *rd_fit_law_name(rd_constitutive law);
+
+/* rd_fit_json_params - the `parameters` object of fit_summary.json. */
+void rd_fit_json_params(rd_json *j, const rd_fit_problem *prob);
 
 #endif

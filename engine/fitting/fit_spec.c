@@ -414,6 +414,8 @@ typedef struct model_choice {
     rd_constitutive cl;
     rd_field_law_kind klaw, nlaw;
     double gdot_ref; /* [1/s] */
+    size_t ncompare;
+    rd_constitutive compare[RD_FIT_SPEC_MAX_COMPARE];
 } model_choice;
 
 static const char *const claws[] = {"bilinear", "bingham", "herschel_bulkley",
@@ -453,10 +455,44 @@ static int field_law_key(const rd_node *m, const char *key, rd_field_law_kind *o
     return RD_OK;
 }
 
+/* `compare: [LAWS]`: distinct flow laws; not with `constitutive:`. */
+static int parse_compare(const rd_node *cmp, const rd_node *c, model_choice *mc, rd_diag *d)
+{
+    if (c) {
+        rd_node_error(d, c, "give either model.constitutive or model.compare, not both");
+        return RD_EINVAL;
+    }
+    if (cmp->kind != RD_NODE_SEQ || cmp->n < 2 || cmp->n > RD_FIT_SPEC_MAX_COMPARE) {
+        rd_node_error(d, cmp,
+                      "model.compare must list 2 to %d of bilinear, bingham, herschel_bulkley, "
+                      "casson",
+                      RD_FIT_SPEC_MAX_COMPARE);
+        return RD_EINVAL;
+    }
+    for (size_t k = 0; k < cmp->n; k++) {
+        const char *t = scalar_text(cmp->items[k], "model.compare", d);
+        int i = t ? pick(cmp->items[k], t, claws, "constitutive law", d) : -1;
+        if (i < 0)
+            return RD_EINVAL;
+        if (i == CLAW_NONE) {
+            rd_node_error(d, cmp->items[k], "model.compare lists flow laws, not 'none'");
+            return RD_EINVAL;
+        }
+        for (size_t j = 0; j < mc->ncompare; j++)
+            if (mc->compare[j] == claw_of[i]) {
+                rd_node_error(d, cmp->items[k], "'%s' is listed twice in model.compare", t);
+                return RD_EINVAL;
+            }
+        mc->compare[mc->ncompare++] = claw_of[i];
+    }
+    return RD_OK;
+}
+
 static int parse_model(const rd_node *spec, model_choice *mc, rd_diag *d)
 {
-    static const char *const keys[] = {"yield_stress", "constitutive",   "consistency",
-                                       "flow_index",   "shear_rate_ref", NULL};
+    static const char *const keys[] = {
+        "yield_stress",   "constitutive", "consistency", "flow_index",
+        "shear_rate_ref", "compare",      NULL};
     static const char *const ylaws[] = {"rational", "power", "saturating", NULL};
     const rd_node *m = rd_node_get(spec, "model");
     if (!m || m->kind != RD_NODE_MAP) {
@@ -476,6 +512,14 @@ static int parse_model(const rd_node *spec, model_choice *mc, rd_diag *d)
     if (c && (!(t = scalar_text(c, "model.constitutive", d)) ||
               (ci = pick(c, t, claws, "constitutive law", d)) < 0))
         return RD_EINVAL;
+    const rd_node *cmp = rd_node_get(m, "compare");
+    if (cmp && parse_compare(cmp, c, mc, d) != RD_OK)
+        return RD_EINVAL;
+    if (mc->ncompare > 0)
+        ci = (int)(mc->compare[0] == RD_CONST_BILINEAR  ? 0
+                   : mc->compare[0] == RD_CONST_BINGHAM ? 1
+                   : mc->compare[0] == RD_CONST_HB      ? 2
+                                                        : 3);
     if (ci == CLAW_NONE && yi < 0) {
         rd_node_error(d, m, "nothing to fit: give model.yield_stress, model.constitutive or both");
         return RD_EINVAL;
@@ -487,13 +531,16 @@ static int parse_model(const rd_node *spec, model_choice *mc, rd_diag *d)
     bad |= field_law_key(m, "flow_index", &mc->nlaw, d) != RD_OK;
     const rd_node *hbk[] = {rd_node_get(m, "consistency"), rd_node_get(m, "flow_index"),
                             rd_node_get(m, "shear_rate_ref")};
+    bool has_hb = mc->cl == RD_CONST_HB;
+    for (size_t k = 0; k < mc->ncompare; k++)
+        has_hb = has_hb || mc->compare[k] == RD_CONST_HB;
     for (int k = 0; k < 3; k++)
-        if (hbk[k] && (mc->cl != RD_CONST_HB || (k < 2 && mc->kind != RD_FIT_JOINT))) {
+        if (hbk[k] && (!has_hb || (k < 2 && mc->kind != RD_FIT_JOINT))) {
             rd_node_error(d, hbk[k], "model.%s belongs to a joint herschel_bulkley fit",
                           keys[k + 2]);
             bad = 1;
         }
-    if (hbk[2] && mc->cl == RD_CONST_HB) {
+    if (hbk[2] && has_hb) {
         const char *gt = scalar_text(hbk[2], "shear_rate_ref", d);
         if (!gt || rd_quantity_parse(gt, RD_SHEAR_RATE, &mc->gdot_ref, NULL, NULL, NULL) != RD_OK ||
             !(mc->gdot_ref > 0)) {
@@ -718,9 +765,31 @@ static int load_root(const rd_node *root, const char *dir, rd_fit_spec *s, rd_fi
         rd_node_error(d, v ? v : root, "a fit spec starts with 'fit: 1'");
         bad = 1;
     }
-    model_choice mc = {RD_FIT_YIELD,     RD_YIELD_ZERO,    RD_CONST_BILINEAR,
-                       RD_FLAW_CONSTANT, RD_FLAW_CONSTANT, 1.0};
+    model_choice mc = {RD_FIT_YIELD,
+                       RD_YIELD_ZERO,
+                       RD_CONST_BILINEAR,
+                       RD_FLAW_CONSTANT,
+                       RD_FLAW_CONSTANT,
+                       1.0,
+                       0,
+                       {RD_CONST_BILINEAR}};
     if (parse_model(root, &mc, d) != RD_OK || bad)
+        return RD_EINVAL;
+    s->ncompare = mc.ncompare;
+    memcpy(s->compare, mc.compare, sizeof s->compare);
+    s->compare_yield = mc.yl;
+    s->compare_klaw = mc.klaw, s->compare_nlaw = mc.nlaw;
+    s->compare_gdot_ref = mc.gdot_ref;
+    static const char *const single[] = {"initial", "fixed", "bounds", "file"};
+    for (int k = 0; mc.ncompare > 0 && k < 4; k++)
+        if (rd_node_get(root, single[k])) {
+            rd_node_error(d, rd_node_get(root, single[k]),
+                          "'%s' is not available with model.compare (the laws have different "
+                          "parameters; fit one law to set it)",
+                          single[k]);
+            bad = 1;
+        }
+    if (bad)
         return RD_EINVAL;
     rd_fit_kind kind = mc.kind;
     int rc = load_data(root, dir, s, kind != RD_FIT_YIELD, d);
@@ -783,6 +852,21 @@ int rd_fit_spec_load(const char *path, rd_fit_spec *s, rd_fit_problem *prob, rd_
         }
     }
     return rc;
+}
+
+int rd_fit_spec_problem(const rd_fit_spec *s, rd_constitutive cl, rd_fit_loss loss,
+                        double loss_scale, rd_fit_problem *prob)
+{
+    rd_fit_data data = {s->m, s->H, s->gdot, s->tau, s->w};
+    rd_fit_kind kind = s->compare_yield == RD_YIELD_ZERO ? RD_FIT_LEVELS : RD_FIT_JOINT;
+    int rc =
+        rd_fit_init_laws(prob, kind, s->compare_yield, cl, s->compare_klaw, s->compare_nlaw, &data);
+    if (rc != RD_OK)
+        return rc;
+    prob->fluid.shear_rate_ref = s->compare_gdot_ref;
+    prob->loss = loss;
+    prob->loss_scale = loss_scale;
+    return RD_OK;
 }
 
 void rd_fit_spec_free(rd_fit_spec *s)

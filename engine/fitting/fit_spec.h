@@ -14,6 +14,8 @@
 #include "solvers/fit.h"
 #include "models/mr_fluid.h"
 
+#define RD_FIT_SPEC_MAX_COMPARE 4
+
 typedef struct rd_fit_spec {
     char *spec_path;  /* as given (owned) */
     char *name;       /* fluid name for the file (owned, may be NULL) */
@@ -29,6 +31,14 @@ typedef struct rd_fit_spec {
      * or the seed paper's values) */
     rd_constitutive out_constitutive;
     double out_viscosity, out_core_ratio;
+    /* `model: {compare: [LAWS]}`: the laws to fit to the same data and rank
+     * (ncompare = 0: one fit); the yield law, the HB field laws and the
+     * reference shear rate of the spec apply to each */
+    size_t ncompare;
+    rd_constitutive compare[RD_FIT_SPEC_MAX_COMPARE];
+    rd_yield_law compare_yield;
+    rd_field_law_kind compare_klaw, compare_nlaw;
+    double compare_gdot_ref;
 } rd_fit_spec;
 
 /* rd_fit_spec_load - read the spec at path: data (paths relative to the
@@ -37,6 +47,12 @@ typedef struct rd_fit_spec {
  * file:line:col. Returns RD_OK or RD_EINVAL/RD_EIO/RD_ENOMEM; on error s and
  * prob need only rd_fit_spec_free (prob is left freed). */
 int rd_fit_spec_load(const char *path, rd_fit_spec *s, rd_fit_problem *prob, rd_diag *d);
+
+/* rd_fit_spec_problem - set up prob for law cl of a comparison (the spec's
+ * data, yield law, HB field laws, reference shear rate and loss). RD_OK or
+ * rd_fit_init's codes. */
+int rd_fit_spec_problem(const rd_fit_spec *s, rd_constitutive cl, rd_fit_loss loss,
+                        double loss_scale, rd_fit_problem *prob);
 
 /* rd_fit_spec_free - release s (zeroed c is fine). */
 void rd_fit_spec_free(rd_fit_spec *s);

@@ -67,6 +67,8 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "poincare";
     if (has(nm, n, "model") && has(nm, n, "residual"))
         return "fit";
+    if (n > 3 && strcmp(nm[0], "field") == 0 && strncmp(nm[3], "model_", 6) == 0)
+        return "fit_compare";
     if (strcmp(nm[0], "speed") == 0)
         return infer_speed(nm, n);
     if (has(nm, n, "theta") && has(nm, n, "p"))

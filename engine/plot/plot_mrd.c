@@ -402,3 +402,68 @@ int rd_plot_draw_fit(rd_plot_ctx *c)
     rd_plot_rows_free(g, ng);
     return finish(c, &fig, rc);
 }
+
+/* ---- fit_compare ------------------------------------------------------- */
+
+/* Columns whose name starts with prefix, in order; returns the count. */
+static size_t prefixed_cols(const rd_plot_table *t, const char *prefix, int *out, size_t max)
+{
+    size_t n = 0, lp = strlen(prefix);
+    for (size_t k = 0; k < t->ncol && n < max; k++)
+        if (t->col[k].v && strncmp(t->col[k].name, prefix, lp) == 0)
+            out[n++] = (int)k;
+    return n;
+}
+
+/* Data (markers) and every law's model (lines) against the shear rate, a
+ * group per field level, log axes; the residuals of every law below. */
+int rd_plot_draw_fit_compare(rd_plot_ctx *c)
+{
+    int xc = rd_plot_col_need(c->t, "shear_rate"), dc = rd_plot_col_need(c->t, "shear_stress");
+    int key = rd_plot_col_need(c->t, "field"), ys[9], rs[8];
+    if (xc < 0 || dc < 0 || key < 0)
+        return RD_EINVAL;
+    size_t nm = prefixed_cols(c->t, "model_", ys + 1, 8),
+           nr = prefixed_cols(c->t, "residual_", rs, 8);
+    if (nm == 0 || nr == 0) {
+        rd_plot_table_msg(c->t, RD_SEV_ERROR,
+                          "fit_compare needs model_LAW and residual_LAW columns");
+        return RD_EINVAL;
+    }
+    ys[0] = dc;
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    int rc = rd_plot_group(c->t, &key, 1, &g, &ng);
+    rd_plot_fig fig;
+    if (rc == RD_OK)
+        rc = rd_plot_open_fig(c, &fig, NULL, 1, 2);
+    if (rc != RD_OK) {
+        rd_plot_rows_free(g, ng);
+        return rc;
+    }
+    char title[RD_PLOT_LABEL_MAX];
+    rd_plot_title(c, "model comparison: data (markers), each law (lines)", title, sizeof(title));
+    rd_plot_style styles[9] = {RD_PLOT_POINTS};
+    for (size_t k = 1; k <= nm; k++)
+        styles[k] = RD_PLOT_LINE;
+    rd_plot_panel_spec p = {.xcol = xc,
+                            .ycols = ys,
+                            .nyc = nm + 1,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = &key,
+                            .nkeys = 1,
+                            .col_style = styles};
+    p.ax.title = title;
+    p.ax.logx = p.ax.logy = true;
+    rc = rd_plot_cols_panel(c, &fig, &p);
+    if (rc == RD_OK) {
+        rd_plot_panel_spec r = {.xcol = xc, .ycols = rs, .nyc = nr, .style = RD_PLOT_POINTS};
+        r.ax.title = "residuals of each law";
+        r.ax.logx = true;
+        r.ax.legend = true;
+        rc = rd_plot_cols_panel(c, &fig, &r);
+    }
+    rd_plot_rows_free(g, ng);
+    return finish(c, &fig, rc);
+}

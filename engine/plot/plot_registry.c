@@ -30,6 +30,8 @@ static const rd_plot_kind table[] = {
     {"parameter_sweep", "each numeric result against the swept parameter",
      rd_plot_draw_parameter_sweep},
     {"fit", "data and model of a fit, and the residuals", rd_plot_draw_fit},
+    {"fit_compare", "flow curves against every compared law, and their residuals",
+     rd_plot_draw_fit_compare},
     {"bifurcation", "Poincare samples against the swept parameter", rd_plot_draw_bifurcation},
     {NULL, NULL, NULL} /* sentinel: keep last */
 };
