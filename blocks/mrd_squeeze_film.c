@@ -120,6 +120,13 @@ static int fluid_from_file(const rd_block *b, const rd_node *fn, rd_mr_fluid *fl
                 rd_node_error(d, fn, "%s.fluid.file: errors in fluid file '%s' (above)", b->name,
                               path);
             rc = RD_EINVAL;
+        } else if (fl->law == RD_CONST_HB || fl->law == RD_CONST_CASSON) {
+            /* the film solves the bilinear law only (physics-spec §2.12) */
+            rd_node_error(d, fn,
+                          "%s.fluid.file: '%s' is a %s fluid; the squeeze film supports the "
+                          "bilinear, Bingham and Newtonian laws only",
+                          b->name, path, fl->law == RD_CONST_HB ? "herschel_bulkley" : "casson");
+            rc = RD_EINVAL;
         }
     }
     free(path);

@@ -302,14 +302,17 @@ static void run_fit(const example *ex, const char *src, const char *outdir)
     ck_assert_msg(code == 0, "fit %s: exit %d:\n%s", ex->file, code, err);
     free(err);
     char data[512], sum[512];
-    snprintf(data, sizeof(data), "%s/fit_data.csv", outdir);
+    char *spec = rd_file_read(src, NULL), fluid[256] = "";
+    ck_assert_ptr_nonnull(spec);
+    bool compare = strstr(spec, "compare:") != NULL; /* model selection: its own files */
+    snprintf(data, sizeof(data), "%s/%s", outdir,
+             compare ? "fit_compare_data.csv" : "fit_data.csv");
     snprintf(sum, sizeof(sum), "%s/fit_summary.json", outdir);
     char *js = rd_file_read(sum, NULL);
     ck_assert_msg(js, "%s: missing", sum);
-    ck_assert_msg(strstr(js, "\"converged\": true"), "%s: not converged", sum);
+    ck_assert_msg(strstr(js, "\"converged\": true") && !strstr(js, "\"converged\": false"),
+                  "%s: not converged", sum);
     free(js);
-    char *spec = rd_file_read(src, NULL), fluid[256] = "";
-    ck_assert_ptr_nonnull(spec);
     const char *fk = strstr(spec, "\nfile: "); /* the fluid file to write */
     if (fk)
         sscanf(fk, "\nfile: %255s", fluid);
@@ -327,7 +330,7 @@ static void run_fit(const example *ex, const char *src, const char *outdir)
     ck_assert_msg(code == 0, "plot %s: exit %d:\n%s", data, code, err);
     free(err);
     check_tree(outdir);
-    ck_assert_uint_eq(walk_png, 1); /* fit_data.png */
+    ck_assert_uint_eq(walk_png, 1); /* fit_data.png or fit_compare_data.png */
     ck_assert_uint_ge(walk_csv, 1);
 }
 

@@ -8,7 +8,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analyses/analysis.h"
 #include "base/rd_status.h"
+#include "blocks/blocks.h"
+#include "model/model.h"
+#include "netlist/fluid_file.h"
+#include "netlist/netlist.h"
 #include "fitting/fit_app.h"
 #include "models/mr_fluid.h"
 #include "solvers/fit.h"
@@ -428,6 +433,45 @@ START_TEST(compare_robust_loss)
 }
 END_TEST
 
+/* A Herschel-Bulkley fluid file is written and read back exactly (17
+ * digits), and the squeeze film refuses it with a located error instead of
+ * treating it as bilinear. */
+START_TEST(hb_fluid_file)
+{
+    rd_mr_fluid f = joint_fluid(RD_CONST_HB), g;
+    f.consistency.law = RD_FLAW_POWER, f.consistency.c[2] = 0.7;
+    f.yield.clip = true;
+    const char *path = "/tmp/rd_test_fit_laws_hb.yaml";
+    ck_assert_int_eq(rd_fluid_write(path, &f, "hb", "test", NULL), RD_OK);
+    rd_diag d;
+    rd_diag_init(&d);
+    ck_assert_int_eq(rd_fluid_load(path, &g, NULL, NULL, &d), RD_OK);
+    ck_assert_int_eq(g.law, RD_CONST_HB);
+    ck_assert_int_eq(g.consistency.law, RD_FLAW_POWER);
+    for (int k = 0; k < 3; k++)
+        ck_assert_double_eq(g.consistency.c[k], f.consistency.c[k]);
+    ck_assert_double_eq(g.flow_index.c[0], 0.6);
+    ck_assert_double_eq(g.core_ratio, 60.0);
+    ck_assert_double_eq(g.shear_rate_ref, 1.0);
+    FILE *fp = fopen("/tmp/rd_test_fit_laws_hb_net.yaml", "w");
+    ck_assert_ptr_nonnull(fp);
+    fprintf(fp,
+            "netlist: 1\nblocks:\n  - name: mrd\n    type: mrd.squeeze_film\n"
+            "    params: {length: 50 mm, radius: 75 mm, clearance: 1 mm, coil_turns: 100,\n"
+            "             current: 0.5 A, fluid: {file: %s}}\n"
+            "  - {name: ring, type: mass.point2, params: {mass: 0.23 kg}}\n"
+            "connections:\n  - [mrd.journal, ring.p]\n  - [ground, mrd.housing]\n",
+            path);
+    fclose(fp);
+    rd_netlist *nl = rd_netlist_load("/tmp/rd_test_fit_laws_hb_net.yaml", rd_blocks_builtin(),
+                                     rd_analysis_names(), NULL, 0, &d);
+    rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
+    ck_assert_ptr_null(m);
+    ck_assert(rd_test_diag_has(&d, "herschel_bulkley fluid"));
+    rd_diag_free(&d);
+}
+END_TEST
+
 Suite *fit_laws_suite(void)
 {
     Suite *s = suite_create("fit_laws");
@@ -444,6 +488,7 @@ Suite *fit_laws_suite(void)
     tcase_add_test(tc, core_stress_and_inverse);
     tcase_add_test(tc, runaway_sam40);
     tcase_add_test(tc, aic_ranks_truth_first);
+    tcase_add_test(tc, hb_fluid_file);
     tcase_add_test(tc, compare_robust_loss);
     suite_add_tcase(s, tc);
     return s;

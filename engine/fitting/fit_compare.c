@@ -112,24 +112,24 @@ static int write_table(const char *path, const rd_fit_app *a, const rd_sink *sin
     rd_afile af;
     if (rd_afile_open(&af, path, sink) != RD_OK)
         return RD_EIO;
-    fprintf(af.fp, "law,parameters[-],points[-],ss[Pa^2],rms[Pa],r2[-],aic[-],bic[-],"
-                   "delta_aic[-],delta_bic[-],rank_aic[-],rank_bic[-],converged[-],"
-                   "unidentifiable[-]\n");
+    fprintf(af.fp, "parameters[-],points[-],ss[Pa^2],rms[Pa],r2[-],aic[-],bic[-],delta_aic[-],"
+                   "delta_bic[-],rank_aic[-],rank_bic[-],converged[-],unidentifiable[-],law\n");
     double ba = best_of(a, false), bb = best_of(a, true);
     for (size_t i = 0; i < a->ncompare; i++) {
         const rd_fit_compare_entry *e = &a->cmp[i];
-        if (!e->fitted) {
-            fprintf(af.fp, "%s,,,,,,,,,,,,0,\n", rd_fit_law_name(e->law));
+        if (!e->fitted) { /* the first field stays numeric: 0 parameters fitted */
+            fprintf(af.fp, "0,%zu,,,,,,,,,,0,,%s\n", a->spec.m, rd_fit_law_name(e->law));
             continue;
         }
-        fprintf(af.fp, "%s,%zu,%zu,%.17g,%.17g,%.17g,", rd_fit_law_name(e->law), e->k,
-                e->prob.data.m, e->ss, e->res.rms, e->res.r2);
+        fprintf(af.fp, "%zu,%zu,%.17g,%.17g,%.17g,", e->k, e->prob.data.m, e->ss, e->res.rms,
+                e->res.r2);
         if (a->aic_valid)
             fprintf(af.fp, "%.17g,%.17g,%.17g,%.17g,%d,%d,", e->aic, e->bic, e->aic - ba,
                     e->bic - bb, e->rank_aic, e->rank_bic);
         else
             fprintf(af.fp, ",,,,,,");
-        fprintf(af.fp, "%d,%zu\n", e->res.converged ? 1 : 0, n_unidentifiable(&e->prob));
+        fprintf(af.fp, "%d,%zu,%s\n", e->res.converged ? 1 : 0, n_unidentifiable(&e->prob),
+                rd_fit_law_name(e->law));
     }
     return rd_afile_commit(&af);
 }
