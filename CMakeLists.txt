@@ -50,6 +50,27 @@ pkg_check_modules(FFTW3   REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(PLPLOT  REQUIRED IMPORTED_TARGET plplot)
 find_package(Threads REQUIRED)
+# MPI (docs/studies.md): RD_MPI=AUTO (default) builds with Open MPI when it is
+# found, ON requires it, OFF leaves it out. AUTO searches again at every
+# configure, so MPI installed later (`make test` installs it) is picked up;
+# the Makefile re-configures a build that was made without it.
+set(RD_MPI AUTO CACHE STRING "Build the MPI distribution of study points: AUTO, ON or OFF")
+set_property(CACHE RD_MPI PROPERTY STRINGS AUTO ON OFF)
+set(RD_MPI_ACTIVE OFF)
+if(NOT RD_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    set(RD_MPI_ACTIVE ON)
+  elseif(RD_MPI STREQUAL "ON")
+    message(FATAL_ERROR "RD_MPI=ON but no MPI for C was found (Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+endif()
+set(RD_MPI_ACTIVE ${RD_MPI_ACTIVE} CACHE INTERNAL "whether this build uses MPI")
+if(RD_MPI_ACTIVE)
+  message(STATUS "rotordyn: MPI on (${MPI_C_LIBRARIES}); mpiexec: ${MPIEXEC_EXECUTABLE}")
+else()
+  message(STATUS "rotordyn: MPI off (RD_MPI=${RD_MPI}); studies run on one machine")
+endif()
 
 # ---- the layers (docs/architecture.md) ----
 # Each folder is one layer, compiled as an OBJECT library whose include path is
@@ -76,6 +97,9 @@ set(RD_DEPS_solvers
   SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   PkgConfig::FFTW3 PkgConfig::LAPACKE Ceres::ceres Threads::Threads)
+if(RD_MPI_ACTIVE)
+  list(APPEND RD_DEPS_solvers MPI::MPI_C)
+endif()
 set(RD_DEPS_plot PkgConfig::PLPLOT)
 
 set(RD_LAYER_ROOT ${CMAKE_CURRENT_BINARY_DIR}/layers)
@@ -114,6 +138,9 @@ foreach(entry ${RD_LAYERS})
   set_target_properties(rd_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(rd_${name} PRIVATE ${inc})
   target_compile_definitions(rd_${name} PRIVATE RD_VERSION="${PROJECT_VERSION}")
+  if(RD_MPI_ACTIVE AND name STREQUAL "solvers")
+    target_compile_definitions(rd_${name} PRIVATE RD_HAVE_MPI=1)
+  endif()
   foreach(dep ${name} ${entry})
     if(RD_DEPS_${dep} AND dep STREQUAL name)
       target_link_libraries(rd_${name} PRIVATE ${RD_DEPS_${dep}})
@@ -185,7 +212,7 @@ set(RD_PUBLIC_HEADERS
   engine/analyses/analysis.h
   engine/plot/plot.h
   blocks/blocks.h
-  solvers/dae.h solvers/ida_driver.h solvers/modal.h solvers/spectrum.h solvers/motion_class.h solvers/fit.h
+  solvers/mpi_ranks.h solvers/dae.h solvers/ida_driver.h solvers/modal.h solvers/spectrum.h solvers/motion_class.h solvers/fit.h
   models/mr_fluid.h models/mrd_film.h models/timoshenko.h models/hertz_ball.h)
 foreach(h ${RD_PUBLIC_HEADERS})
   get_filename_component(layer_dir ${h} DIRECTORY)
@@ -202,4 +229,12 @@ endforeach()
 configure_file(cmake/rotordyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(EXPORT rotordynTargets NAMESPACE rotordyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)
-install(FILES cmake/rotordynConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)
+if(RD_MPI_ACTIVE)
+  set(RD_CONFIG_MPI "find_dependency(MPI COMPONENTS C)")
+  set(RD_PC_MPI_REQUIRES " ompi-c")
+else()
+  set(RD_CONFIG_MPI "")
+  set(RD_PC_MPI_REQUIRES "")
+endif()
+configure_file(cmake/rotordynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rotordynConfig.cmake @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordynConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)

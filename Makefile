@@ -32,7 +32,13 @@ run: build
 	./$(BUILD)/rotordyn run examples/paper/rotor_mrd.yaml -o $(OUT)/paper \
 		--report examples/paper/REPORT.template.md $(RUN_FLAGS)
 
-test: deps-test build
+# A build configured before `.ci/deps.sh test` installed Open MPI is configured
+# again, so that the MPI tests run (RD_MPI=AUTO searches anew).
+test: deps-test
+	@if grep -q '^RD_MPI_ACTIVE:INTERNAL=OFF' $(BUILD)/CMakeCache.txt 2>/dev/null && \
+	    grep -q '^RD_MPI:STRING=AUTO' $(BUILD)/CMakeCache.txt && command -v mpicc >/dev/null; then \
+	    cmake -S . -B $(BUILD); fi
+	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # Tests again under AddressSanitizer + UndefinedBehaviorSanitizer.

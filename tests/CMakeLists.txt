@@ -35,3 +35,7 @@ if(RD_SANITIZE)
   list(APPEND RD_INSTALL_ENV "RD_INSTALL_FLAGS=-fsanitize=address,undefined")
 endif()
 set_tests_properties(test_install PROPERTIES TIMEOUT 600 ENVIRONMENT "${RD_INSTALL_ENV}")
+# test_study runs `mpiexec -n 3 rotordyn run ...` when the build has MPI.
+if(RD_MPI_ACTIVE AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(test_study PRIVATE RD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -20,19 +20,13 @@ extern const rd_analysis_type rd_analysis_runup;
 extern const rd_analysis_type rd_analysis_parameter_sweep;
 extern const rd_analysis_type rd_analysis_mrd;
 extern const rd_analysis_type rd_analysis_periodic;
+extern const rd_analysis_type rd_analysis_study;
 
 static const rd_analysis_type *const table[] = {
-    &rd_analysis_transient,
-    &rd_analysis_modal,
-    &rd_analysis_unbalance_response,
-    &rd_analysis_spectrum,
-    &rd_analysis_poincare,
-    &rd_analysis_sweep,
-    &rd_analysis_runup,
-    &rd_analysis_parameter_sweep,
-    &rd_analysis_mrd,
-    &rd_analysis_periodic,
-    NULL /* sentinel: keep last */
+    &rd_analysis_transient, &rd_analysis_modal,           &rd_analysis_unbalance_response,
+    &rd_analysis_spectrum,  &rd_analysis_poincare,        &rd_analysis_sweep,
+    &rd_analysis_runup,     &rd_analysis_parameter_sweep, &rd_analysis_mrd,
+    &rd_analysis_periodic,  &rd_analysis_study,           NULL /* sentinel: keep last */
 };
 
 #define NTYPES (sizeof(table) / sizeof(table[0]) - 1)

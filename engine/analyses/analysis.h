@@ -41,6 +41,7 @@ typedef struct rd_run_opts {
     bool no_plots;
     bool quiet; /* no "summary in FILE" line */
     bool check_only;
+    bool resume; /* --resume: a study continues from its journal DIR/NAME.journal */
     /* What the run has to tell, each through a callback of the caller
      * (zeroed: the run is silent). sink: diagnostics of the netlist,
      * warnings, errors of a run, "summary in FILE" lines. progress: reports of

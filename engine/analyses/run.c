@@ -6,12 +6,14 @@
 
 #include "analyses/an_common.h"
 #include "analyses/analysis.h"
+#include "analyses/points.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "io/json.h"
 #include "base/rd_status.h"
 #include "analyses/report.h"
 #include "analyses/summary.h"
+#include "solvers/mpi_ranks.h"
 
 typedef struct planned {
     const rd_node *an;
@@ -126,6 +128,21 @@ static int run_planned(const rd_an_env *env, planned *p, size_t n, rd_an_report 
 
 int rd_run(const rd_run_opts *o)
 {
+    /* A rank > 0 of an MPI job loads the netlist as rank 0 does, then only
+     * runs the points rank 0 sends it (points.h): it tells nothing and writes
+     * nothing else. */
+    rd_run_opts worker;
+    bool serve = rd_ranks_rank() > 0;
+    if (serve) {
+        worker = *o;
+        worker.sink = (rd_sink){0};
+        worker.progress = (rd_progress_sink){0};
+        worker.on_report = NULL;
+        worker.counts = NULL;
+        worker.report = NULL;
+        worker.quiet = true;
+        o = &worker;
+    }
     rd_diag d;
     rd_diag_init(&d);
     int code = 2;
@@ -165,6 +182,10 @@ int rd_run(const rd_run_opts *o)
         code = 0;
         goto out;
     }
+    if (serve) {
+        code = 0;
+        goto out;
+    }
     size_t nrep = 0;
     if (rd_out_confine(env.outdir) != RD_OK)
         goto out;
@@ -180,6 +201,13 @@ int rd_run(const rd_run_opts *o)
     if (o->report && rd_report_write(o->report, env.outdir, reps, nrep, &o->sink) != RD_OK)
         code = code ? code : 1;
 out:
+    if (serve) {
+        rd_interrupt_install(); /* a point's process stops at SIGINT like any run */
+        rd_points_serve(o, o->outdir ? o->outdir : "out", !o->no_plots);
+        rd_interrupt_uninstall();
+    } else {
+        rd_points_release();
+    }
     rd_sink_diag(&o->sink, &d);
     if (code == 2 && rd_diag_has_errors(&d))
         rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "%zu error%s; nothing was run", d.nerrors,

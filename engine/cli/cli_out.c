@@ -1,5 +1,6 @@
 /* cli_out.c - the command line's sinks (cli_out.h). */
 #include "cli/cli_out.h"
+#include "solvers/mpi_ranks.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -55,7 +56,7 @@ int rd_cli_run(rd_run_opts *o)
     o->counts = &n;
     int code = rd_run(o);
     o->counts = NULL;
-    if (o->check_only && code == 0)
+    if (o->check_only && code == 0 && rd_ranks_rank() == 0)
         printf("%s: ok: %zu blocks, %zu nets, %zu DOFs (%zu unknowns), %zu analyses\n",
                o->netlist_path, n.nblocks, n.nnets, n.ndof, 2 * n.ndof, n.nanalyses);
     return code;

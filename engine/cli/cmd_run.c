@@ -6,10 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/rd_status.h"
+
 #include "analyses/analysis.h"
 #include "blocks/blocks.h"
 #include "cli/cli.h"
 #include "cli/cli_out.h"
+#include "solvers/mpi_ranks.h"
 
 /* Whether argv[i] is an option that takes a value. */
 static bool takes_value(const char *a)
@@ -51,6 +54,8 @@ static int parse_arg(int argc, char **argv, int *i, const char *mode, rd_run_opt
         return parse_set(argv[++*i], &ov[o->nov++]);
     else if (strcmp(a, "--report") == 0)
         o->report = argv[++*i];
+    else if (strcmp(a, "--resume") == 0)
+        o->resume = true;
     else if (strcmp(a, "--no-plots") == 0)
         o->no_plots = true;
     else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
@@ -90,7 +95,12 @@ static int run_mode(int argc, char **argv, const char *mode)
                 mode);
         goto out;
     }
+    if (rd_ranks_init() != RD_OK) {
+        fprintf(stderr, "rotordyn: error: %s: cannot join the MPI job (MPI_Init failed)\n", mode);
+        goto out;
+    }
     code = rd_cli_run(&o);
+    rd_ranks_finalize();
 out:
     free(ov);
     free(only);

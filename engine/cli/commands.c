@@ -34,9 +34,15 @@ static const char run_text[] =
     "  --report TEMPLATE        fill the {{...}} placeholders of a Markdown template with the\n"
     "                           results and write DIR/REPORT.md\n"
     "  --no-plots               write no figures\n"
+    "  --resume                 a study continues from its journal DIR/NAME.journal: the\n"
+    "                           points recorded there are not run again\n"
     "  -q, --quiet              no progress and no per-analysis summary on stderr (warnings\n"
     "                           and errors are still printed)\n"
     "  -h, --help               this help\n"
+    "\n"
+    "Under MPI (`mpirun -n N rotordyn run ...`, or srun) the points of every parameter_sweep\n"
+    "and study are shared out over the N processes; process 0 writes the files a run of\n"
+    "one process writes (docs/studies.md).\n"
     "\n"
     "Progress goes to stderr: a redrawn bar on a terminal, otherwise a line at every 10 %\n"
     "(or every 5 s). Ctrl-C stops at a safe point: finished results are kept, the\n"
@@ -170,7 +176,7 @@ static const char plot_text[] =
 static const rd_cli_command table[] = {
     {"run",
      "rotordyn run NETLIST [-o DIR] [--analysis NAME]... [--set NAME=VALUE]... "
-     "[--report TEMPLATE] [--no-plots] [--quiet]",
+     "[--report TEMPLATE] [--no-plots] [--resume] [--quiet]",
      run_text, rd_cmd_run},
     {"check", "rotordyn check NETLIST [--set NAME=VALUE]... [--analysis NAME]...", check_text,
      rd_cmd_check},

@@ -77,6 +77,8 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "yield_surface";
     if (has(nm, n, "K_eq") || has(nm, n, "p_max"))
         return "mrd";
+    if (strcmp(nm[0], "point") == 0 && has(nm, n, "status"))
+        return "study";
     if (has(nm, n, "peak_speed") || has(nm, n, "peak_amplitude"))
         return "parameter_sweep";
     if (has(nm, n, "rev"))

@@ -128,6 +128,7 @@ int rd_plot_draw_midplane(rd_plot_ctx *c);
 int rd_plot_draw_field(rd_plot_ctx *c);
 int rd_plot_draw_yield_surface(rd_plot_ctx *c);
 int rd_plot_draw_parameter_sweep(rd_plot_ctx *c);
+int rd_plot_draw_study(rd_plot_ctx *c);
 int rd_plot_draw_fit(rd_plot_ctx *c);
 int rd_plot_draw_fit_compare(rd_plot_ctx *c);
 int rd_plot_draw_bifurcation(rd_plot_ctx *c);

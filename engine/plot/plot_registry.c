@@ -29,6 +29,7 @@ static const rd_plot_kind table[] = {
      rd_plot_draw_yield_surface},
     {"parameter_sweep", "each numeric result against the swept parameter",
      rd_plot_draw_parameter_sweep},
+    {"study", "per result: against each input of a study, and its histogram", rd_plot_draw_study},
     {"fit", "data and model of a fit, and the residuals", rd_plot_draw_fit},
     {"fit_compare", "flow curves against every compared law, and their residuals",
      rd_plot_draw_fit_compare},
