@@ -8,5 +8,12 @@ foreach(src ${RD_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rd_bench_util rotordyn_lib)
-  target_compile_definitions(${name} PRIVATE RD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE RD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()
+# bench_study launches `mpiexec -n 2 rotordyn run ...` when the build has MPI.
+if(RD_MPI_ACTIVE AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(bench_study PRIVATE RD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+else()
+  target_compile_definitions(bench_study PRIVATE RD_MPIEXEC="")
+endif()

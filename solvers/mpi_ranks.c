@@ -55,6 +55,13 @@ void rd_ranks_finalize(void)
     MPI_Finalize();
 }
 
+void rd_ranks_forget(void)
+{
+    joined = false;
+    my_rank = 0;
+    my_size = 1;
+}
+
 int rd_ranks_rank(void)
 {
     return my_rank;
@@ -125,6 +132,10 @@ int rd_ranks_init(void)
 }
 
 void rd_ranks_finalize(void)
+{
+}
+
+void rd_ranks_forget(void)
 {
 }
 

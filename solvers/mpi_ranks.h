@@ -32,6 +32,11 @@ int rd_ranks_init(void);
  * Every rank must call it before exiting normally. */
 void rd_ranks_finalize(void);
 
+/* rd_ranks_forget - in a process forked from a rank: not in the job (rank 0
+ * of size 1 from now on, MPI never called again, no MPI_Finalize), so that
+ * a point that itself runs points does so on its own machine. */
+void rd_ranks_forget(void);
+
 /* rd_ranks_rank - this process's rank, 0 when not in a job. */
 int rd_ranks_rank(void);
 

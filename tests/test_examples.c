@@ -83,6 +83,10 @@ static const special specials[] = {
       "record=2rev",
       NULL,
       NULL}},
+    /* the assumptions study: 2 points of 2 speeds (+ refinement) of 4 rev per current */
+    {"assumptions_study.yaml",
+     {"run", "--set", "samples=2", "--set", "rtol=1e-3", "--set", "sweep_step=175rad/s", "--set",
+      "refine=90rad/s", "--set", "settle=2rev", "--set", "record=2rev", NULL, NULL}},
 };
 
 static const char *const default_runs[] = {"run", NULL, NULL};
@@ -134,9 +138,10 @@ static size_t count_fields(const char *s, size_t len)
 }
 
 /* A header (first field not a number), at least one row, and every row
- * complete: as many fields as the header, a numeric first field. Leading `#`
- * comment lines (state files: engine/model/state_file.h) are skipped, as every CSV
- * reader of the project does. */
+ * complete: as many fields as the header, a numeric first field (but in a
+ * table keyed by result name, header `result,...`: a study's _stats.csv).
+ * Leading `#` comment lines (state files: engine/model/state_file.h) are
+ * skipped, as every CSV reader of the project does. */
 static void check_csv(const char *path)
 {
     char *buf = rd_file_read(path, NULL);
@@ -150,13 +155,14 @@ static void check_csv(const char *path)
     strtod(b, &end);
     ck_assert_msg(end == b, "%s: the first line is data, not a header", path);
     size_t nf = count_fields(b, (size_t)(nl - b)), rows = 0;
+    bool keyed = strncmp(b, "result,", 7) == 0;
     for (char *s = nl + 1; *s; rows++) {
         char *e = strchr(s, '\n');
         ck_assert_msg(e, "%s: row %zu has no end of line", path, rows + 1);
         ck_assert_msg(count_fields(s, (size_t)(e - s)) == nf, "%s: row %zu has %zu fields, not %zu",
                       path, rows + 1, count_fields(s, (size_t)(e - s)), nf);
         strtod(s, &end);
-        ck_assert_msg(end != s, "%s: row %zu starts with no number", path, rows + 1);
+        ck_assert_msg(keyed || end != s, "%s: row %zu starts with no number", path, rows + 1);
         s = e + 1;
     }
     ck_assert_msg(rows >= 1, "%s: header only", path);

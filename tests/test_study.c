@@ -295,10 +295,10 @@ START_TEST(test_study_table)
 {
     char *csv = slurp(TMP "/%s/%s", "serial", "st.csv");
     ck_assert_ptr_nonnull(csv);
-    ck_assert(strncmp(csv,
-                      "point,c[N*s/m],speed[rad/s],status,disc.at.x.peak_speed_1[rad/s],"
-                      "disc.at.x.peak_amplitude_1[m],message\n",
-                      98) == 0);
+    static const char head[] = "point,c[N*s/m],speed[rad/s],status,disc.at.x.peak_speed_1[rad/s],"
+                               "disc.at.x.peak_amplitude_1[m],";
+    ck_assert_msg(strncmp(csv, head, strlen(head)) == 0, "header %.200s", csv);
+    ck_assert_ptr_nonnull(strstr(csv, ",message\n"));
     ck_assert_uint_eq(count_lines(csv, ""), 13);
     double lo_c = 1e9, hi_c = 0;
     const char *row = strchr(csv, '\n') + 1;
@@ -382,8 +382,9 @@ START_TEST(test_study_retry_then_failed)
     char *csv = slurp(TMP "/%s/%s", "crash", "st.csv");
     const char *r3 = strstr(csv, "\n3,");
     ck_assert_ptr_nonnull(r3);
-    ck_assert_ptr_nonnull(strstr(r3, ",failed,nan,nan,the point's process ended without a "
-                                     "result (started 2 times)\n"));
+    ck_assert_ptr_nonnull(strstr(r3, ",failed,nan,nan,"));
+    ck_assert_ptr_nonnull(
+        strstr(r3, ",the point's process ended without a result (started 2 times)\n"));
     ck_assert_uint_eq(count_lines(csv, ""), 13);
     free(csv);
     char *jr = slurp(TMP "/%s/%s", "crash", "st.journal");

@@ -30,10 +30,12 @@ typedef struct ps_cfg {
     double *values;
     size_t nvalues;
     int jobs;
+    const rd_node *point_results; /* [KEYS]: results KEY@PARAM=VALUE of every point */
     char *file;
 } ps_cfg;
 
-static const char *const ps_keys[] = {"parameter", "values", "analysis", "jobs", NULL};
+static const char *const ps_keys[] = {"parameter", "values",        "analysis",
+                                      "jobs",      "point_results", NULL};
 
 static void ps_free(void *p)
 {
@@ -81,6 +83,17 @@ static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     double jobs = 2;
     rc |= rd_an_quantity(env, an, "jobs", RD_DIMLESS, false, 2, &jobs, NULL, d);
     c->jobs = jobs >= 1 && jobs <= 64 ? (int)jobs : 2;
+    c->point_results = rd_node_get(an, "point_results");
+    if (c->point_results && c->point_results->kind != RD_NODE_SEQ) {
+        rd_node_error(d, c->point_results, "point_results: expected a list of result names");
+        rc = RD_EINVAL;
+    }
+    for (size_t i = 0;
+         c->point_results && c->point_results->kind == RD_NODE_SEQ && i < c->point_results->n; i++)
+        if (c->point_results->items[i]->kind != RD_NODE_SCALAR) {
+            rd_node_error(d, c->point_results->items[i], "point_results: expected a result name");
+            rc = RD_EINVAL;
+        }
     const rd_node *inner = rd_node_get(an, "analysis");
     const rd_analysis_type *t = inner ? rd_analysis_find(rd_an_string(inner, "type", "")) : NULL;
     if (!inner || inner->kind != RD_NODE_MAP || !t || strcmp(t->name, "parameter_sweep") == 0) {
@@ -136,13 +149,37 @@ static int write_table(const rd_an_env *env, const ps_cfg *c, rd_point_out *pts,
     return rc;
 }
 
+/* point_results: KEY@PARAM=VALUE (%g) for each listed numeric KEY of each
+ * finished ok point, so that an analysis wrapping this one (a study) gets
+ * them as results. */
+static void add_point_results(const ps_cfg *c, const rd_point_out *pts, rd_an_report *rep)
+{
+    for (size_t k = 0; c->point_results && k < c->point_results->n; k++) {
+        const char *key = c->point_results->items[k]->text;
+        for (size_t i = 0; i < c->nvalues; i++) {
+            if (pts[i].state != RD_POINT_DONE || pts[i].rep.status[0] != 'o')
+                continue;
+            for (size_t j = 0; j < pts[i].rep.nres; j++) {
+                const rd_report_value *v = &pts[i].rep.res[j];
+                if (v->is_str || strcmp(v->key, key) != 0)
+                    continue;
+                char *name = rd_asprintf("%s@%s=%g", key, c->param, c->values[i]);
+                if (name)
+                    rd_report_num(rep, name, v->num, v->unit);
+                free(name);
+            }
+        }
+    }
+}
+
 static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     ps_cfg *c = p;
     const char *name = rd_an_string(c->an, "name", "sweep");
+    char *path = rd_points_path(env, c->an);
     rd_point_out *pts = calloc(c->nvalues + 1, sizeof(*pts));
     rd_point_spec *spec = calloc(c->nvalues + 1, sizeof(*spec));
-    int rc = pts && spec ? RD_OK : RD_ENOMEM;
+    int rc = pts && spec && path ? RD_OK : RD_ENOMEM;
     for (size_t i = 0; rc == RD_OK && i < c->nvalues; i++) {
         spec[i].dir = rd_asprintf("%s/%s/%s=%g", env->outdir, name, c->param, c->values[i]);
         spec[i].set = rd_asprintf("%s=%.17g\n", c->param, c->values[i]);
@@ -152,10 +189,11 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     if (rc != RD_OK) {
         rd_point_specs_free(spec, c->nvalues);
         free(pts);
+        free(path);
         return rc;
     }
     rd_points ps = {.env = env,
-                    .name = name,
+                    .name = path,
                     .n = c->nvalues,
                     .spec = spec,
                     .out = pts,
@@ -177,11 +215,13 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     if (partial && rep->status[0] == 'o')
         rep->status = "partial";
     rd_report_num(rep, "points_done", (double)finished, "");
+    add_point_results(c, pts, rep);
     if (rc == RD_OK)
         rd_an_plot(env, c->an, c->file, "parameter_sweep", rep);
     for (size_t i = 0; i < c->nvalues; i++)
         rd_report_free(&pts[i].rep);
     free(pts);
+    free(path);
     rd_point_specs_free(spec, c->nvalues);
     return rc == RD_OK && partial ? RD_EINTR : rc;
 }

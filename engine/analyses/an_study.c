@@ -217,10 +217,9 @@ static int parse_inner(const rd_an_env *env, const rd_node *an, rd_diag *d)
 {
     const rd_node *inner = rd_node_get(an, "analysis");
     const rd_analysis_type *t = inner ? rd_analysis_find(rd_an_string(inner, "type", "")) : NULL;
-    if (!inner || inner->kind != RD_NODE_MAP || !t || strcmp(t->name, "parameter_sweep") == 0 ||
-        strcmp(t->name, "study") == 0) {
+    if (!inner || inner->kind != RD_NODE_MAP || !t || strcmp(t->name, "study") == 0) {
         rd_node_error(d, inner ? inner : an,
-                      "study needs `analysis:` with a type other than study and parameter_sweep");
+                      "study needs `analysis:` with a type other than study");
         return RD_EINVAL;
     }
     void *cfg = NULL; /* validate the wrapped analysis now, so `check` sees its errors */
@@ -326,11 +325,12 @@ static int st_run_fn(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_point_out *out = calloc(c->n + 1, sizeof(*out));
     rd_point_spec *spec = make_specs(env, c);
     char *jname = rd_asprintf("%s.journal", name);
+    char *path = rd_points_path(env, c->an);
     char *jpath = jname ? rd_path_join(env->outdir, jname) : NULL;
     free(jname);
     st_run r = {.env = env, .out = out};
     r.j.fd = -1;
-    int rc = out && spec && jpath ? RD_OK : RD_ENOMEM;
+    int rc = out && spec && jpath && path ? RD_OK : RD_ENOMEM;
     if (rc == RD_OK) {
         const char *why = NULL;
         rc = rd_journal_open(&r.j, jpath, env->opts->resume, rd_journal_key(env->opts, spec, c->n),
@@ -348,7 +348,7 @@ static int st_run_fn(const rd_an_env *env, void *p, rd_an_report *rep)
             rd_sink_emit(&env->sink, RD_SEV_INFO, NULL, 0, 0,
                          "study '%s': %zu of %zu points from %s", name, resumed, c->n, jpath);
         rd_points ps = {.env = env,
-                        .name = name,
+                        .name = path,
                         .n = c->n,
                         .spec = spec,
                         .out = out,
@@ -397,6 +397,7 @@ static int st_run_fn(const rd_an_env *env, void *p, rd_an_report *rep)
     free(out);
     rd_point_specs_free(spec, c->n);
     free(jpath);
+    free(path);
     return rc;
 }
 

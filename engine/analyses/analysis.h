@@ -63,6 +63,10 @@ typedef struct rd_an_env {
     bool quiet;
     rd_sink sink;              /* messages of the analysis (opts->sink) */
     rd_progress_sink progress; /* its progress reports (opts->progress; none in a sweep point) */
+    /* In a point of a parameter_sweep or study: the path of the analysis whose
+     * point this is ("STUDY", "STUDY/SWEEP": a top-level name, then one level
+     * of `analysis:` per further part; analyses/points.h); NULL at top level. */
+    const char *point_of;
 } rd_an_env;
 
 /* What one analysis run reports (summary.json, REPORT.md, the parameter

@@ -58,6 +58,29 @@ rd_dim rd_points_param_dim(const rd_netlist *nl, const rd_node *v, char *unit, s
 
 /* ---- the point's process ------------------------------------------------ */
 
+char *rd_points_path(const rd_an_env *env, const rd_node *an)
+{
+    const char *name = rd_an_string(an, "name", "");
+    return env->point_of ? rd_asprintf("%s/%s", env->point_of, name) : rd_strdup(name);
+}
+
+/* The entry of the analysis at path in nl: the top-level analysis named by
+ * its first part, then one `analysis:` down per further part. */
+static const rd_node *find_path(const rd_netlist *nl, const char *path)
+{
+    const char *slash = strchr(path, '/');
+    size_t len = slash ? (size_t)(slash - path) : strlen(path);
+    const rd_node *an = NULL;
+    for (size_t i = 0; i < nl->nanalyses && !an; i++) {
+        const char *nm = rd_an_string(nl->analyses[i], "name", "");
+        if (strlen(nm) == len && strncmp(nm, path, len) == 0)
+            an = nl->analyses[i];
+    }
+    for (const char *p = slash; an && p; p = strchr(p + 1, '/'))
+        an = rd_node_get(an, "analysis");
+    return an;
+}
+
 static int write_full(int fd, const void *buf, size_t n)
 {
     size_t put = 0;
@@ -158,10 +181,7 @@ static void point_compute(const rd_an_env *env, const char *name, const char *se
                                           rd_analysis_names(), ov, nov, &d)
                         : NULL;
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
-    const rd_node *outer = NULL;
-    for (size_t i = 0; m && i < m->nl->nanalyses; i++)
-        if (strcmp(rd_an_string(m->nl->analyses[i], "name", ""), name) == 0)
-            outer = m->nl->analyses[i];
+    const rd_node *outer = m ? find_path(m->nl, name) : NULL;
     const rd_node *inner = outer ? rd_node_get(outer, "analysis") : NULL;
     const rd_analysis_type *t = inner ? rd_analysis_find(rd_an_string(inner, "type", "")) : NULL;
     rd_an_env e2 = *env;
@@ -170,6 +190,7 @@ static void point_compute(const rd_an_env *env, const char *name, const char *se
     e2.outdir = dir;
     e2.quiet = true;
     e2.progress = (rd_progress_sink){0}; /* the parent reports the points */
+    e2.point_of = name;
     void *cfg = NULL;
     if (t && t->parse(&e2, inner, &cfg, &d) == RD_OK) {
         free(rep->type);
@@ -215,6 +236,7 @@ static void point_child(const rd_an_env *env, const char *name, size_t index,
 #endif
     if (getppid() != parent) /* the parent died before prctl took effect */
         _exit(1);
+    rd_ranks_forget(); /* the point runs its own points (if any) on this machine */
     struct sigaction sa;
     memset(&sa, 0, sizeof(sa));
     sa.sa_handler = on_stop_request;
@@ -451,7 +473,7 @@ static void poll_ranks(sched *s, int *byes)
     }
 }
 
-static bool released;
+static bool released; /* the ranks > 0 were told to stop (once per process) */
 
 /* Stop every rank > 0 and wait for its goodbye; results that arrive first
  * are kept (s may be NULL: none expected). */

@@ -46,7 +46,7 @@ typedef struct rd_point_out {
 
 typedef struct rd_points {
     const rd_an_env *env;
-    const char *name; /* the outer analysis, found by name in the reloaded netlist */
+    const char *name; /* the outer analysis's path in the reloaded netlist (rd_points_path) */
     size_t n;
     const rd_point_spec *spec; /* n */
     rd_point_out *out;         /* n; DONE entries are skipped (resumed points) */
@@ -76,6 +76,11 @@ void rd_points_serve(const rd_run_opts *opts, const char *outdir, bool plots);
 /* rd_points_release - on rank 0: tell every rank > 0 that no more points come
  * and wait until each has stopped (a no-op outside a job; once per run). */
 void rd_points_release(void);
+
+/* rd_points_path - the path that names the analysis an of env in its point
+ * processes: its name at top level, env->point_of + "/" + its name in a
+ * point (malloc'ed; NULL on ENOMEM). */
+char *rd_points_path(const rd_an_env *env, const rd_node *an);
 
 /* rd_point_specs_free - free the strings of n specs and the array. */
 void rd_point_specs_free(rd_point_spec *spec, size_t n);

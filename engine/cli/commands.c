@@ -159,7 +159,7 @@ static const char plot_text[] =
     "  --speed-units U          speed and frequency unit: rad/s [default] or rpm\n"
     "  --kind KIND              transient, spectrum, poincare, sweep, envelope, campbell,\n"
     "                           modal, modes, unbalance, mrd, midplane, field, yield_surface,\n"
-    "                           parameter_sweep, fit, fit_compare or bifurcation\n"
+    "                           parameter_sweep, study, fit, fit_compare or bifurcation\n"
     "  --title TEXT             figure title\n"
     "  -q, --quiet              do not list the figures written\n"
     "  -h, --help               this help\n"
