@@ -126,8 +126,17 @@ bool rd_ranks_built(void)
     return false;
 }
 
+/* Launched as one of several processes of a job that this build cannot
+ * join: each would run the whole netlist and write the same files. */
 int rd_ranks_init(void)
 {
+    static const char *const sizes[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", NULL};
+    const char *off = getenv("RD_MPI");
+    for (size_t i = 0; sizes[i] && !(off && strcmp(off, "0") == 0); i++) {
+        const char *v = getenv(sizes[i]);
+        if (v && atoi(v) > 1)
+            return RD_EUNSUP;
+    }
     return RD_OK;
 }
 

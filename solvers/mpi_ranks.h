@@ -24,8 +24,9 @@
 bool rd_ranks_built(void);
 
 /* rd_ranks_init - join the MPI job when launched by one (see above); a second
- * call is a no-op. RD_OK (also when not launched: a job of one), or RD_EIO when
- * MPI_Init failed. */
+ * call is a no-op. RD_OK (also when not launched: a job of one), RD_EIO when
+ * MPI_Init failed, or RD_EUNSUP in a build without MPI launched as one of
+ * several processes (OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_SIZE above 1). */
 int rd_ranks_init(void);
 
 /* rd_ranks_finalize - leave the MPI job (MPI_Finalize); no-op when not joined.

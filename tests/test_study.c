@@ -422,6 +422,35 @@ START_TEST(test_study_retry_then_failed)
 }
 END_TEST
 
+/* A study of parameter_sweeps: the study's point overrides reach the inner
+ * sweep's points (each row's peak amplitude is the closed form at its c, as
+ * in test_study_table), and point_results name the inner results. */
+START_TEST(test_study_nested)
+{
+    write_netlist("nest", "  - name: n\n    type: study\n    parameters:\n"
+                          "      c: [100 N*s/m, 400 N*s/m]\n    file: n.csv\n"
+                          "    analysis:\n      name: inner\n      type: parameter_sweep\n"
+                          "      parameter: speed\n      values: [200 rad/s]\n      jobs: 1\n"
+                          "      point_results: [disc.at.x.peak_amplitude_1]\n"
+                          "      analysis: {type: unbalance_response, speed: {from: 200 rad/s, "
+                          "to: 300 rad/s, step: 5 rad/s}, outputs: [disc.at.x]}\n");
+    ck_assert_int_eq(run_study("nest", "nest", false, NULL), 0);
+    char *csv = slurp(TMP "/%s/%s", "nest", "n.csv");
+    ck_assert_ptr_nonnull(csv);
+    ck_assert_ptr_nonnull(strstr(csv, "disc.at.x.peak_amplitude_1@speed=200[m]"));
+    const char *row = strchr(csv, '\n') + 1;
+    for (int i = 0; i < 2; i++) {
+        int idx, done;
+        double c, a;
+        ck_assert_int_eq(sscanf(row, "%d,%lf,ok,%d,%lf,", &idx, &c, &done, &a), 4);
+        double z = c / (2 * sqrt(6.311e5 * 10)), want = 1e-4 / (2 * z * sqrt(1 - z * z));
+        ck_assert_msg(fabs(a / want - 1) < 1e-3, "c %g: %g against %g", c, a, want);
+        row = strchr(row, '\n') + 1;
+    }
+    free(csv);
+}
+END_TEST
+
 /* design: grid (the default for lists): the product of the lists, the first
  * parameter slowest; seed and design do not matter to it. */
 START_TEST(test_study_grid)
@@ -693,6 +722,7 @@ int main(void)
     tcase_add_test(tc, test_study_resume);
     tcase_add_test(tc, test_study_retry_then_failed);
     tcase_add_test(tc, test_study_grid);
+    tcase_add_test(tc, test_study_nested);
     tcase_add_test(tc, test_study_check_errors);
     tcase_add_test(tc, test_study_mpi);
     tcase_add_test(tc, test_points_die_with_parent);

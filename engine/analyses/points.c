@@ -184,7 +184,12 @@ static void point_compute(const rd_an_env *env, const char *name, const char *se
     const rd_node *outer = m ? find_path(m->nl, name) : NULL;
     const rd_node *inner = outer ? rd_node_get(outer, "analysis") : NULL;
     const rd_analysis_type *t = inner ? rd_analysis_find(rd_an_string(inner, "type", "")) : NULL;
+    /* the point's own run options: its overrides reach the points of a sweep it runs */
+    rd_run_opts po = *env->opts;
+    po.ov = ov;
+    po.nov = nov;
     rd_an_env e2 = *env;
+    e2.opts = &po;
     e2.m = m;
     e2.nl = m ? m->nl : NULL;
     e2.outdir = dir;

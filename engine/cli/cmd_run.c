@@ -95,8 +95,12 @@ static int run_mode(int argc, char **argv, const char *mode)
                 mode);
         goto out;
     }
-    if (rd_ranks_init() != RD_OK) {
-        fprintf(stderr, "rotordyn: error: %s: cannot join the MPI job (MPI_Init failed)\n", mode);
+    int mrc = rd_ranks_init();
+    if (mrc != RD_OK) {
+        fprintf(stderr, "rotordyn: error: %s: %s\n", mode,
+                mrc == RD_EUNSUP ? "started by mpirun/srun as one of several processes, but this "
+                                   "rotordyn was built without MPI (-DRD_MPI, docs/studies.md)"
+                                 : "cannot join the MPI job (MPI_Init failed)");
         goto out;
     }
     code = rd_cli_run(&o);
