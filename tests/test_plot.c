@@ -83,12 +83,89 @@ static void assert_figure(const char *name, rd_plot_format fmt)
     ck_assert_msg(sz > MIN_BYTES, "%s: %ld bytes, expected > %d", path, sz, MIN_BYTES);
 }
 
+/* ---- what every line panel must satisfy, from its layout ---------------- */
+
+#define MAX_PANELS 64
+typedef struct panel_rec {
+    char xlabel[192], ylabel[192], title[256];
+    double xlo, xhi, ylo, yhi;
+    bool legend;
+} panel_rec;
+
+static panel_rec g_panels[MAX_PANELS];
+static int g_npanels;
+
+/* A label names its quantity (not just "[mm]"), and a unit when it has one:
+ * "[...]" ends it, or it is one of the dimensionless quantities of the files
+ * below. No PLplot exponent multiplier can appear: tick labels are ours. */
+static bool label_ok(const char *l)
+{
+    static const char *const unitless[] = {"ecc_ratio",  "damping_ratio", "order",
+                                           "mode shape", "core fraction", "core_fraction",
+                                           "log_dec",    "log decrement"};
+    if (!l[0] || l[0] == '[')
+        return false;
+    size_t n = strlen(l);
+    if (l[n - 1] == ']' || strstr(l, "] ("))
+        return true;
+    for (size_t k = 0; k < sizeof(unitless) / sizeof(unitless[0]); k++)
+        if (strstr(l, unitless[k]))
+            return true;
+    return false;
+}
+
+static void check_panel(void *ctx, const rd_plot_layout *l)
+{
+    (void)ctx;
+    ck_assert_msg(label_ok(l->xlabel), "x label '%s' names no quantity or unit", l->xlabel);
+    ck_assert_msg(label_ok(l->ylabel), "y label '%s' names no quantity or unit", l->ylabel);
+    /* every drawn point inside the ranges (the ranges are from the data) */
+    for (size_t k = 0; k < l->ns; k++)
+        for (size_t i = 0; i < l->s[k].n; i++) {
+            double x = l->s[k].x[i], y = l->s[k].y[i];
+            if (!isfinite(x) || !isfinite(y) || (l->logx && x <= 0) || (l->logy && y <= 0))
+                continue;
+            x = l->logx ? log10(x) : x;
+            y = l->logy ? log10(y) : y;
+            ck_assert_msg(x >= l->xlo && x <= l->xhi && y >= l->ylo && y <= l->yhi,
+                          "'%s': point (%g, %g) outside [%g, %g] x [%g, %g]", l->title, x, y,
+                          l->xlo, l->xhi, l->ylo, l->yhi);
+        }
+    ck_assert_msg(rd_plot_layout_clear(l), "'%s': the legend [%g, %g] x [%g, %g] covers data",
+                  l->title, l->lx0, l->lx1, l->ly0, l->ly1);
+    if (l->equal) {
+        ck_assert(l->xhi > l->xlo && l->yhi > l->ylo);
+    }
+    if (g_npanels < MAX_PANELS) {
+        panel_rec *r = &g_panels[g_npanels++];
+        snprintf(r->xlabel, sizeof(r->xlabel), "%s", l->xlabel);
+        snprintf(r->ylabel, sizeof(r->ylabel), "%s", l->ylabel);
+        snprintf(r->title, sizeof(r->title), "%s", l->title);
+        r->xlo = l->xlo;
+        r->xhi = l->xhi;
+        r->ylo = l->ylo;
+        r->yhi = l->yhi;
+        r->legend = l->legend;
+    }
+}
+
+/* The recorded panel whose y label is ylabel, or NULL. */
+static const panel_rec *panel_with_ylabel(const char *ylabel)
+{
+    for (int k = 0; k < g_npanels; k++)
+        if (strcmp(g_panels[k].ylabel, ylabel) == 0)
+            return &g_panels[k];
+    return NULL;
+}
+
 static rd_plot_opts quiet_opts(void)
 {
     rd_plot_opts o;
     rd_plot_opts_default(&o);
     o.quiet = true;
     o.sink = rd_cli_sink(); /* errors in the test log */
+    o.on_panel = check_panel;
+    o.title = "Test rotor";
     return o;
 }
 
@@ -107,7 +184,12 @@ static void plot_inferred(const char *name, const char *kind)
     ck_assert_msg(got && strcmp(got, kind) == 0, "%s: inferred %s, expected %s", name,
                   got ? got : "(none)", kind);
     rd_plot_opts o = quiet_opts();
+    g_npanels = 0;
     ck_assert_int_eq(rd_plot_result(out_path(csv), NULL, &o), RD_OK);
+    ck_assert_msg(g_npanels > 0 || strcmp(kind, "field") == 0, "%s: no panel drawn", name);
+    /* the netlist title heads the figure */
+    ck_assert_msg(g_npanels == 0 || strncmp(g_panels[0].title, "Test rotor", 10) == 0,
+                  "%s: title '%s'", name, g_panels[0].title);
     char png[128];
     snprintf(png, sizeof(png), "%s.png", name);
     assert_figure(png, RD_PLOT_PNG);
@@ -132,6 +214,9 @@ START_TEST(test_transient)
     write_transient("tr.csv");
     plot_inferred("tr", "transient");
     assert_figure("tr_orbit_disc.png", RD_PLOT_PNG); /* disc.x / disc.y pair */
+    /* 0.1 mm amplitudes in µm, a 50 N force in N: prefixes from the data */
+    ck_assert_ptr_nonnull(panel_with_ylabel("disc.x [µm]"));
+    ck_assert_ptr_nonnull(panel_with_ylabel("brg_l.fx [N]"));
 }
 END_TEST
 
@@ -237,6 +322,9 @@ START_TEST(test_unbalance)
     fclose(fp);
     plot_inferred("ub", "unbalance");
     assert_figure("ub_polar.png", RD_PLOT_PNG);
+    /* the amplitudes peak near 1e-3 m x Q: shown in one unit named by the quantity */
+    ck_assert_msg(panel_with_ylabel("amplitude [mm]") || panel_with_ylabel("amplitude [µm]"),
+                  "Bode y label: %s", g_panels[0].ylabel);
 }
 END_TEST
 
@@ -431,14 +519,85 @@ START_TEST(test_display_units)
     rd_plot_opts_default(&o);
     const char *u;
     o.length_unit = "um";
-    ck_assert_double_eq(rd_plot_disp_scale(&o, "m", &u), 1e6);
+    ck_assert_double_eq(rd_plot_disp_scale(&o, "m", 1.0, &u), 1e6);
     ck_assert_str_eq(u, "µm");
     o.speed_unit = "rpm";
     /* 60/(2 pi) to round-off: both sides are the same double expression. */
-    ck_assert_double_eq_tol(rd_plot_disp_scale(&o, "rad/s", &u), 60.0 / two_pi, 1e-12);
-    ck_assert_double_eq(rd_plot_disp_scale(&o, "Pa", &u), 1e-6);
+    ck_assert_double_eq_tol(rd_plot_disp_scale(&o, "rad/s", 100, &u), 60.0 / two_pi, 1e-12);
+    ck_assert_double_eq(rd_plot_disp_scale(&o, "Pa", 2e6, &u), 1e-6);
     ck_assert_str_eq(u, "MPa");
-    ck_assert_double_eq(rd_plot_disp_scale(&o, "N", &u), 1.0);
+    ck_assert_double_eq(rd_plot_disp_scale(&o, "N", 50, &u), 1.0);
+    /* auto prefixes: the largest magnitude reads in [1, 1000) */
+    rd_plot_opts_default(&o);
+    static const struct {
+        const char *si;
+        double maxabs, scale;
+        const char *shown;
+    } cases[] = {{"m", 1e-5, 1e6, "µm"},
+                 {"m", 5.16e-4, 1e6, "µm"},
+                 {"m", 2e-3, 1e3, "mm"},
+                 {"m", 0.6, 1e3, "mm"},
+                 {"m", 3.0, 1.0, "m"},
+                 {"m", 2e-9, 1e9, "nm"},
+                 {"m", 0.0, 1e3, "mm"},
+                 {"N", 50, 1.0, "N"},
+                 {"N", 4.2e3, 1e-3, "kN"},
+                 {"Pa", 8.3e6, 1e-6, "MPa"},
+                 {"Pa", 954, 1.0, "Pa"},
+                 {"Pa", 2.5e4, 1e-3, "kPa"},
+                 {"N/m", 3e7, 1e-6, "MN/m"},
+                 {"A/m", 2e5, 1e-3, "kA/m"},
+                 {"rad", 1, 180 / 3.14159265358979323846, "deg"},
+                 {"1/s", 1e4, 1.0, "1/s"}};
+    for (size_t k = 0; k < sizeof(cases) / sizeof(cases[0]); k++) {
+        double f = rd_plot_unit_choose(&o, cases[k].si, cases[k].maxabs, &u);
+        ck_assert_msg(fabs(f - cases[k].scale) <= 1e-12 * cases[k].scale &&
+                          strcmp(u, cases[k].shown) == 0,
+                      "%s at %g: got %g %s, expected %g %s", cases[k].si, cases[k].maxabs, f, u,
+                      cases[k].scale, cases[k].shown);
+    }
+    /* ticks: 1-2-5 steps and labels with the decimals of the step */
+    ck_assert_double_eq_tol(rd_plot_nice_step(9600, 6), 2000, 1e-9);
+    ck_assert_double_eq_tol(rd_plot_nice_step(0.012, 6), 0.002, 1e-15);
+    char lab[32];
+    rd_plot_format_tick(0.004, 0.002, lab, sizeof(lab));
+    ck_assert_str_eq(lab, "0.004");
+    rd_plot_format_tick(-1e-17, 0.002, lab, sizeof(lab));
+    ck_assert_str_eq(lab, "0.000");
+    rd_plot_format_tick(9600, 2000, lab, sizeof(lab));
+    ck_assert_str_eq(lab, "9600");
+    rd_plot_format_tick(-2.5, 0.5, lab, sizeof(lab));
+    ck_assert_str_eq(lab, "-2.5");
+}
+END_TEST
+
+START_TEST(test_legend_placement)
+{
+    /* A curve through the top right: the legend goes to another corner; data in
+     * every corner: the y range grows and the legend sits above the data. */
+    enum { N = 101 };
+    double x[N], up[N], flat[N];
+    for (int i = 0; i < N; i++) {
+        x[i] = i;
+        up[i] = i;
+        flat[i] = (i % 2) ? 100 : 0; /* a zigzag that fills every corner */
+    }
+    rd_plot_series s1 = {x, up, N, "rising", RD_PLOT_LINE, 0};
+    int c = rd_plot_legend_corner(&s1, 1, false, false, 0, 100, 0, 100, 0.3, 0.2);
+    ck_assert_int_eq(c, 1); /* top left is free of the diagonal */
+    rd_plot_series s2 = {x, flat, N, "zigzag", RD_PLOT_LINE, 0};
+    ck_assert_int_eq(rd_plot_legend_corner(&s2, 1, false, false, 0, 100, 0, 100, 0.3, 0.2), -1);
+    double top = rd_plot_legend_headroom(0, 100, 0.2);
+    ck_assert_int_eq(rd_plot_legend_corner(&s2, 1, false, false, 0, 100, 0, top, 0.3, 0.2), 0);
+    /* drawn: the layout's box is clear of both */
+    rd_plot_series both[2] = {s1, s2};
+    rd_plot_axes ax = {"x [s]", "y [m]", "legend", false, false, false, true};
+    rd_plot_opts o = quiet_opts();
+    g_npanels = 0;
+    ck_assert_int_eq(rd_plot_lines(out_path("legend.png"), &o, &ax, both, 2), RD_OK);
+    ck_assert_int_eq(g_npanels, 1);
+    ck_assert(g_panels[0].legend);
+    ck_assert(g_panels[0].yhi > 100.0 * 1.1);
 }
 END_TEST
 
@@ -492,6 +651,7 @@ static Suite *plot_suite(void)
     tcase_add_test(te, test_blank_page_is_small);
     tcase_add_test(te, test_lower_level_calls);
     tcase_add_test(te, test_display_units);
+    tcase_add_test(te, test_legend_placement);
     tcase_add_test(te, test_cmd_plot);
     suite_add_tcase(s, te);
     return s;

@@ -1,11 +1,15 @@
 /* cmd_plot.c - `rotordyn plot RESULT.csv... [-o DIR] [--format png|svg|pdf]
- * [--units mm|um|m] [--speed-units rad/s|rpm] [--kind KIND] [--title T] [--quiet]`
+ * [--units auto|mm|um|m] [--speed-units rad/s|rpm] [--kind KIND] [--title T]
+ * [--x-range LO:HI] [--y-range LO:HI] [--columns A,B] [--log-x] [--log-y]
+ * [--order] [--quiet]`
  * re-draws the figures of result CSVs (netlist-schema §1, §7).
  * Exit codes (schema §1): 0 success, 1 plotting failed (I/O, missing PLplot
  * device), 2 bad input (options, unreadable or malformed CSV, unknown kind).
  */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -21,9 +25,12 @@
 static void usage(FILE *fp)
 {
     fprintf(fp, "usage: rotordyn plot RESULT.csv... [-o DIR] [--format png|svg|pdf]\n"
-                "                     [--units mm|um|m] [--speed-units rad/s|rpm]\n"
-                "                     [--kind KIND] [--title TEXT] [--quiet]\n"
-                "Draws the figures of result CSVs next to them (or into DIR).\n");
+                "                     [--units auto|mm|um|m] [--speed-units rad/s|rpm]\n"
+                "                     [--kind KIND] [--title TEXT] [--x-range LO:HI]\n"
+                "                     [--y-range LO:HI] [--columns NAME,...] [--log-x] [--log-y]\n"
+                "                     [--order] [--quiet]\n"
+                "Draws the figures of result CSVs next to them (or into DIR). Ranges are in\n"
+                "the axis's display unit; an empty bound (\":5\") stays from the data.\n");
     /* the names of the kind table, filled to USAGE_WIDTH columns */
     const char *head = "KIND (default: from the header):";
     fputs(head, fp);
@@ -65,6 +72,32 @@ typedef struct plot_args {
     int ninputs;
 } plot_args;
 
+/* "LO:HI" with either bound empty (kept NaN = from the data). */
+static int parse_range(const char *opt, const char *v, double r[2])
+{
+    const char *colon = strchr(v, ':');
+    char *end;
+    if (!colon)
+        goto bad;
+    r[0] = r[1] = NAN;
+    if (colon > v) {
+        r[0] = strtod(v, &end);
+        if (end != colon || !isfinite(r[0]))
+            goto bad;
+    }
+    if (colon[1]) {
+        r[1] = strtod(colon + 1, &end);
+        if (*end || !isfinite(r[1]))
+            goto bad;
+    }
+    if (isfinite(r[0]) && isfinite(r[1]) && !(r[1] > r[0]))
+        goto bad;
+    return RD_OK;
+bad:
+    fprintf(stderr, "rotordyn plot: error: %s '%s': expected LO:HI with LO < HI\n", opt, v);
+    return RD_EINVAL;
+}
+
 static int parse_one(int argc, char **argv, int *i, plot_args *a)
 {
     const char *v;
@@ -84,11 +117,23 @@ static int parse_one(int argc, char **argv, int *i, plot_args *a)
         a->kind = v;
     else if ((v = opt_value(argc, argv, i, "--title", &miss)))
         a->opts.title = v;
+    else if ((v = opt_value(argc, argv, i, "--x-range", &miss)))
+        return parse_range("--x-range", v, a->opts.x_range);
+    else if ((v = opt_value(argc, argv, i, "--y-range", &miss)))
+        return parse_range("--y-range", v, a->opts.y_range);
+    else if ((v = opt_value(argc, argv, i, "--columns", &miss)))
+        a->opts.columns = v;
     else if (miss) {
         fprintf(stderr, "rotordyn plot: error: %s needs a value\n", argv[*i]);
         return RD_EINVAL;
     } else if (strcmp(argv[*i], "--quiet") == 0 || strcmp(argv[*i], "-q") == 0)
         a->opts.quiet = true;
+    else if (strcmp(argv[*i], "--log-x") == 0)
+        a->opts.log_x = true;
+    else if (strcmp(argv[*i], "--log-y") == 0)
+        a->opts.log_y = true;
+    else if (strcmp(argv[*i], "--order") == 0)
+        a->opts.order_axis = true;
     else if (argv[*i][0] == '-' && argv[*i][1] != '\0') {
         fprintf(stderr, "rotordyn plot: error: unknown option '%s'\n", argv[*i]);
         return RD_EINVAL;
@@ -100,8 +145,9 @@ static int parse_one(int argc, char **argv, int *i, plot_args *a)
 static int check_args(const plot_args *a)
 {
     const char *lu = a->opts.length_unit, *su = a->opts.speed_unit;
-    if (strcmp(lu, "mm") != 0 && strcmp(lu, "um") != 0 && strcmp(lu, "m") != 0) {
-        fprintf(stderr, "rotordyn plot: error: --units '%s': expected mm, um or m\n", lu);
+    if (lu && strcmp(lu, "auto") != 0 && strcmp(lu, "mm") != 0 && strcmp(lu, "um") != 0 &&
+        strcmp(lu, "m") != 0) {
+        fprintf(stderr, "rotordyn plot: error: --units '%s': expected auto, mm, um or m\n", lu);
         return RD_EINVAL;
     }
     if (strcmp(su, "rad/s") != 0 && strcmp(su, "rpm") != 0) {

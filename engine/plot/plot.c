@@ -165,9 +165,10 @@ static char *default_title(const char *csv_path)
 static int check_opts(const rd_plot_opts *o)
 {
     const char *lu = o->length_unit, *su = o->speed_unit;
-    if (lu && strcmp(lu, "m") != 0 && strcmp(lu, "mm") != 0 && strcmp(lu, "um") != 0) {
-        rd_sink_emit(&o->sink, RD_SEV_ERROR, NULL, 0, 0, "length unit '%s': expected mm, um or m",
-                     lu);
+    if (lu && strcmp(lu, "m") != 0 && strcmp(lu, "mm") != 0 && strcmp(lu, "um") != 0 &&
+        strcmp(lu, "auto") != 0) {
+        rd_sink_emit(&o->sink, RD_SEV_ERROR, NULL, 0, 0,
+                     "length unit '%s': expected auto, mm, um or m", lu);
         return RD_EINVAL;
     }
     if (su && strcmp(su, "rad/s") != 0 && strcmp(su, "rpm") != 0) {
@@ -208,6 +209,9 @@ int rd_plot_result(const char *csv_path, const char *kind, const rd_plot_opts *o
     if (rc != RD_OK)
         return rc;
     char *base = NULL, *title = NULL;
+    rc = rd_plot_select_columns(&t, opts->columns);
+    if (rc != RD_OK)
+        goto out;
     if (!kind)
         kind = infer_from_table(&t);
     if (!kind) {

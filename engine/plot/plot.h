@@ -21,14 +21,26 @@
 
 typedef enum { RD_PLOT_PNG = 0, RD_PLOT_SVG, RD_PLOT_PDF } rd_plot_format;
 
+struct rd_plot_layout;
+
 typedef struct rd_plot_opts {
-    rd_plot_format format;   /* [RD_PLOT_PNG] */
-    const char *out_dir;     /* folder of the figures; NULL = the CSV's folder */
-    const char *title;       /* title prefix (netlist / analysis name); NULL = CSV base name */
-    const char *length_unit; /* display unit of lengths: "m", "mm" or "um" ["mm"] */
-    const char *speed_unit;  /* display unit of speeds and frequencies: "rad/s" or "rpm" */
-    int width, height;       /* page size in pixels [1000 x 750] */
-    bool quiet;              /* true: no "wrote FILE" lines to the sink */
+    rd_plot_format format; /* [RD_PLOT_PNG] */
+    const char *out_dir;   /* folder of the figures; NULL = the CSV's folder */
+    const char *title;     /* title prefix (netlist / analysis name); NULL = CSV base name */
+    /* display unit of lengths: "m", "mm", "um", or NULL / "auto" = the prefix
+     * chosen from the data of each axis (rd_plot_unit_choose) [auto] */
+    const char *length_unit;
+    const char *speed_unit; /* display unit of speeds and frequencies: "rad/s" or "rpm" */
+    int width, height;      /* page size in pixels [1000 x 750] */
+    bool quiet;             /* true: no "wrote FILE" lines to the sink */
+    /* Axis ranges in display units; a NaN bound (the default) = from the data. */
+    double x_range[2], y_range[2];
+    bool log_x, log_y; /* force logarithmic axes on every line panel */
+    /* Comma-separated column names (without units) the multi-column kinds draw
+     * (transient, parameter_sweep, bifurcation, unbalance signals, sweep
+     * panels); NULL = every one. An unknown name is an error. */
+    const char *columns;
+    bool order_axis; /* spectrum: x axis in orders of the running speed (column `order`) */
     /* Errors, warnings, notes and "wrote FILE" lines; zeroed (the default):
      * told nowhere. */
     rd_sink sink;
@@ -36,6 +48,10 @@ typedef struct rd_plot_opts {
      * summary.json); NULL = none. path is only valid during the call. */
     void (*on_file)(void *ctx, const char *path);
     void *on_file_ctx;
+    /* Called after every line panel is drawn with its layout (tests check
+     * legends, labels and ranges from it); NULL = none. */
+    void (*on_panel)(void *ctx, const struct rd_plot_layout *layout);
+    void *on_panel_ctx;
 } rd_plot_opts;
 
 typedef enum {
@@ -59,6 +75,56 @@ typedef struct rd_plot_axes {
     bool equal;                          /* same scale on both axes (orbits) */
     bool legend;                         /* draw a legend of the labelled series */
 } rd_plot_axes;
+
+/* What a line panel drew, in the panel's world coordinates (display units;
+ * log10 of the value on a logarithmic axis): rd_plot_opts.on_panel. */
+typedef struct rd_plot_layout {
+    const char *xlabel, *ylabel, *title; /* as drawn ("" when none) */
+    double xlo, xhi, ylo, yhi;           /* the axis ranges */
+    bool logx, logy, equal;
+    bool legend;               /* a legend box was drawn: */
+    double lx0, lx1, ly0, ly1; /* its extent */
+    const rd_plot_series *s;   /* the series drawn (only valid during the call) */
+    size_t ns;
+} rd_plot_layout;
+
+/* rd_plot_unit_choose - the display unit of values in SI unit `unit` whose
+ * largest magnitude is maxabs (SI): a prefix that puts it in [1, 1000)
+ * (m -> nm, µm, mm, m; N -> N, kN, MN; Pa -> Pa, kPa, MPa, GPa; N/m, N*s/m,
+ * N*m, A/m, J alike), rad -> deg, rad/s -> rpm when opts->speed_unit says so,
+ * lengths in opts->length_unit when it is not "auto". Writes the unit shown
+ * (static text, "" for a unitless column) to *shown; returns the factor from SI.
+ * maxabs <= 0 or not finite: the unprefixed unit (mm for lengths). */
+double rd_plot_unit_choose(const rd_plot_opts *opts, const char *unit, double maxabs,
+                           const char **shown);
+
+/* rd_plot_maxabs - the largest finite |v[i]| of n values (0 when none). */
+double rd_plot_maxabs(const double *v, size_t n);
+
+/* rd_plot_nice_step - a tick step of 1, 2 or 5 x 10^k giving about `ticks`
+ * intervals over span (> 0); 1 for a span that is not positive and finite. */
+double rd_plot_nice_step(double span, int ticks);
+
+/* rd_plot_format_tick - value as a tick label with the decimals the step
+ * needs and no exponent ("0.25", "9600", "-0"-free) into out[len]. */
+void rd_plot_format_tick(double value, double step, char *out, size_t len);
+
+/* rd_plot_legend_corner - where a legend of size w x h (fractions of the
+ * panel's width and height) goes so that it covers no point and no segment of
+ * the ns series, given the panel ranges (same coordinates as the series after
+ * the log transform: pass logx/logy). Returns 0 top right, 1 top left,
+ * 2 bottom right, 3 bottom left, or -1 when every corner is covered (then
+ * rd_plot_legend_headroom gives the taller y range that frees the top). */
+int rd_plot_legend_corner(const rd_plot_series *s, size_t ns, bool logx, bool logy, double xlo,
+                          double xhi, double ylo, double yhi, double w, double h);
+
+/* rd_plot_legend_headroom - the upper y bound that leaves the top h (fraction
+ * of the panel height, plus a pad) above every point of [ylo, yhi]. */
+double rd_plot_legend_headroom(double ylo, double yhi, double h);
+
+/* rd_plot_layout_clear - true when the layout's legend box (if any) holds no
+ * point and is crossed by no drawn segment of its series; tests call it. */
+bool rd_plot_layout_clear(const rd_plot_layout *l);
 
 /* One open figure (a page of nx x ny panels). Opaque fields: use the calls. */
 typedef struct rd_plot_fig {

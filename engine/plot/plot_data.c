@@ -118,60 +118,90 @@ int rd_plot_col_need(const rd_plot_table *t, const char *name)
     return k;
 }
 
-double rd_plot_disp_scale(const rd_plot_opts *o, const char *unit, const char **shown)
+double rd_plot_disp_scale(const rd_plot_opts *o, const char *unit, double maxabs,
+                          const char **shown)
 {
-    *shown = unit;
-    if (strcmp(unit, "m") == 0) {
-        const char *lu = o->length_unit ? o->length_unit : "mm";
-        if (strcmp(lu, "um") == 0) {
-            *shown = "µm";
-            return 1e6;
-        }
-        if (strcmp(lu, "mm") == 0) {
-            *shown = "mm";
-            return 1e3;
-        }
-        return 1.0;
-    }
-    if (strcmp(unit, "rad/s") == 0 && o->speed_unit && strcmp(o->speed_unit, "rpm") == 0) {
-        *shown = "rpm";
-        return 60.0 / (2.0 * RD_PI);
-    }
-    if (strcmp(unit, "Pa") == 0) {
-        *shown = "MPa";
-        return 1e-6;
-    }
-    if (strcmp(unit, "rad") == 0) {
-        *shown = "deg";
-        return 180.0 / RD_PI;
-    }
-    return 1.0;
+    return rd_plot_unit_choose(o, unit, maxabs, shown);
+}
+
+double rd_plot_col_maxabs(const rd_plot_table *t, int col)
+{
+    return col >= 0 && t->col[col].v ? rd_plot_maxabs(t->col[col].v, t->nrow) : 0.0;
+}
+
+double rd_plot_cols_scale(const rd_plot_ctx *c, const int *cols, size_t n, const char **shown)
+{
+    double m = 0.0;
+    for (size_t k = 0; k < n; k++)
+        m = fmax(m, rd_plot_col_maxabs(c->t, cols[k]));
+    return rd_plot_disp_scale(c->opts, n ? c->t->col[cols[0]].unit : "", m, shown);
 }
 
 void rd_plot_label(const rd_plot_ctx *c, int col, char *label)
 {
     const rd_plot_col *pc = &c->t->col[col];
     const char *shown;
-    rd_plot_disp_scale(c->opts, pc->unit, &shown);
+    rd_plot_disp_scale(c->opts, pc->unit, rd_plot_col_maxabs(c->t, col), &shown);
     if (*shown)
         snprintf(label, RD_PLOT_LABEL_MAX, "%s [%s]", pc->name, shown);
     else
         snprintf(label, RD_PLOT_LABEL_MAX, "%s", pc->name);
 }
 
-double *rd_plot_col_disp(const rd_plot_ctx *c, int col, char *label)
+double *rd_plot_col_scaled(const rd_plot_ctx *c, int col, double s)
 {
     const rd_plot_col *pc = &c->t->col[col];
-    const char *shown;
-    double s = rd_plot_disp_scale(c->opts, pc->unit, &shown);
     double *v = malloc((c->t->nrow + 1) * sizeof(double));
     if (!v)
         return NULL;
     for (size_t r = 0; r < c->t->nrow; r++)
         v[r] = pc->v ? pc->v[r] * s : NAN;
+    return v;
+}
+
+double *rd_plot_col_disp(const rd_plot_ctx *c, int col, char *label)
+{
+    const char *shown;
+    double s =
+        rd_plot_disp_scale(c->opts, c->t->col[col].unit, rd_plot_col_maxabs(c->t, col), &shown);
     if (label)
         rd_plot_label(c, col, label);
-    return v;
+    return rd_plot_col_scaled(c, col, s);
+}
+
+static bool listed(const char *list, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *p = list; *p;) {
+        size_t len = strcspn(p, ",");
+        if (len == n && strncmp(p, name, n) == 0)
+            return true;
+        p += len;
+        p += *p == ',';
+    }
+    return false;
+}
+
+int rd_plot_select_columns(rd_plot_table *t, const char *list)
+{
+    if (!list || !*list)
+        return RD_OK;
+    int rc = RD_OK;
+    for (const char *p = list; *p;) {
+        size_t len = strcspn(p, ",");
+        bool found = false;
+        for (size_t k = 0; k < t->ncol && !found; k++)
+            found = strlen(t->col[k].name) == len && strncmp(t->col[k].name, p, len) == 0;
+        if (!found) {
+            rd_plot_table_msg(t, RD_SEV_ERROR, "--columns: no column '%.*s'", (int)len, p);
+            rc = RD_EINVAL;
+        }
+        p += len;
+        p += *p == ',';
+    }
+    for (size_t k = 0; k < t->ncol; k++)
+        t->col[k].deselected = !listed(list, t->col[k].name);
+    return rc;
 }
 
 /* Rows are equal when every key cell has the same text: result CSVs are
@@ -242,7 +272,7 @@ void rd_plot_group_label(const rd_plot_ctx *c, const int *keys, size_t nkeys, si
     for (size_t k = 0; k < nkeys && used < len; k++) {
         const rd_plot_col *pc = &c->t->col[keys[k]];
         const char *shown;
-        double s = rd_plot_disp_scale(c->opts, pc->unit, &shown);
+        double s = rd_plot_disp_scale(c->opts, pc->unit, rd_plot_col_maxabs(c->t, keys[k]), &shown);
         int w;
         if (pc->v)
             w = snprintf(label + used, len - used, "%s%s = %.4g%s%s", k ? ", " : "", pc->name,

@@ -6,7 +6,7 @@
  * PLplot give up (device, unwritable file, empty ranges) is checked first.
  */
 #define _POSIX_C_SOURCE 200809L
-#include "plot/plot.h"
+#include "plot/plot_impl.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -43,8 +43,10 @@ void rd_plot_opts_default(rd_plot_opts *opts)
 {
     memset(opts, 0, sizeof(*opts));
     opts->format = RD_PLOT_PNG;
-    opts->length_unit = "mm";
+    opts->length_unit = NULL; /* auto: a prefix per axis from the data */
     opts->speed_unit = "rad/s";
+    opts->x_range[0] = opts->x_range[1] = NAN;
+    opts->y_range[0] = opts->y_range[1] = NAN;
     opts->width = 1000;
     opts->height = 750;
 }
@@ -257,8 +259,9 @@ static void range_add(range *r, double v)
     r->n++;
 }
 
-/* Widen an empty or degenerate range so that plenv accepts it (plenv
- * plaborts on xmin == xmax), then add a 4 % margin for the curves. */
+/* Widen an empty or degenerate range so that plwind accepts it (it
+ * plaborts on xmin == xmax), then add a 4 % margin so that no curve or
+ * marker lies on the frame. */
 static void range_finish(range *r, bool margin)
 {
     if (r->n == 0) {
@@ -342,61 +345,253 @@ static int draw_series(const rd_plot_axes *ax, const rd_plot_series *s, int colo
     return RD_OK;
 }
 
-static void draw_legend(const rd_plot_series *s, size_t ns, const int *colors)
+/* ---- frame ------------------------------------------------------------- */
+
+#define LEGEND_TEXT_SCALE 0.8
+#define LEGEND_SPACING 1.5
+#define LEGEND_PLOT_WIDTH 0.08
+#define LEGEND_OFFSET 0.6
+#define LEGEND_MAX 16
+
+/* The panel's viewport in mm from the subpage's lower left corner: margins
+ * in character heights for the tick labels and axis labels (8 left, 4 right,
+ * 5 below and above), and for equal axes the largest box of the data's
+ * aspect centred in them. */
+typedef struct viewport {
+    double x0, x1, y0, y1;
+} viewport;
+
+static viewport panel_viewport(bool equal, range rx, range ry)
 {
-    enum { MAXL = 16 };
-    PLINT opt[MAXL], tcol[MAXL], lcol[MAXL], lsty[MAXL], scol[MAXL], snum[MAXL];
-    PLFLT lw[MAXL], ssc[MAXL];
-    PLCHAR_VECTOR text[MAXL], sym[MAXL];
-    PLINT n = 0;
-    for (size_t k = 0; k < ns && n < MAXL; k++) {
-        if (!s[k].label)
-            continue;
-        bool pts = s[k].style == RD_PLOT_POINTS || s[k].style == RD_PLOT_LINE_POINTS;
-        bool line = s[k].style != RD_PLOT_POINTS;
-        opt[n] = (line ? PL_LEGEND_LINE : 0) | (pts ? PL_LEGEND_SYMBOL : 0);
-        tcol[n] = RD_PLOT_AXIS_COLOR;
-        lcol[n] = scol[n] = colors[k];
-        lsty[n] = s[k].style == RD_PLOT_DASHED ? 2 : 1;
-        lw[n] = 2.0;
-        ssc[n] = 0.5;
-        snum[n] = 3;
-        text[n] = s[k].label;
-        sym[n] = RD_PLOT_SYMBOL;
-        n++;
+    PLFLT def, ht, sx0, sx1, sy0, sy1;
+    plgchr(&def, &ht);
+    plgspa(&sx0, &sx1, &sy0, &sy1);
+    viewport v = {8.0 * ht, (sx1 - sx0) - 4.0 * ht, 5.0 * ht, (sy1 - sy0) - 5.0 * ht};
+    if (equal) {
+        double dx = rx.hi - rx.lo, dy = ry.hi - ry.lo;
+        double scale = fmax(dx / (v.x1 - v.x0), dy / (v.y1 - v.y0));
+        double cx = 0.5 * (v.x0 + v.x1), cy = 0.5 * (v.y0 + v.y1);
+        v.x0 = cx - 0.5 * dx / scale;
+        v.x1 = cx + 0.5 * dx / scale;
+        v.y0 = cy - 0.5 * dy / scale;
+        v.y1 = cy + 0.5 * dy / scale;
     }
-    if (n == 0)
-        return;
-    PLFLT w, h;
-    plcol0(RD_PLOT_AXIS_COLOR);
-    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, 0, 0.0, 0.0, 0.08, 0,
-             RD_PLOT_AXIS_COLOR, 1, 0, 0, n, opt, 0.8, 0.6, 1.5, 0.0, tcol, text, NULL, NULL, NULL,
-             NULL, lcol, lsty, lw, scol, ssc, snum, sym);
+    return v;
 }
 
-static void draw_frame(const rd_plot_axes *ax, range rx, range ry)
+typedef struct tick_steps {
+    double x, y;
+} tick_steps;
+
+static void tick_label(PLINT axis, PLFLT value, PLCHAR_NC_VECTOR label, PLINT length,
+                       PLPointer data)
 {
-    PLINT axis = (ax->logx ? 10 : 0) + (ax->logy ? 20 : 0);
+    const tick_steps *st = data;
+    rd_plot_format_tick(value, axis == PL_X_AXIS ? st->x : st->y, label, (size_t)length);
+}
+
+static void draw_frame(const rd_plot_axes *ax, range rx, range ry, viewport v)
+{
+    static tick_steps steps; /* read by tick_label while plbox runs (one stream) */
     plcol0(RD_PLOT_AXIS_COLOR);
-    plschr(0.0, 0.9);
-    plenv(rx.lo, rx.hi, ry.lo, ry.hi, ax->equal ? 1 : 0, axis);
-    /* A light grid at the major ticks, drawn under the curves. */
+    plsvpa(v.x0, v.x1, v.y0, v.y1);
+    plwind(rx.lo, rx.hi, ry.lo, ry.hi);
+    steps.x = ax->logx ? 0.0 : rd_plot_nice_step(rx.hi - rx.lo, 6);
+    steps.y = ax->logy ? 0.0 : rd_plot_nice_step(ry.hi - ry.lo, 6);
+    /* a light grid at the major ticks, under the curves */
     plcol0(RD_PLOT_GRID_COLOR);
-    plbox(ax->logx ? "gl" : "g", 0.0, 0, ax->logy ? "gl" : "g", 0.0, 0);
+    plbox(ax->logx ? "gl" : "g", steps.x, 0, ax->logy ? "gl" : "g", steps.y, 0);
     plcol0(RD_PLOT_AXIS_COLOR);
+    /* tick labels of linear axes by tick_label: the decimals the step needs and
+     * never PLplot's "(x10^k)" multiplier (the unit prefix carries the scale) */
+    plslabelfunc(tick_label, &steps);
+    plbox(ax->logx ? "bcnstl" : "bcnsto", steps.x, 0, ax->logy ? "bcnstvl" : "bcnstvo", steps.y, 0);
+    plslabelfunc(NULL, NULL);
     pllab(ax->xlabel ? ax->xlabel : "", ax->ylabel ? ax->ylabel : "", ax->title ? ax->title : "");
 }
 
-int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s, size_t ns)
+/* ---- legend ------------------------------------------------------------ */
+
+typedef struct legend_items {
+    PLINT opt[LEGEND_MAX], tcol[LEGEND_MAX], lcol[LEGEND_MAX], lsty[LEGEND_MAX];
+    PLINT scol[LEGEND_MAX], snum[LEGEND_MAX];
+    PLFLT lw[LEGEND_MAX], ssc[LEGEND_MAX];
+    PLCHAR_VECTOR text[LEGEND_MAX], sym[LEGEND_MAX];
+    PLINT n;
+} legend_items;
+
+static void legend_collect(const rd_plot_series *s, size_t ns, const int *colors, legend_items *L)
 {
-    assert(g_fig_open && ax && (s || ns == 0));
+    L->n = 0;
+    for (size_t k = 0; k < ns && L->n < LEGEND_MAX; k++) {
+        if (!s[k].label)
+            continue;
+        PLINT n = L->n++;
+        bool pts = s[k].style == RD_PLOT_POINTS || s[k].style == RD_PLOT_LINE_POINTS;
+        bool line = s[k].style != RD_PLOT_POINTS;
+        L->opt[n] = (line ? PL_LEGEND_LINE : 0) | (pts ? PL_LEGEND_SYMBOL : 0);
+        L->tcol[n] = RD_PLOT_AXIS_COLOR;
+        L->lcol[n] = L->scol[n] = colors ? colors[k] : RD_PLOT_AXIS_COLOR;
+        L->lsty[n] = s[k].style == RD_PLOT_DASHED ? 2 : 1;
+        L->lw[n] = 2.0;
+        L->ssc[n] = 0.5;
+        L->snum[n] = 3;
+        L->text[n] = s[k].label;
+        L->sym[n] = RD_PLOT_SYMBOL;
+    }
+}
+
+static PLINT corner_position(int c);
+
+/* The legend's size as fractions of the viewport v. PLplot measures a
+ * legend only while drawing it (its string measure is not exported), so it
+ * is drawn once in the background colour on the still empty panel, before
+ * the grid and the curves: white on white leaves no trace, and pllegend
+ * returns the exact size of the legend drawn later with the same text. */
+static void legend_measure(const legend_items *L, viewport v, double *w, double *h)
+{
+    PLINT white[LEGEND_MAX];
+    for (PLINT k = 0; k < L->n; k++)
+        white[k] = 0;
+    PLFLT lw, lh;
+    plsvpa(v.x0, v.x1, v.y0, v.y1);
+    plwind(0.0, 1.0, 0.0, 1.0);
+    plcol0(0);
+    pllegend(&lw, &lh, 0, corner_position(0), 0.02, 0.02, LEGEND_PLOT_WIDTH, 0, 0, 1, 0, 0, L->n,
+             L->opt, LEGEND_OFFSET, LEGEND_TEXT_SCALE, LEGEND_SPACING, 0.0, white, L->text, NULL,
+             NULL, NULL, NULL, white, L->lsty, L->lw, white, L->ssc, L->snum, L->sym);
+    plcol0(RD_PLOT_AXIS_COLOR);
+    *w = lw;
+    *h = lh;
+}
+
+static PLINT corner_position(int c)
+{
+    PLINT p = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
+    p |= (c == 0 || c == 2) ? PL_POSITION_RIGHT : PL_POSITION_LEFT;
+    p |= (c == 0 || c == 1) ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
+    return p;
+}
+
+static void draw_legend(legend_items *L, int corner, double *w, double *h)
+{
+    PLFLT lw, lh;
+    plcol0(RD_PLOT_AXIS_COLOR);
+    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, corner_position(corner), 0.02,
+             0.02, LEGEND_PLOT_WIDTH, 0, RD_PLOT_AXIS_COLOR, 1, 0, 0, L->n, L->opt, LEGEND_OFFSET,
+             LEGEND_TEXT_SCALE, LEGEND_SPACING, 0.0, L->tcol, L->text, NULL, NULL, NULL, NULL,
+             L->lcol, L->lsty, L->lw, L->scol, L->ssc, L->snum, L->sym);
+    *w = lw;
+    *h = lh;
+}
+
+/* ---- panel ------------------------------------------------------------- */
+
+/* The figure's range options override the data's (display units). */
+static void range_override(range *r, const double *opt, bool logv)
+{
+    for (int k = 0; k < 2; k++) {
+        double v = opt[k];
+        if (!isfinite(v) || (logv && v <= 0.0))
+            continue;
+        if (k == 0)
+            r->lo = tr(v, logv);
+        else
+            r->hi = tr(v, logv);
+    }
+    if (!(r->hi > r->lo)) /* a reversed or empty option range: back to the data */
+        r->hi = r->lo + 1.0;
+}
+
+static bool any_points(const rd_plot_series *s, size_t ns)
+{
+    for (size_t k = 0; k < ns; k++)
+        if (s[k].style == RD_PLOT_POINTS || s[k].style == RD_PLOT_LINE_POINTS)
+            return true;
+    return false;
+}
+
+typedef struct panel_geom {
+    range rx, ry;
+    viewport v;
+    int corner; /* -1 = no legend */
+    double lw, lh;
+} panel_geom;
+
+/* Ranges, viewport and legend corner of a panel: the legend goes to the
+ * first free corner; when none is free the y range grows to free the top. */
+static void panel_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
+                         size_t ns, legend_items *L, panel_geom *g)
+{
+    series_ranges(ax, s, ns, &g->rx, &g->ry);
+    range_finish(&g->rx, any_points(s, ns));
+    range_finish(&g->ry, true);
+    range_override(&g->rx, fig->opts.x_range, ax->logx);
+    range_override(&g->ry, fig->opts.y_range, ax->logy);
+    g->v = panel_viewport(ax->equal, g->rx, g->ry);
+    g->corner = -1;
+    if (!ax->legend || L->n == 0)
+        return;
+    legend_measure(L, g->v, &g->lw, &g->lh);
+    g->corner = rd_plot_legend_corner(s, ns, ax->logx, ax->logy, g->rx.lo, g->rx.hi, g->ry.lo,
+                                      g->ry.hi, g->lw, g->lh);
+    if (g->corner >= 0)
+        return;
+    bool fixed_top = isfinite(fig->opts.y_range[1]);
+    for (int it = 0; it < 3 && g->corner < 0 && !fixed_top; it++) {
+        g->ry.hi = rd_plot_legend_headroom(g->ry.lo, g->ry.hi, g->lh);
+        g->v = panel_viewport(ax->equal, g->rx, g->ry);
+        legend_measure(L, g->v, &g->lw, &g->lh);
+        g->corner = rd_plot_legend_corner(s, ns, ax->logx, ax->logy, g->rx.lo, g->rx.hi, g->ry.lo,
+                                          g->ry.hi, g->lw, g->lh);
+    }
+    if (g->corner < 0)
+        g->corner = 0; /* a user's y range: the legend where it was asked to be */
+}
+
+static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
+                          size_t ns, const panel_geom *g, double lw, double lh)
+{
+    if (!fig->opts.on_panel)
+        return;
+    rd_plot_layout l = {ax->xlabel ? ax->xlabel : "",
+                        ax->ylabel ? ax->ylabel : "",
+                        ax->title ? ax->title : "",
+                        g->rx.lo,
+                        g->rx.hi,
+                        g->ry.lo,
+                        g->ry.hi,
+                        ax->logx,
+                        ax->logy,
+                        ax->equal,
+                        g->corner >= 0,
+                        0,
+                        0,
+                        0,
+                        0,
+                        s,
+                        ns};
+    if (g->corner >= 0) {
+        double b[4];
+        rd_plot_corner_box(g->corner, g->rx.lo, g->rx.hi, g->ry.lo, g->ry.hi, lw, lh, b);
+        l.lx0 = b[0];
+        l.lx1 = b[1];
+        l.ly0 = b[2];
+        l.ly1 = b[3];
+    }
+    fig->opts.on_panel(fig->opts.on_panel_ctx, &l);
+}
+
+int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_plot_series *s,
+                      size_t ns)
+{
+    assert(g_fig_open && ax_in && (s || ns == 0));
+    rd_plot_axes axv = *ax_in, *ax = &axv;
+    ax->logx = ax->logx || fig->opts.log_x;
+    ax->logy = ax->logy || fig->opts.log_y;
     range rx, ry;
     series_ranges(ax, s, ns, &rx, &ry);
     int rc = rx.n == 0 ? RD_EINVAL : RD_OK;
-    range_finish(&rx, false);
-    range_finish(&ry, true);
-    draw_frame(ax, rx, ry);
-    fig->npanels++;
     fig->ncolor = 0;
     size_t nmax = 0;
     for (size_t k = 0; k < ns; k++)
@@ -404,20 +599,31 @@ int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_se
     double *bx = malloc((nmax + 1) * sizeof(double));
     double *by = malloc((nmax + 1) * sizeof(double));
     int *colors = malloc((ns + 1) * sizeof(int));
-    if (!bx || !by || !colors) {
+    legend_items *L = calloc(1, sizeof(*L));
+    if (!bx || !by || !colors || !L) {
         rc = RD_ENOMEM;
         goto out;
     }
-    for (size_t k = 0; k < ns; k++) {
+    for (size_t k = 0; k < ns; k++)
         colors[k] = series_color(fig, &s[k]);
+    legend_collect(s, ns, colors, L);
+    pladv(0);
+    plschr(0.0, 0.9);
+    panel_geom g;
+    panel_layout(fig, ax, s, ns, L, &g);
+    draw_frame(ax, g.rx, g.ry, g.v);
+    fig->npanels++;
+    for (size_t k = 0; k < ns; k++)
         draw_series(ax, &s[k], colors[k], bx, by);
-    }
-    if (ax->legend)
-        draw_legend(s, ns, colors);
+    double lw = 0, lh = 0;
+    if (g.corner >= 0)
+        draw_legend(L, g.corner, &lw, &lh);
+    report_layout(fig, ax, s, ns, &g, lw, lh);
 out:
     free(bx);
     free(by);
     free(colors);
+    free(L);
     if (rc == RD_ENOMEM && fig->status == RD_OK)
         fig->status = rc; /* an empty panel (RD_EINVAL) is reported but not fatal */
     return rc;
@@ -474,7 +680,8 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     assert(g_fig_open && ax);
     if (!x || !y || !z || nx < 2 || ny < 2) {
         range r0 = {0, 1, 0};
-        draw_frame(ax, r0, r0);
+        pladv(0);
+        draw_frame(ax, r0, r0, panel_viewport(false, r0, r0));
         fig->npanels++;
         return RD_EINVAL;
     }
@@ -490,7 +697,11 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     for (int k = 0; k < NLEV; k++)
         clevel[k] = rz.lo + (rz.hi - rz.lo) * k / (NLEV - 1);
     PLcGrid cg = {(PLFLT *)x, (PLFLT *)y, NULL, (PLINT)nx, (PLINT)ny, 0};
-    draw_frame(ax, rx, ry);
+    pladv(0);
+    plschr(0.0, 0.9);
+    viewport v = panel_viewport(false, rx, ry);
+    v.x1 -= 12.0 * (v.x1 - v.x0) / 100.0; /* room for the colour bar */
+    draw_frame(ax, rx, ry, v);
     plshades((PLFLT_MATRIX)a, (PLINT)nx, (PLINT)ny, NULL, rx.lo, rx.hi, ry.lo, ry.hi, clevel, NLEV,
              0.0, 0, 0.0, plfill, 1, pltr1, &cg);
     plcol0(RD_PLOT_AXIS_COLOR);

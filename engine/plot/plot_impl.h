@@ -22,6 +22,7 @@ typedef struct rd_plot_col {
     char name[RD_PLOT_NAME_MAX]; /* header without the unit */
     char unit[32];               /* "" when the header has none */
     double *v;                   /* nrow values (SI) or NULL for a text column */
+    bool deselected;             /* left out by rd_plot_opts.columns */
 } rd_plot_col;
 
 typedef struct rd_plot_table {
@@ -59,12 +60,28 @@ int rd_plot_col_suffix(const rd_plot_table *t, const char *suffix, int from);
 /* rd_plot_col_need - numeric column `name` or -1 with a message naming the file. */
 int rd_plot_col_need(const rd_plot_table *t, const char *name);
 
-/* Display units: scale factor for an SI unit and the unit shown. */
-double rd_plot_disp_scale(const rd_plot_opts *o, const char *unit, const char **shown);
+/* Display units: scale factor for an SI unit whose largest magnitude is
+ * maxabs (rd_plot_unit_choose) and the unit shown. */
+double rd_plot_disp_scale(const rd_plot_opts *o, const char *unit, double maxabs,
+                          const char **shown);
+/* rd_plot_col_maxabs - largest finite magnitude of numeric column col (0 for text). */
+double rd_plot_col_maxabs(const rd_plot_table *t, int col);
+/* rd_plot_cols_scale - one display factor for the columns cols[n] (same SI
+ * unit as cols[0]), from their common largest magnitude; unit to *shown. */
+double rd_plot_cols_scale(const rd_plot_ctx *c, const int *cols, size_t n, const char **shown);
 /* rd_plot_col_disp - malloc'ed copy of numeric column c in display units,
  * label "name [unit]" written to label (RD_PLOT_LABEL_MAX). NULL on ENOMEM. */
 double *rd_plot_col_disp(const rd_plot_ctx *c, int col, char *label);
+/* rd_plot_col_scaled - the same with a given factor (shared by several columns). */
+double *rd_plot_col_scaled(const rd_plot_ctx *c, int col, double scale);
 void rd_plot_label(const rd_plot_ctx *c, int col, char *label);
+/* rd_plot_corner_box - world box {x0, x1, y0, y1} of a w x h legend in corner
+ * c (rd_plot_legend_corner numbering) of the ranges. */
+void rd_plot_corner_box(int c, double xlo, double xhi, double ylo, double yhi, double w, double h,
+                        double *out);
+/* rd_plot_select_columns - mark the columns not named in the comma list
+ * (rd_plot_opts.columns) as deselected; RD_EINVAL naming an unknown one. */
+int rd_plot_select_columns(rd_plot_table *t, const char *list);
 
 /* Grouping: rows with equal text in the key columns, first-appearance order.
  * *groups is malloc'ed (free with rd_plot_rows_free). RD_OK or RD_ENOMEM. */

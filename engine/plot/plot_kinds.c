@@ -74,6 +74,24 @@ static void spec_series_style(const rd_plot_panel_spec *p, rd_plot_series *s, si
     s->label = (ng > 1 || p->nyc > 1) ? label : NULL;
 }
 
+/* The part of a column name the legend shows when the y label names the
+ * common quantity: "disc.x.amplitude" -> "disc.x" when every column ends in
+ * ".amplitude". */
+static size_t common_tail(const rd_plot_table *t, const int *cols, size_t n)
+{
+    const char *first = t->col[cols[0]].name, *dot = strrchr(first, '.');
+    if (n < 2 || !dot)
+        return 0;
+    size_t lt = strlen(dot);
+    for (size_t k = 1; k < n; k++) {
+        const char *nm = t->col[cols[k]].name;
+        size_t ln = strlen(nm);
+        if (ln <= lt || strcmp(nm + ln - lt, dot) != 0)
+            return 0;
+    }
+    return lt;
+}
+
 static void spec_label(const rd_plot_ctx *c, const rd_plot_panel_spec *p, size_t g, size_t j,
                        char *out)
 {
@@ -82,10 +100,22 @@ static void spec_label(const rd_plot_ctx *c, const rd_plot_panel_spec *p, size_t
     if (ng > 1 && p->nkeys)
         rd_plot_group_label(c, p->keys, p->nkeys, p->groups[g].row[0], glab, sizeof(glab));
     const char *cname = c->t->col[p->ycols[j]].name;
+    int keep = (int)(strlen(cname) - common_tail(c->t, p->ycols, p->nyc));
     /* Labels longer than the legend can show are cut (snprintf result unused). */
-    if (snprintf(out, RD_PLOT_LABEL_MAX, "%s%s%s", p->nyc > 1 ? cname : "",
+    if (snprintf(out, RD_PLOT_LABEL_MAX, "%.*s%s%s", p->nyc > 1 ? keep : 0, cname,
                  p->nyc > 1 && *glab ? ", " : "", glab) < 0)
         out[0] = '\0';
+}
+
+/* The y label of several columns in one unit: their common quantity
+ * ("amplitude [mm]") or the first column's name. */
+static void multi_ylabel(const rd_plot_ctx *c, const rd_plot_panel_spec *p, const char *shown,
+                         char *yl)
+{
+    size_t lt = common_tail(c->t, p->ycols, p->nyc);
+    const char *first = c->t->col[p->ycols[0]].name;
+    const char *what = lt ? first + strlen(first) - lt + 1 : first;
+    snprintf(yl, RD_PLOT_LABEL_MAX, "%s%s%s%s", what, *shown ? " [" : "", shown, *shown ? "]" : "");
 }
 
 int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spec *p)
@@ -95,8 +125,11 @@ int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spe
     double *x = b ? rd_plot_col_disp(c, p->xcol, xl) : NULL;
     int rc = x ? RD_OK : RD_ENOMEM;
     size_t ng = p->groups ? p->ng : 1;
+    /* one display unit for every y column of the panel */
+    const char *shown;
+    double ys = rd_plot_cols_scale(c, p->ycols, p->nyc, &shown);
     for (size_t j = 0; rc == RD_OK && j < p->nyc; j++) {
-        double *y = rd_plot_col_disp(c, p->ycols[j], j == 0 ? yl : NULL);
+        double *y = rd_plot_col_scaled(c, p->ycols[j], ys);
         if (!y) {
             rc = RD_ENOMEM;
             break;
@@ -115,12 +148,11 @@ int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spe
         rd_plot_axes ax = p->ax;
         if (!ax.xlabel)
             ax.xlabel = xl;
-        if (!ax.ylabel && p->nyc > 1) {
-            /* Several columns: name the unit of the first (e.g. "[mm]"). */
-            const char *shown;
-            rd_plot_disp_scale(c->opts, c->t->col[p->ycols[0]].unit, &shown);
-            snprintf(yl, sizeof(yl), "%s%s%s", *shown ? "[" : "", shown, *shown ? "]" : "");
-        }
+        if (!ax.ylabel && p->nyc > 1)
+            multi_ylabel(c, p, shown, yl);
+        else if (!ax.ylabel)
+            snprintf(yl, sizeof(yl), "%s%s%s%s", c->t->col[p->ycols[0]].name, *shown ? " [" : "",
+                     shown, *shown ? "]" : "");
         if (!ax.ylabel)
             ax.ylabel = yl;
         for (size_t e = 0; e < p->nextra && b->n < MAX_SERIES; e++)
@@ -189,7 +221,7 @@ size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, siz
 {
     size_t n = 0;
     for (size_t k = 0; k < t->ncol; k++) {
-        bool skipped = !t->col[k].v;
+        bool skipped = !t->col[k].v || t->col[k].deselected;
         for (size_t s = 0; s < nskip && !skipped; s++)
             skipped = strcmp(t->col[k].name, skip[s]) == 0;
         if (!skipped)
@@ -325,7 +357,7 @@ int rd_plot_draw_sweep(rd_plot_ctx *c)
         ys[ny++] = vc;
     for (int k = rd_plot_col_suffix(c->t, ".peak", 0); k >= 0 && ny < PANELS_PER_PAGE;
          k = rd_plot_col_suffix(c->t, ".peak", k + 1))
-        if (c->t->col[k].v)
+        if (c->t->col[k].v && !c->t->col[k].deselected)
             ys[ny++] = k;
     /* Colour the amplitude markers by motion class (period-1, quasi-periodic...),
      * and by sweep direction and jump mark when the CSV has them (schema §9):

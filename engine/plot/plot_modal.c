@@ -112,7 +112,7 @@ static size_t refined_criticals(const rd_plot_ctx *c, double *crit, size_t cap)
     if (fp && (fclose(fp), rd_plot_table_read(&t, path, &quiet) == RD_OK)) {
         int sc = rd_plot_col_find(&t, "speed");
         const char *shown;
-        double xs = rd_plot_disp_scale(c->opts, "rad/s", &shown);
+        double xs = rd_plot_disp_scale(c->opts, "rad/s", 0.0, &shown);
         for (size_t r = 0; sc >= 0 && t.col[sc].v && r < t.nrow && n < cap; r++)
             crit[n++] = t.col[sc].v[r] * xs;
         rd_plot_table_free(&t);

@@ -33,7 +33,7 @@ static size_t unbalance_signals(const rd_plot_table *t, int *amp, int *ph)
         size_t len = strlen(t->col[k].name) - strlen(".amplitude");
         snprintf(name, sizeof(name), "%.*s.phase", (int)len, t->col[k].name);
         int p = rd_plot_col_find(t, name);
-        if (p >= 0 && t->col[k].v && t->col[p].v) {
+        if (p >= 0 && t->col[k].v && t->col[p].v && !t->col[k].deselected) {
             amp[n] = k;
             ph[n++] = p;
         }
@@ -48,7 +48,7 @@ static int unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t
     double *mem[2 * MAX_SIGNALS] = {0};
     char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX], title[RD_PLOT_LABEL_MAX];
     const char *shown;
-    double sc = rd_plot_disp_scale(c->opts, c->t->col[amp[0]].unit, &shown);
+    double sc = rd_plot_cols_scale(c, amp, n, &shown);
     int rc = RD_OK;
     for (size_t k = 0; k < n && rc == RD_OK; k++) {
         double *x = mem[2 * k] = malloc((c->t->nrow + 1) * sizeof(double));
@@ -85,7 +85,8 @@ static int unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t
  * markers on the amplitude panel: a grid too coarse for a peak then shows the
  * true top above the curve. Absent or unreadable: no markers (a CSV plotted by
  * itself has none). x, y get the display values (malloc'ed). */
-static size_t refined_peaks(const rd_plot_ctx *c, int amp0, double **x, double **y)
+static size_t refined_peaks(const rd_plot_ctx *c, const int *amp, size_t namp, double **x,
+                            double **y)
 {
     *x = *y = NULL;
     size_t len = c->csv_path ? strlen(c->csv_path) : 0;
@@ -107,8 +108,8 @@ static size_t refined_peaks(const rd_plot_ctx *c, int amp0, double **x, double *
             *y = malloc((t.nrow + 1) * sizeof(double));
             if (sc >= 0 && ac >= 0 && t.col[sc].v && t.col[ac].v && *x && *y) {
                 const char *shown;
-                double xs = rd_plot_disp_scale(c->opts, "rad/s", &shown);
-                double ys = rd_plot_disp_scale(c->opts, c->t->col[amp0].unit, &shown);
+                double xs = rd_plot_disp_scale(c->opts, "rad/s", 0.0, &shown);
+                double ys = rd_plot_cols_scale(c, amp, namp, &shown);
                 for (size_t r = 0; r < t.nrow; r++) {
                     (*x)[n] = t.col[sc].v[r] * xs;
                     (*y)[n++] = t.col[ac].v[r] * ys;
@@ -141,7 +142,7 @@ int rd_plot_draw_unbalance(rd_plot_ctx *c)
     p.ax.title = title;
     p.ax.ylabel = NULL;
     double *px, *py;
-    size_t npk = refined_peaks(c, amp[0], &px, &py);
+    size_t npk = refined_peaks(c, amp, n, &px, &py);
     rd_plot_series pk = {px, py, npk, "refined peaks", RD_PLOT_POINTS, 1};
     p.extra = npk ? &pk : NULL;
     p.nextra = npk ? 1 : 0;
@@ -283,7 +284,7 @@ int rd_plot_draw_yield_surface(rd_plot_ctx *c)
                             .col_style = styles};
     char yl[RD_PLOT_LABEL_MAX];
     const char *shown;
-    rd_plot_disp_scale(c->opts, c->t->col[lo].unit, &shown);
+    rd_plot_cols_scale(c, ys, 2, &shown);
     snprintf(yl, sizeof(yl), "y [%s] (solid: lower, dashed: upper)", shown);
     p.ax.ylabel = yl;
     rc = rd_plot_single(c, NULL, &p, "yield surfaces across the film");
