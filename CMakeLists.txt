@@ -79,6 +79,21 @@ if(RD_MPI_ACTIVE)
 else()
   message(STATUS "rotordyn: MPI off (RD_MPI=${RD_MPI}); studies run on one machine")
 endif()
+# REPORT.html: the Markdown report rendered by libcmark-gfm (a run dependency,
+# .ci/deps.sh). Without it the build still works and `--report` writes
+# REPORT.md only, saying why.
+pkg_check_modules(CMARK_GFM IMPORTED_TARGET libcmark-gfm)
+find_path(RD_CMARK_GFM_EXT_INCLUDE cmark-gfm-core-extensions.h) # libcmark-gfm-extensions-dev
+if(CMARK_GFM_FOUND AND NOT RD_CMARK_GFM_EXT_INCLUDE)
+  set(CMARK_GFM_FOUND FALSE)
+endif()
+if(NOT CMARK_GFM_FOUND)
+  message(STATUS "libcmark-gfm(-extensions)-dev not found: --report writes REPORT.md only")
+endif()
+# Interactive charts in REPORT.html: uPlot from npm, installed by .ci/deps.sh
+# into .deps/ (pinned there, never committed); RD_UPLOT_DIR overrides at run time.
+set(RD_UPLOT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.deps/node_modules/uplot" CACHE PATH
+    "folder of the uplot npm package (REPORT.html charts)")
 
 # ---- the layers (docs/architecture.md) ----
 # Each folder is one layer, compiled as an OBJECT library whose include path is
@@ -109,6 +124,9 @@ if(RD_MPI_ACTIVE)
   list(APPEND RD_DEPS_solvers MPI::MPI_C)
 endif()
 set(RD_DEPS_plot PkgConfig::PLPLOT)
+if(CMARK_GFM_FOUND)
+  set(RD_DEPS_analyses PkgConfig::CMARK_GFM)
+endif()
 
 set(RD_LAYER_ROOT ${CMAKE_CURRENT_BINARY_DIR}/layers)
 set(RD_LIB_LAYERS "")
@@ -149,6 +167,10 @@ foreach(entry ${RD_LAYERS})
   if(RD_MPI_ACTIVE AND name STREQUAL "solvers")
     target_compile_definitions(rd_${name} PRIVATE RD_HAVE_MPI=1)
   endif()
+  if(name STREQUAL "analyses")
+    target_compile_definitions(rd_${name} PRIVATE RD_UPLOT_DIR="${RD_UPLOT_DIR}"
+                               $<$<BOOL:${CMARK_GFM_FOUND}>:RD_HAVE_CMARK_GFM>)
+  endif()
   foreach(dep ${name} ${entry})
     if(RD_DEPS_${dep} AND dep STREQUAL name)
       target_link_libraries(rd_${name} PRIVATE ${RD_DEPS_${dep}})
@@ -175,7 +197,7 @@ target_include_directories(rotordyn_lib PUBLIC
   $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rotordyn>)
 target_compile_definitions(rotordyn_lib PUBLIC RD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rotordyn_lib PUBLIC
-  ${RD_DEPS_io} ${RD_DEPS_solvers} ${RD_DEPS_plot} m)
+  ${RD_DEPS_io} ${RD_DEPS_solvers} ${RD_DEPS_plot} ${RD_DEPS_analyses} m)
 
 # The CLI layer as a library of its own (the binary, the man page generator).
 add_library(rotordyn_cli STATIC $<TARGET_OBJECTS:rd_cli>)
@@ -234,6 +256,10 @@ string(REPLACE "/" ";" libdir_parts "${CMAKE_INSTALL_LIBDIR}")
 foreach(part ${libdir_parts})
   string(APPEND RD_PC_PREFIX "/..")
 endforeach()
+set(RD_PC_CMARK "")
+if(CMARK_GFM_FOUND)
+  set(RD_PC_CMARK " libcmark-gfm")
+endif()
 configure_file(cmake/rotordyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(EXPORT rotordynTargets NAMESPACE rotordyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)

@@ -5,14 +5,29 @@
 # As root: apt-get. Otherwise: print the exact command and fail.
 set -eu
 PKGS="build-essential cmake pkg-config libceres-dev libsundials-dev libsuitesparse-dev libyaml-dev
-check libfftw3-dev liblapacke-dev libplplot-dev plplot-driver-cairo"
+check libfftw3-dev liblapacke-dev libplplot-dev plplot-driver-cairo
+libcmark-gfm-dev libcmark-gfm-extensions-dev"
 # Test-only tools, one variable per feature so that each line has one owner.
 PKGS_TEST_FUZZ="clang-14 libclang-rt-14-dev"
 PKGS_TEST_PYTHON=""
 PKGS_TEST_MPI="libopenmpi-dev openmpi-bin"
-PKGS_TEST_BROWSER=""
+PKGS_TEST_BROWSER="chromium"
 if [ "${1:-}" = test ]; then
     PKGS="$PKGS $PKGS_TEST_FUZZ $PKGS_TEST_PYTHON $PKGS_TEST_MPI $PKGS_TEST_BROWSER"
+fi
+# REPORT.html's interactive charts: the npm package uplot at a pinned version,
+# into .deps/ (git-ignored; CMake's RD_UPLOT_DIR points there). Without npm the
+# report keeps its static figures and says so.
+UPLOT_VERSION=1.6.32
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+if [ ! -f "$ROOT/.deps/node_modules/uplot/dist/uPlot.iife.min.js" ] ||
+   ! grep -q "\"version\": \"$UPLOT_VERSION\"" "$ROOT/.deps/node_modules/uplot/package.json" 2>/dev/null; then
+    if command -v npm >/dev/null 2>&1; then
+        npm install --no-audit --no-fund --no-save --prefix "$ROOT/.deps" "uplot@$UPLOT_VERSION" >&2 ||
+            echo "rotordyn: npm could not install uplot@$UPLOT_VERSION: REPORT.html without interactive charts" >&2
+    else
+        echo "rotordyn: npm not found: REPORT.html without interactive charts (uplot@$UPLOT_VERSION)" >&2
+    fi
 fi
 missing=""
 for p in $PKGS; do

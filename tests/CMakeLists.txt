@@ -39,3 +39,9 @@ set_tests_properties(test_install PROPERTIES TIMEOUT 600 ENVIRONMENT "${RD_INSTA
 if(RD_MPI_ACTIVE AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(test_study PRIVATE RD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# REPORT.html in headless Chromium (tests/report/browser.sh; skipped without chromium).
+add_test(NAME test_report_browser
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/report/browser.sh $<TARGET_FILE:rotordyn>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/.ci/lsan.supp")

@@ -89,7 +89,8 @@ static void assert_figure(const char *name, rd_plot_format fmt)
 typedef struct panel_rec {
     char xlabel[192], ylabel[192], title[256];
     double xlo, xhi, ylo, yhi;
-    bool legend;
+    bool legend, x_given;
+    char labels[512]; /* "|label|label|..." of the labelled series */
 } panel_rec;
 
 static panel_rec g_panels[MAX_PANELS];
@@ -127,6 +128,9 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
                 continue;
             x = l->logx ? log10(x) : x;
             y = l->logy ? log10(y) : y;
+            if ((l->x_given && (x < l->xlo || x > l->xhi)) ||
+                (l->y_given && (y < l->ylo || y > l->yhi)))
+                continue; /* outside a range asked for: clipped on purpose */
             ck_assert_msg(x >= l->xlo && x <= l->xhi && y >= l->ylo && y <= l->yhi,
                           "'%s': point (%g, %g) outside [%g, %g] x [%g, %g]", l->title, x, y,
                           l->xlo, l->xhi, l->ylo, l->yhi);
@@ -134,7 +138,10 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
     ck_assert_msg(rd_plot_layout_clear(l), "'%s': the legend [%g, %g] x [%g, %g] covers data",
                   l->title, l->lx0, l->lx1, l->ly0, l->ly1);
     if (l->equal) {
-        ck_assert(l->xhi > l->xlo && l->yhi > l->ylo);
+        /* equal axes need one unit on both */
+        const char *ux = strrchr(l->xlabel, '['), *uy = strrchr(l->ylabel, '[');
+        ck_assert_msg(ux && uy && strcmp(ux, uy) == 0, "equal axes in %s and %s", l->xlabel,
+                      l->ylabel);
     }
     if (g_npanels < MAX_PANELS) {
         panel_rec *r = &g_panels[g_npanels++];
@@ -146,6 +153,15 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
         r->ylo = l->ylo;
         r->yhi = l->yhi;
         r->legend = l->legend;
+        r->x_given = l->x_given;
+        size_t used = 0;
+        r->labels[0] = '\0';
+        for (size_t k = 0; k < l->ns; k++)
+            if (l->s[k].label && used < sizeof(r->labels))
+                used += (size_t)snprintf(r->labels + used, sizeof(r->labels) - used, "|%s",
+                                         l->s[k].label);
+        if (used < sizeof(r->labels) - 1)
+            strcat(r->labels, "|");
     }
 }
 
@@ -203,8 +219,10 @@ static void write_transient(const char *name)
     fprintf(fp, "# synthetic whirl\ntime[s],disc.x[m],disc.y[m],brg_l.fx[N],mrd_l.ecc_ratio\n");
     for (int i = 0; i <= 400; i++) {
         double t = 1e-4 * i, w = 500.0;
-        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", t, 1e-4 * cos(w * t), 8e-5 * sin(w * t),
-                50 * cos(w * t), 0.3 + 0.1 * sin(w * t));
+        /* from rest: the radius grows over the first 0.01 s (the run-up the orbit leaves out) */
+        double g = 1 - exp(-t / 2e-3);
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", t, 1.2e-3 * g * cos(w * t),
+                8e-4 * g * sin(w * t), 50 * cos(w * t), 0.3 + 0.1 * sin(w * t));
     }
     fclose(fp);
 }
@@ -214,9 +232,13 @@ START_TEST(test_transient)
     write_transient("tr.csv");
     plot_inferred("tr", "transient");
     assert_figure("tr_orbit_disc.png", RD_PLOT_PNG); /* disc.x / disc.y pair */
-    /* 0.1 mm amplitudes in µm, a 50 N force in N: prefixes from the data */
-    ck_assert_ptr_nonnull(panel_with_ylabel("disc.x [µm]"));
+    /* 1.2 mm amplitude in mm, 0.8 mm in µm, a 50 N force in N: prefixes from the data */
+    ck_assert_ptr_nonnull(panel_with_ylabel("disc.x [mm]"));
+    ck_assert_ptr_nonnull(panel_with_ylabel("disc.y [µm]"));
     ck_assert_ptr_nonnull(panel_with_ylabel("brg_l.fx [N]"));
+    /* the orbit (last panel) leaves out the run-up from rest */
+    ck_assert_msg(strstr(g_panels[g_npanels - 1].title, "steady window"), "orbit title '%s'",
+                  g_panels[g_npanels - 1].title);
 }
 END_TEST
 
@@ -226,11 +248,17 @@ START_TEST(test_spectrum_poincare_bifurcation)
     fprintf(fp, "frequency[rad/s],order,amplitude[m]\n");
     for (int i = -100; i <= 100; i++) {
         double f = 10.0 * i;
-        double a = 1e-9 + 1e-4 / (1 + pow((f - 500) / 20, 2)) + 1e-6 / (1 + pow((f + 500) / 20, 2));
+        double a = 1e-9 + 1e-4 * exp(-pow((f - 500) / 20, 2)) + 1e-6 * exp(-pow((f + 500) / 20, 2));
         fprintf(fp, "%.17g,%.17g,%.17g\n", f, f / 500, a);
     }
     fclose(fp);
     plot_inferred("sp", "spectrum");
+    /* the band holding the energy: the lines above 1e-3 of the top on the 10 rad/s grid
+     * end at -530 (1e-6 exp(-1.5^2) of the backward line) and 550 (1e-4 exp(-2.5^2)), plus
+     * 10 %: [-583, 605]; the rest of +-1000 rad/s is left out */
+    ck_assert(g_panels[0].x_given);
+    ck_assert_msg(fabs(g_panels[0].xlo + 583) < 1 && fabs(g_panels[0].xhi - 605) < 1,
+                  "spectrum band [%g, %g]", g_panels[0].xlo, g_panels[0].xhi);
     fp = csv_open("pc.csv");
     fprintf(fp, "rev,disc.x[m],disc.y[m]\n");
     for (int k = 0; k < 200; k++)
@@ -287,6 +315,11 @@ START_TEST(test_modal_campbell_modes)
         }
     fclose(fp);
     plot_inferred("cb", "campbell");
+    /* tracks named by mode (whirl, rank by frequency at rest), not "track N" */
+    ck_assert_msg(strstr(g_panels[0].labels, "|1st forward|2nd backward|2nd forward|") == NULL &&
+                      strstr(g_panels[0].labels, "|1st forward|1st backward|2nd forward|2nd "
+                                                 "backward|"),
+                  "Campbell legend: %s", g_panels[0].labels);
     fp = csv_open("md.csv");
     fprintf(fp, "speed[rad/s],mode,frequency[rad/s],damping_ratio,log_dec,whirl\n");
     for (int s = 0; s <= 20; s++)

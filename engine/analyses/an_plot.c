@@ -26,6 +26,32 @@ static bool wanted(const rd_node *an, const char *kind)
     return false;
 }
 
+/* The figure title's head: the netlist's `title:` up to its first " - ",
+ * " (" or ", " when it is longer than a figure title can show (titles are
+ * often a sentence: "Jeffcott rotor - disc at mid-span ..." -> "Jeffcott
+ * rotor"), cut at len with "..."; the file name when there is no title. */
+static void short_title(const rd_netlist *nl, char *out, size_t len)
+{
+    const char *t = nl->title, *base = strrchr(nl->path, '/');
+    if (!t || !*t) {
+        snprintf(out, len, "%s", base ? base + 1 : nl->path);
+        return;
+    }
+    size_t n = strlen(t);
+    if (n > 48) {
+        static const char *const cuts[] = {" - ", " (", ", ", ": "};
+        for (size_t k = 0; k < sizeof(cuts) / sizeof(cuts[0]); k++) {
+            const char *c = strstr(t, cuts[k]);
+            if (c && (size_t)(c - t) >= 8 && (size_t)(c - t) < n)
+                n = (size_t)(c - t);
+        }
+    }
+    if (n + 1 > len && len > 4)
+        snprintf(out, len, "%.*s...", (int)(len - 4), t);
+    else
+        snprintf(out, len, "%.*s", (int)n, t);
+}
+
 void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const char *kind,
                 rd_an_report *rep)
 {
@@ -33,12 +59,9 @@ void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const 
         return;
     rd_plot_opts o;
     rd_plot_opts_default(&o);
-    /* The netlist's file name and the analysis name: short enough for a plot title
-     * (the netlist's `title:` is often a sentence). */
-    char title[200];
-    const char *base = strrchr(env->nl->path, '/');
-    base = base ? base + 1 : env->nl->path;
-    snprintf(title, sizeof(title), "%s: %s", base, rd_an_string(an, "name", kind));
+    char title[200], head[96];
+    short_title(env->nl, head, sizeof(head));
+    snprintf(title, sizeof(title), "%s: %s", head, rd_an_string(an, "name", kind));
     o.title = title;
     o.quiet = true;
     o.sink = env->sink;

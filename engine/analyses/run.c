@@ -198,8 +198,14 @@ int rd_run(const rd_run_opts *o)
     else if (!o->quiet)
         rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "summary in %s", sp);
     free(sp);
-    if (o->report && rd_report_write(o->report, env.outdir, reps, nrep, &o->sink) != RD_OK)
+    if (o->report && rd_report_write(o->report, env.outdir, reps, nrep, &o->sink) != RD_OK) {
         code = code ? code : 1;
+    } else if (o->report) {
+        rd_report_html_opts ho = {m->nl->title, o->netlist_path, o->ov, o->nov};
+        int hrc = rd_report_html(env.outdir, reps, nrep, &ho, &o->sink);
+        if (hrc != RD_OK && hrc != RD_EUNSUP)
+            code = code ? code : 1;
+    }
 out:
     if (serve) {
         rd_interrupt_install(); /* a point's process stops at SIGINT like any run */

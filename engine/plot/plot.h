@@ -82,6 +82,7 @@ typedef struct rd_plot_layout {
     const char *xlabel, *ylabel, *title; /* as drawn ("" when none) */
     double xlo, xhi, ylo, yhi;           /* the axis ranges */
     bool logx, logy, equal;
+    bool x_given, y_given;     /* the range came from rd_plot_opts (a kind's band or the user) */
     bool legend;               /* a legend box was drawn: */
     double lx0, lx1, ly0, ly1; /* its extent */
     const rd_plot_series *s;   /* the series drawn (only valid during the call) */

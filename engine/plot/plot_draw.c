@@ -564,6 +564,8 @@ static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const 
                         ax->logx,
                         ax->logy,
                         ax->equal,
+                        isfinite(fig->opts.x_range[0]) || isfinite(fig->opts.x_range[1]),
+                        isfinite(fig->opts.y_range[0]) || isfinite(fig->opts.y_range[1]),
                         g->corner >= 0,
                         0,
                         0,

@@ -113,6 +113,7 @@ typedef struct rd_plot_panel_spec {
     rd_plot_style style;
     const rd_plot_style *col_style; /* per y column style (overrides style); NULL = none */
     rd_plot_axes ax;                /* NULL labels = from the columns */
+    bool same_unit;                 /* x in the y columns' display unit (orbits) */
     const rd_plot_series *extra; /* drawn after the columns' series (display units); may be NULL */
     size_t nextra;
 } rd_plot_panel_spec;

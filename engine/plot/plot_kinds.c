@@ -122,12 +122,25 @@ int rd_plot_cols_panel(rd_plot_ctx *c, rd_plot_fig *fig, const rd_plot_panel_spe
 {
     series_buf *b = calloc(1, sizeof(*b));
     char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX];
-    double *x = b ? rd_plot_col_disp(c, p->xcol, xl) : NULL;
+    /* one display unit for every y column of the panel (and x for orbits) */
+    const char *shown;
+    int both[MAX_SERIES + 1];
+    size_t nb = 0;
+    both[nb++] = p->xcol;
+    for (size_t j = 0; j < p->nyc && nb <= MAX_SERIES; j++)
+        both[nb++] = p->ycols[j];
+    double ys = p->same_unit ? rd_plot_cols_scale(c, both, nb, &shown)
+                             : rd_plot_cols_scale(c, p->ycols, p->nyc, &shown);
+    double *x = NULL;
+    if (b && p->same_unit) {
+        x = rd_plot_col_scaled(c, p->xcol, ys);
+        snprintf(xl, sizeof(xl), "%s%s%s%s", c->t->col[p->xcol].name, *shown ? " [" : "", shown,
+                 *shown ? "]" : "");
+    } else if (b) {
+        x = rd_plot_col_disp(c, p->xcol, xl);
+    }
     int rc = x ? RD_OK : RD_ENOMEM;
     size_t ng = p->groups ? p->ng : 1;
-    /* one display unit for every y column of the panel */
-    const char *shown;
-    double ys = rd_plot_cols_scale(c, p->ycols, p->nyc, &shown);
     for (size_t j = 0; rc == RD_OK && j < p->nyc; j++) {
         double *y = rd_plot_col_scaled(c, p->ycols[j], ys);
         if (!y) {
@@ -232,17 +245,68 @@ size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, siz
 
 /* ---- transient --------------------------------------------------------- */
 
+/* First row of the steady window of an orbit: the last quarter of the
+ * rows is taken as settled, and the window grows backwards while the radius
+ * about that quarter's mean stays within its band (10 % of the largest
+ * radius either side). A run-up from rest or a decaying transient ends the
+ * window; a recording of a steady state is kept whole. */
+static size_t steady_start(const double *x, const double *y, size_t n)
+{
+    size_t q = n - n / 4, k0;
+    double mx = 0, my = 0, rmin = INFINITY, rmax = 0;
+    size_t m = 0;
+    for (size_t i = q; i < n; i++)
+        if (isfinite(x[i]) && isfinite(y[i])) {
+            mx += x[i];
+            my += y[i];
+            m++;
+        }
+    if (m < 2)
+        return 0;
+    mx /= (double)m;
+    my /= (double)m;
+    for (size_t i = q; i < n; i++)
+        if (isfinite(x[i]) && isfinite(y[i])) {
+            double r = hypot(x[i] - mx, y[i] - my);
+            rmin = fmin(rmin, r);
+            rmax = fmax(rmax, r);
+        }
+    double lo = rmin - 0.1 * rmax, hi = 1.1 * rmax;
+    for (k0 = q; k0 > 0; k0--) {
+        double r = hypot(x[k0 - 1] - mx, y[k0 - 1] - my);
+        if (!(r >= lo && r <= hi))
+            break;
+    }
+    return k0;
+}
+
 static int orbit(rd_plot_ctx *c, int xc, int yc, const char *node)
 {
-    char suffix[RD_PLOT_NAME_MAX + 16], what[RD_PLOT_NAME_MAX + 16];
+    char suffix[RD_PLOT_NAME_MAX + 16], what[RD_PLOT_NAME_MAX + 64];
     snprintf(suffix, sizeof(suffix), "orbit_%s", node);
     for (char *s = suffix; *s; s++)
         if (*s == '/' || *s == ' ')
             *s = '_';
-    snprintf(what, sizeof(what), "orbit of %s", node);
-    rd_plot_panel_spec p = {.xcol = xc, .ycols = &yc, .nyc = 1, .style = RD_PLOT_LINE};
+    size_t n = c->t->nrow, k0 = steady_start(c->t->col[xc].v, c->t->col[yc].v, n);
+    int tc = rd_plot_col_find(c->t, "time");
+    if (k0 > 0 && tc >= 0 && c->t->col[tc].v)
+        snprintf(what, sizeof(what),
+                 "orbit of %s, steady window t >= %.4g s (earlier rows left out)", node,
+                 c->t->col[tc].v[k0]);
+    else
+        snprintf(what, sizeof(what), "orbit of %s", node);
+    rd_plot_rows win = {n - k0, malloc((n - k0 + 1) * sizeof(size_t))};
+    if (!win.row)
+        return RD_ENOMEM;
+    for (size_t i = k0; i < n; i++)
+        win.row[i - k0] = i;
+    rd_plot_panel_spec p = {
+        .xcol = xc, .ycols = &yc, .nyc = 1, .groups = &win, .ng = 1, .style = RD_PLOT_LINE};
     p.ax.equal = true;
-    return rd_plot_single(c, suffix, &p, what);
+    p.same_unit = true;
+    int rc = rd_plot_single(c, suffix, &p, what);
+    free(win.row);
+    return rc;
 }
 
 /* An orbit for every NODE.x / NODE.y pair (disc.x, disc.at.x, ...). */
@@ -283,14 +347,59 @@ int rd_plot_draw_transient(rd_plot_ctx *c)
 
 /* ---- spectrum, poincare, envelope, bifurcation ------------------------- */
 
+/* The band of a spectrum that holds its energy: the x extent of the lines
+ * above SPECTRUM_FLOOR of the highest one (60 dB), with a 10 % margin, and a
+ * y range from a tenth of that floor to twice the top, so that the peaks
+ * that matter fill the figure instead of +-Nyquist down to round-off. */
+#define SPECTRUM_FLOOR 1e-3
+
+static void spectrum_band(const rd_plot_table *t, int xc, int ac, double xs, double ys,
+                          rd_plot_opts *o)
+{
+    const double *x = t->col[xc].v, *a = t->col[ac].v;
+    double top = rd_plot_maxabs(a, t->nrow), lo = 0.0, hi = 0.0;
+    if (!(top > 0.0))
+        return;
+    for (size_t r = 0; r < t->nrow; r++)
+        if (isfinite(x[r]) && isfinite(a[r]) && a[r] >= SPECTRUM_FLOOR * top) {
+            lo = fmin(lo, x[r]);
+            hi = fmax(hi, x[r]);
+        }
+    double span = fmax(hi - lo, 1e-12 * fmax(fabs(lo), fabs(hi)) + 1e-300);
+    if (!isfinite(o->x_range[0]))
+        o->x_range[0] = (lo < 0 ? 1.1 * lo : lo - 0.05 * span) * xs;
+    if (!isfinite(o->x_range[1]))
+        o->x_range[1] = (hi > 0 ? 1.1 * hi : hi + 0.05 * span) * xs;
+    if (!isfinite(o->y_range[0]))
+        o->y_range[0] = 0.1 * SPECTRUM_FLOOR * top * ys;
+    if (!isfinite(o->y_range[1]))
+        o->y_range[1] = 2.0 * top * ys;
+}
+
 int rd_plot_draw_spectrum(rd_plot_ctx *c)
 {
     int fc = rd_plot_col_need(c->t, "frequency"), ac = rd_plot_col_need(c->t, "amplitude");
     if (fc < 0 || ac < 0)
         return RD_EINVAL;
-    rd_plot_panel_spec p = {.xcol = fc, .ycols = &ac, .nyc = 1, .style = RD_PLOT_LINE};
+    int oc = rd_plot_col_find(c->t, "order");
+    bool order = c->opts->order_axis && oc >= 0 && c->t->col[oc].v;
+    if (c->opts->order_axis && !order)
+        rd_plot_table_msg(c->t, RD_SEV_WARNING, "no numeric 'order' column: frequency axis");
+    int xc = order ? oc : fc;
+    rd_plot_opts o = *c->opts;
+    const char *shown;
+    double xs = rd_plot_disp_scale(&o, c->t->col[xc].unit, rd_plot_col_maxabs(c->t, xc), &shown);
+    double ys = rd_plot_disp_scale(&o, c->t->col[ac].unit, rd_plot_col_maxabs(c->t, ac), &shown);
+    spectrum_band(c->t, xc, ac, xs, ys, &o);
+    rd_plot_ctx cc = *c;
+    cc.opts = &o;
+    rd_plot_panel_spec p = {.xcol = xc, .ycols = &ac, .nyc = 1, .style = RD_PLOT_LINE};
     p.ax.logy = true;
-    return rd_plot_single(c, NULL, &p, "spectrum of x + iy (frequency > 0: forward whirl)");
+    int rc = rd_plot_single(&cc, NULL, &p,
+                            order ? "spectrum of x + iy (order > 0: forward whirl)"
+                                  : "spectrum of x + iy (frequency > 0: forward whirl)");
+    c->nfig = cc.nfig;
+    return rc;
 }
 
 int rd_plot_draw_poincare(rd_plot_ctx *c)
@@ -302,6 +411,7 @@ int rd_plot_draw_poincare(rd_plot_ctx *c)
     int yc = 2;
     rd_plot_panel_spec p = {.xcol = 1, .ycols = &yc, .nyc = 1, .style = RD_PLOT_POINTS};
     p.ax.equal = true;
+    p.same_unit = true;
     return rd_plot_single(c, NULL, &p, "Poincaré section (once per revolution)");
 }
 

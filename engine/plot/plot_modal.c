@@ -50,8 +50,30 @@ typedef struct campbell_buf {
     size_t ns, ncrit;
 } campbell_buf;
 
+static const char *ordinal(int k)
+{
+    static const char *const name[] = {"1st", "2nd", "3rd", "4th",  "5th",  "6th",
+                                       "7th", "8th", "9th", "10th", "11th", "12th"};
+    return k >= 1 && k <= 12 ? name[k - 1] : "higher";
+}
+
+/* Rank of track g among the tracks of the same whirl, by frequency at the
+ * lowest speed of the file (1 = lowest): the k-th forward / backward mode. */
+static int track_rank(const rd_plot_table *t, int wc, const double *y, const rd_plot_rows *g,
+                      size_t ig, size_t ng)
+{
+    char w = track_whirl(t, wc, &g[ig]);
+    double f0 = y[g[ig].row[0]];
+    int rank = 1;
+    for (size_t k = 0; k < ng && k < MAX_TRACKS; k++)
+        if (k != ig && track_whirl(t, wc, &g[k]) == w &&
+            (y[g[k].row[0]] < f0 || (y[g[k].row[0]] == f0 && k < ig)))
+            rank++;
+    return rank;
+}
+
 static int campbell_track(const rd_plot_ctx *c, campbell_buf *b, const double *x, const double *y,
-                          const rd_plot_rows *g, int wc)
+                          const rd_plot_rows *g, int wc, int rank)
 {
     size_t k = b->ns;
     double *gx = malloc((g->n + 1) * sizeof(double)), *gy = malloc((g->n + 1) * sizeof(double));
@@ -62,12 +84,12 @@ static int campbell_track(const rd_plot_ctx *c, campbell_buf *b, const double *x
     rd_plot_gather(x, g, gx);
     rd_plot_gather(y, g, gy);
     char w = track_whirl(c->t, wc, g);
-    int tc = rd_plot_col_find(c->t, "track");
-    snprintf(b->label[k], sizeof(b->label[k]), "track %s (%s)",
-             tc >= 0 ? rd_csv_cell(&c->t->csv, g->row[0], (size_t)tc) : "?",
+    /* named by mode: the k-th forward or backward whirl mode by frequency at
+     * the lowest speed (the track number of the CSV is only an index) */
+    snprintf(b->label[k], sizeof(b->label[k]), "%s %s", ordinal(rank),
              w == 'f'   ? "forward"
              : w == 'b' ? "backward"
-                        : "mixed");
+                        : "mode (mixed whirl)");
     b->s[k] = (rd_plot_series){
         gx, gy, g->n, b->label[k], w == 'b' ? RD_PLOT_DASHED : RD_PLOT_LINE, (int)(k % 8) + 1};
     if (w == 'f')
@@ -141,7 +163,7 @@ int rd_plot_draw_campbell(rd_plot_ctx *c)
         rd_plot_table_msg(c->t, RD_SEV_NOTE, "only the first %d of %zu tracks are drawn",
                           MAX_TRACKS, ng);
     for (size_t k = 0; rc == RD_OK && k < ng && k < MAX_TRACKS; k++)
-        rc = campbell_track(c, b, x, y, &g[k], wc);
+        rc = campbell_track(c, b, x, y, &g[k], wc, track_rank(c->t, wc, y, g, k, ng));
     if (rc == RD_OK) {
         /* 1x line: frequency = speed; both columns are rad/s, shown in the same unit. */
         double lo = INFINITY, hi = -INFINITY;
