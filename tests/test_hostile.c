@@ -9,6 +9,11 @@
  *           refused instead of blocking open(2);
  *   item 3  SIGTERM and SIGHUP stop a run like Ctrl-C: results kept, status
  *           partial, summary.json written, no NAME.tmpPID left;
+ *   item 4  with a 20 KB file-size limit (a full disk without root: RLIMIT_FSIZE
+ *           in the child, SIGXFSZ ignored) a CSV that cannot be written is not
+ *           told as written nor listed, a truncated PNG is found (run: a
+ *           warning in summary.json; plot: exit 1) and removed; a second
+ *           run with --analysis keeps the other analyses' records;
  *   item 5  a transient without outputs on a model without a rotor node says
  *           why instead of exiting 2 in silence;
  *   item 9  `outputs: []` leaks nothing (seen by LeakSanitizer in the
@@ -23,6 +28,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -277,6 +284,115 @@ START_TEST(test_sighup_like_sigint)
 }
 END_TEST
 
+/* ---- item 4: files reported written only when they are ---- */
+
+/* Run rotordyn ARGS with files limited to limit bytes (the disk is "full"
+ * there: write(2) fails with EFBIG), stderr to err; its exit code. */
+static int run_fsize_limited(rlim_t limit, const char *err, const char *const *args)
+{
+    pid_t pid = fork();
+    ck_assert_int_ge(pid, 0);
+    if (pid == 0) {
+        int fd = open(err, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int nul = open("/dev/null", O_WRONLY);
+        if (fd < 0 || nul < 0 || dup2(fd, 2) < 0 || dup2(nul, 1) < 0)
+            _exit(127);
+        signal(SIGXFSZ, SIG_IGN); /* stays ignored across exec */
+        struct rlimit rl = {limit, limit};
+        if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
+            _exit(127);
+        const char *argv[16] = {"rotordyn"};
+        for (int i = 0; args[i] && i < 14; i++)
+            argv[i + 1] = args[i];
+        execv(RD_BINARY_DIR "/rotordyn", (char *const *)argv);
+        _exit(127);
+    }
+    return rd_test_wait(pid);
+}
+
+START_TEST(test_full_disk_not_reported)
+{
+    /* the 3 s transient's CSV (6000 rows, ~400 KB) does not fit: the run
+     * fails, and the CSV is neither told as written nor in summary.json */
+    rd_test_rm_rf(TMP "/full");
+    const char *a1[] = {"run", JEFFCOTT, "-o", TMP "/full", "--no-plots", "-q", NULL};
+    ck_assert_int_eq(run_fsize_limited(20000, TMP "/full.err", a1), 1);
+    char *err = rd_file_read(TMP "/full.err", NULL),
+         *js = rd_file_read(TMP "/full/summary.json", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_ptr_nonnull(js);
+    ck_assert_msg(strstr(err, "cannot write '" TMP "/full/jeffcott.csv': File too large"), "%s",
+                  err);
+    ck_assert_ptr_null(strstr(err, "wrote " TMP "/full/jeffcott.csv"));
+    ck_assert_ptr_null(strstr(js, "\"path\": \"" TMP "/full/jeffcott.csv\""));
+    ck_assert_ptr_nonnull(strstr(js, "\"status\": \"failed\""));
+    free(err);
+    free(js);
+    struct stat st;
+    ck_assert_int_ne(stat(TMP "/full/jeffcott.csv", &st), 0);
+    /* 0.05 s: the CSV (6 KB) fits, its figure (> 20 KB) does not */
+    rd_test_rm_rf(TMP "/fullfig");
+    const char *nl = jeffcott_with("fullfig", "t_stop: 3 s", "t_stop: 0.05 s");
+    const char *a2[] = {"run", nl, "-o", TMP "/fullfig", NULL};
+    ck_assert_int_eq(run_fsize_limited(20000, TMP "/fullfig.err", a2), 0);
+    err = rd_file_read(TMP "/fullfig.err", NULL);
+    js = rd_file_read(TMP "/fullfig/summary.json", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_ptr_nonnull(js);
+    ck_assert_msg(strstr(err, "cannot write '" TMP "/fullfig/jeffcott.png': the png file is "
+                              "incomplete"),
+                  "%s", err);
+    ck_assert_ptr_nonnull(strstr(err, "wrote " TMP "/fullfig/jeffcott.csv"));
+    ck_assert_ptr_null(strstr(err, "wrote " TMP "/fullfig/jeffcott.png"));
+    ck_assert_ptr_null(strstr(js, "jeffcott.png"));
+    ck_assert_ptr_nonnull(strstr(js, "no transient plot for " TMP "/fullfig/jeffcott.csv"));
+    free(err);
+    free(js);
+    ck_assert_int_ne(stat(TMP "/fullfig/jeffcott.png", &st), 0);
+    /* `plot` of that CSV exits 1 (it exited 0 with a truncated PNG) */
+    const char *a3[] = {"plot", TMP "/fullfig/jeffcott.csv", "-q", NULL};
+    ck_assert_int_eq(run_fsize_limited(20000, TMP "/fullplot.err", a3), 1);
+    ck_assert_int_ne(stat(TMP "/fullfig/jeffcott.png", &st), 0);
+}
+END_TEST
+
+/* `run --analysis b` into a folder with the files of analyses a and b: the
+ * new summary.json has b's new record and a's old one (it had only b's). */
+START_TEST(test_summary_keeps_earlier_records)
+{
+    const char *nl = rd_test_write(
+        TMP, "two.yaml",
+        "netlist: 1\nblocks:\n"
+        "  - {name: m, type: mass.point2, params: {mass: 1 kg}}\n"
+        "  - {name: k, type: spring.linear, params: {kxx: 1e4 N/m, kyy: 1e4 N/m}}\n"
+        "  - {name: c, type: damper.linear, params: {cxx: 1 N*s/m, cyy: 1 N*s/m}}\n"
+        "connections: [[m.p, k.a, c.a], [ground, k.b, c.b]]\nanalyses:\n"
+        "  - {name: a, type: transient, speed: 0 rad/s, t_stop: 0.01 s, outputs: [m.p.x], "
+        "file: a.csv}\n"
+        "  - {name: b, type: transient, speed: 0 rad/s, t_stop: 0.01 s, outputs: [m.p.y], "
+        "file: b.csv}\n");
+    rd_test_rm_rf(TMP "/two");
+    const char *all[] = {"run", nl, "-o", TMP "/two", "--no-plots", "-q", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/two.out", TMP "/two.err", all)), 0);
+    const char *only_b[] = {"run", nl,           "-o", TMP "/two", "--no-plots",
+                            "-q",  "--analysis", "b",  NULL};
+    for (int k = 0; k < 2; k++) /* twice: a's record is kept once, marked once */
+        ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/two.out", TMP "/two.err", only_b)),
+                         0);
+    char *js = rd_file_read(TMP "/two/summary.json", NULL);
+    ck_assert_ptr_nonnull(js);
+    const char *b = strstr(js, "\n      \"name\": \"b\"");
+    const char *a = strstr(js, "\n      \"earlier_run\": true,\n      \"name\": \"a\"");
+    ck_assert_msg(b && a && b < a, "%s", js);
+    ck_assert_ptr_null(strstr(a + 40, "\"name\": \"a\",\n      \"type\""));
+    ck_assert_ptr_null(strstr(b + 1, "\n      \"name\": \"b\""));
+    ck_assert_ptr_nonnull(strstr(a, "\"path\": \"" TMP "/two/a.csv\""));
+    const char *e = strstr(js, "earlier_run");
+    ck_assert_ptr_null(strstr(e + 1, "earlier_run"));
+    free(js);
+}
+END_TEST
+
 /* ---- items 5 and 9: default outputs ---- */
 
 /* `outputs: []` means the default outputs (and leaked the empty array); on a
@@ -326,6 +442,8 @@ int main(void)
     tcase_add_test(tc, test_sigterm_like_sigint);
     tcase_add_test(tc, test_sighup_like_sigint);
     tcase_add_test(tc, test_default_outputs);
+    tcase_add_test(tc, test_full_disk_not_reported);
+    tcase_add_test(tc, test_summary_keeps_earlier_records);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;

@@ -10,6 +10,7 @@
 #include "base/interrupt.h"
 #include "base/rd_math.h"
 #include "base/rd_status.h"
+#include "base/rd_string.h"
 
 double rd_wall_time(void)
 {
@@ -113,11 +114,16 @@ int rd_trace_close(rd_trace *tr, int rc, rd_an_report *rep)
     rd_progress_finish(&tr->prog);
     if (!tr->f.fp)
         return rc;
+    char *path = rd_strdup(tr->f.path);
     int wrc = rd_afile_commit(&tr->f);
     if (wrc != RD_OK) {
-        rd_report_fail(rep, "cannot write the result file");
-        return wrc;
+        /* listed when opened; it is not there after all (issue 19 item 4) */
+        if (path)
+            rd_report_drop_file(rep, path);
+        rd_report_fail(rep, "cannot write %s", path ? path : "the result file");
+        rc = wrc;
     }
+    free(path);
     return rc;
 }
 

@@ -68,7 +68,8 @@ void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const 
     o.on_file = note_file;
     o.on_file_ctx = rep;
     int rc = rd_plot_result(csv, kind, &o);
+    /* a warning, kept in summary.json too: a missing or truncated figure is
+     * never silent (issue 19 item 4) */
     if (rc != RD_OK)
-        rd_sink_emit(&env->sink, RD_SEV_WARNING, NULL, 0, 0, "no %s plot for %s: %s", kind, csv,
-                     rd_strerror(rc));
+        rd_report_warn(rep, &env->sink, "no %s plot for %s: %s", kind, csv, rd_strerror(rc));
 }

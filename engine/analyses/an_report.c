@@ -70,6 +70,18 @@ int rd_report_add_file(rd_an_report *r, const char *path, const char *role)
     return RD_OK;
 }
 
+void rd_report_drop_file(rd_an_report *r, const char *path)
+{
+    for (size_t i = 0; i < r->nfiles; i++)
+        if (strcmp(r->files[i].path, path) == 0) {
+            free(r->files[i].path);
+            free(r->files[i].role);
+            memmove(&r->files[i], &r->files[i + 1], (r->nfiles - i - 1) * sizeof(*r->files));
+            r->nfiles--;
+            return;
+        }
+}
+
 /* add_value - append key with unit and (for a text result) str, all copied. */
 static int add_value(rd_an_report *r, const char *key, bool is_str, double num, const char *str,
                      const char *unit)

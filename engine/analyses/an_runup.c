@@ -123,11 +123,18 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rc = rd_rotor_sim_run(sim, c->t_end, c->dt_out, true, ru_row, NULL, &s);
     rd_an_finish_sim(env, sim, rc, rep);
     rd_rotor_sim_free(&sim);
-    rc = rd_trace_close(&s.tr, rc, rep);
-    if (rd_afile_commit(&s.env) != RD_OK)
+    bool trace_ok = rd_trace_close(&s.tr, RD_OK, rep) == RD_OK;
+    if (!trace_ok && rc == RD_OK)
         rc = RD_EIO;
-    rd_report_add_file(rep, c->file, "timeseries");
-    rd_report_add_file(rep, c->env_file, "envelope");
+    bool env_ok = rd_afile_commit(&s.env) == RD_OK;
+    if (!env_ok) {
+        rd_report_fail(rep, "cannot write %s", c->env_file);
+        rc = RD_EIO;
+    }
+    if (trace_ok)
+        rd_report_add_file(rep, c->file, "timeseries");
+    if (env_ok)
+        rd_report_add_file(rep, c->env_file, "envelope");
     if (rep->status[0] != 'f') {
         rd_an_plot(env, c->an, c->env_file, "envelope", rep);
     }

@@ -142,6 +142,10 @@ void rd_report_free(rd_an_report *r);
 /* rd_report_add_file - list a written file (path and role copied). */
 int rd_report_add_file(rd_an_report *r, const char *path, const char *role);
 
+/* rd_report_drop_file - unlist path (a file that could not be written after
+ * all: it is neither told as written nor in summary.json); no-op if absent. */
+void rd_report_drop_file(rd_an_report *r, const char *path);
+
 /* rd_report_num - append the result key = v [unit] (SI; unit may be NULL). */
 int rd_report_num(rd_an_report *r, const char *key, double v, const char *unit);
 

@@ -262,6 +262,73 @@ static void report(rd_json *j, const rd_an_report *r)
     rd_json_end_object(j);
 }
 
+/* object_end - the '}' that closes the JSON object starting at s ('{'), or
+ * NULL when the text ends first (strings with their escapes skipped). */
+static const char *object_end(const char *s)
+{
+    int depth = 0;
+    for (; *s; s++) {
+        if (*s == '"') {
+            for (s++; *s && *s != '"'; s++)
+                if (*s == '\\' && s[1])
+                    s++;
+            if (!*s)
+                return NULL;
+        } else if (*s == '{' || *s == '[') {
+            depth++;
+        } else if ((*s == '}' || *s == ']') && --depth == 0) {
+            return *s == '}' ? s : NULL;
+        }
+    }
+    return NULL;
+}
+
+/* redone - whether the record rec (its text) is of an analysis this run
+ * reported: its first "name" is one of reps'. */
+static bool redone(const char *rec, size_t len, const rd_an_report *reps, size_t n)
+{
+    static const char key[] = "\"name\": \"";
+    const char *k = strstr(rec, key);
+    if (!k || k >= rec + len)
+        return false;
+    k += sizeof(key) - 1;
+    const char *e = strchr(k, '"');
+    for (size_t i = 0; e && i < n; i++)
+        if (reps[i].name && strlen(reps[i].name) == (size_t)(e - k) &&
+            strncmp(reps[i].name, k, (size_t)(e - k)) == 0)
+            return true;
+    return false;
+}
+
+/* keep_earlier - the records of an earlier summary.json at path (written by
+ * this writer) of the analyses this run did not redo, copied as they were
+ * with "earlier_run": true in front, so that `run --analysis X` into a folder
+ * keeps the record of the files the other analyses left there (issue 19
+ * item 4). A file of another shape gives nothing. */
+static void keep_earlier(rd_json *j, const char *path, const rd_an_report *reps, size_t n)
+{
+    char *old = rd_file_read(path, NULL);
+    const char *s = old ? strstr(old, "\n  \"analyses\": [") : NULL;
+    for (s = s ? strchr(s, '[') + 1 : NULL; s;) {
+        s += strspn(s, " \t\r\n,");
+        const char *e = *s == '{' ? object_end(s) : NULL;
+        if (!e)
+            break;
+        size_t len = (size_t)(e - s) + 1;
+        char *rec = redone(s, len, reps, n) ? NULL : malloc(len + 32);
+        if (rec) {
+            bool marked =
+                strstr(s, "\"earlier_run\": true") && strstr(s, "\"earlier_run\": true") < e;
+            snprintf(rec, len + 32, "{%s%.*s", marked ? "" : "\n      \"earlier_run\": true,",
+                     (int)(len - 1), s + 1);
+            rd_json_raw(j, rec);
+            free(rec);
+        }
+        s = e + 1;
+    }
+    free(old);
+}
+
 int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
                      const rd_an_report *reps, size_t n)
 {
@@ -289,6 +356,7 @@ int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
     rd_json_begin_array(&j);
     for (size_t i = 0; i < n; i++)
         report(&j, &reps[i]);
+    keep_earlier(&j, path, reps, n);
     rd_json_end_array(&j);
     rd_json_end_object(&j);
     return rd_afile_commit(&f);

@@ -8,7 +8,9 @@
 /* rd_summary_write - version, netlist path, the resolved netlist (parameters
  * after overrides, blocks with every parameter including defaults in SI,
  * connections, solver, analyses as written with references resolved) and one
- * entry per report. Atomic. RD_OK or RD_EIO (the reason to o->sink). */
+ * entry per report, then the entries of an earlier summary.json at path for
+ * analyses this run did not redo (their files stay), each marked
+ * "earlier_run": true. Atomic. RD_OK or RD_EIO (the reason to o->sink). */
 int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
                      const rd_an_report *reps, size_t n);
 

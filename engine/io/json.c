@@ -140,3 +140,9 @@ void rd_json_null(rd_json *j)
     pre_value(j);
     fputs("null", j->fp);
 }
+
+void rd_json_raw(rd_json *j, const char *text)
+{
+    pre_value(j);
+    fputs(text, j->fp);
+}

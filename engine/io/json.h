@@ -32,5 +32,8 @@ void rd_json_number(rd_json *j, double v);      /* %.17g; NaN/Inf -> null */
 void rd_json_int(rd_json *j, long v);
 void rd_json_bool(rd_json *j, bool v);
 void rd_json_null(rd_json *j);
+/* rd_json_raw - text, already JSON (one value written by this writer at the
+ * same depth), as the next value: the comma and newline are added. */
+void rd_json_raw(rd_json *j, const char *text);
 
 #endif

@@ -201,6 +201,34 @@ static void end_page(rd_plot_fig *fig)
         fig->status = g_plot_abort;
 }
 
+/* complete_file - whether the file at path ends as a whole file of its
+ * format does: PNG with its IEND chunk (and CRC), SVG with </svg>, PDF with
+ * %%EOF. PLplot's cairo driver does not report write errors, so a full disk
+ * or a file-size limit leaves a truncated figure that only this shows. */
+static bool complete_file(const char *path, rd_plot_format fmt)
+{
+    static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    unsigned char tail[64];
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return false;
+    long size = fseek(fp, 0, SEEK_END) == 0 ? ftell(fp) : -1;
+    size_t n = size > 0 ? (size_t)(size < 64 ? size : 64) : 0;
+    bool ok = n > 0 && fseek(fp, -(long)n, SEEK_END) == 0 && fread(tail, 1, n, fp) == n;
+    fclose(fp);
+    if (!ok)
+        return false;
+    while (
+        fmt != RD_PLOT_PNG && n > 0 &&
+        (tail[n - 1] == '\n' || tail[n - 1] == '\r' || tail[n - 1] == ' ' || tail[n - 1] == '\t'))
+        n--;
+    if (fmt == RD_PLOT_PNG)
+        return n >= 12 && memcmp(tail + n - 12, iend, 12) == 0;
+    if (fmt == RD_PLOT_SVG)
+        return n >= 6 && memcmp(tail + n - 6, "</svg>", 6) == 0;
+    return n >= 5 && memcmp(tail + n - 5, "%%EOF", 5) == 0;
+}
+
 int rd_plot_fig_close(rd_plot_fig *fig)
 {
     end_page(fig);
@@ -209,6 +237,12 @@ int rd_plot_fig_close(rd_plot_fig *fig)
     if (rc == RD_OK && (stat(fig->tmp, &st) != 0 || st.st_size == 0)) {
         rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0, "PLplot wrote nothing to '%s'",
                      fig->path);
+        rc = RD_EIO;
+    } else if (rc == RD_OK && !complete_file(fig->tmp, fig->opts.format)) {
+        rd_sink_emit(&fig->opts.sink, RD_SEV_ERROR, NULL, 0, 0,
+                     "cannot write '%s': the %s file is incomplete (%lld bytes written; disk "
+                     "full or a file-size limit?)",
+                     fig->path, rd_plot_format_ext(fig->opts.format), (long long)st.st_size);
         rc = RD_EIO;
     }
     if (rc == RD_OK && rename(fig->tmp, fig->path) != 0) {
