@@ -14,6 +14,9 @@
  *           told as written nor listed, a truncated PNG is found (run: a
  *           warning in summary.json; plot: exit 1) and removed; a second
  *           run with --analysis keeps the other analyses' records;
+ *   item 7  `plot` names a bad cell with file:line:col (a column silently
+ *           vanished); a 200,000-row noisy CSV plots in seconds (18.8 s),
+ *           its lines decimated for drawing with a note;
  *   item 5  a transient without outputs on a model without a rotor node says
  *           why instead of exiting 2 in silence;
  *   item 9  `outputs: []` leaks nothing (seen by LeakSanitizer in the
@@ -393,6 +396,44 @@ START_TEST(test_summary_keeps_earlier_records)
 }
 END_TEST
 
+/* ---- item 7: plot ---- */
+
+START_TEST(test_plot_bad_cell_and_big_csv)
+{
+    rd_test_write(TMP, "badcell.csv",
+                  "time[s],disc.x[m],disc.y[m]\n0,1e-4,2e-4\n1e-3,4e-4,3e-4\n2e-3,\xff\xfe,5e-4\n");
+    const char *a1[] = {"plot", TMP "/badcell.csv", "-o", TMP "/badplot", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/bad.out", TMP "/bad.err", a1)), 0);
+    char *err = rd_file_read(TMP "/bad.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, TMP "/badcell.csv:4:6: warning: column 'disc.x[m]': '\\xFF\\xFE' "
+                                  "is not a number; the column is not plotted"),
+                  "%s", err);
+    free(err);
+    /* 200,000 rows of noise: every segment crosses others, the worst case of
+     * the cairo driver (18.8 s before decimation on this machine) */
+    FILE *fp = fopen(TMP "/noise.csv", "w");
+    ck_assert_ptr_nonnull(fp);
+    fputs("time[s],disc.x[m],disc.y[m]\n", fp);
+    uint64_t st = 1;
+    for (int i = 0; i < 200000; i++)
+        fprintf(fp, "%.6g,%.6g,%.6g\n", i * 1e-5, rd_test_urand(&st, -1e-4, 1e-4),
+                rd_test_urand(&st, -1e-4, 1e-4));
+    ck_assert_int_eq(fclose(fp), 0);
+    const char *a2[] = {"plot", TMP "/noise.csv", "-o", TMP "/noiseplot", NULL};
+    double t0 = rd_test_now_s();
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/noise.out", TMP "/noise.err", a2)), 0);
+    double dt = rd_test_now_s() - t0;
+    ck_assert_msg(dt < 6 * instant_s(), "200,000 rows plotted in %.1f s", dt);
+    err = rd_file_read(TMP "/noise.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, "noise.png: 200000 points drawn as 4000 (lines decimated"), "%s",
+                  err);
+    ck_assert_msg(strstr(err, "noise_orbit_disc.png: 200000 points drawn as 8001"), "%s", err);
+    free(err);
+}
+END_TEST
+
 /* ---- items 5 and 9: default outputs ---- */
 
 /* `outputs: []` means the default outputs (and leaked the empty array); on a
@@ -444,6 +485,7 @@ int main(void)
     tcase_add_test(tc, test_default_outputs);
     tcase_add_test(tc, test_full_disk_not_reported);
     tcase_add_test(tc, test_summary_keeps_earlier_records);
+    tcase_add_test(tc, test_plot_bad_cell_and_big_csv);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;

@@ -16,11 +16,38 @@
 
 #define RD_PI 3.14159265358979323846
 
-static bool column_numeric(const rd_csv *csv, size_t col, double *out)
+/* printable - at most 40 bytes of s with bytes outside printable ASCII as
+ * \xHH (a non-UTF-8 cell must not reach the terminal raw). */
+static const char *printable(const char *s, char out[168])
+{
+    size_t n = 0;
+    for (size_t i = 0; s[i] && i < 40; i++) {
+        unsigned char ch = (unsigned char)s[i];
+        if (ch >= 0x20 && ch < 0x7f)
+            out[n++] = (char)ch;
+        else
+            n += (size_t)snprintf(out + n, 5, "\\x%02X", ch);
+    }
+    out[n] = '\0';
+    return out;
+}
+
+/* column_numeric - the column's cells as numbers into out; false when one is
+ * not a number. A column of numbers with a bad cell (not of text labels: its
+ * first cell is a number) is told with the cell's file:line:col, so that a
+ * missing curve is never silent (issue 19 item 7). */
+static bool column_numeric(const rd_csv *csv, size_t col, double *out, const rd_sink *sink)
 {
     for (size_t r = 0; r < csv->nrows; r++)
-        if (!rd_csv_try_number(csv, r, col, &out[r]))
+        if (!rd_csv_try_number(csv, r, col, &out[r])) {
+            char buf[168];
+            if (r > 0)
+                rd_sink_emit(sink, RD_SEV_WARNING, csv->path, csv->line[r],
+                             csv->col[r * csv->ncols + col],
+                             "column '%s': '%s' is not a number; the column is not plotted",
+                             csv->names[col], printable(rd_csv_cell(csv, r, col), buf));
             return false;
+        }
     return true;
 }
 
@@ -47,7 +74,7 @@ int rd_plot_table_read(rd_plot_table *t, const char *path, const rd_sink *sink)
         c->v = malloc((t->nrow + 1) * sizeof(double));
         if (!c->v)
             goto nomem;
-        if (!column_numeric(&t->csv, k, c->v)) {
+        if (!column_numeric(&t->csv, k, c->v, sink)) {
             free(c->v);
             c->v = NULL;
         }

@@ -30,6 +30,8 @@
 
 static bool g_fig_open;  /* PLplot has one stream: one figure at a time */
 static int g_plot_abort; /* set by the plabort handler while a figure is open */
+/* The figure whose decimation was told already (one note per figure). */
+static const rd_plot_fig *g_noted;
 /* The open figure's sink, for the plabort handler: PLplot's handler gets no
  * context pointer, and there is one stream, so one figure's sink at a time. */
 static rd_sink g_abort_sink;
@@ -178,6 +180,7 @@ int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opt
     char geom[48];
     snprintf(geom, sizeof(geom), "%dx%d", w, h);
     g_plot_abort = RD_OK;
+    g_noted = NULL;
     g_abort_sink = fig->opts.sink;
     plsabort(on_plabort);
     plsdev(dev);
@@ -341,10 +344,68 @@ static int series_color(rd_plot_fig *fig, const rd_plot_series *s)
     return (fig->ncolor++ % RD_PLOT_NCOLORS) + 2;
 }
 
-static void draw_run(const double *x, const double *y, PLINT n, rd_plot_style st)
+/* Lines of more points than this are decimated for drawing: cairo's cost
+ * grows with the crossings of the segments (a 200,000-row noisy CSV took 73 s
+ * to plot), and a 1000-pixel-wide figure cannot show more than a few
+ * thousand distinct points anyway. */
+#define RD_PLOT_MAX_DRAWN 8000
+#define RD_PLOT_BUCKETS 2000
+
+/* decimate - shrink the run x, y (n points, in place) for drawing and
+ * return its new length. x non-decreasing (a time series, a sweep): per
+ * bucket of n/RD_PLOT_BUCKETS consecutive points, the points of smallest and
+ * largest y in their order, so every peak and the envelope stay exactly as
+ * drawn (min/max decimation); otherwise (an orbit) every k-th point. */
+static PLINT decimate(double *x, double *y, PLINT n)
 {
+    bool monotone = true;
+    for (PLINT i = 1; i < n && monotone; i++)
+        monotone = x[i] >= x[i - 1];
+    PLINT m = 0;
+    if (!monotone) {
+        PLINT k = (n + RD_PLOT_MAX_DRAWN - 1) / RD_PLOT_MAX_DRAWN;
+        for (PLINT i = 0; i < n; i += k, m++) {
+            x[m] = x[i];
+            y[m] = y[i];
+        }
+        if (x[m - 1] != x[n - 1] || y[m - 1] != y[n - 1]) { /* keep the last point */
+            x[m] = x[n - 1];
+            y[m++] = y[n - 1];
+        }
+        return m;
+    }
+    for (PLINT b = 0; b < RD_PLOT_BUCKETS; b++) {
+        PLINT lo = (PLINT)((long long)n * b / RD_PLOT_BUCKETS);
+        PLINT hi = (PLINT)((long long)n * (b + 1) / RD_PLOT_BUCKETS);
+        PLINT imin = lo, imax = lo;
+        for (PLINT i = lo; i < hi; i++) {
+            imin = y[i] < y[imin] ? i : imin;
+            imax = y[i] > y[imax] ? i : imax;
+        }
+        PLINT first = imin < imax ? imin : imax, second = imin < imax ? imax : imin;
+        double x1 = x[first], y1 = y[first], x2 = x[second], y2 = y[second];
+        x[m] = x1; /* m <= 2 b < lo: the bucket's points are read before */
+        y[m++] = y1;
+        if (second != first) {
+            x[m] = x2;
+            y[m++] = y2;
+        }
+    }
+    return m;
+}
+
+/* draw_run - a run of finite points; returns how many were left out by
+ * decimation (0 when none). */
+static PLINT draw_run(double *x, double *y, PLINT n, rd_plot_style st)
+{
+    PLINT dropped = 0;
     if (n <= 0)
-        return;
+        return 0;
+    if (n > RD_PLOT_MAX_DRAWN && (st == RD_PLOT_LINE || st == RD_PLOT_DASHED)) {
+        PLINT m = decimate(x, y, n);
+        dropped = n - m;
+        n = m;
+    }
     if (st != RD_PLOT_POINTS && n >= 2) {
         pllsty(st == RD_PLOT_DASHED ? 2 : 1);
         plwidth(2.0);
@@ -357,13 +418,16 @@ static void draw_run(const double *x, const double *y, PLINT n, rd_plot_style st
         plstring(n, x, y, RD_PLOT_SYMBOL);
         plschr(0.0, 1.0);
     }
+    return dropped;
 }
 
-/* Draw one series, split at non-finite points so that gaps stay gaps. */
-static int draw_series(const rd_plot_axes *ax, const rd_plot_series *s, int color, double *bx,
-                       double *by)
+/* Draw one series, split at non-finite points so that gaps stay gaps;
+ * returns the number of points decimation left out. */
+static size_t draw_series(const rd_plot_axes *ax, const rd_plot_series *s, int color, double *bx,
+                          double *by)
 {
     PLINT m = 0;
+    size_t dropped = 0;
     plcol0(color);
     for (size_t i = 0; i <= s->n; i++) {
         bool ok = i < s->n && usable(s->x[i], ax->logx) && usable(s->y[i], ax->logy);
@@ -372,11 +436,11 @@ static int draw_series(const rd_plot_axes *ax, const rd_plot_series *s, int colo
             by[m] = tr(s->y[i], ax->logy);
             m++;
         } else {
-            draw_run(bx, by, m, s->style);
+            dropped += (size_t)draw_run(bx, by, m, s->style);
             m = 0;
         }
     }
-    return RD_OK;
+    return dropped;
 }
 
 /* ---- frame ------------------------------------------------------------- */
@@ -649,8 +713,16 @@ int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_plot
     panel_layout(fig, ax, s, ns, L, &g);
     draw_frame(ax, g.rx, g.ry, g.v);
     fig->npanels++;
-    for (size_t k = 0; k < ns; k++)
-        draw_series(ax, &s[k], colors[k], bx, by);
+    size_t dropped = 0, total = 0;
+    for (size_t k = 0; k < ns; k++) {
+        dropped += draw_series(ax, &s[k], colors[k], bx, by);
+        total += s[k].n;
+    }
+    if (dropped > 0 && g_noted != fig && (g_noted = fig))
+        rd_sink_emit(&fig->opts.sink, RD_SEV_NOTE, NULL, 0, 0,
+                     "%s: %zu points drawn as %zu (lines decimated for drawing: min/max per "
+                     "bucket of a time axis, every k-th point of an orbit; the data are unchanged)",
+                     fig->path, total, total - dropped);
     double lw = 0, lh = 0;
     if (g.corner >= 0)
         draw_legend(L, g.corner, &lw, &lh);
