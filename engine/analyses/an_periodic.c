@@ -270,7 +270,7 @@ static int pe_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "the settling run failed: %s", why ? why : "out of memory");
         goto out;
     }
-    rd_shoot_opts so = {c->k, c->samples, c->tol, c->max_iter, c->pert};
+    rd_shoot_opts so = {c->k, c->samples, c->tol, c->max_iter, c->pert, false};
     if ((rc = rd_shoot_create(&sh, env->m, &sp, &so)) != RD_OK)
         goto out;
     if ((rc = rd_shoot_unknowns(sh, y0, yp0, &nfree)) != RD_OK) {

@@ -21,12 +21,24 @@ extern const rd_analysis_type rd_analysis_parameter_sweep;
 extern const rd_analysis_type rd_analysis_mrd;
 extern const rd_analysis_type rd_analysis_periodic;
 extern const rd_analysis_type rd_analysis_study;
+extern const rd_analysis_type rd_analysis_continuation;
+extern const rd_analysis_type rd_analysis_stability_map;
 
 static const rd_analysis_type *const table[] = {
-    &rd_analysis_transient, &rd_analysis_modal,           &rd_analysis_unbalance_response,
-    &rd_analysis_spectrum,  &rd_analysis_poincare,        &rd_analysis_sweep,
-    &rd_analysis_runup,     &rd_analysis_parameter_sweep, &rd_analysis_mrd,
-    &rd_analysis_periodic,  &rd_analysis_study,           NULL /* sentinel: keep last */
+    &rd_analysis_transient,
+    &rd_analysis_modal,
+    &rd_analysis_unbalance_response,
+    &rd_analysis_spectrum,
+    &rd_analysis_poincare,
+    &rd_analysis_sweep,
+    &rd_analysis_runup,
+    &rd_analysis_parameter_sweep,
+    &rd_analysis_mrd,
+    &rd_analysis_periodic,
+    &rd_analysis_study,
+    &rd_analysis_continuation,
+    &rd_analysis_stability_map,
+    NULL /* sentinel: keep last */
 };
 
 #define NTYPES (sizeof(table) / sizeof(table[0]) - 1)

@@ -191,6 +191,15 @@ void rd_shoot_update_scale(rd_shoot *sh)
         big[j & 1] = fmax(big[j & 1], sh->peak[j]);
     for (size_t j = 0; j < sh->n; j++)
         sh->s[j] = fmax(sh->peak[j], 1e-3 * big[j & 1]);
+    if (!sh->o.atol_floor)
+        return;
+    const rd_solver_opts *so = &sh->m->nl->solver;
+    for (size_t i = 0; i < sh->m->ndof; i++) {
+        bool rot = sh->m->dof_kind[i] == RD_DOF_TX || sh->m->dof_kind[i] == RD_DOF_TY;
+        sh->s[2 * i] = fmax(sh->s[2 * i], (rot ? so->atol_rot : so->atol_disp) / so->rtol);
+        sh->s[2 * i + 1] =
+            fmax(sh->s[2 * i + 1], (rot ? so->atol_angvel : so->atol_vel) / so->rtol);
+    }
 }
 
 double rd_shoot_residual(const rd_shoot *sh, const double *y0, const double *yT, double *r)
@@ -386,23 +395,24 @@ static int by_abs(const void *a, const void *b)
     return ax < ay ? 1 : ax > ay ? -1 : (x[1] < y[1]) - (x[1] > y[1]);
 }
 
-int rd_shoot_multipliers(rd_shoot *sh, const double *y0, const double *yT, rd_shoot_floquet *fl)
+int rd_shoot_floquet_of(const rd_shoot *sh, const double *Mo, double err, rd_shoot_floquet *fl)
 {
     const size_t ns = sh->ns;
     int rc = RD_ENOMEM;
-    double *Mo = malloc(ns * ns * sizeof(double)), *pair = malloc(2 * ns * sizeof(double));
+    double *A = malloc(ns * ns * sizeof(double)), *pair = malloc(2 * ns * sizeof(double));
     rd_shoot_floquet_clear(fl);
     fl->re = malloc(ns * sizeof(double));
     fl->im = malloc(ns * sizeof(double));
-    if (!Mo || !pair || !fl->re || !fl->im)
+    if (!A || !pair || !fl->re || !fl->im)
         goto out;
     fl->n = ns;
-    if ((rc = rd_shoot_monodromy(sh, y0, yT, Mo, &fl->err)) != RD_OK)
-        goto out;
-    /* + the flow's own BDF error over the period, <= 300 rtol (measured on
-     * the linear rotor: 170 rtol at 1e-7, 60 at 1e-8, docs/periodic.md §2) */
-    fl->tol = fl->err + 300 * rd_rotor_sim_opts(sh->m).rtol;
-    if ((rc = rd_dense_eig(ns, Mo, fl->re, fl->im)) != RD_OK)
+    fl->err = err;
+    /* + the flow's own BDF error over the period, <= 1000 rtol (measured on
+     * the linear rotor: 170 rtol at 1e-7, 60 at 1e-8; on the cross-coupled
+     * rotor of test_continuation up to 350 rtol at 1e-8; docs/periodic.md §2) */
+    fl->tol = fl->err + RD_SHOOT_BDF_TOL * rd_rotor_sim_opts(sh->m).rtol;
+    memcpy(A, Mo, ns * ns * sizeof(double));
+    if ((rc = rd_dense_eig(ns, A, fl->re, fl->im)) != RD_OK)
         goto out;
     for (size_t i = 0; i < ns; i++)
         pair[2 * i] = fl->re[i], pair[2 * i + 1] = fl->im[i];
@@ -410,8 +420,18 @@ int rd_shoot_multipliers(rd_shoot *sh, const double *y0, const double *yT, rd_sh
     for (size_t i = 0; i < ns; i++)
         fl->re[i] = pair[2 * i], fl->im[i] = pair[2 * i + 1];
 out:
-    free(Mo);
+    free(A);
     free(pair);
+    return rc;
+}
+
+int rd_shoot_multipliers(rd_shoot *sh, const double *y0, const double *yT, rd_shoot_floquet *fl)
+{
+    double err = 0, *Mo = malloc(sh->ns * sh->ns * sizeof(double));
+    int rc = Mo ? rd_shoot_monodromy(sh, y0, yT, Mo, &err) : RD_ENOMEM;
+    if (rc == RD_OK)
+        rc = rd_shoot_floquet_of(sh, Mo, err, fl);
+    free(Mo);
     return rc;
 }
 

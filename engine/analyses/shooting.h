@@ -43,7 +43,7 @@ typedef struct rd_shoot rd_shoot;
  * writes into *err a bound on its error, max over columns of the Euclidean
  * norm of the column's error (scaled), which by Bauer-Fike bounds the
  * multiplier error times the eigenvector condition number. The BDF error of
- * the flow itself (300 rtol, docs/periodic.md §2) is added by the caller.
+ * the flow itself (RD_SHOOT_BDF_TOL rtol, docs/periodic.md §2) is added by the caller.
  * Returns RD_OK or an error code (set sh->err, owned by sh, when it is NULL,
  * to say why). The provider may call rd_shoot_flow (which counts runs and
  * solver statistics in sh) and must not change sh's fields. */
@@ -56,11 +56,14 @@ typedef int (*rd_shoot_monodromy_fn)(rd_shoot *sh, void *user, const double *y0,
 typedef int (*rd_shoot_sample_fn)(void *user, const rd_ctx *cx, const double *y, const double *yp);
 
 typedef struct rd_shoot_opts {
-    int k;        /* period in revolutions (>= 1) */
-    int samples;  /* output samples per revolution (peaks, orbit) */
-    double tol;   /* Newton: max norm of the scaled residual */
-    int max_iter; /* Newton iterations */
-    double pert;  /* relative finite-difference step h of the default provider */
+    int k;           /* period in revolutions (>= 1) */
+    int samples;     /* output samples per revolution (peaks, orbit) */
+    double tol;      /* Newton: max norm of the scaled residual */
+    int max_iter;    /* Newton iterations */
+    double pert;     /* relative finite-difference step h of the default provider */
+    bool atol_floor; /* scale at least atol/rtol of each component's kind, so that the
+                        difference step h s_j stays far above the integration noise of a
+                        component that hardly moves (continuation; `periodic` without) */
 } rd_shoot_opts;
 
 struct rd_shoot {
@@ -87,9 +90,13 @@ typedef struct rd_shoot_iter {
     bool converged;
 } rd_shoot_iter;
 
+/* The BDF error of the flow's multipliers over one period, in units of rtol
+ * (docs/periodic.md §2: measured up to 350). */
+#define RD_SHOOT_BDF_TOL 1000
+
 /* Floquet multipliers: re, im (ns each, owned, sorted by |mu| descending,
  * for a complex pair the positive imaginary part first), the provider's
- * error estimate err and tol = err + 300 rtol (docs/periodic.md §2). */
+ * error estimate err and tol = err + RD_SHOOT_BDF_TOL rtol (docs/periodic.md §2). */
 typedef struct rd_shoot_floquet {
     double *re, *im;
     size_t n;
@@ -133,7 +140,8 @@ int rd_shoot_unknowns(rd_shoot *sh, const double *y, const double *yp, size_t *n
 int rd_shoot_flow(rd_shoot *sh, const double *y0, double *yT, rd_shoot_sample_fn cb, void *user);
 
 /* rd_shoot_update_scale - sh->s from the last flow's peaks: each
- * component's peak, at least 1e-3 of the largest of its kind (q or v). */
+ * component's peak, at least 1e-3 of the largest of its kind (q or v), and
+ * with o.atol_floor at least the netlist's atol / rtol of its quantity. */
 void rd_shoot_update_scale(rd_shoot *sh);
 
 /* rd_shoot_residual - r_i = (yT - y0)_idx[i] / s_idx[i] (ns values); returns
@@ -162,6 +170,10 @@ int rd_shoot_newton(rd_shoot *sh, double *y0, double *yT, rd_shoot_iter *it);
  * image) from the provider's accurate matrix into fl (fl->re, fl->im
  * allocated; free with rd_shoot_floquet_clear). RD_OK or an error code. */
 int rd_shoot_multipliers(rd_shoot *sh, const double *y0, const double *yT, rd_shoot_floquet *fl);
+
+/* rd_shoot_floquet_of - the multipliers of the scaled monodromy Mo (ns x ns,
+ * not changed) whose error estimate is err, into fl as rd_shoot_multipliers. */
+int rd_shoot_floquet_of(const rd_shoot *sh, const double *Mo, double err, rd_shoot_floquet *fl);
 
 /* rd_shoot_floquet_clear - free fl's arrays and zero it. */
 void rd_shoot_floquet_clear(rd_shoot_floquet *fl);

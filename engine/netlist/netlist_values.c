@@ -84,7 +84,16 @@ int rd_netlist_quantity_named(const rd_netlist *nl, const rd_node *n, const char
         rd_node_error(d, NULL, "%s%smissing value", pre, sep);
         return RD_EINVAL;
     }
-    const rd_node *s = rd_netlist_resolve(nl, n, d);
+    /* `-$name`: the negated value of a parameter (schema §9), e.g. the
+     * skew-symmetric cross-coupling kxy: $q, kyx: -$q. */
+    rd_node pos;
+    double sign = 1;
+    if (n->kind == RD_NODE_SCALAR && n->text[0] == '-' && n->text[1] == '$') {
+        pos = *n;
+        pos.text = n->text + 1;
+        sign = -1;
+    }
+    const rd_node *s = rd_netlist_resolve(nl, sign < 0 ? &pos : n, d);
     if (!s)
         return RD_EINVAL;
     if (s->kind != RD_NODE_SCALAR) {
@@ -102,6 +111,7 @@ int rd_netlist_quantity_named(const rd_netlist *nl, const rd_node *n, const char
     free(via);
     if (rc != RD_OK)
         return RD_EINVAL;
+    *out *= sign;
     return RD_OK;
 }
 

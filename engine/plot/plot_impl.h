@@ -136,6 +136,9 @@ int rd_plot_draw_transient(rd_plot_ctx *c);
 int rd_plot_draw_spectrum(rd_plot_ctx *c);
 int rd_plot_draw_poincare(rd_plot_ctx *c);
 int rd_plot_draw_sweep(rd_plot_ctx *c);
+/* plot_branch.c */
+int rd_plot_draw_continuation(rd_plot_ctx *c);
+int rd_plot_draw_stability_map(rd_plot_ctx *c);
 int rd_plot_draw_envelope(rd_plot_ctx *c);
 int rd_plot_draw_campbell(rd_plot_ctx *c);
 int rd_plot_draw_modal(rd_plot_ctx *c);

@@ -34,6 +34,10 @@ static const rd_plot_kind table[] = {
     {"fit_compare", "flow curves against every compared law, and their residuals",
      rd_plot_draw_fit_compare},
     {"bifurcation", "Poincare samples against the swept parameter", rd_plot_draw_bifurcation},
+    {"continuation", "a branch of periodic orbits: stable solid, unstable dashed, bifurcations",
+     rd_plot_draw_continuation},
+    {"stability_map", "stability of the periodic orbit over (speed, parameter) by kind",
+     rd_plot_draw_stability_map},
     {NULL, NULL, NULL} /* sentinel: keep last */
 };
 
