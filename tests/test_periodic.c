@@ -68,7 +68,7 @@ static size_t read_mult(const char *name, double *re, double *im, size_t cap)
  * T = 2 pi / w, each twice; the disc's tilts (no stiffness, no damping) are
  * free and left out. Run at rtol 1e-8. Tolerance: the run's
  * multiplier_tolerance, i.e. the difference estimate (forward vs backward)
- * + 1000 rtol (RD_SHOOT_BDF_TOL) for the flow's own BDF error over one
+ * + 3000 rtol (RD_SHOOT_BDF_TOL) for the flow's own BDF error over one
  * period (measured: 1.7e-5 at rtol 1e-7, 6e-7 at 1e-8: it scales with rtol,
  * docs/periodic.md §2).
  * The orbit radius: the linear closed form m_u e w^2 / |k - m w^2 + i c w|

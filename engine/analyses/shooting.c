@@ -407,9 +407,9 @@ int rd_shoot_floquet_of(const rd_shoot *sh, const double *Mo, double err, rd_sho
         goto out;
     fl->n = ns;
     fl->err = err;
-    /* + the flow's own BDF error over the period, <= 1000 rtol (measured on
+    /* + the flow's own BDF error over the period, <= 3000 rtol (measured on
      * the linear rotor: 170 rtol at 1e-7, 60 at 1e-8; on the cross-coupled
-     * rotor of test_continuation up to 350 rtol at 1e-8; docs/periodic.md §2) */
+     * rotor of test_continuation up to 1070 rtol at 1e-8; docs/periodic.md §2) */
     fl->tol = fl->err + RD_SHOOT_BDF_TOL * rd_rotor_sim_opts(sh->m).rtol;
     memcpy(A, Mo, ns * ns * sizeof(double));
     if ((rc = rd_dense_eig(ns, A, fl->re, fl->im)) != RD_OK)

@@ -91,8 +91,8 @@ typedef struct rd_shoot_iter {
 } rd_shoot_iter;
 
 /* The BDF error of the flow's multipliers over one period, in units of rtol
- * (docs/periodic.md §2: measured up to 350). */
-#define RD_SHOOT_BDF_TOL 1000
+ * (docs/periodic.md §2: measured up to 1070). */
+#define RD_SHOOT_BDF_TOL 3000
 
 /* Floquet multipliers: re, im (ns each, owned, sorted by |mu| descending,
  * for a complex pair the positive imaginary part first), the provider's
