@@ -69,8 +69,8 @@ int rd_plot_draw_continuation(rd_plot_ctx *c)
     char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX], title[RD_PLOT_LABEL_MAX];
     double *x = rd_plot_col_disp(c, 0, xl), *y = rd_plot_col_disp(c, ac, yl);
     const char *shown;
-    double xs = rd_plot_disp_scale(c->opts, t->col[0].unit, &shown);
-    double ys = rd_plot_disp_scale(c->opts, t->col[ac].unit, &shown);
+    double xs = rd_plot_disp_scale(c->opts, t->col[0].unit, rd_plot_col_maxabs(t, 0), &shown);
+    double ys = rd_plot_disp_scale(c->opts, t->col[ac].unit, rd_plot_col_maxabs(t, ac), &shown);
     rd_plot_table bt = {0};
     char *bp = c->csv_path ? bif_path(c->csv_path) : NULL;
     bool have_b = bp && rd_plot_table_read(&bt, bp, &(rd_sink){0}) == RD_OK;
