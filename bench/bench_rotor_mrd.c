@@ -57,51 +57,7 @@ typedef struct result {
     int rc;
 } result;
 
-/* ---------------------------------------------- timing wrapper of the MRD block */
-
-static const rd_block_type *mrd_orig;
-static rd_block_type mrd_timed;
-static double mrd_time;
-static long mrd_res_calls, mrd_jac_calls;
-
-static int timed_residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                          const double *a, double *r)
-{
-    double t0 = rd_bench_now();
-    int rc = mrd_orig->residual(b, c, q, v, a, r);
-    mrd_time += rd_bench_now() - t0;
-    mrd_res_calls++;
-    return rc;
-}
-
-static int timed_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                          const double *a, double *K, double *C, double *M)
-{
-    double t0 = rd_bench_now();
-    int rc = mrd_orig->jacobian(b, c, q, v, a, K, C, M);
-    mrd_time += rd_bench_now() - t0;
-    mrd_jac_calls++;
-    return rc;
-}
-
-/* Route every mrd.squeeze_film block of m through the timed copy of its type. The model's
- * finite-difference choice was made at build time from the original type (it has a Jacobian),
- * and the copy keeps every other entry, so the run is unchanged apart from the timer. */
-static void wrap_mrd(rd_model *m)
-{
-    for (size_t i = 0; i < m->nblocks; i++) {
-        const rd_block_type *t = m->blocks[i].b.type;
-        if (strcmp(t->name, "mrd.squeeze_film") != 0)
-            continue;
-        mrd_orig = t;
-        mrd_timed = *t;
-        mrd_timed.residual = timed_residual;
-        mrd_timed.jacobian = t->jacobian ? timed_jacobian : NULL;
-        m->blocks[i].b.type = &mrd_timed;
-    }
-    mrd_time = 0;
-    mrd_res_calls = mrd_jac_calls = 0;
-}
+static rd_bench_mrd mrd_acc;
 
 /* ------------------------------------------------------------------ the runs */
 
@@ -170,7 +126,7 @@ static int run_one(const cfg *k, double nrev, result *r)
                .ring = {rd_model_port_dof(m, ring_l, 0, 0), rd_model_port_dof(m, ring_l, 0, 1),
                         rd_model_port_dof(m, ring_r, 0, 0), rd_model_port_dof(m, ring_r, 0, 1)},
                .t_from = (nrev - RECORD) * T - 0.25 * T / 64};
-    wrap_mrd(m);
+    rd_bench_wrap_mrd(m, &mrd_acc);
     rd_speed sp = {.w0 = SPEED};
     rd_rotor_sim *s = NULL;
     double t0 = rd_bench_now();
@@ -181,9 +137,9 @@ static int run_one(const cfg *k, double nrev, result *r)
     r->rc = rc;
     r->amplitude = p.peak;
     r->ecc_max = p.ecc;
-    r->mrd_time = mrd_time;
-    r->mrd_res_calls = mrd_res_calls;
-    r->mrd_jac_calls = mrd_jac_calls;
+    r->mrd_time = mrd_acc.time;
+    r->mrd_res_calls = mrd_acc.res_calls;
+    r->mrd_jac_calls = mrd_acc.jac_calls;
     if (s)
         rd_rotor_sim_stats(s, &r->st);
     if (rc != RD_OK)

@@ -18,6 +18,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "base/rd_status.h"
+#include "solvers/sun_fast.h"
 
 struct rd_sim {
     rd_dae dae; /* copy of the table; the arrays it points to are borrowed */
@@ -153,7 +154,10 @@ static int make_linear_solver(rd_sim *s)
     } else if (s->linear == RD_SIM_LINEAR_BAND) {
         sunindextype bw = (sunindextype)s->dae.bandwidth;
         s->A = SUNBandMatrix(n, bw, bw, s->ctx);
-        s->LS = s->A ? SUNLinSol_Band(s->y, s->A, s->ctx) : NULL;
+        if (s->A && !s->opts.library_kernels) /* sun_fast.h: same results, compiled */
+            s->LS = rd_band_fast_zero(s->A) == 0 ? rd_linsol_band_fast(s->y, s->A, s->ctx) : NULL;
+        else
+            s->LS = s->A ? SUNLinSol_Band(s->y, s->A, s->ctx) : NULL;
     } else {
         s->A = SUNSparseMatrix(n, n, (sunindextype)s->dae.nnz, CSC_MAT, s->ctx);
         s->LS = s->A ? SUNLinSol_KLU(s->y, s->A, s->ctx) : NULL;
@@ -267,6 +271,9 @@ static rd_sim *sim_alloc(const rd_dae *dae, const rd_sim_opts *opts, double t0, 
     }
     sunindextype n = (sunindextype)s->n;
     s->y = N_VNew_Serial(n, s->ctx);
+    /* the clones below and IDA's own inherit the operations (sun_fast.h) */
+    if (s->y && !s->opts.library_kernels)
+        rd_nvec_fast_ops(s->y);
     s->yp = s->y ? N_VClone(s->y) : NULL;
     s->id = s->y ? N_VClone(s->y) : NULL;
     s->atol = s->y ? N_VClone(s->y) : NULL;

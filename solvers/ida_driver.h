@@ -40,6 +40,10 @@ typedef struct rd_sim_opts {
     /* What IDACalcIC solves for, named in its failure message; NULL: "consistent
      * initial state". Not copied: must outlive rd_sim_create. */
     const char *ic_what;
+    /* true: SUNDIALS's own serial vector and band kernels instead of the
+     * compiled copies of solvers/sun_fast.h (bitwise the same results; the
+     * benchmarks' baseline) [false] */
+    bool library_kernels;
 } rd_sim_opts;
 
 /* rd_sim_opts_default - rtol 1e-6, everything else IDA's or the driver's default. */

@@ -141,6 +141,7 @@ static rd_sim_opts sim_opts(const rd_solver_opts *o)
     so.max_order = o->max_order;
     so.initial_step = o->initial_step;
     so.max_steps = o->max_steps;
+    so.library_kernels = o->library_kernels;
     switch (o->linear) {
     case RD_LIN_DENSE: so.linear = RD_SIM_LINEAR_DENSE; break;
     case RD_LIN_BAND: so.linear = RD_SIM_LINEAR_BAND; break;

@@ -63,6 +63,8 @@ typedef struct rd_solver_opts {
     long max_steps;        /* 0 = IDA default (500 per output) -> we use 1e6 */
     unsigned given;        /* RD_SOLVER_GIVEN_* of the keys written in the netlist: the
                               others may be chosen from the model (model/solver_auto.h) */
+    bool library_kernels;  /* not a netlist key: SUNDIALS's own vector and band kernels
+                              (rd_sim_opts.library_kernels; the benchmarks' baseline) */
 } rd_solver_opts;
 
 /* Bits of rd_solver_opts.given: which `solver:` keys the netlist wrote. */
