@@ -120,13 +120,6 @@ static int fluid_from_file(const rd_block *b, const rd_node *fn, rd_mr_fluid *fl
                 rd_node_error(d, fn, "%s.fluid.file: errors in fluid file '%s' (above)", b->name,
                               path);
             rc = RD_EINVAL;
-        } else if (fl->law == RD_CONST_HB || fl->law == RD_CONST_CASSON) {
-            /* the film solves the bilinear law only (physics-spec §2.12) */
-            rd_node_error(d, fn,
-                          "%s.fluid.file: '%s' is a %s fluid; the squeeze film supports the "
-                          "bilinear, Bingham and Newtonian laws only",
-                          b->name, path, fl->law == RD_CONST_HB ? "herschel_bulkley" : "casson");
-            rc = RD_EINVAL;
         }
     }
     free(path);
@@ -185,6 +178,18 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
     p.length = s->length, p.radius = s->radius, p.clearance = s->clearance;
     p.viscosity = s->viscosity, p.core_ratio = s->core_ratio, p.turns = s->turns;
     p.yield = fl.yield;
+    if (fl.law == RD_CONST_HB || fl.law == RD_CONST_CASSON) { /* physics-spec §2.13 */
+        p.law = fl.law;
+        p.shear_rate_ref = fl.shear_rate_ref;
+        p.consistency = fl.consistency, p.flow_index = fl.flow_index;
+        if (fl.law == RD_CONST_HB && b->given[P_VISC]) {
+            rd_node_error(d, rd_node_get(pn, "viscosity"),
+                          "%s.viscosity: the fluid is herschel_bulkley; its consistency sets "
+                          "the viscosity",
+                          b->name);
+            return RD_EINVAL;
+        }
+    }
     p.nodes = s->nodes, p.table_nodes = s->table_nodes;
     p.h_min = 1e-3 * s->clearance; /* physics-spec §2.11 guard */
     const char *why = NULL;

@@ -58,6 +58,21 @@ static bool yield_valid(const rd_yield_stress *y, const char **why)
     return true;
 }
 
+/* K > 0 and 0 < n <= 1 on a log grid of fields (the core line then meets the
+ * HB branch once, physics-spec §2.12). */
+static bool hb_valid(const rd_mrd_params *p)
+{
+    if (!positive(p->shear_rate_ref))
+        return false;
+    for (int k = 0; k <= 100; k++) {
+        double H = k == 0 ? 0.0 : 10.0 * pow(10.0, 6.0 * k / 100.0);
+        double K = rd_field_law_eval(&p->consistency, H), n = rd_field_law_eval(&p->flow_index, H);
+        if (!positive(K) || !positive(n) || n > 1.0)
+            return false;
+    }
+    return true;
+}
+
 bool rd_mrd_params_valid(const rd_mrd_params *p, const char **why)
 {
     const char *dummy;
@@ -76,6 +91,10 @@ bool rd_mrd_params_valid(const rd_mrd_params *p, const char **why)
         return *why = "nodes and table_nodes must lie in 1..100000", false;
     if (!isfinite(p->h_min) || p->h_min >= p->clearance)
         return *why = "h_min must be finite and below the clearance", false;
+    if (p->law == RD_CONST_HB && !hb_valid(p))
+        return *why = "a Herschel-Bulkley film needs K > 0 and 0 < n <= 1 at every field "
+                      "(checked 0..10 MA/m) and shear_rate_ref > 0",
+               false;
     return yield_valid(&p->yield, why);
 }
 
@@ -684,6 +703,10 @@ static bool force_begin(const rd_mrd_film *f, const rd_mrd_state *st, rd_mrd_for
 void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
                        rd_mrd_force *out)
 {
+    if (rd_mrd_film_is_gn(f)) { /* Herschel-Bulkley, Casson: mrd_film_gn.c */
+        rd_mrd_gn_force(f, path, st, out, NULL);
+        return;
+    }
     double v;
     fast_ctx x;
     fast_ctx_init(&x, f, false);
@@ -694,6 +717,10 @@ void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_stat
 void rd_mrd_force_eval_reference(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
                                  rd_mrd_force *out)
 {
+    if (rd_mrd_film_is_gn(f)) {
+        rd_mrd_gn_force(f, path, st, out, NULL);
+        return;
+    }
     double v;
     fast_ctx x;
     fast_ctx_init(&x, f, false);
@@ -705,6 +732,10 @@ void rd_mrd_force_eval_reference(const rd_mrd_film *f, rd_mrd_path path, const r
 void rd_mrd_force_eval_jac(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
                            rd_mrd_force *out, double jac[2][4])
 {
+    if (rd_mrd_film_is_gn(f)) {
+        rd_mrd_gn_force(f, path, st, out, jac);
+        return;
+    }
     double v;
     jac_sums js = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, true};
     fast_ctx x;

@@ -42,6 +42,13 @@ typedef struct rd_mrd_params {
     int nodes;             /* circumferential nodes of the time path [64] */
     int table_nodes;       /* circumferential nodes of the table path [400] */
     double h_min;          /* film-thickness guard [m]; <= 0 means 1e-3 c */
+    /* The fluid's law [RD_CONST_BILINEAR, which Bingham and Newtonian fluids
+     * use too]; RD_CONST_HB and RD_CONST_CASSON are solved by mrd_film_gn.c
+     * (physics-spec §2.13) with these (HB) and viscosity = eta_C (Casson). */
+    rd_constitutive law;
+    double shear_rate_ref;    /* HB gdot_ref [1/s] */
+    rd_field_law consistency; /* HB K_ref(H) [Pa] */
+    rd_field_law flow_index;  /* HB n(H) [-], 0 < n <= 1 */
 } rd_mrd_params;
 
 /* A damper ready for evaluation: parameters plus quadrature tables. Treat the
@@ -214,6 +221,37 @@ void rd_mrd_force_eval_reference(const rd_mrd_film *f, rd_mrd_path path, const r
  * I_p; *gamma is NaN for tau_y < 0 (quadrature fallback, no derivative). */
 double rd_mrd_station_ip(const rd_mrd_film *f, double h, double s, double tau_y, double *p_mid,
                          double *gamma);
+
+/* --- Herschel-Bulkley and Casson films (mrd_film_gn.c, physics-spec §2.13) --- */
+
+/* One station of a generalised film: I_p, p_mid and their derivatives. */
+typedef struct rd_mrd_gn_station_out {
+    double ip, p_mid;     /* [Pa m], [Pa] */
+    double dip_ds, gamma; /* dI_p/ds [Pa s], d ln I_p/d ln s */
+    double dip_dtheta[3]; /* dI_p/d(tau_y [Pa], K [Pa], n [-]) at fixed h, s */
+    double x_l, tau_c;    /* |p'| at Z = L/2 [Pa/m], core stress [Pa] */
+    double z_c, v_c;      /* fully cored length [m], core thickness integral [m^2] */
+    bool full_core;
+} rd_mrd_gn_station_out;
+
+/* rd_mrd_film_is_gn - true when f's fluid is Herschel-Bulkley or Casson. */
+bool rd_mrd_film_is_gn(const rd_mrd_film *f);
+
+/* rd_mrd_gn_station - the station of gap h [m] > 0 squeezed at s = -hdot
+ * >= 0 [m/s] with law (RD_CONST_HB or RD_CONST_CASSON) and local parameters
+ * q: closed-form core, Gauss-Legendre yielded part, Newton for the end
+ * stress. Returns 0, or -1 when the law has no core stress (o zeroed). */
+int rd_mrd_gn_station(const rd_mrd_film *f, rd_constitutive law, const rd_flow_params *q, double h,
+                      double s, rd_mrd_gn_station_out *o);
+
+/* rd_mrd_gn_force - rd_mrd_force_eval for a generalised film, and if jac
+ * is not NULL its analytic Jacobian (as rd_mrd_force_eval_jac). */
+void rd_mrd_gn_force(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_state *st,
+                     rd_mrd_force *out, double jac[2][4]);
+
+/* rd_mrd_gn_orbit - rd_mrd_orbit_characterise for a generalised film (p_max
+ * at the table nodes, not refined). */
+bool rd_mrd_gn_orbit(const rd_mrd_film *f, const rd_mrd_orbit *o, rd_mrd_orbit_result *r);
 
 /* rd_mrd_orbit_valid - true if 0 < e < c, whirl != 0, all finite. */
 bool rd_mrd_orbit_valid(const rd_mrd_film *f, const rd_mrd_orbit *o);

@@ -110,6 +110,8 @@ static void orbit_accumulate(const rd_mrd_film *f, const rd_mrd_orbit *o, orbit_
 bool rd_mrd_orbit_characterise(const rd_mrd_film *f, const rd_mrd_orbit *o, rd_mrd_orbit_result *r)
 {
     assert(f != NULL && r != NULL && f->store != NULL);
+    if (rd_mrd_film_is_gn(f)) /* Herschel-Bulkley, Casson: mrd_film_gn.c */
+        return rd_mrd_gn_orbit(f, o, r);
     if (!rd_mrd_orbit_valid(f, o))
         return false;
     memset(r, 0, sizeof *r);

@@ -434,8 +434,7 @@ START_TEST(compare_robust_loss)
 END_TEST
 
 /* A Herschel-Bulkley fluid file is written and read back exactly (17
- * digits), and the squeeze film refuses it with a located error instead of
- * treating it as bilinear. */
+ * digits), and the squeeze film takes it (mrd_film_gn.c). */
 START_TEST(hb_fluid_file)
 {
     rd_mr_fluid f = joint_fluid(RD_CONST_HB), g;
@@ -466,8 +465,8 @@ START_TEST(hb_fluid_file)
     rd_netlist *nl = rd_netlist_load("/tmp/rd_test_fit_laws_hb_net.yaml", rd_blocks_builtin(),
                                      rd_analysis_names(), NULL, 0, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
-    ck_assert_ptr_null(m);
-    ck_assert(rd_test_diag_has(&d, "herschel_bulkley fluid"));
+    ck_assert_msg(m != NULL, "the squeeze film takes a HB fluid file");
+    rd_model_free(&m);
     rd_diag_free(&d);
 }
 END_TEST

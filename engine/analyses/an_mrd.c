@@ -187,6 +187,13 @@ static int mr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     int dist = 1;
     rc |= rd_an_choice(an, "distributions", tf, 1, &dist, d);
     c->distributions = dist == 1;
+    if (c->distributions && c->film && rd_mrd_film_is_gn(c->film)) {
+        rd_node_error(d, rd_node_get(an, "distributions") ? rd_node_get(an, "distributions") : an,
+                      "distributions (pressure fields, yield surfaces) are drawn for the bilinear "
+                      "film only; this block's fluid is Herschel-Bulkley or Casson: set "
+                      "'distributions: false'");
+        rc |= RD_EINVAL;
+    }
     if (rc == RD_OK && c->ncur == 0) {
         if (!(c->cur = malloc(sizeof(double))))
             return RD_ENOMEM;
