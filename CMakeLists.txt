@@ -113,6 +113,7 @@ set(RD_LAYERS
   "plot      engine/plot      base io"
   "analyses  engine/analyses  base io models netlist solvers model plot"
   "fitting   engine/fitting   base io models netlist solvers plot"
+  "api       engine/api       base io models netlist solvers model plot analyses fitting blocks"
   "cli       engine/cli       base io models netlist solvers model plot analyses fitting blocks")
 # Third-party libraries, each used by exactly one layer.
 set(RD_DEPS_io PkgConfig::YAML)
@@ -199,6 +200,32 @@ target_compile_definitions(rotordyn_lib PUBLIC RD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rotordyn_lib PUBLIC
   ${RD_DEPS_io} ${RD_DEPS_solvers} ${RD_DEPS_plot} ${RD_DEPS_analyses} m)
 
+# librotordyn.so: the same objects as a shared library for embedding (the C
+# API of engine/api/rd_api.h, the Python package python/rotordyn). Only the
+# rd_* symbols are exported (cmake/rotordyn.map); its SONAME carries major and
+# minor version while the version is 0.x. Ceres comes in as Debian's shared
+# libceres.so (its CMake target is the static archive). Not built under
+# RD_SANITIZE: an instrumented .so cannot be loaded by an uninstrumented host
+# such as python3 without LD_PRELOAD of the sanitizer runtime.
+if(NOT RD_SANITIZE)
+  find_library(RD_CERES_SHARED NAMES libceres.so.3 libceres.so REQUIRED)
+  add_library(rotordyn_shared SHARED ${RD_LIB_OBJECTS})
+  set_target_properties(rotordyn_shared PROPERTIES OUTPUT_NAME rotordyn
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/rotordyn.map)
+  target_link_options(rotordyn_shared PRIVATE
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/rotordyn.map -Wl,--no-undefined)
+  target_include_directories(rotordyn_shared PUBLIC
+    $<BUILD_INTERFACE:${RD_LAYER_ROOT}/all>
+    $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rotordyn>)
+  target_compile_definitions(rotordyn_shared PUBLIC RD_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(rotordyn_shared PRIVATE
+    ${RD_DEPS_io} ${RD_DEPS_plot} PkgConfig::FFTW3 PkgConfig::LAPACKE Threads::Threads
+    SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+    SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse
+    SUNDIALS::sunlinsolklu ${RD_CERES_SHARED} m)
+endif()
+
 # The CLI layer as a library of its own (the binary, the man page generator).
 add_library(rotordyn_cli STATIC $<TARGET_OBJECTS:rd_cli>)
 target_link_libraries(rotordyn_cli PUBLIC rotordyn_lib)
@@ -223,8 +250,13 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1
                    COMMENT "Generating the man page rotordyn.1" VERBATIM)
 add_custom_target(rotordyn_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(TARGETS rotordyn rotordyn_lib EXPORT rotordynTargets
+set(RD_INSTALL_TARGETS rotordyn rotordyn_lib)
+if(TARGET rotordyn_shared)
+  list(APPEND RD_INSTALL_TARGETS rotordyn_shared)
+endif()
+install(TARGETS ${RD_INSTALL_TARGETS} EXPORT rotordynTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The public headers: the API of librotordyn.a (docs/architecture.md). They are
 # installed under include/rotordyn/<layer>/, so a program writes
@@ -241,6 +273,7 @@ set(RD_PUBLIC_HEADERS
   engine/model/static_eq.h engine/model/solver_auto.h
   engine/analyses/analysis.h
   engine/plot/plot.h
+  engine/api/rd_api.h
   blocks/blocks.h
   solvers/mpi_ranks.h solvers/dae.h solvers/ida_driver.h solvers/modal.h solvers/spectrum.h solvers/motion_class.h solvers/fit.h
   models/mr_fluid.h models/mrd_film.h models/timoshenko.h models/hertz_ball.h)

@@ -64,9 +64,7 @@ rd_model *rd_branch_model_at(const rd_an_env *env, const char *param, double p, 
         ov[nov] = (rd_override){.target = param, .value = val};
     rd_diag d;
     rd_diag_init(&d);
-    rd_netlist *nl = ov ? rd_netlist_load(env->nl->path, env->nl->types, env->nl->analysis_types,
-                                          ov, nov + 1, &d)
-                        : NULL;
+    rd_netlist *nl = ov ? rd_netlist_reload(env->nl, ov, nov + 1, &d) : NULL;
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     if (m && m->ndof != env->m->ndof)
         rd_model_free(&m);

@@ -177,9 +177,8 @@ static void point_compute(const rd_an_env *env, const char *name, const char *se
     char *text = rd_strdup(set);
     size_t nov = 0;
     rd_override *ov = text ? point_overrides(env->opts, text, &nov) : NULL;
-    rd_netlist *nl = ov ? rd_netlist_load(env->opts->netlist_path, env->opts->types,
-                                          rd_analysis_names(), ov, nov, &d)
-                        : NULL;
+    /* reload, not load: a netlist given as text by an embedding host has no file */
+    rd_netlist *nl = ov ? rd_netlist_reload(env->nl, ov, nov, &d) : NULL;
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     const rd_node *outer = m ? find_path(m->nl, name) : NULL;
     const rd_node *inner = outer ? rd_node_get(outer, "analysis") : NULL;
@@ -277,6 +276,10 @@ static int spawn(const rd_an_env *env, const char *name, size_t i, const rd_poin
     pid_t parent = getpid();
     pid_t pid = fork();
     if (pid == 0) {
+        /* an embedding host's cancel callback is not callable here (its
+         * interpreter's lock may be held by a thread that is not in this
+         * process); the parent stops the points */
+        rd_interrupt_set_cancel(NULL, NULL);
         close(fds[0]);
         point_child(env, name, i, sp, parent, fds[1]);
         close(fds[1]);

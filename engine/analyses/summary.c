@@ -199,7 +199,7 @@ static void resolved(rd_json *j, const rd_model *m)
     rd_json_end_object(j);
 }
 
-static void report(rd_json *j, const rd_an_report *r)
+void rd_json_report(rd_json *j, const rd_an_report *r)
 {
     rd_json_begin_object(j);
     rd_json_key(j, "name");
@@ -355,7 +355,7 @@ int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
     rd_json_key(&j, "analyses");
     rd_json_begin_array(&j);
     for (size_t i = 0; i < n; i++)
-        report(&j, &reps[i]);
+        rd_json_report(&j, &reps[i]);
     keep_earlier(&j, path, reps, n);
     rd_json_end_array(&j);
     rd_json_end_object(&j);

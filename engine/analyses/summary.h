@@ -14,6 +14,11 @@
 int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
                      const rd_an_report *reps, size_t n);
 
+/* rd_json_report - one analysis's entry of summary.json's "analyses" as a
+ * JSON object value: name, type, status, message, warnings, files, stats,
+ * solver_auto, results, units, wall_s. */
+void rd_json_report(rd_json *j, const rd_an_report *r);
+
 /* rd_json_stats - solver statistics as a JSON object value. */
 void rd_json_stats(rd_json *j, const rd_sim_stats *st);
 

@@ -256,9 +256,33 @@ int rd_out_create(const char *path, const char *tmp, const char *mode, const rd_
     return RD_OK;
 }
 
+static _Thread_local rd_capture t_capture;
+
+void rd_capture_set(const rd_capture *c)
+{
+    t_capture = c ? *c : (rd_capture){0};
+}
+
+/* An output in memory only (open_memstream, POSIX 2008). */
+static int afile_open_mem(rd_afile *f, const char *path, const rd_sink *sink)
+{
+    if (!(f->path = rd_strdup(path)))
+        return RD_ENOMEM;
+    if (sink)
+        f->msg = *sink;
+    if (!(f->fp = open_memstream(&f->mem, &f->memlen))) {
+        free(f->path);
+        memset(f, 0, sizeof(*f));
+        return RD_ENOMEM;
+    }
+    return RD_OK;
+}
+
 int rd_afile_open(rd_afile *f, const char *path, const rd_sink *sink)
 {
     memset(f, 0, sizeof(*f));
+    if (t_capture.fn && !t_capture.files)
+        return afile_open_mem(f, path, sink);
     char *dir = rd_path_dir(path);
     if (!dir)
         return RD_ENOMEM;
@@ -287,6 +311,22 @@ out_nomem:
     return RD_ENOMEM;
 }
 
+/* Hand a committed output to the capture of this thread (if any). */
+static void afile_capture(rd_afile *f)
+{
+    if (!t_capture.fn)
+        return;
+    if (f->mem) {
+        t_capture.fn(t_capture.ctx, f->path, f->mem, f->memlen);
+        return;
+    }
+    size_t len = 0;
+    char *text = rd_file_read(f->path, &len);
+    if (text)
+        t_capture.fn(t_capture.ctx, f->path, text, len);
+    free(text);
+}
+
 int rd_afile_commit(rd_afile *f)
 {
     int rc = RD_OK;
@@ -297,16 +337,20 @@ int rd_afile_commit(rd_afile *f)
     if (fclose(f->fp) != 0)
         rc = RD_EIO;
     f->fp = NULL;
-    if (rc == RD_OK && rename(f->tmp, f->path) != 0)
+    if (rc == RD_OK && f->tmp && rename(f->tmp, f->path) != 0)
         rc = RD_EIO;
     if (rc != RD_OK) {
         rd_sink_emit(&f->msg, RD_SEV_ERROR, NULL, 0, 0, "cannot write '%s': %s", f->path,
                      strerror(errno));
-        remove(f->tmp);
+        if (f->tmp)
+            remove(f->tmp);
+    } else {
+        afile_capture(f);
     }
     free(f->path);
     free(f->tmp);
-    f->path = f->tmp = NULL;
+    free(f->mem);
+    f->path = f->tmp = f->mem = NULL;
     return rc;
 }
 
@@ -314,9 +358,11 @@ void rd_afile_abort(rd_afile *f)
 {
     if (f->fp) {
         fclose(f->fp);
-        remove(f->tmp);
+        if (f->tmp)
+            remove(f->tmp);
     }
     free(f->path);
     free(f->tmp);
+    free(f->mem);
     memset(f, 0, sizeof(*f));
 }

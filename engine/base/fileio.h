@@ -15,9 +15,27 @@
 typedef struct rd_afile {
     FILE *fp;    /* write here */
     char *path;  /* final name (owned) */
-    char *tmp;   /* temporary name (owned) */
+    char *tmp;   /* temporary name (owned; NULL when written to memory) */
     rd_sink msg; /* where a failure to write is told (copied at open) */
+    char *mem;   /* the text, when captured in memory (rd_capture_set) */
+    size_t memlen;
 } rd_afile;
+
+/* rd_capture - where the output files of the calling thread go, for an
+ * embedding program that wants results in memory (api/rd_api.h). fn is
+ * called at each successful rd_afile_commit with the final path and the
+ * whole text of the file (valid during the call only). With files false the
+ * file is written to memory only: no folder is created and nothing appears
+ * on disk; with files true it is written as usual and then handed to fn. */
+typedef struct rd_capture {
+    void (*fn)(void *ctx, const char *path, const char *text, size_t len);
+    void *ctx;
+    bool files;
+} rd_capture;
+
+/* rd_capture_set - install *c (copied; NULL: none, files are written as
+ * usual) for the rd_afile_open calls of the calling thread (thread-local). */
+void rd_capture_set(const rd_capture *c);
 
 /* rd_out_create - create tmp, the temporary file that will be renamed to the
  * output path, as a new regular file opened with mode ("w" or "wb"), without

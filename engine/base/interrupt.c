@@ -4,6 +4,7 @@
 
 #include <signal.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "base/rd_status.h"
@@ -18,6 +19,44 @@ static const int g_sigs[] = {SIGINT, SIGTERM, SIGHUP};
 static volatile sig_atomic_t g_flag;
 static struct sigaction g_saved[NSIGS];
 static bool g_installed;
+
+/* The cancel callback of each thread (one model per thread, api/rd_api.h):
+ * thread-local, so that two embedded runs in two threads cancel apart. */
+static _Thread_local struct {
+    rd_cancel_fn fn;
+    void *ctx;
+    double next; /* monotonic time of the next poll [s] */
+    bool hit;
+} t_cancel;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void rd_interrupt_set_cancel(rd_cancel_fn fn, void *ctx)
+{
+    t_cancel.fn = fn;
+    t_cancel.ctx = ctx;
+    t_cancel.next = 0;
+    t_cancel.hit = false;
+}
+
+/* The callback is rate-limited: a Python one costs microseconds and takes
+ * the interpreter's lock, and the loops ask once per output step. */
+static bool cancel_requested(void)
+{
+    if (t_cancel.hit)
+        return true;
+    double t = now_s();
+    if (t < t_cancel.next)
+        return false;
+    t_cancel.next = t + RD_CANCEL_POLL_S;
+    t_cancel.hit = t_cancel.fn(t_cancel.ctx);
+    return t_cancel.hit;
+}
 
 static void on_stop_signal(int sig)
 {
@@ -60,7 +99,9 @@ void rd_interrupt_uninstall(void)
 
 bool rd_interrupted(void)
 {
-    return g_flag != 0;
+    if (g_flag)
+        return true;
+    return t_cancel.fn && cancel_requested();
 }
 
 void rd_interrupt_request(void)

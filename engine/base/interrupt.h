@@ -21,8 +21,11 @@ int rd_interrupt_install(void);
  * not installed). The flag keeps its value. */
 void rd_interrupt_uninstall(void);
 
-/* rd_interrupted - true once SIGINT, SIGTERM or SIGHUP arrived (or rd_interrupt_request was
- * called) since the last install/clear. Async-signal-safe read, cheap. */
+/* rd_interrupted - true once SIGINT, SIGTERM or SIGHUP arrived (or
+ * rd_interrupt_request was called) since the last install/clear, or the
+ * cancel callback of this thread (rd_interrupt_set_cancel) asked to stop.
+ * Without a callback it is an async-signal-safe read, cheap; with one it
+ * reads the clock. */
 bool rd_interrupted(void);
 
 /* rd_interrupt_request - raise the flag as a Ctrl-C would (tests, GUIs). */
@@ -30,5 +33,19 @@ void rd_interrupt_request(void);
 
 /* rd_interrupt_clear - lower the flag. */
 void rd_interrupt_clear(void);
+
+/* rd_cancel_fn - asked whether the caller wants the run of this thread to
+ * stop; returns true to stop. Called from the solver loops of the calling
+ * thread, at most every RD_CANCEL_POLL_S seconds. */
+typedef bool (*rd_cancel_fn)(void *ctx);
+
+#define RD_CANCEL_POLL_S 0.02
+
+/* rd_interrupt_set_cancel - install fn (NULL: none) as the cancel callback of
+ * the calling thread: while installed, rd_interrupted() on this thread is also
+ * true once fn returned true (and stays true until it is replaced). For an
+ * embedding program (api/rd_api.h), which must not install a signal handler
+ * in its host's process; the flag above stays process-wide. */
+void rd_interrupt_set_cancel(rd_cancel_fn fn, void *ctx);
 
 #endif

@@ -182,13 +182,13 @@ static void plot_fit(const char *csv, const char *spec_path, const rd_sink *sink
 
 /* Write every output; returns RD_OK or RD_EIO. */
 static int write_outputs(const rd_fit_spec *s, const char *dir, rd_fit_problem *prob,
-                         const rd_fit_result *res, const rd_sink *sink)
+                         const rd_fit_result *res, const rd_sink *sink, bool plots)
 {
     int rc = RD_OK;
     char *p = rd_path_join(dir, "fit_data.csv");
     if (!p || write_data_csv(p, s, prob, res, sink) != RD_OK)
         rc = RD_EIO;
-    else
+    else if (plots)
         plot_fit(p, s->spec_path, sink);
     free(p);
     p = rd_path_join(dir, "fit_summary.json");
@@ -275,5 +275,5 @@ int rd_fit_app_run(const rd_fit_app_opts *o, rd_fit_app *a)
         return rc;
     }
     a->fitted = true;
-    return write_outputs(&a->spec, dir, &a->prob, &a->res, &o->sink);
+    return write_outputs(&a->spec, dir, &a->prob, &a->res, &o->sink, !o->no_plots);
 }

@@ -23,6 +23,7 @@ typedef struct rd_fit_app_opts {
     const char *spec_path; /* the fit spec (YAML) */
     const char *outdir;    /* output folder; NULL = "out/fit" */
     rd_sink sink;          /* diagnostics, warnings and errors; zeroed: told nowhere */
+    bool no_plots;         /* no figure of fit_data.csv (the embedding API's default) */
 } rd_fit_app_opts;
 
 /* One law of a model comparison (fit_compare.c). */

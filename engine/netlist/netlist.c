@@ -547,14 +547,12 @@ static int load_sections(rd_netlist *nl, const rd_override *ov, size_t nov, rd_d
     return RD_OK;
 }
 
-rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
-                            const char *const *analysis_types, const rd_override *ov, size_t nov,
-                            rd_diag *d)
+/* The checks shared by the file and the text loader; takes root. */
+static rd_netlist *load_root(rd_node *root, const char *path, const char *dir,
+                             const rd_block_type *const *types, const char *const *analysis_types,
+                             const rd_override *ov, size_t nov, rd_diag *d)
 {
     size_t errors0 = d->nerrors;
-    rd_node *root = rd_yaml_load_file(path, d);
-    if (!root)
-        return NULL;
     rd_netlist *nl = calloc(1, sizeof(*nl));
     if (!nl) {
         rd_node_free(&root);
@@ -565,7 +563,7 @@ rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
     nl->types = types;
     nl->analysis_types = analysis_types;
     nl->path = rd_strdup(path);
-    nl->dir = rd_path_dir(path);
+    nl->dir = dir ? rd_strdup(dir) : rd_path_dir(path);
     nl->owned_extra = rd_yaml_load_string(RD_CMDLINE, "[]", 2, d);
     rd_nl_parse_solver(nl, NULL, d); /* defaults */
     int rc = RD_ENOMEM;
@@ -580,6 +578,39 @@ rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
     if (rc != RD_OK || d->nerrors > errors0)
         rd_netlist_free(&nl);
     return nl;
+}
+
+rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
+                            const char *const *analysis_types, const rd_override *ov, size_t nov,
+                            rd_diag *d)
+{
+    rd_node *root = rd_yaml_load_file(path, d);
+    return root ? load_root(root, path, NULL, types, analysis_types, ov, nov, d) : NULL;
+}
+
+rd_netlist *rd_netlist_load_text(const char *name, const char *text, size_t len, const char *dir,
+                                 const rd_block_type *const *types,
+                                 const char *const *analysis_types, const rd_override *ov,
+                                 size_t nov, rd_diag *d)
+{
+    rd_node *root = rd_yaml_load_string(name, text, len, d);
+    rd_netlist *nl =
+        root ? load_root(root, name, dir ? dir : ".", types, analysis_types, ov, nov, d) : NULL;
+    if (nl && !(nl->text = rd_strdup_len(text, len))) {
+        rd_diag_add(d, RD_SEV_ERROR, name, 0, 0, "out of memory");
+        rd_netlist_free(&nl);
+    }
+    if (nl)
+        nl->text_len = len;
+    return nl;
+}
+
+rd_netlist *rd_netlist_reload(const rd_netlist *nl, const rd_override *ov, size_t nov, rd_diag *d)
+{
+    if (nl->text)
+        return rd_netlist_load_text(nl->path, nl->text, nl->text_len, nl->dir, nl->types,
+                                    nl->analysis_types, ov, nov, d);
+    return rd_netlist_load(nl->path, nl->types, nl->analysis_types, ov, nov, d);
 }
 
 void rd_netlist_free(rd_netlist **nlp)
@@ -607,6 +638,7 @@ void rd_netlist_free(rd_netlist **nlp)
     free((void *)nl->analyses);
     free(nl->path);
     free(nl->dir);
+    free(nl->text);
     free(nl->title);
     rd_node_free(&nl->owned_extra);
     rd_node_free(&nl->root);

@@ -83,8 +83,11 @@ typedef struct rd_override {
 } rd_override;
 
 typedef struct rd_netlist {
-    char *path;    /* as given */
-    char *dir;     /* folder of the file, for relative input paths */
+    char *path; /* as given (the name given to rd_netlist_load_text) */
+    char *dir;  /* folder of the file, for relative input paths */
+    char *text; /* rd_netlist_load_text: the source text (owned), for
+                   rd_netlist_reload; NULL when loaded from a file */
+    size_t text_len;
     char *title;   /* may be NULL */
     rd_node *root; /* owned */
     rd_netlist_param *params;
@@ -114,6 +117,20 @@ typedef struct rd_netlist {
 rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
                             const char *const *analysis_types, const rd_override *ov, size_t nov,
                             rd_diag *d);
+
+/* rd_netlist_load_text - as rd_netlist_load, from len bytes of YAML at text
+ * (copied and kept in the netlist). name stands for the file in diagnostics
+ * ("<string>", "model.yaml"); dir is the folder relative input paths of the
+ * netlist (fluid files, state files) are resolved against (NULL: "."). */
+rd_netlist *rd_netlist_load_text(const char *name, const char *text, size_t len, const char *dir,
+                                 const rd_block_type *const *types,
+                                 const char *const *analysis_types, const rd_override *ov,
+                                 size_t nov, rd_diag *d);
+
+/* rd_netlist_reload - load the source of nl again (its file, or its text with
+ * its name and folder) with the overrides ov/nov instead of nl's, and the same
+ * block and analysis tables. Returns the new netlist or NULL (errors in d). */
+rd_netlist *rd_netlist_reload(const rd_netlist *nl, const rd_override *ov, size_t nov, rd_diag *d);
 
 /* rd_netlist_free - free and set *nl to NULL; NULL is a no-op. */
 void rd_netlist_free(rd_netlist **nl);
