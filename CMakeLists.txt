@@ -298,3 +298,22 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordyn.pc DESTINATION ${CMAKE_INSTAL
 install(EXPORT rotordynTargets NAMESPACE rotordyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)
 configure_file(cmake/rotordynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rotordynConfig.cmake @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotordynConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotordyn)
+
+# The Python package (python/rotordyn, docs/embedding.md) where Debian's python3
+# finds it under the install prefix (cmake/install_python.cmake).
+if(TARGET rotordyn_shared)
+  set(RD_PYTHON /usr/bin/python3 CACHE FILEPATH "the python3 the package is installed for")
+  set(RD_PYTHON_DIR "" CACHE STRING
+      "install folder of the Python package, relative to the prefix (empty: Debian's dist-packages)")
+  execute_process(COMMAND ${RD_PYTHON} -c "import sys; print('%d.%d' % sys.version_info[:2])"
+                  OUTPUT_VARIABLE RD_PY_VER OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT RD_PY_VER)
+    set(RD_PY_VER 3)
+  endif()
+  set(RD_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  install(CODE "set(RD_PY_SRC \"${CMAKE_CURRENT_SOURCE_DIR}/python/rotordyn\")
+set(RD_PY_VER \"${RD_PY_VER}\")
+set(RD_PY_DIR \"${RD_PYTHON_DIR}\")
+set(RD_PY_LIB \"${CMAKE_INSTALL_LIBDIR}/librotordyn.so.${RD_SOVERSION}\")")
+  install(SCRIPT cmake/install_python.cmake)
+endif()

@@ -9,7 +9,7 @@ check libfftw3-dev liblapacke-dev libplplot-dev plplot-driver-cairo
 libcmark-gfm-dev libcmark-gfm-extensions-dev"
 # Test-only tools, one variable per feature so that each line has one owner.
 PKGS_TEST_FUZZ="clang-14 libclang-rt-14-dev"
-PKGS_TEST_PYTHON=""
+PKGS_TEST_PYTHON="python3-numpy python3-pytest python3-venv python3-setuptools"
 PKGS_TEST_MPI="libopenmpi-dev openmpi-bin"
 PKGS_TEST_BROWSER="chromium"
 if [ "${1:-}" = test ]; then

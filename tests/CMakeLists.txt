@@ -45,3 +45,11 @@ add_test(NAME test_report_browser
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
 set_tests_properties(test_report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/.ci/lsan.supp")
+# The Python package over librotordyn.so (tests/python/run.sh; skipped, exit 77,
+# when Debian's python3 lacks numpy or pytest; not in the sanitizer build,
+# which has no librotordyn.so).
+if(TARGET rotordyn_shared)
+  add_test(NAME test_python
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/python/run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(test_python PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()

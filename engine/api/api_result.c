@@ -103,30 +103,41 @@ static bool is_csv(const char *path)
     return n > 4 && strcmp(path + n - 4, ".csv") == 0;
 }
 
+/* File i of r as a table, when it is a CSV. */
+static int add_table(rd_api_result *r, size_t i)
+{
+    if (!is_csv(r->files[i].path))
+        return RD_OK;
+    rd_csv c;
+    rd_diag d;
+    rd_diag_init(&d);
+    int rc = rd_csv_parse(r->files[i].path, r->files[i].text, r->files[i].len, &c, &d);
+    rd_diag_free(&d);
+    if (rc != RD_OK) /* not a table: its text stays among the files */
+        return rc == RD_ENOMEM ? rc : RD_OK;
+    api_table *t = &r->tables[r->ntables++];
+    t->csv = c; /* kept for the cells' text */
+    return table_from_csv(t, r->files[i].path, &t->csv);
+}
+
+/* The tables in the report's order of files (its main CSV first, as
+ * {{table:NAME}} of report.h takes it), then any other CSV written. */
 static int make_tables(rd_api_result *r)
 {
     r->tables = calloc(r->nfiles + 1, sizeof(*r->tables));
-    if (!r->tables)
-        return RD_ENOMEM;
-    for (size_t i = 0; i < r->nfiles; i++) {
-        if (!is_csv(r->files[i].path))
-            continue;
-        rd_csv c;
-        rd_diag d;
-        rd_diag_init(&d);
-        int rc = rd_csv_parse(r->files[i].path, r->files[i].text, r->files[i].len, &c, &d);
-        rd_diag_free(&d);
-        if (rc == RD_ENOMEM)
-            return rc;
-        if (rc != RD_OK)
-            continue; /* not a table (its text stays among the files) */
-        api_table *t = &r->tables[r->ntables++];
-        t->csv = c; /* kept for the cells' text */
-        rc = table_from_csv(t, r->files[i].path, &t->csv);
-        if (rc != RD_OK)
-            return rc;
-    }
-    return RD_OK;
+    bool *done = calloc(r->nfiles + 1, sizeof(bool));
+    int rc = r->tables && done ? RD_OK : RD_ENOMEM;
+    for (size_t k = 0; rc == RD_OK && k < r->rep.nfiles; k++)
+        for (size_t i = 0; rc == RD_OK && i < r->nfiles; i++)
+            if (!done[i] && strcmp(r->files[i].path, shown_path(r->rep.files[k].path)) == 0) {
+                done[i] = true;
+                rc = add_table(r, i);
+            }
+    for (size_t i = 0; rc == RD_OK && i < r->nfiles; i++)
+        if (!done[i])
+            rc = add_table(r, i);
+    free(done);
+    return rc;
 }
 
 static int make_json(rd_api_result *r)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import ctypes
 import json
 import os
+import signal
 import threading
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Mapping, Optional, Tuple, Union
@@ -215,32 +216,48 @@ def _result_from(res: int, diags: List[Diagnostic]) -> Result:
 # ---- runs: callbacks, Ctrl-C ----
 
 
-_check_signals = ctypes.pythonapi.PyErr_CheckSignals
-_check_signals.restype = ctypes.c_int
-_check_signals.argtypes = []
-
-
 class _Run:
-    """The callbacks of one C call: progress to the user's function, and a
-    cancel poll that runs Python's signal handlers (a C call blocks them), so
-    that Ctrl-C stops the run at its next safe point; KeyboardInterrupt is
-    raised again once the C call has returned."""
+    """The callbacks of one C call and Ctrl-C.
+
+    While a C call runs, Python's own SIGINT handler cannot run (it runs
+    between bytecodes of the main thread). So for the duration of the call
+    the package puts in a handler that only notes the signal; the cancel
+    callback, polled by the C loops about every 20 ms, executes bytecode in
+    the main thread, which lets that handler run, and then answers "stop".
+    The run ends at its next safe point with partial results, the previous
+    handler is put back, and KeyboardInterrupt is raised (or the previous
+    handler called, when it was not Python's default). The library itself
+    installs no handler."""
 
     def __init__(self, progress: Optional[ProgressFn], cancel: Optional[CancelFn]):
         self.user_progress, self.user_cancel = progress, cancel
         self.interrupted = False
         self.error: Optional[BaseException] = None
-        self.main = threading.current_thread() is threading.main_thread()
         self.c_progress = _lib.PROGRESS_FN(self._progress) if progress else _lib.PROGRESS_FN()
         self.c_cancel = _lib.CANCEL_FN(self._cancel)
+        self.previous: Any = None
+        self.main = threading.current_thread() is threading.main_thread()
+
+    def _on_sigint(self, signum: int, frame: Any) -> None:
+        self.interrupted = True
+
+    def __enter__(self) -> "_Run":
+        if self.main:
+            try:
+                self.previous = signal.signal(signal.SIGINT, self._on_sigint)
+            except ValueError:  # not the main interpreter
+                self.main = False
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self.main:
+            signal.signal(signal.SIGINT, self.previous)
 
     def _progress(self, ctx, label, done, total, unit, event) -> None:
         if self.error is not None:
             return
         try:
             self.user_progress(_s(label), done, total, _s(unit), event)  # type: ignore[misc]
-        except KeyboardInterrupt:
-            self.interrupted = True
         except BaseException as e:  # raised again after the C call
             self.error = e
 
@@ -248,26 +265,30 @@ class _Run:
         if self.interrupted or self.error is not None:
             return True
         try:
-            if self.main:
-                _check_signals()
             if self.user_cancel is not None and self.user_cancel():
                 return True
-        except KeyboardInterrupt:
-            self.interrupted = True
-            return True
         except BaseException as e:
             self.error = e
             return True
-        return False
+        return self.interrupted
 
     def opts(self, outdir: Optional[PathLike], plots: bool) -> _lib.RunOpts:
         return _lib.RunOpts(_b(outdir), bool(plots), self.c_progress, self.c_cancel, None)
 
-    def after(self) -> None:
+    def after(self, result: Optional["Result"] = None) -> None:
+        """Raise what the callbacks caught; a KeyboardInterrupt carries the
+        partial result as ``.result``."""
         if self.error is not None:
             raise self.error
-        if self.interrupted:
-            raise KeyboardInterrupt
+        if not self.interrupted:
+            return
+        prev = self.previous
+        if callable(prev) and prev is not signal.default_int_handler:
+            prev(signal.SIGINT, None)
+            return
+        e = KeyboardInterrupt()
+        e.result = result  # type: ignore[attr-defined]
+        raise e
 
 
 # ---- models ----
@@ -426,7 +447,7 @@ class Model:
         run = _Run(progress, cancel)
         opts = run.opts(outdir, plots)
         res = ctypes.c_void_p()
-        with self._lock:
+        with self._lock, run:
             h = self._handle()
             if isinstance(analysis, str) and not _looks_like_spec(analysis):
                 rc = lib.rd_api_run(h, analysis.encode(), ctypes.byref(opts), ctypes.byref(res))
@@ -438,9 +459,13 @@ class Model:
                     h, data, len(data), ctypes.byref(opts), ctypes.byref(res)
                 )
                 what = "analysis spec"
-            return self._finish(rc, res, run, what)
+        return self._finish(rc, res, run, what)
 
     def _finish(self, rc: int, res: ctypes.c_void_p, run: _Run, what: str) -> Result:
+        with self._lock:
+            return self._finish_locked(rc, res, run, what)
+
+    def _finish_locked(self, rc: int, res: ctypes.c_void_p, run: _Run, what: str) -> Result:
         diags = self._diags()
         if not res:
             run.after()
@@ -450,7 +475,7 @@ class Model:
             result = _result_from(res.value, diags)  # type: ignore[arg-type]
         finally:
             lib.rd_api_result_free(ctypes.byref(res))
-        run.after()
+        run.after(result)
         if result.status == "failed":
             raise AnalysisError(f"rotordyn: {what} failed: {result.message}", diags, result)
         return result
@@ -532,9 +557,9 @@ def fit(
         run = _Run(None, None)
         opts = run.opts(outdir, plots)
         res = ctypes.c_void_p()
-        with m._lock:
+        with m._lock, run:
             rc = lib.rd_api_fit(m._handle(), _b(spec), ctypes.byref(opts), ctypes.byref(res))
-            return m._finish(rc, res, run, f"fit {spec}")
+        return m._finish(rc, res, run, f"fit {spec}")
     finally:
         m.close()
 
