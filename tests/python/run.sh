@@ -13,5 +13,6 @@ if ! "$PY" -c 'import numpy, pytest' 2>/dev/null; then
 fi
 export ROTORDYN_LIBRARY="$BUILD/librotordyn.so" ROTORDYN_BIN="$BUILD/rotordyn"
 export PYTHONPATH="$SRC/python" PYTHONDONTWRITEBYTECODE=1 RD_SOURCE_DIR="$SRC"
-cd "$SRC"
+# in a scratch folder: an in-memory run that wrote a file would show there
+W="$BUILD/tests/python_tmp"; rm -rf "$W"; mkdir -p "$W"; cd "$W"
 exec "$PY" -m pytest -q -p no:cacheprovider "$SRC/tests/python"

@@ -354,3 +354,29 @@ def test_block_types_match_the_cli() -> None:
 def one_type(name: str):
     return subprocess.run([BIN, "blocks", name], check=True, capture_output=True,
                           text=True).stdout.splitlines()
+
+
+# ---- the examples (examples/python/) still run ----
+
+
+@pytest.mark.parametrize(
+    "name, outputs",
+    [
+        ("design_loop", ["campbell_k.csv"]),
+        ("mrd_current", ["mrd_current.csv", "rotor_vs_current.csv"]),
+        ("fit", ["fit_data.csv", "saberi_sam31.yaml"]),
+    ],
+)
+def test_example_runs(name: str, outputs: list, tmp_path: Path) -> None:
+    import sys
+
+    env = dict(os.environ, PYTHONPATH=str(SRC / "python"), MPLBACKEND="Agg")
+    p = subprocess.run([sys.executable, str(SRC / "examples/python" / f"{name}.py"),
+                        str(tmp_path)], env=env, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    for f in outputs:
+        assert (tmp_path / f).stat().st_size > 0
+    if name == "design_loop":  # stiffer supports, higher first critical speed
+        wc = [float(line.split("critical speed ")[1].split()[0])
+              for line in p.stdout.splitlines() if "critical speed" in line]
+        assert len(wc) == 3 and wc[0] < wc[1] < wc[2]
