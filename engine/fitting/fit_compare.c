@@ -270,7 +270,7 @@ static int write_all(const rd_fit_app_opts *o, const char *dir, rd_fit_app *a)
                          : write_log(p, a, &o->sink);
         if (w != RD_OK)
             rc = RD_EIO;
-        else if (k == 1) {
+        else if (k == 1 && !o->no_plots) {
             rd_plot_opts po;
             rd_plot_opts_default(&po);
             const char *base = strrchr(a->spec.spec_path, '/');
