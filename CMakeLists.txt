@@ -117,13 +117,15 @@ set(RD_LAYERS
   "cli       engine/cli       base io models netlist solvers model plot analyses fitting blocks")
 # Third-party libraries, each used by exactly one layer.
 set(RD_DEPS_io PkgConfig::YAML)
-set(RD_DEPS_solvers
+set(RD_DEPS_sundials
   SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-  SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
-  PkgConfig::FFTW3 PkgConfig::LAPACKE Ceres::ceres Threads::Threads)
+  SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu)
+# solvers' libraries but Ceres (the shared library links Debian's libceres.so instead)
+set(RD_DEPS_solvers_common ${RD_DEPS_sundials} PkgConfig::FFTW3 PkgConfig::LAPACKE Threads::Threads)
 if(RD_MPI_ACTIVE)
-  list(APPEND RD_DEPS_solvers MPI::MPI_C)
+  list(APPEND RD_DEPS_solvers_common MPI::MPI_C)
 endif()
+set(RD_DEPS_solvers ${RD_DEPS_solvers_common} Ceres::ceres)
 set(RD_DEPS_plot PkgConfig::PLPLOT)
 if(CMARK_GFM_FOUND)
   set(RD_DEPS_analyses PkgConfig::CMARK_GFM)
@@ -220,10 +222,7 @@ if(NOT RD_SANITIZE)
     $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rotordyn>)
   target_compile_definitions(rotordyn_shared PUBLIC RD_VERSION="${PROJECT_VERSION}")
   target_link_libraries(rotordyn_shared PRIVATE
-    ${RD_DEPS_io} ${RD_DEPS_plot} PkgConfig::FFTW3 PkgConfig::LAPACKE Threads::Threads
-    SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-    SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse
-    SUNDIALS::sunlinsolklu ${RD_CERES_SHARED} m)
+    ${RD_DEPS_io} ${RD_DEPS_solvers_common} ${RD_DEPS_plot} ${RD_DEPS_analyses} ${RD_CERES_SHARED} m)
 endif()
 
 # The CLI layer as a library of its own (the binary, the man page generator).

@@ -177,8 +177,12 @@ static void point_compute(const rd_an_env *env, const char *name, const char *se
     char *text = rd_strdup(set);
     size_t nov = 0;
     rd_override *ov = text ? point_overrides(env->opts, text, &nov) : NULL;
-    /* reload, not load: a netlist given as text by an embedding host has no file */
-    rd_netlist *nl = ov ? rd_netlist_reload(env->nl, ov, nov, &d) : NULL;
+    /* reload when there is a netlist (an embedding host's text has no file);
+     * an MPI rank serving points has only the run options */
+    rd_netlist *nl = !ov       ? NULL
+                     : env->nl ? rd_netlist_reload(env->nl, ov, nov, &d)
+                               : rd_netlist_load(env->opts->netlist_path, env->opts->types,
+                                                 rd_analysis_names(), ov, nov, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     const rd_node *outer = m ? find_path(m->nl, name) : NULL;
     const rd_node *inner = outer ? rd_node_get(outer, "analysis") : NULL;
