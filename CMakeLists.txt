@@ -42,7 +42,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS
-             ida nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband
+             idas nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband
              sunmatrixsparse sunlinsolklu)
 pkg_check_modules(YAML    REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CHECK   REQUIRED IMPORTED_TARGET check)
@@ -118,7 +118,7 @@ set(RD_LAYERS
 # Third-party libraries, each used by exactly one layer.
 set(RD_DEPS_io PkgConfig::YAML)
 set(RD_DEPS_sundials
-  SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  SUNDIALS::idas SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu)
 # solvers' libraries but Ceres (the shared library links Debian's libceres.so instead)
 set(RD_DEPS_solvers_common ${RD_DEPS_sundials} PkgConfig::FFTW3 PkgConfig::LAPACKE Threads::Threads)

@@ -1,8 +1,10 @@
-/* ida_driver.c - IDA lifecycle, linear-solver choice, output loop (ida_driver.h);
- * the system itself comes through the rd_dae table only (dae.h). */
+/* ida_driver.c - IDA lifecycle, linear-solver choice, output loop, forward
+ * sensitivities (ida_driver.h); the system itself comes through the rd_dae
+ * table only (dae.h). Linked against SUNDIALS' IDAS, which has every IDA*
+ * call of IDA plus the sensitivity ones (docs/toolchain.md). */
 #include "solvers/ida_driver.h"
 
-#include <ida/ida.h>
+#include <idas/idas.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdarg.h>
@@ -41,6 +43,13 @@ struct rd_sim {
     long step_count;
     char err[1024];
     char ida_msg[512];
+    /* forward sensitivities (opts.nsens > 0) */
+    N_Vector *yS, *ypS;
+    double *j0, *jd;  /* nnz: F_y = J(0) and F_y' = J(1) - J(0) at (jt, jy, jyp) */
+    double *jy, *jyp; /* n each: the state they were made at */
+    double jt;
+    bool jvalid;
+    long jpairs;
 };
 
 rd_sim_opts rd_sim_opts_default(void)
@@ -215,6 +224,102 @@ static int set_options(rd_sim *s)
     return rc;
 }
 
+/* ---- forward sensitivities ---- */
+
+/* F_y and F_y' at (t, y, yp) from two iteration matrices, J(0) and J(1): the
+ * DAE's J(cj) is affine in cj. The staggered corrector calls the
+ * sensitivity residual several times at one accepted state: made once. */
+static int sens_jacobians(rd_sim *s, double t, const double *y, const double *yp)
+{
+    size_t n = s->n, nnz = s->dae.nnz;
+    if (s->jvalid && t == s->jt && memcmp(y, s->jy, n * sizeof(double)) == 0 &&
+        memcmp(yp, s->jyp, n * sizeof(double)) == 0)
+        return 0;
+    s->jvalid = false;
+    int rc = s->dae.jacobian(s->dae.user, t, 0.0, y, yp, s->j0);
+    if (rc == 0)
+        rc = s->dae.jacobian(s->dae.user, t, 1.0, y, yp, s->jd);
+    if (rc != 0)
+        return rc;
+    for (size_t k = 0; k < nnz; k++)
+        s->jd[k] -= s->j0[k];
+    memcpy(s->jy, y, n * sizeof(double));
+    memcpy(s->jyp, yp, n * sizeof(double));
+    s->jt = t;
+    s->jvalid = true;
+    s->jpairs++;
+    return 0;
+}
+
+/* IDASensResFn: resS_k = F_y yS_k + F_y' ypS_k (the variational equations). */
+static int sens_res_fn(int ns, sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, N_Vector *yS,
+                       N_Vector *ypS, N_Vector *rS, void *user, N_Vector t1, N_Vector t2,
+                       N_Vector t3)
+{
+    (void)rr;
+    (void)t1;
+    (void)t2;
+    (void)t3;
+    rd_sim *s = user;
+    const rd_dae *d = &s->dae;
+    int rc = sens_jacobians(s, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp));
+    if (rc != 0)
+        return rc;
+    for (int k = 0; k < ns; k++) {
+        const double *v = N_VGetArrayPointer(yS[k]), *vp = N_VGetArrayPointer(ypS[k]);
+        double *r = N_VGetArrayPointer(rS[k]);
+        memset(r, 0, s->n * sizeof(double));
+        for (size_t col = 0; col < s->n; col++)
+            for (size_t p = d->colptr[col]; p < d->colptr[col + 1]; p++)
+                r[d->rowind[p]] += s->j0[p] * v[col] + s->jd[p] * vp[col];
+    }
+    return 0;
+}
+
+/* IDASensInit with yS0 = opts.sens0 and ypS0 = 0 (IDACalcIC corrects both). */
+static int sens_setup(rd_sim *s, rd_sim_init init)
+{
+    int ns = (int)s->opts.nsens;
+    if (init == RD_SIM_IC_GIVEN || !s->opts.sens0) {
+        set_err(s, "sensitivities need sens0 and an initial-condition calculation");
+        return RD_EINVAL;
+    }
+    s->yS = N_VCloneVectorArray(ns, s->y);
+    s->ypS = N_VCloneVectorArray(ns, s->y);
+    s->j0 = malloc((s->dae.nnz + 1) * sizeof(double));
+    s->jd = malloc((s->dae.nnz + 1) * sizeof(double));
+    s->jy = malloc(s->n * sizeof(double));
+    s->jyp = malloc(s->n * sizeof(double));
+    if (!s->yS || !s->ypS || !s->j0 || !s->jd || !s->jy || !s->jyp) {
+        set_err(s, "out of memory for %d sensitivities", ns);
+        return RD_ENOMEM;
+    }
+    for (int k = 0; k < ns; k++) {
+        memcpy(N_VGetArrayPointer(s->yS[k]), s->opts.sens0 + (size_t)k * s->n,
+               s->n * sizeof(double));
+        N_VConst(0.0, s->ypS[k]);
+    }
+    int rc = check_flag(s, IDASensInit(s->ida, ns, IDA_STAGGERED, sens_res_fn, s->yS, s->ypS),
+                        "IDASensInit");
+    if (rc == RD_OK)
+        rc = check_flag(s, IDASensEEtolerances(s->ida), "IDASensEEtolerances");
+    if (rc == RD_OK)
+        rc = check_flag(s, IDASetSensErrCon(s->ida, s->opts.sens_errcon), "IDASetSensErrCon");
+    return rc;
+}
+
+int rd_sim_sens(const rd_sim *s, double *yS)
+{
+    if (!s->yS)
+        return RD_EINVAL;
+    sunrealtype t = 0;
+    if (IDAGetSens(s->ida, &t, s->yS) < 0)
+        return RD_ESOLVER;
+    for (size_t k = 0; k < s->opts.nsens; k++)
+        memcpy(yS + k * s->n, N_VGetArrayPointer(s->yS[k]), s->n * sizeof(double));
+    return RD_OK;
+}
+
 static int initial_conditions(rd_sim *s, rd_sim_init init, const double *y0, const double *yp0)
 {
     double *y = N_VGetArrayPointer(s->y), *yp = N_VGetArrayPointer(s->yp);
@@ -234,6 +339,8 @@ static int initial_conditions(rd_sim *s, rd_sim_init init, const double *y0, con
     rc = set_options(s);
     if (rc == RD_OK)
         rc = make_linear_solver(s);
+    if (rc == RD_OK && s->opts.nsens > 0)
+        rc = sens_setup(s, init);
     if (rc != RD_OK || init == RD_SIM_IC_GIVEN)
         return rc;
     double tic = s->t0 + (s->opts.ic_horizon > 0 ? s->opts.ic_horizon : 1e-3);
@@ -244,6 +351,8 @@ static int initial_conditions(rd_sim *s, rd_sim_init init, const double *y0, con
     rc = check_flag(s, IDACalcIC(s->ida, icopt, tic), what);
     if (rc == RD_OK)
         rc = check_flag(s, IDAGetConsistentIC(s->ida, s->y, s->yp), "IDAGetConsistentIC");
+    if (rc == RD_OK && s->yS)
+        rc = check_flag(s, IDAGetSensConsistentIC(s->ida, s->yS, s->ypS), "IDAGetSensConsistentIC");
     return rc;
 }
 
@@ -432,6 +541,9 @@ void rd_sim_stats_get(const rd_sim *s, rd_sim_stats *st)
     st->unknowns = s->n;
     st->nnz = s->dae.nnz;
     st->bandwidth = s->dae.bandwidth;
+    if (s->yS && IDAGetSensNumResEvals(s->ida, &v) == IDA_SUCCESS)
+        st->sens_res_evals = v;
+    st->sens_jac_pairs = s->jpairs;
 }
 
 const char *rd_sim_errmsg(const rd_sim *s)
@@ -454,6 +566,14 @@ void rd_sim_free(rd_sim **ps)
     for (size_t i = 0; i < sizeof(vs) / sizeof(vs[0]); i++)
         if (*vs[i])
             N_VDestroy(*vs[i]);
+    if (s->yS)
+        N_VDestroyVectorArray(s->yS, (int)s->opts.nsens);
+    if (s->ypS)
+        N_VDestroyVectorArray(s->ypS, (int)s->opts.nsens);
+    free(s->j0);
+    free(s->jd);
+    free(s->jy);
+    free(s->jyp);
     free(s->jval);
     free(s->root_dir);
     if (s->ctx)

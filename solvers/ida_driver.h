@@ -1,4 +1,5 @@
-/* ida_driver.h - one integration of an implicit DAE (dae.h) with SUNDIALS IDA.
+/* ida_driver.h - one integration of an implicit DAE (dae.h) with SUNDIALS IDAS
+ * (IDA with forward sensitivities; the same IDA* calls, docs/toolchain.md).
  *
  * Lifecycle (SUNDIALS style): rd_sim_create -> rd_sim_run (once or several
  * times, each continuing in time) -> rd_sim_free(&s). Output goes to callbacks
@@ -44,6 +45,18 @@ typedef struct rd_sim_opts {
      * compiled copies of solvers/sun_fast.h (bitwise the same results; the
      * benchmarks' baseline) [false] */
     bool library_kernels;
+    /* Forward sensitivities (IDAS) of the state to nsens directions of its
+     * initial value, 0 = none. sens0 (n x nsens, column k = dy(t0)/dp_k; read
+     * by rd_sim_create only, not copied) gives the differential components;
+     * IDACalcIC makes the algebraic ones consistent, as for y0. The
+     * sensitivity residual is F_y s + F_y' s' with F_y = J(0) and F_y' =
+     * J(1) - J(0) from the DAE's iteration matrix J(cj) = F_y + cj F_y'
+     * (dae.h), evaluated once per step and state. sens_errcon: the
+     * sensitivities take part in the local error test (else only their
+     * Newton iteration is converged, on the state's step sequence). */
+    size_t nsens;
+    const double *sens0;
+    bool sens_errcon;
 } rd_sim_opts;
 
 /* rd_sim_opts_default - rtol 1e-6, everything else IDA's or the driver's default. */
@@ -62,6 +75,7 @@ typedef struct rd_sim_stats {
     double h_min, h_max, h_last;
     const char *linear; /* "dense" | "band" | "klu" (static) */
     size_t unknowns, nnz, bandwidth;
+    long sens_res_evals, sens_jac_pairs; /* sensitivity residuals, J(0)/J(1) pairs made */
 } rd_sim_stats;
 
 /* Called at an output time or a root t [s] with the state y and y' (n each,
@@ -94,6 +108,11 @@ int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out
 /* rd_sim_state - current time [s]; *y and *yp (may be NULL) get the state
  * (n each, owned by the sim, valid until the next rd_sim_run or rd_sim_free). */
 double rd_sim_state(const rd_sim *s, const double **y, const double **yp);
+
+/* rd_sim_sens - the nsens sensitivities dy/dp_k at the current time into yS
+ * (n x nsens, column-major, caller-owned). RD_OK, or RD_EINVAL when the sim
+ * was made without sensitivities, RD_ESOLVER when IDAS cannot give them. */
+int rd_sim_sens(const rd_sim *s, double *yS);
 
 /* rd_sim_stats_get - counters so far into *st. */
 void rd_sim_stats_get(const rd_sim *s, rd_sim_stats *st);

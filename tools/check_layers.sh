@@ -27,7 +27,7 @@ STRIP='s{(/\*.*?\*/)|(//[^\n]*)|("(?:\\.|[^"\\\n])*")|(\x27(?:\\.|[^\x27\\\n])*\
 PRINTS='\b(stderr|stdout)\b|\b(v?printf|puts|perror|putchar)[[:space:]]*\('
 PRINT_SYMS='stderr|stdout|v?printf|puts|perror|putchar|__printf_chk'
 # header prefix -> the one layer that may include it
-THIRD_PARTY="yaml.h:io plplot.h:plot mpi.h:solvers lapacke.h:solvers fftw3.h:solvers ceres/:solvers ida/:solvers
+THIRD_PARTY="yaml.h:io plplot.h:plot mpi.h:solvers lapacke.h:solvers fftw3.h:solvers ceres/:solvers ida/:solvers idas/:solvers
 nvector/:solvers sundials/:solvers sunlinsol/:solvers sunmatrix/:solvers"
 bad=0; seen=""
 while IFS='|' read -r head deps objs; do
