@@ -188,8 +188,15 @@ static void sim_release(rd_rotor_sim *s)
     free(s);
 }
 
-int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0,
-                        rd_init_kind init, const double *y0, const double *yp0, bool poincare)
+/* The sensitivities a run carries (none: n = 0). */
+typedef struct sens_req {
+    size_t n;
+    const double *s0;
+    bool errcon;
+} sens_req;
+
+static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_init_kind init,
+                  const double *y0, const double *yp0, bool poincare, const sens_req *sens)
 {
     *out = NULL;
     rd_rotor_sim *s = calloc(1, sizeof(*s));
@@ -211,6 +218,9 @@ int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, dou
     /* IDACalcIC's time scale: a fraction of a revolution or 1 ms */
     double w = fabs(sp->w0) > 1.0 ? fabs(sp->w0) : 1.0;
     o.ic_horizon = fmin(1e-3, 0.1 / w);
+    o.nsens = sens->n;
+    o.sens0 = sens->s0;
+    o.sens_errcon = sens->errcon;
     rd_sim_init ic = RD_SIM_IC_ALGEBRAIC;
     double *ys = NULL;
     if (init == RD_INIT_STATIC) {
@@ -244,6 +254,25 @@ int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, dou
     }
     *out = s;
     return rc;
+}
+
+int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0,
+                        rd_init_kind init, const double *y0, const double *yp0, bool poincare)
+{
+    const sens_req none = {0, NULL, false};
+    return create(out, m, sp, t0, init, y0, yp0, poincare, &none);
+}
+
+int rd_rotor_sim_create_sens(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0,
+                             const double *y0, size_t nsens, const double *sens0, bool errcon)
+{
+    const sens_req req = {nsens, sens0, errcon};
+    return create(out, m, sp, t0, RD_INIT_STATE, y0, NULL, false, &req);
+}
+
+int rd_rotor_sim_sens(const rd_rotor_sim *s, double *yS)
+{
+    return s->sim ? rd_sim_sens(s->sim, yS) : RD_EINVAL;
 }
 
 static int out_fn(void *user, double t, const double *y, const double *yp)

@@ -67,6 +67,21 @@ typedef struct rd_rotor_sim rd_rotor_sim;
 int rd_rotor_sim_create(rd_rotor_sim **s, rd_model *m, const rd_speed *sp, double t0,
                         rd_init_kind init, const double *y0, const double *yp0, bool poincare);
 
+/* rd_rotor_sim_create_sens - as rd_rotor_sim_create from the state y0 (2N,
+ * copied; IDACalcIC makes its algebraic part consistent), no Poincare root,
+ * with nsens forward sensitivities of the state to its initial value (IDAS):
+ * sens0 (2N x nsens column-major, read here only) holds the initial
+ * direction of each; their algebraic components are made consistent like
+ * y0's. errcon: the sensitivities take part in the local error test.
+ * rd_rotor_sim_sens reads them after a run. Returns as rd_rotor_sim_create. */
+int rd_rotor_sim_create_sens(rd_rotor_sim **s, rd_model *m, const rd_speed *sp, double t0,
+                             const double *y0, size_t nsens, const double *sens0, bool errcon);
+
+/* rd_rotor_sim_sens - the sensitivities dy(t)/dp_k at the current time t into
+ * yS (2N x nsens column-major, caller-owned). RD_OK; RD_EINVAL when the sim
+ * has none; RD_ESOLVER when IDAS cannot give them. */
+int rd_rotor_sim_sens(const rd_rotor_sim *s, double *yS);
+
 /* rd_rotor_sim_run - integrate to t_end [s]: out at t0 + k dt_out (k >= 1;
  * k = 0 too on the first run when at_start), on_root once per revolution
  * (poincare). Either may be NULL; user goes to both. Returns RD_OK, RD_EINTR
