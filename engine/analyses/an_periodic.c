@@ -5,8 +5,9 @@
  * A short transient (`settle` revolutions) gives the first guess y0; Newton
  * (shooting.c) then solves Phi_T(y0) - y0 = 0 over the shooting unknowns, and
  * the multipliers come from the monodromy provider's accurate matrix at the
- * converged orbit (default: central finite differences, with the error
- * estimate multiplier_error_estimate). The method, its error and the free
+ * converged orbit (`monodromy`: forward sensitivities of the variational
+ * equations [default, shooting_sens.h] or central finite differences, each
+ * with its error estimate multiplier_error_estimate). The method, its error and the free
  * subsystems are described in shooting.c and docs/periodic.md §1-2.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -19,6 +20,7 @@
 #include "analyses/an_common.h"
 #include "analyses/analysis.h"
 #include "analyses/shooting.h"
+#include "analyses/shooting_sens.h"
 #include "base/fileio.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
@@ -39,11 +41,13 @@ typedef struct pe_cfg {
     size_t nnode, nsig;
     char *file, *mult_file;
     char *bearing; /* which phi-dependent models the run uses */
+    rd_shoot_monodromy_fn mono;
+    const char *mono_name; /* `monodromy` (static) */
 } pe_cfg;
 
 static const char *const pe_keys[] = {
-    "speed", "period",         "settle",       "initial", "samples_per_rev",
-    "tol",   "max_iterations", "perturbation", "node",    NULL};
+    "speed",        "period", "settle",    "initial", "samples_per_rev", "tol", "max_iterations",
+    "perturbation", "node",   "monodromy", NULL};
 
 static void pe_free(void *p)
 {
@@ -120,6 +124,7 @@ static int pe_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         rd_node_error(d, an, "tol > 0, 0 < perturbation < 1 and max_iterations >= 1");
         rc = RD_EINVAL;
     }
+    rc |= rd_shoot_parse_monodromy(an, &c->mono, &c->mono_name, d);
     rc |= parse_initial(env, an, c, d);
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
@@ -190,7 +195,9 @@ static void report_newton(const pe_cfg *c, const rd_shoot *sh, const rd_shoot_it
     rd_report_num(rep, "residual_norm", nw->hist[nw->nhist - 1], NULL);
     rd_report_str(rep, "residual_history", hist);
     rd_report_num(rep, "tol", c->tol, NULL);
-    rd_report_num(rep, "perturbation", c->pert, NULL);
+    rd_report_str(rep, "monodromy", c->mono_name);
+    if (c->mono == rd_shoot_monodromy_fd)
+        rd_report_num(rep, "perturbation", c->pert, NULL);
     rd_report_num(rep, "shooting_unknowns", (double)sh->ns, NULL);
     rd_report_num(rep, "free_dofs", (double)nfree, NULL);
     rd_report_num(rep, "period", sh->T, "s");
@@ -273,6 +280,7 @@ static int pe_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_shoot_opts so = {c->k, c->samples, c->tol, c->max_iter, c->pert, false};
     if ((rc = rd_shoot_create(&sh, env->m, &sp, &so)) != RD_OK)
         goto out;
+    sh->monodromy = c->mono;
     if ((rc = rd_shoot_unknowns(sh, y0, yp0, &nfree)) != RD_OK) {
         rd_report_fail(rep, "no shooting unknowns: the model has no stiffness or damping");
         goto out;

@@ -43,6 +43,7 @@
 #include <string.h>
 
 #include "analyses/shooting.h"
+#include "analyses/shooting_sens.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
 #include "model/linearise.h"
@@ -64,7 +65,7 @@ int rd_shoot_create(rd_shoot **out, rd_model *m, const rd_speed *sp, const rd_sh
     sh->s = malloc(sh->n * sizeof(double));
     sh->peak = calloc(sh->n, sizeof(double));
     sh->idx = malloc(sh->n * sizeof(size_t));
-    sh->monodromy = rd_shoot_monodromy_fd;
+    sh->monodromy = rd_shoot_monodromy_sens; /* shooting_sens.h; _fd the alternative */
     if (!sh->s || !sh->peak || !sh->idx) {
         rd_shoot_free(&sh);
         return RD_ENOMEM;

@@ -1,0 +1,121 @@
+/* shooting_sens.c - the sensitivity monodromy provider (shooting_sens.h).
+ *
+ * Why sensitivities: the finite-difference provider needs n_s + 1 runs of one
+ * period per Newton matrix (97 on the paper rotor) and, at a loose rtol, its
+ * differences are dominated by the integration noise divided by the step
+ * (rtol 1e-4: h = 1e-2, errors of order 1). The variational equations
+ * F_y dy + F_y' dy' = 0 integrated next to the state (IDAS, staggered
+ * corrector, the state's iteration matrix reused) give the derivative of the
+ * flow in one run, to the integrator's own accuracy, for the price of n_s
+ * back-substitutions and n_s sparse products per corrector iteration plus
+ * two Jacobian evaluations per step (docs/periodic.md §2 has the measured
+ * costs). References: Hindmarsh et al., "SUNDIALS: Suite of nonlinear and
+ * differential/algebraic equation solvers", ACM TOMS 31 (2005), and the
+ * IDAS user guide (forward sensitivity analysis, staggered corrector).
+ */
+#include "analyses/shooting_sens.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+#include "base/rd_string.h"
+
+static void add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
+{
+    sum->steps += st->steps;
+    sum->res_evals += st->res_evals;
+    sum->jac_evals += st->jac_evals;
+    sum->err_fails += st->err_fails;
+    sum->nl_fails += st->nl_fails;
+    sum->nl_iters += st->nl_iters;
+    sum->sens_res_evals += st->sens_res_evals;
+    sum->sens_jac_pairs += st->sens_jac_pairs;
+    sum->linear = st->linear;
+    sum->unknowns = st->unknowns;
+    sum->nnz = st->nnz;
+    sum->bandwidth = st->bandwidth;
+}
+
+/* One run with the ns sensitivities; Mo as in the contract. S: n x ns work. */
+static int sens_run(rd_shoot *sh, const double *y0, bool errcon, double *S, double *Mo)
+{
+    const size_t n = sh->n, ns = sh->ns;
+    memset(S, 0, n * ns * sizeof(double));
+    for (size_t c = 0; c < ns; c++)
+        S[c * n + sh->idx[c]] = sh->s[sh->idx[c]];
+    rd_rotor_sim *sim = NULL;
+    int rc = rd_rotor_sim_create_sens(&sim, sh->m, &sh->sp, sh->sp.t0, y0, ns, S, errcon);
+    if (rc == RD_OK)
+        rc = rd_rotor_sim_run(sim, sh->sp.t0 + sh->T, 0, false, NULL, NULL, NULL);
+    if (rc == RD_OK)
+        rc = rd_rotor_sim_sens(sim, S);
+    if (rc == RD_OK) {
+        for (size_t r = 0; r < ns; r++) {
+            size_t i = sh->idx[r];
+            for (size_t c = 0; c < ns; c++)
+                Mo[r * ns + c] = S[c * n + i] / sh->s[i];
+        }
+    } else if (!sh->err) {
+        sh->err = rd_asprintf("the sensitivity run from t = %.6g s: %s", sh->sp.t0,
+                              sim ? rd_rotor_sim_errmsg(sim) : "cannot set up the run");
+    }
+    if (sim) {
+        rd_sim_stats st;
+        rd_rotor_sim_stats(sim, &st);
+        add_stats(&sh->st, &st);
+    }
+    rd_rotor_sim_free(&sim);
+    sh->runs++;
+    return rc;
+}
+
+int rd_shoot_monodromy_sens(rd_shoot *sh, void *user, const double *y0, const double *yT,
+                            double *Mo, double *err)
+{
+    (void)user;
+    (void)yT;
+    const size_t ns = sh->ns;
+    double *S = malloc(sh->n * ns * sizeof(double));
+    double *M0 = err ? malloc(ns * ns * sizeof(double)) : NULL;
+    int rc = RD_ENOMEM;
+    if (!S || (err && !M0))
+        goto out;
+    if ((rc = sens_run(sh, y0, false, S, err ? M0 : Mo)) != RD_OK || !err)
+        goto out;
+    if ((rc = sens_run(sh, y0, true, S, Mo)) != RD_OK)
+        goto out;
+    *err = 0;
+    for (size_t c = 0; c < ns; c++) {
+        double s2 = 0;
+        for (size_t r = 0; r < ns; r++) {
+            double d = Mo[r * ns + c] - M0[r * ns + c];
+            s2 += d * d;
+        }
+        *err = fmax(*err, sqrt(s2));
+    }
+out:
+    free(S);
+    free(M0);
+    return rc;
+}
+
+int rd_shoot_parse_monodromy(const rd_node *an, rd_shoot_monodromy_fn *fn, const char **name,
+                             rd_diag *d)
+{
+    const rd_node *n = rd_node_get(an, "monodromy");
+    *fn = rd_shoot_monodromy_sens;
+    *name = "sensitivity";
+    if (!n)
+        return RD_OK;
+    if (n->kind == RD_NODE_SCALAR && strcmp(n->text, "sensitivity") == 0)
+        return RD_OK;
+    if (n->kind == RD_NODE_SCALAR && strcmp(n->text, "differences") == 0) {
+        *fn = rd_shoot_monodromy_fd;
+        *name = "differences";
+        return RD_OK;
+    }
+    rd_node_error(d, n, "monodromy: expected sensitivity or differences");
+    return RD_EINVAL;
+}
