@@ -21,6 +21,7 @@
 
 #include "base/rd_status.h"
 #include "base/rd_string.h"
+#include "solvers/linalg.h"
 
 static void add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
 {
@@ -39,14 +40,14 @@ static void add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
 }
 
 /* One run with the ns sensitivities; Mo as in the contract. S: n x ns work. */
-static int sens_run(rd_shoot *sh, const double *y0, bool errcon, double *S, double *Mo)
+static int sens_run(rd_shoot *sh, const double *y0, double tol_scale, double *S, double *Mo)
 {
     const size_t n = sh->n, ns = sh->ns;
     memset(S, 0, n * ns * sizeof(double));
     for (size_t c = 0; c < ns; c++)
         S[c * n + sh->idx[c]] = sh->s[sh->idx[c]];
     rd_rotor_sim *sim = NULL;
-    int rc = rd_rotor_sim_create_sens(&sim, sh->m, &sh->sp, sh->sp.t0, y0, ns, S, errcon);
+    int rc = rd_rotor_sim_create_sens(&sim, sh->m, &sh->sp, sh->sp.t0, y0, ns, S, tol_scale);
     if (rc == RD_OK)
         rc = rd_rotor_sim_run(sim, sh->sp.t0 + sh->T, 0, false, NULL, NULL, NULL);
     if (rc == RD_OK)
@@ -71,6 +72,28 @@ static int sens_run(rd_shoot *sh, const double *y0, bool errcon, double *S, doub
     return rc;
 }
 
+/* The largest distance from a multiplier of M0 to the nearest one of M1
+ * (each ns x ns, unchanged) into *d. */
+static int multiplier_distance(size_t ns, const double *M1, const double *M0, double *d)
+{
+    double *A = malloc(ns * ns * sizeof(double)), *ev = malloc(4 * ns * sizeof(double));
+    int rc = A && ev ? RD_OK : RD_ENOMEM;
+    for (int k = 0; rc == RD_OK && k < 2; k++) {
+        memcpy(A, k ? M1 : M0, ns * ns * sizeof(double));
+        rc = rd_dense_eig(ns, A, ev + 2 * k * ns, ev + (2 * k + 1) * ns);
+    }
+    *d = 0;
+    for (size_t i = 0; rc == RD_OK && i < ns; i++) {
+        double best = INFINITY;
+        for (size_t j = 0; j < ns; j++)
+            best = fmin(best, hypot(ev[i] - ev[2 * ns + j], ev[ns + i] - ev[3 * ns + j]));
+        *d = fmax(*d, best);
+    }
+    free(A);
+    free(ev);
+    return rc;
+}
+
 int rd_shoot_monodromy_sens(rd_shoot *sh, void *user, const double *y0, const double *yT,
                             double *Mo, double *err)
 {
@@ -82,19 +105,11 @@ int rd_shoot_monodromy_sens(rd_shoot *sh, void *user, const double *y0, const do
     int rc = RD_ENOMEM;
     if (!S || (err && !M0))
         goto out;
-    if ((rc = sens_run(sh, y0, false, S, err ? M0 : Mo)) != RD_OK || !err)
+    if ((rc = sens_run(sh, y0, 1.0, S, err ? M0 : Mo)) != RD_OK || !err)
         goto out;
-    if ((rc = sens_run(sh, y0, true, S, Mo)) != RD_OK)
+    if ((rc = sens_run(sh, y0, 0.1, S, Mo)) != RD_OK)
         goto out;
-    *err = 0;
-    for (size_t c = 0; c < ns; c++) {
-        double s2 = 0;
-        for (size_t r = 0; r < ns; r++) {
-            double d = Mo[r * ns + c] - M0[r * ns + c];
-            s2 += d * d;
-        }
-        *err = fmax(*err, sqrt(s2));
-    }
+    rc = multiplier_distance(ns, Mo, M0, err);
 out:
     free(S);
     free(M0);

@@ -13,11 +13,20 @@
  * monodromy is read off the sensitivities at t0 + T. Their residual is the
  * variational equation F_y dy + F_y' dy' = 0 with the model's analytic
  * Jacobian (ida_driver.h), on the state's own step sequence.
- * err NULL (a Newton matrix): one run, the sensitivities out of the local
- * error test. err != NULL: a second run with them in the error test; that
- * matrix is returned and *err = the max scaled column norm of the
- * difference of the two (the error of the run without control, so an upper
- * estimate of the returned one's). yT is not used: the run gives its own
+ * The sensitivities stay out of the local error test: with it the C1
+ * contacts (delta^1.5) make their second derivative unbounded at each
+ * contact onset and the steps collapse (measured: 250,000 steps for 27
+ * revolutions on the paper rotor); without it they are integrated on the
+ * state's steps, with the state's formula.
+ * err NULL (a Newton matrix): one run. err != NULL: a second run at rtol
+ * and atol / 10; that matrix is returned and *err = the largest distance
+ * from a multiplier of the first matrix to the nearest one of the second:
+ * the multiplier error of the run at the netlist's tolerance, so an upper
+ * estimate of the returned one's. (Not the column norm of the matrix
+ * difference that shooting.h names for a bound: the columns of the stiff
+ * contact and film components change by O(1) between the two tolerances on
+ * the paper rotor, about multipliers near 0, while the dominant multipliers
+ * move by 1e-3; Bauer-Fike would call that 10.) yT is not used: the run gives its own
  * Phi_T(y0). RD_OK or the run's error code (reason in sh->err). */
 int rd_shoot_monodromy_sens(rd_shoot *sh, void *user, const double *y0, const double *yT,
                             double *Mo, double *err);

@@ -192,7 +192,7 @@ static void sim_release(rd_rotor_sim *s)
 typedef struct sens_req {
     size_t n;
     const double *s0;
-    bool errcon;
+    double tol_scale; /* of rtol and atol, 1 = as chosen */
 } sens_req;
 
 static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0, rd_init_kind init,
@@ -220,7 +220,9 @@ static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0
     o.ic_horizon = fmin(1e-3, 0.1 / w);
     o.nsens = sens->n;
     o.sens0 = sens->s0;
-    o.sens_errcon = sens->errcon;
+    o.rtol *= sens->tol_scale;
+    for (size_t i = 0; sens->tol_scale != 1.0 && i < s->dae.n; i++)
+        s->atol[i] *= sens->tol_scale;
     rd_sim_init ic = RD_SIM_IC_ALGEBRAIC;
     double *ys = NULL;
     if (init == RD_INIT_STATIC) {
@@ -259,14 +261,14 @@ static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0
 int rd_rotor_sim_create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0,
                         rd_init_kind init, const double *y0, const double *yp0, bool poincare)
 {
-    const sens_req none = {0, NULL, false};
+    const sens_req none = {0, NULL, 1.0};
     return create(out, m, sp, t0, init, y0, yp0, poincare, &none);
 }
 
 int rd_rotor_sim_create_sens(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0,
-                             const double *y0, size_t nsens, const double *sens0, bool errcon)
+                             const double *y0, size_t nsens, const double *sens0, double rtol_scale)
 {
-    const sens_req req = {nsens, sens0, errcon};
+    const sens_req req = {nsens, sens0, rtol_scale > 0 ? rtol_scale : 1.0};
     return create(out, m, sp, t0, RD_INIT_STATE, y0, NULL, false, &req);
 }
 

@@ -72,10 +72,13 @@ int rd_rotor_sim_create(rd_rotor_sim **s, rd_model *m, const rd_speed *sp, doubl
  * with nsens forward sensitivities of the state to its initial value (IDAS):
  * sens0 (2N x nsens column-major, read here only) holds the initial
  * direction of each; their algebraic components are made consistent like
- * y0's. errcon: the sensitivities take part in the local error test.
- * rd_rotor_sim_sens reads them after a run. Returns as rd_rotor_sim_create. */
+ * y0's; they stay out of the local error test (on the state's steps).
+ * rtol_scale (> 0) multiplies the run's relative tolerance and its absolute
+ * ones (1: the netlist's). rd_rotor_sim_sens reads them after a run.
+ * Returns as rd_rotor_sim_create. */
 int rd_rotor_sim_create_sens(rd_rotor_sim **s, rd_model *m, const rd_speed *sp, double t0,
-                             const double *y0, size_t nsens, const double *sens0, bool errcon);
+                             const double *y0, size_t nsens, const double *sens0,
+                             double rtol_scale);
 
 /* rd_rotor_sim_sens - the sensitivities dy(t)/dp_k at the current time t into
  * yS (2N x nsens column-major, caller-owned). RD_OK; RD_EINVAL when the sim
