@@ -408,10 +408,16 @@ int rd_shoot_floquet_of(const rd_shoot *sh, const double *Mo, double err, rd_sho
         goto out;
     fl->n = ns;
     fl->err = err;
-    /* + the flow's own BDF error over the period, <= 3000 rtol (measured on
-     * the linear rotor: 170 rtol at 1e-7, 60 at 1e-8; on the cross-coupled
-     * rotor of test_continuation up to 1070 rtol at 1e-8; docs/periodic.md §2) */
-    fl->tol = fl->err + RD_SHOOT_BDF_TOL * rd_rotor_sim_opts(sh->m).rtol;
+    /* + the own BDF error over the period of the flow the matrix came from,
+     * <= 3000 rtol (measured on the linear rotor: 170 rtol at 1e-7, 60 at
+     * 1e-8; on the cross-coupled rotor of test_continuation up to 1070 rtol
+     * at 1e-8; docs/periodic.md §2). The sensitivity provider's matrix comes
+     * from a run at RD_SHOOT_SENS_ACCURATE rtol, and its err (the distance to
+     * the run at rtol) already holds the flow error at rtol. */
+    double run_rtol = rd_rotor_sim_opts(sh->m).rtol;
+    if (sh->monodromy == rd_shoot_monodromy_sens)
+        run_rtol *= RD_SHOOT_SENS_ACCURATE;
+    fl->tol = fl->err + RD_SHOOT_BDF_TOL * run_rtol;
     memcpy(A, Mo, ns * ns * sizeof(double));
     if ((rc = rd_dense_eig(ns, A, fl->re, fl->im)) != RD_OK)
         goto out;

@@ -96,7 +96,9 @@ typedef struct rd_shoot_iter {
 
 /* Floquet multipliers: re, im (ns each, owned, sorted by |mu| descending,
  * for a complex pair the positive imaginary part first), the provider's
- * error estimate err and tol = err + RD_SHOOT_BDF_TOL rtol (docs/periodic.md §2). */
+ * error estimate err and tol = err + RD_SHOOT_BDF_TOL rtol_m, rtol_m the
+ * tolerance of the run the matrix came from (rtol; RD_SHOOT_SENS_ACCURATE
+ * rtol for the sensitivity provider; docs/periodic.md §2). */
 typedef struct rd_shoot_floquet {
     double *re, *im;
     size_t n;

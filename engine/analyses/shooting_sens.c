@@ -107,7 +107,7 @@ int rd_shoot_monodromy_sens(rd_shoot *sh, void *user, const double *y0, const do
         goto out;
     if ((rc = sens_run(sh, y0, 1.0, S, err ? M0 : Mo)) != RD_OK || !err)
         goto out;
-    if ((rc = sens_run(sh, y0, 0.1, S, Mo)) != RD_OK)
+    if ((rc = sens_run(sh, y0, RD_SHOOT_SENS_ACCURATE, S, Mo)) != RD_OK)
         goto out;
     rc = multiplier_distance(ns, Mo, M0, err);
 out:

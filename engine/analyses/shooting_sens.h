@@ -6,6 +6,11 @@
 
 #include "analyses/shooting.h"
 
+/* The tolerance factor of the provider's accurate run (err != NULL): its
+ * matrix carries the BDF error of a flow at RD_SHOOT_SENS_ACCURATE rtol, so
+ * rd_shoot_floquet_of adds RD_SHOOT_BDF_TOL RD_SHOOT_SENS_ACCURATE rtol. */
+#define RD_SHOOT_SENS_ACCURATE 0.1
+
 /* rd_shoot_monodromy_sens - the provider (contract: rd_shoot_monodromy_fn in
  * shooting.h; user unused). One run of one period from y0 carries ns forward
  * sensitivities, column c starting as s_idx[c] e_idx[c] (the algebraic
