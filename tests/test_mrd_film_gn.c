@@ -10,6 +10,10 @@
 #include "models/mrd_film.h"
 #include "support/rd_test.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* The seed paper's damper with a HB fluid of constant K, n (gdot_ref 1/s). */
 static void hb_params(rd_mrd_params *p, double K, double n)
 {
@@ -211,6 +215,169 @@ START_TEST(jacobian_fd_hb)
 }
 END_TEST
 
+/* ---- K_eq and C_eq on a circular centred orbit (physics-spec §2.10) ---- */
+
+/* n-point Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n from
+ * Chebyshev guesses; written here so the references share no code with the
+ * film). */
+static void gauss01(int n, double *t, double *w)
+{
+    for (int i = 0; i < n; i++) {
+        double x = cos(M_PI * (i + 0.75) / (n + 0.5)), dp = 1.0;
+        for (int it = 0; it < 100; it++) {
+            double p0 = 1.0, p1 = x;
+            for (int k = 2; k <= n; k++) {
+                double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+                p0 = p1, p1 = p2;
+            }
+            dp = n * (x * p1 - p0) / (x * x - 1.0);
+            double dx = p1 / dp;
+            x -= dx;
+            if (fabs(dx) < 1e-16)
+                break;
+        }
+        t[i] = 0.5 * (1.0 - x);
+        w[i] = 1.0 / ((1.0 - x * x) * dp * dp);
+    }
+}
+
+#define REF_GAUSS 20
+
+/* I_p of an ideal Bingham station (alpha -> inf), independent of the film:
+ * x(Z) is the largest root of Zapomel's cubic h^3 x^3 - 3 (h^2 tau_y + 4 eta
+ * s Z) x^2 + 4 tau_y^3 = 0 (Buckingham-Reiner slot flow), so Z(x) = (h^3 x -
+ * 3 h^2 tau_y + g/x^2)/k, g = 4 tau_y^3, k = 12 eta s, and I_p = int Z x dZ
+ * = int_{x0}^{x_L} x Z Z' dx from x0 = 2 tau_y/h, by Gauss-Legendre on
+ * doubling panels [x0 2^j, x0 2^(j+1)] (the only pole, x = 0, lies a panel
+ * width away: 20 points reach round-off). Newton from 3B/h^3, where the
+ * cubic is convex and positive, falls monotonically onto x_L. */
+static double bingham_ip(double h, double s, double ty, double eta, double hl)
+{
+    if (!(ty > 0.0))
+        return 4.0 * eta * s * hl * hl * hl / (h * h * h);
+    double h3 = h * h * h, B = h * h * ty + 4.0 * eta * s * hl, g = 4.0 * ty * ty * ty;
+    double k = 12.0 * eta * s, x = 3.0 * B / h3, x0 = 2.0 * ty / h;
+    for (int it = 0; it < 200; it++) {
+        double f = (h3 * x - 3.0 * B) * x * x + g, dx = f / ((3.0 * h3 * x - 6.0 * B) * x);
+        x -= dx;
+        if (fabs(dx) <= 1e-16 * x)
+            break;
+    }
+    double t[REF_GAUSS], w[REF_GAUSS], ip = 0.0;
+    gauss01(REF_GAUSS, t, w);
+    for (double a = x0; a < x; a *= 2.0) {
+        double b = fmin(2.0 * a, x);
+        for (int i = 0; i < REF_GAUSS; i++) {
+            double y = a + (b - a) * t[i];
+            double Z = (h3 * y - 3.0 * h * h * ty + g / (y * y)) / k,
+                   dZ = (h3 - 2.0 * g / (y * y * y)) / k;
+            ip += w[i] * (b - a) * y * Z * dZ;
+        }
+    }
+    return ip;
+}
+
+/* F_r, F_t of the pi-film on the orbit (e, Omega > 0, current I): -2R int_0^pi
+ * I_p(theta) (cos, sin) dtheta with h = c - e cos theta, s = e Omega sin
+ * theta (physics-spec §2.7). I_p has sqrt(s) terms at both ends, so each half
+ * is mapped by theta = (pi/2) u^2 (mirrored on the second half), which
+ * makes the integrand smooth in u; 8 panels of 20 points. */
+static void bingham_orbit(const rd_mrd_params *p, double e, double Om, double I, double *fr,
+                          double *ft)
+{
+    double t[REF_GAUSS], w[REF_GAUSS], hl = 0.5 * p->length;
+    gauss01(REF_GAUSS, t, w);
+    *fr = *ft = 0.0;
+    for (int half = 0; half < 2; half++)
+        for (int pn = 0; pn < 8; pn++)
+            for (int i = 0; i < REF_GAUSS; i++) {
+                double u = (pn + t[i]) / 8.0, th = 0.5 * M_PI * u * u;
+                th = half ? M_PI - th : th;
+                double h = p->clearance - e * cos(th), s = e * Om * sin(th);
+                double ty = rd_yield_stress_eval(&p->yield, rd_field_in_gap(I, p->turns, h));
+                double ip = bingham_ip(h, s, ty, p->viscosity, hl), wt = w[i] / 8.0 * M_PI * u;
+                *fr -= 2.0 * p->radius * wt * ip * cos(th);
+                *ft -= 2.0 * p->radius * wt * ip * sin(th);
+            }
+}
+
+/* The Newtonian limit of K_eq and C_eq for both laws (HB with n = 1, Casson,
+ * both tau_y = 0) against the pi-film's closed forms (physics-spec §2.8),
+ * eps = 0.3, 0.6, 0.8; the reference quadrature is checked against them too.
+ * With 400 cosine-clustered nodes the midpoint rule leaves ~2e-10 at eps =
+ * 0.6 (test_mrd_film) and ~4e-9 at eps = 0.8 (O(n^-4), a larger fourth
+ * derivative): 2e-8. */
+START_TEST(orbit_newtonian_keq)
+{
+    const double eta = 0.3, eps[3] = {0.3, 0.6, 0.8};
+    for (int l = 0; l < 2; l++) {
+        rd_mrd_params p;
+        hb_params(&p, eta, 1.0);
+        p.yield.law = RD_YIELD_ZERO;
+        if (l == 1)
+            p.law = RD_CONST_CASSON;
+        rd_mrd_film f;
+        ck_assert_int_eq(rd_mrd_film_init(&f, &p), 0);
+        double kk = eta * p.radius * pow(p.length, 3) / (p.clearance * p.clearance);
+        for (int k = 0; k < 3; k++) {
+            double e = eps[k] * p.clearance, Om = 350.0, q = 1.0 - eps[k] * eps[k];
+            double keq = kk * Om * 2.0 * eps[k] * eps[k] / (q * q) / e;
+            double ceq = kk * M_PI * eps[k] / (2.0 * pow(q, 1.5)) / e;
+            rd_mrd_orbit o = {e, Om, 1.0};
+            rd_mrd_orbit_result r;
+            ck_assert(rd_mrd_orbit_characterise(&f, &o, &r));
+            ck_assert_msg(fabs(r.k_eq - keq) <= 2e-8 * keq, "law %d eps %g: K_eq %.12g vs %.12g", l,
+                          eps[k], r.k_eq, keq);
+            ck_assert_msg(fabs(r.c_eq - ceq) <= 2e-8 * ceq, "law %d eps %g: C_eq %.12g vs %.12g", l,
+                          eps[k], r.c_eq, ceq);
+            double fr, ft;
+            bingham_orbit(&p, e, Om, 1.0, &fr, &ft);
+            ck_assert_double_le(fabs(-fr / e - keq), 1e-12 * keq);
+            ck_assert_double_le(fabs(-ft / (e * Om) - ceq), 1e-12 * ceq);
+        }
+        rd_mrd_film_free(&f);
+    }
+}
+END_TEST
+
+/* The Bingham limit: HB with n = 1 and the SG-MRF2035 yield law against the
+ * ideal Bingham pi-film above (0.5 and 2 A, eps = 0.6). The bi-viscous core
+ * flows, which adds O(1/alpha): measured -0.69/alpha (K_eq) and -0.19/alpha
+ * (C_eq) at 0.5 A, -0.54 and -0.59 at 2 A. So (a) the error is below
+ * 1/alpha, and (b) Richardson's extrapolation in 1/alpha from alpha = 1e4
+ * and 1e5 matches the closed form to 1e-7 (the O(1/alpha^2) remainder and
+ * the error of 6400 nodes at the arc ends, where the Bingham pressure jumps,
+ * together measured at 2e-9..2.4e-8; 400 nodes would leave 4e-6). */
+START_TEST(orbit_bingham_keq)
+{
+    const double cur[2] = {0.5, 2.0};
+    for (int ic = 0; ic < 2; ic++) {
+        rd_mrd_params p;
+        hb_params(&p, 0.3, 1.0);
+        p.table_nodes = 6400;
+        double e = 0.6 * p.clearance, Om = 350.0, fr, ft;
+        bingham_orbit(&p, e, Om, cur[ic], &fr, &ft);
+        double keq = -fr / e, ceq = -ft / (e * Om), ek[2], ec[2];
+        for (int a = 0; a < 2; a++) {
+            p.core_ratio = a == 0 ? 1e4 : 1e5;
+            rd_mrd_film f;
+            ck_assert_int_eq(rd_mrd_film_init(&f, &p), 0);
+            rd_mrd_orbit o = {e, Om, cur[ic]};
+            rd_mrd_orbit_result r;
+            ck_assert(rd_mrd_orbit_characterise(&f, &o, &r));
+            ek[a] = r.k_eq / keq - 1.0, ec[a] = r.c_eq / ceq - 1.0;
+            ck_assert_msg(fabs(ek[a]) < 1.0 / p.core_ratio && fabs(ec[a]) < 1.0 / p.core_ratio,
+                          "I %g alpha %g: K_eq %.3e C_eq %.3e off", cur[ic], p.core_ratio, ek[a],
+                          ec[a]);
+            rd_mrd_film_free(&f);
+        }
+        double xk = (10.0 * ek[1] - ek[0]) / 9.0, xc = (10.0 * ec[1] - ec[0]) / 9.0;
+        ck_assert_msg(fabs(xk) < 1e-7 && fabs(xc) < 1e-7, "I %g: extrapolated %.3e %.3e", cur[ic],
+                      xk, xc);
+    }
+}
+END_TEST
+
 Suite *mrd_film_gn_suite(void)
 {
     Suite *s = suite_create("mrd_film_gn");
@@ -220,6 +387,8 @@ Suite *mrd_film_gn_suite(void)
     tcase_add_test(tc, bilinear_limit);
     tcase_add_test(tc, velocity_profile_quadrature);
     tcase_add_test(tc, jacobian_fd_hb);
+    tcase_add_test(tc, orbit_newtonian_keq);
+    tcase_add_test(tc, orbit_bingham_keq);
     suite_add_tcase(s, tc);
     return s;
 }
