@@ -20,5 +20,14 @@ extern const rd_block_type rd_block_unbalance;
 extern const rd_block_type rd_block_bearing_ball;
 /* MR squeeze-film damper. */
 extern const rd_block_type rd_block_mrd_squeeze_film;
+/* Signal blocks and actuators (netlist-schema §9.2). */
+extern const rd_block_type rd_block_actuator_force;
+extern const rd_block_type rd_block_coil_rl;
+extern const rd_block_type rd_block_sig_constant;
+extern const rd_block_type rd_block_sig_gain;
+extern const rd_block_type rd_block_sig_lag;
+extern const rd_block_type rd_block_sig_pid;
+extern const rd_block_type rd_block_sig_rate_limit;
+extern const rd_block_type rd_block_sig_saturation;
 
 #endif

@@ -35,22 +35,48 @@ static const rd_port_spec ports[] = {
 
 static const rd_signal_spec signals[] = {{NULL}};
 
+static const rd_input_spec inputs[] = {
+    {.name = "scale",
+     .unit = "1",
+     .def = 1.0,
+     .doc = "factor on the damping, C scale (a semi-active damper's command) [1]"},
+    {NULL}};
+
+/* r for the damping C scaled by the input s: r = s r_C, linear in s. */
 static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                     const double *a, double *r)
 {
     const damper_linear *s = b->inst;
     (void)c, (void)a;
     rd__two_port_residual(NULL, s->c, q, v, r);
+    double k = rd_block_in(b, 0, 1.0);
+    if (k != 1.0)
+        for (int i = 0; i < 4; i++)
+            r[i] *= k;
     return 0;
 }
 
-/* dr/dv = [C -C; -C C]; dr/dq = dr/da = 0. */
+/* dr/dv = s [C -C; -C C]; dr/dq = dr/da = 0. */
 static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                     const double *a, double *K, double *C, double *M)
 {
     const damper_linear *s = b->inst;
     (void)c, (void)q, (void)v, (void)a, (void)K, (void)M;
     rd__two_port_stamp(s->c, C);
+    double k = rd_block_in(b, 0, 1.0);
+    if (k != 1.0)
+        for (int i = 0; i < 16; i++)
+            C[i] *= k;
+    return 0;
+}
+
+/* dr/ds = r_C, the unscaled residual. */
+static int input_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                          const double *a, double *J)
+{
+    const damper_linear *s = b->inst;
+    (void)c, (void)a;
+    rd__two_port_residual(NULL, s->c, q, v, J);
     return 0;
 }
 
@@ -65,4 +91,6 @@ const rd_block_type rd_block_damper_linear = {
     .inst_size = sizeof(damper_linear),
     .residual = residual,
     .jacobian = jacobian,
+    .inputs = inputs,
+    .input_jacobian = input_jacobian,
 };

@@ -86,6 +86,13 @@ static const rd_port_spec ports[] = {
     {"housing", RD_PORT_RING2, "the damper housing (x, y); usually in a ground set"},
     {NULL}};
 
+static const rd_input_spec inputs[] = {
+    {.name = "current",
+     .unit = "A",
+     .param = "current",
+     .doc = "coil current I; wired, it replaces the parameter (values < 0 act as 0)"},
+    {NULL}};
+
 static const rd_signal_spec signals[] = {
     {"ecc_ratio", "1", "eccentricity ratio |q_journal - q_housing|/c"},
     {"contact", "1", "1 when the film is thinner than the guard h_min = 1e-3 c, else 0"},
@@ -212,9 +219,19 @@ static void destroy(rd_block *b)
 
 /* -------------------------------------------------------------- evaluation */
 
-static rd_mrd_state rel_state(const mrd_sf *s, const double *q, const double *v)
+/* The coil current [A]: the wired input `current` (netlist-schema §9.1), else
+ * the parameter; a wired current below 0 acts as 0 (the field law is even in
+ * I, but the fluid laws are fitted for I >= 0). */
+static double coil_current(const rd_block *b)
 {
-    return (rd_mrd_state){q[0] - q[2], q[1] - q[3], v[0] - v[2], v[1] - v[3], s->current};
+    const mrd_sf *s = b->inst;
+    double i = rd_block_in(b, 0, s->current);
+    return i > 0 ? i : 0.0;
+}
+
+static rd_mrd_state rel_state(const rd_block *b, const double *q, const double *v)
+{
+    return (rd_mrd_state){q[0] - q[2], q[1] - q[3], v[0] - v[2], v[1] - v[3], coil_current(b)};
 }
 
 static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
@@ -222,7 +239,7 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
 {
     const mrd_sf *s = b->inst;
     (void)c, (void)a;
-    rd_mrd_state st = rel_state(s, q, v);
+    rd_mrd_state st = rel_state(b, q, v);
     rd_mrd_force F;
     rd_mrd_force_eval(&s->film, RD_MRD_PATH_TIME, &st, &F);
     /* Contact still gives a finite force (h clamped at the guard); only a
@@ -243,7 +260,7 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
 {
     const mrd_sf *s = b->inst;
     (void)c, (void)a, (void)M;
-    rd_mrd_state st = rel_state(s, q, v);
+    rd_mrd_state st = rel_state(b, q, v);
     double J[2][4];
     rd_mrd_force_jacobian(&s->film, RD_MRD_PATH_TIME, &st, J);
     for (int row = 0; row < 4; row++)
@@ -262,7 +279,7 @@ static int output(const rd_block *b, const rd_ctx *c, const double *q, const dou
 {
     const mrd_sf *s = b->inst;
     (void)c, (void)a;
-    rd_mrd_state st = rel_state(s, q, v);
+    rd_mrd_state st = rel_state(b, q, v);
     rd_mrd_force F;
     rd_mrd_force_eval(&s->film, RD_MRD_PATH_TIME, &st, &F);
     out[0] = hypot(st.x, st.y) / s->clearance;
@@ -289,7 +306,7 @@ static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *
 {
     const mrd_sf *s = b->inst;
     (void)c;
-    rd_mrd_state st = rel_state(s, q, v);
+    rd_mrd_state st = rel_state(b, q, v);
     if (hypot(st.vx, st.vy) > 0)
         return NULL;
     if (hypot(st.x, st.y) <= 1e-6 * s->clearance)
@@ -322,4 +339,5 @@ const rd_block_type rd_block_mrd_squeeze_film = {
     .destroy = destroy,
     .film_model = film_model,
     .smoothness = smoothness,
+    .inputs = inputs,
 };

@@ -16,6 +16,14 @@ static const rd_block_type *const registry[] = {
     &rd_block_unbalance,
     &rd_block_bearing_ball,
     &rd_block_mrd_squeeze_film,
+    &rd_block_actuator_force,
+    &rd_block_coil_rl,
+    &rd_block_sig_constant,
+    &rd_block_sig_gain,
+    &rd_block_sig_lag,
+    &rd_block_sig_pid,
+    &rd_block_sig_rate_limit,
+    &rd_block_sig_saturation,
     NULL /* sentinel: keep last */
 };
 

@@ -27,8 +27,13 @@ static void describe(const rd_block_type *t)
     if (!t->ports)
         printf("  n0..nN (rotor4: x, y, tx, ty), set by the parameters\n");
     for (const rd_port_spec *p = t->ports; p && p->name; p++)
-        printf("  %-10s %-7s %s\n", p->name, p->kind == RD_PORT_ROTOR4 ? "rotor4" : "ring2",
+        printf("  %-10s %-7s %s\n", p->name,
+               p->kind == RD_PORT_ROTOR4  ? "rotor4"
+               : p->kind == RD_PORT_STATE ? "state"
+                                          : "ring2",
                p->doc ? p->doc : "");
+    if (t->ports && !t->ports[0].name)
+        printf("  (none)\n");
     printf("\nparameters (unit, default, allowed):\n");
     for (const rd_param_spec *p = t->params; p && p->name; p++) {
         char def[48], rng[64];
@@ -47,6 +52,20 @@ static void describe(const rd_block_type *t)
            "  PORT.DOF       x y tx ty vx vy vtx vty of any port\n");
     for (const rd_signal_spec *s = t->signals; s && s->name; s++)
         printf("  %-14s [%s] %s\n", s->name, s->unit, s->doc ? s->doc : "");
+    if (!t->inputs || !t->inputs[0].name)
+        return;
+    printf("\ninputs (wired in signals:, netlist-schema 9.1; unit, when unwired):\n");
+    for (const rd_input_spec *in = t->inputs; in->name; in++) {
+        char def[48];
+        if (in->required)
+            snprintf(def, sizeof(def), "required");
+        else if (in->param)
+            snprintf(def, sizeof(def), "param %s", in->param);
+        else
+            snprintf(def, sizeof(def), "%g", in->def);
+        printf("  %-14s %-6s %-16s %s\n", in->name, in->unit ? in->unit : "-", def,
+               in->doc ? in->doc : "");
+    }
 }
 
 /* The error for an unknown TYPE, with the closest name of the table. */

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "model/model_internal.h"
+#include "model/wiring.h"
 #include "base/rd_status.h"
 
 static void gather(rd_mblock *mb, const double *q, const double *v, const double *a)
@@ -28,6 +29,9 @@ int rd_model_block_eval(rd_model *m, int bi, const rd_ctx *c, const double *q, c
                         const double *a)
 {
     rd_mblock *mb = &m->blocks[bi];
+    int rc = m->nwires ? rd__wires_fill(m, c, q, v, a) : 0;
+    if (rc != 0)
+        return rc;
     gather(mb, q, v, a);
     return eval_local(mb, c);
 }
@@ -49,6 +53,11 @@ int rd_model_residual(rd_model *m, const rd_ctx *c, const double *y, const doubl
     size_t N = m->ndof;
     split_state(m, y, yp);
     memset(m->rbuf, 0, (N + 1) * sizeof(double));
+    if (m->nwires) {
+        int rc = rd__wires_fill(m, c, m->qbuf, m->vbuf, m->abuf);
+        if (rc != 0)
+            return rc;
+    }
     for (size_t i = 0; i < m->nblocks; i++) {
         rd_mblock *mb = &m->blocks[i];
         gather(mb, m->qbuf, m->vbuf, m->abuf);
@@ -127,6 +136,11 @@ int rd_model_jacobian(rd_model *m, const rd_ctx *c, const double *y, const doubl
     size_t N = m->ndof;
     split_state(m, y, yp);
     memset(m->jval, 0, (m->nnz + 1) * sizeof(double));
+    if (m->nwires) {
+        int rc = rd__wires_fill(m, c, m->qbuf, m->vbuf, m->abuf);
+        if (rc != 0)
+            return rc;
+    }
     for (size_t i = 0; i < N; i++) {
         m->jval[m->kin_pos_q[i]] += cj;
         m->jval[m->kin_pos_v[i]] -= 1.0;
@@ -144,7 +158,7 @@ int rd_model_jacobian(rd_model *m, const rd_ctx *c, const double *y, const doubl
         }
     }
     m->jval[m->nnz] = 0.0;
-    return 0;
+    return rd__wires_jacobian(m, c, cj);
 }
 
 int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const double *v,
@@ -160,6 +174,11 @@ int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const doub
     memset(K, 0, N * N * sizeof(double));
     memset(C, 0, N * N * sizeof(double));
     memset(M, 0, N * N * sizeof(double));
+    if (m->nwires) {
+        int rc = rd__wires_fill(m, c, m->qbuf, m->vbuf, m->abuf);
+        if (rc != 0)
+            return rc;
+    }
     for (size_t i = 0; i < m->nblocks; i++) {
         rd_mblock *mb = &m->blocks[i];
         size_t n = mb->b.ndof;
@@ -180,5 +199,5 @@ int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const doub
             }
         }
     }
-    return 0;
+    return rd__wires_linearise(m, c, K, C, M);
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "model/model_internal.h"
+#include "model/wiring.h"
 #include "model/solver_auto.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
@@ -61,6 +62,8 @@ static int block_create(rd_mblock *mb, const rd_netlist *nl, const rd_netlist_bl
     if (!b->name || !b->inst || !b->given)
         return RD_ENOMEM;
     int rc = rd_block_spec_ports(b);
+    if (rc == RD_OK)
+        rc = rd_block_inputs_init(b);
     if (rc != RD_OK)
         return rc;
     rc = rd_params_apply(b, nb->params, nb->entry, d);
@@ -168,6 +171,14 @@ static int make_nets(rd_model *m, size_t **port_root_out, bool **ground_out, rd_
                 rc = RD_EINVAL;
                 continue;
             }
+            if (b->port_kind[p] == RD_PORT_STATE) {
+                rd_diag_add(d, RD_SEV_ERROR, nl->path, pr->line, pr->col,
+                            "block '%s' (%s): port '%s' is the block's internal signal state; "
+                            "it cannot be connected (wire its output in signals:)",
+                            b->name, b->type->name, pr->port);
+                rc = RD_EINVAL;
+                continue;
+            }
             size_t gp = base[bi] + (size_t)p;
             if (first == (size_t)-1)
                 first = gp;
@@ -248,6 +259,9 @@ rd_model *rd_model_build(rd_netlist *nl, rd_diag *d)
     rc = rd__model_number(m, ground, nports, d);
     if (rc != RD_OK)
         goto out_fail;
+    rc = rd__wires_resolve(m, d);
+    if (rc != RD_OK)
+        goto out_fail;
     rc = rd__model_pattern(m);
     if (rc != RD_OK)
         goto out_fail;
@@ -279,6 +293,7 @@ void rd_model_free(rd_model **pm)
         if (mb->b.type && mb->b.type->destroy && mb->b.inst)
             mb->b.type->destroy(&mb->b);
         rd_block_free_ports(&mb->b);
+        rd_block_free_inputs(&mb->b);
         free(mb->b.name);
         free(mb->b.inst);
         free(mb->b.given);
@@ -290,6 +305,7 @@ void rd_model_free(rd_model **pm)
         free(mb->jpos_q);
         free(mb->jpos_v);
     }
+    rd__wires_free(m);
     free(m->blocks);
     free(m->nets);
     free(m->dof_kind);

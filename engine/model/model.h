@@ -38,6 +38,8 @@ typedef struct rd_mblock {
     bool use_fd;             /* no analytic Jacobian, or solver.jacobian: fd */
 } rd_mblock;
 
+struct rd_wire; /* model/wiring.h: a resolved `signals:` wire */
+
 typedef struct rd_model {
     rd_netlist *nl; /* owned */
     rd_mblock *blocks;
@@ -59,6 +61,9 @@ typedef struct rd_model {
     double gravity[2];             /* [m/s^2] from environment.gravity */
     double last_bad_t;             /* NaN guard: time and block of the last non-finite residual */
     int last_bad_block;
+    struct rd_wire *wires; /* resolved `signals:` wires in evaluation order (model/wiring.h) */
+    size_t nwires;
+    double *wire_scratch;                 /* 3 (N + 1) gradient accumulator, 0 between uses */
     struct rd_solver_cache *solver_cache; /* model/solver_auto.c: the linear system at rest and
                                              its modes, made on first use; NULL before */
 } rd_model;

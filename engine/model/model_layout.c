@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "model/model_internal.h"
+#include "model/wiring.h"
 #include "base/rd_status.h"
 
 /* Port dof offsets of a block: off[p] = first local DOF of port p. */
@@ -283,6 +284,8 @@ int rd__model_pattern(rd_model *m)
     size_t N = m->ndof, cap = 3 * N;
     for (size_t i = 0; i < m->nblocks; i++)
         cap += 2 * m->blocks[i].b.ndof * m->blocks[i].b.ndof;
+    for (size_t w = 0; w < m->nwires; w++)
+        cap += 2 * m->blocks[m->wires[w].block].b.ndof * m->wires[w].ndep;
     rc_pair *pr = malloc((cap + 1) * sizeof(*pr));
     if (!pr)
         return RD_ENOMEM;
@@ -301,6 +304,17 @@ int rd__model_pattern(rd_model *m)
                     continue;
                 pr[np++] = (rc_pair){2 * mb->map[l], 2 * mb->map[k] + 1};
                 pr[np++] = (rc_pair){2 * mb->map[l] + 1, 2 * mb->map[k] + 1};
+            }
+    }
+    /* a wire couples the rows of the block it drives to every DOF its value
+     * may depend on, however far apart their nets are numbered */
+    for (size_t w = 0; w < m->nwires; w++) {
+        const rd_wire *wi = &m->wires[w];
+        const rd_mblock *mb = &m->blocks[wi->block];
+        for (size_t k = 0; k < mb->b.ndof; k++)
+            for (size_t di = 0; di < wi->ndep && mb->map[k] != N; di++) {
+                pr[np++] = (rc_pair){2 * wi->dep[di], 2 * mb->map[k] + 1};
+                pr[np++] = (rc_pair){2 * wi->dep[di] + 1, 2 * mb->map[k] + 1};
             }
     }
     qsort(pr, np, sizeof(*pr), cmp_pair);
@@ -342,6 +356,17 @@ int rd__model_pattern(rd_model *m)
                 bool off = !mb->pattern[p] || mb->map[k] == N || mb->map[l] == N;
                 mb->jpos_q[p] = off ? m->nnz : csc_find(m, 2 * mb->map[k] + 1, 2 * mb->map[l]);
                 mb->jpos_v[p] = off ? m->nnz : csc_find(m, 2 * mb->map[k] + 1, 2 * mb->map[l] + 1);
+            }
+    }
+    for (size_t w = 0; w < m->nwires; w++) {
+        rd_wire *wi = &m->wires[w];
+        const rd_mblock *mb = &m->blocks[wi->block];
+        for (size_t k = 0; k < mb->b.ndof; k++)
+            for (size_t di = 0; di < wi->ndep; di++) {
+                size_t p = k * wi->ndep + di, row = 2 * mb->map[k] + 1;
+                bool off = mb->map[k] == N;
+                wi->pos_q[p] = off ? m->nnz : csc_find(m, row, 2 * wi->dep[di]);
+                wi->pos_v[p] = off ? m->nnz : csc_find(m, row, 2 * wi->dep[di] + 1);
             }
     }
     return RD_OK;

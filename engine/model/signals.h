@@ -12,7 +12,17 @@
 
 #include "model/model.h"
 
-typedef enum { RD_SIG_Q, RD_SIG_V, RD_SIG_FORCE, RD_SIG_EXTRA } rd_signal_kind;
+/* RD_SIG_TIME, SPEED, PHASE: the reserved sources of `signals:` wires
+ * (netlist-schema §9.1): t [s], omega [rad/s], phi mod 2 pi [rad]. */
+typedef enum {
+    RD_SIG_Q,
+    RD_SIG_V,
+    RD_SIG_FORCE,
+    RD_SIG_EXTRA,
+    RD_SIG_TIME,
+    RD_SIG_SPEED,
+    RD_SIG_PHASE
+} rd_signal_kind;
 
 typedef struct rd_signal {
     rd_signal_kind kind;

@@ -29,7 +29,11 @@
 
 #define RD_BLOCK_ABI 1
 
-typedef enum { RD_PORT_RING2 = 2, RD_PORT_ROTOR4 = 4 } rd_port_kind;
+/* RD_PORT_STATE: one internal first-order unknown of a signal block (netlist-
+ * schema §9.1): never in a connection set; the block's residual on it is its
+ * state equation, e.g. T s' + s - u = 0 for a lag (dr/dv = T, no mass, so the
+ * model makes its velocity algebraic). */
+typedef enum { RD_PORT_STATE = 1, RD_PORT_RING2 = 2, RD_PORT_ROTOR4 = 4 } rd_port_kind;
 
 /* Prescribed shaft motion and environment, the same for every block. */
 typedef struct rd_ctx {
@@ -104,6 +108,18 @@ typedef struct rd_signal_spec {
     const char *doc;
 } rd_signal_spec;
 
+/* A typed signal input (netlist-schema §9.1): wired in `signals:` to any
+ * model output, or else the value of the parameter `param` (when not NULL)
+ * or `def`. required: no default, it must be wired. */
+typedef struct rd_input_spec {
+    const char *name;
+    const char *unit;  /* SI unit, for docs */
+    const char *param; /* parameter that gives the value when unwired, or NULL */
+    double def;        /* value when unwired and param is NULL (SI) */
+    bool required;     /* no default: must be wired */
+    const char *doc;
+} rd_input_spec;
+
 typedef struct rd_block rd_block;
 typedef struct rd_block_type rd_block_type;
 struct rd_mrd_film; /* models/mrd_film.h */
@@ -126,6 +142,11 @@ struct rd_block {
     char **port_name;        /* [nports], owned by the engine */
     size_t ndof;             /* local DOFs, computed by the engine after setup() */
     const rd_netlist *nl;    /* for paths and `$name`; valid during setup() */
+    size_t ninputs;          /* the type's inputs (rd_block_type.inputs) */
+    double *in;              /* [ninputs] values of the wired inputs, set by the engine before
+                                every evaluation; read them with rd_block_in */
+    unsigned char *wired;    /* [ninputs] 1 when wired in `signals:`; set before the
+                                parameters are applied (NULL when the type has no inputs) */
 };
 
 struct rd_block_type {
@@ -202,7 +223,36 @@ struct rd_block_type {
      * can exist). When *periodic is false the phrase says why and the fix.
      * Optional: without it a block is taken as periodic and is not named. */
     const char *(*spin_model)(const rd_block *b, bool *periodic);
+
+    /* Signal inputs (netlist-schema §9.1). */
+
+    const rd_input_spec *inputs; /* ended by {NULL}; NULL = none */
+
+    /* state_outputs - bit k set: extra signal k depends on the block's state
+     * only, never directly on its inputs (a lag's output). Every other output
+     * (extra signals, fx, fy) of a block with inputs is taken as direct
+     * feedthrough when the engine looks for algebraic loops. */
+    unsigned long state_outputs;
+
+    /* input_jacobian - J[k*ninputs + j] = dr_k/du_j at this state, ndof x
+     * ninputs, zeroed by the engine. Optional: without it the engine uses
+     * central differences in the inputs. */
+    int (*input_jacobian)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                          const double *a, double *J);
+
+    /* output_jacobian - derivatives of the extra signals (nout rows):
+     * Dq, Dv, Da (nout x ndof) and Du (nout x ninputs), zeroed by the engine.
+     * Optional: without it the engine uses central differences. */
+    int (*output_jacobian)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                           const double *a, double *Dq, double *Dv, double *Da, double *Du);
 };
+
+/* rd_block_in - value of input i of b: the wire's when it is wired, else
+ * fallback (the block's parameter or the spec default). */
+static inline double rd_block_in(const rd_block *b, size_t i, double fallback)
+{
+    return (b->wired && b->wired[i] && b->in) ? b->in[i] : fallback;
+}
 
 /* rd_block_type_find - the type named name in the NULL-ended table types, or
  * NULL. The table is the caller's (blocks/blocks.h: rd_blocks_builtin()). */
@@ -233,6 +283,18 @@ bool rd_block_ports_ok(const rd_block *b);
 
 /* rd_block_free_ports - release b's ports (none after); for the engine. */
 void rd_block_free_ports(rd_block *b);
+
+/* rd_block_inputs_init - b->ninputs, b->in (the spec defaults) and b->wired
+ * (from b->nl's `signals:` wires whose destination is b->name.INPUT); the
+ * engine calls it before the parameters are applied. RD_OK or RD_ENOMEM. */
+int rd_block_inputs_init(rd_block *b);
+
+/* rd_block_free_inputs - release what rd_block_inputs_init allocated (none after). */
+void rd_block_free_inputs(rd_block *b);
+
+/* rd_block_param_wired - true when param is the default parameter of a wired
+ * input of b (a required parameter may then be left out). */
+bool rd_block_param_wired(const rd_block *b, const char *param);
 
 /* rd_params_apply - write defaults, then every key of params (a map, may be
  * NULL) that the spec knows: quantity through rd_netlist_quantity, dimension

@@ -20,9 +20,9 @@
 #define RD_LIKE_MAX_DEPTH 64 /* like: chains deeper than this are refused */
 #define RD_CMDLINE "command line"
 
-static const char *const top_keys[] = {"netlist", "title",       "parameters",
-                                       "blocks",  "connections", "environment",
-                                       "solver",  "analyses",    NULL};
+static const char *const top_keys[] = {"netlist",     "title",       "parameters", "blocks",
+                                       "connections", "environment", "solver",     "analyses",
+                                       "signals",     NULL};
 static const char *const block_keys[] = {"name", "type", "params", NULL};
 
 /* ---- small tree helpers ---- */
@@ -542,6 +542,8 @@ static int load_sections(rd_netlist *nl, const rd_override *ov, size_t nov, rd_d
     rd_nl_parse_environment(nl, rd_node_get(root, "environment"), d);
     rd_nl_parse_solver(nl, rd_node_get(root, "solver"), d);
     parse_analyses(nl, rd_node_get(root, "analyses"), d);
+    if ((rc = rd_nl_parse_signals(nl, rd_node_get(root, "signals"), ov, nov, d)) != RD_OK)
+        return rc;
     for (size_t i = 0; i < nl->nanalyses; i++)
         rd_nl_check_refs(nl, nl->analyses[i], d);
     return RD_OK;
@@ -635,6 +637,7 @@ void rd_netlist_free(rd_netlist **nlp)
         free(nl->conns[i].refs);
     }
     free(nl->conns);
+    free(nl->wires);
     free((void *)nl->analyses);
     free(nl->path);
     free(nl->dir);

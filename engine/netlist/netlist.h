@@ -46,6 +46,12 @@ typedef struct rd_netlist_conn {
     int line, col;
 } rd_netlist_conn;
 
+/* One wire of `signals:` (netlist-schema §9.1): output src drives input dst. */
+typedef struct rd_netlist_wire {
+    const rd_node *src; /* scalar: "disc.x", "time", ... (owned by root) */
+    const rd_node *dst; /* scalar: "BLOCK.INPUT" (checked by the loader) */
+} rd_netlist_wire;
+
 typedef enum { RD_LIN_AUTO, RD_LIN_DENSE, RD_LIN_BAND, RD_LIN_KLU } rd_linear_kind;
 typedef enum { RD_JAC_AUTO, RD_JAC_ANALYTIC, RD_JAC_FD } rd_jac_kind;
 
@@ -104,6 +110,8 @@ typedef struct rd_netlist {
     rd_node *owned_extra;              /* override scalars live here */
     const rd_block_type *const *types; /* the caller's block-type table (not owned) */
     const char *const *analysis_types; /* the caller's analysis type names (not owned) */
+    rd_netlist_wire *wires;            /* `signals:`, one per wired input */
+    size_t nwires;
 } rd_netlist;
 
 /* rd_netlist_load - load and check a netlist file.

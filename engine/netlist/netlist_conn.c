@@ -64,7 +64,13 @@ static bool check_port(const rd_netlist *nl, const rd_netlist_block *b, const ch
     for (size_t n = 0; n < np; n++) {
         if (strcmp(t->ports[n].name, port) == 0) {
             free(names);
-            return true;
+            if (t->ports[n].kind != RD_PORT_STATE)
+                return true;
+            rd_node_error(d, at,
+                          "block '%s' (%s): port '%s' is the block's internal signal state; it "
+                          "cannot be connected (wire its output in signals:)",
+                          b->name, t->name, port);
+            return false;
         }
         if (names)
             names[n] = t->ports[n].name;

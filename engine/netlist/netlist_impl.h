@@ -25,4 +25,11 @@ void rd_nl_parse_environment(rd_netlist *nl, const rd_node *map, rd_diag *d);
 /* rd_nl_parse_connections - the `connections:` list (netlist_conn.c); list may be NULL. */
 void rd_nl_parse_connections(rd_netlist *nl, const rd_node *list, rd_diag *d);
 
+/* rd_nl_parse_signals - the `signals:` list into nl->wires (netlist_signals.c):
+ * destinations checked against the block types, inputs wired twice and
+ * `--set` of a wired input (ov/nov) reported. list may be NULL. RD_OK or
+ * RD_ENOMEM. */
+int rd_nl_parse_signals(rd_netlist *nl, const rd_node *list, const rd_override *ov, size_t nov,
+                        rd_diag *d);
+
 #endif

@@ -163,7 +163,8 @@ int rd_params_apply(rd_block *b, const rd_node *params, const rd_node *entry, rd
             apply_one(b, &spec[i], p->val, d);
     }
     for (size_t i = 0; i < n; i++) {
-        if ((spec[i].flags & RD_PF_REQUIRED) && !b->given[i]) {
+        if ((spec[i].flags & RD_PF_REQUIRED) && !b->given[i] &&
+            !rd_block_param_wired(b, spec[i].name)) {
             char ubuf[64];
             const char *u = spec[i].type == RD_PARAM_REAL ? si_unit(spec[i].dim, ubuf, 64) : "";
             rd_node_error(d, entry ? entry : params, "%s: missing required parameter '%s'%s%s%s",

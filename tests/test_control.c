@@ -1,0 +1,567 @@
+/* test_control.c - signal wires and signal blocks (netlist-schema §9.1-9.2;
+ * engine/model/wiring.c, blocks/sig_*.c, coil_rl.c, actuator_force.c).
+ *
+ * Each block runs inside a model through the transient driver (rotor_sim)
+ * and is compared with its closed form: lag and coil.rl step responses, the
+ * rate limiter's ramp then exponential, saturation exactly, a PID on a
+ * mass-spring against the closed-loop poles, a wired constant current on the
+ * MR damper against the parameter. Every wiring error has its diagnostic.
+ *
+ * Tolerances: the runs use rtol = 1e-9 with absolute tolerances far below
+ * the signals' scales; BDF global errors over the ~10 time constants run are
+ * a few hundred rtol (the project's allowance is 3000 rtol, solver-defaults.md
+ * and a72b964), so a closed form is met to 3000 rtol times the signal's scale.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <check.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "analyses/analysis.h"
+#include "blocks/blocks.h"
+#include "model/model.h"
+#include "model/rotor_sim.h"
+#include "model/signals.h"
+#include "base/rd_status.h"
+#include "support/rd_test.h"
+
+static char tmpdir[256];
+#define RTOL 1e-9
+#define ALLOW (3000 * RTOL)
+
+static const char *const solver_tight =
+    "solver: {rtol: 1e-9, atol: {displacement: 1e-13 m, velocity: 1e-10 m/s}}\n";
+
+static void setup(void)
+{
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/rd_test_control_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+}
+
+static void teardown(void)
+{
+    rd_test_rm_rf(tmpdir); /* our own mkdtemp folder */
+}
+
+static rd_model *build_ok(const char *text)
+{
+    char buf[8192];
+    snprintf(buf, sizeof buf, "%s%s", text, solver_tight);
+    return rd_test_model(rd_test_write(tmpdir, "n.yaml", buf), NULL, 0);
+}
+
+/* Diagnostics of loading and building text (with overrides). */
+static void build_bad(const char *text, const rd_override *ov, size_t nov, rd_diag *d)
+{
+    rd_netlist *nl = rd_netlist_load(rd_test_write(tmpdir, "bad.yaml", text), rd_blocks_builtin(),
+                                     rd_analysis_names(), ov, nov, d);
+    rd_model *m = nl ? rd_model_build(nl, d) : NULL;
+    ck_assert_ptr_null(m);
+    ck_assert_int_gt(d->nerrors, 0);
+}
+
+/* true when a diagnostic of d, formatted as file:line:col: severity: msg,
+ * contains text; d is printed when none does. */
+static bool diag_has(const rd_diag *d, const char *text)
+{
+    for (size_t k = 0; k < d->n; k++) {
+        char buf[1024];
+        rd_diag_format(&d->items[k], buf, sizeof buf);
+        if (strstr(buf, text))
+            return true;
+    }
+    rd_diag_print(d, stderr);
+    return false;
+}
+
+/* ---- a recorder of named signals along a run ---- */
+
+#define MAXS 4
+#define MAXT 4096
+typedef struct rec {
+    rd_model *m;
+    rd_signal sig[MAXS];
+    size_t ns, nt;
+    double t[MAXT], v[MAXT][MAXS];
+} rec;
+
+static int on_out(void *user, const rd_ctx *c, const double *y, const double *yp)
+{
+    rec *r = user;
+    if (r->nt >= MAXT)
+        return 1;
+    double out[MAXS];
+    ck_assert_int_eq(rd_signals_eval(r->m, r->sig, r->ns, c, y, yp, out), 0);
+    r->t[r->nt] = c->t;
+    memcpy(r->v[r->nt], out, sizeof(out));
+    r->nt++;
+    return 0;
+}
+
+/* Run m at rest speed 0 (or the given speed program) from y0 (NULL: rest)
+ * to t_end, recording the signals names[] every dt. */
+static void run(rec *r, rd_model *m, const char *const *names, size_t ns, const double *y0,
+                double t_end, double dt)
+{
+    memset(r, 0, sizeof(*r));
+    r->m = m;
+    r->ns = ns;
+    for (size_t k = 0; k < ns; k++)
+        ck_assert_int_eq(rd_signal_parse(m, names[k], &r->sig[k], NULL, NULL), RD_OK);
+    rd_speed sp = {0};
+    rd_rotor_sim *s = NULL;
+    int rc =
+        rd_rotor_sim_create(&s, m, &sp, 0.0, y0 ? RD_INIT_STATE : RD_INIT_REST, y0, NULL, false);
+    ck_assert_msg(rc == RD_OK, "create: %s", s ? rd_rotor_sim_errmsg(s) : "");
+    rc = rd_rotor_sim_run(s, t_end, dt, true, on_out, NULL, r);
+    ck_assert_msg(rc == RD_OK, "run: %s", rd_rotor_sim_errmsg(s));
+    rd_rotor_sim_free(&s);
+}
+
+/* ---- closed forms ---- */
+
+START_TEST(test_lag_step)
+{
+    /* tau y' + y = k u, u = 2 from t = 0, y(0) = 0: y = k u (1 - exp(-t/tau)) */
+    rd_model *m = build_ok("netlist: 1\n"
+                           "blocks:\n"
+                           "  - {name: u, type: constant, params: {value: 2}}\n"
+                           "  - {name: f, type: lag, params: {tau: 50 ms, gain: 1.5}}\n"
+                           "signals: [[u.out, f.u]]\n");
+    static const char *const names[] = {"f.out"};
+    rec r;
+    run(&r, m, names, 1, NULL, 0.5, 0.01);
+    ck_assert_uint_eq(r.nt, 51);
+    double worst = 0;
+    for (size_t k = 0; k < r.nt; k++)
+        worst = fmax(worst, fabs(r.v[k][0] - 3.0 * (1 - exp(-r.t[k] / 0.05))));
+    fprintf(stderr, "lag: max error %.3g (allowed %.3g)\n", worst, ALLOW * 3.0);
+    ck_assert_msg(worst <= ALLOW * 3.0, "lag: max error %g > %g", worst, ALLOW * 3.0);
+    rd_model_free(&m);
+}
+END_TEST
+
+START_TEST(test_coil_step)
+{
+    /* L i' + R i = u: i = (u/R)(1 - exp(-R t/L)); with u clipped to the
+     * voltage limit the same with u_max; two lags in series for fluid_time:
+     * i_f = I (1 - (t1 e^{-t/t1} - t2 e^{-t/t2})/(t1 - t2)), t1 = L/R, t2 = tau_f */
+    rd_model *m = build_ok("netlist: 1\n"
+                           "blocks:\n"
+                           "  - {name: u, type: constant, params: {value: 12}}\n"
+                           "  - {name: c1, type: coil.rl, params: {inductance: 0.3 H, "
+                           "resistance: 6 Ohm}}\n"
+                           "  - {name: c2, type: coil.rl, params: {inductance: 300 mH, "
+                           "resistance: 6 Ohm, voltage_limit: 6 V}}\n"
+                           "  - {name: c3, type: coil.rl, params: {inductance: 0.3 H, "
+                           "resistance: 6 Ohm, fluid_time: 20 ms}}\n"
+                           "signals: [[u.out, c1.u, c2.u, c3.u]]\n");
+    static const char *const names[] = {"c1.current", "c2.current", "c3.current", "c3.power"};
+    rec r;
+    run(&r, m, names, 4, NULL, 0.5, 0.005);
+    double t1 = 0.05, t2 = 0.02, worst[4] = {0};
+    for (size_t k = 0; k < r.nt; k++) {
+        double t = r.t[k];
+        double i1 = 2.0 * (1 - exp(-t / t1)), i2 = 1.0 * (1 - exp(-t / t1));
+        double i3 = 2.0 * (1 - (t1 * exp(-t / t1) - t2 * exp(-t / t2)) / (t1 - t2));
+        worst[0] = fmax(worst[0], fabs(r.v[k][0] - i1));
+        worst[1] = fmax(worst[1], fabs(r.v[k][1] - i2));
+        worst[2] = fmax(worst[2], fabs(r.v[k][2] - i3));
+        worst[3] = fmax(worst[3], fabs(r.v[k][3] - 6.0 * i1 * i1) / 24.0);
+    }
+    fprintf(stderr, "coil: max errors %.3g %.3g %.3g %.3g (allowed %.3g)\n", worst[0], worst[1],
+            worst[2], worst[3], ALLOW * 2.0);
+    for (int j = 0; j < 4; j++)
+        ck_assert_msg(worst[j] <= ALLOW * 2.0, "coil %d: max error %g", j, worst[j]);
+    rd_model_free(&m);
+}
+END_TEST
+
+START_TEST(test_rate_limit_saturation)
+{
+    /* rate_limit, u = 1, T_f = 0.1 s, rate 2/s: y = 2 t up to t1 = (1 - 0.2)/2
+     * = 0.4 s, then y = 1 - 0.2 exp(-(t - t1)/0.1). saturation of time: exactly
+     * min(max(t, 0.2), 0.5) (no numerics: compared with ==). */
+    rd_model *m = build_ok("netlist: 1\n"
+                           "blocks:\n"
+                           "  - {name: u, type: constant, params: {value: 1}}\n"
+                           "  - {name: rl, type: rate_limit, params: {time: 0.1 s, rate: 2}}\n"
+                           "  - {name: sat, type: saturation, params: {lower: 0.2, upper: 0.5}}\n"
+                           "signals: [[u.out, rl.u], [time, sat.u]]\n");
+    static const char *const names[] = {"rl.out", "sat.out"};
+    rec r;
+    run(&r, m, names, 2, NULL, 1.2, 0.01);
+    double worst = 0;
+    for (size_t k = 0; k < r.nt; k++) {
+        double t = r.t[k], t1 = 0.4;
+        double y = t <= t1 ? 2 * t : 1 - 0.2 * exp(-(t - t1) / 0.1);
+        worst = fmax(worst, fabs(r.v[k][0] - y));
+        ck_assert_double_eq(r.v[k][1], fmin(fmax(t, 0.2), 0.5));
+    }
+    /* the corner at t1 is a jump in y'': BDF restarts there at low order, so
+     * allow its local error at the step IDA takes there (<= 3000 rtol) too */
+    fprintf(stderr, "rate_limit: max error %.3g (allowed %.3g)\n", worst, ALLOW);
+    ck_assert_msg(worst <= ALLOW, "rate_limit: max error %g", worst);
+    rd_model_free(&m);
+}
+END_TEST
+
+/* x(t) = sum A_i exp(p_i t) with x(0) = x0, x'(0) = 0, x''(0) = a0 (Vandermonde). */
+static void three_modes(const double p[3], double x0, double a0, double A[3])
+{
+    /* A1 + A2 + A3 = x0; sum A_i p_i = 0; sum A_i p_i^2 = a0 (Cramer) */
+    double M[3][3] = {{1, 1, 1}, {p[0], p[1], p[2]}, {p[0] * p[0], p[1] * p[1], p[2] * p[2]}};
+    double b[3] = {x0, 0, a0};
+    double det = (p[1] - p[0]) * (p[2] - p[0]) * (p[2] - p[1]);
+    for (int i = 0; i < 3; i++) {
+        double T[3][3];
+        memcpy(T, M, sizeof(T));
+        for (int r = 0; r < 3; r++)
+            T[r][i] = b[r];
+        A[i] = T[0][0] * (T[1][1] * T[2][2] - T[1][2] * T[2][1]) -
+               T[0][1] * (T[1][0] * T[2][2] - T[1][2] * T[2][0]) +
+               T[0][2] * (T[1][0] * T[2][1] - T[1][1] * T[2][0]);
+        A[i] /= det;
+    }
+}
+
+START_TEST(test_pid_mass_spring)
+{
+    /* m x'' + k x = out, out = kp e + I + kd d, e = -x, d = -x', I' = ki e:
+     * m s^3 + kd s^2 + (k + kp) s + ki = m (s + 2)(s + 3)(s + 5) for m = 1 kg,
+     * k = 10 N/m: kd = 10, kp = 21, ki = 30. From x(0) = 1 mm at rest (I = 0). */
+    rd_model *m = build_ok("netlist: 1\n"
+                           "blocks:\n"
+                           "  - {name: mass, type: mass.point2, params: {mass: 1 kg}}\n"
+                           "  - {name: spr, type: spring.linear, params: {kxx: 10 N/m, "
+                           "kyy: 10 N/m}}\n"
+                           "  - {name: act, type: actuator.force}\n"
+                           "  - {name: ctl, type: pid, params: {kp: 21, ki: 30, kd: 10}}\n"
+                           "connections:\n"
+                           "  - [mass.p, spr.a, act.p]\n"
+                           "  - [spr.b, ground]\n"
+                           "signals:\n"
+                           "  - [mass.x, ctl.u]\n"
+                           "  - [mass.vx, ctl.u_rate]\n"
+                           "  - [ctl.out, act.fx]\n");
+    double *y0 = calloc(2 * m->ndof + 1, sizeof(double));
+    size_t dx = rd_model_port_dof(m, rd_model_find_block(m, "mass"), 0, 0);
+    ck_assert_uint_lt(dx, m->ndof);
+    y0[2 * dx] = 1e-3;
+    static const char *const names[] = {"mass.x", "ctl.out"};
+    rec r;
+    run(&r, m, names, 2, y0, 4.0, 0.02);
+    double p[3] = {-2, -3, -5}, A[3];
+    three_modes(p, 1e-3, -31.0 * 1e-3, A);
+    double worst = 0;
+    for (size_t k = 0; k < r.nt; k++) {
+        double x = 0;
+        for (int i = 0; i < 3; i++)
+            x += A[i] * exp(p[i] * r.t[k]);
+        worst = fmax(worst, fabs(r.v[k][0] - x));
+    }
+    fprintf(stderr, "pid: max error %.3g m (allowed %.3g)\n", worst, ALLOW * 1e-3);
+    ck_assert_msg(worst <= ALLOW * 1e-3, "pid: max error %g m", worst);
+    /* the same run with a wrong gain must miss: the test can fail */
+    three_modes((double[]){-2, -3, -5.5}, 1e-3, -31.0 * 1e-3, A);
+    double miss = 0;
+    for (size_t k = 0; k < r.nt; k++) {
+        double x = 0;
+        for (int i = 0; i < 3; i++)
+            x += A[i] * exp((i == 2 ? -5.5 : p[i]) * r.t[k]);
+        miss = fmax(miss, fabs(r.v[k][0] - x));
+    }
+    ck_assert_double_gt(miss, 100 * ALLOW * 1e-3);
+    free(y0);
+    rd_model_free(&m);
+}
+END_TEST
+
+/* The ring of the Sec. 3.1 damper on a spring, from a displaced rest. */
+static const char *const mrd_ring =
+    "netlist: 1\n"
+    "blocks:\n"
+    "  - name: mrd\n"
+    "    type: mrd.squeeze_film\n"
+    "    params: {length: 50 mm, radius: 75 mm, clearance: 1 mm, coil_turns: 100%s}\n"
+    "  - {name: ring, type: mass.point2, params: {mass: 0.23 kg}}\n"
+    "  - {name: spr, type: spring.linear, params: {kxx: 2e5 N/m, kyy: 2e5 N/m}}\n"
+    "%s"
+    "connections:\n"
+    "  - [mrd.journal, ring.p, spr.a]\n"
+    "  - [mrd.housing, spr.b, ground]\n"
+    "%s";
+
+START_TEST(test_constant_current_equals_parameter)
+{
+    char a[2048], b[2048];
+    snprintf(a, sizeof a, mrd_ring, ", current: 0.3 A", "", "");
+    snprintf(b, sizeof b, mrd_ring, "", "  - {name: i, type: constant, params: {value: 0.3}}\n",
+             "signals: [[i.out, mrd.current]]\n");
+    static const char *const names[] = {"ring.x", "ring.y"};
+    rec ra, rb;
+    for (int pass = 0; pass < 2; pass++) {
+        rd_model *m = build_ok(pass ? b : a);
+        double *y0 = calloc(2 * m->ndof + 1, sizeof(double));
+        size_t dx = rd_model_port_dof(m, rd_model_find_block(m, "ring"), 0, 0);
+        y0[2 * dx] = 3e-4;     /* 0.3 mm */
+        y0[2 * dx + 3] = 0.05; /* vy 50 mm/s: a whirl */
+        run(pass ? &rb : &ra, m, names, 2, y0, 0.05, 5e-4);
+        free(y0);
+        rd_model_free(&m);
+    }
+    ck_assert_uint_eq(ra.nt, rb.nt);
+    double worst = 0, scale = 0;
+    for (size_t k = 0; k < ra.nt; k++)
+        for (int j = 0; j < 2; j++) {
+            worst = fmax(worst, fabs(ra.v[k][j] - rb.v[k][j]));
+            scale = fmax(scale, fabs(ra.v[k][j]));
+        }
+    fprintf(stderr, "wired current: max difference %.3g m (allowed %.3g)\n", worst, ALLOW * scale);
+    ck_assert_msg(worst <= ALLOW * scale, "wired vs parameter: %g m", worst);
+}
+END_TEST
+
+/* ---- wiring errors ---- */
+
+static const char *const two_lags = "netlist: 1\n"
+                                    "blocks:\n"
+                                    "  - {name: disc, type: mass.point2, params: {mass: 1 kg}}\n"
+                                    "  - {name: f, type: lag, params: {tau: 1 s}}\n"
+                                    "  - {name: g1, type: gain, params: {k: 2}}\n"
+                                    "connections: [[disc.p, f.s]]\n"
+                                    "signals:\n%s";
+
+static void expect(const char *signals, const char *msg, const rd_override *ov, size_t nov)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, two_lags, signals);
+    rd_diag d;
+    rd_diag_init(&d);
+    build_bad(buf, ov, nov, &d);
+    ck_assert_msg(diag_has(&d, msg), "expected: %s", msg);
+    rd_diag_free(&d);
+}
+
+START_TEST(test_wiring_errors)
+{
+    /* a state port cannot be connected (netlist check) */
+    expect("  - [time, f.u]\n  - [f.out, g1.u]\n",
+           "bad.yaml:6:24: error: block 'f' (lag): port 's' is the block's internal signal "
+           "state; it cannot be connected",
+           NULL, 0);
+}
+END_TEST
+
+static const char *const wires = "netlist: 1\n"
+                                 "blocks:\n"
+                                 "  - {name: disc, type: mass.point2, params: {mass: 1 kg}}\n"
+                                 "  - {name: spr, type: spring.linear, params: {kxx: 1 N/m}}\n"
+                                 "  - {name: f, type: lag, params: {tau: 1 s}}\n"
+                                 "  - {name: g1, type: gain, params: {k: 2}}\n"
+                                 "  - {name: g2, type: gain, params: {k: 3}}\n"
+                                 "connections: [[disc.p, spr.a], [spr.b, ground]]\n"
+                                 "signals:\n%s";
+
+static void expect_w(const char *signals, const char *msg, const rd_override *ov, size_t nov)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, wires, signals);
+    rd_diag d;
+    rd_diag_init(&d);
+    build_bad(buf, ov, nov, &d);
+    ck_assert_msg(diag_has(&d, msg), "expected: %s", msg);
+    rd_diag_free(&d);
+}
+
+START_TEST(test_wiring_errors2)
+{
+    static const char *const ok = "  - [disc.x, f.u, g1.u]\n  - [g1.out, g2.u]\n";
+    /* unknown source block, with a did-you-mean */
+    expect_w("  - [dsc.x, f.u, g1.u]\n  - [g1.out, g2.u]\n",
+             "bad.yaml:10:6: error: signals: 'dsc.x': no block named 'dsc'; did you mean "
+             "'disc'?",
+             NULL, 0);
+    /* unknown reserved source */
+    expect_w("  - [tme, f.u, g1.u]\n  - [g1.out, g2.u]\n",
+             "bad.yaml:10:6: error: signals: unknown source 'tme'; did you mean 'time'?", NULL, 0);
+    /* unknown signal of a block */
+    expect_w("  - [disc.x, f.u, g1.u]\n  - [g1.ot, g2.u]\n",
+             "bad.yaml:11:6: error: signals: 'g1.ot': block 'g1' (gain) has no signal 'ot'; "
+             "did you mean 'out'?",
+             NULL, 0);
+    /* unknown input, with the list */
+    expect_w("  - [disc.x, f.v, g1.u]\n  - [g1.out, g2.u]\n",
+             "bad.yaml:10:14: error: signals: 'f.v': block 'f' (lag) has no input 'v' (inputs: u)",
+             NULL, 0);
+    /* unknown destination block */
+    expect_w("  - [disc.x, f.u, g1.u]\n  - [g1.out, g3.u]\n",
+             "bad.yaml:11:14: error: signals: 'g3.u': unknown block 'g3'; did you mean 'g1'?", NULL,
+             0);
+    /* an input wired twice */
+    expect_w("  - [disc.x, f.u, g1.u]\n  - [g1.out, g2.u]\n  - [time, f.u]\n",
+             "bad.yaml:12:12: error: signals: input 'f.u' is wired twice (first at line 10, col "
+             "14)",
+             NULL, 0);
+    /* an input without default left unwired */
+    expect_w("  - [disc.x, f.u]\n  - [g1.out, g2.u]\n",
+             "bad.yaml:6:5: error: block 'g1' (gain): input 'u' is not wired and has no "
+             "default; wire it in signals: ([SOURCE, g1.u])",
+             NULL, 0);
+    /* an algebraic loop */
+    expect_w("  - [disc.x, f.u]\n  - [g1.out, g2.u]\n  - [g2.out, g1.u]\n",
+             "error: signals: algebraic loop (outputs that depend directly on their inputs, no "
+             "state between): g2 -> g1 -> g2",
+             NULL, 0);
+    /* a lag in the loop breaks it: that builds */
+    char buf[4096];
+    snprintf(buf, sizeof buf, wires, "  - [f.out, g1.u]\n  - [g1.out, g2.u]\n  - [g2.out, f.u]\n");
+    rd_model *m = rd_test_model(rd_test_write(tmpdir, "loop_ok.yaml", buf), NULL, 0);
+    rd_model_free(&m);
+    /* --set on a wired input */
+    rd_override ov = {"f.u", "1"};
+    expect_w(ok, "--set f.u=1: 'f.u' is wired in signals: (", &ov, 1);
+}
+END_TEST
+
+START_TEST(test_set_wired_mrd_current)
+{
+    char b[2048];
+    snprintf(b, sizeof b, mrd_ring, "", "  - {name: i, type: constant, params: {value: 0.3}}\n",
+             "signals: [[i.out, mrd.current]]\n");
+    rd_override ov = {"mrd.current", "0.5 A"};
+    rd_diag d;
+    rd_diag_init(&d);
+    build_bad(b, &ov, 1, &d);
+    ck_assert(diag_has(&d, "command line: error: --set mrd.current=0.5 A: 'mrd.current' "
+                           "is wired in signals: ("));
+    ck_assert(diag_has(&d, "bad.yaml:12:19); a wired input takes its value from the wire"));
+    rd_diag_free(&d);
+    /* unwired, the parameter is still required */
+    snprintf(b, sizeof b, mrd_ring, "", "", "");
+    rd_diag_init(&d);
+    build_bad(b, NULL, 0, &d);
+    ck_assert(diag_has(&d, "mrd: missing required parameter 'current' [A]"));
+    rd_diag_free(&d);
+}
+END_TEST
+
+/* rd_model_jacobian (analytic block tangents, wires' chain rule) against
+ * central differences of rd_model_residual, every column of the 2N x 2N
+ * matrix dF/dy + cj dF/dy', including entries the CSC pattern leaves out. */
+static void check_jacobian(rd_model *m, const double *y, const double *yp, double cj)
+{
+    size_t n = 2 * m->ndof;
+    double *Fp = calloc(n, sizeof(double)), *Fm = calloc(n, sizeof(double));
+    double *yy = malloc(n * sizeof(double)), *yyp = malloc(n * sizeof(double));
+    double *col = calloc(n, sizeof(double));
+    rd_ctx c = {.t = 0.01, .omega = 300, .phi = 3.0};
+    memcpy(yy, y, n * sizeof(double));
+    memcpy(yyp, yp, n * sizeof(double));
+    ck_assert_int_eq(rd_model_jacobian(m, &c, y, yp, cj), 0);
+    double *J = malloc((m->nnz + 1) * sizeof(double));
+    memcpy(J, m->jval, (m->nnz + 1) * sizeof(double));
+    for (size_t j = 0; j < n; j++) {
+        memset(col, 0, n * sizeof(double));
+        for (int pass = 0; pass < 2; pass++) {
+            double *x = pass ? yyp : yy, x0 = x[j];
+            double h = 1e-7 * fmax(fabs(x0), 1e-4);
+            x[j] = x0 + h;
+            ck_assert_int_eq(rd_model_residual(m, &c, yy, yyp, Fp), 0);
+            x[j] = x0 - h;
+            ck_assert_int_eq(rd_model_residual(m, &c, yy, yyp, Fm), 0);
+            x[j] = x0;
+            for (size_t i = 0; i < n; i++)
+                col[i] += (pass ? cj : 1.0) * (Fp[i] - Fm[i]) / (2 * h);
+        }
+        double scale = 0;
+        for (size_t i = 0; i < n; i++)
+            scale = fmax(scale, fabs(col[i]));
+        for (size_t k = m->colptr[j]; k < m->colptr[j + 1]; k++) {
+            size_t i = m->rowind[k];
+            /* central differences: O(h^2) truncation and O(eps F/h) round-off,
+             * both below 1e-5 of the column's largest entry at these steps */
+            ck_assert_msg(fabs(J[k] - col[i]) <= 1e-5 * scale + 1e-9,
+                          "J[%zu][%zu] = %g, differences %g", i, j, J[k], col[i]);
+            col[i] = 0;
+        }
+        for (size_t i = 0; i < n; i++)
+            ck_assert_msg(fabs(col[i]) <= 1e-5 * scale + 1e-9,
+                          "dF%zu/dy%zu = %g outside the pattern", i, j, col[i]);
+    }
+    free(J);
+    free(Fp), free(Fm), free(yy), free(yyp), free(col);
+}
+
+START_TEST(test_wire_jacobian)
+{
+    /* ring.x -> gain -> coil.u; coil.current -> mrd.current (numerical dr/du of
+     * the film); ring.vy -> saturation -> damper scale (analytic); a pid on
+     * the ring through an actuator (feedthrough: out depends on u, u_rate) */
+    rd_model *m =
+        build_ok("netlist: 1\n"
+                 "blocks:\n"
+                 "  - name: mrd\n"
+                 "    type: mrd.squeeze_film\n"
+                 "    params: {length: 50 mm, radius: 75 mm, clearance: 1 mm, coil_turns: 100}\n"
+                 "  - {name: ring, type: mass.point2, params: {mass: 0.23 kg}}\n"
+                 "  - {name: spr, type: spring.linear, params: {kxx: 2e5 N/m, kyy: 2e5 N/m}}\n"
+                 "  - {name: dmp, type: damper.linear, params: {cxx: 50 N*s/m, cyy: 80 N*s/m}}\n"
+                 "  - {name: g, type: gain, params: {k: 2e4, offset: 1}}\n"
+                 "  - {name: coil, type: coil.rl, params: {inductance: 0.3 H, resistance: 6 Ohm, "
+                 "fluid_time: 5 ms}}\n"
+                 "  - {name: sat, type: saturation, params: {lower: -1, upper: 40}}\n"
+                 "  - {name: act, type: actuator.force}\n"
+                 "  - {name: ctl, type: pid, params: {kp: 2e3, ki: 10, kd: 3}}\n"
+                 "connections:\n"
+                 "  - [mrd.journal, ring.p, spr.a, dmp.a, act.p]\n"
+                 "  - [mrd.housing, spr.b, dmp.b, ground]\n"
+                 "signals:\n"
+                 "  - [ring.x, g.u, ctl.u]\n"
+                 "  - [g.out, coil.u]\n"
+                 "  - [coil.current, mrd.current]\n"
+                 "  - [ring.vy, sat.u]\n"
+                 "  - [sat.out, dmp.scale]\n"
+                 "  - [ctl.out, act.fx]\n");
+    size_t n = 2 * m->ndof;
+    double *y = calloc(n, sizeof(double)), *yp = calloc(n, sizeof(double));
+    uint64_t seed = 7;
+    for (size_t i = 0; i < m->ndof; i++) {
+        bool sig = m->nets[m->dof_net[i]].ndof == 1;
+        y[2 * i] = sig ? rd_test_urand(&seed, 0.1, 0.5) : rd_test_urand(&seed, -3e-4, 3e-4);
+        y[2 * i + 1] = sig ? rd_test_urand(&seed, -5, 5) : rd_test_urand(&seed, 0.005, 0.03);
+        yp[2 * i] = y[2 * i + 1];
+        yp[2 * i + 1] = rd_test_urand(&seed, -10, 10);
+    }
+    check_jacobian(m, y, yp, 1e3);
+    free(y), free(yp);
+    rd_model_free(&m);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("control");
+    TCase *tc = tcase_create("core");
+    tcase_add_checked_fixture(tc, setup, teardown);
+    tcase_add_test(tc, test_lag_step);
+    tcase_add_test(tc, test_coil_step);
+    tcase_add_test(tc, test_rate_limit_saturation);
+    tcase_add_test(tc, test_pid_mass_spring);
+    tcase_add_test(tc, test_constant_current_equals_parameter);
+    tcase_add_test(tc, test_wire_jacobian);
+    tcase_add_test(tc, test_wiring_errors);
+    tcase_add_test(tc, test_wiring_errors2);
+    tcase_add_test(tc, test_set_wired_mrd_current);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    return rd_test_run(suite(), CK_NOFORK);
+}
