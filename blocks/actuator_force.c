@@ -1,5 +1,5 @@
 /* actuator_force.c - `actuator.force`: a force on a ring2 port from two signal
- * inputs (netlist-schema §9.2): f = (fx, fy), so r = -(fx, fy). */
+ * inputs (netlist-schema §9, signal blocks): f = (fx, fy), so r = -(fx, fy). */
 #include <stddef.h>
 
 #include "netlist/block.h"

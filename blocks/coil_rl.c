@@ -1,5 +1,5 @@
 /* coil_rl.c - `coil.rl`: the damper coil as an R-L circuit driven by a voltage
- * command (netlist-schema §9.2):
+ * command (netlist-schema §9, signal blocks):
  *     L di/dt + R i = clip(u, -u_max, u_max)                        (1)
  * and, optionally, the MR fluid's own response as a first-order lag of the
  * effective (field-making) current on the coil current:

@@ -219,7 +219,7 @@ static void destroy(rd_block *b)
 
 /* -------------------------------------------------------------- evaluation */
 
-/* The coil current [A]: the wired input `current` (netlist-schema §9.1), else
+/* The coil current [A]: the wired input `current` (netlist-schema §9, signals), else
  * the parameter; a wired current below 0 acts as 0 (the field law is even in
  * I, but the fluid laws are fitted for I >= 0). */
 static double coil_current(const rd_block *b)

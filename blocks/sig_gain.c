@@ -1,4 +1,4 @@
-/* sig_gain.c - `gain`: out = k u + offset (netlist-schema §9.2), direct feedthrough. */
+/* sig_gain.c - `gain`: out = k u + offset (netlist-schema §9, signal blocks), direct feedthrough. */
 #include <stddef.h>
 
 #include "netlist/block.h"

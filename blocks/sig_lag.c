@@ -1,4 +1,4 @@
-/* sig_lag.c - `lag`: a first-order lag, tau y' + y = k u (netlist-schema §9.2).
+/* sig_lag.c - `lag`: a first-order lag, tau y' + y = k u (netlist-schema §9, signal blocks).
  *
  * One internal state port `s` (the output y). The residual on it is the state
  * equation r = tau v + y - k u: no mass and damping tau, so the model makes

@@ -1,5 +1,5 @@
 /* sig_pid.c - `pid`: a PID controller with output limits and back-calculation
- * anti-windup (netlist-schema §9.2; Astrom & Hagglund, Advanced PID Control,
+ * anti-windup (netlist-schema §9, signal blocks; Astrom & Hagglund, Advanced PID Control,
  * 2006, sec. 3.5).
  *
  * Error e = setpoint - u (u the measurement). Derivative on the measurement:

@@ -1,4 +1,4 @@
-/* sig_rate_limit.c - `rate_limit`: y' = clip((u - y)/T_f, -r, r) (netlist-schema §9.2).
+/* sig_rate_limit.c - `rate_limit`: y' = clip((u - y)/T_f, -r, r) (netlist-schema §9, signal blocks).
  *
  * A first-order follower whose slope is limited to r: far from u it ramps at
  * exactly +-r, near u it is a lag of time constant T_f. State port `s`; the

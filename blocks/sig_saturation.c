@@ -1,4 +1,4 @@
-/* sig_saturation.c - `saturation`: out = min(max(u, lower), upper) (netlist-schema §9.2). */
+/* sig_saturation.c - `saturation`: out = min(max(u, lower), upper) (netlist-schema §9, signal blocks). */
 #include <math.h>
 #include <stddef.h>
 

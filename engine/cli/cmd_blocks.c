@@ -54,7 +54,7 @@ static void describe(const rd_block_type *t)
         printf("  %-14s [%s] %s\n", s->name, s->unit, s->doc ? s->doc : "");
     if (!t->inputs || !t->inputs[0].name)
         return;
-    printf("\ninputs (wired in signals:, netlist-schema 9.1; unit, when unwired):\n");
+    printf("\ninputs (wire them in signals:; unit, value when unwired):\n");
     for (const rd_input_spec *in = t->inputs; in->name; in++) {
         char def[48];
         if (in->required)

@@ -13,7 +13,7 @@
 #include "model/model.h"
 
 /* RD_SIG_TIME, SPEED, PHASE: the reserved sources of `signals:` wires
- * (netlist-schema §9.1): t [s], omega [rad/s], phi mod 2 pi [rad]. */
+ * (netlist-schema §9, signals): t [s], omega [rad/s], phi mod 2 pi [rad]. */
 typedef enum {
     RD_SIG_Q,
     RD_SIG_V,

@@ -1,4 +1,4 @@
-/* wiring.h - the `signals:` wires of a model (netlist-schema §9.1), private to
+/* wiring.h - the `signals:` wires of a model (netlist-schema §9, signals), private to
  * engine/model.
  *
  * A wire carries the value of one model output (a DOF, a block force or extra

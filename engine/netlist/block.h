@@ -30,7 +30,7 @@
 #define RD_BLOCK_ABI 1
 
 /* RD_PORT_STATE: one internal first-order unknown of a signal block (netlist-
- * schema §9.1): never in a connection set; the block's residual on it is its
+ * schema §9, signals): never in a connection set; the block's residual on it is its
  * state equation, e.g. T s' + s - u = 0 for a lag (dr/dv = T, no mass, so the
  * model makes its velocity algebraic). */
 typedef enum { RD_PORT_STATE = 1, RD_PORT_RING2 = 2, RD_PORT_ROTOR4 = 4 } rd_port_kind;
@@ -108,7 +108,7 @@ typedef struct rd_signal_spec {
     const char *doc;
 } rd_signal_spec;
 
-/* A typed signal input (netlist-schema §9.1): wired in `signals:` to any
+/* A typed signal input (netlist-schema §9, signals): wired in `signals:` to any
  * model output, or else the value of the parameter `param` (when not NULL)
  * or `def`. required: no default, it must be wired. */
 typedef struct rd_input_spec {
@@ -224,7 +224,7 @@ struct rd_block_type {
      * Optional: without it a block is taken as periodic and is not named. */
     const char *(*spin_model)(const rd_block *b, bool *periodic);
 
-    /* Signal inputs (netlist-schema §9.1). */
+    /* Signal inputs (netlist-schema §9, signals). */
 
     const rd_input_spec *inputs; /* ended by {NULL}; NULL = none */
 

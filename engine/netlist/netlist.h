@@ -46,7 +46,7 @@ typedef struct rd_netlist_conn {
     int line, col;
 } rd_netlist_conn;
 
-/* One wire of `signals:` (netlist-schema §9.1): output src drives input dst. */
+/* One wire of `signals:` (netlist-schema §9, signals): output src drives input dst. */
 typedef struct rd_netlist_wire {
     const rd_node *src; /* scalar: "disc.x", "time", ... (owned by root) */
     const rd_node *dst; /* scalar: "BLOCK.INPUT" (checked by the loader) */

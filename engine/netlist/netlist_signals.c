@@ -1,4 +1,4 @@
-/* netlist_signals.c - the `signals:` section (netlist-schema §9.1): wires from
+/* netlist_signals.c - the `signals:` section (netlist-schema §9, signals): wires from
  * a model output to a block's signal input.
  *
  *     signals:
