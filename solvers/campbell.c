@@ -5,11 +5,13 @@
 #include <float.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "solvers/modal_impl.h"
+#include "base/interrupt.h"
 #include "base/rd_status.h"
 
 #define RD_MODAL_EXTRA 4 /* candidates beyond `modes` kept for tracking */
@@ -405,6 +407,10 @@ typedef struct eig_job {
     rd_eig_set *sets;
     int nspeeds, first, stride, rc;
     char *err; /* malloc'ed message of a failure, NULL */
+    /* Ctrl-C or the embedding host's cancel: only the calling thread may ask
+     * (the cancel callback is per thread), the others see *stop */
+    bool poll;
+    atomic_bool *stop;
 } eig_job;
 
 static void *eig_worker(void *arg)
@@ -414,6 +420,12 @@ static void *eig_worker(void *arg)
     memset(&w, 0, sizeof(w));
     j->rc = rd_eig_ws_alloc(&w, j->sys);
     for (int i = j->first; i < j->nspeeds && j->rc == RD_OK; i += j->stride) {
+        if (j->poll && rd_interrupted())
+            atomic_store(j->stop, true);
+        if (atomic_load(j->stop)) {
+            j->rc = RD_EINTR;
+            break;
+        }
         const rd_modal_system *sys = j->each ? &j->sys[i] : j->sys;
         if (j->each && i != j->first) { /* the workspace caches the factors of M */
             rd_eig_ws_free(&w);
@@ -436,6 +448,7 @@ static int eig_all(const rd_modal_system *sys, bool each, const rd_modal_opts *o
     eig_job jobs[8];
     pthread_t tid[8];
     bool started[8] = {false};
+    atomic_bool stop = false;
     for (int t = 0; t < nt; ++t) {
         jobs[t] = (eig_job){.sys = sys,
                             .each = each,
@@ -445,20 +458,24 @@ static int eig_all(const rd_modal_system *sys, bool each, const rd_modal_opts *o
                             .nspeeds = nspeeds,
                             .first = t,
                             .stride = nt,
-                            .rc = RD_OK};
+                            .rc = RD_OK,
+                            .poll = t == 0,
+                            .stop = &stop};
         if (t > 0)
             started[t] = pthread_create(&tid[t], NULL, eig_worker, &jobs[t]) == 0;
     }
     eig_worker(&jobs[0]);
     int rc = RD_OK;
     for (int t = 0; t < nt; ++t) {
-        if (t > 0 && !started[t]) /* no thread: do its share here */
+        if (t > 0 && !started[t]) { /* no thread: do its share here */
+            jobs[t].poll = true;
             eig_worker(&jobs[t]);
-        else if (t > 0)
+        } else if (t > 0)
             pthread_join(tid[t], NULL);
         if (rc == RD_OK && jobs[t].rc != RD_OK) {
             rc = jobs[t].rc;
-            rd_modal_set_err(err, "%s", rd_modal_errmsg(jobs[t].err));
+            rd_modal_set_err(err, "%s",
+                             rc == RD_EINTR ? "interrupted" : rd_modal_errmsg(jobs[t].err));
         }
         free(jobs[t].err);
     }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "solvers/modal_impl.h"
+#include "base/interrupt.h"
 #include "base/rd_status.h"
 
 #define RD_PI 3.14159265358979323846
@@ -321,6 +322,11 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
     }
     memcpy(res->speeds, speeds, sizeof(double) * (size_t)nspeeds);
     for (int i = 0; i < nspeeds && rc == RD_OK; ++i) {
+        if (rd_interrupted()) { /* Ctrl-C, or the embedding host's cancel */
+            rd_modal_set_err(&res->errmsg, "interrupted");
+            rc = RD_EINTR;
+            break;
+        }
         rc = harm_solve(sys, loads, nload, speeds[i], &h, &res->errmsg);
         for (int o = 0; o < nout && rc == RD_OK; ++o) {
             size_t k = (size_t)i * nout + o;

@@ -381,6 +381,41 @@ START_TEST(test_progress_and_cancel)
 }
 END_TEST
 
+/* The linear analyses poll the cancel too (between speeds): a cancel at once
+ * stops a modal and an unbalance sweep with RD_EINTR and status partial, and
+ * the same runs without it are whole. Without the polls in solvers/campbell.c
+ * and solvers/unbalance.c the runs end whole and write their tables. */
+START_TEST(test_linear_cancel)
+{
+    rd_api_model *m = loaded();
+    static const char modal[] = "{name: many, type: modal, speed: {from: 0 rad/s, to: 1000 rad/s, "
+                                "step: 1 rad/s}, modes: 2}";
+    static const char unb[] = "{name: unb, type: unbalance_response,\n"
+                              " speed: {from: 10 rad/s, to: 1000 rad/s, step: 1 rad/s},\n"
+                              " outputs: [disc.x]}";
+    const char *specs[2] = {modal, unb};
+    for (int k = 0; k < 2; k++) {
+        counter c = {.stop_after = 0};
+        rd_api_run_opts o = {.cancel = cancel_after, .ctx = &c};
+        rd_api_result *r = NULL;
+        ck_assert_msg(rd_api_run_spec(m, specs[k], strlen(specs[k]), &o, &r) == RD_EINTR,
+                      "spec %d was not cancelled", k);
+        ck_assert_ptr_nonnull(r);
+        ck_assert_str_eq(rd_api_result_status(r), "partial");
+        ck_assert_int_ge(c.polls, 1);
+        /* stopped before the end: no table (a run polled only after its end
+         * has its whole table) */
+        ck_assert_uint_eq(rd_api_result_ntables(r), 0);
+        rd_api_result_free(&r);
+        ck_assert_int_eq(rd_api_run_spec(m, specs[k], strlen(specs[k]), NULL, &r), RD_OK);
+        ck_assert_str_eq(rd_api_result_status(r), "ok");
+        ck_assert_uint_ge(rd_api_result_ntables(r), 1);
+        rd_api_result_free(&r);
+    }
+    rd_api_model_free(&m);
+}
+END_TEST
+
 typedef struct job {
     const char *c; /* damping to set */
     bool cancel;   /* cancel at once */
@@ -514,6 +549,7 @@ static Suite *api_suite(void)
     tcase_add_test(tc, test_outdir_writes);
     tcase_add_test(tc, test_spec);
     tcase_add_test(tc, test_progress_and_cancel);
+    tcase_add_test(tc, test_linear_cancel);
     tcase_add_test(tc, test_two_threads);
     tcase_add_test(tc, test_block_types_json);
     tcase_add_test(tc, test_fit);

@@ -230,6 +230,13 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     o.freq_floor = c->floor;
     rc = c->about == 2 ? rd_modal_campbell_each(sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb)
                        : rd_modal_campbell(sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
+    if (rc == RD_EINTR) { /* the speeds are solved out of order: nothing to keep */
+        rep->status = "partial";
+        rd_report_warn(rep, &env->sink,
+                       "interrupted before the eigen-analysis finished; "
+                       "nothing written");
+        goto out;
+    }
     if (rc != RD_OK) {
         rd_report_fail(rep, "eigen-analysis failed: %s", rd_campbell_errmsg(&cb));
         goto out;

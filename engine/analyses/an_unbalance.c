@@ -320,7 +320,10 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
     if (rc == RD_OK)
         rc = rd_unbalance_sweep(&lin.sys, loads, nload, c->speeds, (int)c->nspeeds, out,
                                 (int)c->nsig, 16, &r);
-    if (rc != RD_OK)
+    if (rc == RD_EINTR) {
+        rep->status = "partial";
+        rd_report_warn(rep, &env->sink, "interrupted during the speed sweep; nothing written");
+    } else if (rc != RD_OK)
         rd_report_fail(rep, "harmonic solve failed: %s", rd_unbalance_result_errmsg(&r));
     else if ((rc = write_csv(env, c, &r)) != RD_OK)
         rd_report_fail(rep, "cannot write %s", c->file);
