@@ -40,6 +40,25 @@ int rd_an_init_kind(const rd_node *an, int *kind, rd_diag *d)
     return rd_an_choice(an, "initial", choices, 0, kind, d);
 }
 
+int rd_an_init_state(const rd_an_env *env, const rd_node *an, int *kind, rd_state *state,
+                     rd_diag *d)
+{
+    const rd_node *n = rd_node_get(an, "initial");
+    if (!n || n->kind != RD_NODE_SCALAR || strcmp(n->text, "rest") == 0 ||
+        strcmp(n->text, "static") == 0)
+        return rd_an_init_kind(an, kind, d);
+    char *path = rd_netlist_path(env->nl, n->text);
+    rd_diag_at at = {n->file, n->line, n->col, "initial: expected rest, static or a state file; ",
+                     NULL};
+    int rc = path ? rd_state_read(path, env->m, state, d, &at) : RD_ENOMEM;
+    if (rc == RD_ENOMEM)
+        rd_node_error(d, n, "initial: expected rest, static or a state file; ");
+    else if (rc == RD_OK)
+        *kind = 2;
+    free(path);
+    return rc == RD_OK ? RD_OK : RD_EINVAL;
+}
+
 int rd_an_default_outputs(const rd_model *m, const rd_node *an, rd_signal **sig, size_t *n,
                           rd_diag *d)
 {

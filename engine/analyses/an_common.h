@@ -8,6 +8,7 @@
 #include "base/fileio.h"
 #include "base/progress.h"
 #include "analyses/steady.h"
+#include "model/state_file.h"
 
 /* rd_rev_to_time - time at which the phase of profile sp reaches nrev
  * revolutions from t = sp->t0 (constant speed: 2 pi nrev / w0). */
@@ -15,6 +16,14 @@ double rd_rev_to_time(const rd_speed *sp, double nrev);
 
 /* rd_an_init_kind - `initial: rest|static` into *kind (0 rest, 1 static). */
 int rd_an_init_kind(const rd_node *an, int *kind, rd_diag *d);
+
+/* rd_an_init_state - `initial: rest|static|FILE` into *kind (0 rest, 1
+ * static, 2 state file). FILE is a state file written by a transient
+ * (relative to the netlist's folder), read into *state (owned by the caller,
+ * rd_state_free) and checked against env->m now. RD_OK or RD_EINVAL with the
+ * error at the key in d. */
+int rd_an_init_state(const rd_an_env *env, const rd_node *an, int *kind, rd_state *state,
+                     rd_diag *d);
 
 /* rd_an_default_outputs - x, y of the default node (rd_an_default_node) into
  * *sig (malloc'ed; an earlier *sig is freed), *n = 2. A model without a node

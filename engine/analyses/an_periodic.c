@@ -63,23 +63,6 @@ static void pe_free(void *p)
     free(c);
 }
 
-/* `initial: rest|static|FILE` as `transient` reads it. */
-static int parse_initial(const rd_an_env *env, const rd_node *an, pe_cfg *c, rd_diag *d)
-{
-    const rd_node *n = rd_node_get(an, "initial");
-    if (!n || n->kind != RD_NODE_SCALAR || strcmp(n->text, "rest") == 0 ||
-        strcmp(n->text, "static") == 0)
-        return rd_an_init_kind(an, &c->initial, d);
-    char *path = rd_netlist_path(env->nl, n->text);
-    rd_diag_at at = {n->file, n->line, n->col, "initial: expected rest, static or a state file; ",
-                     NULL};
-    int rc = path ? rd_state_read(path, env->m, &c->state, d, &at) : RD_ENOMEM;
-    free(path);
-    if (rc == RD_OK)
-        c->initial = 2;
-    return rc == RD_OK ? RD_OK : RD_EINVAL;
-}
-
 static int pe_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
 {
     pe_cfg *c = calloc(1, sizeof(*c));
@@ -125,7 +108,7 @@ static int pe_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         rc = RD_EINVAL;
     }
     rc |= rd_shoot_parse_monodromy(an, &c->mono, &c->mono_name, d);
-    rc |= parse_initial(env, an, c, d);
+    rc |= rd_an_init_state(env, an, &c->initial, &c->state, d);
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
     if (rc == RD_OK && c->nsig == 0)

@@ -39,26 +39,6 @@ static void tr_free(void *p)
     free(c);
 }
 
-/* `initial: rest|static|FILE`: FILE is a state file written by a transient
- * (relative to the netlist's folder), read and checked against the model now. */
-static int parse_initial(const rd_an_env *env, const rd_node *an, tr_cfg *c, rd_diag *d)
-{
-    const rd_node *n = rd_node_get(an, "initial");
-    if (!n || n->kind != RD_NODE_SCALAR || strcmp(n->text, "rest") == 0 ||
-        strcmp(n->text, "static") == 0)
-        return rd_an_init_kind(an, &c->initial, d);
-    char *path = rd_netlist_path(env->nl, n->text);
-    rd_diag_at at = {n->file, n->line, n->col, "initial: expected rest, static or a state file; ",
-                     NULL};
-    int rc = path ? rd_state_read(path, env->m, &c->state, d, &at) : RD_ENOMEM;
-    if (rc == RD_ENOMEM)
-        rd_node_error(d, n, "initial: expected rest, static or a state file; ");
-    else if (rc == RD_OK)
-        c->initial = 2;
-    free(path);
-    return rc == RD_OK ? RD_OK : RD_EINVAL;
-}
-
 static int tr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
 {
     tr_cfg *c = calloc(1, sizeof(*c));
@@ -72,7 +52,7 @@ static int tr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     if (rc == RD_OK && rev)
         c->t_stop = rd_rev_to_time(&c->sp, c->t_stop);
     rc |= rd_an_quantity(env, an, "dt_out", RD_TIME, false, 0, &c->dt_out, NULL, d);
-    rc |= parse_initial(env, an, c, d);
+    rc |= rd_an_init_state(env, an, &c->initial, &c->state, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
     if (rc == RD_OK && !(c->t_stop > 0)) {
         rd_node_error(d, rd_node_get(an, "t_stop"), "t_stop must be > 0");

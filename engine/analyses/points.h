@@ -32,7 +32,7 @@ typedef struct rd_point_spec {
     char *set; /* its overrides "P1=V1\nP2=V2\n" as for --set, values %.17g (owned) */
 } rd_point_spec;
 
-typedef enum { RD_POINT_TODO = 0, RD_POINT_DONE } rd_point_state;
+typedef enum { RD_POINT_PENDING = 0, RD_POINT_DONE } rd_point_state;
 
 /* What became of a point. DONE: rep is its report (status ok or failed).
  * partial: it was stopped by an interrupt and rep is its partial report; it
