@@ -41,8 +41,8 @@ typedef struct bearing_ball {
 
 static const rd_param_spec params[] = {
     RD_PARAM_INT_SPEC(.name = "balls", .offset = offsetof(bearing_ball, balls),
-                      .flags = RD_PF_REQUIRED, .range = RD_RANGE_POSITIVE,
-                      .doc = "number of balls N_b (integer in [1, 1000]; Sec. 3.2: 8)"),
+                      .flags = RD_PF_REQUIRED, .range = RD_RANGE_CLOSED, .lo = 1, .hi = RD_BALL_MAX,
+                      .doc = "number of balls N_b (Sec. 3.2: 8)"),
     RD_PARAM_REAL_SPEC(.name = "r_inner", .dim = RD_DIMI_LENGTH, .unit = "m",
                        .offset = offsetof(bearing_ball, r_inner), .flags = RD_PF_REQUIRED,
                        .range = RD_RANGE_POSITIVE,
@@ -84,14 +84,6 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
 {
     bearing_ball *s = b->inst;
     s->averaged = 0;
-    if (s->balls > RD_BALL_MAX) {
-        const rd_node *at = pn ? rd_node_get(pn, "balls") : NULL;
-        rd_node_error(d, at ? at : pn,
-                      "%s.balls: at most %d, got %d (a rolling bearing has tens of balls; each "
-                      "force evaluation loops over all of them)",
-                      b->name, RD_BALL_MAX, s->balls);
-        return RD_EINVAL;
-    }
     const rd_node *n = pn ? rd_node_get(pn, "cage") : NULL;
     if (!n || (n->kind == RD_NODE_SCALAR && strcmp(n->text, "rotating") == 0))
         return RD_OK;

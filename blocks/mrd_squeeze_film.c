@@ -63,18 +63,21 @@ static const rd_param_spec params[] = {
             .name = "core_viscosity_ratio", .unit = "", .offset = offsetof(mrd_sf, core_ratio),
             .flags = RD_PF_OPTIONAL, .range = RD_RANGE_POSITIVE,
             .doc = "alpha_eta = eta_core/eta, > 1; overrides the fluid's [fluid, else 500]"),
+    /* Upper bounds of the counts (issue 19): a coil of more than 1e6 turns
+     * is not a squeeze-film damper's, and the film's cost is linear in its
+     * nodes, which converge long before these (docs/mrd-model.md). */
     RD_PARAM_INT_SPEC(.name = "coil_turns", .offset = offsetof(mrd_sf, turns),
-                      .flags = RD_PF_REQUIRED, .range = RD_RANGE_POSITIVE,
+                      .flags = RD_PF_REQUIRED, .range = RD_RANGE_CLOSED, .lo = 1, .hi = 1e6,
                       .doc = "coil turns N; H = I N/(2h) (Sec. 3.1: 100)"),
     RD_PARAM_REAL_SPEC(.name = "current", .dim = RD_DIMI_CURRENT, .unit = "A",
                        .offset = offsetof(mrd_sf, current), .flags = RD_PF_REQUIRED,
                        .range = RD_RANGE_NONNEG, .doc = "coil current I >= 0"),
     RD_PARAM_INT_SPEC(.name = "nodes", .offset = offsetof(mrd_sf, nodes), .def = RD_MRD_NODES,
-                      .range = RD_RANGE_POSITIVE,
+                      .range = RD_RANGE_CLOSED, .lo = 1, .hi = 4096,
                       .doc = "circumferential nodes of the time-integration path [64]"),
     RD_PARAM_INT_SPEC(
             .name = "table_nodes", .offset = offsetof(mrd_sf, table_nodes), .def = RD_MRD_TABLE,
-            .range = RD_RANGE_POSITIVE,
+            .range = RD_RANGE_CLOSED, .lo = 1, .hi = 20000,
             .doc = "circumferential nodes of the accurate path used by the mrd analysis [400]"),
     RD_PARAM_CUSTOM_SPEC(.name = "fluid", .unit = "",
                          .doc = "{file: PATH} (a fluid file, relative to the netlist) or "

@@ -344,9 +344,8 @@ START_TEST(test_check_bounds)
     const char *dir = RD_SOURCE_DIR "/tests/data";
     proc p = run_in(dir, "check_balls", "check", "balls_too_many.yaml", (const char *)NULL);
     ck_assert_int_eq(p.code, 2);
-    ck_assert_str_eq(p.err, "balls_too_many.yaml:7:53: error: brg.balls: at most 1000, got "
-                            "1000000000 (a rolling bearing has tens of balls; each force "
-                            "evaluation loops over all of them)\n"
+    ck_assert_str_eq(p.err, "balls_too_many.yaml:7:53: error: brg.balls: must be in [1, 1000], "
+                            "got 1e+09\n"
                             "rotordyn: 1 error; nothing was run\n");
     proc_free(&p);
     p = run_in(dir, "check_outs", "check", "outputs_repeated.yaml", (const char *)NULL);

@@ -103,29 +103,17 @@ static int parse_initial(const rd_an_env *env, const rd_node *an, co_cfg *c, rd_
 /* The shooting options (as `periodic`) and the settling. */
 static int parse_shooting(const rd_an_env *env, const rd_node *an, co_cfg *c, rd_diag *d)
 {
-    double k = 1, spr = 64, it = 20;
     const double rtol = rd_rotor_sim_opts(env->m).rtol;
-    int rc = rd_an_quantity(env, an, "period", RD_DIMLESS, false, 1, &k, NULL, d);
-    if (k != floor(k) || k < 1 || k > 64) {
-        rd_node_error(d, rd_node_get(an, "period"), "period: a whole number of revolutions 1..64");
-        rc = RD_EINVAL;
-    }
-    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
-    if (spr < 8 || spr > 1e5 || spr != floor(spr)) {
-        rd_node_error(d, rd_node_get(an, "samples_per_rev"), "samples_per_rev: 8..1e5");
-        rc = RD_EINVAL;
-    }
     rd_shoot_opts *so = &c->b.so;
-    so->k = (int)k;
-    so->samples = (int)spr;
+    int rc = rd_an_count(env, an, "periodic.period", 1, &so->k, d);
+    rc |= rd_an_count(env, an, "periodic.samples_per_rev", 64, &so->samples, d);
     so->atol_floor = true;
     rc |= rd_an_quantity(env, an, "tol", RD_DIMLESS, false, 100 * rtol, &so->tol, NULL, d);
-    rc |= rd_an_quantity(env, an, "max_iterations", RD_DIMLESS, false, 20, &it, NULL, d);
-    so->max_iter = (int)it;
+    rc |= rd_an_count(env, an, "periodic.max_iterations", 20, &so->max_iter, d);
     rc |= rd_an_quantity(env, an, "perturbation", RD_DIMLESS, false,
                          fmin(1e-2, fmax(1e-6, sqrt(rtol))), &so->pert, NULL, d);
-    if (!(so->tol > 0) || !(so->pert > 0 && so->pert < 1) || so->max_iter < 1) {
-        rd_node_error(d, an, "tol > 0, 0 < perturbation < 1 and max_iterations >= 1");
+    if (!(so->tol > 0) || !(so->pert > 0 && so->pert < 1)) {
+        rd_node_error(d, an, "tol > 0 and 0 < perturbation < 1");
         rc = RD_EINVAL;
     }
     bool rev = true;
@@ -161,7 +149,7 @@ static int parse_range(const rd_an_env *env, const rd_node *an, co_cfg *c, rd_di
         rd_node_error(d, an, "continuation: from and to must be speeds > 0");
         rc = RD_EINVAL;
     }
-    double W = fabs(b->to - b->from), np = 500;
+    double W = fabs(b->to - b->from);
     if (rc == RD_OK && !(W > 0)) {
         rd_node_error(d, rd_node_get(an, "to"), "continuation: to must differ from from");
         return RD_EINVAL;
@@ -170,15 +158,14 @@ static int parse_range(const rd_an_env *env, const rd_node *an, co_cfg *c, rd_di
     rc |=
         rd_an_quantity(env, an, "min_step", dim, false, fmin(W * 1e-4, b->ds), &b->ds_min, NULL, d);
     rc |= rd_an_quantity(env, an, "max_step", dim, false, fmax(W / 10, b->ds), &b->ds_max, NULL, d);
-    rc |= rd_an_quantity(env, an, "max_points", RD_DIMLESS, false, 500, &np, NULL, d);
+    rc |= rd_an_count(env, an, "continuation.max_points", 500, &b->max_points, d);
     rc |= rd_an_quantity(env, an, "locate_tol", dim, false, 1e-5 * W, &b->loc_tol, NULL, d);
-    b->max_points = (int)np;
     if (rc == RD_OK && !(b->ds_min > 0 && b->ds_min <= b->ds && b->ds <= b->ds_max)) {
         rd_node_error(d, an, "continuation: 0 < min_step <= step <= max_step");
         rc = RD_EINVAL;
     }
-    if (rc == RD_OK && (np < 2 || np > 1e6 || np != floor(np) || !(b->loc_tol > 0))) {
-        rd_node_error(d, an, "continuation: max_points 2..1e6 and locate_tol > 0");
+    if (rc == RD_OK && !(b->loc_tol > 0)) {
+        rd_node_error(d, an, "continuation: locate_tol > 0");
         rc = RD_EINVAL;
     }
     return rc;

@@ -56,14 +56,13 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     bool has_list = rd_node_get(an, "speeds") != NULL;
     rc |= rd_an_values(env, an, has_list ? "speeds" : "speed", RD_ANG_SPEED, true, &c->speeds,
                        &c->nspeeds, d);
-    double modes = 6;
-    rc |= rd_an_quantity(env, an, "modes", RD_DIMLESS, false, 6, &modes, NULL, d);
-    if (rc == RD_OK && (modes < 1 || modes != floor(modes) || modes > 1000)) {
-        rd_node_error(d, rd_node_get(an, "modes"), "modes must be an integer 1..1000, got %g",
-                      modes);
+    rc |= rd_an_count(env, an, "modal.modes", 6, &c->modes, d);
+    /* the Campbell table holds every mode at every speed */
+    if (rc == RD_OK && (double)c->nspeeds * c->modes > 1e6) {
+        rd_node_error(d, an, "modal: %zu speeds x %d modes is more than 1e6 table entries",
+                      c->nspeeds, c->modes);
         rc = RD_EINVAL;
     }
-    c->modes = (int)modes;
     static const char *const about[] = {"rest", "static", "orbit", NULL};
     static const char *const tf[] = {"false", "true", NULL};
     int shapes = 0;

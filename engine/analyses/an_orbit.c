@@ -23,14 +23,13 @@ int rd_an_orbit_parse(const rd_an_env *env, const rd_node *an, double w0, rd_an_
     rc |= rd_an_quantity(env, an, "record", RD_TIME, false, 10, &v, &rev, d);
     o->st.record_rev = rev ? v : v * w / (2 * M_PI);
     rc |= rd_an_settle_parse(env, an, w, &o->st, d);
-    double spr = 64;
-    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
-    o->st.samples_per_rev = (int)spr;
-    if (rc == RD_OK && (o->st.record_rev < 1 || o->st.settle_rev < 0 || spr < 8)) {
-        rd_node_error(d, an,
-                      "about: orbit needs record >= 1 rev, settle >= 0, samples_per_rev >= 8");
+    rc |= rd_an_count(env, an, "steady.samples_per_rev", 64, &o->st.samples_per_rev, d);
+    if (rc == RD_OK && (o->st.record_rev < 1 || o->st.settle_rev < 0)) {
+        rd_node_error(d, an, "about: orbit needs record >= 1 rev, settle >= 0");
         rc = RD_EINVAL;
     }
+    if (rc == RD_OK)
+        rc = rd_an_record_bound(an, o->st.record_rev, o->st.samples_per_rev, d);
     rc |= rd_an_node(env, an, &o->node, &o->nnode, d);
     if (o->node && o->nnode == 2) {
         o->st.node[0] = o->node[0];

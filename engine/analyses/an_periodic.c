@@ -76,13 +76,7 @@ static int pe_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         rd_node_error(d, rd_node_get(an, "speed"), "speed must be a constant > 0");
         rc = RD_EINVAL;
     }
-    double k = 1, spr = 64, it = 20;
-    rc |= rd_an_quantity(env, an, "period", RD_DIMLESS, false, 1, &k, NULL, d);
-    if (k != floor(k) || k < 1 || k > 64) {
-        rd_node_error(d, rd_node_get(an, "period"), "period: a whole number of revolutions 1..64");
-        rc = RD_EINVAL;
-    }
-    c->k = (int)k;
+    rc |= rd_an_count(env, an, "periodic.period", 1, &c->k, d);
     bool rev = true;
     rc |= rd_an_quantity(env, an, "settle", RD_TIME, false, 20, &c->settle, &rev, d);
     if (!rev)
@@ -91,20 +85,14 @@ static int pe_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         rd_node_error(d, rd_node_get(an, "settle"), "settle must be >= 0");
         rc = RD_EINVAL;
     }
-    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
-    c->samples = (int)spr;
-    if (spr < 8 || spr > 1e5 || spr != floor(spr)) {
-        rd_node_error(d, rd_node_get(an, "samples_per_rev"), "samples_per_rev: 8..1e5");
-        rc = RD_EINVAL;
-    }
+    rc |= rd_an_count(env, an, "periodic.samples_per_rev", 64, &c->samples, d);
     const double rtol = rd_rotor_sim_opts(env->m).rtol;
     rc |= rd_an_quantity(env, an, "tol", RD_DIMLESS, false, 10 * rtol, &c->tol, NULL, d);
-    rc |= rd_an_quantity(env, an, "max_iterations", RD_DIMLESS, false, 20, &it, NULL, d);
-    c->max_iter = (int)it;
+    rc |= rd_an_count(env, an, "periodic.max_iterations", 20, &c->max_iter, d);
     rc |= rd_an_quantity(env, an, "perturbation", RD_DIMLESS, false,
                          fmin(1e-2, fmax(1e-6, sqrt(rtol))), &c->pert, NULL, d);
-    if (!(c->tol > 0) || !(c->pert > 0 && c->pert < 1) || c->max_iter < 1) {
-        rd_node_error(d, an, "tol > 0, 0 < perturbation < 1 and max_iterations >= 1");
+    if (!(c->tol > 0) || !(c->pert > 0 && c->pert < 1)) {
+        rd_node_error(d, an, "tol > 0 and 0 < perturbation < 1");
         rc = RD_EINVAL;
     }
     rc |= rd_shoot_parse_monodromy(an, &c->mono, &c->mono_name, d);

@@ -80,9 +80,7 @@ static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         return RD_ENOMEM;
     rd_dim dim = rd_points_param_dim(env->nl, par->value, c->unit, sizeof(c->unit));
     rc |= rd_an_values(env, an, "values", dim, true, &c->values, &c->nvalues, d);
-    double jobs = 2;
-    rc |= rd_an_quantity(env, an, "jobs", RD_DIMLESS, false, 2, &jobs, NULL, d);
-    c->jobs = jobs >= 1 && jobs <= 64 ? (int)jobs : 2;
+    rc |= rd_an_count(env, an, "points.jobs", 2, &c->jobs, d);
     c->point_results = rd_node_get(an, "point_results");
     if (c->point_results && c->point_results->kind != RD_NODE_SEQ) {
         rd_node_error(d, c->point_results, "point_results: expected a list of result names");

@@ -68,6 +68,13 @@ static int ru_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         c->t_end = (c->sp.w1 - c->sp.w0) / c->sp.rate;
         if (c->dt_out <= 0) /* default: 32 samples per revolution at the top speed */
             c->dt_out = 2 * M_PI / (32 * fmax(fabs(c->sp.w0), fabs(c->sp.w1)));
+        if (c->t_end / c->dt_out > RD_AN_ROWS_MAX) {
+            const rd_node *at = rd_node_get(an, "dt_out");
+            rd_node_error(d, at ? at : rd_node_get(an, "speed"),
+                          "runup: %.3g rows of %.3g s over %.3g s; at most %.3g",
+                          c->t_end / c->dt_out, c->dt_out, c->t_end, RD_AN_ROWS_MAX);
+            rc = RD_EINVAL;
+        }
     }
     c->file = rd_an_outfile(env, an, "runup.csv");
     c->env_file = c->file ? rd_an_sibling(c->file, "_envelope") : NULL;

@@ -108,14 +108,7 @@ int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *
     rc |= revs(env, an, "record", record, w, &st->record_rev, d);
     if (rc == RD_OK)
         rc |= rd_an_settle_parse(env, an, w, st, d);
-    double spr = 64;
-    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
-    if (rc == RD_OK && (spr < 8 || spr > 4096 || spr != floor(spr))) {
-        rd_node_error(d, rd_node_get(an, "samples_per_rev"),
-                      "samples_per_rev must be an integer 8..4096");
-        rc = RD_EINVAL;
-    }
-    st->samples_per_rev = (int)spr;
+    rc |= rd_an_count(env, an, "steady.samples_per_rev", 64, &st->samples_per_rev, d);
     int init = 0;
     rc |= rd_an_init_kind(an, &init, d);
     st->init = init ? RD_INIT_STATIC : RD_INIT_REST;
@@ -123,6 +116,8 @@ int rd_an_steady_parse(const rd_an_env *env, const rd_node *an, rd_steady_opts *
         rd_node_error(d, an, "record must be at least 1 rev");
         rc = RD_EINVAL;
     }
+    if (rc == RD_OK)
+        rc = rd_an_record_bound(an, st->record_rev, st->samples_per_rev, d);
     return rc ? RD_EINVAL : RD_OK;
 }
 
@@ -137,11 +132,16 @@ static int sc_parse_common(const rd_an_env *env, const rd_node *an, void **out, 
     int rc = rd_an_check_keys(an, sc_keys, d);
     rc |= rd_an_steady_parse(env, an, &c->st, 150, 64, d);
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
-    double pad = 1, peaks = 5;
-    rc |= rd_an_quantity(env, an, "pad", RD_DIMLESS, false, 1, &pad, NULL, d);
-    rc |= rd_an_quantity(env, an, "peaks", RD_DIMLESS, false, 5, &peaks, NULL, d);
-    c->pad = (int)pad;
-    c->peaks = (int)peaks;
+    rc |= rd_an_count(env, an, "spectrum.pad", 1, &c->pad, d);
+    rc |= rd_an_count(env, an, "spectrum.peaks", 5, &c->peaks, d);
+    /* the padded FFT: record samples x pad complex values */
+    if (rc == RD_OK && c->st.record_rev * c->st.samples_per_rev * c->pad > RD_AN_FFT_MAX) {
+        rd_node_error(d, rd_node_get(an, "pad"),
+                      "pad: the padded record has %.3g samples; at "
+                      "most %.3g",
+                      c->st.record_rev * c->st.samples_per_rev * c->pad, RD_AN_FFT_MAX);
+        rc = RD_EINVAL;
+    }
     static const char *const detrend[] = {"none", "mean", NULL};
     int dt = 0;
     rc |= rd_an_choice(an, "detrend", detrend, 0, &dt, d);

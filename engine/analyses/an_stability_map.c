@@ -91,22 +91,20 @@ static int sm_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
             break;
         }
     const double rtol = rd_rotor_sim_opts(env->m).rtol;
-    double k = 1, spr = 64, it = 20;
-    rc |= rd_an_quantity(env, an, "period", RD_DIMLESS, false, 1, &k, NULL, d);
-    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
+    int k = 1, spr = 64, it = 20;
+    rc |= rd_an_count(env, an, "periodic.period", 1, &k, d);
+    rc |= rd_an_count(env, an, "periodic.samples_per_rev", 64, &spr, d);
     rc |= rd_an_quantity(env, an, "tol", RD_DIMLESS, false, 100 * rtol, &c->so.tol, NULL, d);
-    rc |= rd_an_quantity(env, an, "max_iterations", RD_DIMLESS, false, 20, &it, NULL, d);
+    rc |= rd_an_count(env, an, "periodic.max_iterations", 20, &it, d);
     rc |= rd_an_quantity(env, an, "perturbation", RD_DIMLESS, false,
                          fmin(1e-2, fmax(1e-6, sqrt(rtol))), &c->so.pert, NULL, d);
     rc |= rd_an_quantity(env, an, "settle", RD_DIMLESS, false, 20, &c->settle, NULL, d);
-    if (k != floor(k) || k < 1 || k > 64 || spr < 8 || spr > 1e5 || spr != floor(spr) ||
-        !(c->so.tol > 0) || !(c->so.pert > 0 && c->so.pert < 1) || it < 1 || c->settle < 0) {
+    if (!(c->so.tol > 0) || !(c->so.pert > 0 && c->so.pert < 1) || c->settle < 0) {
         rd_node_error(d, an,
-                      "stability_map: period 1..64, samples_per_rev 8..1e5, tol > 0, 0 < "
-                      "perturbation < 1, max_iterations >= 1, settle >= 0 (revolutions)");
+                      "stability_map: tol > 0, 0 < perturbation < 1, settle >= 0 (revolutions)");
         rc = RD_EINVAL;
     }
-    c->so = (rd_shoot_opts){(int)k, (int)spr, c->so.tol, (int)it, c->so.pert, true};
+    c->so = (rd_shoot_opts){k, spr, c->so.tol, it, c->so.pert, true};
     rc |= rd_an_init_kind(an, &c->initial, d);
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     rc |= rd_shoot_spin_models(env->m, an, "stability_map", &c->bearing, d);

@@ -183,8 +183,14 @@ static int parse_design(const rd_an_env *env, const rd_node *an, st_cfg *c, rd_d
         lists &= c->par[j].kind == P_LIST;
     int rc = rd_an_choice(an, "design", designs, lists ? D_GRID : D_LHS, &c->design, d);
     const rd_node *sn = rd_node_get(an, "samples");
-    double samples = 0, seed = 1;
-    rc |= rd_an_quantity(env, an, "samples", RD_DIMLESS, c->design != D_GRID, 0, &samples, NULL, d);
+    double seed = 1;
+    int samples = 0;
+    if (c->design != D_GRID && !sn) {
+        rd_node_error(d, an, "analysis '%s': missing required key 'samples' (a count)",
+                      rd_an_string(an, "name", "?"));
+        rc = RD_EINVAL;
+    }
+    rc |= rd_an_count(env, an, "study.samples", 0, &samples, d);
     rc |= rd_an_quantity(env, an, "seed", RD_DIMLESS, false, 1, &seed, NULL, d);
     if (rc != RD_OK)
         return RD_EINVAL;
@@ -192,11 +198,6 @@ static int parse_design(const rd_an_env *env, const rd_node *an, st_cfg *c, rd_d
         rd_node_error(d, sn ? sn : an,
                       lists ? "study: design grid takes every value of each list; no samples"
                             : "study: a distribution needs design: lhs or random");
-        return RD_EINVAL;
-    }
-    if (c->design != D_GRID &&
-        (samples < 1 || samples > ST_MAX_POINTS || samples != floor(samples))) {
-        rd_node_error(d, sn, "study: samples must be an integer from 1 to %d", ST_MAX_POINTS);
         return RD_EINVAL;
     }
     if (seed < 0 || seed > 9007199254740992.0 || seed != floor(seed)) {
@@ -257,9 +258,7 @@ static int st_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     c->npar = pars->n;
     for (size_t j = 0; j < pars->n; j++)
         rc |= parse_param(env, pars, &pars->pairs[j], &c->par[j], d);
-    double jobs = 2;
-    rc |= rd_an_quantity(env, an, "jobs", RD_DIMLESS, false, 2, &jobs, NULL, d);
-    c->jobs = jobs >= 1 && jobs <= 64 ? (int)jobs : 2;
+    rc |= rd_an_count(env, an, "points.jobs", 2, &c->jobs, d);
     rc |= parse_inner(env, an, d);
     if (rc == RD_OK)
         rc = parse_design(env, an, c, d);

@@ -117,9 +117,7 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= rd_an_quantity(env, an, "record", RD_TIME, false, 50, &v, &rev, d);
     c->st.record_rev = rev ? v : v * c->st.speed / (2 * M_PI);
     rc |= rd_an_settle_parse(env, an, c->st.speed, &c->st, d);
-    double spr = 64;
-    rc |= rd_an_quantity(env, an, "samples_per_rev", RD_DIMLESS, false, 64, &spr, NULL, d);
-    c->st.samples_per_rev = (int)spr;
+    rc |= rd_an_count(env, an, "steady.samples_per_rev", 64, &c->st.samples_per_rev, d);
     static const char *const init[] = {"previous", "rest", NULL};
     rc |= rd_an_choice(an, "initial", init, 0, &c->initial, d);
     rc |= rd_an_quantity(env, an, "refine_step", RD_ANG_SPEED, false, 0, &c->refine_step, NULL, d);
@@ -141,10 +139,12 @@ static int sw_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
             rd_node_error(d, rd_node_get(an, "speed"), "sweep speeds must be > 0 and ascending");
             rc = RD_EINVAL;
         }
-    if (rc == RD_OK && (c->st.record_rev < 1 || c->st.settle_rev < 0 || spr < 8)) {
-        rd_node_error(d, an, "sweep needs record >= 1 rev, settle >= 0, samples_per_rev >= 8");
+    if (rc == RD_OK && (c->st.record_rev < 1 || c->st.settle_rev < 0)) {
+        rd_node_error(d, an, "sweep needs record >= 1 rev, settle >= 0");
         rc = RD_EINVAL;
     }
+    if (rc == RD_OK)
+        rc = rd_an_record_bound(an, c->st.record_rev, c->st.samples_per_rev, d);
     if (c->node && c->nnode == 2) {
         c->st.node[0] = c->node[0];
         c->st.node[1] = c->node[1];

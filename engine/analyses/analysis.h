@@ -194,6 +194,38 @@ int rd_an_quantity(const rd_an_env *env, const rd_node *an, const char *key, rd_
 int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_dim dim,
                  bool required, double **vals, size_t *n, rd_diag *d);
 
+/* A bound of a count key (an_limits.c): "FAMILY.KEY", the integers lo..hi
+ * allowed, and why (for the message and docs/security.md). */
+typedef struct rd_an_count_limit {
+    const char *name;
+    double lo, hi;
+    const char *why;
+} rd_an_count_limit;
+
+/* rd_an_count_limits - the table of count bounds, ended by {NULL} (static). */
+const rd_an_count_limit *rd_an_count_limits(void);
+
+/* rd_an_count_limit_find - the line "FAMILY.KEY" of the table, or NULL. */
+const rd_an_count_limit *rd_an_count_limit_find(const char *name);
+
+/* rd_an_count - the count key of line `name` ("FAMILY.KEY") of entry an into
+ * *out (def when absent). RD_OK, or RD_EINVAL with "KEY: must be an integer
+ * in [lo, hi], got V (why)" at the value in d. */
+int rd_an_count(const rd_an_env *env, const rd_node *an, const char *name, int def, int *out,
+                rd_diag *d);
+
+/* Bounds of sizes made of several keys (an_limits.c, docs/security.md): the
+ * samples of a steady record (each keeps the node, the outputs and, for an
+ * orbit, the state; the window before it is kept too), the padded FFT of a
+ * spectrum, and the rows of a streamed trace CSV. */
+#define RD_AN_RECORD_MAX 1e6
+#define RD_AN_FFT_MAX 16777216.0 /* 2^24 complex values, 256 MiB */
+#define RD_AN_ROWS_MAX 5e7
+
+/* rd_an_record_bound - RD_OK when record_rev x samples_per_rev <=
+ * RD_AN_RECORD_MAX, else RD_EINVAL with the error at `record` (or an). */
+int rd_an_record_bound(const rd_node *an, double record_rev, int samples_per_rev, rd_diag *d);
+
 /* rd_an_speed - `speed`: a quantity (constant) or {from, to, rate} (ramp). */
 int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d);
 

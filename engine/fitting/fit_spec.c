@@ -320,8 +320,9 @@ static int current_to_field(const rd_node *spec, rd_fit_spec *s, rd_diag *d)
     }
     char *end;
     turns = strtod(tt, &end);
-    if (*end || !(turns >= 1) || turns != floor(turns)) {
-        rd_node_error(d, t, "coil_turns must be an integer >= 1, got '%s'", tt);
+    /* the bound of mrd.squeeze_film's coil_turns (blocks/mrd_squeeze_film.c) */
+    if (*end || !(turns >= 1 && turns <= 1e6) || turns != floor(turns)) {
+        rd_node_error(d, t, "coil_turns must be an integer in [1, 1e6], got '%s'", tt);
         return RD_EINVAL;
     }
     for (size_t i = 0; i < s->m; i++)
