@@ -137,8 +137,8 @@ START_TEST(test_registry_and_docs)
         for (size_t i = 0; i < rd_test_block_nparams(t); i++) {
             const rd_param_spec *s = &t->params[i];
             ck_assert_msg(s->doc && *s->doc && s->unit, "%s.%s", t->name, s->name);
-            if (s->type == RD_PARAM_INT)
-                ck_assert_int_eq(s->range, RD_RANGE_POSITIVE); /* counts >= 1 */
+            if (s->type == RD_PARAM_INT) /* counts 1..hi (test_bounds checks hi) */
+                ck_assert(s->range == RD_RANGE_CLOSED && s->lo == 1 && s->hi >= 1);
         }
     }
     ck_assert_ptr_null(rd_block_type_find(rd_blocks_builtin(), "bearing.balls"));
