@@ -18,7 +18,8 @@
  *           vanished); a 200,000-row noisy CSV plots in seconds (18.8 s),
  *           its lines decimated for drawing with a note;
  *   item 5  a transient without outputs on a model without a rotor node says
- *           why instead of exiting 2 in silence;
+ *           why instead of exiting 2 in silence; a fit spec without
+ *           data.file and a NUL byte in a CSV are located (file:line:col);
  *   item 9  `outputs: []` leaks nothing (seen by LeakSanitizer in the
  *           sanitizer build).
  * Outputs go to BUILD/tests/hostile_tmp. */
@@ -469,6 +470,40 @@ START_TEST(test_default_outputs)
 }
 END_TEST
 
+/* Item 5: errors of fit specs and their CSV data carry their place: a fit
+ * spec without data.file ("data.file must be a scalar" had none) and a NUL
+ * byte in a CSV (file only before) at its line and column. */
+START_TEST(test_fit_errors_located)
+{
+    rd_test_write(TMP, "fitnofile.yaml",
+                  "fit: 1\nname: x\ndata:\n  columns: {flux_density: B, yield_stress: t}\n"
+                  "  units: {flux_density: T, yield_stress: kPa}\n"
+                  "model: {yield_stress: rational, constitutive: none}\n");
+    const char *a1[] = {"fit", TMP "/fitnofile.yaml", "-o", TMP "/fitout", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/fit1.out", TMP "/fit1.err", a1)), 2);
+    char *err = rd_file_read(TMP "/fit1.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, "fitnofile.yaml:4:3: error: data.file is required"), "%s", err);
+    free(err);
+    FILE *fp = fopen(TMP "/nul.csv", "wb");
+    ck_assert_ptr_nonnull(fp);
+    fwrite("B,t\n0.1,2\n0.2,\0003\n", 1, 18, fp);
+    fclose(fp);
+    rd_test_write(TMP, "fitnul.yaml",
+                  "fit: 1\nname: x\ndata:\n  file: nul.csv\n"
+                  "  columns: {flux_density: B, yield_stress: t}\n"
+                  "  units: {flux_density: T, yield_stress: kPa}\n"
+                  "model: {yield_stress: rational, constitutive: none}\n");
+    const char *a2[] = {"fit", TMP "/fitnul.yaml", "-o", TMP "/fitout", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/fit2.out", TMP "/fit2.err", a2)), 2);
+    err = rd_file_read(TMP "/fit2.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, "nul.csv:3:5: error: binary data (NUL byte) in a CSV file"), "%s",
+                  err);
+    free(err);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("hostile");
@@ -486,6 +521,7 @@ int main(void)
     tcase_add_test(tc, test_full_disk_not_reported);
     tcase_add_test(tc, test_summary_keeps_earlier_records);
     tcase_add_test(tc, test_plot_bad_cell_and_big_csv);
+    tcase_add_test(tc, test_fit_errors_located);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;

@@ -65,6 +65,36 @@ static int parse_operating(const rd_an_env *env, const rd_node *an, ub_cfg *c, r
     return rc;
 }
 
+static int block_load(const rd_model *m, size_t i, rd_unbalance_load *l);
+
+/* The analysis-to-block requirement, checked by `check` (issue 19 item 5):
+ * at least one block with a mass-unbalance harmonic load on a free node. */
+static int check_loads(const rd_model *m, const rd_node *an, rd_diag *d)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_unbalance_load l;
+        if (!m->blocks[i].b.type->harmonic_load)
+            continue;
+        int rc = block_load(m, i, &l);
+        n += rc == RD_OK;
+        if (rc == RD_EUNSUP) {
+            rd_node_error(d, an,
+                          "unbalance_response: block '%s': its harmonic load is not a mass "
+                          "unbalance (m e omega^2 at a fixed phase)",
+                          m->blocks[i].b.name);
+            return RD_EINVAL;
+        }
+    }
+    if (n == 0) {
+        rd_node_error(d, an,
+                      "unbalance_response needs an unbalance block on a free node; the model "
+                      "has none");
+        return RD_EINVAL;
+    }
+    return RD_OK;
+}
+
 static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
 {
     ub_cfg *c = calloc(1, sizeof(*c));
@@ -92,6 +122,7 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
             rc = RD_EINVAL;
         }
     rc |= parse_operating(env, an, c, d);
+    rc |= check_loads(env->m, an, d);
     c->file = rd_an_outfile(env, an, "unbalance_response.csv");
     c->peaks_file = c->file ? rd_an_sibling(c->file, "_peaks") : NULL;
     return rc == RD_OK && c->file && c->peaks_file ? RD_OK : RD_EINVAL;

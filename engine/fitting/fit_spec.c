@@ -39,6 +39,19 @@ static const char *scalar_text(const rd_node *n, const char *what, rd_diag *d)
     return NULL;
 }
 
+/* The scalar text of parent's key `key`; a missing key is an error at parent
+ * (so it has a place: issue 19 item 5), a non-scalar one at the value. */
+static const char *required_text(const rd_node *parent, const char *key, const char *what,
+                                 rd_diag *d)
+{
+    const rd_node *n = rd_node_get(parent, key);
+    if (!n) {
+        rd_node_error(d, parent, "%s is required", what);
+        return NULL;
+    }
+    return scalar_text(n, what, d);
+}
+
 /* Role -> column index, and unit factors (SI per unit; 1 when absent). */
 typedef struct columns {
     int col[R_N];
@@ -179,7 +192,7 @@ static int bh_load(const rd_node *spec, const char *dir, bh_curve *bh, rd_diag *
             rd_node_error(d, n, "bh_curve must be a mapping");
         return RD_EINVAL;
     }
-    const char *file = scalar_text(rd_node_get(n, "file"), "bh_curve.file", d);
+    const char *file = required_text(n, "file", "bh_curve.file", d);
     if (!file)
         return RD_EINVAL;
     char *path = rd_path_join(dir, file);
@@ -359,7 +372,7 @@ static int load_data(const rd_node *spec, const char *dir, rd_fit_spec *s, bool 
     }
     if (rd_node_check_keys(data, keys, "data", d) > 0)
         return RD_EINVAL;
-    const char *file = scalar_text(rd_node_get(data, "file"), "data.file", d);
+    const char *file = required_text(data, "file", "data.file", d);
     if (!file)
         return RD_EINVAL;
     char *path = rd_path_join(dir, file);
@@ -709,7 +722,7 @@ static int apply_loss(const rd_node *spec, rd_fit_problem *prob, rd_diag *d)
             rd_node_error(d, l, "loss must be {type: huber|cauchy|softl1|none, scale}");
         return RD_EINVAL;
     }
-    const char *t = scalar_text(rd_node_get(l, "type"), "loss.type", d);
+    const char *t = required_text(l, "type", "loss.type", d);
     if (!t)
         return RD_EINVAL;
     int k = 0;

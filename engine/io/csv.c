@@ -230,8 +230,15 @@ int rd_csv_parse(const char *name, const char *text, size_t len, rd_csv *c, rd_d
     }
     memcpy(c->buf, text, len);
     c->buf[len] = '\0';
-    if (memchr(text, '\0', len)) {
-        rd_diag_add(d, RD_SEV_ERROR, name, 0, 0, "binary data (NUL byte) in a CSV file");
+    const char *nul = memchr(text, '\0', len);
+    if (nul) { /* located (issue 19 item 5): line and column of the first NUL */
+        int line = 1, col = 1;
+        for (const char *p = text; p < nul; p++, col++)
+            if (*p == '\n') {
+                line++;
+                col = 0;
+            }
+        rd_diag_add(d, RD_SEV_ERROR, name, line, col, "binary data (NUL byte) in a CSV file");
         rd_csv_free(c);
         return RD_EINVAL;
     }

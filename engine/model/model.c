@@ -222,7 +222,8 @@ static int choose_jacobians(rd_model *m, rd_diag *d)
         bool has = mb->b.type->jacobian != NULL;
         mb->use_fd = m->nl->solver.jacobian == RD_JAC_FD || !has;
         if (m->nl->solver.jacobian == RD_JAC_ANALYTIC && !has) {
-            rd_diag_add(d, RD_SEV_ERROR, m->nl->path, 0, 0,
+            const rd_node *e = i < m->nl->nblocks ? m->nl->blocks[i].entry : NULL;
+            rd_diag_add(d, RD_SEV_ERROR, m->nl->path, e ? e->line : 0, e ? e->col : 0,
                         "solver.jacobian: analytic, but block '%s' (%s) has no analytic Jacobian; "
                         "use auto or fd",
                         mb->b.name, mb->b.type->name);

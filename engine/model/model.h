@@ -25,6 +25,7 @@ typedef struct rd_net {
     size_t first; /* first global DOF */
     bool grounded;
     char label[80]; /* "block.port" of the first port in it */
+    int line, col;  /* where that port is connected in the file (else its block), for errors */
 } rd_net;
 
 typedef struct rd_mblock {

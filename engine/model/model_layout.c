@@ -161,6 +161,27 @@ static int alloc_block_scratch(rd_mblock *mb)
     return RD_OK;
 }
 
+/* net_place - the place of net n for its errors: where port p of block i is
+ * written in `connections` (the first such entry), else the block's entry (a
+ * port left unconnected is a net of its own). */
+static void net_place(const rd_model *m, size_t i, size_t p, rd_net *n)
+{
+    const rd_netlist *nl = m->nl;
+    const char *bn = m->blocks[i].b.name, *pn = m->blocks[i].b.port_name[p];
+    for (size_t c = 0; c < nl->nconns; c++)
+        for (size_t k = 0; k < nl->conns[c].n; k++) {
+            const rd_port_ref *r = &nl->conns[c].refs[k];
+            if (r->block && r->port && strcmp(r->block, bn) == 0 && strcmp(r->port, pn) == 0) {
+                n->line = r->line;
+                n->col = r->col;
+                return;
+            }
+        }
+    const rd_node *e = i < nl->nblocks ? nl->blocks[i].entry : NULL;
+    n->line = e ? e->line : 0;
+    n->col = e ? e->col : 0;
+}
+
 int rd__model_number(rd_model *m, bool *ground, size_t nports, rd_diag *d)
 {
     (void)d;
@@ -185,6 +206,7 @@ int rd__model_number(rd_model *m, bool *ground, size_t nports, rd_diag *d)
                 net_of_root[r] = m->nnets++;
                 n->grounded = ground[r];
                 snprintf(n->label, sizeof(n->label), "%s.%s", mb->b.name, mb->b.port_name[p]);
+                net_place(m, i, p, n);
             }
             rd_net *n = &m->nets[net_of_root[r]];
             if ((size_t)mb->b.port_kind[p] > n->ndof)
@@ -389,7 +411,8 @@ int rd__model_check_mass(rd_model *m, rd_diag *d)
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
     int rc = RD_OK;
-    for (size_t i = 0; i < m->nblocks && rc == RD_OK; i++) {
+    size_t i = 0;
+    for (; i < m->nblocks && rc == RD_OK; i++) {
         rd_mblock *mb = &m->blocks[i];
         size_t n = mb->b.ndof;
         memset(mb->q, 0, 3 * n * sizeof(double));
@@ -399,10 +422,11 @@ int rd__model_check_mass(rd_model *m, rd_diag *d)
             damp[mb->map[k]] += fabs(mb->C[k * n + k]);
         }
     }
-    if (rc != RD_OK) {
+    if (rc != RD_OK) { /* block i - 1 failed */
         free(mass);
-        rd_diag_add(d, RD_SEV_ERROR, m->nl->path, 0, 0,
-                    "a block failed to evaluate its Jacobian at rest");
+        const rd_node *e = m->nl->blocks[i - 1].entry;
+        rd_diag_add(d, RD_SEV_ERROR, m->nl->path, e ? e->line : 0, e ? e->col : 0,
+                    "block '%s' failed to evaluate its Jacobian at rest", m->blocks[i - 1].b.name);
         return RD_EINVAL;
     }
     for (size_t k = 0; k < N; k++) {
@@ -412,10 +436,11 @@ int rd__model_check_mass(rd_model *m, rd_diag *d)
             m->dof_massless[k] = true;
             continue;
         }
-        rd_diag_add(d, RD_SEV_ERROR, m->nl->path, 0, 0,
+        const rd_net *net = &m->nets[m->dof_net[k]];
+        rd_diag_add(d, RD_SEV_ERROR, m->nl->path, net->line, net->col,
                     "net '%s' has neither mass nor damping in %s: its force balance is a "
                     "constraint rotordyn does not solve; add a mass.point2 or a damper there",
-                    m->nets[m->dof_net[k]].label, dof_name(m->dof_kind[k]));
+                    net->label, dof_name(m->dof_kind[k]));
         rc = RD_EINVAL;
         /* report each net once */
         while (k + 1 < N && m->dof_net[k + 1] == m->dof_net[k])
