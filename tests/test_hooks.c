@@ -235,16 +235,32 @@ START_TEST(test_harmonic_load_any_block)
 }
 END_TEST
 
-/* A force that does not scale as omega^2 fails the analysis with a reason. */
+static char captured[4096];
+
+static void capture(void *ctx, const rd_diag_item *it)
+{
+    (void)ctx;
+    size_t n = strlen(captured);
+    rd_diag_format(it, captured + n, sizeof(captured) - n);
+}
+
+/* A force that does not scale as omega^2 is an input error with a reason,
+ * found by check (issue 19 item 5; it failed the analysis in run before). */
 START_TEST(test_harmonic_load_not_unbalance)
 {
     const char *nl =
         netlist_with("linear", "type: test.rotating_force, params: {me: 1e-3 kg*m, power: 1}");
-    ck_assert_int_eq(run(nl, "linear"), 1);
-    char *js = out_file("linear", "summary.json");
-    ck_assert_ptr_nonnull(js);
-    ck_assert_ptr_nonnull(strstr(js, "block 'unb': its harmonic load is not a mass unbalance"));
-    free(js);
+    captured[0] = '\0';
+    rd_run_opts o = {.types = types_with_force(),
+                     .netlist_path = nl,
+                     .outdir = TMPDIR "/linear",
+                     .no_plots = true,
+                     .quiet = true,
+                     .check_only = true,
+                     .sink = {capture, NULL}};
+    ck_assert_int_eq(rd_run(&o), 2);
+    ck_assert_msg(strstr(captured, "block 'unb': its harmonic load is not a mass unbalance"), "%s",
+                  captured);
 }
 END_TEST
 

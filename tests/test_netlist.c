@@ -196,6 +196,11 @@ START_TEST(test_broken_netlist)
         return;
     }
     bool apply = text && strstr(text, "# apply: local") != NULL;
+    if (text && strstr(text, "\n# stage: model\n")) { /* an error of the model or an analysis */
+        printf("note: %s: checked by test_cli through rotordyn check\n", yaml);
+        free(text);
+        return;
+    }
     free(text);
     rd_diag d;
     rd_diag_init(&d);

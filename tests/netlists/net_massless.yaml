@@ -1,4 +1,5 @@
 # needs: mass.point2 spring.linear
+# stage: model
 # A spring from a mass to a node with neither mass nor damping: the error names the net at the
 # connections line where its first port is written (it had no place, issue 19 item 5).
 netlist: 1

@@ -1,4 +1,5 @@
 # needs: mass.point2 spring.linear damper.linear
+# stage: model
 # unbalance_response on a model without an unbalance: an error of check (it passed check and
 # failed in run, issue 19 item 5).
 netlist: 1
