@@ -126,6 +126,8 @@ static void visit(topo *t, size_t w)
 static int order_wires(rd_model *m, rd_diag *d)
 {
     size_t n = m->nwires;
+    if (n == 0) /* no signals: nothing to order (and m->wires is NULL) */
+        return RD_OK;
     topo t = {
         m, calloc(n, 1), calloc(n + 1, sizeof(size_t)), 0, calloc(n + 1, sizeof(size_t)), 0, false,
         d};
