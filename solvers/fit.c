@@ -367,6 +367,18 @@ double rd_fit_point(rd_fit_problem *prob, size_t i, double *g)
     return tau;
 }
 
+double rd_fit_eval(const rd_fit_problem *prob, size_t level, double H, double gdot)
+{
+    const rd_mr_fluid *f = &prob->fluid;
+    if (prob->kind == RD_FIT_YIELD)
+        return rd_yield_stress_eval(&f->yield, H);
+    assert(level < prob->nlevels);
+    dep q[RD_FLOW_NGRAD];
+    level_deps(prob, level, q);
+    rd_flow_params fp = {q[0].v, q[1].v, q[2].v, q[3].v, q[4].v, f->shear_rate_ref};
+    return rd_flow_stress(f->law, &fp, gdot, NULL);
+}
+
 double rd_fit_model(rd_fit_problem *prob, size_t i)
 {
     assert(i < prob->data.m);

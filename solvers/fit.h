@@ -212,6 +212,13 @@ void rd_fit_apply(rd_fit_problem *prob);
  * parameters (user units). Call rd_fit_apply first. */
 double rd_fit_point(rd_fit_problem *prob, size_t i, double *g);
 
+/* rd_fit_eval - the model from prob->fluid and the per-level values at any
+ * point: the stress [Pa] of field level `level` (< nlevels) at shear rate
+ * gdot [1/s] >= 0 for flow fits (H unused), the yield stress [Pa] at field H
+ * [A/m] for RD_FIT_YIELD (level, gdot unused). For smooth model curves
+ * between the data points. Call rd_fit_apply first. */
+double rd_fit_eval(const rd_fit_problem *prob, size_t level, double H, double gdot);
+
 /* rd_fit_statistics - cost, RMS, R^2, convergence check, rank, standard
  * errors and correlation at internal point u (fit.c). */
 int rd_fit_statistics(rd_fit_problem *prob, const double *u, rd_fit_result *res);

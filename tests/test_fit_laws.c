@@ -433,6 +433,64 @@ START_TEST(compare_robust_loss)
 }
 END_TEST
 
+/* The smooth model curve of a fit (fit_data_curve.csv, fit_curve.c): the
+ * per-level Casson fit of sam.31, whose law is closed form: tau = (sqrt(tau_y)
+ * + sqrt(eta_C gdot))^2 above the core rate gdot_c = tau_c/eta_c, with tau_c
+ * = alpha tau_y/(sqrt(alpha) - 1)^2 and eta_c = alpha eta_C (physics-spec
+ * §2.12), tau = eta_c gdot below. Every row against it to 1e-12 (a few
+ * operations on doubles), RD_FIT_CURVE_POINTS rows per level spaced evenly in
+ * ln(gdot) from the level's smallest to its largest shear rate, and
+ * rd_fit_eval reproduces the model at the data points exactly. */
+START_TEST(curve_file_casson)
+{
+    rd_fit_app_opts o = {.spec_path = RD_SOURCE_DIR "/examples/fit/saberi_sam31_casson.yaml",
+                         .outdir = "/tmp/rd_test_fit_laws_curve",
+                         .no_plots = true};
+    rd_fit_app a;
+    ck_assert_int_eq(rd_fit_app_run(&o, &a), RD_OK);
+    rd_fit_problem *p = &a.prob;
+    for (size_t i = 0; i < p->data.m; i++)
+        ck_assert_double_eq(rd_fit_eval(p, p->level_of[i], 0.0, p->data.gdot[i]), a.res.model[i]);
+    double eta = param(p, "viscosity")->value, al = param(p, "core_viscosity_ratio")->value;
+    FILE *fp = fopen("/tmp/rd_test_fit_laws_curve/fit_data_curve.csv", "r");
+    ck_assert_ptr_nonnull(fp);
+    char head[256];
+    ck_assert_ptr_nonnull(fgets(head, sizeof head, fp));
+    ck_assert_str_eq(head, "field[A/m],shear_rate[1/s],model[Pa]\n");
+    double H, g, tau, prev_H = NAN, prev_g = NAN, ratio = NAN;
+    size_t rows = 0, in_level = 0, level = 0;
+    while (fscanf(fp, "%lf,%lf,%lf", &H, &g, &tau) == 3) {
+        if (!(H == prev_H)) { /* a new level: its first point is the data's smallest */
+            ck_assert(rows == 0 || in_level == RD_FIT_CURVE_POINTS);
+            while (level < p->nlevels && p->level_H[level] != H)
+                level++;
+            ck_assert_uint_lt(level, p->nlevels);
+            double lo = INFINITY, hi = 0.0;
+            for (size_t i = 0; i < p->data.m; i++)
+                if (p->level_of[i] == level && p->data.gdot[i] > 0.0)
+                    lo = fmin(lo, p->data.gdot[i]), hi = fmax(hi, p->data.gdot[i]);
+            ck_assert_double_eq_tol(g, lo, 1e-14 * lo);
+            ratio = pow(hi / lo, 1.0 / (RD_FIT_CURVE_POINTS - 1));
+            in_level = 0;
+        } else {
+            ck_assert_double_eq_tol(g / prev_g, ratio, 1e-12);
+        }
+        char nm[16];
+        snprintf(nm, sizeof nm, "tau_y_%zu", level + 1);
+        double ty = param(p, nm)->value, tc = al * ty / pow(sqrt(al) - 1.0, 2);
+        double want = g <= tc / (al * eta) ? al * eta * g : pow(sqrt(ty) + sqrt(eta * g), 2);
+        ck_assert_msg(fabs(tau - want) <= 1e-12 * want, "H %g gdot %g: %.15g vs %.15g", H, g, tau,
+                      want);
+        prev_H = H, prev_g = g;
+        rows++, in_level++;
+    }
+    fclose(fp);
+    ck_assert_uint_eq(in_level, RD_FIT_CURVE_POINTS);
+    ck_assert_uint_eq(rows, RD_FIT_CURVE_POINTS * p->nlevels);
+    rd_fit_app_free(&a);
+}
+END_TEST
+
 /* A Herschel-Bulkley fluid file is written and read back exactly (17
  * digits), and the squeeze film takes it (mrd_film_gn.c). */
 START_TEST(hb_fluid_file)
@@ -488,6 +546,7 @@ Suite *fit_laws_suite(void)
     tcase_add_test(tc, runaway_sam40);
     tcase_add_test(tc, aic_ranks_truth_first);
     tcase_add_test(tc, hb_fluid_file);
+    tcase_add_test(tc, curve_file_casson);
     tcase_add_test(tc, compare_robust_loss);
     suite_add_tcase(s, tc);
     return s;

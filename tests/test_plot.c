@@ -417,6 +417,124 @@ START_TEST(test_fit)
 }
 END_TEST
 
+/* Fit figures draw the model as a smooth curve from NAME_curve.csv (the model
+ * on a fine grid, fitting/fit_curve.c), not joined at the data points; in
+ * fit_compare each law has one colour in both panels and the data are black.
+ * The hook records every series of every panel. */
+typedef struct series_rec {
+    size_t n;
+    int color;
+    rd_plot_style style;
+    char label[32];
+} series_rec;
+static series_rec g_series[4][80];
+static size_t g_nseries[4];
+static int g_fpanels;
+
+static void fit_hook(void *ctx, const rd_plot_layout *l)
+{
+    check_panel(ctx, l);
+    if (g_fpanels >= 4)
+        return;
+    g_nseries[g_fpanels] = 0;
+    for (size_t k = 0; k < l->ns && k < 80; k++) {
+        series_rec *r = &g_series[g_fpanels][g_nseries[g_fpanels]++];
+        r->n = l->s[k].n, r->color = l->s[k].color, r->style = l->s[k].style;
+        snprintf(r->label, sizeof r->label, "%s", l->s[k].label ? l->s[k].label : "");
+    }
+    g_fpanels++;
+}
+
+/* Flow curves of 3 levels x 15 points and, with curve, the laws on 200. */
+static void write_compare(bool curve)
+{
+    FILE *fp = csv_open("cmp_data.csv");
+    fprintf(fp, "field[A/m],shear_rate[1/s],shear_stress[Pa],model_bingham[Pa],model_casson[Pa],"
+                "residual_bingham[Pa],residual_casson[Pa]\n");
+    for (int h = 0; h < 3; h++)
+        for (int k = 0; k < 15; k++) {
+            double g = 0.01 * pow(10.0, 4.0 * k / 14.0), ty = 5.0 * (h + 1);
+            double b = ty + 0.2 * g, c = pow(sqrt(ty) + sqrt(0.1 * g), 2), d = 0.9 * c;
+            fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", 34000 * h, g, d, b, c, b - d,
+                    c - d);
+        }
+    fclose(fp);
+    remove(out_path("cmp_data_curve.csv"));
+    if (!curve)
+        return;
+    fp = csv_open("cmp_data_curve.csv");
+    fprintf(fp, "field[A/m],shear_rate[1/s],model_bingham[Pa],model_casson[Pa]\n");
+    for (int h = 0; h < 3; h++)
+        for (int k = 0; k < 200; k++) {
+            double g = 0.01 * pow(10.0, 4.0 * k / 199.0), ty = 5.0 * (h + 1);
+            fprintf(fp, "%d,%.17g,%.17g,%.17g\n", 34000 * h, g, ty + 0.2 * g,
+                    pow(sqrt(ty) + sqrt(0.1 * g), 2));
+        }
+    fclose(fp);
+}
+
+static void plot_fit_kind(const char *csv, const char *kind)
+{
+    rd_plot_opts o = quiet_opts();
+    o.on_panel = fit_hook;
+    g_fpanels = 0;
+    ck_assert_int_eq(rd_plot_result(out_path(csv), kind, &o), RD_OK);
+    ck_assert_int_eq(g_fpanels, 2);
+}
+
+START_TEST(test_fit_curves)
+{
+    for (int curve = 1; curve >= 0; curve--) {
+        write_compare(curve);
+        plot_fit_kind("cmp_data.csv", "fit_compare");
+        /* data: one black series of every point; then each law, a curve per level */
+        ck_assert_uint_eq(g_nseries[0], 1 + 2 * 3);
+        ck_assert_uint_eq(g_series[0][0].n, 45);
+        ck_assert_int_eq(g_series[0][0].color, 9);
+        ck_assert_int_eq(g_series[0][0].style, RD_PLOT_POINTS);
+        ck_assert_str_eq(g_series[0][0].label, "data");
+        for (int law = 0; law < 2; law++)
+            for (int h = 0; h < 3; h++) {
+                const series_rec *r = &g_series[0][1 + 3 * law + h];
+                ck_assert_uint_eq(r->n, curve ? 200 : 15); /* smooth, or joined at the data */
+                ck_assert_int_eq(r->style, RD_PLOT_LINE);
+                ck_assert_int_eq(r->color, g_series[1][law].color); /* as its residuals */
+                ck_assert_str_eq(r->label, h ? "" : law ? "casson" : "bingham");
+            }
+        ck_assert_int_ne(g_series[1][0].color, g_series[1][1].color);
+        ck_assert_int_ne(g_series[1][0].color, 9);
+    }
+    /* fit: each level's markers and its curve in the level's colour */
+    FILE *fp = csv_open("one_data.csv");
+    fprintf(fp, "field[A/m],shear_rate[1/s],shear_stress[Pa],model[Pa],residual[Pa]\n");
+    for (int h = 0; h < 2; h++)
+        for (int k = 0; k < 15; k++) {
+            double g = 1.0 + k, m = 5.0 * (h + 1) + 2.0 * sqrt(g);
+            fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g\n", 34000 * h, g, m + 0.1, m, -0.1);
+        }
+    fclose(fp);
+    fp = csv_open("one_data_curve.csv");
+    fprintf(fp, "field[A/m],shear_rate[1/s],model[Pa]\n");
+    for (int h = 1; h >= 0; h--) /* in another order than the data: matched by field */
+        for (int k = 0; k < 200; k++) {
+            double g = 1.0 + 14.0 * k / 199.0;
+            fprintf(fp, "%d,%.17g,%.17g\n", 34000 * h, g, 5.0 * (h + 1) + 2.0 * sqrt(g));
+        }
+    fclose(fp);
+    plot_fit_kind("one_data.csv", "fit");
+    ck_assert_uint_eq(g_nseries[0], 4);
+    for (int h = 0; h < 2; h++) {
+        ck_assert_uint_eq(g_series[0][h].n, 15);
+        ck_assert_int_eq(g_series[0][h].style, RD_PLOT_POINTS);
+        const series_rec *cv = &g_series[0][2 + (1 - h)];
+        ck_assert_uint_eq(cv->n, 200);
+        ck_assert_int_eq(cv->style, RD_PLOT_LINE);
+        ck_assert_int_eq(cv->color, g_series[0][h].color);
+    }
+    ck_assert_int_ne(g_series[0][0].color, g_series[0][1].color);
+}
+END_TEST
+
 /* ---- formats, errors, lower-level calls ------------------------------- */
 
 START_TEST(test_svg_pdf_and_out_dir)
@@ -674,6 +792,7 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_unbalance);
     tcase_add_test(tc, test_mrd_midplane_field_yield);
     tcase_add_test(tc, test_fit);
+    tcase_add_test(tc, test_fit_curves);
     suite_add_tcase(s, tc);
     TCase *te = tcase_create("api");
     tcase_set_timeout(te, 60);

@@ -185,7 +185,11 @@ static int write_outputs(const rd_fit_spec *s, const char *dir, rd_fit_problem *
                          const rd_fit_result *res, const rd_sink *sink, bool plots)
 {
     int rc = RD_OK;
-    char *p = rd_path_join(dir, "fit_data.csv");
+    char *p = rd_path_join(dir, "fit_data_curve.csv"); /* before the figure, which draws it */
+    if (!p || rd_fit_write_curve(p, &prob, NULL, 1, sink) != RD_OK)
+        rc = RD_EIO;
+    free(p);
+    p = rd_path_join(dir, "fit_data.csv");
     if (!p || write_data_csv(p, s, prob, res, sink) != RD_OK)
         rc = RD_EIO;
     else if (plots)

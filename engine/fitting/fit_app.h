@@ -3,7 +3,8 @@
  *
  * rd_fit_app_run reads a fit spec (fit_spec.h), runs the fit (solvers/fit.h)
  * and writes into the output folder the fluid file, fit_data.csv (data, model
- * and residuals) with its figure, fit_summary.json and fit.log (the solver's
+ * and residuals) with its figure, fit_data_curve.csv (the model on a fine
+ * grid, which the figure draws), fit_summary.json and fit.log (the solver's
  * own output). What it has to tell (the spec's diagnostics, a failed fit, a
  * file that cannot be written, a missing figure) goes to the sink of its
  * options; the results stay in rd_fit_app for the caller to show
@@ -71,6 +72,19 @@ void rd_fit_app_free(rd_fit_app *a);
  * fit_summary.json and fit.log into dir. RD_OK, RD_EIO (an output), or
  * RD_ESOLVER (no law could be fitted). */
 int rd_fit_compare_run(const rd_fit_app_opts *o, const char *dir, rd_fit_app *a);
+
+#define RD_FIT_CURVE_POINTS 200 /* per curve of NAME_curve.csv */
+
+/* rd_fit_write_curve - the fitted model(s) on a fine grid inside the data
+ * (fit_curve.c) into the CSV at path: `field[A/m], shear_rate[1/s],
+ * model[Pa]` for a flow fit, RD_FIT_CURVE_POINTS rows per field level with
+ * shear rates spaced evenly in ln from the level's smallest positive to its
+ * largest; `field[A/m], model[Pa]` for a yield-stress fit. With laws (n
+ * entries naming the problems' laws) the model columns are model_LAW[Pa],
+ * one per problem, on the grid of probs[0] (all fitted to the same data).
+ * Calls rd_fit_apply on each problem. RD_OK, RD_EIO or RD_EINVAL (n = 0). */
+int rd_fit_write_curve(const char *path, rd_fit_problem *const *probs, const rd_constitutive *laws,
+                       size_t n, const rd_sink *sink);
 
 /* rd_fit_law_name - the spec's name of a constitutive law ("herschel_bulkley"). */
 const char *rd_fit_law_name(rd_constitutive law);

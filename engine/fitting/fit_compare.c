@@ -1,7 +1,8 @@
 /* fit_compare.c - model selection (`model: {compare: [LAWS]}`, netlist-schema
  * §9): every law fitted to the same data, ranked by AIC and BIC, with R^2,
  * the parameter count, standard errors and the identifiability check of each
- * fit; fit_compare.csv, fit_compare_data.csv with its figure, and a
+ * fit; fit_compare.csv, fit_compare_data.csv with its figure (the laws drawn
+ * from fit_compare_data_curve.csv, fit_curve.c), and a
  * `compare` section in fit_summary.json.
  *
  * With Gaussian errors of one unknown variance the maximised log-likelihood
@@ -256,11 +257,26 @@ static int write_log(const char *path, const rd_fit_app *a, const rd_sink *sink)
     return rd_afile_commit(&af);
 }
 
+/* Every fitted law on the fine grid, before the figure that draws them. */
+static int write_curve(const char *dir, rd_fit_app *a, const rd_sink *sink)
+{
+    rd_fit_problem *probs[RD_FIT_SPEC_MAX_COMPARE];
+    rd_constitutive laws[RD_FIT_SPEC_MAX_COMPARE];
+    size_t n = 0;
+    for (size_t k = 0; k < a->ncompare; k++)
+        if (a->cmp[k].fitted)
+            probs[n] = &a->cmp[k].prob, laws[n++] = a->cmp[k].law;
+    char *p = rd_path_join(dir, "fit_compare_data_curve.csv");
+    int rc = p ? rd_fit_write_curve(p, probs, laws, n, sink) : RD_ENOMEM;
+    free(p);
+    return rc;
+}
+
 static int write_all(const rd_fit_app_opts *o, const char *dir, rd_fit_app *a)
 {
     const char *names[] = {"fit_compare.csv", "fit_compare_data.csv", "fit_summary.json",
                            "fit.log"};
-    int rc = RD_OK;
+    int rc = write_curve(dir, a, &o->sink) == RD_OK ? RD_OK : RD_EIO;
     for (int k = 0; k < 4; k++) {
         char *p = rd_path_join(dir, names[k]);
         int w = !p       ? RD_ENOMEM
