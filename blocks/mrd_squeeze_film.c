@@ -188,7 +188,8 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
     p.length = s->length, p.radius = s->radius, p.clearance = s->clearance;
     p.viscosity = s->viscosity, p.core_ratio = s->core_ratio, p.turns = s->turns;
     p.yield = fl.yield;
-    if (fl.law == RD_CONST_HB || fl.law == RD_CONST_CASSON) { /* physics-spec §2.13 */
+    p.fit_gdot_lo = fl.fit_gdot_lo, p.fit_gdot_hi = fl.fit_gdot_hi; /* an_mrd.c warns beyond */
+    if (fl.law == RD_CONST_HB || fl.law == RD_CONST_CASSON) {       /* physics-spec §2.13 */
         p.law = fl.law;
         p.shear_rate_ref = fl.shear_rate_ref;
         p.consistency = fl.consistency, p.flow_index = fl.flow_index;

@@ -60,6 +60,9 @@ typedef struct rd_mr_fluid {
     double shear_rate_ref;    /* gdot_ref [1/s] (> 0) */
     rd_field_law consistency; /* K_ref(H) [Pa] */
     rd_field_law flow_index;  /* n(H) [-] */
+    /* Shear rates of the flow curves a fit was made from [1/s] (0, 0: not
+     * known): a film sheared beyond them extrapolates the law (an_mrd.c). */
+    double fit_gdot_lo, fit_gdot_hi;
 } rd_mr_fluid;
 
 /* Local constitutive parameters at one field level (SI). */

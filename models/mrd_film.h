@@ -46,9 +46,10 @@ typedef struct rd_mrd_params {
      * use too]; RD_CONST_HB and RD_CONST_CASSON are solved by mrd_film_gn.c
      * (physics-spec §2.13) with these (HB) and viscosity = eta_C (Casson). */
     rd_constitutive law;
-    double shear_rate_ref;    /* HB gdot_ref [1/s] */
-    rd_field_law consistency; /* HB K_ref(H) [Pa] */
-    rd_field_law flow_index;  /* HB n(H) [-], 0 < n <= 1 */
+    double shear_rate_ref;           /* HB gdot_ref [1/s] */
+    rd_field_law consistency;        /* HB K_ref(H) [Pa] */
+    rd_field_law flow_index;         /* HB n(H) [-], 0 < n <= 1 */
+    double fit_gdot_lo, fit_gdot_hi; /* the fluid's fitted shear rates [1/s] (0: unknown) */
 } rd_mrd_params;
 
 /* A damper ready for evaluation: parameters plus quadrature tables. Treat the
@@ -126,6 +127,7 @@ typedef struct rd_mrd_orbit_result {
     double tau_y_max;          /* largest yield stress on the squeeze half [Pa] */
     double f_r, f_t;           /* radial and tangential force [N] */
     double k_eq, c_eq;         /* -F_r/e [N/m], -F_t/(e |Omega|) [N s/m] */
+    double gdot_wall_max;      /* largest wall shear rate (at Z = +-L/2) on the nodes [1/s] */
     bool contact;              /* the orbit touched the h guard */
 } rd_mrd_orbit_result;
 
@@ -231,6 +233,7 @@ typedef struct rd_mrd_gn_station_out {
     double dip_dtheta[3]; /* dI_p/d(tau_y [Pa], K [Pa], n [-]) at fixed h, s */
     double x_l, tau_c;    /* |p'| at Z = L/2 [Pa/m], core stress [Pa] */
     double z_c, v_c;      /* fully cored length [m], core thickness integral [m^2] */
+    double gdot_w;        /* wall shear rate at Z = L/2 [1/s] */
     bool full_core;
 } rd_mrd_gn_station_out;
 

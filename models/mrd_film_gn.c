@@ -201,12 +201,14 @@ int rd_mrd_gn_station(const rd_mrd_film *f, rd_constitutive law, const rd_flow_p
     if (g.tau_c > 0.0 && g.tau_c / (3.0 * g.eta_c) >= target) {
         TL = 3.0 * g.eta_c * target;
         gn_core_sums(&g, TL, &sm);
+        o->gdot_w = TL / g.eta_c;
         o->full_core = true;
         o->z_c = hl, o->v_c = h * hl;
     } else {
         TL = g.tau_c > 0.0 ? gn_end(&g, target) : gn_end_nocore(&g, target);
         gn_core_sums(&g, g.tau_c, &sm);
         gn_yield_sums(f, &g, TL, true, &sm);
+        gn_F(&g, TL, &o->gdot_w, NULL);
         o->z_c = c * g.tau_c / (3.0 * g.eta_c * s);
         o->v_c = h * o->z_c + g.tau_c * h * c * sm.D / s;
     }
@@ -335,6 +337,7 @@ bool rd_mrd_gn_orbit(const rd_mrd_film *f, const rd_mrd_orbit *o, rd_mrd_orbit_r
         vfull += w * h * so.z_c;
         vgap += w * h * hl;
         r->tau_y_max = q.tau_y > r->tau_y_max ? q.tau_y : r->tau_y_max;
+        r->gdot_wall_max = fmax(r->gdot_wall_max, so.gdot_w);
         if (so.p_mid > r->p_max)
             r->p_max = so.p_mid, r->theta_pmax = theta;
     }

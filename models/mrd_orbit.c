@@ -83,6 +83,16 @@ typedef struct orbit_sums {
     int jmax;
 } orbit_sums;
 
+/* The wall shear rate of a squeezed station: wall stress tau_w = x_L h/2 on
+ * the bilinear law (physics-spec §2.2), core line below tau_c. */
+static double wall_rate(const rd_mrd_film *f, const rd_mrd_column *col)
+{
+    if (!(col->s > 0.0))
+        return 0.0;
+    double tw = 0.5 * col->x_l * col->h, eta = f->p.viscosity;
+    return tw <= col->tau_c ? tw / (f->p.core_ratio * eta) : (tw - col->tau_y) / eta;
+}
+
 static void orbit_accumulate(const rd_mrd_film *f, const rd_mrd_orbit *o, orbit_sums *sum,
                              rd_mrd_orbit_result *r)
 {
@@ -100,6 +110,7 @@ static void orbit_accumulate(const rd_mrd_film *f, const rd_mrd_orbit *o, orbit_
         sum->vfull += w * col.h * col.z_c;
         sum->vgap += w * col.h * hl;
         r->tau_y_max = col.tau_y > r->tau_y_max ? col.tau_y : r->tau_y_max;
+        r->gdot_wall_max = fmax(r->gdot_wall_max, wall_rate(f, &col));
         if (col.p_mid > r->p_max) {
             r->p_max = col.p_mid, r->theta_pmax = theta;
             sum->jmax = j;

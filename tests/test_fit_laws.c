@@ -16,6 +16,7 @@
 #include "netlist/netlist.h"
 #include "fitting/fit_app.h"
 #include "models/mr_fluid.h"
+#include "models/mrd_film.h"
 #include "solvers/fit.h"
 #include "support/rd_test.h"
 
@@ -498,6 +499,7 @@ START_TEST(hb_fluid_file)
     rd_mr_fluid f = joint_fluid(RD_CONST_HB), g;
     f.consistency.law = RD_FLAW_POWER, f.consistency.c[2] = 0.7;
     f.yield.clip = true;
+    f.fit_gdot_lo = 0.01, f.fit_gdot_hi = 100.0;
     const char *path = "/tmp/rd_test_fit_laws_hb.yaml";
     ck_assert_int_eq(rd_fluid_write(path, &f, "hb", "test", NULL), RD_OK);
     rd_diag d;
@@ -510,6 +512,8 @@ START_TEST(hb_fluid_file)
     ck_assert_double_eq(g.flow_index.c[0], 0.6);
     ck_assert_double_eq(g.core_ratio, 60.0);
     ck_assert_double_eq(g.shear_rate_ref, 1.0);
+    ck_assert_double_eq(g.fit_gdot_lo, 0.01);
+    ck_assert_double_eq(g.fit_gdot_hi, 100.0);
     FILE *fp = fopen("/tmp/rd_test_fit_laws_hb_net.yaml", "w");
     ck_assert_ptr_nonnull(fp);
     fprintf(fp,
@@ -524,8 +528,67 @@ START_TEST(hb_fluid_file)
                                      rd_analysis_names(), NULL, 0, &d);
     rd_model *m = nl ? rd_model_build(nl, &d) : NULL;
     ck_assert_msg(m != NULL, "the squeeze film takes a HB fluid file");
-    rd_model_free(&m);
+    double cur;
+    const rd_block *b = &m->blocks[0].b;
+    const rd_mrd_film *film = b->type->film_model ? b->type->film_model(b, &cur) : NULL;
+    ck_assert_ptr_nonnull(film);
+    ck_assert_double_eq(film->p.fit_gdot_hi, 100.0); /* for an_mrd.c's warning */
+    rd_model_free(&m);                               /* it owns nl */
+    /* a reversed range is an error at its line */
+    fp = fopen("/tmp/rd_test_fit_laws_bad.yaml", "w");
+    ck_assert_ptr_nonnull(fp);
+    fprintf(fp, "fluid: 1\nconstitutive: {law: bingham, viscosity: 0.2}\n"
+                "yield_stress: {law: saturating, field_unit: kA/m, stress_unit: Pa, tau_sat: 10,"
+                " h_sat: 60}\nfitted_shear_rate: [100 1/s, 1 1/s]\n");
+    fclose(fp);
     rd_diag_free(&d);
+    rd_diag_init(&d);
+    ck_assert_int_eq(rd_fluid_load("/tmp/rd_test_fit_laws_bad.yaml", &g, NULL, NULL, &d),
+                     RD_EINVAL);
+    ck_assert(rd_test_diag_has(&d, "fitted_shear_rate: need 0 <= lowest < highest"));
+    ck_assert_int_eq(d.items[0].line, 4);
+    rd_diag_free(&d);
+}
+END_TEST
+
+/* The mrd analysis warns when the film is sheared beyond the shear rates the
+ * fluid was fitted to (the sam.31 HB fluid, fitted on 0.01-100 1/s): at the
+ * paper's orbit (wall shear rates ~1e5 1/s), not on a slow orbit (~20 1/s). */
+START_TEST(mrd_warns_beyond_fit)
+{
+    const char *src = "/tmp/rd_test_fit_laws_warn_net.yaml";
+    FILE *fp = fopen(src, "w");
+    ck_assert_ptr_nonnull(fp);
+    fprintf(fp,
+            "netlist: 1\nblocks:\n  - name: mrd\n    type: mrd.squeeze_film\n"
+            "    params: {length: 50 mm, radius: 75 mm, clearance: 1 mm, coil_turns: 100,\n"
+            "             current: 0.5 A, fluid: {file: %s/examples/fluids/saberi_sam31_hb.yaml}}\n"
+            "  - {name: ring, type: mass.point2, params: {mass: 0.23 kg}}\n"
+            "connections:\n  - [mrd.journal, ring.p]\n  - [ground, mrd.housing]\n",
+            RD_SOURCE_DIR);
+    fclose(fp);
+    const char *an =
+        "  - {name: fast, type: mrd, orbit: {eccentricity_ratio: 0.6, whirl: 350 rad/s},"
+        " distributions: false}\n"
+        "  - {name: slow, type: mrd, orbit: {eccentricity_ratio: 0.1, whirl: 1 rad/s},"
+        " distributions: false}\n";
+    ck_assert_int_eq(rd_test_run_netlist(src, "/tmp/rd_test_fit_laws_warn", "run", NULL, an), 0);
+    char *js = rd_test_read_out("/tmp/rd_test_fit_laws_warn", "run", "summary.json");
+    /* the analyses' records follow the resolved netlist, which names them too */
+    const char *fast = NULL, *slow = NULL;
+    for (const char *q = js; (q = strstr(q, "\"name\": \"fast\"")); q++)
+        fast = q;
+    for (const char *q = js; (q = strstr(q, "\"name\": \"slow\"")); q++)
+        slow = q;
+    ck_assert(fast && slow && fast < slow);
+    const char *wf = strstr(fast, "\"warnings\": ["), *ws = strstr(slow, "\"warnings\": [");
+    ck_assert(wf && wf < slow && ws);
+    ck_assert_msg(strstr(wf, "beyond the fluid's fitted flow curves") < slow, "no warning: %.300s",
+                  wf);
+    ck_assert_msg(ws[strlen("\"warnings\": [")] == ']', "slow orbit warned: %.300s", ws);
+    double g = strtod(rd_test_json_at(slow, "gdot_wall_max"), NULL);
+    ck_assert(g > 1.0 && g < 100.0);
+    free(js);
 }
 END_TEST
 
@@ -547,6 +610,7 @@ Suite *fit_laws_suite(void)
     tcase_add_test(tc, aic_ranks_truth_first);
     tcase_add_test(tc, hb_fluid_file);
     tcase_add_test(tc, curve_file_casson);
+    tcase_add_test(tc, mrd_warns_beyond_fit);
     tcase_add_test(tc, compare_robust_loss);
     suite_add_tcase(s, tc);
     return s;

@@ -443,7 +443,8 @@ START_TEST(test_analysis_table)
     size_t nc;
     double *v = read_out("ch.csv",
                          "current[A],eccentricity_ratio,core_fraction,full_core_fraction,p_max[Pa],"
-                         "theta_pmax[rad],tau_y_max[Pa],F_r[N],F_t[N],K_eq[N/m],C_eq[N*s/m]",
+                         "theta_pmax[rad],tau_y_max[Pa],F_r[N],F_t[N],K_eq[N/m],C_eq[N*s/m],"
+                         "gdot_wall_max[1/s]",
                          4, &nc);
     rd_mrd_film f = reference_film();
     static const double cur[4] = {0, 0, 0.5, 0.5}, eps[4] = {0.5, 0.7, 0.5, 0.7};
@@ -452,10 +453,10 @@ START_TEST(test_analysis_table)
         rd_mrd_orbit o = {eps[i] * 1e-3, 350.0, cur[i]};
         rd_mrd_orbit_result r;
         ck_assert(rd_mrd_orbit_characterise(&f, &o, &r));
-        const double ref[11] = {cur[i],  eps[i],       r.core_fraction, r.full_core_fraction,
+        const double ref[12] = {cur[i],  eps[i],       r.core_fraction, r.full_core_fraction,
                                 r.p_max, r.theta_pmax, r.tau_y_max,     r.f_r,
-                                r.f_t,   r.k_eq,       r.c_eq};
-        for (int k = 0; k < 11; k++)
+                                r.f_t,   r.k_eq,       r.c_eq,          r.gdot_wall_max};
+        for (int k = 0; k < 12; k++)
             ck_assert_msg(same10(row[k], ref[k]), "row %d col %d: %.12g vs %.12g", i, k, row[k],
                           ref[k]);
     }

@@ -378,6 +378,51 @@ START_TEST(orbit_bingham_keq)
 }
 END_TEST
 
+/* The wall shear rate of the Newtonian film, 6 s hl/h^2 at Z = L/2, from
+ * both film paths (bilinear with tau_y = 0, HB with n = 1): per station to
+ * round-off (HB), and its largest value on the orbit against the maximum of
+ * 6 e Omega sin(theta) hl/(c - e cos theta)^2 by dense sampling (1e6 points:
+ * ~1e-11). The orbit value is the largest on the 400 table nodes, so it may
+ * lie below the true maximum by half a node spacing squared times the
+ * curvature: |f''/f| ~ 10, spacing <= pi^2/800 rad, so < 1e-3. */
+START_TEST(wall_shear_rate)
+{
+    rd_mrd_params p;
+    hb_params(&p, 0.3, 1.0);
+    p.yield.law = RD_YIELD_ZERO;
+    rd_mrd_film fh, fb;
+    ck_assert_int_eq(rd_mrd_film_init(&fh, &p), 0);
+    double hl = 0.5 * p.length, c = p.clearance, e = 0.6 * c, Om = 350.0;
+    rd_flow_params q = {0.0, 0.3, 1.0, 0.3, p.core_ratio, 1.0};
+    for (int k = 0; k < 5; k++) {
+        double h = 2e-4 + 3e-4 * k, s = 1e-3 * pow(10.0, k / 2.0);
+        rd_mrd_gn_station_out o;
+        ck_assert_int_eq(rd_mrd_gn_station(&fh, RD_CONST_HB, &q, h, s, &o), 0);
+        double want = 6.0 * s * hl / (h * h);
+        ck_assert_double_le(fabs(o.gdot_w - want), 1e-12 * want);
+    }
+    double gmax = 0.0;
+    for (int i = 1; i < 1000000; i++) {
+        double th = M_PI * i / 1e6, h = c - e * cos(th);
+        gmax = fmax(gmax, 6.0 * e * Om * sin(th) * hl / (h * h));
+    }
+    rd_mrd_params pb;
+    rd_mrd_params_default(&pb);
+    pb.yield.law = RD_YIELD_ZERO;
+    ck_assert_int_eq(rd_mrd_film_init(&fb, &pb), 0);
+    rd_mrd_film *films[2] = {&fh, &fb};
+    for (int k = 0; k < 2; k++) {
+        rd_mrd_orbit o = {e, Om, 1.0};
+        rd_mrd_orbit_result r;
+        ck_assert(rd_mrd_orbit_characterise(films[k], &o, &r));
+        double d = (gmax - r.gdot_wall_max) / gmax;
+        ck_assert_msg(d >= -1e-10 && d < 1e-3, "film %d: %.10g vs %.10g", k, r.gdot_wall_max, gmax);
+    }
+    rd_mrd_film_free(&fh);
+    rd_mrd_film_free(&fb);
+}
+END_TEST
+
 Suite *mrd_film_gn_suite(void)
 {
     Suite *s = suite_create("mrd_film_gn");
@@ -389,6 +434,7 @@ Suite *mrd_film_gn_suite(void)
     tcase_add_test(tc, jacobian_fd_hb);
     tcase_add_test(tc, orbit_newtonian_keq);
     tcase_add_test(tc, orbit_bingham_keq);
+    tcase_add_test(tc, wall_shear_rate);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -221,12 +221,13 @@ static void write_table(FILE *fp, const mr_cfg *c, const mr_row *rows, size_t nr
 {
     (void)c;
     fprintf(fp, "current[A],eccentricity_ratio,core_fraction,full_core_fraction,p_max[Pa],"
-                "theta_pmax[rad],tau_y_max[Pa],F_r[N],F_t[N],K_eq[N/m],C_eq[N*s/m]\n");
+                "theta_pmax[rad],tau_y_max[Pa],F_r[N],F_t[N],K_eq[N/m],C_eq[N*s/m],"
+                "gdot_wall_max[1/s]\n");
     for (size_t i = 0; i < nrows; i++) {
         const rd_mrd_orbit_result *r = &rows[i].r;
-        fprintf(fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+        fprintf(fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
                 rows[i].current, rows[i].eps, r->core_fraction, r->full_core_fraction, r->p_max,
-                r->theta_pmax, r->tau_y_max, r->f_r, r->f_t, r->k_eq, r->c_eq);
+                r->theta_pmax, r->tau_y_max, r->f_r, r->f_t, r->k_eq, r->c_eq, r->gdot_wall_max);
     }
 }
 
@@ -314,6 +315,26 @@ static size_t saturation_index(const mr_row *rows, size_t n, size_t stride, bool
 
 /* Results along the current at the first eccentricity ratio when several
  * currents are given, else along the eccentricity ratio at the first current. */
+/* The largest wall shear rate of all rows, and a warning when it lies beyond
+ * the shear rates the fluid was fitted to (fluid file `fitted_shear_rate`):
+ * the law is then extrapolated, and the choice of law decides the result
+ * (docs/fitting.md). */
+static void report_shear(const rd_an_env *env, const mr_cfg *c, const mr_row *rows,
+                         rd_an_report *rep)
+{
+    double g = 0.0;
+    for (size_t i = 0; i < c->ncur * c->neps; i++)
+        g = fmax(g, rows[i].r.gdot_wall_max);
+    rd_report_num(rep, "gdot_wall_max", g, "1/s");
+    const rd_mrd_params *p = &c->film->p;
+    if (p->fit_gdot_hi > 0.0 && g > p->fit_gdot_hi)
+        rd_report_warn(rep, &env->sink,
+                       "the wall shear rate reaches %.3g 1/s, beyond the fluid's fitted flow "
+                       "curves (%.3g to %.3g 1/s): K_eq, C_eq and the pressures extrapolate its "
+                       "law",
+                       g, p->fit_gdot_lo, p->fit_gdot_hi);
+}
+
 static void report_results(const mr_cfg *c, const mr_row *rows, rd_an_report *rep)
 {
     bool by_cur = c->ncur > 1;
@@ -393,8 +414,10 @@ static int mr_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "invalid orbit (0 < e < c and whirl != 0 are required)");
     else
         rc = write_all(env, c, rows, nrows, rep);
-    if (rc == RD_OK)
+    if (rc == RD_OK) {
         report_results(c, rows, rep);
+        report_shear(env, c, rows, rep);
+    }
     free(rows);
     return rc;
 }

@@ -212,6 +212,11 @@ static int write_outputs(const rd_fit_spec *s, const char *dir, rd_fit_problem *
     if (prob->kind != RD_FIT_LEVELS) {
         rd_mr_fluid f = prob->fluid;
         f.yield.clip = true; /* the written law never gives a negative yield stress */
+        for (size_t i = 0; prob->kind != RD_FIT_YIELD && i < s->m; i++)
+            if (s->gdot[i] > 0.0 && isfinite(s->gdot[i])) { /* the data's shear rates */
+                f.fit_gdot_lo = f.fit_gdot_lo > 0.0 ? fmin(f.fit_gdot_lo, s->gdot[i]) : s->gdot[i];
+                f.fit_gdot_hi = fmax(f.fit_gdot_hi, s->gdot[i]);
+            }
         if (prob->kind == RD_FIT_YIELD) {
             f.law = s->out_constitutive;
             f.viscosity = s->out_viscosity;

@@ -318,6 +318,32 @@ static int parse_constitutive(const rd_node *map, rd_mr_fluid *f, rd_diag *d)
     return bad ? RD_EINVAL : RD_OK;
 }
 
+/* `fitted_shear_rate: [LO, HI]` (0 <= LO < HI, shear rates): the data a fit
+ * was made from, so that a film sheared beyond them can say so. */
+static int parse_fitted_range(const rd_node *n, rd_mr_fluid *f, rd_diag *d)
+{
+    if (n->kind != RD_NODE_SEQ || n->n != 2) {
+        rd_node_error(d, n, "fitted_shear_rate: a list [lowest, highest] of two shear rates");
+        return RD_EINVAL;
+    }
+    double v[2];
+    for (int k = 0; k < 2; k++) {
+        const rd_node *it = n->items[k];
+        if (!scalar(it, "fitted_shear_rate", d))
+            return RD_EINVAL;
+        rd_diag_at at = {it->file, it->line, it->col, "fitted_shear_rate: ", NULL};
+        if (rd_quantity_parse(it->text, RD_SHEAR_RATE, &v[k], NULL, d, &at) != RD_OK)
+            return RD_EINVAL;
+    }
+    if (!(v[0] >= 0.0 && v[1] > v[0] && isfinite(v[1]))) {
+        rd_node_error(d, n, "fitted_shear_rate: need 0 <= lowest < highest, got [%g, %g] 1/s", v[0],
+                      v[1]);
+        return RD_EINVAL;
+    }
+    f->fit_gdot_lo = v[0], f->fit_gdot_hi = v[1];
+    return RD_OK;
+}
+
 static int copy_text(const rd_node *root, const char *key, char **out, rd_diag *d)
 {
     const rd_node *n = rd_node_get(root, key);
@@ -334,8 +360,8 @@ static int copy_text(const rd_node *root, const char *key, char **out, rd_diag *
 
 int rd_fluid_parse(const rd_node *root, rd_mr_fluid *f, char **name, char **source, rd_diag *d)
 {
-    static const char *const keys[] = {"fluid",        "name",         "source",
-                                       "constitutive", "yield_stress", NULL};
+    static const char *const keys[] = {
+        "fluid", "name", "source", "constitutive", "yield_stress", "fitted_shear_rate", NULL};
     if (name)
         *name = NULL;
     if (source)
@@ -361,6 +387,9 @@ int rd_fluid_parse(const rd_node *root, rd_mr_fluid *f, char **name, char **sour
         rd_node_error(d, root, "a fluid file needs 'constitutive' and 'yield_stress'");
         bad = 1;
     }
+    const rd_node *fr = rd_node_get(root, "fitted_shear_rate");
+    if (fr && parse_fitted_range(fr, f, d) != RD_OK)
+        bad = 1;
     if (!bad && (copy_text(root, "name", name, d) != RD_OK ||
                  copy_text(root, "source", source, d) != RD_OK))
         bad = 1;
@@ -487,6 +516,9 @@ int rd_fluid_write(const char *path, const rd_mr_fluid *f, const char *name, con
     if (f->law == RD_CONST_BILINEAR || f->law == RD_CONST_HB || f->law == RD_CONST_CASSON)
         fprintf(fp, "  core_viscosity_ratio: %.17g\n", f->core_ratio);
     write_yield(fp, &f->yield);
+    if (f->fit_gdot_hi > 0.0)
+        fprintf(fp, "fitted_shear_rate: [%.17g, %.17g]  # 1/s, the flow curves fitted\n",
+                f->fit_gdot_lo, f->fit_gdot_hi);
     if (ferror(fp)) {
         rd_afile_abort(&af);
         return RD_EIO;

@@ -13,3 +13,4 @@ yield_stress:
   stress_unit: kPa
   tau_sat: 0.01055187712529199
   h_sat: 66.652796409671168
+fitted_shear_rate: [0.01, 100]  # 1/s, the flow curves fitted

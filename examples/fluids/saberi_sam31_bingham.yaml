@@ -12,3 +12,4 @@ yield_stress:
   stress_unit: kPa
   tau_sat: 0.010004943002978739
   h_sat: 65.109838187778763
+fitted_shear_rate: [0.01, 100]  # 1/s, the flow curves fitted

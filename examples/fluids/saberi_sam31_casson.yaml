@@ -13,3 +13,4 @@ yield_stress:
   stress_unit: kPa
   tau_sat: 0.007804879792415704
   h_sat: 66.34521670082944
+fitted_shear_rate: [0.01, 100]  # 1/s, the flow curves fitted

@@ -23,3 +23,4 @@ yield_stress:
   stress_unit: kPa
   tau_sat: 0.0082323225699343881
   h_sat: 68.484174679550023
+fitted_shear_rate: [0.01, 100]  # 1/s, the flow curves fitted
