@@ -20,14 +20,25 @@ extern const rd_block_type rd_block_unbalance;
 extern const rd_block_type rd_block_bearing_ball;
 /* MR squeeze-film damper. */
 extern const rd_block_type rd_block_mrd_squeeze_film;
-/* Signal blocks and actuators (netlist-schema §9.2). */
+/* Signal blocks and actuators (netlist-schema §9, signal blocks). */
 extern const rd_block_type rd_block_actuator_force;
 extern const rd_block_type rd_block_coil_rl;
 extern const rd_block_type rd_block_sig_constant;
+extern const rd_block_type rd_block_sig_envelope;
 extern const rd_block_type rd_block_sig_gain;
 extern const rd_block_type rd_block_sig_lag;
 extern const rd_block_type rd_block_sig_pid;
 extern const rd_block_type rd_block_sig_rate_limit;
 extern const rd_block_type rd_block_sig_saturation;
+extern const rd_block_type rd_block_sig_sum;
+extern const rd_block_type rd_block_source_table;
+
+/* rd_source_table_set - replace the points of a `source.table` block b with
+ * (x[k], y[k]), k < n (copied; x strictly increasing, SI). RD_OK, RD_EINVAL
+ * (n = 0 or x not increasing: b unchanged) or RD_ENOMEM. */
+int rd_source_table_set(rd_block *b, const double *x, const double *y, size_t n);
+
+/* rd_source_table_eval - y(x) of a `source.table` block b. */
+double rd_source_table_eval(const rd_block *b, double x);
 
 #endif

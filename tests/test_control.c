@@ -1,4 +1,4 @@
-/* test_control.c - signal wires and signal blocks (netlist-schema §9.1-9.2;
+/* test_control.c - signal wires and signal blocks (netlist-schema §9, signals-9.2;
  * engine/model/wiring.c, blocks/sig_*.c, coil_rl.c, actuator_force.c).
  *
  * Each block runs inside a model through the transient driver (rotor_sim)
@@ -22,10 +22,12 @@
 #include <unistd.h>
 
 #include "analyses/analysis.h"
+#include "analyses/schedule.h"
 #include "blocks/blocks.h"
 #include "model/model.h"
 #include "model/rotor_sim.h"
 #include "model/signals.h"
+#include "base/rd_math.h"
 #include "base/rd_status.h"
 #include "support/rd_test.h"
 
@@ -206,6 +208,65 @@ START_TEST(test_rate_limit_saturation)
      * allow its local error at the step IDA takes there (<= 3000 rtol) too */
     fprintf(stderr, "rate_limit: max error %.3g (allowed %.3g)\n", worst, ALLOW);
     ck_assert_msg(worst <= ALLOW, "rate_limit: max error %g", worst);
+    rd_model_free(&m);
+}
+END_TEST
+
+START_TEST(test_table_sum_envelope)
+{
+    /* source.table of speed on a ramp 100 -> 300 rad/s at 1000 rad/s^2: out =
+     * the table's interpolation of omega(t) (no numerics: to rounding);
+     * sum of the table and time; envelope of a free circular whirl of radius
+     * R = 1 mm (x0 = R, vy0 = R w_n, k/m = w_n^2): A = R (1 - exp(-t/tau)). */
+    rd_model *m = build_ok("netlist: 1\n"
+                           "blocks:\n"
+                           "  - {name: tab, type: source.table, params: {of: speed, points: "
+                           "[[150 rad/s, 0], [200 rad/s, 0.4], [250 rad/s, 0.1]]}}\n"
+                           "  - {name: s, type: sum, params: {ka: 2, kb: -3}}\n"
+                           "  - {name: mass, type: mass.point2, params: {mass: 1 kg}}\n"
+                           "  - {name: spr, type: spring.linear, params: {kxx: 400 N/m, "
+                           "kyy: 400 N/m}}\n"
+                           "  - {name: env, type: envelope, params: {tau: 0.02 s}}\n"
+                           "connections: [[mass.p, spr.a], [spr.b, ground]]\n"
+                           "signals:\n"
+                           "  - [tab.out, s.a]\n"
+                           "  - [time, s.b]\n"
+                           "  - [mass.x, env.x]\n"
+                           "  - [mass.y, env.y]\n");
+    double *y0 = calloc(2 * m->ndof + 1, sizeof(double));
+    int mb = rd_model_find_block(m, "mass");
+    y0[2 * rd_model_port_dof(m, mb, 0, 0)] = 1e-3;
+    y0[2 * rd_model_port_dof(m, mb, 0, 1) + 1] = 1e-3 * 20.0;
+    static const char *const names[] = {"tab.out", "s.out", "env.amplitude"};
+    rec r;
+    memset(&r, 0, sizeof(r));
+    r.m = m, r.ns = 3;
+    for (size_t k = 0; k < 3; k++)
+        ck_assert_int_eq(rd_signal_parse(m, names[k], &r.sig[k], NULL, NULL), RD_OK);
+    rd_speed sp = {.w0 = 100, .rate = 1000, .w1 = 300};
+    rd_rotor_sim *sim = NULL;
+    ck_assert_int_eq(rd_rotor_sim_create(&sim, m, &sp, 0, RD_INIT_STATE, y0, NULL, false), RD_OK);
+    ck_assert_int_eq(rd_rotor_sim_run(sim, 0.25, 0.005, true, on_out, NULL, &r), RD_OK);
+    rd_rotor_sim_free(&sim);
+    double worst = 0;
+    for (size_t k = 0; k < r.nt; k++) {
+        double t = r.t[k], w = fmin(100 + 1000 * t, 300), tab;
+        if (w <= 150)
+            tab = 0;
+        else if (w <= 200)
+            tab = 0.4 * (w - 150) / 50;
+        else if (w <= 250)
+            tab = 0.4 - 0.3 * (w - 200) / 50;
+        else
+            tab = 0.1;
+        ck_assert_msg(fabs(r.v[k][0] - tab) <= 1e-14, "table at %g rad/s: %g vs %g", w, r.v[k][0],
+                      tab);
+        ck_assert_msg(fabs(r.v[k][1] - (2 * tab - 3 * t)) <= 1e-14, "sum at %g s", t);
+        worst = fmax(worst, fabs(r.v[k][2] - 1e-3 * (1 - exp(-t / 0.02))));
+    }
+    fprintf(stderr, "envelope: max error %.3g m (allowed %.3g)\n", worst, ALLOW * 1e-3);
+    ck_assert_msg(worst <= ALLOW * 1e-3, "envelope: max error %g m", worst);
+    free(y0);
     rd_model_free(&m);
 }
 END_TEST
@@ -543,6 +604,133 @@ START_TEST(test_wire_jacobian)
 }
 END_TEST
 
+/* A Jeffcott rotor (10 kg disc, k = 6.3e5 N/m, w_n = 251 rad/s) run up from
+ * 150 to 350 rad/s, its 50 N s/m damper scaled by a source.table of speed. */
+static const char *const jeff_sched =
+    "netlist: 1\n"
+    "blocks:\n"
+    "  - {name: disc, type: disc.rigid, params: {mass: 10 kg, Id: 0.05 kg*m^2, Ip: 0.1 "
+    "kg*m^2}}\n"
+    "  - {name: unb, type: unbalance, params: {mass: 10 kg, eccentricity: 0.1 mm}}\n"
+    "  - {name: spr, type: spring.linear, params: {kxx: 6.3e5 N/m, kyy: 6.3e5 N/m}}\n"
+    "  - {name: dmp, type: damper.linear, params: {cxx: 50 N*s/m, cyy: 50 N*s/m}}\n"
+    "  - {name: tab, type: source.table, params: {of: speed, points: [[150 rad/s, 1], "
+    "[350 rad/s, 1]]}}\n"
+    "connections:\n"
+    "  - [disc.at, unb.at, spr.a, dmp.a]\n"
+    "  - [ground, spr.b, dmp.b]\n"
+    "signals: [[tab.out, dmp.scale]]\n"
+    "solver: {rtol: 1e-8}\n";
+
+START_TEST(test_schedule_two_knots)
+{
+    /* J of the 2-knot schedule on a brute-force grid of 13 x 13 over [0, 12]^2
+     * (step 1), then Nelder-Mead from the best constant: its optimum must be
+     * at least as good as the grid's best point and within a grid step of it
+     * (J is smooth in the knots at this rtol: a run-up is a smooth map of the
+     * damping, and the trapezoid rule on the fixed output grid keeps it so). */
+    rd_model *m = rd_test_model(rd_test_write(tmpdir, "jeff.yaml", jeff_sched), NULL, 0);
+    rd_signal node[2];
+    ck_assert_int_eq(rd_signal_parse(m, "disc.x", &node[0], NULL, NULL), RD_OK);
+    ck_assert_int_eq(rd_signal_parse(m, "disc.y", &node[1], NULL, NULL), RD_OK);
+    rd_speed sp = {.w0 = 150, .rate = 1000, .w1 = 350};
+    rd_sched s;
+    double upper = 12;
+    ck_assert_int_eq(rd_sched_init(&s, m, &sp, node, rd_model_find_block(m, "tab"), 2, 0, upper, 4,
+                                   2 * M_PI / (16 * 350)),
+                     RD_OK);
+    s.lambda_f = 0.5, s.lambda_e = 1.0;
+    rd_sched_terms t0, tu;
+    ck_assert_int_eq(rd_sched_eval(&s, (double[]){0, 0}, &t0), RD_OK);
+    ck_assert_int_eq(rd_sched_eval(&s, (double[]){upper, upper}, &tu), RD_OK);
+    s.a_ref = t0.a_norm, s.f_ref = t0.f_max, s.e_ref = tu.energy;
+    double gbest = INFINITY, g0 = 0, g1 = 0;
+    for (int i = 0; i <= 12; i++)
+        for (int j = 0; j <= 12; j++) {
+            rd_sched_terms t;
+            ck_assert_int_eq(rd_sched_eval(&s, (double[]){i, j}, &t), RD_OK);
+            if (t.J < gbest)
+                gbest = t.J, g0 = i, g1 = j;
+        }
+    double uc;
+    rd_sched_terms tc, tb;
+    ck_assert_int_eq(rd_sched_best_constant(&s, 1e-3 * upper, &uc, &tc), RD_OK);
+    double u[2] = {uc, uc};
+    bool conv = false;
+    ck_assert_int_eq(rd_sched_minimise(&s, u, 0.25 * upper, 1e-6, 1e-3 * upper, 400, &tb, &conv),
+                     RD_OK);
+    fprintf(stderr,
+            "schedule: grid best J %.6g at (%g, %g); Nelder-Mead J %.6g at (%.4g, %.4g), %s, "
+            "%ld runs; best constant %.4g (J %.6g), zero J %.6g\n",
+            gbest, g0, g1, tb.J, u[0], u[1], conv ? "converged" : "not converged", s.evals, uc,
+            tc.J, t0.a_norm / s.a_ref + s.lambda_f * t0.f_max / s.f_ref);
+    ck_assert(conv);
+    ck_assert_double_le(tb.J, gbest * (1 + 1e-6));
+    ck_assert_double_le(fabs(u[0] - g0), 1.0);
+    ck_assert_double_le(fabs(u[1] - g1), 1.0);
+    ck_assert_double_le(tb.J, tc.J);
+    rd_sched_free(&s);
+    rd_model_free(&m);
+}
+END_TEST
+
+START_TEST(test_runup_metrics)
+{
+    /* runup of the Jeffcott rotor with a coil on a constant 12 V: the control
+     * metrics in summary.json. The spring's support force is k times the
+     * radius, so its maximum is k times the peak amplitude (to rounding); the
+     * coil energy is R I^2 (T - 2 tau (1 - e^{-T/tau}) + tau/2 (1 - e^{-2T/tau}))
+     * for i = I (1 - e^{-t/tau}), met to the trapezoid rule's O((dt/tau)^2/12)
+     * on the output grid (dt = 2 pi/(32 x 350) s, tau = 50 ms: 1e-5; 1e-4 allowed). */
+    char net[4096];
+    snprintf(net, sizeof net, "%s%s", jeff_sched,
+             "  - {name: u, type: constant, params: {value: 12}}\n"
+             "  - {name: coil, type: coil.rl, params: {inductance: 0.3 H, resistance: 6 "
+             "Ohm}}\n");
+    /* the blocks appended above belong in blocks: put the signals after them */
+    char *sig = strstr(net, "connections:");
+    char head[4096];
+    snprintf(head, sizeof head, "%.*s%s%s", (int)(sig - net), net,
+             "  - {name: u, type: constant, params: {value: 12}}\n"
+             "  - {name: coil, type: coil.rl, params: {inductance: 0.3 H, resistance: 6 "
+             "Ohm}}\n",
+             sig);
+    char *tail = strstr(head, "solver:");
+    snprintf(tail, sizeof head - (size_t)(tail - head), "%s",
+             "signals: [[tab.out, dmp.scale], [u.out, coil.u]]\nsolver: {rtol: 1e-8}\n");
+    char *s2 = strstr(head, "signals: [[tab.out, dmp.scale]]\n");
+    if (s2)
+        memmove(s2, s2 + strlen("signals: [[tab.out, dmp.scale]]\n"),
+                strlen(s2 + strlen("signals: [[tab.out, dmp.scale]]\n")) + 1);
+    const char *src = rd_test_write(tmpdir, "jeff_coil.yaml", head);
+    ck_assert_int_eq(rd_test_run_netlist(src, tmpdir, "ru", NULL,
+                                         "  - {name: ru, type: runup, speed: {from: 150 rad/s, "
+                                         "to: 350 rad/s, rate: 1000 rad/s^2}, node: [disc.x, "
+                                         "disc.y], limit: 0.2 mm}\n"),
+                     0);
+    char *js = rd_test_read_out(tmpdir, "ru", "summary.json");
+    double peak = strtod(rd_test_json_at(js, "peak_amplitude"), NULL);
+    double fspr = strtod(rd_test_json_at(js, "support_force_max_spr"), NULL);
+    double E = strtod(rd_test_json_at(js, "coil_energy_coil"), NULL);
+    double above = strtod(rd_test_json_at(js, "time_above_limit"), NULL);
+    double wpk = strtod(rd_test_json_at(js, "peak_speed"), NULL);
+    /* the integral runs over the output rows: to the last one at or before 0.2 s */
+    double dt = 2 * M_PI / (32 * 350.0), T = floor(0.2 / dt + 1e-9) * dt;
+    double tau = 0.05, I = 2.0, R = 6.0;
+    double Ex =
+        R * I * I * (T - 2 * tau * (1 - exp(-T / tau)) + 0.5 * tau * (1 - exp(-2 * T / tau)));
+    fprintf(stderr,
+            "runup: peak %.4g m at %.4g rad/s, spring %.6g N (k peak %.6g), E %.6g J "
+            "(closed form %.6g), above 0.2 mm %.4g s\n",
+            peak, wpk, fspr, 6.3e5 * peak, E, Ex, above);
+    ck_assert_double_le(fabs(fspr - 6.3e5 * peak), 1e-9 * fspr);
+    ck_assert_double_le(fabs(E - Ex), 1e-4 * Ex);
+    ck_assert(peak > 2e-4 && above > 0 && above < 0.2);
+    ck_assert(wpk > 150 && wpk < 350);
+    free(js);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("control");
@@ -552,8 +740,11 @@ static Suite *suite(void)
     tcase_add_test(tc, test_coil_step);
     tcase_add_test(tc, test_rate_limit_saturation);
     tcase_add_test(tc, test_pid_mass_spring);
+    tcase_add_test(tc, test_table_sum_envelope);
     tcase_add_test(tc, test_constant_current_equals_parameter);
     tcase_add_test(tc, test_wire_jacobian);
+    tcase_add_test(tc, test_schedule_two_knots);
+    tcase_add_test(tc, test_runup_metrics);
     tcase_add_test(tc, test_wiring_errors);
     tcase_add_test(tc, test_wiring_errors2);
     tcase_add_test(tc, test_set_wired_mrd_current);

@@ -8,6 +8,7 @@
 
 #include "analyses/an_common.h"
 #include "analyses/analysis.h"
+#include "analyses/control_metrics.h"
 #include "base/fileio.h"
 #include "base/interrupt.h"
 #include "base/rd_math.h"
@@ -16,14 +17,14 @@
 typedef struct ru_cfg {
     const rd_node *an;
     rd_speed sp;
-    double dt_out, t_end;
+    double dt_out, t_end, limit;
     int initial;
     rd_signal *sig; /* node (2) + outputs */
     size_t nsig;
     char *file, *env_file;
 } ru_cfg;
 
-static const char *const ru_keys[] = {"speed", "initial", "dt_out", "node", NULL};
+static const char *const ru_keys[] = {"speed", "initial", "dt_out", "node", "limit", NULL};
 
 static void ru_free(void *p)
 {
@@ -51,6 +52,7 @@ static int ru_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     }
     rc |= rd_an_init_kind(an, &c->initial, d);
     rc |= rd_an_quantity(env, an, "dt_out", RD_TIME, false, 0, &c->dt_out, NULL, d);
+    rc |= rd_an_quantity(env, an, "limit", RD_LENGTH, false, 0, &c->limit, NULL, d);
     rd_signal *node = NULL, *outs = NULL;
     size_t nn = 0, no = 0;
     rc |= rd_an_node(env, an, &node, &nn, d);
@@ -87,6 +89,8 @@ typedef struct ru_state {
     long rev; /* revolution being measured */
     double peak, w_sum;
     long w_n;
+    rd_ctrl_metrics cm;
+    int cm_error;
 } ru_state;
 
 static int ru_row(void *user, const rd_ctx *c, const double *y, const double *yp)
@@ -104,6 +108,8 @@ static int ru_row(void *user, const rd_ctx *c, const double *y, const double *yp
     s->rev = rev;
     double a = hypot(s->tr.val[0], s->tr.val[1]);
     s->peak = fmax(s->peak, a);
+    if (!s->cm_error && rd_ctrl_row(&s->cm, c, y, yp, a) != 0)
+        s->cm_error = 1;
     s->w_sum += c->omega;
     s->w_n++;
     return stop;
@@ -123,6 +129,8 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
         return rc;
     }
     fprintf(s.env.fp, "speed[rad/s],amplitude[m]\n");
+    if (rd_ctrl_init(&s.cm, env->m, c->limit) != RD_OK)
+        s.cm_error = 1;
     rd_rotor_sim *sim = NULL;
     rc = rd_rotor_sim_create(&sim, env->m, &c->sp, 0.0, c->initial ? RD_INIT_STATIC : RD_INIT_REST,
                              NULL, NULL, false);
@@ -138,6 +146,9 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "cannot write %s", c->env_file);
         rc = RD_EIO;
     }
+    if (!s.cm_error)
+        rd_ctrl_report(&s.cm, rep);
+    rd_ctrl_free(&s.cm);
     if (trace_ok)
         rd_report_add_file(rep, c->file, "timeseries");
     if (env_ok)

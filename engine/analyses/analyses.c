@@ -17,6 +17,7 @@ extern const rd_analysis_type rd_analysis_spectrum;
 extern const rd_analysis_type rd_analysis_poincare;
 extern const rd_analysis_type rd_analysis_sweep;
 extern const rd_analysis_type rd_analysis_runup;
+extern const rd_analysis_type rd_analysis_current_schedule;
 extern const rd_analysis_type rd_analysis_parameter_sweep;
 extern const rd_analysis_type rd_analysis_mrd;
 extern const rd_analysis_type rd_analysis_periodic;
@@ -32,6 +33,7 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_poincare,
     &rd_analysis_sweep,
     &rd_analysis_runup,
+    &rd_analysis_current_schedule,
     &rd_analysis_parameter_sweep,
     &rd_analysis_mrd,
     &rd_analysis_periodic,

@@ -245,6 +245,15 @@ struct rd_block_type {
      * Optional: without it the engine uses central differences. */
     int (*output_jacobian)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                            const double *a, double *Dq, double *Dv, double *Da, double *Du);
+
+    /* table_get - the points of a tabulated signal source (source.table): *x,
+     * *y (owned by the block, valid until table_set), *of_speed whether x is
+     * the spin speed [rad/s] rather than the time [s]; returns their count.
+     * table_set - replace them (copied; x strictly increasing): RD_OK,
+     * RD_EINVAL (b unchanged) or RD_ENOMEM. The current_schedule analysis
+     * uses both. Optional. */
+    size_t (*table_get)(const rd_block *b, const double **x, const double **y, bool *of_speed);
+    int (*table_set)(rd_block *b, const double *x, const double *y, size_t n);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else
