@@ -320,6 +320,18 @@ int rd_sim_sens(const rd_sim *s, double *yS)
     return RD_OK;
 }
 
+/* "; culprit" after the message of a failed initial condition: the DAE's
+ * describe_failure (a block and a time, issue 19 item 8). */
+static void add_culprit(rd_sim *s)
+{
+    char culprit[400] = "";
+    if (s->dae.describe_failure)
+        s->dae.describe_failure(s->dae.user, culprit, sizeof(culprit));
+    size_t n = strlen(s->err);
+    if (culprit[0] && n < sizeof(s->err))
+        snprintf(s->err + n, sizeof(s->err) - n, "; %s", culprit);
+}
+
 static int initial_conditions(rd_sim *s, rd_sim_init init, const double *y0, const double *yp0)
 {
     double *y = N_VGetArrayPointer(s->y), *yp = N_VGetArrayPointer(s->yp);
@@ -349,6 +361,8 @@ static int initial_conditions(rd_sim *s, rd_sim_init init, const double *y0, con
              s->opts.ic_what ? s->opts.ic_what : "consistent initial state");
     int icopt = init == RD_SIM_IC_ALL_Y ? IDA_Y_INIT : IDA_YA_YDP_INIT;
     rc = check_flag(s, IDACalcIC(s->ida, icopt, tic), what);
+    if (rc != RD_OK)
+        add_culprit(s);
     if (rc == RD_OK)
         rc = check_flag(s, IDAGetConsistentIC(s->ida, s->y, s->yp), "IDAGetConsistentIC");
     if (rc == RD_OK && s->yS)

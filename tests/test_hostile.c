@@ -504,6 +504,45 @@ START_TEST(test_fit_errors_located)
 }
 END_TEST
 
+/* Item 8: physically absurd runs are not `ok`. An unbalance of 1e6 kg x 1 m
+ * on ball bearings ran `ok` with disc.x = 14,350 m after 5 ms: it stops as a
+ * runaway (exit 1) naming the net, the time and why. A speed of 1e300 rad/s
+ * failed IDA's initial condition naming neither block nor time. A rotor
+ * without stiffness and damping to ground is warned about at build time. */
+START_TEST(test_absurd_runs)
+{
+    const char *ball = RD_SOURCE_DIR "/tests/data/ball_rotor.yaml";
+    const char *subs[] = {"mass: 29.594 kg, eccentricity: 0.15 mm",
+                          "mass: 1e6 kg, eccentricity: 1 m", NULL};
+    const char *tr = "  - {name: t, type: transient, speed: 500 rad/s, t_stop: 5 ms, dt_out: "
+                     "0.05 ms, outputs: [disc.x]}\n";
+    ck_assert_int_eq(rd_test_run_netlist(ball, TMP, "runaway", subs, tr), 1);
+    char *js = rd_test_read_out(TMP, "runaway", "summary.json");
+    const char *why = strstr(js, "runaway at t = ");
+    ck_assert_msg(why && strstr(why, "of net 'shaft.n") && strstr(why, ", beyond "), "%.2000s", js);
+    free(js);
+    const char *fast = "  - {name: t, type: transient, speed: 1e300 rad/s, t_stop: 1 ms}\n";
+    ck_assert_int_eq(rd_test_run_netlist(ball, TMP, "ic_fail", NULL, fast), 1);
+    js = rd_test_read_out(TMP, "ic_fail", "summary.json");
+    const char *ic = strstr(js, "IDACalcIC");
+    ck_assert_msg(ic && strstr(ic, "; block '") &&
+                      strstr(ic, "returned a non-finite residual at t = 0 s"),
+                  "%.2000s", js);
+    free(js);
+    const char *args[] = {"check",       JEFFCOTT,    "--set",       "pin_l.kxx=0", "--set",
+                          "pin_l.kyy=0", "--set",     "pin_r.kxx=0", "--set",       "pin_r.kyy=0",
+                          "--set",       "c=0 N*s/m", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/free.out", TMP "/free.err", args)), 0);
+    char *err = rd_file_read(TMP "/free.err", NULL);
+    ck_assert_ptr_nonnull(err);
+    ck_assert_msg(strstr(err, "jeffcott.yaml:") && strstr(err, ": warning: net '") &&
+                      strstr(err, "and the nets joined to it have neither stiffness nor damping "
+                                  "to ground in x: a free rigid-body mode"),
+                  "%s", err);
+    free(err);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("hostile");
@@ -522,6 +561,7 @@ int main(void)
     tcase_add_test(tc, test_summary_keeps_earlier_records);
     tcase_add_test(tc, test_plot_bad_cell_and_big_csv);
     tcase_add_test(tc, test_fit_errors_located);
+    tcase_add_test(tc, test_absurd_runs);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;

@@ -12,6 +12,10 @@ int rd__model_pattern(rd_model *m);
 /* Mass/damping per DOF at rest: massless damped DOFs get algebraic velocities,
  * massless undamped ones are rejected. */
 int rd__model_check_mass(rd_model *m, rd_diag *d);
+/* rd__model_check_rigid - a warning in d for every group of nets with a free
+ * rigid-body translation (model_rigid.c); needs the blocks' Jacobians at rest
+ * in their scratch, as rd__model_check_mass leaves them. RD_OK or RD_ENOMEM. */
+int rd__model_check_rigid(rd_model *m, rd_diag *d);
 /* Local Jacobian of one block into mb->K, C, M (analytic or central FD). */
 int rd__block_jacobian(rd_mblock *mb, const rd_ctx *c);
 

@@ -447,5 +447,6 @@ int rd__model_check_mass(rd_model *m, rd_diag *d)
             k++;
     }
     free(mass);
-    return rc;
+    /* the blocks' Jacobians at rest are still in their scratch */
+    return rc == RD_OK ? rd__model_check_rigid(m, d) : rc;
 }

@@ -21,7 +21,13 @@ struct rd_rotor_sim {
     /* the callbacks of the run under way */
     rd_rotor_out_fn out, on_root;
     void *user;
-    char err[400]; /* a failure before the driver exists (the static solve) */
+    char err[400]; /* a failure before the driver exists (the static solve), a runaway */
+    /* the last residual call's arguments, IDA's vectors (valid while the sim
+     * lives), for the culprit of a failed initial condition */
+    double last_t;
+    const double *last_y, *last_yp;
+    double runaway_disp; /* [m] a translation beyond it stops the run (rd_rotor_sim_runaway) */
+    bool runaway;        /* the run was stopped by it */
 };
 
 void rd_speed_eval(const rd_speed *s, double t, double *omega, double *omega_dot, double *phi)
@@ -61,6 +67,9 @@ static int dae_residual(void *user, double t, const double *y, const double *yp,
     rd_rotor_sim *s = user;
     rd_ctx c;
     rd_rotor_sim_ctx(s, t, &c);
+    s->last_t = t;
+    s->last_y = y;
+    s->last_yp = yp;
     return rd_model_residual(s->m, &c, y, yp, F);
 }
 
@@ -88,15 +97,56 @@ static int dae_roots(void *user, double t, const double *y, const double *yp, do
     return 0;
 }
 
-/* The block whose residual was last non-finite (rd_model_residual keeps it). */
+/* The force balance with the largest residual at the last residual call,
+ * and the block that contributes most to it (issue 19 item 8: a failed
+ * initial condition names a block and a time). */
+static void largest_residual(rd_rotor_sim *s, char *buf, size_t len)
+{
+    rd_model *m = s->m;
+    double *F = s->last_y ? malloc((2 * m->ndof + 1) * sizeof(double)) : NULL;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, s->last_t, &c);
+    if (!F || rd_model_residual(m, &c, s->last_y, s->last_yp, F) != 0) {
+        free(F);
+        return;
+    }
+    size_t best = 0;
+    for (size_t i = 1; i < m->ndof; i++)
+        if (fabs(F[2 * i + 1]) > fabs(F[2 * best + 1]))
+            best = i;
+    /* the block's own residuals are still in its scratch (rd_model_residual) */
+    int who = -1;
+    double most = -1;
+    for (size_t b = 0; b < m->nblocks; b++)
+        for (size_t k = 0; k < m->blocks[b].b.ndof; k++)
+            if (m->blocks[b].map[k] == best && fabs(m->blocks[b].r[k]) > most) {
+                most = fabs(m->blocks[b].r[k]);
+                who = (int)b;
+            }
+    static const char *const kinds[] = {"x", "y", "tx", "ty"};
+    bool rot = m->dof_kind[best] == RD_DOF_TX || m->dof_kind[best] == RD_DOF_TY;
+    snprintf(buf, len,
+             "the largest residual at t = %.9g s is %.3g %s in %s of net '%s', mostly from block "
+             "'%s' (%s)",
+             s->last_t, fabs(F[2 * best + 1]), rot ? "N*m" : "N", kinds[m->dof_kind[best]],
+             m->nets[m->dof_net[best]].label, who >= 0 ? m->blocks[who].b.name : "?",
+             who >= 0 ? m->blocks[who].b.type->name : "?");
+    free(F);
+}
+
+/* The block whose residual was last non-finite (rd_model_residual keeps it),
+ * else the largest residual of the last call. */
 static void dae_describe(void *user, char *buf, size_t len)
 {
-    const rd_model *m = ((const rd_rotor_sim *)user)->m;
+    rd_rotor_sim *s = user;
+    const rd_model *m = s->m;
     buf[0] = '\0';
     if (m->last_bad_block >= 0)
         snprintf(buf, len, "block '%s' (%s) returned a non-finite residual at t = %.9g s",
                  m->blocks[m->last_bad_block].b.name, m->blocks[m->last_bad_block].b.type->name,
                  m->last_bad_t);
+    else if (s->m->ndof > 0)
+        largest_residual(s, buf, len);
 }
 
 /* Absolute tolerances per quantity kind; a massless DOF's velocity is algebraic. */
@@ -203,6 +253,7 @@ static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0
     if (!s)
         return RD_ENOMEM;
     s->m = m;
+    s->runaway_disp = rd_rotor_sim_runaway(m);
     s->speed = *sp;
     s->id = calloc(2 * m->ndof + 1, sizeof(double));
     s->atol = calloc(2 * m->ndof + 1, sizeof(double));
@@ -277,17 +328,48 @@ int rd_rotor_sim_sens(const rd_rotor_sim *s, double *yS)
     return s->sim ? rd_sim_sens(s->sim, yS) : RD_EINVAL;
 }
 
+/* Runaway (issue 19 item 8): a translation beyond s->runaway_disp or a slope
+ * beyond RD_RUNAWAY_SLOPE is a motion growing without bound (an unstable or
+ * unsupported model, an absurd load), not a result: the run stops with the
+ * net, the time and why in s->err. 1 when it did. */
+static int runaway(rd_rotor_sim *s, double t, const double *y)
+{
+    const rd_model *m = s->m;
+    for (size_t i = 0; i < m->ndof; i++) {
+        bool rot = m->dof_kind[i] == RD_DOF_TX || m->dof_kind[i] == RD_DOF_TY;
+        double lim = rot ? RD_RUNAWAY_SLOPE : s->runaway_disp, q = y[2 * i];
+        if (fabs(q) <= lim) /* NaN is the driver's to report */
+            continue;
+        static const char *const kinds[] = {"x", "y", "tx", "ty"};
+        snprintf(
+            s->err, sizeof(s->err),
+            "runaway at t = %.9g s: %s of net '%s' is %.3g %s, beyond %.3g %s (%s); the motion "
+            "grows without bound: an unstable or unsupported model, or an absurd load",
+            t, kinds[m->dof_kind[i]], m->nets[m->dof_net[i]].label, q, rot ? "rad" : "m", lim,
+            rot ? "rad" : "m",
+            rot ? "a slope the beam model does not hold"
+                : "10 times the model's size, at least 10 m");
+        s->runaway = true;
+        return 1;
+    }
+    return 0;
+}
+
 static int out_fn(void *user, double t, const double *y, const double *yp)
 {
     rd_rotor_sim *s = user;
+    if (runaway(s, t, y))
+        return 1;
     rd_ctx c;
     rd_rotor_sim_ctx(s, t, &c);
-    return s->out(s->user, &c, y, yp);
+    return s->out ? s->out(s->user, &c, y, yp) : 0;
 }
 
 static int root_fn(void *user, double t, const double *y, const double *yp)
 {
     rd_rotor_sim *s = user;
+    if (runaway(s, t, y))
+        return 1;
     rd_ctx c;
     rd_rotor_sim_ctx(s, t, &c);
     return s->on_root(s->user, &c, y, yp);
@@ -299,11 +381,12 @@ int rd_rotor_sim_run(rd_rotor_sim *s, double t_end, double dt_out, bool at_start
     s->out = out;
     s->on_root = on_root;
     s->user = user;
+    s->runaway = false;
     int rc = rd_sim_run(s->sim, t_end, dt_out, at_start, out ? out_fn : NULL,
                         on_root ? root_fn : NULL, s);
     s->out = s->on_root = NULL;
     s->user = NULL;
-    return rc;
+    return s->runaway ? RD_ESOLVER : rc;
 }
 
 double rd_rotor_sim_state(const rd_rotor_sim *s, const double **y, const double **yp)
@@ -322,6 +405,23 @@ void rd_rotor_sim_stats(const rd_rotor_sim *s, rd_sim_stats *st)
 const char *rd_rotor_sim_errmsg(const rd_rotor_sim *s)
 {
     return s->err[0] || !s->sim ? s->err : rd_sim_errmsg(s->sim);
+}
+
+double rd_rotor_sim_runaway(const rd_model *m)
+{
+    double zmin = INFINITY, zmax = -INFINITY;
+    for (size_t i = 0; i < m->nblocks; i++) {
+        const rd_block *b = &m->blocks[i].b;
+        for (size_t p = 0; b->type->port_position && p < b->nports; p++) {
+            double z;
+            if (b->type->port_position(b, p, &z) == 0 && isfinite(z)) {
+                zmin = fmin(zmin, z);
+                zmax = fmax(zmax, z);
+            }
+        }
+    }
+    double span = zmax > zmin ? zmax - zmin : 0;
+    return fmax(10.0, 10.0 * span);
 }
 
 void rd_rotor_sim_free(rd_rotor_sim **ps)

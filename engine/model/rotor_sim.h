@@ -107,6 +107,17 @@ void rd_rotor_sim_stats(const rd_rotor_sim *s, rd_sim_stats *st);
 /* rd_rotor_sim_errmsg - the last failure message, "" when none; owned by s. */
 const char *rd_rotor_sim_errmsg(const rd_rotor_sim *s);
 
+/* Runaway (issue 19 item 8, docs/security.md): at every output time and
+ * root of rd_rotor_sim_run, a translation beyond rd_rotor_sim_runaway(m) or
+ * a slope beyond RD_RUNAWAY_SLOPE stops the run with RD_ESOLVER and "runaway
+ * at t = T s: KIND of net 'NET' is V, beyond LIMIT (why)" in
+ * rd_rotor_sim_errmsg. */
+#define RD_RUNAWAY_SLOPE 1.0 /* [rad]: 45 degrees, far outside the beam's small slopes */
+
+/* rd_rotor_sim_runaway - the runaway translation [m] of m: 10 times the axial
+ * span of its port positions (the shaft), at least 10 m. */
+double rd_rotor_sim_runaway(const rd_model *m);
+
 /* rd_rotor_sim_free - free and set *s to NULL; NULL and *s = NULL are no-ops.
  * The model is not freed. */
 void rd_rotor_sim_free(rd_rotor_sim **s);
