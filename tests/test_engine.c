@@ -697,7 +697,8 @@ END_TEST
 /* ---- solver failure reporting ---- */
 
 /* tests/data/fail_blowup.yaml overflows near t = 1 ms: the message names the
- * time, IDA's flag and the block; rd_run returns 1 and the summary says failed. */
+ * time, IDA's flag and the block; rd_run (with outputs) returns 1 and the summary says
+ * failed: a runaway (issue 19 item 8). */
 START_TEST(test_solver_failure)
 {
     rd_model *m = rd_test_model(DATA "fail_blowup.yaml", NULL, 0);
@@ -727,8 +728,8 @@ START_TEST(test_solver_failure)
     char *buf = rd_file_read(TMPDIR "/fail/summary.json", NULL);
     ck_assert_ptr_nonnull(buf);
     ck_assert_ptr_nonnull(strstr(buf, "\"status\": \"failed\""));
-    ck_assert_ptr_nonnull(strstr(buf, "integration failed at t = "));
-    ck_assert_ptr_nonnull(strstr(buf, "IDA_REP_RES_ERR"));
+    /* a run with outputs stops at the runaway bound (10 m) before the overflow */
+    ck_assert_msg(strstr(buf, "runaway at t = ") && strstr(buf, "beyond 10 m"), "%s", buf);
     free(buf);
 }
 END_TEST
