@@ -91,6 +91,8 @@ typedef struct panel_rec {
     double xlo, xhi, ylo, yhi;
     bool legend, x_given;
     char labels[512]; /* "|label|label|..." of the labelled series */
+    char clabel[64];  /* the colour bar's label ("" = none) */
+    char tags[512];   /* "|tag|tag|..." of every tagged point */
 } panel_rec;
 
 static panel_rec g_panels[MAX_PANELS];
@@ -143,8 +145,26 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
         ck_assert_msg(ux && uy && strcmp(ux, uy) == 0, "equal axes in %s and %s", l->xlabel,
                       l->ylabel);
     }
+    /* a colour scale covers every colour value, and names its quantity */
+    const rd_plot_extra *ex = l->extra;
+    for (size_t k = 0; ex && ex->cval && k < l->ns; k++)
+        for (size_t i = 0; ex->cval[k] && i < l->s[k].n; i++)
+            ck_assert_msg(
+                !isfinite(ex->cval[k][i]) || (ex->cval[k][i] >= l->clo && ex->cval[k][i] <= l->chi),
+                "'%s': colour value %g outside [%g, %g]", l->title, ex->cval[k][i], l->clo, l->chi);
+    if (ex && ex->cval)
+        ck_assert_msg(ex->clabel && label_ok(ex->clabel), "colour bar label '%s'",
+                      ex && ex->clabel ? ex->clabel : "(none)");
     if (g_npanels < MAX_PANELS) {
         panel_rec *r = &g_panels[g_npanels++];
+        snprintf(r->clabel, sizeof(r->clabel), "%s", ex && ex->cval ? ex->clabel : "");
+        size_t nt = 0;
+        r->tags[0] = '\0';
+        for (size_t k = 0; ex && ex->tags && k < l->ns; k++)
+            for (size_t i = 0; ex->tags[k] && i < l->s[k].n && nt < sizeof(r->tags); i++)
+                if (ex->tags[k][i])
+                    nt +=
+                        (size_t)snprintf(r->tags + nt, sizeof(r->tags) - nt, "|%s", ex->tags[k][i]);
         snprintf(r->xlabel, sizeof(r->xlabel), "%s", l->xlabel);
         snprintf(r->ylabel, sizeof(r->ylabel), "%s", l->ylabel);
         snprintf(r->title, sizeof(r->title), "%s", l->title);
@@ -338,6 +358,46 @@ START_TEST(test_modal_campbell_modes)
             }
     fclose(fp);
     plot_inferred("ms", "modes");
+}
+END_TEST
+
+/* The Campbell diagram of a modal run (NAME_campbell.csv with the tracks'
+ * log_dec, NAME_peaks.csv with forward and backward critical speeds): the
+ * critical-speed markers are tagged with their number and the refined speed
+ * of the peaks file, and BASE_logdec colours every eigenvalue by its log
+ * decrement over a colour bar spanning them all. */
+START_TEST(test_campbell_logdec_criticals)
+{
+    FILE *fp = csv_open("cl_campbell.csv");
+    fprintf(fp, "speed[rad/s],track,frequency[rad/s],whirl,log_dec\n");
+    for (int s = 0; s <= 20; s++)
+        for (int tr = 1; tr <= 2; tr++) {
+            double w = 50.0 * s, f = tr == 1 ? 400 + 0.2 * w : 400 - 0.1 * w;
+            fprintf(fp, "%.17g,%d,%.17g,%s,%.17g\n", w, tr, f, tr == 1 ? "forward" : "backward",
+                    0.05 + 0.01 * s * tr);
+        }
+    fclose(fp);
+    /* f = w on track 1 at w = 500, on track 2 at 400/1.1 = 363.6; refined values */
+    fp = csv_open("cl_peaks.csv");
+    fprintf(fp, "speed[rad/s],critical,track,whirl\n500.3,1,1,forward\n363.5,1,2,backward\n");
+    fclose(fp);
+    plot_inferred("cl_campbell", "campbell");
+    assert_figure("cl_campbell_logdec.png", RD_PLOT_PNG);
+    ck_assert_int_eq(g_npanels, 2);
+    for (int k = 0; k < 2; k++) {
+        const panel_rec *r = &g_panels[k];
+        ck_assert_msg(strstr(r->labels, "|forward critical speeds (refined)|backward critical "
+                                        "speeds (refined)|"),
+                      "legend %s", r->labels);
+        /* the refined speeds tagged, numbered as critical_speed_K / _backward_K */
+        ck_assert_msg(strcmp(r->tags, "|1: 500.3 rad/s|B1: 363.5 rad/s") == 0, "tags %s", r->tags);
+    }
+    ck_assert_str_eq(g_panels[0].clabel, "");
+    ck_assert_str_eq(g_panels[1].clabel, "log decrement");
+    ck_assert_msg(strstr(g_panels[1].title, "log decrement"), "title %s", g_panels[1].title);
+    /* one legend entry per whirl, not per track, in the coloured figure */
+    ck_assert_msg(strstr(g_panels[1].labels, "|forward whirl|backward whirl|1x|"), "legend %s",
+                  g_panels[1].labels);
 }
 END_TEST
 
@@ -789,6 +849,7 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_spectrum_poincare_bifurcation);
     tcase_add_test(tc, test_sweep_envelope_parameter_sweep);
     tcase_add_test(tc, test_modal_campbell_modes);
+    tcase_add_test(tc, test_campbell_logdec_criticals);
     tcase_add_test(tc, test_unbalance);
     tcase_add_test(tc, test_mrd_midplane_field_yield);
     tcase_add_test(tc, test_fit);

@@ -117,13 +117,13 @@ static int write_campbell(const rd_an_env *env, const md_cfg *c, const rd_campbe
     int rc = rd_afile_open(&f, c->campbell_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "speed[rad/s],track,frequency[rad/s],whirl\n");
+    fprintf(f.fp, "speed[rad/s],track,frequency[rad/s],whirl,log_dec\n");
     for (int t = 0; t < cb->ntracks; t++)
         for (int i = 0; i < cb->nspeeds; i++) {
             const rd_modal_mode *md = &cb->track[i * cb->nmodes + t];
             if (md->freq > 0)
-                fprintf(f.fp, "%.10g,%d,%.10g,%s\n", cb->speeds[i], t + 1, md->freq,
-                        rd_modal_whirl_name(md->whirl));
+                fprintf(f.fp, "%.10g,%d,%.10g,%s,%.10g\n", cb->speeds[i], t + 1, md->freq,
+                        rd_modal_whirl_name(md->whirl), md->log_dec);
         }
     return rd_afile_commit(&f);
 }
@@ -156,17 +156,21 @@ static int write_shapes(const rd_an_env *env, const md_cfg *c, const rd_campbell
     return rd_afile_commit(&f);
 }
 
-/* NAME_peaks.csv: every refined 1x critical speed with its track, and the
- * tracked mode's damping there. */
+/* NAME_peaks.csv: every refined 1x critical speed with its track and whirl,
+ * the forward ones (critical_speed_K) then the backward ones
+ * (critical_speed_backward_K). */
 static int write_peaks(const rd_an_env *env, const md_cfg *c, const rd_campbell *cb)
 {
     rd_afile f;
     int rc = rd_afile_open(&f, c->peaks_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "speed[rad/s],critical,track\n");
+    fprintf(f.fp, "speed[rad/s],critical,track,whirl\n");
     for (int k = 0; k < cb->ncritical; k++)
-        fprintf(f.fp, "%.12g,%d,%d\n", cb->critical[k], k + 1, cb->critical_track[k] + 1);
+        fprintf(f.fp, "%.12g,%d,%d,forward\n", cb->critical[k], k + 1, cb->critical_track[k] + 1);
+    for (int k = 0; k < cb->ncritical_backward; k++)
+        fprintf(f.fp, "%.12g,%d,%d,backward\n", cb->critical_backward[k], k + 1,
+                cb->critical_backward_track[k] + 1);
     return rd_afile_commit(&f);
 }
 
@@ -247,7 +251,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
     if (rc == RD_OK) {
         rd_report_add_file(rep, c->campbell_file, "campbell");
-        if (cb.ncritical > 0 && (rc = write_peaks(env, c, &cb)) == RD_OK)
+        if (cb.ncritical + cb.ncritical_backward > 0 && (rc = write_peaks(env, c, &cb)) == RD_OK)
             rd_report_add_file(rep, c->peaks_file, "peaks");
     }
     if (rc == RD_OK) {

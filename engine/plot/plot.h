@@ -76,6 +76,21 @@ typedef struct rd_plot_axes {
     bool legend;                         /* draw a legend of the labelled series */
 } rd_plot_axes;
 
+/* What a panel may draw beside its series (rd_plot_fig_panel_ex): a colour
+ * scale and text tags. Arrays are indexed by series (ns entries); a NULL
+ * array or entry = none for that series. */
+typedef struct rd_plot_extra {
+    /* Per-point colour values (cval[k] has s[k].n entries, e.g. log
+     * decrements): the markers of series k are filled from a colour scale
+     * (red = lowest to blue = highest finite value) with a colour bar labelled
+     * clabel right of the panel; a line style still draws its line. */
+    const double *const *cval;
+    const char *clabel;
+    /* Per-point text written beside the markers of series k (tags[k][i];
+     * NULL entries skipped), e.g. the values of critical speeds. */
+    const char *const *const *tags;
+} rd_plot_extra;
+
 /* What a line panel drew, in the panel's world coordinates (display units;
  * log10 of the value on a logarithmic axis): rd_plot_opts.on_panel. */
 typedef struct rd_plot_layout {
@@ -87,6 +102,8 @@ typedef struct rd_plot_layout {
     double lx0, lx1, ly0, ly1; /* its extent */
     const rd_plot_series *s;   /* the series drawn (only valid during the call) */
     size_t ns;
+    const rd_plot_extra *extra; /* the colour values and tags drawn (NULL = none) */
+    double clo, chi;            /* the colour scale's range (extra->cval) */
 } rd_plot_layout;
 
 /* rd_plot_unit_choose - the display unit of values in SI unit `unit` whose
@@ -196,6 +213,11 @@ int rd_plot_fig_open(rd_plot_fig *fig, const char *path, const rd_plot_opts *opt
  * come from the finite data. Returns RD_OK or RD_EINVAL (no finite point);
  * an empty panel is still drawn so that the page layout stays. */
 int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s, size_t ns);
+
+/* rd_plot_fig_panel_ex - rd_plot_fig_panel with a colour scale and tags
+ * (ex NULL = rd_plot_fig_panel). Same returns. */
+int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
+                         size_t ns, const rd_plot_extra *ex);
 
 /* rd_plot_fig_contour - draw the next panel as a filled contour map of
  * z[i*ny + j] = f(x[i], y[j]) (x, y ascending) with a colour bar labelled

@@ -459,12 +459,14 @@ typedef struct viewport {
     double x0, x1, y0, y1;
 } viewport;
 
-static viewport panel_viewport(bool equal, range rx, range ry)
+static viewport panel_viewport(bool equal, bool cbar, range rx, range ry)
 {
     PLFLT def, ht, sx0, sx1, sy0, sy1;
     plgchr(&def, &ht);
     plgspa(&sx0, &sx1, &sy0, &sy1);
     viewport v = {8.0 * ht, (sx1 - sx0) - 4.0 * ht, 5.0 * ht, (sy1 - sy0) - 5.0 * ht};
+    if (cbar) /* room for a colour bar with its tick labels and label */
+        v.x1 -= 12.0 * (v.x1 - v.x0) / 100.0;
     if (equal) {
         double dx = rx.hi - rx.lo, dy = ry.hi - ry.lo;
         double scale = fmax(dx / (v.x1 - v.x0), dy / (v.y1 - v.y0));
@@ -619,14 +621,14 @@ typedef struct panel_geom {
 /* Ranges, viewport and legend corner of a panel: the legend goes to the
  * first free corner; when none is free the y range grows to free the top. */
 static void panel_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
-                         size_t ns, legend_items *L, panel_geom *g)
+                         size_t ns, bool cbar, legend_items *L, panel_geom *g)
 {
     series_ranges(ax, s, ns, &g->rx, &g->ry);
     range_finish(&g->rx, any_points(s, ns));
     range_finish(&g->ry, true);
     range_override(&g->rx, fig->opts.x_range, ax->logx);
     range_override(&g->ry, fig->opts.y_range, ax->logy);
-    g->v = panel_viewport(ax->equal, g->rx, g->ry);
+    g->v = panel_viewport(ax->equal, cbar, g->rx, g->ry);
     g->corner = -1;
     if (!ax->legend || L->n == 0)
         return;
@@ -638,7 +640,7 @@ static void panel_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const r
     bool fixed_top = isfinite(fig->opts.y_range[1]);
     for (int it = 0; it < 3 && g->corner < 0 && !fixed_top; it++) {
         g->ry.hi = rd_plot_legend_headroom(g->ry.lo, g->ry.hi, g->lh);
-        g->v = panel_viewport(ax->equal, g->rx, g->ry);
+        g->v = panel_viewport(ax->equal, cbar, g->rx, g->ry);
         legend_measure(L, g->v, &g->lw, &g->lh);
         g->corner = rd_plot_legend_corner(s, ns, ax->logx, ax->logy, g->rx.lo, g->rx.hi, g->ry.lo,
                                           g->ry.hi, g->lw, g->lh);
@@ -648,7 +650,8 @@ static void panel_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const r
 }
 
 static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
-                          size_t ns, const panel_geom *g, double lw, double lh)
+                          size_t ns, const panel_geom *g, double lw, double lh,
+                          const rd_plot_extra *ex, double clo, double chi)
 {
     if (!fig->opts.on_panel)
         return;
@@ -670,7 +673,10 @@ static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const 
                         0,
                         0,
                         s,
-                        ns};
+                        ns,
+                        ex,
+                        clo,
+                        chi};
     if (g->corner >= 0) {
         double b[4];
         rd_plot_corner_box(g->corner, g->rx.lo, g->rx.hi, g->ry.lo, g->ry.hi, lw, lh, b);
@@ -682,8 +688,13 @@ static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const 
     fig->opts.on_panel(fig->opts.on_panel_ctx, &l);
 }
 
-int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_plot_series *s,
-                      size_t ns)
+int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s, size_t ns)
+{
+    return rd_plot_fig_panel_ex(fig, ax, s, ns, NULL);
+}
+
+int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_plot_series *s,
+                         size_t ns, const rd_plot_extra *ex)
 {
     assert(g_fig_open && ax_in && (s || ns == 0));
     rd_plot_axes axv = *ax_in, *ax = &axv;
@@ -710,14 +721,28 @@ int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_plot
     pladv(0);
     plschr(0.0, 0.9);
     panel_geom g;
-    panel_layout(fig, ax, s, ns, L, &g);
+    const double *const *cval = ex ? ex->cval : NULL;
+    bool cbar = cval && ex->clabel;
+    panel_layout(fig, ax, s, ns, cbar, L, &g);
     draw_frame(ax, g.rx, g.ry, g.v);
     fig->npanels++;
     size_t dropped = 0, total = 0;
+    double clo = 0, chi = 1;
+    rd_plot_cscale_range(s, cval, ns, &clo, &chi);
     for (size_t k = 0; k < ns; k++) {
-        dropped += draw_series(ax, &s[k], colors[k], bx, by);
+        rd_plot_series sk = s[k];
+        bool colored = cval && cval[k];
+        if (colored) /* the markers from the colour scale, over the line */
+            sk.style = sk.style == RD_PLOT_LINE_POINTS ? RD_PLOT_LINE : sk.style;
+        if (!colored || sk.style != RD_PLOT_POINTS)
+            dropped += draw_series(ax, &sk, colors[k], bx, by);
+        if (colored)
+            rd_plot_cscale_marks(&s[k], cval[k], ax->logx, ax->logy, clo, chi);
         total += s[k].n;
     }
+    for (size_t k = 0; ex && ex->tags && k < ns; k++)
+        rd_plot_tags_draw(&s[k], ex->tags[k], ax->logx, ax->logy, g.rx.lo, g.rx.hi, g.ry.lo,
+                          g.ry.hi);
     if (dropped > 0 && g_noted != fig && (g_noted = fig))
         rd_sink_emit(&fig->opts.sink, RD_SEV_NOTE, NULL, 0, 0,
                      "%s: %zu points drawn as %zu (lines decimated for drawing: min/max per "
@@ -726,7 +751,9 @@ int rd_plot_fig_panel(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_plot
     double lw = 0, lh = 0;
     if (g.corner >= 0)
         draw_legend(L, g.corner, &lw, &lh);
-    report_layout(fig, ax, s, ns, &g, lw, lh);
+    if (cbar)
+        rd_plot_cscale_bar(clo, chi, ex->clabel);
+    report_layout(fig, ax, s, ns, &g, lw, lh, ex, clo, chi);
 out:
     free(bx);
     free(by);
@@ -789,7 +816,7 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     if (!x || !y || !z || nx < 2 || ny < 2) {
         range r0 = {0, 1, 0};
         pladv(0);
-        draw_frame(ax, r0, r0, panel_viewport(false, r0, r0));
+        draw_frame(ax, r0, r0, panel_viewport(false, false, r0, r0));
         fig->npanels++;
         return RD_EINVAL;
     }
@@ -807,8 +834,7 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     PLcGrid cg = {(PLFLT *)x, (PLFLT *)y, NULL, (PLINT)nx, (PLINT)ny, 0};
     pladv(0);
     plschr(0.0, 0.9);
-    viewport v = panel_viewport(false, rx, ry);
-    v.x1 -= 12.0 * (v.x1 - v.x0) / 100.0; /* room for the colour bar */
+    viewport v = panel_viewport(false, true, rx, ry);
     draw_frame(ax, rx, ry, v);
     plshades((PLFLT_MATRIX)a, (PLINT)nx, (PLINT)ny, NULL, rx.lo, rx.hi, ry.lo, ry.hi, clevel, NLEV,
              0.0, 0, 0.0, plfill, 1, pltr1, &cg);
