@@ -308,6 +308,52 @@ static int port_position(const rd_block *b, size_t port, double *z)
     return 0;
 }
 
+/* Cuts per element: both ends and three points between (the moment is a
+ * parabola in z under the element's weight). */
+#define CUTS_PER_EL 5
+
+/* The internal loads from each element's end forces: the nodes exert
+ * g = K q_e - f_e on the element (its residual; f_e the consistent weight).
+ * A cut at distance s from the element's left end sees, from the free body
+ * [z_a, z_a + s] loaded by g_a and the weight w per length,
+ *     V(s) = g_0 + w s,   M(s) = -g_1 + g_0 s + w s^2 / 2,
+ * where -g_1 is the moment at z_a (the slender limit of K gives g_1 = -E I
+ * x'' at the left end); element equilibrium makes M(l) = g_3 and V(l) = -g_2. */
+static int beam_cuts(const rd_block *b, const rd_ctx *c, const double *q, rd_beam_cut *out,
+                     size_t cap)
+{
+    const shaft *s = b->inst;
+    size_t k = 0;
+    double za = 0.0;
+    for (size_t e = 0; e < s->nel; e++) {
+        const rd_timo_element *el = &s->el[e];
+        const double l = s->l[e];
+        const double shape[4] = {0.5, l / 12.0, 0.5, -l / 12.0};
+        double g[2][2], w[2];
+        for (int p = 0; p < 2; p++) {
+            w[p] = el->mass * c->gravity[p] / l;
+            for (int i = 0; i < 2; i++) {
+                double acc = -el->mass * c->gravity[p] * shape[i];
+                for (int j = 0; j < 4; j++)
+                    acc += el->K[i][j] * q[dof(e, p, j)];
+                g[p][i] = acc;
+            }
+        }
+        for (int j = 0; j < CUTS_PER_EL; j++, k++) {
+            const double sz = l * j / (CUTS_PER_EL - 1);
+            if (k >= cap)
+                continue;
+            out[k].z = za + sz;
+            for (int p = 0; p < 2; p++) {
+                out[k].shear[p] = g[p][0] + w[p] * sz;
+                out[k].moment[p] = -g[p][1] + g[p][0] * sz + 0.5 * w[p] * sz * sz;
+            }
+        }
+        za += l;
+    }
+    return (int)k;
+}
+
 const rd_block_type rd_block_shaft_timoshenko = {
     .abi = RD_BLOCK_ABI,
     .name = "shaft.timoshenko",
@@ -326,4 +372,5 @@ const rd_block_type rd_block_shaft_timoshenko = {
     .pattern = pattern,
     .destroy = destroy,
     .port_position = port_position,
+    .beam_cuts = beam_cuts,
 };

@@ -266,4 +266,30 @@ void rd_unbalance_result_free(rd_unbalance_result *res);
  * "" when it did not. Owned by res. */
 const char *rd_unbalance_result_errmsg(const rd_unbalance_result *res);
 
+/* ---- frequency response functions (frf.c) ---- */
+
+/* A workspace for harmonic solves of one system at any spin speed and
+ * excitation frequency (opaque; rd_frf_create / rd_frf_free). */
+typedef struct rd_frf_ws rd_frf_ws;
+
+/* rd_frf_create - a workspace for sys (borrowed: the caller keeps it alive
+ * until rd_frf_free). RD_OK, RD_EINVAL (a bad system) or RD_ENOMEM, the reason
+ * in *err as rd_unbalance_solve (err may be NULL). */
+int rd_frf_create(rd_frf_ws **w, const rd_modal_system *sys, char **err);
+
+/* rd_frf_solve - the steady response X (n complex amplitudes) to the
+ * non-rotating harmonic load Re(F e^{i W t}) (F: n complex amplitudes, N or
+ * N m by DOF) at excitation frequency W = freq [rad/s], the rotor spinning at
+ * omega [rad/s]: (K - W^2 M + i W (C0 + omega G)) X = F. RD_OK, RD_EINVAL or
+ * RD_ESOLVER (singular: an undamped resonance at exactly W), the reason in
+ * rd_frf_errmsg. */
+int rd_frf_solve(rd_frf_ws *w, double omega, double freq, const double complex *f,
+                 double complex *x);
+
+/* rd_frf_errmsg - why the last rd_frf_solve on w failed; "" when none did. */
+const char *rd_frf_errmsg(const rd_frf_ws *w);
+
+/* rd_frf_free - release *w and set it to NULL (NULL-safe). */
+void rd_frf_free(rd_frf_ws **w);
+
 #endif

@@ -24,6 +24,8 @@ extern const rd_analysis_type rd_analysis_periodic;
 extern const rd_analysis_type rd_analysis_study;
 extern const rd_analysis_type rd_analysis_continuation;
 extern const rd_analysis_type rd_analysis_stability_map;
+extern const rd_analysis_type rd_analysis_static;
+extern const rd_analysis_type rd_analysis_frequency_response;
 
 static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
@@ -40,6 +42,8 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_study,
     &rd_analysis_continuation,
     &rd_analysis_stability_map,
+    &rd_analysis_static,
+    &rd_analysis_frequency_response,
     NULL /* sentinel: keep last */
 };
 

@@ -120,6 +120,18 @@ typedef struct rd_input_spec {
     const char *doc;
 } rd_input_spec;
 
+/* The internal loads of a beam at one cross-section (the `static` analysis):
+ * what the part of the beam at smaller z (with every load and support on it)
+ * exerts across the cut. */
+typedef struct rd_beam_cut {
+    double z;         /* axial position [m], from the block's first port */
+    double shear[2];  /* V_x, V_y [N]: the sum of the transverse forces (x, y) on the part of
+                         the beam at smaller z; dM/dz = V */
+    double moment[2]; /* M_x, M_y [N m]: the bending moment in the x-z and y-z planes, positive
+                         when it bends the beam concave towards +x (+y): E I d2x/dz2 for a
+                         slender beam, so sagging under a load towards -y is positive */
+} rd_beam_cut;
+
 typedef struct rd_block rd_block;
 typedef struct rd_block_type rd_block_type;
 struct rd_mrd_film; /* models/mrd_film.h */
@@ -254,6 +266,16 @@ struct rd_block_type {
      * uses both. Optional. */
     size_t (*table_get)(const rd_block *b, const double **x, const double **y, bool *of_speed);
     int (*table_set)(rd_block *b, const double *x, const double *y, size_t n);
+
+    /* beam_cuts - the internal shear forces and bending moments of a beam
+     * block at the static state q (local DOFs; v = a = 0) under the loads of
+     * c (gravity), at cross-sections along it in ascending z (both ends of an
+     * element and points between, so that a jump at a node shows as two cuts
+     * at one z): the first min(count, cap) into out (out may be NULL when cap
+     * is 0). Returns the count, or a negative RD_E* code. Used by the `static`
+     * analysis for its shear force and bending moment diagrams. Optional. */
+    int (*beam_cuts)(const rd_block *b, const rd_ctx *c, const double *q, rd_beam_cut *out,
+                     size_t cap);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else

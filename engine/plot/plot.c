@@ -61,6 +61,8 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return NULL;
     if (strcmp(nm[0], "time") == 0)
         return "transient";
+    if (strcmp(nm[0], "speed") == 0 && n > 1 && strcmp(nm[1], "frequency") == 0)
+        return "frf";
     if (strcmp(nm[0], "frequency") == 0 && has(nm, n, "amplitude"))
         return "spectrum";
     if (strcmp(nm[0], "rev") == 0)
@@ -83,6 +85,10 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "parameter_sweep";
     if (has(nm, n, "rev"))
         return "bifurcation";
+    if (has(nm, n, "shear_y") && has(nm, n, "moment_y"))
+        return "shear_moment";
+    if (strcmp(nm[0], "shaft") == 0 && has(nm, n, "z") && has(nm, n, "ty"))
+        return "deflection";
     return NULL;
 }
 

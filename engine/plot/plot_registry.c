@@ -38,6 +38,12 @@ static const rd_plot_kind table[] = {
      rd_plot_draw_continuation},
     {"stability_map", "stability of the periodic orbit over (speed, parameter) by kind",
      rd_plot_draw_stability_map},
+    {"deflection", "static deflection line along the shaft, a curve per shaft block",
+     rd_plot_draw_deflection},
+    {"shear_moment", "shear force and bending moment diagrams along the shaft",
+     rd_plot_draw_shear_moment},
+    {"frf", "frequency response: Bode (receptance, phase lag) and polar, a curve per speed",
+     rd_plot_draw_frf},
     {NULL, NULL, NULL} /* sentinel: keep last */
 };
 

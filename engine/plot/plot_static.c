@@ -1,0 +1,50 @@
+/* plot_static.c - the figures of the `static` analysis (netlist-schema §9):
+ * the deflection line and the shear force and bending moment diagrams along
+ * the shaft, one stacked panel per column and one curve per shaft block. */
+#include <stdlib.h>
+
+#include "base/rd_status.h"
+#include "plot/plot_impl.h"
+
+/* Stacked panels of the named columns against z, a curve per value of the
+ * `shaft` column (several shaft blocks each start at their own z = 0). */
+static int along_shaft(rd_plot_ctx *c, const char *const *names, size_t n, const char *what)
+{
+    int keys[1] = {rd_plot_col_find(c->t, "shaft")}, zc = rd_plot_col_need(c->t, "z");
+    int ys[8];
+    size_t ny = 0;
+    for (size_t k = 0; k < n && k < 8; k++) {
+        int col = rd_plot_col_find(c->t, names[k]);
+        if (col >= 0 && c->t->col[col].v && !c->t->col[col].deselected)
+            ys[ny++] = col;
+    }
+    if (zc < 0 || ny == 0) {
+        rd_plot_table_msg(c->t, RD_SEV_ERROR, "%s needs z and at least one of its columns", what);
+        return RD_EINVAL;
+    }
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    int rc = keys[0] >= 0 ? rd_plot_group(c->t, keys, 1, &g, &ng) : RD_OK;
+    rd_plot_panel_spec p = {.xcol = zc,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys[0] >= 0 ? keys : NULL,
+                            .nkeys = keys[0] >= 0 ? 1 : 0,
+                            .style = RD_PLOT_LINE};
+    if (rc == RD_OK)
+        rc = rd_plot_stacked(c, &p, ys, ny, what);
+    rd_plot_rows_free(g, ng);
+    return rc;
+}
+
+int rd_plot_draw_deflection(rd_plot_ctx *c)
+{
+    static const char *const cols[] = {"y", "x", "ty", "tx"};
+    return along_shaft(c, cols, 4, "static deflection line");
+}
+
+int rd_plot_draw_shear_moment(rd_plot_ctx *c)
+{
+    static const char *const cols[] = {"shear_y", "moment_y", "shear_x", "moment_x"};
+    return along_shaft(c, cols, 4, "shear force and bending moment");
+}
