@@ -182,20 +182,20 @@ START_TEST(test_static_point_load)
     const double m = 50.0, P = m * G_, a = L_ * NDISC / NEL, L = L_;
     const double w = 1.0 * M_PI * D_ * D_ / 4 * G_, W = P + w * L;
     ck_assert_int_eq(run(netlist("point", 1.0, m), "point"), 0);
-    csv d = csv_read("point", "st.csv"); /* shaft,node,z,x,y,tx,ty */
+    csv d = csv_read("point", "st.csv"); /* z,x,y,tx,ty,shaft,node */
     ck_assert_uint_eq(d.rows, NEL + 1);
     const double yref = fabs(point_defl(P, a, a));
     double ymax = 0;
     for (size_t r = 0; r < d.rows; r++) {
-        const double z = CSV(d, r, 2), y = CSV(d, r, 4);
+        const double z = CSV(d, r, 0), y = CSV(d, r, 2);
         const double ex = point_defl(P, a, z) + weight_defl(w, z);
         ck_assert_double_eq_tol(z, L * (double)r / NEL, 1e-12);
-        ck_assert_double_eq_tol(CSV(d, r, 3), 0.0, 1e-20);
+        ck_assert_double_eq_tol(CSV(d, r, 1), 0.0, 1e-20);
         ck_assert_msg(fabs(y - ex) <= 1e-8 * yref, "z = %g: y = %.10g, closed form %.10g", z, y,
                       ex);
         ymax = fmax(ymax, fabs(y));
     }
-    fprintf(stderr, "static point load: y(a) = %.10g m, closed form %.10g m\n", CSV(d, NDISC, 4),
+    fprintf(stderr, "static point load: y(a) = %.10g m, closed form %.10g m\n", CSV(d, NDISC, 2),
             point_defl(P, a, a) + weight_defl(w, a));
     free(d.v);
     char *js = out_file("point", "summary.json");
@@ -209,11 +209,11 @@ START_TEST(test_static_point_load)
     /* shear and moment at every cut: V = R_l - w z left of the load,
      * R_l - P - w z right of it; M = R_l z - w z^2/2 left, R_r (L - z) -
      * w (L - z)^2/2 right. At z = a both sides appear (two cuts). */
-    csv s = csv_read("point", "st_loads.csv"); /* shaft,z,Vx,Vy,Mx,My */
+    csv s = csv_read("point", "st_loads.csv"); /* z,Vx,Vy,Mx,My,shaft */
     ck_assert_uint_gt(s.rows, 2 * NEL);
     int left_at_a = 0, right_at_a = 0;
     for (size_t r = 0; r < s.rows; r++) {
-        const double z = CSV(s, r, 1), V = CSV(s, r, 3), M = CSV(s, r, 5), u = L - z;
+        const double z = CSV(s, r, 0), V = CSV(s, r, 2), M = CSV(s, r, 4), u = L - z;
         const bool at_a = fabs(z - a) <= 1e-12;
         const bool left = z < a - 1e-12 || (at_a && fabs(V - (Rl - w * z)) < 1e-3 * P);
         left_at_a += at_a && left;
@@ -221,15 +221,15 @@ START_TEST(test_static_point_load)
         ck_assert_double_eq_tol(V, left ? Rl - w * z : Rl - P - w * z, 1e-8 * W);
         ck_assert_double_eq_tol(M, left ? Rl * z - w * z * z / 2 : Rr * u - w * u * u / 2,
                                 1e-8 * W * L);
-        ck_assert_double_eq_tol(CSV(s, r, 2), 0.0, 1e-8 * W);
+        ck_assert_double_eq_tol(CSV(s, r, 1), 0.0, 1e-8 * W);
     }
     ck_assert_int_eq(left_at_a, 1);
     ck_assert_int_eq(right_at_a, 1);
     free(s.v);
     /* the reactions file: the disc's weight on its node and both supports */
     char *rx = out_file("point", "st_reactions.csv");
-    ck_assert_ptr_nonnull(strstr(rx, "block,port,net,z[m],fx[N],fy[N],mx[N*m],my[N*m]\n"));
-    ck_assert_ptr_nonnull(strstr(rx, "disc,at,"));
+    ck_assert_ptr_nonnull(strstr(rx, "z[m],fx[N],fy[N],mx[N*m],my[N*m],block,port,net\n"));
+    ck_assert_ptr_nonnull(strstr(rx, ",disc,at,"));
     free(rx);
 }
 END_TEST
@@ -245,13 +245,13 @@ START_TEST(test_static_own_weight)
     const double ymid =
         -(5 * w * pow(L, 4) / (384 * EI()) + w * L * L / (8 * kGA()) + w * L / (2 * KS_));
     for (size_t r = 0; r < d.rows; r++) {
-        const double z = CSV(d, r, 2), y = CSV(d, r, 4);
+        const double z = CSV(d, r, 0), y = CSV(d, r, 2);
         const double ex = weight_defl(w, z);
         ck_assert_msg(fabs(y - ex) <= 1e-8 * fabs(ymid), "z = %g: y = %.10g, closed form %.10g", z,
                       y, ex);
     }
     fprintf(stderr, "static own weight: y(L/2) = %.10g m, closed form %.10g m\n",
-            CSV(d, NEL / 2, 4), ymid);
+            CSV(d, NEL / 2, 2), ymid);
     free(d.v);
     char *js = out_file("weight", "summary.json");
     const double W = w * L + 1e-9 * G_;
@@ -261,9 +261,9 @@ START_TEST(test_static_own_weight)
     free(js);
     csv s = csv_read("weight", "st_loads.csv");
     for (size_t r = 0; r < s.rows; r++) {
-        const double z = CSV(s, r, 1);
-        ck_assert_double_eq_tol(CSV(s, r, 3), w * (L / 2 - z), 2e-8 * W);
-        ck_assert_double_eq_tol(CSV(s, r, 5), w * z * (L - z) / 2, 2e-8 * W * L);
+        const double z = CSV(s, r, 0);
+        ck_assert_double_eq_tol(CSV(s, r, 2), w * (L / 2 - z), 2e-8 * W);
+        ck_assert_double_eq_tol(CSV(s, r, 4), w * z * (L - z) / 2, 2e-8 * W * L);
     }
     free(s.v);
 }

@@ -76,7 +76,7 @@ static int write_deflection(const rd_an_env *env, const st_cfg *c, const double 
     if (rc != RD_OK)
         return rc;
     const rd_model *m = env->m;
-    fprintf(f.fp, "shaft,node,z[m],x[m],y[m],tx[rad],ty[rad]\n");
+    fprintf(f.fp, "z[m],x[m],y[m],tx[rad],ty[rad],shaft,node\n");
     double worst = -1.0, worst_z = NAN;
     const char *worst_block = "", *worst_port = "";
     for (size_t bi = 0; bi < m->nblocks; bi++) {
@@ -88,8 +88,8 @@ static int write_deflection(const rd_an_env *env, const st_cfg *c, const double 
             (void)b->type->port_position(b, p, &z);
             for (size_t k = 0; k < 4; k++)
                 v[k] = port_value(m, bi, p, k, q);
-            fprintf(f.fp, "%s,%s.%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", b->name, b->name,
-                    b->port_name[p], z, v[0], v[1], v[2], v[3]);
+            fprintf(f.fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%s,%s.%s\n", z, v[0], v[1], v[2], v[3],
+                    b->name, b->name, b->port_name[p]);
             if (hypot(v[0], v[1]) > worst) {
                 worst = hypot(v[0], v[1]);
                 worst_z = z;
@@ -137,8 +137,8 @@ static int block_forces(const rd_an_env *env, size_t bi, const rd_ctx *ctx, cons
         }
         sum[0] += f[0];
         sum[1] += f[1];
-        fprintf(fp, "%s,%s,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", mb->b.name, mb->b.port_name[p],
-                net->label, znet[mb->port_net[p]], f[0], f[1], f[2], f[3]);
+        fprintf(fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%s,%s,%s\n", znet[mb->port_net[p]], f[0], f[1],
+                f[2], f[3], mb->b.name, mb->b.port_name[p], net->label);
     }
     if (support) {
         char key[200];
@@ -177,7 +177,7 @@ static int write_reactions(const rd_an_env *env, const st_cfg *c, const rd_ctx *
     if (rc != RD_OK)
         goto cleanup;
     net_positions(m, z);
-    fprintf(f.fp, "block,port,net,z[m],fx[N],fy[N],mx[N*m],my[N*m]\n");
+    fprintf(f.fp, "z[m],fx[N],fy[N],mx[N*m],my[N*m],block,port,net\n");
     for (size_t bi = 0; rc == RD_OK && bi < m->nblocks; bi++)
         if (!is_beam(m, bi))
             rc = block_forces(env, bi, ctx, q, zero, z, f.fp, rep);
@@ -207,8 +207,8 @@ static int beam_rows(rd_model *m, size_t bi, const rd_ctx *ctx, const double *q,
         return RD_ENOMEM;
     n = mb->b.type->beam_cuts(&mb->b, ctx, mb->q, cut, (size_t)n);
     for (int i = 0; i < n; i++) {
-        fprintf(fp, "%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", mb->b.name, cut[i].z, cut[i].shear[0],
-                cut[i].shear[1], cut[i].moment[0], cut[i].moment[1]);
+        fprintf(fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%s\n", cut[i].z, cut[i].shear[0],
+                cut[i].shear[1], cut[i].moment[0], cut[i].moment[1], mb->b.name);
         *vmax = fmax(*vmax, hypot(cut[i].shear[0], cut[i].shear[1]));
         *mmax = fmax(*mmax, hypot(cut[i].moment[0], cut[i].moment[1]));
     }
@@ -224,7 +224,7 @@ static int write_loads(const rd_an_env *env, const st_cfg *c, const rd_ctx *ctx,
     int rc = rd_afile_open(&f, c->loads_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "shaft,z[m],shear_x[N],shear_y[N],moment_x[N*m],moment_y[N*m]\n");
+    fprintf(f.fp, "z[m],shear_x[N],shear_y[N],moment_x[N*m],moment_y[N*m],shaft\n");
     double vmax = 0, mmax = 0;
     for (size_t bi = 0; rc == RD_OK && bi < env->m->nblocks; bi++)
         if (is_beam(env->m, bi))

@@ -87,7 +87,7 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "bifurcation";
     if (has(nm, n, "shear_y") && has(nm, n, "moment_y"))
         return "shear_moment";
-    if (strcmp(nm[0], "shaft") == 0 && has(nm, n, "z") && has(nm, n, "ty"))
+    if (has(nm, n, "shaft") && has(nm, n, "z") && has(nm, n, "ty"))
         return "deflection";
     return NULL;
 }
