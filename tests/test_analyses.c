@@ -468,6 +468,23 @@ START_TEST(test_parameter_sweep)
     char *pt = out_file("psweep", "ps/c=200/ub.csv");
     ck_assert_ptr_nonnull(strstr(pt, "speed[rad/s]"));
     free(pt);
+    /* `set:` reaches every point: ecc 0.2 mm against the closed form at it
+     * (the netlist's 0.1 mm would be half the amplitude) */
+    nl = jeff_netlist("psweep_set",
+                      "  - name: ps\n    type: parameter_sweep\n    parameter: c\n"
+                      "    values: [200 N*s/m]\n    set: {ecc: 0.2 mm}\n    file: ps.csv\n"
+                      "    analysis: {type: unbalance_response, speed: {from: 200 rad/s, to: 300 "
+                      "rad/s, step: 1 rad/s}, outputs: [disc.at.x], file: ub.csv}\n");
+    ck_assert_int_eq(run(nl, "psweep_set", NULL, 0), 0);
+    c = csv_read("psweep_set", "ps.csv");
+    rd_override ov2[2] = {{.target = "c", .value = "200 N*s/m"},
+                          {.target = "ecc", .value = "0.2 mm"}};
+    jeff j2 = jeff_load(ov2, 2);
+    double wp2, ap2;
+    jeff_peak(&j2, &wp2, &ap2);
+    ck_assert_uint_eq(c.rows, 1);
+    ck_assert_double_eq_tol(CSV(c, 0, 2) / ap2, 1.0, 1e-7);
+    free(c.v);
 }
 END_TEST
 

@@ -404,6 +404,40 @@ START_TEST(test_neimark_sacker)
 }
 END_TEST
 
+/* The refined amplitude maximum of a speed branch: the linear Jeffcott rotor
+ * of continuation_skew.yaml at q = 0 (m 1 kg, k 1e4 N/m, c 10 N s/m, unbalance
+ * m_u e = 1e-4 kg m) from 80 to 120 rad/s. Closed form of the unbalance
+ * response r = m_u e w^2 / |k - m w^2 + i c w|: maximum at w_p = w_n /
+ * sqrt(1 - 2 zeta^2), r_p = m_u e / (2 m zeta sqrt(1 - zeta^2)). Tolerances:
+ * the speed within the reported bracket plus the flatness of the top, where
+ * an amplitude noise of 300 rtol moves the maximum by up to (c / 2m)
+ * sqrt(2 300 rtol) (r ~ r_p (1 - (dw / (c / m))^2 / ...)); the amplitude
+ * 300 rtol (a circular orbit: no sampling error). */
+START_TEST(test_peak_refined)
+{
+    ck_assert_int_eq(rd_test_run_netlist(DATA "continuation_skew.yaml", TMPDIR, "peak", NULL,
+                                         "  - {name: co, type: continuation, from: 80 rad/s, to: "
+                                         "120 rad/s, settle: 20 rev}\n"),
+                     0);
+    char *js = rd_test_read_out(TMPDIR, "peak", "summary.json");
+    double w = atof(rd_test_json_at(js, "peak_speed")),
+           a = atof(rd_test_json_at(js, "peak_amplitude"));
+    double werr = atof(rd_test_json_at(js, "peak_speed_error"));
+    double wb = atof(rd_test_json_at(js, "amplitude_max_at"));
+    const double zeta = JC / (2 * sqrt(JK * JM)), wn = sqrt(JK / JM), rtol = 1e-8;
+    double wp = wn / sqrt(1 - 2 * zeta * zeta), ap = 1e-4 / (2 * JM * zeta * sqrt(1 - zeta * zeta));
+    double wtol = werr + JC / (2 * JM) * sqrt(2 * 300 * rtol);
+    fprintf(stderr,
+            "peak: %.6f rad/s vs closed form %.6f (error %.2e, tol %.2e; branch point %.4f), "
+            "amplitude %.9e vs %.9e (relative %.2e)\n",
+            w, wp, w - wp, wtol, wb, a, ap, a / ap - 1);
+    ck_assert_int_eq(atoi(rd_test_json_at(js, "peak_refined")), 1);
+    ck_assert(fabs(w - wp) <= wtol && werr < 1e-3);
+    ck_assert(fabs(a / ap - 1) <= 300 * rtol);
+    free(js);
+}
+END_TEST
+
 /* stability_map on the period-doubling model: ecc in {0.05, 0.1} mm x
  * speeds {380, 400, 420} rad/s. Each grid point's |mu|max against the RK4
  * shooting's (the orbit continued from the static equilibrium) within its
@@ -466,6 +500,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_duffing_folds);
     tcase_add_test(tc, test_period_doubling);
     tcase_add_test(tc, test_neimark_sacker);
+    tcase_add_test(tc, test_peak_refined);
     tcase_add_test(tc, test_stability_map);
     suite_add_tcase(s, tc);
     return s;

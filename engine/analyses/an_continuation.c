@@ -35,7 +35,7 @@ typedef struct co_cfg {
 static const char *const co_keys[] = {
     "parameter",      "from",         "to",   "speed",      "step",   "min_step", "max_step",
     "max_points",     "period",       "tol",  "locate_tol", "settle", "initial",  "samples_per_rev",
-    "max_iterations", "perturbation", "node", NULL};
+    "max_iterations", "perturbation", "node", "peak",       NULL};
 
 static void co_free(void *p)
 {
@@ -193,6 +193,10 @@ static int co_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= parse_initial(env, an, c, d);
     rc |= rd_an_node(env, an, &c->node, &c->nnode, d);
     c->b.node = c->node;
+    static const char *const tf[] = {"false", "true", NULL};
+    int peak = 1;
+    rc |= rd_an_choice(an, "peak", tf, 1, &peak, d);
+    c->b.peak = peak == 1;
     rc |= rd_shoot_spin_models(env->m, an, "continuation", &c->bearing, d);
     c->file = rd_an_outfile(env, an, "continuation.csv");
     c->bif_file = c->file ? rd_an_sibling(c->file, "_bifurcations") : NULL;
@@ -252,6 +256,7 @@ static void report_branch(const rd_an_env *env, const co_cfg *c, const rd_branch
                           rd_an_report *rep)
 {
     const char *pn = c->param ? c->param : "speed";
+    const char *name = rd_an_string(c->b.an, "name", "continuation");
     size_t nst = 0, imax = 0, nfold = 0;
     for (size_t i = 0; i < b->npt; i++) {
         nst += b->pt[i].stable;
@@ -265,6 +270,20 @@ static void report_branch(const rd_an_env *env, const co_cfg *c, const rd_branch
     rd_report_num(rep, "end_value", b->pt[b->npt - 1].p, c->unit);
     rd_report_num(rep, "amplitude_max", b->pt[imax].amp.peak, "m");
     rd_report_num(rep, "amplitude_max_at", b->pt[imax].p, c->unit);
+    if (c->b.peak) {
+        /* the speed branch's maximum under the names of sweep's (Fig. 12) */
+        const char *kp = c->param ? "peak_at" : "peak_speed";
+        rd_report_num(rep, kp, b->peak_p, c->unit);
+        rd_report_num(rep, "peak_amplitude", b->peak_amp, "m");
+        rd_report_num(rep, c->param ? "peak_at_error" : "peak_speed_error", b->peak_err, c->unit);
+        rd_report_num(rep, "peak_refined", b->peak_refined ? 1 : 0, NULL);
+        if (!b->peak_refined)
+            rd_report_warn(rep, &env->sink,
+                           "%s: the amplitude maximum at %s = %.9g is %s: not refined", name, pn,
+                           b->peak_p,
+                           isinf(b->peak_err) ? "an end of the branch"
+                                              : "next to a fold or the search failed");
+    }
     for (size_t i = 0; i < b->nbif; i++)
         nfold += strcmp(b->bif[i].kind, "fold") == 0;
     rd_report_num(rep, "folds", (double)nfold, NULL);

@@ -22,6 +22,8 @@
 #include "base/progress.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
+#include "model/model.h"
+#include "netlist/netlist.h"
 
 typedef struct ps_cfg {
     const rd_node *an;
@@ -31,11 +33,12 @@ typedef struct ps_cfg {
     size_t nvalues;
     int jobs;
     const rd_node *point_results; /* [KEYS]: results KEY@PARAM=VALUE of every point */
+    char *set;                    /* `set: {NAME: VALUE}` as "NAME=VALUE\n" lines, or NULL */
     char *file;
 } ps_cfg;
 
-static const char *const ps_keys[] = {"parameter", "values",        "analysis",
-                                      "jobs",      "point_results", NULL};
+static const char *const ps_keys[] = {"parameter",     "values", "analysis", "jobs",
+                                      "point_results", "set",    NULL};
 
 static void ps_free(void *p)
 {
@@ -45,7 +48,76 @@ static void ps_free(void *p)
     free(c->param);
     free(c->values);
     free(c->file);
+    free(c->set);
     free(c);
+}
+
+/* `set: {NAME: VALUE, ...}`: overrides every point adds to its `--set
+ * PARAM=VALUE` (e.g. `brg_l.cage: averaged` for a periodic analysis), into
+ * *out as "NAME=VALUE\n" lines (NULL without the key). */
+static int parse_set(const rd_node *an, char **out, rd_diag *d)
+{
+    const rd_node *n = rd_node_get(an, "set");
+    if (!n)
+        return RD_OK;
+    if (n->kind != RD_NODE_MAP) {
+        rd_node_error(d, n, "set: expected a mapping {NAME: VALUE} of --set overrides");
+        return RD_EINVAL;
+    }
+    int rc = RD_OK;
+    for (size_t i = 0; i < n->n; i++) {
+        const char *k = n->pairs[i].key;
+        const rd_node *v = n->pairs[i].val;
+        if (v->kind != RD_NODE_SCALAR || strchr(k, '=') || strchr(v->text, '\n')) {
+            rd_node_error(d, v, "set: %s: expected one value", k);
+            rc = RD_EINVAL;
+            continue;
+        }
+        char *t = rd_asprintf("%s%s=%s\n", *out ? *out : "", k, v->text);
+        free(*out);
+        if (!(*out = t))
+            return RD_ENOMEM;
+    }
+    return rc;
+}
+
+/* Validate the wrapped analysis now, so `check` sees its errors: on the
+ * model with the `set:` overrides when there are some (a periodic analysis
+ * refuses the model without `cage: averaged`). */
+static int parse_inner(const rd_an_env *env, const rd_node *an, const rd_analysis_type *t,
+                       const rd_node *inner, rd_diag *d)
+{
+    const rd_node *set = rd_node_get(an, "set");
+    size_t nov = env->opts ? env->opts->nov : 0,
+           nset = set && set->kind == RD_NODE_MAP ? set->n : 0;
+    rd_an_env e = *env;
+    rd_model *m = NULL;
+    if (nset) {
+        rd_override *ov = calloc(nov + nset, sizeof(*ov));
+        if (!ov)
+            return RD_ENOMEM;
+        for (size_t i = 0; i < nov; i++)
+            ov[i] = env->opts->ov[i];
+        for (size_t i = 0; i < nset; i++)
+            ov[nov + i] =
+                (rd_override){.target = set->pairs[i].key,
+                              .value = set->pairs[i].val->text ? set->pairs[i].val->text : ""};
+        rd_netlist *nl = rd_netlist_reload(env->nl, ov, nov + nset, d);
+        m = nl ? rd_model_build(nl, d) : NULL; /* owns nl */
+        free(ov);
+        if (!m) {
+            rd_node_error(d, set, "set: the netlist with these overrides does not build");
+            return RD_EINVAL;
+        }
+        e.nl = m->nl;
+        e.m = m;
+    }
+    void *cfg = NULL;
+    int rc = t->parse(&e, inner, &cfg, d);
+    if (cfg)
+        t->free_cfg(cfg);
+    rd_model_free(&m);
+    return rc;
 }
 
 static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
@@ -92,6 +164,7 @@ static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
             rd_node_error(d, c->point_results->items[i], "point_results: expected a result name");
             rc = RD_EINVAL;
         }
+    rc |= parse_set(an, &c->set, d);
     const rd_node *inner = rd_node_get(an, "analysis");
     const rd_analysis_type *t = inner ? rd_analysis_find(rd_an_string(inner, "type", "")) : NULL;
     if (!inner || inner->kind != RD_NODE_MAP || !t || strcmp(t->name, "parameter_sweep") == 0) {
@@ -99,10 +172,7 @@ static int ps_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
                       "parameter_sweep needs `analysis:` with a type other than parameter_sweep");
         rc = RD_EINVAL;
     } else {
-        void *cfg = NULL; /* validate the wrapped analysis now, so `check` sees its errors */
-        rc |= t->parse(env, inner, &cfg, d);
-        if (cfg)
-            t->free_cfg(cfg);
+        rc |= parse_inner(env, an, t, inner, d);
     }
     c->file = rd_an_outfile(env, an, "parameter_sweep.csv");
     return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
@@ -180,7 +250,7 @@ static int ps_run(const rd_an_env *env, void *p, rd_an_report *rep)
     int rc = pts && spec && path ? RD_OK : RD_ENOMEM;
     for (size_t i = 0; rc == RD_OK && i < c->nvalues; i++) {
         spec[i].dir = rd_asprintf("%s/%s/%s=%g", env->outdir, name, c->param, c->values[i]);
-        spec[i].set = rd_asprintf("%s=%.17g\n", c->param, c->values[i]);
+        spec[i].set = rd_asprintf("%s%s=%.17g\n", c->set ? c->set : "", c->param, c->values[i]);
         if (!spec[i].dir || !spec[i].set)
             rc = RD_ENOMEM;
     }

@@ -616,6 +616,93 @@ out:
     return rc;
 }
 
+/* ---- the amplitude maximum (speed branches) ---- */
+
+/* The node's peak amplitude of the orbit at p, corrected on the plane p =
+ * const from the point on branch point k's tangent at that p (J: chord,
+ * refreshed by correct() when it stalls). */
+static int amp_at(cx *x, size_t k, double *J, double p, double *amp)
+{
+    const size_t nz = x->nz;
+    double *t = malloc(2 * nz * sizeof(double)), *y = malloc(2 * x->n * sizeof(double));
+    int rc = t && y ? RD_OK : RD_ENOMEM, it;
+    double pc, nrm;
+    if (rc == RD_OK) {
+        double *zp = t + nz;
+        memcpy(x->ybase, x->Y + k * x->n, x->n * sizeof(double));
+        tangent_z(x, x->TY + k * x->ns, x->tp[k], t);
+        to_z(x, x->Y + k * x->n, x->b->pt[k].p, zp);
+        double sigma = (p - x->b->pt[k].p) / (x->W * t[x->ns]);
+        for (size_t i = 0; i < nz; i++)
+            zp[i] += sigma * t[i], t[i] = i == x->ns ? 1.0 : 0.0;
+        zp[x->ns] = p / x->W;
+        rc = correct(x, zp, t, J, y, y + x->n, &pc, &it, &nrm);
+    }
+    if (rc == RD_OK)
+        *amp = rd_shoot_amplitudes(x->xy, x->nxy, x->c->param ? x->c->speed : p,
+                                   x->sh->T / (double)x->nxy)
+                   .peak;
+    free(t);
+    free(y);
+    return rc;
+}
+
+/* Golden-section search for the largest node amplitude between the
+ * neighbours of the branch's largest point k (Press et al., Numerical
+ * Recipes, 3rd ed., sec. 10.2), to loc_tol. Not where a fold lies between
+ * them (the branch is not a function of p there) or k is an end. */
+static int refine_peak(cx *x)
+{
+    rd_branch *b = x->b;
+    size_t k = 0;
+    for (size_t i = 1; i < b->npt; i++)
+        if (b->pt[i].amp.peak > b->pt[k].amp.peak)
+            k = i;
+    b->peak_p = b->pt[k].p;
+    b->peak_amp = b->pt[k].amp.peak;
+    b->peak_err = k > 0 && k + 1 < b->npt ? 0.5 * fabs(b->pt[k + 1].p - b->pt[k - 1].p) : INFINITY;
+    if (k == 0 || k + 1 == b->npt || (b->pt[k - 1].tau_p < 0) != (b->pt[k + 1].tau_p < 0))
+        return RD_OK;
+    const size_t n = x->n, ns = x->ns;
+    double *J = malloc(ns * x->nz * sizeof(double)), *y = malloc(2 * n * sizeof(double));
+    double *r = malloc(ns * sizeof(double)), nrm;
+    int rc = J && y && r ? RD_OK : RD_ENOMEM;
+    if (rc == RD_OK) {
+        memcpy(y, x->Y + k * n, n * sizeof(double));
+        memcpy(x->ybase, y, n * sizeof(double));
+        rc = base_flow(x, y, b->pt[k].p, y + n, r, &nrm);
+    }
+    if (rc == RD_OK)
+        rc = jacobian(x, y, b->pt[k].p, y + n, r, J, NULL);
+    const double g = 0.5 * (sqrt(5.0) - 1);
+    double a = b->pt[k - 1].p, c = b->pt[k + 1].p, fa, fc;
+    double p1 = c - g * (c - a), p2 = a + g * (c - a);
+    if (rc == RD_OK)
+        rc = amp_at(x, k, J, p1, &fa);
+    if (rc == RD_OK)
+        rc = amp_at(x, k, J, p2, &fc);
+    for (int it = 0; rc == RD_OK && it < 60 && fabs(c - a) > x->c->loc_tol; it++) {
+        if (fa > fc) { /* the maximum is in [a, p2] */
+            c = p2, p2 = p1, fc = fa, p1 = c - g * (c - a);
+            rc = amp_at(x, k, J, p1, &fa);
+        } else {
+            a = p1, p1 = p2, fa = fc, p2 = a + g * (c - a);
+            rc = amp_at(x, k, J, p2, &fc);
+        }
+    }
+    if (rc == RD_OK && fmax(fa, fc) >= b->peak_amp) {
+        b->peak_p = fa > fc ? p1 : p2;
+        b->peak_amp = fmax(fa, fc);
+        b->peak_err = fabs(c - a);
+        b->peak_refined = true;
+    }
+    memcpy(x->ybase, x->Y + (b->npt - 1) * n, n * sizeof(double));
+    free(J);
+    free(y);
+    free(r);
+    return rc;
+}
+
 static void clear_cx(cx *x)
 {
     rd_shoot_free(&x->sh);
@@ -676,6 +763,9 @@ int rd_branch_run(const rd_branch_cfg *c, rd_branch *b, rd_an_report *rep)
         }
         ds = iters <= 2 ? fmin(1.5 * ds, c->ds_max) : iters >= 5 ? fmax(0.7 * ds, c->ds_min) : ds;
     }
+    if (rc == RD_OK && b->npt && c->peak && (rc = refine_peak(&x)) != RD_OK && !x.why)
+        x.why = rd_asprintf("refining the amplitude maximum: %s",
+                            x.sh && x.sh->err ? x.sh->err : "the corrector did not converge");
     if (rc == RD_OK && b->npt && (b->y_last = malloc(x.n * sizeof(double))))
         memcpy(b->y_last, x.Y + (b->npt - 1) * x.n, x.n * sizeof(double));
     if (x.sh) {

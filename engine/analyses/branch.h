@@ -35,6 +35,7 @@ typedef struct rd_branch_cfg {
     double loc_tol;        /* bifurcation location tolerance, quantity units */
     const rd_signal *node; /* x, y of the node whose amplitude is reported */
     bool locate;           /* locate bifurcations (else only flag the interval) */
+    bool peak;             /* refine the largest amplitude (peak_p, peak_amp) */
 } rd_branch_cfg;
 
 typedef struct rd_branch_pt {
@@ -69,6 +70,12 @@ typedef struct rd_branch {
     const char *stop; /* static: why the continuation ended */
     bool hit_min;     /* the step size hit ds_min */
     double *y_last;   /* the last orbit's start state (2N), or NULL */
+    /* The largest node amplitude: golden-section refined between the
+     * neighbours of the largest branch point when cfg peak (peak_refined),
+     * else that point; peak_err the final bracket (quantity units; INFINITY
+     * when the largest point is an end of the branch). */
+    double peak_p, peak_amp, peak_err;
+    bool peak_refined;
 } rd_branch;
 
 /* rd_branch_run - continue from the orbit at c->from (found by `settle`
