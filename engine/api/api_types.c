@@ -10,23 +10,13 @@
 #include "io/json.h"
 #include "netlist/block.h"
 
-/* The allowed range as `rotordyn blocks` words it. */
-static void range_text(const rd_param_spec *p, char *buf, size_t n)
-{
-    const char *u = p->unit ? p->unit : "";
-    switch (p->range) {
-    case RD_RANGE_POSITIVE: snprintf(buf, n, "> 0"); break;
-    case RD_RANGE_NONNEG: snprintf(buf, n, ">= 0"); break;
-    case RD_RANGE_CLOSED: snprintf(buf, n, "%g..%g %s", p->lo, p->hi, u); break;
-    case RD_RANGE_HALFOPEN: snprintf(buf, n, "%g <= v < %g %s", p->lo, p->hi, u); break;
-    default: snprintf(buf, n, "%s", p->type == RD_PARAM_CUSTOM ? "" : "any"); break;
-    }
-}
-
 static void param_json(rd_json *j, const rd_param_spec *p)
 {
     char rng[64];
-    range_text(p, rng, sizeof rng);
+    if (p->type == RD_PARAM_CUSTOM && p->range == RD_RANGE_ANY)
+        rng[0] = '\0'; /* a custom parameter's range is its own setup's */
+    else
+        rd_param_range_text(p, rng, sizeof rng);
     rd_json_begin_object(j);
     rd_json_key(j, "name");
     rd_json_string(j, p->name);

@@ -9,18 +9,6 @@
 #include "netlist/block.h"
 #include "io/node.h"
 
-static void range_text(const rd_param_spec *p, char *buf, size_t n)
-{
-    const char *u = p->unit ? p->unit : "";
-    switch (p->range) {
-    case RD_RANGE_POSITIVE: snprintf(buf, n, "> 0"); break;
-    case RD_RANGE_NONNEG: snprintf(buf, n, ">= 0"); break;
-    case RD_RANGE_CLOSED: snprintf(buf, n, "%g..%g %s", p->lo, p->hi, u); break;
-    case RD_RANGE_HALFOPEN: snprintf(buf, n, "%g <= v < %g %s", p->lo, p->hi, u); break;
-    default: snprintf(buf, n, "any"); break;
-    }
-}
-
 static void describe(const rd_block_type *t)
 {
     printf("%s\n  %s\n\nports:\n", t->name, t->doc ? t->doc : "");
@@ -43,7 +31,7 @@ static void describe(const rd_block_type *t)
             snprintf(def, sizeof(def), "optional");
         else
             snprintf(def, sizeof(def), "%g", p->def);
-        range_text(p, rng, sizeof(rng));
+        rd_param_range_text(p, rng, sizeof(rng));
         printf("  %-22s %-10s %-10s %-14s %s\n", p->name, p->unit ? p->unit : "-", def,
                p->type == RD_PARAM_CUSTOM ? "" : rng, p->doc ? p->doc : "");
     }

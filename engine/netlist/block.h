@@ -334,4 +334,9 @@ bool rd_block_param_wired(const rd_block *b, const char *param);
  * left to setup(). Returns RD_OK or RD_EINVAL (all errors in d). */
 int rd_params_apply(rd_block *b, const rd_node *params, const rd_node *entry, rd_diag *d);
 
+/* rd_param_range_text - the allowed range of p as `rotordyn blocks` words it
+ * ("> 0", ">= 0", "LO..HI UNIT", "LO <= v < HI UNIT", or "any") into buf of n
+ * bytes (truncated, always terminated). */
+void rd_param_range_text(const rd_param_spec *p, char *buf, size_t n);
+
 #endif

@@ -2,6 +2,7 @@
  * (rd_params_apply, block.h; validity rules of netlist-schema §2). */
 #include <limits.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -172,4 +173,16 @@ int rd_params_apply(rd_block *b, const rd_node *params, const rd_node *entry, rd
         }
     }
     return d->nerrors > errors0 ? RD_EINVAL : RD_OK;
+}
+
+void rd_param_range_text(const rd_param_spec *p, char *buf, size_t n)
+{
+    const char *u = p->unit ? p->unit : "";
+    switch (p->range) {
+    case RD_RANGE_POSITIVE: snprintf(buf, n, "> 0"); break;
+    case RD_RANGE_NONNEG: snprintf(buf, n, ">= 0"); break;
+    case RD_RANGE_CLOSED: snprintf(buf, n, "%g..%g %s", p->lo, p->hi, u); break;
+    case RD_RANGE_HALFOPEN: snprintf(buf, n, "%g <= v < %g %s", p->lo, p->hi, u); break;
+    default: snprintf(buf, n, "any"); break;
+    }
 }
