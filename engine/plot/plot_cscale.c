@@ -68,8 +68,8 @@ void rd_plot_cscale_marks(const rd_plot_series *s, const double *cval, bool logx
     plcol0(CSCALE_AXIS_COLOR);
 }
 
-void rd_plot_tags_draw(const rd_plot_series *s, const char *const *tags, bool logx, bool logy,
-                       double xlo, double xhi, double ylo, double yhi)
+void rd_plot_tags_draw(const rd_plot_series *s, const char *const *tags, int row, bool logx,
+                       bool logy, double xlo, double xhi, double ylo, double yhi)
 {
     plcol0(CSCALE_AXIS_COLOR);
     plschr(0.0, 0.7);
@@ -84,6 +84,9 @@ void rd_plot_tags_draw(const rd_plot_series *s, const char *const *tags, bool lo
          * and below it in the top tenth, so the text stays in the frame */
         bool left = x > xhi - 0.2 * (xhi - xlo);
         double ty = y > yhi - 0.1 * (yhi - ylo) ? y - 2.0 * dy : y + dy;
+        /* the tags of a second tagged series below their markers (a forward and
+         * a backward critical speed of an isotropic rotor nearly coincide) */
+        ty = row % 2 ? y - 2.5 * dy : ty;
         plptex(left ? x - dx : x + dx, ty, 1.0, 0.0, left ? 1.0 : 0.0, tags[i]);
     }
     plschr(0.0, 1.0);

@@ -740,9 +740,10 @@ int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_p
             rd_plot_cscale_marks(&s[k], cval[k], ax->logx, ax->logy, clo, chi);
         total += s[k].n;
     }
-    for (size_t k = 0; ex && ex->tags && k < ns; k++)
-        rd_plot_tags_draw(&s[k], ex->tags[k], ax->logx, ax->logy, g.rx.lo, g.rx.hi, g.ry.lo,
-                          g.ry.hi);
+    for (size_t k = 0, row = 0; ex && ex->tags && k < ns; k++)
+        if (ex->tags[k])
+            rd_plot_tags_draw(&s[k], ex->tags[k], (int)row++, ax->logx, ax->logy, g.rx.lo, g.rx.hi,
+                              g.ry.lo, g.ry.hi);
     if (dropped > 0 && g_noted != fig && (g_noted = fig))
         rd_sink_emit(&fig->opts.sink, RD_SEV_NOTE, NULL, 0, 0,
                      "%s: %zu points drawn as %zu (lines decimated for drawing: min/max per "

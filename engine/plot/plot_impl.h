@@ -133,15 +133,16 @@ size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, siz
 /* Colour scale (plot_cscale.c): the finite range of the cval of ns series
  * (widened when empty or one value), the markers of one series filled from
  * it, the colour bar right of the current viewport, and a series' tags
- * beside its markers; called by rd_plot_fig_panel_ex inside the panel's
+ * beside its markers (row: the index among the tagged series, 0 = above the
+ * markers, 1 = below); called by rd_plot_fig_panel_ex inside the panel's
  * world coordinates. */
 void rd_plot_cscale_range(const rd_plot_series *s, const double *const *cval, size_t ns, double *lo,
                           double *hi);
 void rd_plot_cscale_marks(const rd_plot_series *s, const double *cval, bool logx, bool logy,
                           double lo, double hi);
 void rd_plot_cscale_bar(double lo, double hi, const char *label);
-void rd_plot_tags_draw(const rd_plot_series *s, const char *const *tags, bool logx, bool logy,
-                       double xlo, double xhi, double ylo, double yhi);
+void rd_plot_tags_draw(const rd_plot_series *s, const char *const *tags, int row, bool logx,
+                       bool logy, double xlo, double xhi, double ylo, double yhi);
 
 /* Kind drawers (plot_kinds.c, plot_modal.c, plot_mrd.c, plot_field.c), listed
  * in plot_registry.c: RD_OK or a negative code. */
