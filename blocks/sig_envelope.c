@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "netlist/block.h"
+#include "blocks/sig_state.h"
 #include "blocks/blocks.h"
 
 typedef struct sig_env {
@@ -64,22 +65,6 @@ static int input_jacobian(const rd_block *b, const rd_ctx *c, const double *q, c
     return 0;
 }
 
-static int output(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                  const double *a, double *out)
-{
-    (void)b, (void)c, (void)v, (void)a;
-    out[0] = q[0];
-    return 0;
-}
-
-static int output_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                           const double *a, double *Dq, double *Dv, double *Da, double *Du)
-{
-    (void)b, (void)c, (void)q, (void)v, (void)a, (void)Dv, (void)Da, (void)Du;
-    Dq[0] = 1.0;
-    return 0;
-}
-
 const rd_block_type rd_block_sig_envelope = {
     .abi = RD_BLOCK_ABI,
     .name = "envelope",
@@ -91,9 +76,9 @@ const rd_block_type rd_block_sig_envelope = {
     .inst_size = sizeof(sig_env),
     .residual = residual,
     .jacobian = jacobian,
-    .output = output,
+    .output = rd_sig_state_output,
     .inputs = inputs,
     .state_outputs = 1ul,
     .input_jacobian = input_jacobian,
-    .output_jacobian = output_jacobian,
+    .output_jacobian = rd_sig_state_output_jacobian,
 };

@@ -1,4 +1,5 @@
-/* sig_rate_limit.c - `rate_limit`: y' = clip((u - y)/T_f, -r, r) (netlist-schema §9, signal blocks).
+/* sig_rate_limit.c - `rate_limit`: y' = clip((u - y)/T_f, -r, r) (netlist-schema §9, signal
+ * blocks).
  *
  * A first-order follower whose slope is limited to r: far from u it ramps at
  * exactly +-r, near u it is a lag of time constant T_f. State port `s`; the
@@ -9,6 +10,7 @@
 #include <stddef.h>
 
 #include "netlist/block.h"
+#include "blocks/sig_state.h"
 #include "blocks/blocks.h"
 
 typedef struct sig_rl {
@@ -73,22 +75,6 @@ static int input_jacobian(const rd_block *b, const rd_ctx *c, const double *q, c
     return 0;
 }
 
-static int output(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                  const double *a, double *out)
-{
-    (void)b, (void)c, (void)v, (void)a;
-    out[0] = q[0];
-    return 0;
-}
-
-static int output_jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
-                           const double *a, double *Dq, double *Dv, double *Da, double *Du)
-{
-    (void)b, (void)c, (void)q, (void)v, (void)a, (void)Dv, (void)Da, (void)Du;
-    Dq[0] = 1.0;
-    return 0;
-}
-
 const rd_block_type rd_block_sig_rate_limit = {
     .abi = RD_BLOCK_ABI,
     .name = "rate_limit",
@@ -99,9 +85,9 @@ const rd_block_type rd_block_sig_rate_limit = {
     .inst_size = sizeof(sig_rl),
     .residual = residual,
     .jacobian = jacobian,
-    .output = output,
+    .output = rd_sig_state_output,
     .inputs = inputs,
     .state_outputs = 1ul,
     .input_jacobian = input_jacobian,
-    .output_jacobian = output_jacobian,
+    .output_jacobian = rd_sig_state_output_jacobian,
 };
