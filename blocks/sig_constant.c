@@ -1,4 +1,5 @@
-/* sig_constant.c - `constant`: a signal source of constant value (netlist-schema §9, signal blocks). */
+/* sig_constant.c - `constant`: a signal source of constant value (netlist-schema §9, signal
+ * blocks). */
 #include <stddef.h>
 
 #include "netlist/block.h"

@@ -1,4 +1,5 @@
-/* sig_gain.c - `gain`: out = k u + offset (netlist-schema §9, signal blocks), direct feedthrough. */
+/* sig_gain.c - `gain`: out = k u + offset (netlist-schema §9, signal blocks), direct feedthrough.
+ */
 #include <stddef.h>
 
 #include "netlist/block.h"

@@ -1,4 +1,5 @@
-/* sig_saturation.c - `saturation`: out = min(max(u, lower), upper) (netlist-schema §9, signal blocks). */
+/* sig_saturation.c - `saturation`: out = min(max(u, lower), upper) (netlist-schema §9, signal
+ * blocks). */
 #include <math.h>
 #include <stddef.h>
 

@@ -296,8 +296,8 @@ void rd_nl_parse_solver(rd_netlist *nl, const rd_node *map, rd_diag *d)
     static const char *const lin[] = {"auto", "dense", "band", "klu", NULL};
     static const char *const jac[] = {"auto", "analytic", "fd", NULL};
     rd_solver_opts *o = &nl->solver;
-    *o = (rd_solver_opts){1e-6,        1e-9, 1e-8, 1e-6, 1e-5,    RD_LIN_AUTO,
-                          RD_JAC_AUTO, 0,    5,    0,    1000000, 0, false};
+    *o = (rd_solver_opts){1e-6, 1e-9, 1e-8, 1e-6,    1e-5, RD_LIN_AUTO, RD_JAC_AUTO,
+                          0,    5,    0,    1000000, 0,    false};
     if (!map)
         return;
     if (map->kind != RD_NODE_MAP) {
