@@ -10,13 +10,18 @@
 #define RD_TIMOSHENKO_H
 
 typedef struct rd_timo_section {
-    double length;  /* element length l [m] > 0 */
-    double d_outer; /* outer diameter [m] > 0 */
-    double d_inner; /* inner diameter [m], 0 <= d_inner < d_outer */
-    double E;       /* Young's modulus [Pa] > 0 */
-    double poisson; /* nu, 0 <= nu < 0.5 */
-    double rho;     /* density [kg/m^3] >= 0 */
-    double kappa;   /* shear coefficient (> 0); <= 0 selects Cowper's value */
+    double length;    /* element length l [m] > 0 */
+    double d_outer;   /* outer diameter [m] > 0 */
+    double d_inner;   /* inner diameter [m], 0 <= d_inner < d_outer */
+    double E;         /* Young's modulus [Pa] > 0 */
+    double poisson;   /* nu, 0 <= nu < 0.5 */
+    double rho;       /* density [kg/m^3] >= 0 */
+    double kappa;     /* shear coefficient (> 0); <= 0 selects Cowper's value */
+    double G;         /* shear modulus [Pa] > 0, used instead of poisson (then nu = E/(2G) - 1
+                         only enters Cowper's kappa and is not range-checked); 0: from poisson */
+    double d_outer_b; /* tapered element: outer diameter at end b [m] (d_outer is at end a);
+                         0: uniform (d_outer, d_inner all along) */
+    double d_inner_b; /* tapered element: inner diameter at end b [m], < d_outer_b */
 } rd_timo_section;
 
 typedef struct rd_timo_element {
@@ -24,7 +29,11 @@ typedef struct rd_timo_element {
     double M[4][4]; /* translational + rotary inertia, m_e + j_e/2 [kg, kg m, kg m^2] */
     double J[4][4]; /* gyroscopic matrix j_e (multiplied by omega) [kg m^2 ...] */
     double phi;     /* shear parameter 12 E I / (kappa G A l^2) */
-    double mass;    /* rho A l [kg] */
+    double mass;    /* rho A l [kg] (the integral of rho A(z) when tapered) */
+    double load[4]; /* consistent weight load per unit gravity, the integral of rho A N_w
+                       [kg, kg m, kg, kg m]; mass [1/2, l/12, 1/2, -l/12] when uniform */
+    double rhoA[3]; /* rho A(s) = rhoA[0] + rhoA[1] s + rhoA[2] s^2, s from end a
+                       [kg/m, kg/m^2, kg/m^3] (for the internal loads) */
 } rd_timo_element;
 
 /* rd_timoshenko_cowper - Cowper's shear coefficient of a circular tube with
@@ -33,7 +42,11 @@ typedef struct rd_timo_element {
 double rd_timoshenko_cowper(double poisson, double diameter_ratio);
 
 /* rd_timoshenko_element - element matrices of physics-spec §3 (Nelson 1980).
- * Returns 0, or -1 when the section is not physical (then e is untouched). */
+ * A uniform section has the closed forms; a tapered one (d_outer_b > 0:
+ * diameters linear in z) the same shape functions, at the element's mean
+ * shear parameter, integrated against A(z), I(z) and kappa G A(z) by 5-point
+ * Gauss-Legendre quadrature (docs/shaft.md §3). Returns 0, or -1 when the
+ * section is not physical (then e is untouched). */
 int rd_timoshenko_element(const rd_timo_section *s, rd_timo_element *e);
 
 /* rd_disc_properties - rigid disc of diameter d, width w, density rho, bore

@@ -40,10 +40,7 @@ int rd_model_find_block(const rd_model *m, const char *name)
 
 static int find_port(const rd_block *b, const char *port)
 {
-    for (size_t p = 0; p < b->nports; p++)
-        if (strcmp(b->port_name[p], port) == 0)
-            return (int)p;
-    return -1;
+    return rd_block_port_index(b, port);
 }
 
 /* Instantiate one block: engine-owned instance, parameters, setup, ports. */

@@ -167,11 +167,12 @@ static int alloc_block_scratch(rd_mblock *mb)
 static void net_place(const rd_model *m, size_t i, size_t p, rd_net *n)
 {
     const rd_netlist *nl = m->nl;
-    const char *bn = m->blocks[i].b.name, *pn = m->blocks[i].b.port_name[p];
+    const char *bn = m->blocks[i].b.name;
     for (size_t c = 0; c < nl->nconns; c++)
         for (size_t k = 0; k < nl->conns[c].n; k++) {
             const rd_port_ref *r = &nl->conns[c].refs[k];
-            if (r->block && r->port && strcmp(r->block, bn) == 0 && strcmp(r->port, pn) == 0) {
+            if (r->block && r->port && strcmp(r->block, bn) == 0 &&
+                rd_block_port_index(&m->blocks[i].b, r->port) == (int)p) {
                 n->line = r->line;
                 n->col = r->col;
                 return;

@@ -51,9 +51,9 @@ static int parse_block_signal(const rd_model *m, int bi, const char *rest, rd_si
             n = sizeof(port) - 1;
         memcpy(port, rest, n);
         port[n] = '\0';
-        for (size_t p = 0; p < b->nports; p++) {
-            if (strcmp(b->port_name[p], port) != 0)
-                continue;
+        const int pi = rd_block_port_index(b, port);
+        if (pi >= 0) {
+            const size_t p = (size_t)pi;
             int di = dof_index(dot + 1);
             if (di < 0 || (b->port_kind[p] == RD_PORT_RING2 && di % 4 >= 2)) {
                 rd_diag_add_at(

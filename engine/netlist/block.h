@@ -276,6 +276,11 @@ struct rd_block_type {
      * analysis for its shear force and bending moment diagrams. Optional. */
     int (*beam_cuts)(const rd_block *b, const rd_ctx *c, const double *q, rd_beam_cut *out,
                      size_t cap);
+
+    /* port_alias - the index of the port that name stands for besides the
+     * ports' own names (a shaft's named stations), or -1. Connections and
+     * signals resolve names through rd_block_port_index. Optional. */
+    int (*port_alias)(const rd_block *b, const char *name);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else
@@ -308,6 +313,10 @@ int rd_block_set_port(rd_block *b, size_t i, rd_port_kind kind, const char *name
 /* rd_block_spec_ports - the ports of b's type spec (none when it has no spec
  * table), set by the engine before setup(). RD_OK or RD_ENOMEM. */
 int rd_block_spec_ports(rd_block *b);
+
+/* rd_block_port_index - the port of b named name: its own name, else an alias
+ * (rd_block_type.port_alias); -1 when none. */
+int rd_block_port_index(const rd_block *b, const char *name);
 
 /* rd_block_ports_ok - true when every port of b has a kind and a name. */
 bool rd_block_ports_ok(const rd_block *b);

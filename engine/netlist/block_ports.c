@@ -110,3 +110,11 @@ bool rd_block_param_wired(const rd_block *b, const char *param)
             return true;
     return false;
 }
+
+int rd_block_port_index(const rd_block *b, const char *name)
+{
+    for (size_t p = 0; p < b->nports; p++)
+        if (b->port_name[p] && strcmp(b->port_name[p], name) == 0)
+            return (int)p;
+    return b->type && b->type->port_alias ? b->type->port_alias(b, name) : -1;
+}

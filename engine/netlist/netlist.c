@@ -22,7 +22,7 @@
 
 static const char *const top_keys[] = {"netlist",     "title",       "parameters", "blocks",
                                        "connections", "environment", "solver",     "analyses",
-                                       "signals",     NULL};
+                                       "signals",     "materials",   NULL};
 static const char *const block_keys[] = {"name", "type", "params", NULL};
 
 /* ---- small tree helpers ---- */
@@ -541,6 +541,7 @@ static int load_sections(rd_netlist *nl, const rd_override *ov, size_t nov, rd_d
     rd_nl_parse_connections(nl, rd_node_get(root, "connections"), d);
     rd_nl_parse_environment(nl, rd_node_get(root, "environment"), d);
     rd_nl_parse_solver(nl, rd_node_get(root, "solver"), d);
+    rd_nl_parse_materials(nl, rd_node_get(root, "materials"), d);
     parse_analyses(nl, rd_node_get(root, "analyses"), d);
     if ((rc = rd_nl_parse_signals(nl, rd_node_get(root, "signals"), ov, nov, d)) != RD_OK)
         return rc;

@@ -162,6 +162,16 @@ int rd_netlist_quantity_named(const rd_netlist *nl, const rd_node *n, const char
  * diagnostic) for unknown or cyclic references. */
 const rd_node *rd_netlist_resolve(const rd_netlist *nl, const rd_node *n, rd_diag *d);
 
+/* rd_netlist_material - the material a scalar node names (or `$name` for
+ * one): an entry of the netlist's `materials:` map, else a built-in one
+ * (models/materials.h), into *out (its name may point into nl's tree: valid
+ * while nl lives). nl may be NULL (built-ins only). Returns RD_OK, or
+ * RD_EINVAL with an error at the node ("unknown material 'stel'; did you mean
+ * 'steel'?"). */
+struct rd_material;
+int rd_netlist_material(const rd_netlist *nl, const rd_node *at, struct rd_material *out,
+                        rd_diag *d);
+
 /* rd_netlist_path - resolve a path written in the netlist against its folder;
  * returns a malloc'ed string (caller frees). */
 char *rd_netlist_path(const rd_netlist *nl, const char *rel);

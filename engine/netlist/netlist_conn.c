@@ -50,10 +50,12 @@ static bool check_port(const rd_netlist *nl, const rd_netlist_block *b, const ch
     if (!t)
         return true; /* unknown type: already reported */
     if (!t->ports) {
-        if (node_port_ok(port))
+        /* n0..nN, or a name of the block's `stations:` (shaft.timoshenko; docs/shaft.md) */
+        const rd_node *st = rd_node_get(b->params, "stations");
+        if (node_port_ok(port) || (st && st->kind == RD_NODE_MAP && rd_node_get(st, port)))
             return true;
-        rd_node_error(d, at, "block '%s' (%s) has no port '%s' (its ports are n0..nN)", b->name,
-                      t->name, port);
+        rd_node_error(d, at, "block '%s' (%s) has no port '%s' (its ports are n0..nN%s)", b->name,
+                      t->name, port, st ? " and its stations" : "");
         return false;
     }
     size_t np = 0;
