@@ -27,7 +27,7 @@ static rd_modal_dof dofs[NDOF];
 /* Assembly in the x, y, tx, ty order with G[x row, y col] = +J (physics-spec §3). */
 static int build_seed(void)
 {
-    rd_timo_section s = {0.06, 0.05, 0.0, 210e9, 0.4, 7850, 0.9};
+    rd_timo_section s = {0.06, 0.05, 0.0, 210e9, 0.4, 7850, 0.9, 0.0, 0.0, 0.0};
     rd_timo_element e;
     double md, id, ip;
     if (rd_timoshenko_element(&s, &e) != 0 ||

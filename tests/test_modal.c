@@ -120,7 +120,7 @@ static void rotor_reduce(rotor *r, const bool *drop)
 static void build_beam(rotor *r, int nel, double len, double dia, double kappa, double rho,
                        double nu)
 {
-    rd_timo_section s = {len / nel, dia, 0.0, 210e9, nu, rho, kappa};
+    rd_timo_section s = {len / nel, dia, 0.0, 210e9, nu, rho, kappa, 0.0, 0.0, 0.0};
     rotor_init(r, nel + 1, len);
     for (int e = 0; e < nel; ++e)
         add_element(r, e, &s);
@@ -410,7 +410,7 @@ END_TEST
 static void build_seed(rotor *r, double k_sup)
 {
     const double L = 0.6, D = 0.05;
-    rd_timo_section s = {L / 10, D, 0.0, 210e9, 0.4, 7850, 0.9};
+    rd_timo_section s = {L / 10, D, 0.0, 210e9, 0.4, 7850, 0.9, 0.0, 0.0, 0.0};
     double md, id, ip;
     rotor_init(r, 11, L);
     for (int e = 0; e < 10; ++e)

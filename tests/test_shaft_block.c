@@ -30,7 +30,7 @@ START_TEST(test_shaft_gyroscopic_sign)
         rd_test_block_set(b, "rho", 7850), rd_test_block_set(b, "shear_coefficient", 0.9);
     ck_assert_int_eq(rd_test_block_finish(b), 0);
     rd_timo_element e;
-    const rd_timo_section s = {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9};
+    const rd_timo_section s = {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9, 0.0, 0.0, 0.0};
     ck_assert_int_eq(rd_timoshenko_element(&s, &e), 0);
     const int px[4] = {0, 2, 4, 6}, py[4] = {1, 3, 5, 7};
     const double w2[4] = {0.3, -1.0, 0.7, 2.0}, q2[4] = {1e-4, 2e-3, -3e-4, 1e-3};

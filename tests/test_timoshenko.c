@@ -12,7 +12,7 @@
 #define PI 3.14159265358979323846
 
 /* Sec. 3.2 shaft element: l = 0.06 m, D = 0.05 m, E = 210 GPa, nu = 0.4, kappa = 0.9. */
-static const rd_timo_section SEC32 = {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9};
+static const rd_timo_section SEC32 = {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9, 0.0, 0.0, 0.0};
 
 static double maxabs4(const double *A)
 {
@@ -45,10 +45,10 @@ static double quad4(const double *A, const double u[4], const double w[4])
 static const rd_timo_section *sections(int k)
 {
     static const rd_timo_section s[] = {
-        {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9},    /* Sec. 3.2, phi = 1.62 */
-        {0.5, 0.03, 0.0, 70e9, 0.33, 2700.0, 0.0},     /* slender, Cowper */
-        {0.02, 0.08, 0.05, 200e9, 0.29, 7800.0, 0.0},  /* short tube, Cowper */
-        {1.0, 0.01, 0.004, 110e9, 0.0, 4400.0, 0.75}}; /* nu = 0 */
+        {0.06, 0.05, 0.0, 210e9, 0.4, 7850.0, 0.9, 0.0, 0.0, 0.0},    /* Sec. 3.2, phi = 1.62 */
+        {0.5, 0.03, 0.0, 70e9, 0.33, 2700.0, 0.0, 0.0, 0.0, 0.0},     /* slender, Cowper */
+        {0.02, 0.08, 0.05, 200e9, 0.29, 7800.0, 0.0, 0.0, 0.0, 0.0},  /* short tube, Cowper */
+        {1.0, 0.01, 0.004, 110e9, 0.0, 4400.0, 0.75, 0.0, 0.0, 0.0}}; /* nu = 0 */
     return &s[k];
 }
 
@@ -317,7 +317,7 @@ START_TEST(test_gyroscopic_rayleigh_beam)
 {
     enum { NEL = 30, N = 2 * (NEL + 1) };
     const double L = 0.6;
-    rd_timo_section s = {L / NEL, 0.05, 0.0, 210e9, 0.3, 7850.0, 1e12};
+    rd_timo_section s = {L / NEL, 0.05, 0.0, 210e9, 0.3, 7850.0, 1e12, 0.0, 0.0, 0.0};
     rd_timo_element e;
     ck_assert_int_eq(rd_timoshenko_element(&s, &e), 0);
     static double K[N * N], M[N * N], J[N * N], lam[2 * N];
