@@ -27,10 +27,12 @@ extern const rd_block_type rd_block_sig_constant;
 extern const rd_block_type rd_block_sig_envelope;
 extern const rd_block_type rd_block_sig_gain;
 extern const rd_block_type rd_block_sig_lag;
+extern const rd_block_type rd_block_sig_onoff;
 extern const rd_block_type rd_block_sig_pid;
 extern const rd_block_type rd_block_sig_rate_limit;
 extern const rd_block_type rd_block_sig_saturation;
 extern const rd_block_type rd_block_sig_sum;
+extern const rd_block_type rd_block_source_step;
 extern const rd_block_type rd_block_source_table;
 
 /* rd_source_table_set - replace the points of a `source.table` block b with

@@ -22,10 +22,12 @@ static const rd_block_type *const registry[] = {
     &rd_block_sig_envelope,
     &rd_block_sig_gain,
     &rd_block_sig_lag,
+    &rd_block_sig_onoff,
     &rd_block_sig_pid,
     &rd_block_sig_rate_limit,
     &rd_block_sig_saturation,
     &rd_block_sig_sum,
+    &rd_block_source_step,
     &rd_block_source_table,
     NULL /* sentinel: keep last */
 };

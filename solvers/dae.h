@@ -37,6 +37,19 @@ typedef int (*rd_dae_root_fn)(void *user, double t, const double *y, const doubl
  * The driver appends it to its own message after "; ". */
 typedef void (*rd_dae_describe_fn)(void *user, char *buf, size_t len);
 
+/* At an event: found holds the nroots flags of the roots found at t (+1 the
+ * function rose through 0, -1 fell, 0 did not cross; IDAGetRootInfo's), or
+ * is NULL at the time next_event gave. The DAE updates its discrete state and
+ * returns a combination of the RD_DAE_EVENT_* bits, or < 0 (fatal). */
+typedef int (*rd_dae_event_fn)(void *user, double t, const double *y, const double *yp,
+                               const int *found);
+
+/* The time [s] of the next time event after the present state, INFINITY when none. */
+typedef double (*rd_dae_next_event_fn)(void *user);
+
+#define RD_DAE_EVENT_REINIT 1 /* the system changed at t: the driver re-initialises IDA there */
+#define RD_DAE_EVENT_REPORT 2 /* a root the run's on_root callback is to see */
+
 typedef struct rd_dae {
     size_t n;                    /* unknowns, >= 1 */
     void *user;                  /* passed to every callback; not owned */
@@ -55,6 +68,11 @@ typedef struct rd_dae {
     const int *root_dir;  /* nroots: +1 rising, -1 falling, 0 either; NULL = 0 for all */
     rd_dae_root_fn roots; /* required when nroots > 0 */
     rd_dae_describe_fn describe_failure; /* may be NULL */
+    /* Optional discrete events (ida_driver.h, rd_sim_run): NULL event = every
+     * root is reported to on_root and nothing is re-initialised; NULL
+     * next_event = no time events. */
+    rd_dae_event_fn event;
+    rd_dae_next_event_fn next_event;
 } rd_dae;
 
 #endif

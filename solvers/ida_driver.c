@@ -50,6 +50,10 @@ struct rd_sim {
     double jt;
     bool jvalid;
     long jpairs;
+    /* discrete events (dae.h: event, next_event) */
+    int *found;   /* nroots: IDAGetRootInfo */
+    double tstop; /* the stop time IDA has: t_end or the next time event */
+    long events;  /* re-initialisations after an event */
 };
 
 rd_sim_opts rd_sim_opts_default(void)
@@ -189,7 +193,8 @@ static int set_roots(rd_sim *s)
     if (d->nroots <= 0)
         return RD_OK;
     s->root_dir = malloc((size_t)d->nroots * sizeof(int));
-    if (!s->root_dir)
+    s->found = calloc((size_t)d->nroots, sizeof(int));
+    if (!s->root_dir || !s->found)
         return RD_ENOMEM;
     for (int i = 0; i < d->nroots; i++)
         s->root_dir[i] = d->root_dir ? d->root_dir[i] : 0;
@@ -480,6 +485,95 @@ static int budget_used(rd_sim *s)
     return RD_ESOLVER;
 }
 
+/* ---- discrete events (dae.h) ---- */
+
+/* Restart IDA at t from the state the event left: IDAReInit with the
+ * solution at t, then IDACalcIC (IDA_YA_YDP_INIT). IDAReInit alone is not
+ * enough: the new discrete state makes the old y' inconsistent (a switched
+ * voltage jumps a coil's di/dt) and the algebraic unknowns (massless
+ * velocities, signal states' rates) jump, so BDF would restart at order 1
+ * from a residual that is not 0 and fail its Newton iteration or shrink the
+ * step to nothing. YA_YDP keeps every differential unknown (positions,
+ * velocities with mass, coil currents, lag states: continuous through the
+ * event) and solves for the algebraic ones and all derivatives. */
+static int reinit_after_event(rd_sim *s, double t)
+{
+    if (s->yS) {
+        set_err(s, "an event at t = %.9g s: events are not supported with sensitivities", t);
+        return RD_EINVAL;
+    }
+    int rc = check_flag(s, IDAReInit(s->ida, t, s->y, s->yp), "IDAReInit");
+    double tic = t + (s->opts.ic_horizon > 0 ? s->opts.ic_horizon : 1e-3);
+    char what[80];
+    snprintf(what, sizeof(what), "IDACalcIC (after an event at t = %.9g s)", t);
+    if (rc == RD_OK)
+        rc = check_flag(s, IDACalcIC(s->ida, IDA_YA_YDP_INIT, tic), what);
+    if (rc != RD_OK)
+        add_culprit(s);
+    if (rc == RD_OK)
+        rc = check_flag(s, IDAGetConsistentIC(s->ida, s->y, s->yp), "IDAGetConsistentIC");
+    s->events++;
+    s->tstop = NAN; /* IDAReInit may drop the stop time: set it again */
+    return rc;
+}
+
+/* The DAE's event at t (found NULL: a time event); *report: on_root is to
+ * see it. Without an event callback every root is reported. */
+static int handle_event(rd_sim *s, double t, const int *found, bool *report)
+{
+    *report = found != NULL;
+    if (!s->dae.event)
+        return RD_OK;
+    int ev =
+        s->dae.event(s->dae.user, t, N_VGetArrayPointer(s->y), N_VGetArrayPointer(s->yp), found);
+    if (ev < 0) {
+        set_err(s, "the event at t = %.9g s failed (%d)", t, ev);
+        return RD_ESOLVER;
+    }
+    *report = (ev & RD_DAE_EVENT_REPORT) != 0;
+    return (ev & RD_DAE_EVENT_REINIT) ? reinit_after_event(s, t) : RD_OK;
+}
+
+/* IDA's stop time: t_end, or the next time event before it, which IDA then
+ * reaches exactly (the step there ends at it, so the discontinuity that
+ * follows is never inside a step). A time event due already fires here. */
+static int set_stop(rd_sim *s, double t_end)
+{
+    double next = s->dae.next_event ? s->dae.next_event(s->dae.user) : INFINITY;
+    for (int guard = 0; next <= s->t && guard < 100; guard++) {
+        bool report;
+        int rc = handle_event(s, s->t, NULL, &report);
+        if (rc != RD_OK)
+            return rc;
+        next = s->dae.next_event(s->dae.user);
+    }
+    double stop = next < t_end ? next : t_end;
+    if (stop == s->tstop)
+        return RD_OK;
+    s->tstop = stop;
+    return check_flag(s, IDASetStopTime(s->ida, stop), "IDASetStopTime");
+}
+
+/* After a step to tret that IDA returned with flag: a root or a time event. */
+static int after_step(rd_sim *s, int flag, double tret, double t_end, rd_sim_out_fn on_root,
+                      void *user)
+{
+    bool report = false;
+    int rc = RD_OK;
+    if (flag == IDA_ROOT_RETURN) {
+        rc = check_flag(s, IDAGetRootInfo(s->ida, s->found), "IDAGetRootInfo");
+        if (rc == RD_OK)
+            rc = handle_event(s, tret, s->found, &report);
+    } else if (flag == IDA_TSTOP_RETURN && tret < t_end) {
+        s->tstop = NAN; /* reached: IDA disables it */
+        rc = handle_event(s, tret, NULL, &report);
+    }
+    if (rc == RD_OK && report && on_root &&
+        on_root(user, tret, N_VGetArrayPointer(s->y), N_VGetArrayPointer(s->yp)))
+        rc = RD_EINTR;
+    return rc;
+}
+
 int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out_fn out,
                rd_sim_out_fn on_root, void *user)
 {
@@ -492,10 +586,10 @@ int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out
     }
     if (dt_out <= 0)
         dt_out = t_end - s->t;
-    rc = check_flag(s, IDASetStopTime(s->ida, t_end), "IDASetStopTime");
+    s->tstop = NAN;
     while (rc == RD_OK && s->t < t_end) {
         double tret = s->t;
-        if ((rc = budget_used(s)) != RD_OK)
+        if ((rc = budget_used(s)) != RD_OK || (rc = set_stop(s, t_end)) != RD_OK)
             return rc;
         int flag = IDASolve(s->ida, t_end, &tret, s->y, s->yp, IDA_ONE_STEP);
         if (flag < 0)
@@ -510,11 +604,10 @@ int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out
         if (!out)
             while (s->next_out <= tret)
                 s->next_out += dt_out;
-        if (rc == RD_OK && flag == IDA_ROOT_RETURN && on_root &&
-            on_root(user, tret, N_VGetArrayPointer(s->y), N_VGetArrayPointer(s->yp)))
-            rc = RD_EINTR;
         s->t = tret;
-        if (flag == IDA_TSTOP_RETURN)
+        if (rc == RD_OK)
+            rc = after_step(s, flag, tret, t_end, on_root, user);
+        if (flag == IDA_TSTOP_RETURN && tret >= t_end)
             break;
     }
     return rc;
@@ -558,6 +651,7 @@ void rd_sim_stats_get(const rd_sim *s, rd_sim_stats *st)
     if (s->yS && IDAGetSensNumResEvals(s->ida, &v) == IDA_SUCCESS)
         st->sens_res_evals = v;
     st->sens_jac_pairs = s->jpairs;
+    st->events = s->events;
 }
 
 const char *rd_sim_errmsg(const rd_sim *s)
@@ -590,6 +684,7 @@ void rd_sim_free(rd_sim **ps)
     free(s->jyp);
     free(s->jval);
     free(s->root_dir);
+    free(s->found);
     if (s->ctx)
         SUNContext_Free(&s->ctx);
     free(s);

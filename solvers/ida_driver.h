@@ -76,6 +76,7 @@ typedef struct rd_sim_stats {
     const char *linear; /* "dense" | "band" | "klu" (static) */
     size_t unknowns, nnz, bandwidth;
     long sens_res_evals, sens_jac_pairs; /* sensitivity residuals, J(0)/J(1) pairs made */
+    long events;                         /* re-initialisations after a discrete event (dae.h) */
 } rd_sim_stats;
 
 /* Called at an output time or a root t [s] with the state y and y' (n each,
@@ -101,7 +102,14 @@ int rd_sim_create(rd_sim **s, const rd_dae *dae, const rd_sim_opts *opts, double
  * be NULL; user goes to both. Returns RD_OK, RD_EINTR (a callback asked to
  * stop), RD_ENOMEM, or RD_ESOLVER with a message naming the time, IDA's flag
  * and message and the DAE's describe_failure text. The steps of the whole sim
- * are bounded by opts.max_steps: RD_ESOLVER when they are used up. */
+ * are bounded by opts.max_steps: RD_ESOLVER when they are used up.
+ * Discrete events (dae.h: event, next_event): IDA stops exactly at every
+ * root and at every time event (its stop time); the DAE's event callback
+ * updates its discrete state there and, when it asks, IDA is re-initialised
+ * at that time (IDAReInit, then IDACalcIC with IDA_YA_YDP_INIT: the
+ * differential unknowns kept, the algebraic ones and every derivative made
+ * consistent with the new state); only roots it marks for reporting reach
+ * on_root. Not with sensitivities (RD_EINVAL at the first event). */
 int rd_sim_run(rd_sim *s, double t_end, double dt_out, bool at_start, rd_sim_out_fn out,
                rd_sim_out_fn on_root, void *user);
 

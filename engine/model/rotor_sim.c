@@ -8,13 +8,15 @@
 #include <string.h>
 
 #include "base/rd_status.h"
+#include "model/events.h"
 #include "model/static_eq.h"
 
 struct rd_rotor_sim {
     rd_model *m; /* borrowed */
     rd_speed speed;
     double *id, *atol;    /* 2N each, owned; the DAE points at them */
-    int root_dir;         /* +1: sin(phi) rising through 0 */
+    int *root_dir;        /* nroots: +1 for sin(phi) rising through 0, 0 for the events */
+    int npoincare;        /* 1: root 0 is the once-per-revolution one */
     rd_dae dae;           /* user = this sim */
     rd_sim *sim;          /* owned */
     rd_solver_auto sauto; /* the options in effect and why (solver_auto.h) */
@@ -85,16 +87,38 @@ static int dae_jacobian(void *user, double t, double cj, const double *y, const 
     return rc;
 }
 
-/* sin(phi) rises through 0 exactly at phi = 2 pi k (root direction +1) */
+/* sin(phi) rises through 0 exactly at phi = 2 pi k (root direction +1),
+ * then the blocks' event roots (events.h) */
 static int dae_roots(void *user, double t, const double *y, const double *yp, double *g)
 {
-    (void)y;
-    (void)yp;
     rd_rotor_sim *s = user;
-    double w, wd, phi;
-    rd_speed_eval(&s->speed, t, &w, &wd, &phi);
-    g[0] = sin(phi);
-    return 0;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t, &c);
+    if (s->npoincare)
+        g[0] = sin(c.phi);
+    return s->dae.nroots > s->npoincare ? rd_model_event_roots(s->m, &c, y, yp, g + s->npoincare)
+                                        : 0;
+}
+
+/* A root (found) or a time event (found NULL): the blocks' discrete states
+ * (re-initialise when one changed); the revolution root is the caller's. */
+static int dae_event(void *user, double t, const double *y, const double *yp, const int *found)
+{
+    (void)y, (void)yp;
+    rd_rotor_sim *s = user;
+    rd_ctx c;
+    rd_rotor_sim_ctx(s, t, &c);
+    int ev = found && s->npoincare && found[0] ? RD_DAE_EVENT_REPORT : 0;
+    bool blocks = !found || s->dae.nroots > s->npoincare;
+    if (blocks && rd_model_event_apply(s->m, &c, found ? found + s->npoincare : NULL) > 0)
+        ev |= RD_DAE_EVENT_REINIT;
+    return ev;
+}
+
+static double dae_next_event(void *user)
+{
+    rd_rotor_sim *s = user;
+    return rd_model_event_next(s->m);
 }
 
 /* The force balance with the largest residual at the last residual call,
@@ -163,10 +187,17 @@ static void fill_unknowns(rd_rotor_sim *s)
     }
 }
 
-static void make_dae(rd_rotor_sim *s, bool poincare)
+/* The DAE of s; with events, the blocks' root functions after the
+ * revolution root and their time events. RD_OK or RD_ENOMEM. */
+static int make_dae(rd_rotor_sim *s, bool poincare, bool events)
 {
     const rd_model *m = s->m;
-    s->root_dir = 1;
+    int nev = events ? rd_model_event_nroots(m) : 0;
+    s->npoincare = poincare ? 1 : 0;
+    s->root_dir = calloc((size_t)(s->npoincare + nev) + 1, sizeof(int));
+    if (!s->root_dir)
+        return RD_ENOMEM;
+    s->root_dir[0] = s->npoincare;
     s->dae = (rd_dae){.n = 2 * m->ndof,
                       .user = s,
                       .residual = dae_residual,
@@ -177,10 +208,13 @@ static void make_dae(rd_rotor_sim *s, bool poincare)
                       .bandwidth = m->bandwidth,
                       .id = s->id,
                       .atol = s->atol,
-                      .nroots = poincare ? 1 : 0,
-                      .root_dir = &s->root_dir,
+                      .nroots = s->npoincare + nev,
+                      .root_dir = s->root_dir,
                       .roots = dae_roots,
-                      .describe_failure = dae_describe};
+                      .describe_failure = dae_describe,
+                      .event = events ? dae_event : NULL,
+                      .next_event = events ? dae_next_event : NULL};
+    return RD_OK;
 }
 
 static rd_sim_opts sim_opts(const rd_solver_opts *o)
@@ -235,6 +269,7 @@ static void sim_release(rd_rotor_sim *s)
     rd_sim_free(&s->sim);
     free(s->id);
     free(s->atol);
+    free(s->root_dir);
     free(s);
 }
 
@@ -264,7 +299,15 @@ static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0
     /* settings the netlist left open are chosen for the highest speed of the program */
     rd_solver_auto_choose(m, fmax(fabs(sp->w0), sp->rate != 0.0 ? fabs(sp->w1) : 0.0), &s->sauto);
     fill_unknowns(s);
-    make_dae(s, poincare);
+    /* discrete states from their start; a run with sensitivities keeps them
+     * frozen (the driver's events do not carry sensitivities) */
+    bool events = sens->n == 0;
+    if (events)
+        rd_model_events_reset(m, t0);
+    if (make_dae(s, poincare, events) != RD_OK) {
+        sim_release(s);
+        return RD_ENOMEM;
+    }
     rd_sim_opts o = sim_opts(&s->sauto.opts);
     /* IDACalcIC's time scale: a fraction of a revolution or 1 ms */
     double w = fabs(sp->w0) > 1.0 ? fabs(sp->w0) : 1.0;

@@ -281,6 +281,37 @@ struct rd_block_type {
      * ports' own names (a shaft's named stations), or -1. Connections and
      * signals resolve names through rd_block_port_index. Optional. */
     int (*port_alias)(const rd_block *b, const char *name);
+
+    /* Discrete events (onoff, source.step; netlist-schema §9, events): a
+     * block with a discrete state kept in its instance, which changes only at
+     * events; between events its residual and outputs are smooth functions of
+     * (ctx, q, v, a, inputs) and of that state. A transient run stops exactly at
+     * every event (an IDA root of event_roots, or the time event_time gives,
+     * reached as IDA's stop time), calls event_apply and, when the state
+     * changed, re-initialises IDA there (engine/model/events.c). */
+
+    /* event_nroots - the number of root functions of every instance (0: none). */
+    int event_nroots;
+
+    /* event_roots - g[event_nroots] at this state: an event where a g_i
+     * crosses 0. Pure like residual. Required when event_nroots > 0. */
+    int (*event_roots)(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
+                       const double *a, double *g);
+
+    /* event_time - the time [s] of the block's next time event in its
+     * present discrete state (source.step: its step time until it fired),
+     * INFINITY when none. Optional. */
+    double (*event_time)(const rd_block *b);
+
+    /* event_apply - at an event at c (root: the index of the root function
+     * that crossed, dir +1 rising / -1 falling; root = -1: a time event of
+     * event_time) update the discrete state; true when it changed. Required
+     * with event_roots or event_time. */
+    bool (*event_apply)(rd_block *b, const rd_ctx *c, int root, int dir);
+
+    /* event_reset - the discrete state at the start of a run at time t0 [s].
+     * Required with event_apply. */
+    void (*event_reset)(rd_block *b, double t0);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else
