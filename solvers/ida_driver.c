@@ -54,6 +54,9 @@ struct rd_sim {
     int *found;   /* nroots: IDAGetRootInfo */
     double tstop; /* the stop time IDA has: t_end or the next time event */
     long events;  /* re-initialisations after an event */
+    /* IDA's counters before the last IDAReInit (which zeroes them): steps,
+     * residuals, Jacobians, error-test and nonlinear failures, iterations */
+    long before[6];
 };
 
 rd_sim_opts rd_sim_opts_default(void)
@@ -502,6 +505,10 @@ static int reinit_after_event(rd_sim *s, double t)
         set_err(s, "an event at t = %.9g s: events are not supported with sensitivities", t);
         return RD_EINVAL;
     }
+    rd_sim_stats st;
+    rd_sim_stats_get(s, &st);
+    long now[6] = {st.steps, st.res_evals, st.jac_evals, st.err_fails, st.nl_fails, st.nl_iters};
+    memcpy(s->before, now, sizeof(now));
     int rc = check_flag(s, IDAReInit(s->ida, t, s->y, s->yp), "IDAReInit");
     double tic = t + (s->opts.ic_horizon > 0 ? s->opts.ic_horizon : 1e-3);
     char what[80];
@@ -638,6 +645,10 @@ void rd_sim_stats_get(const rd_sim *s, rd_sim_stats *st)
         st->nl_fails = v;
     if (IDAGetNumNonlinSolvIters(s->ida, &v) == IDA_SUCCESS)
         st->nl_iters = v;
+    long *acc[6] = {&st->steps,     &st->res_evals, &st->jac_evals,
+                    &st->err_fails, &st->nl_fails,  &st->nl_iters};
+    for (int k = 0; k < 6; k++)
+        *acc[k] += s->before[k];
     memcpy(st->order_hist, s->order_hist, sizeof(st->order_hist));
     st->h_min = isfinite(s->h_min) ? s->h_min : 0;
     st->h_max = s->h_max;

@@ -34,6 +34,7 @@
 #define TMP RD_BINARY_DIR "/tests/bounds_tmp"
 #define JEFFCOTT RD_SOURCE_DIR "/examples/linear/jeffcott.yaml"
 #define MRD_SMALL RD_SOURCE_DIR "/tests/data/rotor_mrd_small.yaml"
+#define ONOFF_SMALL RD_SOURCE_DIR "/tests/data/onoff_small.yaml"
 
 /* The messages of a check, one per line. */
 typedef struct msgs {
@@ -102,6 +103,7 @@ static const struct {
     {"shaft.timoshenko", MRD_SMALL, "shaft"},
     {"bearing.ball", MRD_SMALL, "brg_l"},
     {"mrd.squeeze_film", MRD_SMALL, "mrd_l"},
+    {"onoff", ONOFF_SMALL, "sw"},
 };
 
 START_TEST(test_block_count_bounds)
@@ -130,7 +132,7 @@ START_TEST(test_block_count_bounds)
             }
             checked++;
         }
-    ck_assert_uint_eq(checked, 5); /* segments, balls, coil_turns, nodes, table_nodes */
+    ck_assert_uint_eq(checked, 6); /* segments, balls, coil_turns, nodes, table_nodes, initial */
     /* `rotordyn blocks` documents the ranges */
     const char *args[] = {"blocks", "mrd.squeeze_film", NULL};
     ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/blk.out", TMP "/blk.err", args)), 0);

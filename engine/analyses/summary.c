@@ -79,6 +79,10 @@ void rd_json_stats(rd_json *j, const rd_sim_stats *st)
     rd_json_number(j, st->h_min);
     rd_json_key(j, "step_max_s");
     rd_json_number(j, st->h_max);
+    if (st->events > 0) { /* re-initialisations after onoff / source.step events */
+        rd_json_key(j, "events");
+        rd_json_int(j, st->events);
+    }
     rd_json_end_object(j);
 }
 
