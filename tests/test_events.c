@@ -1,6 +1,7 @@
 /* test_events.c - discrete events of signal blocks (netlist-schema §9, events;
  * blocks/sig_onoff.c, source_step.c, engine/model/events.c, the event loop of
- * solvers/ida_driver.c).
+ * solvers/ida_driver.c), and the control metrics of a `transient`
+ * (engine/analyses/control_metrics.c) on closed forms.
  *
  * onoff on a piecewise-linear input switches at the closed-form crossing
  * times to IDA's root-finding tolerance, and the coil it drives follows the
@@ -29,6 +30,7 @@
 #include "model/model.h"
 #include "model/rotor_sim.h"
 #include "model/signals.h"
+#include "model/state_file.h"
 #include "base/rd_math.h"
 #include "base/rd_status.h"
 #include "support/rd_test.h"
@@ -293,6 +295,97 @@ START_TEST(test_step_lag)
 }
 END_TEST
 
+/* ---- control metrics of a transient ---- */
+
+START_TEST(test_transient_metrics)
+{
+    /* A damped isotropic mass-spring (m = 1 kg, k = 400 N/m, c = 4 N s/m) from
+     * the state file of the circular eigen-whirl z = R e^{lambda t}, lambda =
+     * -s + i w_d (s = c/2m = 2/s, w_d = sqrt(k/m - s^2)): its radius is R
+     * e^{-s t} exactly, so peak_amplitude = R at peak_time 0 and the time
+     * above R/2 is ln 2 / s; the spring transmits k R and the damper c |lambda|
+     * R at most (at t = 0). A coil (L = 0.3 H, R_c = 6 Ohm) behind a
+     * source.step 0 -> 12 V at ts = 0.1 s drives the current of an MR damper
+     * at rest: i = I (1 - e^{-(t - ts)/tau}), I = 2 A, tau = 50 ms, so over
+     * [0, T = 0.5 s] current_max = i(T), current_rms = sqrt(S/T) and
+     * coil_energy = R_c S with S = I^2 (T' - 2 tau (1 - e^{-T'/tau}) + tau/2
+     * (1 - e^{-2T'/tau})), T' = T - ts. Tolerances: the trapezoid rule on the
+     * rows (dt = 0.5 ms) errs by (dt/tau)^2/12 = 8e-6 relative (5e-5 allowed),
+     * the linear interpolation of the crossing by (s dt)^2/8 = 1.3e-7 of it
+     * (1e-5 s allowed), the values at t = 0 are the state file's (1e-12). */
+    static const char *const net =
+        "netlist: 1\n"
+        "blocks:\n"
+        "  - {name: mass, type: mass.point2, params: {mass: 1 kg}}\n"
+        "  - {name: spr, type: spring.linear, params: {kxx: 400 N/m, kyy: 400 N/m}}\n"
+        "  - {name: dmp, type: damper.linear, params: {cxx: 4 N*s/m, cyy: 4 N*s/m}}\n"
+        "  - name: mrd\n"
+        "    type: mrd.squeeze_film\n"
+        "    params: {length: 50 mm, radius: 75 mm, clearance: 1 mm, coil_turns: 100}\n"
+        "  - {name: ring, type: mass.point2, params: {mass: 0.23 kg}}\n"
+        "  - {name: st, type: source.step, params: {time: 0.1 s, final: 12}}\n"
+        "  - {name: coil, type: coil.rl, params: {inductance: 0.3 H, resistance: 6 Ohm}}\n"
+        "connections:\n"
+        "  - [mass.p, spr.a, dmp.a]\n"
+        "  - [spr.b, dmp.b, ground]\n"
+        "  - [mrd.journal, ring.p]\n"
+        "  - [mrd.housing, ground]\n"
+        "signals: [[st.out, coil.u], [coil.current, mrd.current]]\n"
+        "solver: {rtol: 1e-9, atol: {displacement: 1e-13 m, velocity: 1e-10 m/s}}\n";
+    const char *src = rd_test_write(tmpdir, "whirl.yaml", net);
+    char src_path[512];
+    snprintf(src_path, sizeof src_path, "%s", src);
+    rd_model *m = rd_test_model(src_path, NULL, 0);
+    double R = 1e-3, s = 2.0, wd = sqrt(400.0 - 4.0);
+    double *y = calloc(2 * m->ndof + 1, sizeof(double)),
+           *yp = calloc(2 * m->ndof + 1, sizeof(double));
+    int mb = rd_model_find_block(m, "mass");
+    size_t dx = rd_model_port_dof(m, mb, 0, 0), dy = rd_model_port_dof(m, mb, 0, 1);
+    /* z = R, z' = lambda R, z'' = lambda^2 R */
+    y[2 * dx] = R, y[2 * dx + 1] = -s * R, y[2 * dy + 1] = wd * R;
+    yp[2 * dx] = -s * R, yp[2 * dy] = wd * R;
+    yp[2 * dx + 1] = (s * s - wd * wd) * R, yp[2 * dy + 1] = -2 * s * wd * R;
+    char state[600];
+    snprintf(state, sizeof state, "%s/whirl_state.csv", tmpdir);
+    ck_assert_int_eq(rd_state_write(state, m, 0, 0, 0, y, yp, NULL), RD_OK);
+    free(y);
+    free(yp);
+    rd_model_free(&m);
+    char an[1024];
+    snprintf(an, sizeof an,
+             "  - {name: tr, type: transient, speed: 0 rad/s, t_stop: 0.5 s, dt_out: 0.5 ms, "
+             "initial: %s, node: [mass.x, mass.y], limit: 0.5 mm, outputs: [coil.current]}\n",
+             state);
+    ck_assert_int_eq(rd_test_run_netlist(src_path, tmpdir, "tr", NULL, an), 0);
+    char *js = rd_test_read_out(tmpdir, "tr", "summary.json");
+    double peak = strtod(rd_test_json_at(js, "peak_amplitude"), NULL);
+    double tpk = strtod(rd_test_json_at(js, "peak_time"), NULL);
+    double above = strtod(rd_test_json_at(js, "time_above_limit"), NULL);
+    double fs = strtod(rd_test_json_at(js, "support_force_max_spr"), NULL);
+    double fd = strtod(rd_test_json_at(js, "support_force_max_dmp"), NULL);
+    double imax = strtod(rd_test_json_at(js, "current_max_mrd"), NULL);
+    double irms = strtod(rd_test_json_at(js, "current_rms_mrd"), NULL);
+    double E = strtod(rd_test_json_at(js, "coil_energy_coil"), NULL);
+    double T = 0.5, Tp = T - 0.1, tau = 0.05, I = 2.0;
+    double S = I * I * (Tp - 2 * tau * (1 - exp(-Tp / tau)) + 0.5 * tau * (1 - exp(-2 * Tp / tau)));
+    fprintf(stderr,
+            "transient metrics: peak %.9g m at %g s, above %.9g s (ln2/s %.9g), spring %.9g N "
+            "(%.9g), damper %.9g N (%.9g), i_max %.9g A (%.9g), i_rms %.9g A (%.9g), E %.9g J "
+            "(%.9g)\n",
+            peak, tpk, above, log(2) / s, fs, 400 * R, fd, 4 * 20 * R, imax,
+            I * (1 - exp(-Tp / tau)), irms, sqrt(S / T), E, 6 * S);
+    ck_assert_double_le(fabs(peak - R), 1e-12 * R);
+    ck_assert_double_eq(tpk, 0.0);
+    ck_assert_double_le(fabs(above - log(2) / s), 1e-5);
+    ck_assert_double_le(fabs(fs - 400 * R), 1e-12 * fs);
+    ck_assert_double_le(fabs(fd - 4 * 20 * R), 1e-12 * fd);
+    ck_assert_double_le(fabs(imax - I * (1 - exp(-Tp / tau))), ALLOW * I);
+    ck_assert_double_le(fabs(irms - sqrt(S / T)), 5e-5 * irms);
+    ck_assert_double_le(fabs(E - 6 * S), 5e-5 * E);
+    free(js);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("events");
@@ -302,6 +395,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_onoff_hysteresis);
     tcase_add_test(tc, test_onoff_needs_hysteresis);
     tcase_add_test(tc, test_step_lag);
+    tcase_add_test(tc, test_transient_metrics);
     tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
     return s;

@@ -1,7 +1,9 @@
 /* an_transient.c - the `transient` analysis (netlist-schema §7): integrate
  * from rest, static equilibrium or a state file and write `time[s]` + signals,
  * and the final state (NAME_state.csv, engine/model/state_file.h) so another run
- * can continue from it with `initial: FILE`. */
+ * can continue from it with `initial: FILE`; the control metrics of the run
+ * (control_metrics.h; the amplitude ones of `node`, or of the default node
+ * when the model has one). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,8 +11,10 @@
 
 #include "analyses/an_common.h"
 #include "analyses/analysis.h"
+#include "analyses/control_metrics.h"
 #include "base/fileio.h"
 #include "base/rd_status.h"
+#include "model/signals.h"
 #include "model/state_file.h"
 
 typedef struct tr_cfg {
@@ -22,10 +26,14 @@ typedef struct tr_cfg {
     rd_state state; /* initial: FILE */
     rd_signal *sig;
     size_t nsig;
+    rd_signal node[2]; /* the amplitude metrics' node */
+    bool has_node;
+    double limit; /* [m], 0: none */
     char *file, *state_file;
 } tr_cfg;
 
-static const char *const tr_keys[] = {"speed", "t_stop", "dt_out", "initial", NULL};
+static const char *const tr_keys[] = {"speed", "t_stop", "dt_out", "initial",
+                                      "node",  "limit",  NULL};
 
 static void tr_free(void *p)
 {
@@ -37,6 +45,26 @@ static void tr_free(void *p)
     free(c->state_file);
     rd_state_free(&c->state);
     free(c);
+}
+
+/* `node` (else the default node, when the model has one: no amplitude
+ * metrics without) and `limit`. */
+static int tr_parse_node(const rd_an_env *env, const rd_node *an, tr_cfg *c, rd_diag *d)
+{
+    int rc = rd_an_quantity(env, an, "limit", RD_LENGTH, false, 0, &c->limit, NULL, d);
+    if (!rd_node_get(an, "node")) {
+        c->has_node = rd_an_default_node(env->m, c->node) == RD_OK;
+        return rc;
+    }
+    rd_signal *node = NULL;
+    size_t n = 0;
+    rc |= rd_an_node(env, an, &node, &n, d);
+    if (rc == RD_OK && node && n == 2) {
+        c->node[0] = node[0], c->node[1] = node[1];
+        c->has_node = true;
+    }
+    free(node);
+    return rc;
 }
 
 static int tr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
@@ -67,23 +95,48 @@ static int tr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     }
     if (rc == RD_OK && c->nsig == 0)
         rc = rd_an_default_outputs(env->m, an, &c->sig, &c->nsig, d);
+    rc |= tr_parse_node(env, an, c, d);
     c->file = rd_an_outfile(env, an, "transient.csv");
     c->state_file = c->file ? rd_an_sibling(c->file, "_state") : NULL;
     *out = c;
     return rc == RD_OK ? RD_OK : RD_EINVAL;
 }
 
+typedef struct tr_state {
+    rd_trace tr;
+    const tr_cfg *c;
+    rd_ctrl_metrics cm;
+    bool cm_error;
+} tr_state;
+
+/* A row of the trace, then of the control metrics. */
+static int tr_row(void *user, const rd_ctx *c, const double *y, const double *yp)
+{
+    tr_state *s = user;
+    int stop = rd_trace_row(&s->tr, c, y, yp);
+    if (s->tr.eval_error || s->cm_error)
+        return stop;
+    double xy[2] = {0, 0};
+    if (s->c->has_node && rd_signals_eval(s->tr.m, s->c->node, 2, c, y, yp, xy) != 0)
+        s->cm_error = true;
+    if (!s->cm_error && rd_ctrl_row(&s->cm, c, y, yp, hypot(xy[0], xy[1])) != 0)
+        s->cm_error = true;
+    return stop;
+}
+
 static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     tr_cfg *c = p;
-    rd_trace tr;
-    int rc = rd_trace_open(&tr, env, c->file, c->sig, c->nsig, c->t_stop,
+    tr_state st = {.c = c};
+    int rc = rd_trace_open(&st.tr, env, c->file, c->sig, c->nsig, c->t_stop,
                            rd_an_string(c->an, "name", "transient"));
     if (rc != RD_OK) {
         rd_report_fail(rep, "cannot write %s", c->file);
         return rc;
     }
     rd_report_add_file(rep, c->file, "timeseries");
+    st.cm_error = rd_ctrl_init(&st.cm, env->m, c->limit) != RD_OK;
+    st.cm.amplitude = c->has_node;
     rd_rotor_sim *sim = NULL;
     double t0 = 0.0;
     if (c->initial == 2) {
@@ -100,7 +153,7 @@ static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
                                  c->initial ? RD_INIT_STATIC : RD_INIT_REST, NULL, NULL, false);
     }
     if (rc == RD_OK)
-        rc = rd_rotor_sim_run(sim, t0 + c->t_stop, c->dt_out, true, rd_trace_row, NULL, &tr);
+        rc = rd_rotor_sim_run(sim, t0 + c->t_stop, c->dt_out, true, tr_row, NULL, &st);
     if (rc == RD_OK && c->state_file) {
         const double *y, *yp;
         rd_ctx cx;
@@ -110,7 +163,10 @@ static int tr_run(const rd_an_env *env, void *p, rd_an_report *rep)
             rd_report_add_file(rep, c->state_file, "state");
     }
     rd_an_finish_sim(env, sim, rc, rep);
-    rc = rd_trace_close(&tr, rc, rep);
+    rc = rd_trace_close(&st.tr, rc, rep);
+    if (!st.cm_error)
+        rd_ctrl_report(&st.cm, rep);
+    rd_ctrl_free(&st.cm);
     rd_rotor_sim_free(&sim);
     if (rep->status[0] != 'f')
         rd_an_plot(env, c->an, c->file, "transient", rep);

@@ -24,6 +24,7 @@ int rd_ctrl_init(rd_ctrl_metrics *cm, rd_model *m, double limit)
 {
     memset(cm, 0, sizeof(*cm));
     cm->m = m;
+    cm->amplitude = true;
     cm->limit = limit;
     int rc = RD_OK;
     for (size_t i = 0; i < m->nblocks && rc == RD_OK; i++) {
@@ -123,10 +124,12 @@ void rd_ctrl_report(const rd_ctrl_metrics *cm, rd_an_report *rep)
 {
     if (cm->rows == 0)
         return;
-    rd_report_num(rep, "peak_amplitude", cm->peak, "m");
-    rd_report_num(rep, "peak_speed", cm->peak_speed, "rad/s");
-    rd_report_num(rep, "peak_time", cm->peak_time, "s");
-    if (cm->limit > 0) {
+    if (cm->amplitude) {
+        rd_report_num(rep, "peak_amplitude", cm->peak, "m");
+        rd_report_num(rep, "peak_speed", cm->peak_speed, "rad/s");
+        rd_report_num(rep, "peak_time", cm->peak_time, "s");
+    }
+    if (cm->amplitude && cm->limit > 0) {
         rd_report_num(rep, "amplitude_limit", cm->limit, "m");
         rd_report_num(rep, "time_above_limit", cm->time_above, "s");
     }

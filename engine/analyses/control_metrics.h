@@ -23,7 +23,8 @@ typedef struct rd_ctrl_item {
 
 typedef struct rd_ctrl_metrics {
     rd_model *m;
-    double limit; /* amplitude limit [m]; 0: none */
+    bool amplitude; /* report the amplitude metrics (a node was measured) [true] */
+    double limit;   /* amplitude limit [m]; 0: none */
     double peak, peak_speed, peak_time, time_above, t_first, t_last, a_last;
     long rows;
     rd_ctrl_item *cur, *coil, *sup;
@@ -39,7 +40,8 @@ int rd_ctrl_init(rd_ctrl_metrics *cm, rd_model *m, double limit);
 int rd_ctrl_row(rd_ctrl_metrics *cm, const rd_ctx *c, const double *y, const double *yp, double a);
 
 /* rd_ctrl_report - the metrics into rep: peak_amplitude [m], peak_speed
- * [rad/s], peak_time [s], time_above_limit [s] (with a limit), and per block
+ * [rad/s], peak_time [s], time_above_limit [s] (with a limit; these four
+ * only with cm->amplitude), and per block
  * current_max_B, current_rms_B [A], coil_energy_B [J], support_force_max_B [N]. */
 void rd_ctrl_report(const rd_ctrl_metrics *cm, rd_an_report *rep);
 
