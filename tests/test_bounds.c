@@ -200,6 +200,61 @@ START_TEST(test_analysis_count_bounds)
 }
 END_TEST
 
+/* `rotordyn analyses TYPE` prints the bounds of the count keys that TYPE
+ * reads, from the same table check enforces: every type a line names is an
+ * analysis type, a type that has a line's key among its keys is named by
+ * exactly one line of that key (samples_per_rev has two bounds, by family),
+ * and the command shows "KEY  lo..hi" for each of its lines. */
+START_TEST(test_analyses_command)
+{
+    size_t shown = 0;
+    for (const rd_an_count_limit *l = rd_an_count_limits(); l->name; l++) {
+        const char *key = rd_an_count_limit_key(l);
+        ck_assert_msg(l->types && l->types[0], "%s names no analysis type", l->name);
+        for (const rd_analysis_type *const *t = rd_analysis_types(); *t; t++) {
+            bool has = false;
+            for (const char *const *k = (*t)->keys; k && *k; k++)
+                has |= strcmp(*k, key) == 0;
+            size_t lines = 0;
+            for (const rd_an_count_limit *o = rd_an_count_limits(); o->name; o++)
+                lines += strcmp(rd_an_count_limit_key(o), key) == 0 &&
+                         rd_an_count_limit_applies(o, (*t)->name);
+            ck_assert_msg(!has || lines == 1, "%s has key %s: named by %zu lines of an_limits.c",
+                          (*t)->name, key, lines);
+            if (!rd_an_count_limit_applies(l, (*t)->name))
+                continue;
+            const char *args[] = {"analyses", (*t)->name, NULL};
+            ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/an.out", TMP "/an.err", args)),
+                             0);
+            char *out = rd_file_read(TMP "/an.out", NULL), want[128];
+            ck_assert_ptr_nonnull(out);
+            snprintf(want, sizeof(want), "  %-16s %g..%g ", key, l->lo, l->hi);
+            ck_assert_msg(strstr(out, want), "rotordyn analyses %s: no '%s' in:\n%s", (*t)->name,
+                          want, out);
+            free(out);
+            shown++;
+        }
+        size_t named = 0; /* every name of the line is a type */
+        for (const char *s = l->types; *s; s += strspn(s, " ")) {
+            size_t w = strcspn(s, " ");
+            char name[64];
+            snprintf(name, sizeof(name), "%.*s", (int)w, s);
+            ck_assert_msg(rd_analysis_find(name), "%s: '%s' is no analysis type", l->name, name);
+            named++;
+            s += w;
+        }
+        ck_assert_uint_gt(named, 0);
+    }
+    ck_assert_uint_ge(shown, 22);
+    const char *args[] = {"analyses", "perodic", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/an.out", TMP "/an.err", args)), 2);
+    char *err = rd_file_read(TMP "/an.err", NULL);
+    ck_assert_msg(err && strstr(err, "unknown analysis type 'perodic'; did you mean 'periodic'?"),
+                  "%s", err);
+    free(err);
+}
+END_TEST
+
 /* Sizes made of several keys. */
 static const struct {
     const char *netlist, *entry, *want;
@@ -236,6 +291,7 @@ int main(void)
     TCase *tc = tcase_create("bounds");
     tcase_add_test(tc, test_block_count_bounds);
     tcase_add_test(tc, test_analysis_count_bounds);
+    tcase_add_test(tc, test_analyses_command);
     tcase_add_test(tc, test_size_bounds);
     suite_add_tcase(s, tc);
     return rd_test_run(s, CK_FORK_GETENV) != 0;

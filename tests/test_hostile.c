@@ -543,6 +543,31 @@ START_TEST(test_absurd_runs)
 }
 END_TEST
 
+/* Item 8: the free rigid-body warning of the model build is in summary.json
+ * (top-level `warnings`, the line as printed), not only on stderr: a free
+ * point mass with no load stays at rest, so the run is `ok` and the warning
+ * is the only sign of the missing support. */
+START_TEST(test_rigid_warning_in_summary)
+{
+    const char *nl = rd_test_write(TMP, "free_mass.yaml",
+                                   "netlist: 1\nblocks:\n"
+                                   "  - {name: m, type: mass.point2, params: {mass: 1 kg}}\n"
+                                   "analyses:\n"
+                                   "  - {name: t, type: transient, speed: 0 rad/s, t_stop: 1 ms, "
+                                   "dt_out: 0.5 ms, outputs: [m.x]}\n");
+    const char *args[] = {"run", "-q", "--no-plots", nl, "-o", TMP "/free_mass", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/fm.out", TMP "/fm.err", args)), 0);
+    char *js = rd_test_read_out(TMP, "free_mass", "summary.json");
+    const char *w = rd_test_json_at(js, "warnings");
+    const char *want = "[\n    \"" TMP "/free_mass.yaml:3:5: warning: net 'm.p' and the nets "
+                       "joined to it have neither stiffness nor damping to ground in x: a free "
+                       "rigid-body mode";
+    ck_assert_msg(strncmp(w, want, strlen(want)) == 0, "%.1500s", js);
+    ck_assert_ptr_nonnull(strstr(js, "\"status\": \"ok\""));
+    free(js);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("hostile");
@@ -562,6 +587,7 @@ int main(void)
     tcase_add_test(tc, test_plot_bad_cell_and_big_csv);
     tcase_add_test(tc, test_fit_errors_located);
     tcase_add_test(tc, test_absurd_runs);
+    tcase_add_test(tc, test_rigid_warning_in_summary);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;

@@ -3,7 +3,8 @@
  *
  * One line per count: FAMILY.KEY (the key is the part after the dot; the
  * family names the analyses that share the bound), the closed range of
- * integers allowed and why. A new count key is a new line here, parsed with
+ * integers allowed, why, and the analysis types that read it (`rotordyn
+ * analyses TYPE` prints their lines). A new count key is a new line here, parsed with
  * rd_an_count(..., "FAMILY.KEY", ...), and a line in the table of
  * tests/test_hostile.c (test_count_bounds fails for a line it has no case
  * for). The bounds come from physical or practical sense, far above any
@@ -16,20 +17,25 @@
 
 static const rd_an_count_limit limits[] = {
     {"modal.modes", 1, 1000,
-     "each mode is tracked over every speed; a model has few modes below its top speed"},
+     "each mode is tracked over every speed; a model has few modes below its top speed", "modal"},
     {"steady.samples_per_rev", 8, 4096,
-     "sweep, spectrum, poincare and orbits: every sample of the record is kept"},
+     "sweep, spectrum, poincare and orbits: every sample of the record is kept",
+     "sweep spectrum poincare modal"},
     {"periodic.samples_per_rev", 8, 1e5,
-     "periodic, continuation, stability_map: samples of one period, each a state"},
-    {"periodic.period", 1, 64, "a period-64 orbit is not told from a quasi-periodic one"},
+     "periodic, continuation, stability_map: samples of one period, each a state",
+     "periodic continuation stability_map"},
+    {"periodic.period", 1, 64, "a period-64 orbit is not told from a quasi-periodic one",
+     "periodic continuation stability_map"},
     {"periodic.max_iterations", 1, 1000,
-     "Newton converges in a handful of iterations or not at all"},
-    {"continuation.max_points", 2, 1e6, "each point is a shooting solve"},
-    {"spectrum.pad", 1, 64, "zero padding only interpolates the spectrum; the FFT grows with it"},
-    {"spectrum.peaks", 1, 16, "components listed in the results"},
-    {"study.samples", 1, 1e5, "each sample is a run; a bigger study is several studies"},
-    {"points.jobs", 1, 64, "processes at a time on one machine"},
-    {NULL, 0, 0, NULL}};
+     "Newton converges in a handful of iterations or not at all",
+     "periodic continuation stability_map"},
+    {"continuation.max_points", 2, 1e6, "each point is a shooting solve", "continuation"},
+    {"spectrum.pad", 1, 64, "zero padding only interpolates the spectrum; the FFT grows with it",
+     "spectrum poincare"},
+    {"spectrum.peaks", 1, 16, "components listed in the results", "spectrum poincare"},
+    {"study.samples", 1, 1e5, "each sample is a run; a bigger study is several studies", "study"},
+    {"points.jobs", 1, 64, "processes at a time on one machine", "parameter_sweep study"},
+    {NULL, 0, 0, NULL, NULL}};
 
 const rd_an_count_limit *rd_an_count_limits(void)
 {
@@ -44,11 +50,23 @@ const rd_an_count_limit *rd_an_count_limit_find(const char *name)
     return NULL;
 }
 
-/* The key of "FAMILY.KEY". */
-static const char *limit_key(const rd_an_count_limit *l)
+const char *rd_an_count_limit_key(const rd_an_count_limit *l)
 {
     const char *dot = strchr(l->name, '.');
     return dot ? dot + 1 : l->name;
+}
+
+bool rd_an_count_limit_applies(const rd_an_count_limit *l, const char *type)
+{
+    size_t n = strlen(type);
+    for (const char *s = l->types; s && *s;) {
+        size_t w = strcspn(s, " ");
+        if (w == n && strncmp(s, type, n) == 0)
+            return true;
+        s += w;
+        s += strspn(s, " ");
+    }
+    return false;
 }
 
 int rd_an_count(const rd_an_env *env, const rd_node *an, const char *name, int def, int *out,
@@ -60,7 +78,7 @@ int rd_an_count(const rd_an_env *env, const rd_node *an, const char *name, int d
         rd_node_error(d, an, "internal error: no count limit '%s'", name);
         return RD_EINVAL;
     }
-    const char *key = limit_key(l);
+    const char *key = rd_an_count_limit_key(l);
     const rd_node *n = rd_node_get(an, key);
     if (!n)
         return RD_OK;

@@ -195,11 +195,13 @@ int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_di
                  bool required, double **vals, size_t *n, rd_diag *d);
 
 /* A bound of a count key (an_limits.c): "FAMILY.KEY", the integers lo..hi
- * allowed, and why (for the message and docs/security.md). */
+ * allowed, why (for the message and docs/security.md), and the analysis
+ * types whose entries read it (space-separated names). */
 typedef struct rd_an_count_limit {
     const char *name;
     double lo, hi;
     const char *why;
+    const char *types;
 } rd_an_count_limit;
 
 /* rd_an_count_limits - the table of count bounds, ended by {NULL} (static). */
@@ -207,6 +209,12 @@ const rd_an_count_limit *rd_an_count_limits(void);
 
 /* rd_an_count_limit_find - the line "FAMILY.KEY" of the table, or NULL. */
 const rd_an_count_limit *rd_an_count_limit_find(const char *name);
+
+/* rd_an_count_limit_key - the KEY of line l's "FAMILY.KEY" (points into l->name). */
+const char *rd_an_count_limit_key(const rd_an_count_limit *l);
+
+/* rd_an_count_limit_applies - whether analysis type `type` reads line l. */
+bool rd_an_count_limit_applies(const rd_an_count_limit *l, const char *type);
 
 /* rd_an_count - the count key of line `name` ("FAMILY.KEY") of entry an into
  * *out (def when absent). RD_OK, or RD_EINVAL with "KEY: must be an integer

@@ -143,8 +143,9 @@ int rd_run(const rd_run_opts *o)
         worker.quiet = true;
         o = &worker;
     }
-    rd_diag d;
+    rd_diag d, bw; /* bw: the build's warnings, kept for summary.json */
     rd_diag_init(&d);
+    rd_diag_init(&bw);
     int code = 2;
     planned *p = NULL;
     rd_an_report *reps = NULL;
@@ -175,7 +176,8 @@ int rd_run(const rd_run_opts *o)
     if (parse_all(&env, p, na, &d) != RD_OK || check_report_template(o, &d) != RD_OK)
         goto out;
     rd_sink_diag(&o->sink, &d); /* warnings */
-    rd_diag_free(&d);
+    bw = d;
+    rd_diag_init(&d);
     if (o->counts)
         *o->counts = (rd_run_counts){m->nblocks, m->nnets, m->ndof, na};
     if (o->check_only) {
@@ -193,7 +195,7 @@ int rd_run(const rd_run_opts *o)
     code = run_planned(&env, p, na, reps, &nrep);
     rd_interrupt_uninstall();
     char *sp = rd_path_join(env.outdir, "summary.json");
-    if (!sp || rd_summary_write(sp, o, m, reps, nrep) != RD_OK)
+    if (!sp || rd_summary_write(sp, o, m, &bw, reps, nrep) != RD_OK)
         code = code ? code : 1;
     else if (!o->quiet)
         rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "summary in %s", sp);
@@ -227,6 +229,7 @@ out:
     free(reps);
     rd_model_free(&m);
     rd_diag_free(&d);
+    rd_diag_free(&bw);
     rd_out_confine(NULL);
     return code;
 }

@@ -333,8 +333,22 @@ static void keep_earlier(rd_json *j, const char *path, const rd_an_report *reps,
     free(old);
 }
 
+/* build_warnings - the warnings of the model's load and build as texts. */
+static void build_warnings(rd_json *j, const rd_diag *build)
+{
+    rd_json_key(j, "warnings");
+    rd_json_begin_array(j);
+    for (size_t i = 0; build && i < build->n; i++) {
+        char *t = build->items[i].sev == RD_SEV_WARNING ? rd_diag_text(&build->items[i]) : NULL;
+        if (t)
+            rd_json_string(j, t);
+        free(t);
+    }
+    rd_json_end_array(j);
+}
+
 int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
-                     const rd_an_report *reps, size_t n)
+                     const rd_diag *build, const rd_an_report *reps, size_t n)
 {
     rd_afile f;
     int rc = rd_afile_open(&f, path, &o->sink);
@@ -354,6 +368,7 @@ int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
         rd_json_string(&j, o->ov[i].value);
     }
     rd_json_end_object(&j);
+    build_warnings(&j, build);
     rd_json_key(&j, "resolved");
     resolved(&j, m);
     rd_json_key(&j, "analyses");

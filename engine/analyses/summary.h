@@ -5,14 +5,17 @@
 #include "analyses/analysis.h"
 #include "io/json.h"
 
-/* rd_summary_write - version, netlist path, the resolved netlist (parameters
- * after overrides, blocks with every parameter including defaults in SI,
+/* rd_summary_write - version, netlist path, overrides, the warnings of
+ * loading and building the model (`warnings`: each RD_SEV_WARNING item of
+ * build as its "file:line:col: warning: ..." line, e.g. a free rigid-body
+ * mode; build may be NULL: none), the resolved netlist (parameters after
+ * overrides, blocks with every parameter including defaults in SI,
  * connections, solver, analyses as written with references resolved) and one
  * entry per report, then the entries of an earlier summary.json at path for
  * analyses this run did not redo (their files stay), each marked
  * "earlier_run": true. Atomic. RD_OK or RD_EIO (the reason to o->sink). */
 int rd_summary_write(const char *path, const rd_run_opts *o, const rd_model *m,
-                     const rd_an_report *reps, size_t n);
+                     const rd_diag *build, const rd_an_report *reps, size_t n);
 
 /* rd_json_report - one analysis's entry of summary.json's "analyses" as a
  * JSON object value: name, type, status, message, warnings, files, stats,

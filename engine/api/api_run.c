@@ -122,7 +122,7 @@ static int run_node(rd_api_model *m, const rd_node *an, const rd_api_run_opts *o
                     r->rep.message);
     if (o->outdir) {
         char *sp = rd_path_join(o->outdir, "summary.json");
-        if (!sp || rd_summary_write(sp, &ro, m->model, &r->rep, 1) != RD_OK)
+        if (!sp || rd_summary_write(sp, &ro, m->model, &m->d, &r->rep, 1) != RD_OK)
             code = code == RD_OK ? RD_EIO : code;
         free(sp);
     }

@@ -27,11 +27,12 @@ const rd_cli_command *rd_cli_commands(void);
 const rd_cli_command *rd_cli_command_find(const char *name);
 
 /* The commands' mains (rd_cli_command.main). */
-int rd_cmd_run(int argc, char **argv);    /* cmd_run.c */
-int rd_cmd_check(int argc, char **argv);  /* cmd_run.c */
-int rd_cmd_mrd(int argc, char **argv);    /* cmd_run.c */
-int rd_cmd_blocks(int argc, char **argv); /* cmd_blocks.c */
-int rd_cmd_fit(int argc, char **argv);    /* cmd_fit.c */
-int rd_cmd_plot(int argc, char **argv);   /* cmd_plot.c */
+int rd_cmd_run(int argc, char **argv);      /* cmd_run.c */
+int rd_cmd_check(int argc, char **argv);    /* cmd_run.c */
+int rd_cmd_mrd(int argc, char **argv);      /* cmd_run.c */
+int rd_cmd_blocks(int argc, char **argv);   /* cmd_blocks.c */
+int rd_cmd_analyses(int argc, char **argv); /* cmd_analyses.c */
+int rd_cmd_fit(int argc, char **argv);      /* cmd_fit.c */
+int rd_cmd_plot(int argc, char **argv);     /* cmd_plot.c */
 
 #endif

@@ -94,6 +94,21 @@ static const char blocks_text[] =
     "  rotordyn blocks\n"
     "  rotordyn blocks bearing.ball\n";
 
+static const char analyses_text[] =
+    "Without TYPE, list every analysis type with a one-line description, then the bounds\n"
+    "of every count key (a key whose value is a number of modes, samples, points or\n"
+    "processes) and the types that read it. With TYPE, document that type: its keys and\n"
+    "the bounds of its count keys. `rotordyn check` refuses a count outside its bounds at\n"
+    "the value (docs/security.md lists these and every other limit).\n"
+    "\n"
+    "Exit codes:\n"
+    "  0  listed\n"
+    "  2  unknown TYPE (with a did-you-mean suggestion)\n"
+    "\n"
+    "Examples:\n"
+    "  rotordyn analyses\n"
+    "  rotordyn analyses periodic\n";
+
 static const char mrd_text[] =
     "Run only the `mrd` analyses of NETLIST: the squeeze-film damper alone on a circular\n"
     "centred orbit (pressure, yield surfaces, forces, K_eq and C_eq against the current or\n"
@@ -183,6 +198,7 @@ static const rd_cli_command table[] = {
     {"check", "rotordyn check NETLIST [--set NAME=VALUE]... [--analysis NAME]...", check_text,
      rd_cmd_check},
     {"blocks", "rotordyn blocks [TYPE]", blocks_text, rd_cmd_blocks},
+    {"analyses", "rotordyn analyses [TYPE]", analyses_text, rd_cmd_analyses},
     {"mrd",
      "rotordyn mrd NETLIST [-o DIR] [--analysis NAME]... [--set NAME=VALUE]... "
      "[--report TEMPLATE] [--no-plots] [--quiet]",
