@@ -67,6 +67,8 @@ int rd_an_default_outputs(const rd_model *m, const rd_node *an, rd_signal **sig,
     *n = 0;
     if (!*sig)
         return RD_ENOMEM;
+    if (rd_an_default_node(m, *sig) != RD_OK && rd_model_removed_any(m))
+        return RD_EINVAL; /* the rotor may be a block in error (told already) */
     if (rd_an_default_node(m, *sig) != RD_OK) {
         rd_node_error(d, an,
                       "analysis '%s': no outputs given and the model has no rotor node to "

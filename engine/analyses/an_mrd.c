@@ -72,6 +72,8 @@ static int parse_block(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_di
     if (bn) {
         int bi = bn->kind == RD_NODE_SCALAR ? rd_model_find_block(m, bn->text) : -1;
         c->film = bi >= 0 ? film_of(&m->blocks[bi].b, &c->block_current) : NULL;
+        if (!c->film && bi < 0 && bn->kind == RD_NODE_SCALAR && rd_model_block_removed(m, bn->text))
+            return RD_EINVAL; /* a block in error, told already */
         if (!c->film)
             rd_node_error(d, bn, "block: '%s' is not an mrd.squeeze_film block of this netlist",
                           bn->kind == RD_NODE_SCALAR ? bn->text : "?");
@@ -86,6 +88,8 @@ static int parse_block(const rd_an_env *env, const rd_node *an, mr_cfg *c, rd_di
             c->block_current = current;
         }
     }
+    if (found != 1 && rd_model_removed_any(m))
+        return RD_EINVAL; /* the damper may be a block in error (told already) */
     if (found != 1) {
         rd_node_error(d, an, "analysis '%s': %s; name it with 'block:'",
                       rd_an_string(an, "name", "?"),

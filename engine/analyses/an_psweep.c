@@ -92,6 +92,8 @@ static int parse_inner(const rd_an_env *env, const rd_node *an, const rd_analysi
            nset = set && set->kind == RD_NODE_MAP ? set->n : 0;
     rd_an_env e = *env;
     rd_model *m = NULL;
+    if (nset && env->m->broken) /* the overrides' model would repeat the netlist's errors */
+        nset = 0;
     if (nset) {
         rd_override *ov = calloc(nov + nset, sizeof(*ov));
         if (!ov)

@@ -54,6 +54,8 @@ static int parse_table(const rd_an_env *env, const rd_node *an, cs_cfg *c, rd_di
         return RD_EINVAL;
     }
     c->table = rd_model_find_block(env->m, tn->text);
+    if (c->table < 0 && rd_model_block_removed(env->m, tn->text))
+        return RD_EINVAL; /* a block in error, told already */
     bool of_speed = false;
     const double *x, *y;
     const rd_block *b = c->table >= 0 ? &env->m->blocks[c->table].b : NULL;

@@ -86,6 +86,8 @@ static int check_loads(const rd_model *m, const rd_node *an, rd_diag *d)
             return RD_EINVAL;
         }
     }
+    if (n == 0 && rd_model_removed_any(m))
+        return RD_EINVAL; /* the unbalance may be a block in error (told already) */
     if (n == 0) {
         rd_node_error(d, an,
                       "unbalance_response needs an unbalance block on a free node; the model "

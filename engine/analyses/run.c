@@ -149,14 +149,15 @@ int rd_run(const rd_run_opts *o)
     int code = 2;
     planned *p = NULL;
     rd_an_report *reps = NULL;
+    /* Every stage runs whatever the errors of the stages before it (a broken
+     * netlist, a broken model), each leaving out only what depends on an
+     * object in error, so that one check reports every error of the file. */
     rd_netlist *nl =
-        rd_netlist_load(o->netlist_path, o->types, rd_analysis_names(), o->ov, o->nov, &d);
+        rd_netlist_load_all(o->netlist_path, o->types, rd_analysis_names(), o->ov, o->nov, &d);
     rd_model *m = NULL;
     if (nl) {
-        int sel = check_selection(o, nl, &d);
-        m = rd_model_build(nl, &d); /* takes nl */
-        if (sel != RD_OK)
-            rd_model_free(&m);
+        check_selection(o, nl, &d);
+        m = rd_model_build_all(nl, &d); /* takes nl */
     }
     if (!m)
         goto out;
@@ -173,7 +174,8 @@ int rd_run(const rd_run_opts *o)
     reps = calloc(na + 1, sizeof(*reps));
     if (!p || !reps)
         goto out;
-    if (parse_all(&env, p, na, &d) != RD_OK || check_report_template(o, &d) != RD_OK)
+    int prc = parse_all(&env, p, na, &d);
+    if (check_report_template(o, &d) != RD_OK || prc != RD_OK || rd_diag_has_errors(&d))
         goto out;
     rd_sink_diag(&o->sink, &d); /* warnings */
     bw = d;
@@ -217,9 +219,10 @@ out:
         rd_points_release();
     }
     rd_sink_diag(&o->sink, &d);
+    size_t told = d.nerrors - d.nrepeated;
     if (code == 2 && rd_diag_has_errors(&d))
-        rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "%zu error%s; nothing was run", d.nerrors,
-                     d.nerrors == 1 ? "" : "s");
+        rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "%zu error%s; nothing was run", told,
+                     told == 1 ? "" : "s");
     for (size_t i = 0; p && m && i < m->nl->nanalyses; i++)
         if (p[i].type && p[i].cfg)
             p[i].type->free_cfg(p[i].cfg);

@@ -236,7 +236,7 @@ const rd_diag_item *rd_api_diag(const rd_api_model *m, size_t i)
 
 size_t rd_api_nerrors(const rd_api_model *m)
 {
-    return m->d.nerrors;
+    return m->d.nerrors - m->d.nrepeated;
 }
 
 const char *rd_api_title(const rd_api_model *m)

@@ -24,7 +24,8 @@ void rd_diag_free(rd_diag *d)
     }
     free(d->items);
     d->items = NULL;
-    d->n = d->cap = d->nerrors = 0;
+    d->n = d->cap = d->nerrors = d->nrepeated = 0;
+    d->skip_notes = false;
 }
 
 /* format - vsnprintf into a fresh buffer of the right size; NULL on failure. */
@@ -55,18 +56,45 @@ static int grow(rd_diag *d)
     return 0;
 }
 
+/* repeated - an error with this text at this place is in d already. */
+static bool repeated(const rd_diag *d, const char *file, int line, int col, const char *msg)
+{
+    for (size_t i = 0; i < d->n; i++) {
+        const rd_diag_item *it = &d->items[i];
+        if (it->sev == RD_SEV_ERROR && it->line == line && it->col == col &&
+            strcmp(it->msg, msg) == 0 &&
+            (it->file == file || (it->file && file && strcmp(it->file, file) == 0)))
+            return true;
+    }
+    return false;
+}
+
 void rd_diag_add(rd_diag *d, rd_severity sev, const char *file, int line, int col, const char *fmt,
                  ...)
 {
-    if (sev == RD_SEV_ERROR)
-        d->nerrors++;
-    size_t max = d->max_items ? d->max_items : RD_DIAG_DEFAULT_MAX;
-    if (d->n >= max || grow(d) != 0)
-        return; /* dropped, but the error is still counted */
     va_list ap;
     va_start(ap, fmt);
     char *msg = format(fmt, ap);
     va_end(ap);
+    /* a stage that checks what an earlier one checked already (a `$name`
+     * resolved by the loader and again by a block) says nothing new */
+    if (sev == RD_SEV_NOTE && d->skip_notes) {
+        free(msg);
+        return;
+    }
+    if (sev == RD_SEV_ERROR)
+        d->nerrors++;
+    d->skip_notes = sev == RD_SEV_ERROR && msg && repeated(d, file, line, col, msg);
+    if (d->skip_notes) {
+        d->nrepeated++;
+        free(msg);
+        return;
+    }
+    size_t max = d->max_items ? d->max_items : RD_DIAG_DEFAULT_MAX;
+    if (d->n >= max || grow(d) != 0) {
+        free(msg);
+        return; /* dropped, but the error is still counted */
+    }
     char *f = file ? rd_strdup(file) : NULL;
     if (!msg || (file && !f)) {
         free(msg);

@@ -15,6 +15,7 @@
 #define RD_DIAG_H
 
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -36,8 +37,10 @@ typedef struct rd_diag_item {
 typedef struct rd_diag {
     rd_diag_item *items;
     size_t n, cap;
-    size_t nerrors;
+    size_t nerrors;   /* every error added, repeats too (so a delta tells a caller's failure) */
+    size_t nrepeated; /* of them, left out as repeats of an earlier error */
     size_t max_items; /* stop storing after this many (0 = 1000) */
+    bool skip_notes;  /* the last error repeated an earlier one: its notes are dropped too */
 } rd_diag;
 
 /* rd_diag_at - where a piece of input text came from, for the parsers that
@@ -55,8 +58,11 @@ void rd_diag_init(rd_diag *d);
 void rd_diag_free(rd_diag *d);
 
 /* rd_diag_add - append a printf-formatted message at file:line:col.
- * file may be NULL, line/col 0 when unknown. Out of memory drops the message
- * but still counts the error, so callers can rely on nerrors. */
+ * file may be NULL, line/col 0 when unknown. An error with the same text at
+ * the same place as an earlier error of d is left out, with the notes that
+ * follow it (a later stage that checks a value again says nothing new); it
+ * counts in nerrors and nrepeated. Out of memory drops the message but still counts the error,
+ * so callers can rely on nerrors. */
 void rd_diag_add(rd_diag *d, rd_severity sev, const char *file, int line, int col, const char *fmt,
                  ...) __attribute__((format(printf, 6, 7)));
 

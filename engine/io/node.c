@@ -412,7 +412,10 @@ static bool prescan(const char *name, const char *text, size_t len, rd_diag *d)
     return ok;
 }
 
-rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_diag *d)
+/* load_string - rd_yaml_load_string; with kept != NULL a document whose only
+ * errors are in its content (key errors, NUL strings) is returned anyway and
+ * *kept tells whether it had such errors. */
+static rd_node *load_string(const char *name, const char *text, size_t len, rd_diag *d, bool *kept)
 {
     yaml_parser_t p;
     yaml_document_t doc;
@@ -438,7 +441,9 @@ rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_
         root = convert(&L, y, name);
         L.file = name; /* the root (owner of the copy) may be gone */
         flush_key_errs(&L);
-        if (root && L.nerr > 0)
+        if (kept)
+            *kept = root && L.nerr > 0;
+        else if (root && L.nerr > 0)
             rd_node_free(&root);
     }
     yaml_document_delete(&doc);
@@ -467,6 +472,30 @@ static char *read_all(const char *path, size_t *len, rd_diag *d)
         rd_diag_add(d, RD_SEV_ERROR, path, 0, 0, "file too large or out of memory (limit %u MiB)",
                     RD_YAML_MAX_BYTES >> 20);
     return buf;
+}
+
+rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_diag *d)
+{
+    return load_string(name, text, len, d, NULL);
+}
+
+rd_node *rd_yaml_load_string_keep(const char *name, const char *text, size_t len, rd_diag *d,
+                                  bool *content_errors)
+{
+    *content_errors = false;
+    return load_string(name, text, len, d, content_errors);
+}
+
+rd_node *rd_yaml_load_file_keep(const char *path, rd_diag *d, bool *content_errors)
+{
+    size_t len = 0;
+    *content_errors = false;
+    char *text = read_all(path, &len, d);
+    if (!text)
+        return NULL;
+    rd_node *root = load_string(path, text, len, d, content_errors);
+    free(text);
+    return root;
 }
 
 rd_node *rd_yaml_load_file(const char *path, rd_diag *d)

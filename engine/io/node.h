@@ -44,6 +44,19 @@ rd_node *rd_yaml_load_file(const char *path, rd_diag *d);
  * diagnostics as the file name. */
 rd_node *rd_yaml_load_string(const char *name, const char *text, size_t len, rd_diag *d);
 
+/* rd_yaml_load_file_keep - as rd_yaml_load_file, but a document whose only
+ * errors are in its content (a duplicate key: rd_node_get finds the first; a
+ * key that is not a plain scalar: its pair is left out; a string with a NUL
+ * byte: cut there) is returned anyway, with those errors in d and
+ * *content_errors true, so that a checker can go on to report the errors of
+ * the rest of the file (rotordyn check). NULL when no tree could be built. */
+rd_node *rd_yaml_load_file_keep(const char *path, rd_diag *d, bool *content_errors);
+
+/* rd_yaml_load_string_keep - rd_yaml_load_file_keep from memory (name as in
+ * rd_yaml_load_string). */
+rd_node *rd_yaml_load_string_keep(const char *name, const char *text, size_t len, rd_diag *d,
+                                  bool *content_errors);
+
 /* rd_node_free - free a tree and set *n to NULL; NULL or *n == NULL is a no-op. */
 void rd_node_free(rd_node **n);
 

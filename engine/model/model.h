@@ -26,6 +26,8 @@ typedef struct rd_net {
     bool grounded;
     char label[80]; /* "block.port" of the first port in it */
     int line, col;  /* where that port is connected in the file (else its block), for errors */
+    bool partial;   /* broken model: its make-up is not known (a connection error, or a set
+                       naming a block in error) */
 } rd_net;
 
 typedef struct rd_mblock {
@@ -67,6 +69,8 @@ typedef struct rd_model {
     double *wire_scratch;                 /* 3 (N + 1) gradient accumulator, 0 between uses */
     struct rd_solver_cache *solver_cache; /* model/solver_auto.c: the linear system at rest and
                                              its modes, made on first use; NULL before */
+    bool broken; /* rd_model_build_all: errors were found; only for the analyses' parse and
+                    rd_model_free. The blocks in error are left out: nl->blocks[nblocks..] */
 } rd_model;
 
 /* rd_model_build - instantiate the blocks of a loaded netlist (parameters,
@@ -74,6 +78,26 @@ typedef struct rd_model {
  * order, build the Jacobian pattern. Takes ownership of nl in all cases.
  * Returns NULL with every error in d. */
 rd_model *rd_model_build(rd_netlist *nl, rd_diag *d);
+
+/* rd_model_build_all - rd_model_build that runs every stage whatever the
+ * errors of the stages before (and of a broken netlist, rd_netlist_load_all),
+ * so that `check` reports all the errors of a file in one pass. A block in
+ * error (in the loader or its parameters/setup) is left out of the model
+ * (its netlist entry moves behind the model's: nl->blocks[m->nblocks..]);
+ * what depends on it is not told again: a connection, wire or signal naming
+ * it (rd_model_block_removed), the mass of a net whose connection set had an
+ * error. Takes nl. Returns the model, with m->broken when any error was
+ * found (then it may only be parsed against and freed); NULL only when memory
+ * ran out. */
+rd_model *rd_model_build_all(rd_netlist *nl, rd_diag *d);
+
+/* rd_model_block_removed - whether name is a block of the netlist that a
+ * broken model left out (its errors are told already). */
+bool rd_model_block_removed(const rd_model *m, const char *name);
+
+/* rd_model_removed_any - whether a broken model left out any block (so that
+ * "the model has no X" cannot be told). */
+bool rd_model_removed_any(const rd_model *m);
 
 /* rd_model_free - free and set *m to NULL; NULL is a no-op. */
 void rd_model_free(rd_model **m);

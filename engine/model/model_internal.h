@@ -10,7 +10,9 @@ int rd__model_number(rd_model *m, bool *ground, size_t nports, rd_diag *d);
 /* CSC pattern of the 2N x 2N Jacobian and per-block value positions. */
 int rd__model_pattern(rd_model *m);
 /* Mass/damping per DOF at rest: massless damped DOFs get algebraic velocities,
- * massless undamped ones are rejected. */
+ * massless undamped ones are rejected (not on a partial net, whose make-up
+ * is not known). Leaves the blocks' Jacobians at rest in their
+ * scratch. */
 int rd__model_check_mass(rd_model *m, rd_diag *d);
 /* rd__model_check_rigid - a warning in d for every group of nets with a free
  * rigid-body translation (model_rigid.c); needs the blocks' Jacobians at rest

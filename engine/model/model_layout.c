@@ -437,6 +437,10 @@ int rd__model_check_mass(rd_model *m, rd_diag *d)
             m->dof_massless[k] = true;
             continue;
         }
+        /* a net whose make-up is not known may miss the block that holds its
+         * mass: not told */
+        if (m->nets[m->dof_net[k]].partial)
+            continue;
         const rd_net *net = &m->nets[m->dof_net[k]];
         rd_diag_add(d, RD_SEV_ERROR, m->nl->path, net->line, net->col,
                     "net '%s' has neither mass nor damping in %s: its force balance is a "
@@ -448,6 +452,5 @@ int rd__model_check_mass(rd_model *m, rd_diag *d)
             k++;
     }
     free(mass);
-    /* the blocks' Jacobians at rest are still in their scratch */
-    return rc == RD_OK ? rd__model_check_rigid(m, d) : rc;
+    return rc;
 }

@@ -123,6 +123,8 @@ int rd_signal_parse(const rd_model *m, const char *text, rd_signal *s, rd_diag *
     memcpy(bname, text, n);
     bname[n] = '\0';
     int bi = rd_model_find_block(m, bname);
+    if (bi < 0 && rd_model_block_removed(m, bname))
+        return RD_EINVAL; /* a block in error, told already */
     if (bi < 0) {
         const char **cands = calloc(m->nblocks + 1, sizeof(*cands));
         for (size_t i = 0; cands && i < m->nblocks; i++)

@@ -64,7 +64,9 @@ int rd_state_read(const char *path, const rd_model *m, rd_state *s, rd_diag *d,
         rc = fail(d, at, RD_EINVAL, path, 1,
                   "not a rotordyn state file (expected '# rotordyn state 1: t=... s, phi=... rad, "
                   "omega=... rad/s, unknowns=...')");
-    if (rc == RD_OK && n != expect) {
+    /* a broken model (rd_model_build_all) lacks the blocks in error: only the
+     * file itself is checked against it */
+    if (rc == RD_OK && n != expect && !m->broken) {
         rd_diag_add_at(d, RD_SEV_ERROR, at, "%s:1: the state has %zu unknowns, this model has %zu",
                        path, n, expect);
         rc = RD_EINVAL;
@@ -87,6 +89,8 @@ int rd_state_read(const char *path, const rd_model *m, rd_state *s, rd_diag *d,
             rc = fail(d, at, RD_EINVAL, path, ln, "expected unknown,net,dof,y,yp");
             break;
         }
+        if (m->broken || k >= expect)
+            continue;
         unknown_name(m, k, want, sizeof(want));
         if (strcmp(net, m->nets[m->dof_net[k / 2]].label) != 0 || strcmp(dof, want) != 0) {
             rd_diag_add_at(d, RD_SEV_ERROR, at,

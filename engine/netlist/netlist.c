@@ -285,9 +285,11 @@ static void report_unknown_type(const rd_netlist *nl, const rd_node *at, const c
 static void parse_block(rd_netlist *nl, size_t i, const rd_node *e, rd_diag *d)
 {
     rd_netlist_block *b = &nl->blocks[i];
+    size_t errors0 = d->nerrors;
     b->entry = e;
     if (e->kind != RD_NODE_MAP) {
         rd_node_error(d, e, "a block entry must be a mapping {name, type, params}");
+        b->bad = true;
         return;
     }
     rd_node_check_keys(e, block_keys, "block entry", d);
@@ -322,6 +324,7 @@ static void parse_block(rd_netlist *nl, size_t i, const rd_node *e, rd_diag *d)
         !(params->kind == RD_NODE_SCALAR && params->text[0] == '\0' && !params->quoted))
         rd_node_error(d, params, "'params' of block '%s' must be a mapping",
                       b->name ? b->name : "?");
+    b->bad = d->nerrors > errors0 || !b->name || !b->type;
 }
 
 typedef struct like_ctx {
@@ -380,6 +383,7 @@ static int merge_block(like_ctx *c, size_t i)
     const rd_node *own = own_params(b), *like = rd_node_get(own, "like");
     const rd_node *at = own ? own : b->entry;
     const rd_node *base = NULL;
+    size_t errors0 = c->d->nerrors;
     b->params = new_map(at->file, at->line, at->col);
     if (!b->params)
         return RD_ENOMEM;
@@ -406,6 +410,7 @@ static int merge_block(like_ctx *c, size_t i)
     }
     if (copy_pairs(b->params, base) != RD_OK || copy_pairs(b->params, own) != RD_OK)
         return RD_ENOMEM;
+    b->bad |= c->d->nerrors > errors0; /* like: failed: its parameters are not all there */
     c->state[i] = 2;
     c->depth--;
     return RD_OK;
@@ -553,7 +558,7 @@ static int load_sections(rd_netlist *nl, const rd_override *ov, size_t nov, rd_d
 /* The checks shared by the file and the text loader; takes root. */
 static rd_netlist *load_root(rd_node *root, const char *path, const char *dir,
                              const rd_block_type *const *types, const char *const *analysis_types,
-                             const rd_override *ov, size_t nov, rd_diag *d)
+                             const rd_override *ov, size_t nov, bool keep, rd_diag *d)
 {
     size_t errors0 = d->nerrors;
     rd_netlist *nl = calloc(1, sizeof(*nl));
@@ -578,7 +583,9 @@ static rd_netlist *load_root(rd_node *root, const char *path, const char *dir,
     }
     if (rc == RD_ENOMEM)
         oom(d, nl);
-    if (rc != RD_OK || d->nerrors > errors0)
+    if (rc == RD_OK && keep)
+        nl->broken |= d->nerrors > errors0;
+    else if (rc != RD_OK || d->nerrors > errors0)
         rd_netlist_free(&nl);
     return nl;
 }
@@ -588,7 +595,20 @@ rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
                             rd_diag *d)
 {
     rd_node *root = rd_yaml_load_file(path, d);
-    return root ? load_root(root, path, NULL, types, analysis_types, ov, nov, d) : NULL;
+    return root ? load_root(root, path, NULL, types, analysis_types, ov, nov, false, d) : NULL;
+}
+
+rd_netlist *rd_netlist_load_all(const char *path, const rd_block_type *const *types,
+                                const char *const *analysis_types, const rd_override *ov,
+                                size_t nov, rd_diag *d)
+{
+    bool yaml_errors = false;
+    rd_node *root = rd_yaml_load_file_keep(path, d, &yaml_errors);
+    rd_netlist *nl =
+        root ? load_root(root, path, NULL, types, analysis_types, ov, nov, true, d) : NULL;
+    if (nl)
+        nl->broken |= yaml_errors;
+    return nl;
 }
 
 rd_netlist *rd_netlist_load_text(const char *name, const char *text, size_t len, const char *dir,
@@ -598,7 +618,8 @@ rd_netlist *rd_netlist_load_text(const char *name, const char *text, size_t len,
 {
     rd_node *root = rd_yaml_load_string(name, text, len, d);
     rd_netlist *nl =
-        root ? load_root(root, name, dir ? dir : ".", types, analysis_types, ov, nov, d) : NULL;
+        root ? load_root(root, name, dir ? dir : ".", types, analysis_types, ov, nov, false, d)
+             : NULL;
     if (nl && !(nl->text = rd_strdup_len(text, len))) {
         rd_diag_add(d, RD_SEV_ERROR, name, 0, 0, "out of memory");
         rd_netlist_free(&nl);

@@ -31,6 +31,8 @@ typedef struct rd_netlist_block {
     char *type;
     const rd_node *entry; /* the block's mapping in the file (for positions) */
     rd_node *params;      /* merged params map after like: (owned; may have 0 pairs) */
+    bool bad;             /* the loader reported an error of this entry (name, type, keys,
+                             like:): the model makes no instance of it (rd_netlist_load_all) */
 } rd_netlist_block;
 
 typedef struct rd_port_ref {
@@ -42,7 +44,8 @@ typedef struct rd_port_ref {
 typedef struct rd_netlist_conn {
     rd_port_ref *refs;
     size_t n;
-    bool ground; /* the set contains `ground` */
+    bool ground;     /* the set contains `ground` */
+    bool incomplete; /* an entry of the set was an error (left out of refs) */
     int line, col;
 } rd_netlist_conn;
 
@@ -112,6 +115,8 @@ typedef struct rd_netlist {
     const char *const *analysis_types; /* the caller's analysis type names (not owned) */
     rd_netlist_wire *wires;            /* `signals:`, one per wired input */
     size_t nwires;
+    bool broken;     /* rd_netlist_load_all: the loader found errors (in its rd_diag) */
+    bool conns_lost; /* a connection set that was no list was left out (nets unknown) */
 } rd_netlist;
 
 /* rd_netlist_load - load and check a netlist file.
@@ -125,6 +130,19 @@ typedef struct rd_netlist {
 rd_netlist *rd_netlist_load(const char *path, const rd_block_type *const *types,
                             const char *const *analysis_types, const rd_override *ov, size_t nov,
                             rd_diag *d);
+
+/* rd_netlist_load_all - as rd_netlist_load, but the netlist is returned
+ * also when errors were found (then nl->broken, with every error in d and
+ * each entry in error marked: rd_netlist_block.bad, rd_netlist_conn.incomplete,
+ * conns_lost), so that rd_model_build_all can report the errors of the later
+ * stages in the same pass (`rotordyn check`: all the errors of a file at
+ * once). A YAML document with errors in its content only (duplicate keys, NUL
+ * strings) is checked on. NULL only when there is no YAML tree (syntax error,
+ * bounds, I/O: errors in d) or memory ran out. A broken netlist is for
+ * rd_model_build_all and rd_netlist_free only. */
+rd_netlist *rd_netlist_load_all(const char *path, const rd_block_type *const *types,
+                                const char *const *analysis_types, const rd_override *ov,
+                                size_t nov, rd_diag *d);
 
 /* rd_netlist_load_text - as rd_netlist_load, from len bytes of YAML at text
  * (copied and kept in the netlist). name stands for the file in diagnostics

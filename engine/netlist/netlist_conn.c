@@ -209,6 +209,7 @@ void rd_nl_parse_connections(rd_netlist *nl, const rd_node *list, rd_diag *d)
         return;
     if (list->kind != RD_NODE_SEQ) {
         rd_node_error(d, list, "'connections' must be a list of connection sets");
+        nl->conns_lost = true;
         return;
     }
     nl->conns = calloc(list->n ? list->n : 1, sizeof(*nl->conns));
@@ -220,6 +221,7 @@ void rd_nl_parse_connections(rd_netlist *nl, const rd_node *list, rd_diag *d)
             rd_node_error(d, s,
                           "a connection set must be a non-empty list of BLOCK.PORT "
                           "names (or ground)");
+            nl->conns_lost = true;
             continue;
         }
         rd_netlist_conn *c = &nl->conns[nl->nconns++];
@@ -228,9 +230,11 @@ void rd_nl_parse_connections(rd_netlist *nl, const rd_node *list, rd_diag *d)
         c->refs = calloc(s->n, sizeof(*c->refs));
         if (!c->refs)
             goto oom;
+        size_t errors0 = d->nerrors;
         for (size_t j = 0; j < s->n; j++)
             if (add_ref(nl, c, s->items[j], d) != RD_OK)
                 goto oom;
+        c->incomplete = d->nerrors > errors0;
     }
     report_shared_ports(nl, list->file, d);
     return;

@@ -7,4 +7,4 @@ parameters:
 blocks:
   - {name: m, type: mass.point2, params: {mass: 1 kg}}
 analyses:
-  - {name: modes, type: modal, file: "jeff\0cott.csv"}
+  - {name: modes, type: modal, file: "jeff\0cott.csv", speeds: [1 rad/s]}

@@ -6,12 +6,12 @@ netlist: 1
 blocks:
   - {name: m, type: mass.point2, params: {mass: 1 kg}}
 analyses:
-  - {name: root, type: modal, file: "/"}
-  - {name: abs, type: modal, file: /dev/full}
-  - {name: up, type: modal, file: ../../../escaped.csv}
-  - {name: mid, type: modal, file: sub/../../x.csv}
-  - {name: empty, type: modal, file: ""}
-  - {name: dot, type: modal, file: "."}
-  - {name: dir, type: modal, file: sub/}
-  - {name: map, type: modal, file: {a: 1}}
-  - {name: ok, type: modal, file: mrd/keq_ceq.csv}
+  - {name: root, type: modal, file: "/", speeds: [1 rad/s]}
+  - {name: abs, type: modal, file: /dev/full, speeds: [1 rad/s]}
+  - {name: up, type: modal, file: ../../../escaped.csv, speeds: [1 rad/s]}
+  - {name: mid, type: modal, file: sub/../../x.csv, speeds: [1 rad/s]}
+  - {name: empty, type: modal, file: "", speeds: [1 rad/s]}
+  - {name: dot, type: modal, file: ".", speeds: [1 rad/s]}
+  - {name: dir, type: modal, file: sub/, speeds: [1 rad/s]}
+  - {name: map, type: modal, file: {a: 1}, speeds: [1 rad/s]}
+  - {name: ok, type: modal, file: mrd/keq_ceq.csv, speeds: [1 rad/s]}

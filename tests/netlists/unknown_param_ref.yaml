@@ -9,4 +9,4 @@ parameters:
 blocks:
   - {name: m, type: mass.point2, params: {mass: $mass}}
 analyses:
-  - {name: t, type: transient, speed: $curent}
+  - {name: t, type: transient, speed: $curent, t_stop: 1 s}
