@@ -501,6 +501,40 @@ START_TEST(bad_flux_without_bh)
 }
 END_TEST
 
+/* A flux density outside the B-H curve is located at its data row
+ * (file:line; issue 19 item 5: it had no line): rows 3..6 of d.csv hold
+ * 0, 0.1, 0.2 and 0.9 T, the curve ends at 0.5 T. */
+START_TEST(bad_flux_outside_bh)
+{
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/rd_test_fit_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+    rd_test_write(tmpdir, "d.csv", "# source: test\nB,tau\n0,0\n0.1,10\n0.2,18\n0.9,24\n");
+    rd_test_write(tmpdir, "bh.csv", "H,B\n0,0\n100,0.3\n300,0.5\n");
+    char path[512];
+    snprintf(path, sizeof path, "%s",
+             rd_test_write(tmpdir, "s.yaml",
+                           "fit: 1\ndata: {file: d.csv, columns: {flux_density: B, yield_stress: "
+                           "tau}, units: {flux_density: T}}\n"
+                           "bh_curve: {file: bh.csv, columns: {field: H, flux_density: B}, "
+                           "units: {field: kA/m, flux_density: T}}\n"
+                           "model: {yield_stress: power, constitutive: none}\n"));
+    rd_diag d;
+    rd_diag_init(&d);
+    rd_fit_spec s;
+    rd_fit_problem p;
+    ck_assert_int_ne(rd_fit_spec_load(path, &s, &p, &d), RD_OK);
+    ck_assert(rd_test_diag_has(&d, "flux density 0.9 T lies outside the B-H curve [0, 0.5] T"));
+    bool located = false;
+    for (size_t i = 0; i < d.n; i++)
+        located |= strstr(d.items[i].msg, "outside the B-H curve") && d.items[i].line == 6 &&
+                   strstr(d.items[i].file, "d.csv");
+    ck_assert_msg(located, "the error is not at d.csv:6");
+    rd_fit_spec_free(&s);
+    rd_diag_free(&d);
+    rd_test_rm_rf(tmpdir);
+}
+END_TEST
+
 /* --- the shipped examples --- */
 
 static double json_number(const char *text, const char *key)
@@ -595,6 +629,7 @@ static Suite *fit_suite(void)
     tcase_add_test(te, bad_unknown_key);
     tcase_add_test(te, bad_param_name);
     tcase_add_test(te, bad_flux_without_bh);
+    tcase_add_test(te, bad_flux_outside_bh);
     suite_add_tcase(s, te);
     TCase *tx = tcase_create("examples");
     tcase_set_timeout(tx, 60);

@@ -568,6 +568,37 @@ START_TEST(test_rigid_warning_in_summary)
 }
 END_TEST
 
+/* Item 8: a failed IDACalcIC for a finite reason names the force balance
+ * with the largest residual, its net, the block contributing most and the
+ * time. A massless node damped by c = 10 N s/m has the algebraic velocity
+ * equation 1 N + c v - c v = 0 when an actuator pushes it with 1 N + c v
+ * (the signal c.a.vx fed back through a sum): it has no solution for any v,
+ * every residual is finite (1 N), and the message must say where. */
+START_TEST(test_ic_failure_largest_residual)
+{
+    const char *nl = rd_test_write(TMP, "ic_finite.yaml",
+                                   "netlist: 1\nblocks:\n"
+                                   "  - {name: c, type: damper.linear, params: {cxx: 10 N*s/m, "
+                                   "cyy: 10 N*s/m}}\n"
+                                   "  - {name: one, type: constant, params: {value: 1}}\n"
+                                   "  - {name: fb, type: sum, params: {ka: 1, kb: 10}}\n"
+                                   "  - {name: act, type: actuator.force}\n"
+                                   "connections: [[c.a, act.p], [ground, c.b]]\n"
+                                   "signals: [[one.out, fb.a], [c.a.vx, fb.b], [fb.out, act.fx]]\n"
+                                   "analyses:\n"
+                                   "  - {name: t, type: transient, speed: 0 rad/s, t_stop: 1 ms, "
+                                   "outputs: [c.x]}\n");
+    const char *args[] = {"run", "-q", "--no-plots", nl, "-o", TMP "/ic_finite", NULL};
+    ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/icf.out", TMP "/icf.err", args)), 1);
+    char *js = rd_test_read_out(TMP, "ic_finite", "summary.json");
+    const char *ic = strstr(js, "IDACalcIC");
+    ck_assert_msg(ic && strstr(ic, "; the largest residual at t = 0 s is 1 N in x of net 'c.a', "
+                                   "mostly from block 'act' (actuator.force)"),
+                  "%.2000s", js);
+    free(js);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("hostile");
@@ -588,6 +619,7 @@ int main(void)
     tcase_add_test(tc, test_fit_errors_located);
     tcase_add_test(tc, test_absurd_runs);
     tcase_add_test(tc, test_rigid_warning_in_summary);
+    tcase_add_test(tc, test_ic_failure_largest_residual);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
     return failed != 0;

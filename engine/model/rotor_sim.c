@@ -27,7 +27,9 @@ struct rd_rotor_sim {
     /* the last residual call's arguments, IDA's vectors (valid while the sim
      * lives), for the culprit of a failed initial condition */
     double last_t;
-    const double *last_y, *last_yp;
+    double *last_y, *last_yp; /* 2N each, owned: a copy of the last residual call's state (the
+                                 solver's own vectors may be gone when a failure is told) */
+    bool have_last;
     double runaway_disp; /* [m] a translation beyond it stops the run (rd_rotor_sim_runaway) */
     bool runaway;        /* the run was stopped by it */
 };
@@ -70,8 +72,9 @@ static int dae_residual(void *user, double t, const double *y, const double *yp,
     rd_ctx c;
     rd_rotor_sim_ctx(s, t, &c);
     s->last_t = t;
-    s->last_y = y;
-    s->last_yp = yp;
+    memcpy(s->last_y, y, 2 * s->m->ndof * sizeof(double));
+    memcpy(s->last_yp, yp, 2 * s->m->ndof * sizeof(double));
+    s->have_last = true;
     return rd_model_residual(s->m, &c, y, yp, F);
 }
 
@@ -127,7 +130,7 @@ static double dae_next_event(void *user)
 static void largest_residual(rd_rotor_sim *s, char *buf, size_t len)
 {
     rd_model *m = s->m;
-    double *F = s->last_y ? malloc((2 * m->ndof + 1) * sizeof(double)) : NULL;
+    double *F = s->have_last ? malloc((2 * m->ndof + 1) * sizeof(double)) : NULL;
     rd_ctx c;
     rd_rotor_sim_ctx(s, s->last_t, &c);
     if (!F || rd_model_residual(m, &c, s->last_y, s->last_yp, F) != 0) {
@@ -270,6 +273,7 @@ static void sim_release(rd_rotor_sim *s)
     free(s->id);
     free(s->atol);
     free(s->root_dir);
+    free(s->last_y);
     free(s);
 }
 
@@ -292,7 +296,9 @@ static int create(rd_rotor_sim **out, rd_model *m, const rd_speed *sp, double t0
     s->speed = *sp;
     s->id = calloc(2 * m->ndof + 1, sizeof(double));
     s->atol = calloc(2 * m->ndof + 1, sizeof(double));
-    if (!s->id || !s->atol) {
+    s->last_y = calloc(4 * m->ndof + 2, sizeof(double));
+    s->last_yp = s->last_y ? s->last_y + 2 * m->ndof + 1 : NULL;
+    if (!s->id || !s->atol || !s->last_y) {
         sim_release(s);
         return RD_ENOMEM;
     }
