@@ -372,6 +372,49 @@ START_TEST(test_unbalance_and_set)
 }
 END_TEST
 
+/* NAME_curve.csv on a grid too coarse for the peak: 25 rad/s against a
+ * half-power bandwidth 2 zeta w_n = 20 rad/s, so the grid turns the lag by
+ * more than 1 rad between neighbours. The curve adds 3 bandwidths either side
+ * of the refined peak in steps of bw/16, where the lag turns at most at
+ * d(lag)/dw = 1/(zeta w_p) at the peak: a step of 2 zeta w / 16 turns it by at
+ * most 0.125 rad, times bw/(2 zeta w_n) = 1.01 (the half-power width of the m e w^2
+ * forcing: 20.2 against 20.0 rad/s; 1.05 allowed); outside the band the 25 rad/s grid turns
+ * it by < 0.1 rad.
+ * Every row is the closed form (amplitude and lag to the model bound, check_ub). */
+START_TEST(test_unbalance_curve)
+{
+    const char *nl = jeff_netlist(
+        "ub_curve", "  - {name: ub, type: unbalance_response, speed: {from: 100 rad/s, to: 400 "
+                    "rad/s, step: 25 rad/s}, outputs: [disc.at.x], file: ub.csv}\n");
+    ck_assert_int_eq(run(nl, "ub_curve", NULL, 0), 0);
+    jeff j = jeff_load(NULL, 0);
+    csv g = csv_read("ub_curve", "ub.csv"), c = csv_read("ub_curve", "ub_curve.csv");
+    ck_assert_str_eq(c.header, g.header);
+    double grid_turn = 0, turn = 0;
+    for (size_t r = 1; r < g.rows; r++)
+        grid_turn = fmax(grid_turn, fabs(CSV(g, r, 2) - CSV(g, r - 1, 2)));
+    ck_assert_uint_eq(c.rows, g.rows + 97); /* the band [w_p - 3 bw, w_p + 3 bw] is inside */
+    for (size_t r = 0; r < c.rows; r++) {
+        double w = CSV(c, r, 0), lag = atan2(j.c * w, j.k - j.m * w * w);
+        ck_assert_double_eq_tol(CSV(c, r, 1) / jeff_amp(&j, w), 1.0, 1e-7);
+        ck_assert_double_eq_tol(CSV(c, r, 2), lag, 1e-7);
+        if (r > 0) {
+            ck_assert(w > CSV(c, r - 1, 0));
+            turn = fmax(turn, fabs(CSV(c, r, 2) - CSV(c, r - 1, 2)));
+        }
+    }
+    fprintf(stderr, "unbalance curve: largest lag step %.3f rad (grid alone %.3f rad)\n", turn,
+            grid_turn);
+    ck_assert(grid_turn > 1.0);
+    ck_assert(turn <= 0.125 * 1.05);
+    char *js = out_file("ub_curve", "summary.json");
+    ck_assert_ptr_nonnull(strstr(js, "ub_curve.csv"));
+    free(js);
+    free(g.v);
+    free(c.v);
+}
+END_TEST
+
 /* API 684 margins of the Jeffcott peak. The half-power points of |X| = m_u e w^2
  * / |k - m w^2 + i c w| solve |X|^2 = A^2/2 exactly: with u = w^2,
  * (A^2 m^2 - 2 (m_u e)^2) u^2 + A^2 (c^2 - 2 k m) u + A^2 k^2 = 0, A the peak
@@ -834,6 +877,7 @@ static Suite *analyses_suite(void)
     tcase_add_test(tc, test_modal_jeffcott);
     tcase_add_test(tc, test_modal_paper);
     tcase_add_test(tc, test_unbalance_and_set);
+    tcase_add_test(tc, test_unbalance_curve);
     tcase_add_test(tc, test_unbalance_api684);
     tcase_add_test(tc, test_parameter_sweep);
     tcase_add_test(tc, test_parameter_sweep_interrupted);

@@ -93,6 +93,9 @@ typedef struct panel_rec {
     char labels[512]; /* "|label|label|..." of the labelled series */
     char clabel[64];  /* the colour bar's label ("" = none) */
     char tags[512];   /* "|tag|tag|..." of every tagged point */
+    double max_turn;  /* polar panels: largest angle about the origin of a drawn segment */
+    size_t nline;     /* points of the first series */
+    size_t ns;        /* series drawn */
 } panel_rec;
 
 static panel_rec g_panels[MAX_PANELS];
@@ -144,6 +147,11 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
         const char *ux = strrchr(l->xlabel, '['), *uy = strrchr(l->ylabel, '[');
         ck_assert_msg(ux && uy && strcmp(ux, uy) == 0, "equal axes in %s and %s", l->xlabel,
                       l->ylabel);
+        /* and one scale: the same mm on the page per unit on both axes */
+        double mx = (l->vx1 - l->vx0) / (l->xhi - l->xlo),
+               my = (l->vy1 - l->vy0) / (l->yhi - l->ylo);
+        ck_assert_msg(fabs(mx / my - 1) < 1e-9, "'%s': %g mm per unit on x, %g on y", l->title, mx,
+                      my);
     }
     /* a colour scale covers every colour value, and names its quantity */
     const rd_plot_extra *ex = l->extra;
@@ -174,6 +182,17 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
         r->yhi = l->yhi;
         r->legend = l->legend;
         r->x_given = l->x_given;
+        r->nline = l->ns ? l->s[0].n : 0;
+        r->ns = l->ns;
+        r->max_turn = 0;
+        for (size_t k = 0; strstr(l->title, "polar") && k < l->ns; k++)
+            for (size_t i = 1; l->s[k].style != RD_PLOT_POINTS && i < l->s[k].n; i++) {
+                double x0 = l->s[k].x[i - 1], y0 = l->s[k].y[i - 1], x1 = l->s[k].x[i],
+                       y1 = l->s[k].y[i];
+                if (isfinite(x0) && isfinite(x1)) /* a NaN between them is a break */
+                    r->max_turn =
+                        fmax(r->max_turn, fabs(atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1)));
+            }
         size_t used = 0;
         r->labels[0] = '\0';
         for (size_t k = 0; k < l->ns; k++)
@@ -401,23 +420,76 @@ START_TEST(test_campbell_logdec_criticals)
 }
 END_TEST
 
-START_TEST(test_unbalance)
+/* A single-DOF response 1e-4 r^2 / |1 - r^2 + 2 i zeta r| (r = w / 520 rad/s) on
+ * the speeds w[n], in the unbalance CSV layout, the second signal 0.3 of the first. */
+static void write_ub(const char *name, const double *w, int n, double z)
 {
-    FILE *fp = csv_open("ub.csv");
+    FILE *fp = csv_open(name);
     fprintf(fp, "speed[rad/s],disc.x.amplitude[m],disc.x.phase[rad],brg_l.x.amplitude[m],"
                 "brg_l.x.phase[rad]\n");
-    for (int s = 1; s <= 100; s++) {
-        double w = 10.0 * s, r = w / 520, z = 0.05;
+    for (int s = 0; s < n; s++) {
+        double r = w[s] / 520;
         double a = 1e-4 * r * r / sqrt(pow(1 - r * r, 2) + pow(2 * z * r, 2));
         double ph = atan2(2 * z * r, 1 - r * r);
-        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", w, a, ph, 0.3 * a, ph + 0.1);
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", w[s], a, ph, 0.3 * a, ph + 0.1);
     }
     fclose(fp);
+}
+
+START_TEST(test_unbalance)
+{
+    double w[2000];
+    for (int s = 0; s < 100; s++)
+        w[s] = 10.0 * (s + 1);
+    write_ub("ub.csv", w, 100, 0.05);
     plot_inferred("ub", "unbalance");
     assert_figure("ub_polar.png", RD_PLOT_PNG);
     /* the amplitudes peak near 1e-3 m x Q: shown in one unit named by the quantity */
     ck_assert_msg(panel_with_ylabel("amplitude [mm]") || panel_with_ylabel("amplitude [µm]"),
                   "Bode y label: %s", g_panels[0].ylabel);
+}
+END_TEST
+
+/* The polar plot across a resonance the grid does not resolve: zeta = 0.02 on
+ * a 40 rad/s grid turns the lag by 76 deg between 480 and 520 rad/s. Alone,
+ * the CSV's line is broken there (no drawn segment turns by more than 30 deg
+ * about the origin); with NAME_curve.csv (the analysis's refined curve, here
+ * the same response on a 1 rad/s grid) the line follows the curve. Equal axes
+ * (one mm per unit on both, check_panel), every point inside the ranges, and
+ * speed labels. */
+START_TEST(test_unbalance_polar)
+{
+    double w[2000];
+    for (int s = 0; s < 25; s++)
+        w[s] = 40.0 * (s + 1);
+    write_ub("ubp.csv", w, 25, 0.02);
+    remove(out_path("ubp_curve.csv")); /* of an earlier run */
+    rd_plot_opts o = quiet_opts();
+    g_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(out_path("ubp.csv"), "unbalance", &o), RD_OK);
+    assert_figure("ubp_polar.png", RD_PLOT_PNG);
+    const panel_rec *p = &g_panels[g_npanels - 1];
+    ck_assert_msg(strstr(p->title, "polar"), "last panel '%s'", p->title);
+    ck_assert_msg(p->max_turn <= two_pi / 12 + 1e-12, "a chord turning by %g deg",
+                  p->max_turn * 360 / two_pi);
+    ck_assert_uint_eq(p->ns, 3);     /* the two lines (no curve file) and the labelled points */
+    ck_assert_uint_gt(p->nline, 25); /* the breaks (NaN points) are in the line */
+    int ntags = 0;
+    for (const char *t = p->tags; (t = strchr(t, '|')); t++)
+        ntags++;
+    ck_assert_msg(ntags >= 3 && strstr(p->tags, "rad/s"), "speed labels '%s'", p->tags);
+    /* with the refined curve: the line is the curve's 1000 rows, the grid its markers */
+    for (int s = 0; s < 1000; s++)
+        w[s] = s + 1.0;
+    write_ub("ubp_curve.csv", w, 1000, 0.02);
+    g_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(out_path("ubp.csv"), "unbalance", &o), RD_OK);
+    p = &g_panels[g_npanels - 1];
+    ck_assert_uint_eq(p->nline, 1000);
+    ck_assert_uint_eq(p->ns, 5);
+    ck_assert_msg(p->max_turn < two_pi / 12, "a chord turning by %g deg",
+                  p->max_turn * 360 / two_pi);
+    remove(out_path("ubp_curve.csv"));
 }
 END_TEST
 
@@ -851,6 +923,7 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_modal_campbell_modes);
     tcase_add_test(tc, test_campbell_logdec_criticals);
     tcase_add_test(tc, test_unbalance);
+    tcase_add_test(tc, test_unbalance_polar);
     tcase_add_test(tc, test_mrd_midplane_field_yield);
     tcase_add_test(tc, test_fit);
     tcase_add_test(tc, test_fit_curves);

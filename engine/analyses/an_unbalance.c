@@ -24,7 +24,7 @@ typedef struct ub_cfg {
     int about;
     rd_signal *sig;
     size_t nsig;
-    char *file, *peaks_file;
+    char *file, *peaks_file, *curve_file;
     double op[2]; /* operating speed range [rad/s] (API 684 margins) when has_op */
     bool has_op;
 } ub_cfg;
@@ -40,6 +40,7 @@ static void ub_free(void *p)
     free(c->sig);
     free(c->file);
     free(c->peaks_file);
+    free(c->curve_file);
     free(c);
 }
 
@@ -127,7 +128,8 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= check_loads(env->m, an, d);
     c->file = rd_an_outfile(env, an, "unbalance_response.csv");
     c->peaks_file = c->file ? rd_an_sibling(c->file, "_peaks") : NULL;
-    return rc == RD_OK && c->file && c->peaks_file ? RD_OK : RD_EINVAL;
+    c->curve_file = c->file ? rd_an_sibling(c->file, "_curve") : NULL;
+    return rc == RD_OK && c->file && c->peaks_file && c->curve_file ? RD_OK : RD_EINVAL;
 }
 
 /* The harmonic solver (solvers/unbalance.c) scales every load as m e omega^2,
@@ -186,10 +188,11 @@ static int collect_loads(const rd_model *m, rd_unbalance_load **loads, int *n, r
     return *n > 0 ? RD_OK : RD_EINVAL;
 }
 
-static int write_csv(const rd_an_env *env, const ub_cfg *c, const rd_unbalance_result *r)
+static int write_csv(const rd_an_env *env, const ub_cfg *c, const char *path,
+                     const rd_unbalance_result *r)
 {
     rd_afile f;
-    int rc = rd_afile_open(&f, c->file, &env->sink);
+    int rc = rd_afile_open(&f, path, &env->sink);
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s]");
@@ -325,6 +328,77 @@ static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance
     return rd_afile_commit(&f);
 }
 
+/* Points of the refined curve across each peak: CURVE_HALF half-power
+ * bandwidths either side in steps of bw / CURVE_PER_BW. Across a peak of
+ * damping ratio zeta the lag turns by pi over about 2 bw (bw = 2 zeta w_p),
+ * so a step of bw/16 turns it by at most ~0.125 rad (7 deg) and the polar
+ * plot's curve has no chord across the resonance however coarse the grid. */
+#define CURVE_HALF 3
+#define CURVE_PER_BW 16
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The grid speeds and the points across every refined peak (inside the
+ * grid's range), ascending without repeats, into *out (malloc'ed). */
+static size_t curve_speeds(const ub_cfg *c, const rd_unbalance_result *r, const double *bws,
+                           double **out)
+{
+    size_t per = 2 * CURVE_HALF * CURVE_PER_BW + 1, npk = 0;
+    for (size_t k = 0; k < c->nsig; k++)
+        npk += (size_t)r->npeaks[k];
+    double *w = malloc((c->nspeeds + npk * per + 1) * sizeof(double));
+    if (!w)
+        return 0;
+    size_t n = 0;
+    double lo = r->speeds[0], hi = r->speeds[r->nspeeds - 1];
+    for (int i = 0; i < r->nspeeds; i++)
+        w[n++] = r->speeds[i];
+    for (size_t k = 0; k < c->nsig; k++)
+        for (int j = 0; j < r->npeaks[k]; j++) {
+            size_t at = k * (size_t)r->max_peaks + (size_t)j;
+            double wp = r->peak_speed[at], bw = bws[at];
+            for (size_t u = 0; isfinite(bw) && bw > 0 && u < per; u++) {
+                double s = wp + bw * ((double)u / CURVE_PER_BW - CURVE_HALF);
+                if (s >= lo && s <= hi)
+                    w[n++] = s;
+            }
+        }
+    qsort(w, n, sizeof(double), cmp_double);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (m == 0 || w[i] > w[m - 1] * (1 + 1e-12))
+            w[m++] = w[i];
+    *out = w;
+    return m;
+}
+
+/* NAME_curve.csv (columns of NAME.csv): the response on the grid and across
+ * every refined peak, which the polar plot joins instead of the grid. */
+static int write_curve(const rd_an_env *env, const ub_cfg *c, const rd_modal_system *sys,
+                       const rd_unbalance_load *loads, int nload, const int *out,
+                       const rd_unbalance_result *r, const double *bws, rd_an_report *rep)
+{
+    double *w = NULL;
+    size_t n = curve_speeds(c, r, bws, &w);
+    rd_unbalance_result rc_res;
+    memset(&rc_res, 0, sizeof(rc_res));
+    int rc = n > 0 ? rd_unbalance_sweep(sys, loads, nload, w, (int)n, out, (int)c->nsig, 1, &rc_res)
+                   : RD_ENOMEM;
+    if (rc == RD_OK)
+        rc = write_csv(env, c, c->curve_file, &rc_res);
+    if (rc == RD_OK)
+        rd_report_add_file(rep, c->curve_file, "curve");
+    else if (rc != RD_EINTR)
+        rd_report_warn(rep, &env->sink, "no refined curve %s: %s", c->curve_file, rd_strerror(rc));
+    rd_unbalance_result_free(&rc_res);
+    free(w);
+    return rc;
+}
+
 static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     ub_cfg *c = p;
@@ -358,7 +432,7 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_warn(rep, &env->sink, "interrupted during the speed sweep; nothing written");
     } else if (rc != RD_OK)
         rd_report_fail(rep, "harmonic solve failed: %s", rd_unbalance_result_errmsg(&r));
-    else if ((rc = write_csv(env, c, &r)) != RD_OK)
+    else if ((rc = write_csv(env, c, c->file, &r)) != RD_OK)
         rd_report_fail(rep, "cannot write %s", c->file);
     else {
         rd_report_add_file(rep, c->file, "unbalance_response");
@@ -378,6 +452,8 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         if (!bws) {
             rd_report_fail(rep, "out of memory for the peaks");
             rc = RD_ENOMEM;
+        } else if (npk > 0) {
+            write_curve(env, c, &lin.sys, loads, nload, out, &r, bws, rep);
         }
         free(bws);
         rd_an_plot(env, c->an, c->file, "unbalance", rep);

@@ -104,6 +104,9 @@ typedef struct rd_plot_layout {
     size_t ns;
     const rd_plot_extra *extra; /* the colour values and tags drawn (NULL = none) */
     double clo, chi;            /* the colour scale's range (extra->cval) */
+    /* The viewport on the page [mm]: a world unit is (vx1 - vx0) / (xhi - xlo)
+     * mm wide, so equal axes have the same mm per unit on x and y. */
+    double vx0, vx1, vy0, vy1;
 } rd_plot_layout;
 
 /* rd_plot_unit_choose - the display unit of values in SI unit `unit` whose

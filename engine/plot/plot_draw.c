@@ -490,14 +490,26 @@ static void tick_label(PLINT axis, PLFLT value, PLCHAR_NC_VECTOR label, PLINT le
     rd_plot_format_tick(value, axis == PL_X_AXIS ? st->x : st->y, label, (size_t)length);
 }
 
+/* Tick intervals on an axis drawn len mm long in a subpage span mm long:
+ * 6 on a full-size axis, fewer on an axis that equal scales narrowed (an
+ * orbit or polar plot taller than wide), so that the labels do not run into
+ * each other. */
+static int axis_ticks(double len, double span)
+{
+    int n = span > 0 ? (int)floor(6.0 * len / (0.85 * span) + 0.5) : 6;
+    return n < 2 ? 2 : n > 6 ? 6 : n;
+}
+
 static void draw_frame(const rd_plot_axes *ax, range rx, range ry, viewport v)
 {
     static tick_steps steps; /* read by tick_label while plbox runs (one stream) */
     plcol0(RD_PLOT_AXIS_COLOR);
     plsvpa(v.x0, v.x1, v.y0, v.y1);
     plwind(rx.lo, rx.hi, ry.lo, ry.hi);
-    steps.x = ax->logx ? 0.0 : rd_plot_nice_step(rx.hi - rx.lo, 6);
-    steps.y = ax->logy ? 0.0 : rd_plot_nice_step(ry.hi - ry.lo, 6);
+    PLFLT sx0, sx1, sy0, sy1;
+    plgspa(&sx0, &sx1, &sy0, &sy1);
+    steps.x = ax->logx ? 0.0 : rd_plot_nice_step(rx.hi - rx.lo, axis_ticks(v.x1 - v.x0, sx1 - sx0));
+    steps.y = ax->logy ? 0.0 : rd_plot_nice_step(ry.hi - ry.lo, axis_ticks(v.y1 - v.y0, sy1 - sy0));
     /* a light grid at the major ticks, under the curves */
     plcol0(RD_PLOT_GRID_COLOR);
     plbox(ax->logx ? "gl" : "g", steps.x, 0, ax->logy ? "gl" : "g", steps.y, 0);
@@ -676,7 +688,11 @@ static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const 
                         ns,
                         ex,
                         clo,
-                        chi};
+                        chi,
+                        g->v.x0,
+                        g->v.x1,
+                        g->v.y0,
+                        g->v.y1};
     if (g->corner >= 0) {
         double b[4];
         rd_plot_corner_box(g->corner, g->rx.lo, g->rx.hi, g->ry.lo, g->ry.hi, lw, lh, b);
@@ -750,6 +766,10 @@ int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_p
                      "bucket of a time axis, every k-th point of an orbit; the data are unchanged)",
                      fig->path, total, total - dropped);
     double lw = 0, lh = 0;
+    /* the panel's text size again: the markers and tags of plot_cscale.c end
+     * at the default size, and the legend must be drawn at the size it was
+     * measured at (else it outgrows the corner it was placed in) */
+    plschr(0.0, 0.9);
     if (g.corner >= 0)
         draw_legend(L, g.corner, &lw, &lh);
     if (cbar)

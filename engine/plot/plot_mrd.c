@@ -41,46 +41,6 @@ static size_t unbalance_signals(const rd_plot_table *t, int *amp, int *ph)
     return n;
 }
 
-/* Polar plot of the response phasor A e^{-i phi} (phi = lag behind the force). */
-static int unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t n)
-{
-    rd_plot_series s[MAX_SIGNALS];
-    double *mem[2 * MAX_SIGNALS] = {0};
-    char xl[RD_PLOT_LABEL_MAX], yl[RD_PLOT_LABEL_MAX], title[RD_PLOT_LABEL_MAX];
-    const char *shown;
-    double sc = rd_plot_cols_scale(c, amp, n, &shown);
-    int rc = RD_OK;
-    for (size_t k = 0; k < n && rc == RD_OK; k++) {
-        double *x = mem[2 * k] = malloc((c->t->nrow + 1) * sizeof(double));
-        double *y = mem[2 * k + 1] = malloc((c->t->nrow + 1) * sizeof(double));
-        if (!x || !y) {
-            rc = RD_ENOMEM;
-            break;
-        }
-        for (size_t r = 0; r < c->t->nrow; r++) {
-            double a = c->t->col[amp[k]].v[r] * sc, phi = c->t->col[ph[k]].v[r];
-            x[r] = a * cos(phi);
-            y[r] = -a * sin(phi);
-        }
-        s[k] = (rd_plot_series){
-            x, y, c->t->nrow, c->t->col[amp[k]].name, RD_PLOT_LINE_POINTS, (int)(k % 9) + 1};
-    }
-    rd_plot_fig fig;
-    if (rc == RD_OK)
-        rc = rd_plot_open_fig(c, &fig, "polar", 1, 1);
-    if (rc == RD_OK) {
-        snprintf(xl, sizeof(xl), "Re [%s]", shown);
-        snprintf(yl, sizeof(yl), "Im [%s]", shown);
-        rd_plot_title(c, "polar plot of the unbalance response", title, sizeof(title));
-        rd_plot_axes ax = {xl, yl, title, false, false, true, n > 1};
-        rc = rd_plot_fig_panel(&fig, &ax, s, n);
-        rc = finish(c, &fig, rc == RD_EINVAL ? RD_OK : rc);
-    }
-    for (size_t k = 0; k < 2 * MAX_SIGNALS; k++)
-        free(mem[k]);
-    return rc;
-}
-
 /* The refined peaks of NAME_peaks.csv next to the result (an_unbalance.c), as
  * markers on the amplitude panel: a grid too coarse for a peak then shows the
  * true top above the curve. Absent or unreadable: no markers (a CSV plotted by
@@ -160,7 +120,7 @@ int rd_plot_draw_unbalance(rd_plot_ctx *c)
         rc = rd_plot_cols_panel(c, &fig, &p);
     }
     rc = finish(c, &fig, rc);
-    return rc == RD_OK ? unbalance_polar(c, amp, ph, n) : rc;
+    return rc == RD_OK ? rd_plot_unbalance_polar(c, amp, ph, n) : rc;
 }
 
 /* ---- mrd characteristics ------------------------------------------------ */
