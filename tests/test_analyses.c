@@ -658,6 +658,47 @@ START_TEST(test_sweep_continuation_light_shaft)
 }
 END_TEST
 
+/* The waterfall of the Jeffcott run-up (NAME_waterfall.csv): windows of
+ * T = sqrt(2 pi / rate) = 0.177 s, so that the spin speed moves by rate T =
+ * one bin 2 pi / T = 35 rad/s within a window. The forced whirl is forward
+ * at the spin frequency, so each window's 1x ridge (the largest positive
+ * line within 4 bins of the window's mean speed) lies within one bin of it;
+ * below the resonance band (speed + 2 bins < w_n) it is the window's highest
+ * line of all. Order = frequency / speed. */
+static void check_waterfall(const jeff *j)
+{
+    csv w = csv_read("runup", "runup_waterfall.csv");
+    ck_assert_str_eq(w.header, "speed[rad/s],time[s],frequency[rad/s],order,amplitude[m]");
+    size_t nwin = 0;
+    for (size_t r0 = 0; r0 < w.rows;) {
+        size_t r1 = r0;
+        while (r1 < w.rows && CSV(w, r1, 1) == CSV(w, r0, 1))
+            r1++;
+        double speed = CSV(w, r0, 0), bin = CSV(w, r0 + 1, 2) - CSV(w, r0, 2);
+        ck_assert_double_eq_tol(bin, 2 * M_PI / sqrt(2 * M_PI / 200.0), 0.02 * bin);
+        size_t ridge = r0, top = r0;
+        for (size_t r = r0; r < r1; r++) {
+            double f = CSV(w, r, 2);
+            ck_assert_double_eq_tol(CSV(w, r, 3), f / speed, 1e-9 * (1 + fabs(f / speed)));
+            if (f > 0 && fabs(f - speed) <= 4 * bin &&
+                (CSV(w, ridge, 2) <= 0 || CSV(w, r, 4) > CSV(w, ridge, 4)))
+                ridge = r;
+            if (CSV(w, r, 4) > CSV(w, top, 4))
+                top = r;
+        }
+        ck_assert_msg(fabs(CSV(w, ridge, 2) - speed) <= bin,
+                      "window at %.1f rad/s: 1x ridge at %.1f rad/s (bin %.1f)", speed,
+                      CSV(w, ridge, 2), bin);
+        if (speed + 2 * bin < j->wn)
+            ck_assert_uint_eq(top, ridge);
+        nwin++;
+        r0 = r1;
+    }
+    fprintf(stderr, "runup waterfall: %zu windows\n", nwin);
+    ck_assert_uint_ge(nwin, 10);
+    free(w.v);
+}
+
 /* runup through w_n at 200 rad/s^2: the envelope (peak radius per revolution)
  * passes through one maximum. For a finite ramp the response lags: the
  * maximum lies above w_n - zeta w_n (the half-power band's lower edge) and
@@ -670,8 +711,12 @@ START_TEST(test_runup)
     jeff j = jeff_load(NULL, 0);
     const char *nl = jeff_netlist(
         "runup", "  - {name: ru, type: runup, speed: {from: 150 rad/s, to: 350 rad/s, rate: 200 "
-                 "rad/s^2}, file: runup.csv}\n");
+                 "rad/s^2}, outputs: [unb.at.y, unb.at.x], file: runup.csv}\n");
     ck_assert_int_eq(run(nl, "runup", NULL, 0), 0);
+    /* outputs that repeat the node's signals are recorded once */
+    csv tr = csv_read("runup", "runup.csv");
+    ck_assert_str_eq(tr.header, "time[s],unb.at.x[m],unb.at.y[m]");
+    free(tr.v);
     csv e = csv_read("runup", "runup_envelope.csv");
     ck_assert_str_eq(e.header, "speed[rad/s],amplitude[m]");
     ck_assert_uint_gt(e.rows, 20);
@@ -694,6 +739,7 @@ START_TEST(test_runup)
     ck_assert_double_lt(CSV(e, k / 2, 1), CSV(e, k, 1));
     ck_assert_double_lt(CSV(e, (k + e.rows - 1) / 2, 1), CSV(e, k, 1));
     free(e.v);
+    check_waterfall(&j);
 }
 END_TEST
 

@@ -108,7 +108,7 @@ static bool label_ok(const char *l)
 {
     static const char *const unitless[] = {"ecc_ratio",  "damping_ratio", "order",
                                            "mode shape", "core fraction", "core_fraction",
-                                           "log_dec",    "log decrement"};
+                                           "log_dec",    "log decrement", "points"};
     if (!l[0] || l[0] == '[')
         return false;
     size_t n = strlen(l);
@@ -281,6 +281,42 @@ START_TEST(test_transient)
 }
 END_TEST
 
+/* A run-up's time traces (kind runup): the stacked traces and no orbit figure (the
+ * speed is never steady). Its waterfall: 12 windows whose 1x line moves with the speed,
+ * inferred from the header, drawn as a colour map. */
+START_TEST(test_runup_waterfall)
+{
+    write_transient("ru.csv");
+    rd_plot_opts o = quiet_opts();
+    remove(out_path("ru_orbit_disc.png"));
+    g_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(out_path("ru.csv"), "runup", &o), RD_OK);
+    assert_figure("ru.png", RD_PLOT_PNG);
+    ck_assert_int_eq(g_npanels, 4);
+    ck_assert_int_eq(file_size(out_path("ru_orbit_disc.png")), -1);
+    FILE *fp = csv_open("wf.csv");
+    fprintf(fp, "speed[rad/s],time[s],frequency[rad/s],order,amplitude[m]\n");
+    for (int k = 0; k < 12; k++) {
+        double w = 150 + 20.0 * k;
+        for (int b = -64; b < 64; b++) {
+            double f = 35.0 * b;
+            fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", w, 0.1 * k, f, f / w,
+                    1e-9 + 1e-4 * exp(-pow((f - w) / 35, 2)));
+        }
+    }
+    fclose(fp);
+    rd_plot_table t;
+    ck_assert_int_eq(rd_plot_table_read(&t, out_path("wf.csv"), NULL), RD_OK);
+    const char *names[8];
+    for (size_t k = 0; k < t.ncol; k++)
+        names[k] = t.col[k].name;
+    ck_assert_str_eq(rd_plot_infer_kind(names, t.ncol), "waterfall");
+    rd_plot_table_free(&t);
+    ck_assert_int_eq(rd_plot_result(out_path("wf.csv"), NULL, &o), RD_OK);
+    assert_figure("wf.png", RD_PLOT_PNG);
+}
+END_TEST
+
 START_TEST(test_spectrum_poincare_bifurcation)
 {
     FILE *fp = csv_open("sp.csv");
@@ -339,6 +375,28 @@ START_TEST(test_sweep_envelope_parameter_sweep)
         fprintf(fp, "%.17g,%.17g,%.17g,period-1\n", 0.1 * k, 520 + 8.0 * k, 3e-4 - 2e-5 * k);
     fclose(fp);
     plot_inferred("ps", "parameter_sweep");
+    /* every numeric column of a parameter sweep over a sweep (the layout of the paper's
+     * fig12.csv): 8 numeric results, two text columns; peak speed and amplitude first */
+    fp = csv_open("ps8.csv");
+    fprintf(fp, "I[A],points,peak_speed[rad/s],peak_amplitude[m],class,dominant_1_frequency[rad/s],"
+                "dominant_1_order,dominant_1_amplitude[m],peak_run_amplitude[m],brg_l.fx.peak[N],"
+                "status\n");
+    for (int k = 0; k <= 6; k++)
+        fprintf(fp, "%.17g,5,%.17g,%.17g,period-1,%.17g,1,%.17g,%.17g,%.17g,ok\n", 0.1 * k,
+                480 + 20.0 * k, 1.1e-3 - 8e-5 * k, 482 + 20.0 * k, 1.0e-3 - 8e-5 * k,
+                1.1e-3 - 7e-5 * k, 300.0 - 10 * k);
+    fclose(fp);
+    plot_inferred("ps8", "parameter_sweep");
+    ck_assert_int_eq(g_npanels, 8);
+    size_t nseries = 0;
+    for (int k = 0; k < g_npanels; k++)
+        nseries += g_panels[k].ns;
+    ck_assert_uint_eq(nseries, 8);
+    ck_assert_str_eq(g_panels[0].ylabel, "peak_speed [rad/s]");
+    ck_assert_str_eq(g_panels[1].ylabel, "peak_amplitude [mm]");
+    ck_assert_str_eq(g_panels[7].ylabel, "brg_l.fx.peak [N]");
+    ck_assert_str_eq(g_panels[0].xlabel, "I [A]");
+    assert_figure("ps8_2.png", RD_PLOT_PNG); /* 2 x 3 panels a page */
 }
 END_TEST
 
@@ -918,6 +976,7 @@ static Suite *plot_suite(void)
     TCase *tc = tcase_create("kinds");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_transient);
+    tcase_add_test(tc, test_runup_waterfall);
     tcase_add_test(tc, test_spectrum_poincare_bifurcation);
     tcase_add_test(tc, test_sweep_envelope_parameter_sweep);
     tcase_add_test(tc, test_modal_campbell_modes);

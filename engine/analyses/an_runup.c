@@ -1,7 +1,9 @@
 /* an_runup.c - the `runup` analysis (netlist-schema §7): a linear speed ramp
  * from rest through the critical speed; the time series of the node and the
- * outputs, and the envelope: the peak radial amplitude in each revolution
- * against the mean speed of that revolution (NAME_envelope.csv). */
+ * outputs, the envelope: the peak radial amplitude in each revolution
+ * against the mean speed of that revolution (NAME_envelope.csv), and the
+ * waterfall: the whirl spectra of successive windows of the node's orbit
+ * (NAME_waterfall.csv). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,7 @@
 #include "base/interrupt.h"
 #include "base/rd_math.h"
 #include "base/rd_status.h"
+#include "solvers/spectrum.h"
 
 typedef struct ru_cfg {
     const rd_node *an;
@@ -21,7 +24,7 @@ typedef struct ru_cfg {
     int initial;
     rd_signal *sig; /* node (2) + outputs */
     size_t nsig;
-    char *file, *env_file;
+    char *file, *env_file, *wf_file;
 } ru_cfg;
 
 static const char *const ru_keys[] = {"speed", "initial", "dt_out", "node", "limit", NULL};
@@ -34,6 +37,7 @@ static void ru_free(void *p)
     free(c->sig);
     free(c->file);
     free(c->env_file);
+    free(c->wf_file);
     free(c);
 }
 
@@ -61,8 +65,16 @@ static int ru_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     if (c->sig) {
         for (size_t i = 0; node && i < nn; i++)
             c->sig[c->nsig++] = node[i];
-        for (size_t i = 0; outs && i < no; i++)
-            c->sig[c->nsig++] = outs[i];
+        /* an output that repeats a node signal is recorded once: the CSV
+         * has one column per signal (outputs themselves are never listed
+         * twice: rd_an_signals rejects that) */
+        for (size_t i = 0; outs && i < no; i++) {
+            bool dup = false;
+            for (size_t k = 0; k < c->nsig && !dup; k++)
+                dup = strcmp(c->sig[k].name, outs[i].name) == 0;
+            if (!dup)
+                c->sig[c->nsig++] = outs[i];
+        }
     }
     free(node);
     free(outs);
@@ -80,7 +92,8 @@ static int ru_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     }
     c->file = rd_an_outfile(env, an, "runup.csv");
     c->env_file = c->file ? rd_an_sibling(c->file, "_envelope") : NULL;
-    return rc == RD_OK && c->sig && c->env_file ? RD_OK : RD_EINVAL;
+    c->wf_file = c->file ? rd_an_sibling(c->file, "_waterfall") : NULL;
+    return rc == RD_OK && c->sig && c->env_file && c->wf_file ? RD_OK : RD_EINVAL;
 }
 
 typedef struct ru_state {
@@ -91,7 +104,35 @@ typedef struct ru_state {
     long w_n;
     rd_ctrl_metrics cm;
     int cm_error;
+    /* the node's orbit and the speed at every row, for the waterfall */
+    double *x, *y, *w, *t;
+    size_t n, cap;
+    bool nomem;
 } ru_state;
+
+static void keep_row(ru_state *s, double t, double w)
+{
+    if (s->nomem)
+        return;
+    if (s->n == s->cap) {
+        size_t cap = s->cap ? 2 * s->cap : 4096;
+        double *p[4] = {s->x, s->y, s->w, s->t};
+        for (int k = 0; k < 4; k++) {
+            double *q = realloc(p[k], cap * sizeof(double));
+            if (!q) {
+                s->nomem = true;
+                return;
+            }
+            p[k] = q;
+            s->x = p[0], s->y = p[1], s->w = p[2], s->t = p[3];
+        }
+        s->cap = cap;
+    }
+    s->x[s->n] = s->tr.val[0];
+    s->y[s->n] = s->tr.val[1];
+    s->w[s->n] = w;
+    s->t[s->n++] = t;
+}
 
 static int ru_row(void *user, const rd_ctx *c, const double *y, const double *yp)
 {
@@ -112,7 +153,73 @@ static int ru_row(void *user, const rd_ctx *c, const double *y, const double *yp
         s->cm_error = 1;
     s->w_sum += c->omega;
     s->w_n++;
+    keep_row(s, c->t, c->omega);
     return stop;
+}
+
+/* Waterfall windows: the spin frequency sweeps at `rate`, so a window of T
+ * seconds smears the 1x line over rate T while its bins are 2 pi / T apart;
+ * T = sqrt(2 pi / |rate|) makes the two equal (the sharpest 1x ridge of a
+ * ramp). Successive windows overlap by 3/4 (Hann windows then weigh every
+ * sample alike), at most WF_MAX_WINDOWS of them (a larger hop beyond). The
+ * rows kept are those within WF_ORDERS times the top speed (the ridges of
+ * orders up to 4 forward and backward); the plot narrows it to the band
+ * holding the energy. */
+#define WF_MAX_WINDOWS 200
+#define WF_ORDERS 4.0
+
+static size_t wf_window(double rate, double dt, size_t n)
+{
+    double T = sqrt(2 * M_PI / fabs(rate));
+    size_t win = (size_t)llround(T / dt);
+    win = win < 4 * RD_SPECTRUM_MIN_SAMPLES ? 4 * RD_SPECTRUM_MIN_SAMPLES : win;
+    return win > n ? n : win;
+}
+
+/* NAME_waterfall.csv: per window (time and mean speed of its samples), the
+ * whirl spectrum of the node's orbit z = x + i y minus its mean. */
+static int write_waterfall(const rd_an_env *env, const ru_cfg *c, const ru_state *s,
+                           rd_an_report *rep)
+{
+    if (s->nomem || s->n < 4 * RD_SPECTRUM_MIN_SAMPLES)
+        return RD_EINVAL;
+    double dt = (s->t[s->n - 1] - s->t[0]) / (double)(s->n - 1);
+    size_t win = wf_window(c->sp.rate, dt, s->n);
+    size_t hop = win / 4 > 0 ? win / 4 : 1, nwin = (s->n - win) / hop + 1;
+    if (nwin > WF_MAX_WINDOWS) {
+        hop = (s->n - win) / (WF_MAX_WINDOWS - 1);
+        nwin = (s->n - win) / hop + 1;
+    }
+    double top = fmax(fabs(c->sp.w0), fabs(c->sp.w1)), fmax_kept = WF_ORDERS * top;
+    rd_afile f;
+    int rc = rd_afile_open(&f, c->wf_file, &env->sink);
+    if (rc != RD_OK)
+        return rc;
+    fprintf(f.fp, "speed[rad/s],time[s],frequency[rad/s],order,amplitude[m]\n");
+    rd_spectrum_opts so = {.pad = 1, .remove_mean = true};
+    for (size_t k = 0; rc == RD_OK && k < nwin; k++) {
+        size_t i0 = k * hop;
+        double wm = 0;
+        for (size_t i = i0; i < i0 + win; i++)
+            wm += s->w[i] / (double)win;
+        rd_spectrum sp;
+        rc = rd_spectrum_compute(s->x + i0, s->y + i0, win, dt, fmax(fabs(wm), 1e-300), &so, &sp);
+        for (size_t b = 0; rc == RD_OK && b < sp.n_bins; b++)
+            if (fabs(sp.frequency[b]) <= fmax_kept)
+                fprintf(f.fp, "%.10g,%.10g,%.10g,%.10g,%.10g\n", wm,
+                        0.5 * (s->t[i0] + s->t[i0 + win - 1]), sp.frequency[b],
+                        sp.frequency[b] / fmax(fabs(wm), 1e-300), sp.amplitude[b]);
+        if (rc != RD_OK)
+            rd_report_warn(rep, &env->sink, "waterfall: %s", sp.why);
+        rd_spectrum_free(&sp);
+    }
+    if (rc != RD_OK) {
+        rd_afile_abort(&f);
+        return rc;
+    }
+    rd_report_num(rep, "waterfall_windows", (double)nwin, NULL);
+    rd_report_num(rep, "waterfall_window", (double)win * dt, "s");
+    return rd_afile_commit(&f);
 }
 
 static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
@@ -153,9 +260,20 @@ static int ru_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_add_file(rep, c->file, "timeseries");
     if (env_ok)
         rd_report_add_file(rep, c->env_file, "envelope");
+    bool wf_ok = rep->status[0] != 'f' && write_waterfall(env, c, &s, rep) == RD_OK;
+    if (wf_ok)
+        rd_report_add_file(rep, c->wf_file, "waterfall");
     if (rep->status[0] != 'f') {
         rd_an_plot(env, c->an, c->env_file, "envelope", rep);
+        if (trace_ok)
+            rd_an_plot(env, c->an, c->file, "runup", rep);
+        if (wf_ok)
+            rd_an_plot(env, c->an, c->wf_file, "waterfall", rep);
     }
+    free(s.x);
+    free(s.y);
+    free(s.w);
+    free(s.t);
     return rc;
 }
 

@@ -36,6 +36,8 @@ static bool has_suffix(const char *const *names, size_t n, const char *suffix)
 
 static const char *infer_speed(const char *const *nm, size_t n)
 {
+    if (has(nm, n, "time") && has(nm, n, "frequency") && has(nm, n, "order"))
+        return "waterfall";
     if (has(nm, n, "track"))
         return "campbell";
     if (has(nm, n, "node") && has(nm, n, "z"))

@@ -500,24 +500,28 @@ static int axis_ticks(double len, double span)
     return n < 2 ? 2 : n > 6 ? 6 : n;
 }
 
+/* The tick steps of the last frame drawn: read by tick_label while plbox
+ * runs, and by the contour panel redrawing the ticks over its shades. */
+static tick_steps g_steps;
+
 static void draw_frame(const rd_plot_axes *ax, range rx, range ry, viewport v)
 {
-    static tick_steps steps; /* read by tick_label while plbox runs (one stream) */
+    tick_steps *const st = &g_steps;
     plcol0(RD_PLOT_AXIS_COLOR);
     plsvpa(v.x0, v.x1, v.y0, v.y1);
     plwind(rx.lo, rx.hi, ry.lo, ry.hi);
     PLFLT sx0, sx1, sy0, sy1;
     plgspa(&sx0, &sx1, &sy0, &sy1);
-    steps.x = ax->logx ? 0.0 : rd_plot_nice_step(rx.hi - rx.lo, axis_ticks(v.x1 - v.x0, sx1 - sx0));
-    steps.y = ax->logy ? 0.0 : rd_plot_nice_step(ry.hi - ry.lo, axis_ticks(v.y1 - v.y0, sy1 - sy0));
+    st->x = ax->logx ? 0.0 : rd_plot_nice_step(rx.hi - rx.lo, axis_ticks(v.x1 - v.x0, sx1 - sx0));
+    st->y = ax->logy ? 0.0 : rd_plot_nice_step(ry.hi - ry.lo, axis_ticks(v.y1 - v.y0, sy1 - sy0));
     /* a light grid at the major ticks, under the curves */
     plcol0(RD_PLOT_GRID_COLOR);
-    plbox(ax->logx ? "gl" : "g", steps.x, 0, ax->logy ? "gl" : "g", steps.y, 0);
+    plbox(ax->logx ? "gl" : "g", st->x, 0, ax->logy ? "gl" : "g", st->y, 0);
     plcol0(RD_PLOT_AXIS_COLOR);
     /* tick labels of linear axes by tick_label: the decimals the step needs and
      * never PLplot's "(x10^k)" multiplier (the unit prefix carries the scale) */
-    plslabelfunc(tick_label, &steps);
-    plbox(ax->logx ? "bcnstl" : "bcnsto", steps.x, 0, ax->logy ? "bcnstvl" : "bcnstvo", steps.y, 0);
+    plslabelfunc(tick_label, st);
+    plbox(ax->logx ? "bcnstl" : "bcnsto", st->x, 0, ax->logy ? "bcnstvl" : "bcnstvo", st->y, 0);
     plslabelfunc(NULL, NULL);
     pllab(ax->xlabel ? ax->xlabel : "", ax->ylabel ? ax->ylabel : "", ax->title ? ax->title : "");
 }
@@ -860,7 +864,9 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     plshades((PLFLT_MATRIX)a, (PLINT)nx, (PLINT)ny, NULL, rx.lo, rx.hi, ry.lo, ry.hi, clevel, NLEV,
              0.0, 0, 0.0, plfill, 1, pltr1, &cg);
     plcol0(RD_PLOT_AXIS_COLOR);
-    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    /* the frame and ticks again over the shades, at the frame's steps
+     * (PLplot's own steps would add labels between ours) */
+    plbox("bcst", g_steps.x, 0, "bcstv", g_steps.y, 0);
     draw_colorbar(clevel, NLEV, zlabel);
     fig->npanels++;
     free(a[0]);

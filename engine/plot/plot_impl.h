@@ -172,6 +172,9 @@ int rd_plot_draw_deflection(rd_plot_ctx *c);
 int rd_plot_draw_shear_moment(rd_plot_ctx *c);
 /* plot_frf.c */
 int rd_plot_draw_frf(rd_plot_ctx *c);
+/* plot_runup.c */
+int rd_plot_draw_runup(rd_plot_ctx *c);
+int rd_plot_draw_waterfall(rd_plot_ctx *c);
 /* plot_polar.c - BASE_polar: the phasors of the n signals (amplitude column
  * amp[k], lag column ph[k] of c->t) through NAME_curve.csv when it is next to
  * the CSV, with speed labels. RD_OK or a negative code. */

@@ -254,6 +254,39 @@ int rd_plot_draw_yield_surface(rd_plot_ctx *c)
 
 /* ---- parameter sweep ---------------------------------------------------- */
 
+#define GRID_NX 2 /* panels of a parameter sweep page: 2 x 3, each 500 x 250 px */
+#define GRID_NY 3
+
+/* One panel per y column against column 0 on pages of GRID_NX x GRID_NY
+ * (BASE, BASE_2, ...); one to three columns: stacked on one page. */
+static int psweep_pages(rd_plot_ctx *c, const int *ys, size_t ny)
+{
+    rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_LINE_POINTS};
+    if (ny <= GRID_NY)
+        return rd_plot_stacked(c, &p, ys, ny, "parameter sweep");
+    const size_t per = GRID_NX * GRID_NY;
+    int rc = RD_OK;
+    char title[RD_PLOT_LABEL_MAX], suffix[32];
+    for (size_t first = 0; rc == RD_OK && first < ny; first += per) {
+        rd_plot_fig fig;
+        snprintf(suffix, sizeof(suffix), "%zu", first / per + 1);
+        rc = rd_plot_open_fig(c, &fig, first ? suffix : NULL, GRID_NX, GRID_NY);
+        if (rc != RD_OK)
+            return rc;
+        snprintf(suffix, sizeof(suffix), "parameter sweep (%zu/%zu)", first / per + 1,
+                 (ny + per - 1) / per);
+        rd_plot_title(c, suffix, title, sizeof(title));
+        for (size_t k = first; rc == RD_OK && k < ny && k < first + per; k++) {
+            p.ycols = &ys[k];
+            p.nyc = 1;
+            p.ax.title = k == first ? title : NULL;
+            rc = rd_plot_cols_panel(c, &fig, &p);
+        }
+        rc = finish(c, &fig, rc);
+    }
+    return rc;
+}
+
 int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
 {
     if (!c->t->col[0].v) {
@@ -263,19 +296,19 @@ int rd_plot_draw_parameter_sweep(rd_plot_ctx *c)
     int *ys = malloc((c->t->ncol + 1) * sizeof(int));
     if (!ys)
         return RD_ENOMEM;
-    const char *const skip[] = {c->t->col[0].name};
-    /* A sweep wrapped in a parameter sweep: omega_c and A_Pc vs the parameter
-     * (the paper's Fig. 12) and nothing else; any other table: every column. */
+    /* Every numeric result column (docs/plots.md); a sweep wrapped in a
+     * parameter sweep has omega_c and A_Pc vs the parameter (the paper's
+     * Fig. 12) first, then the rest in file order. */
     int ws = rd_plot_col_find(c->t, "peak_speed"), wa = rd_plot_col_find(c->t, "peak_amplitude");
     size_t ny = 0;
-    if (ws >= 0 && wa >= 0 && c->t->col[ws].v && c->t->col[wa].v) {
-        ys[ny++] = ws;
-        ys[ny++] = wa;
-    } else {
-        ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
+    for (int k = 0; k < 2; k++) {
+        int col = k ? wa : ws;
+        if (col > 0 && c->t->col[col].v && !c->t->col[col].deselected)
+            ys[ny++] = col;
     }
-    rd_plot_panel_spec p = {.xcol = 0, .style = RD_PLOT_LINE_POINTS};
-    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "parameter sweep") : RD_EINVAL;
+    const char *const skip[] = {c->t->col[0].name, "peak_speed", "peak_amplitude"};
+    ny += rd_plot_numeric_cols(c->t, skip, 3, ys + ny);
+    int rc = ny ? psweep_pages(c, ys, ny) : RD_EINVAL;
     if (!ny)
         rd_plot_table_msg(c->t, RD_SEV_ERROR, "no result columns to plot");
     free(ys);
