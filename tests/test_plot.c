@@ -90,12 +90,13 @@ typedef struct panel_rec {
     char xlabel[192], ylabel[192], title[256];
     double xlo, xhi, ylo, yhi;
     bool legend, x_given;
-    char labels[512]; /* "|label|label|..." of the labelled series */
-    char clabel[64];  /* the colour bar's label ("" = none) */
-    char tags[512];   /* "|tag|tag|..." of every tagged point */
-    double max_turn;  /* polar panels: largest angle about the origin of a drawn segment */
-    size_t nline;     /* points of the first series */
-    size_t ns;        /* series drawn */
+    char labels[512];          /* "|label|label|..." of the labelled series */
+    char clabel[64];           /* the colour bar's label ("" = none) */
+    char tags[512];            /* "|tag|tag|..." of every tagged point */
+    double max_turn;           /* polar panels: largest angle about the origin of a drawn segment */
+    size_t nline;              /* points of the first series */
+    size_t ns;                 /* series drawn */
+    double bx0, bx1, by0, by1; /* bounding box of the first series' finite points */
 } panel_rec;
 
 static panel_rec g_panels[MAX_PANELS];
@@ -183,6 +184,15 @@ static void check_panel(void *ctx, const rd_plot_layout *l)
         r->legend = l->legend;
         r->x_given = l->x_given;
         r->nline = l->ns ? l->s[0].n : 0;
+        r->bx0 = r->by0 = INFINITY;
+        r->bx1 = r->by1 = -INFINITY;
+        for (size_t i = 0; l->ns && i < l->s[0].n; i++)
+            if (isfinite(l->s[0].x[i]) && isfinite(l->s[0].y[i])) {
+                r->bx0 = fmin(r->bx0, l->s[0].x[i]);
+                r->bx1 = fmax(r->bx1, l->s[0].x[i]);
+                r->by0 = fmin(r->by0, l->s[0].y[i]);
+                r->by1 = fmax(r->by1, l->s[0].y[i]);
+            }
         r->ns = l->ns;
         r->max_turn = 0;
         for (size_t k = 0; strstr(l->title, "polar") && k < l->ns; k++)
@@ -284,6 +294,46 @@ END_TEST
 /* A run-up's time traces (kind runup): the stacked traces and no orbit figure (the
  * speed is never steady). Its waterfall: 12 windows whose 1x line moves with the speed,
  * inferred from the header, drawn as a colour map. */
+/* The orbit's steady window on a transient that decays onto an ellipse of semi-axes
+ * 1.2 mm (x) and 0.8 mm (y) from a start 3 mm off in x (offset d = 3 mm e^{-t/2 ms},
+ * 1250 rad/s, 50 ms): the whole record reaches 4.2 mm, the drawn orbit's bounding box is
+ * the ellipse's. Every drawn radius is inside the band of the last quarter, [0.8 - 0.024,
+ * 1.2 + 0.024] mm (2 % of the largest radius), so x <= 1.224 mm (the old 10 % band let
+ * in 1.25 mm); the window starts after the last revolution whose pass through theta = 0
+ * (radius 1.2 mm + d) is above the band: within one revolution (5.03 ms) before d falls
+ * to 0.024 mm at 2 ms ln(3 / 0.024) = 9.66 ms. */
+START_TEST(test_orbit_steady_window)
+{
+    FILE *fp = csv_open("orb.csv");
+    fprintf(fp, "time[s],disc.x[m],disc.y[m]\n");
+    for (int i = 0; i <= 1000; i++) {
+        double t = 5e-5 * i, w = 1250.0, d = 3e-3 * exp(-t / 2e-3);
+        fprintf(fp, "%.17g,%.17g,%.17g\n", t, 1.2e-3 * cos(w * t) + d, 8e-4 * sin(w * t));
+    }
+    fclose(fp);
+    rd_plot_opts o = quiet_opts();
+    o.length_unit = "mm";
+    g_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(out_path("orb.csv"), "transient", &o), RD_OK);
+    const panel_rec *p = &g_panels[g_npanels - 1];
+    ck_assert_msg(strstr(p->title, "steady window: t >= "), "orbit title '%s'", p->title);
+    double t0 = strtod(strstr(p->title, "t >= ") + 5, NULL);
+    fprintf(stderr, "orbit: window from %g s, box [%g, %g] x [%g, %g] mm\n", t0, p->bx0, p->bx1,
+            p->by0, p->by1);
+    const double t_in = 2e-3 * log(3 / 0.024), rev = two_pi / 1250;
+    ck_assert_double_le(t0, t_in);
+    ck_assert_double_ge(t0, t_in - rev);
+    /* inside the band's box and filling the ellipse's box to a sampling step (0.06 rad) */
+    ck_assert_double_le(p->bx1, 1.2 * 1.02 + 1e-9);
+    ck_assert_double_ge(p->bx0, -1.2 * 1.02 - 1e-9);
+    ck_assert_double_ge(p->bx1, 1.2 * 0.99);
+    ck_assert_double_le(p->bx0, -1.2 * 0.99);
+    ck_assert_double_le(p->by1, 0.8 * 1.02 + 1e-9);
+    ck_assert_double_ge(p->by1, 0.8 * 0.99);
+    ck_assert_double_le(p->by0, -0.8 * 0.99);
+}
+END_TEST
+
 START_TEST(test_runup_waterfall)
 {
     write_transient("ru.csv");
@@ -977,6 +1027,7 @@ static Suite *plot_suite(void)
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_transient);
     tcase_add_test(tc, test_runup_waterfall);
+    tcase_add_test(tc, test_orbit_steady_window);
     tcase_add_test(tc, test_spectrum_poincare_bifurcation);
     tcase_add_test(tc, test_sweep_envelope_parameter_sweep);
     tcase_add_test(tc, test_modal_campbell_modes);

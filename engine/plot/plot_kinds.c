@@ -247,9 +247,13 @@ size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, siz
 
 /* First row of the steady window of an orbit: the last quarter of the
  * rows is taken as settled, and the window grows backwards while the radius
- * about that quarter's mean stays within its band (10 % of the largest
- * radius either side). A run-up from rest or a decaying transient ends the
- * window; a recording of a steady state is kept whole. */
+ * about that quarter's mean stays within the band that quarter spans
+ * (STEADY_BAND of its largest radius either side: the band holds every
+ * radius of a settled orbit, elliptic, multi-periodic or quasi-periodic,
+ * since the quarter covers its whole attractor). A run-up from rest or a
+ * decaying transient ends the window; a recording of a steady state is kept
+ * whole. */
+#define STEADY_BAND 0.02
 static size_t steady_start(const double *x, const double *y, size_t n)
 {
     size_t q = n - n / 4, k0;
@@ -271,7 +275,7 @@ static size_t steady_start(const double *x, const double *y, size_t n)
             rmin = fmin(rmin, r);
             rmax = fmax(rmax, r);
         }
-    double lo = rmin - 0.1 * rmax, hi = 1.1 * rmax;
+    double lo = rmin - STEADY_BAND * rmax, hi = (1 + STEADY_BAND) * rmax;
     for (k0 = q; k0 > 0; k0--) {
         double r = hypot(x[k0 - 1] - mx, y[k0 - 1] - my);
         if (!(r >= lo && r <= hi))
@@ -290,8 +294,7 @@ static int orbit(rd_plot_ctx *c, int xc, int yc, const char *node)
     size_t n = c->t->nrow, k0 = steady_start(c->t->col[xc].v, c->t->col[yc].v, n);
     int tc = rd_plot_col_find(c->t, "time");
     if (k0 > 0 && tc >= 0 && c->t->col[tc].v)
-        snprintf(what, sizeof(what),
-                 "orbit of %s, steady window t >= %.4g s (earlier rows left out)", node,
+        snprintf(what, sizeof(what), "orbit of %s (steady window: t >= %.4g s)", node,
                  c->t->col[tc].v[k0]);
     else
         snprintf(what, sizeof(what), "orbit of %s", node);
