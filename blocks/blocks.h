@@ -18,6 +18,7 @@ extern const rd_block_type rd_block_spring_cubic;
 extern const rd_block_type rd_block_damper_linear;
 extern const rd_block_type rd_block_unbalance;
 extern const rd_block_type rd_block_bearing_ball;
+extern const rd_block_type rd_block_load_point;
 /* MR squeeze-film damper. */
 extern const rd_block_type rd_block_mrd_squeeze_film;
 /* Signal blocks and actuators (netlist-schema §9, signal blocks). */

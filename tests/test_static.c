@@ -269,6 +269,85 @@ START_TEST(test_static_own_weight)
 }
 END_TEST
 
+/* A couple C (the generalised force on ty = dy/dz) at z = a on the simply
+ * supported beam: the shear is the constant R_l = C/L, so the Timoshenko
+ * shear strain is constant and the supports cancel its deflection: the
+ * Euler-Bernoulli line, -C z (L^2 - 3 b^2 - z^2) / (6 E I L) for z <= a and
+ * C u (L^2 - 3 a^2 - u^2) / (6 E I L) beyond (u = L - z; the a-derivative of
+ * the unit-force influence line), plus the supports' sinking -R_l/k, -R_r/k
+ * with R_l = C/L = -R_r. */
+static double couple_defl(double C, double a, double z)
+{
+    const double L = L_, b = L - a, u = L - z;
+    const double bend = z <= a ? -C * z * (L * L - 3 * b * b - z * z) / (6 * EI() * L)
+                               : C * u * (L * L - 3 * a * a - u * u) / (6 * EI() * L);
+    return bend - C / (L * KS_) * (1 - z / L) + C / (L * KS_) * (z / L);
+}
+
+/* User loads (load.point) without gravity: fx = 300 N, fy = -500 N and a
+ * couple my = 80 N m at a = L/3 on the massless-shaft beam. x: the point-load
+ * line of +300 N; y: the -500 N point-load line plus the couple's; the
+ * reactions R_x = -300 (b, a)/L, R_y = 500 (b, a)/L +- C/L; the moment
+ * M_y = R_l z left of a, R_r (L - z) right (a jump of -C at a), the shear
+ * V_y = R_l left, R_l - 500 right. Tolerances as above (nodal values exact). */
+START_TEST(test_static_user_loads)
+{
+    const double Px = 300.0, Py = 500.0, C = 80.0, a = L_ * NDISC / NEL, L = L_, b = L - a;
+    char text[2048];
+    snprintf(text, sizeof(text),
+             "netlist: 1\n"
+             "blocks:\n"
+             "  - {name: shaft, type: shaft.timoshenko, params: {length: %g m, diameter: %g m, "
+             "segments: %d, E: %g Pa, poisson: %g, rho: 1e-6 kg/m^3, shear_coefficient: %g}}\n"
+             "  - {name: f, type: load.point, params: {fx: %g N, fy: %g N, my: %g N*m}}\n"
+             "  - {name: brg_l, type: spring.linear, params: {kxx: %g N/m, kyy: %g N/m}}\n"
+             "  - {name: brg_r, type: spring.linear, params: {like: brg_l}}\n"
+             "connections:\n  - [shaft.n%d, f.at]\n  - [shaft.n0, brg_l.a]\n"
+             "  - [shaft.n%d, brg_r.a]\n  - [ground, brg_l.b, brg_r.b]\n"
+             "analyses:\n  - {name: st, type: static, file: st.csv}\n",
+             L_, D_, NEL, E_, NU_, KAPPA_, Px, -Py, C, KS_, KS_, NDISC, NEL);
+    const char *p = rd_test_write(TMPDIR, "loads.yaml", text);
+    ck_assert_int_eq(run(p, "loads"), 0);
+    csv d = csv_read("loads", "st.csv"); /* z,x,y,tx,ty,shaft,node */
+    ck_assert_uint_eq(d.rows, NEL + 1);
+    const double yref = fabs(point_defl(Py, a, a)) + fabs(couple_defl(C, a, a));
+    for (size_t r = 0; r < d.rows; r++) {
+        const double z = CSV(d, r, 0);
+        const double ex = point_defl(-Px, a, z), ey = point_defl(Py, a, z) + couple_defl(C, a, z);
+        ck_assert_msg(fabs(CSV(d, r, 1) - ex) <= 1e-8 * yref, "z = %g: x = %.10g, closed %.10g", z,
+                      CSV(d, r, 1), ex);
+        ck_assert_msg(fabs(CSV(d, r, 2) - ey) <= 1e-8 * yref, "z = %g: y = %.10g, closed %.10g", z,
+                      CSV(d, r, 2), ey);
+    }
+    fprintf(stderr,
+            "static user loads: x(a) = %.10g m (closed %.10g), y(a) = %.10g m (closed %.10g)\n",
+            CSV(d, NDISC, 1), point_defl(-Px, a, a), CSV(d, NDISC, 2),
+            point_defl(Py, a, a) + couple_defl(C, a, a));
+    free(d.v);
+    const double W = Px + Py + C / L;
+    const double Rl = Py * b / L + C / L, Rr = Py * a / L - C / L;
+    char *js = out_file("loads", "summary.json");
+    ck_assert_double_eq_tol(json_num(js, "brg_l.reaction_y"), Rl, 1e-8 * W);
+    ck_assert_double_eq_tol(json_num(js, "brg_r.reaction_y"), Rr, 1e-8 * W);
+    ck_assert_double_eq_tol(json_num(js, "brg_l.reaction_x"), -Px * b / L, 1e-8 * W);
+    ck_assert_double_eq_tol(json_num(js, "brg_r.reaction_x"), -Px * a / L, 1e-8 * W);
+    ck_assert_ptr_null(strstr(js, "nothing loads the rotor"));
+    free(js);
+    csv s = csv_read("loads", "st_loads.csv"); /* z,Vx,Vy,Mx,My,shaft */
+    int jumps = 0;
+    for (size_t r = 0; r < s.rows; r++) {
+        const double z = CSV(s, r, 0), V = CSV(s, r, 2), M = CSV(s, r, 4);
+        const bool at_a = fabs(z - a) <= 1e-12;
+        const bool left = z < a - 1e-12 || (at_a && fabs(M - Rl * z) < 1e-3 * C);
+        jumps += at_a && !left;
+        ck_assert_double_eq_tol(V, left ? Rl : Rl - Py, 1e-8 * W);
+        ck_assert_double_eq_tol(M, left ? Rl * z : Rr * (L - z), 1e-8 * W * L);
+    }
+    ck_assert_int_eq(jumps, 1);
+    free(s.v);
+}
+END_TEST
+
 /* No gravity: a warning in summary.json (every load is zero); outputs: is refused. */
 START_TEST(test_static_warnings)
 {
@@ -292,6 +371,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_static_point_load);
     tcase_add_test(tc, test_static_own_weight);
     tcase_add_test(tc, test_static_warnings);
+    tcase_add_test(tc, test_static_user_loads);
     suite_add_tcase(s, tc);
     return s;
 }

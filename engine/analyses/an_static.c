@@ -1,5 +1,6 @@
 /* an_static.c - the `static` analysis (netlist-schema §9): the static
- * equilibrium under gravity (model/static_eq.h, at rest: omega = 0, t = 0)
+ * equilibrium under gravity and the constant loads of blocks such as
+ * load.point (model/static_eq.h, at rest: omega = 0, t = 0)
  * and what a designer reads off it: the deflection line of every shaft, the
  * force every block exerts on the rotor there (the bearing reactions), and
  * the shear force and bending moment diagrams of every beam block (the
@@ -245,10 +246,6 @@ static int st_run(const rd_an_env *env, void *p, rd_an_report *rep)
     rd_ctx ctx = {0};
     ctx.gravity[0] = m->gravity[0];
     ctx.gravity[1] = m->gravity[1];
-    if (ctx.gravity[0] == 0 && ctx.gravity[1] == 0)
-        rd_report_warn(rep, &env->sink,
-                       "no gravity (environment.gravity): nothing loads the rotor at rest, so "
-                       "every deflection, reaction and internal load is zero");
     double *q = calloc(m->ndof + 1, sizeof(double));
     if (!q) {
         rd_report_fail(rep, "out of memory");
@@ -261,6 +258,10 @@ static int st_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "no static equilibrium: %s", why);
         goto cleanup;
     }
+    if (info.load == 0.0) /* neither gravity nor a load.point (nor any other force) */
+        rd_report_warn(rep, &env->sink,
+                       "no gravity (environment.gravity) and no load: nothing loads the rotor at "
+                       "rest, so every deflection, reaction and internal load is zero");
     rd_report_num(rep, "static_residual", info.residual, "N");
     rd_report_num(rep, "static_steps", info.steps, NULL);
     if ((rc = write_deflection(env, c, q, rep)) != RD_OK) {
