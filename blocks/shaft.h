@@ -27,6 +27,7 @@ typedef struct shaft {
     int segments;
     double E, nu, G, rho, kappa, d_inner; /* block material [Pa, -, Pa, kg/m^3], kappa, bore [m] */
     double alpha, beta;                   /* Rayleigh damping C = alpha M + beta K [1/s, s] */
+    double eta; /* internal (rotating-frame) viscous damping c_i = eta K [s] */
     size_t nel;
     double *l;                 /* [nel] element lengths [m] (owned) */
     rd_timo_element *el;       /* [nel] K, M, J per element (owned) */
@@ -49,7 +50,8 @@ enum {
     RD_SHAFT_P_G,
     RD_SHAFT_P_STATIONS,
     RD_SHAFT_P_ALPHA,
-    RD_SHAFT_P_BETA
+    RD_SHAFT_P_BETA,
+    RD_SHAFT_P_ETA
 };
 
 /* rd_shaft_setup - the elements (sections or the uniform form, split at the

@@ -77,6 +77,12 @@ static const rd_param_spec params[] = {
                        .offset = offsetof(shaft, beta), .range = RD_RANGE_NONNEG,
                        .doc = "Rayleigh damping: beta [0]; zeta_r = alpha/(2 w_r) + beta w_r/2 "
                               "for a shaft on rigid supports"),
+    RD_PARAM_REAL_SPEC(.name = "internal_damping", .dim = RD_DIMI_TIME, .unit = "s",
+                       .offset = offsetof(shaft, eta), .range = RD_RANGE_NONNEG,
+                       .doc = "internal (rotating-frame) viscous damping c_i = eta K of the "
+                              "shaft's material [0]: C += eta K, and the circulatory omega eta K "
+                              "across the planes that destabilises forward whirl above the "
+                              "critical speed"),
     {NULL}};
 
 static const rd_signal_spec signals[] = {{NULL}};
@@ -106,7 +112,7 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
                     const double *a, double *r)
 {
     const shaft *s = b->inst;
-    const bool damped = s->alpha != 0.0 || s->beta != 0.0;
+    const bool damped = s->alpha != 0.0 || s->beta != 0.0 || s->eta != 0.0;
     for (size_t e = 0; e < s->nel; e++) {
         const rd_timo_element *el = &s->el[e];
         for (int p = 0; p < 2; p++) {
@@ -116,8 +122,10 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
                 double acc = -c->gravity[p] * el->load[i];
                 for (int j = 0; j < 4; j++) {
                     acc += el->M[i][j] * a[dof(e, p, j)] + el->K[i][j] * q[dof(e, p, j)];
-                    if (damped)
-                        acc += (s->alpha * el->M[i][j] + s->beta * el->K[i][j]) * v[dof(e, p, j)];
+                    if (damped) /* internal damping: eta K (v_p +- omega q_o), rotating frame */
+                        acc += (s->alpha * el->M[i][j] + (s->beta + s->eta) * el->K[i][j]) *
+                                   v[dof(e, p, j)] +
+                               sg * c->omega * s->eta * el->K[i][j] * q[dof(e, o, j)];
                     acc += sg * el->J[i][j] *
                            (c->omega * v[dof(e, o, j)] + c->omega_dot * q[dof(e, o, j)]);
                 }
@@ -128,8 +136,10 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
     return 0;
 }
 
-/* dr/dq = K (+ omega_dot J across planes), dr/dv = alpha M + beta K in each plane and omega J
- * across planes, dr/da = M. */
+/* dr/dq = K (+ omega_dot J + omega eta K across planes), dr/dv = alpha M + (beta + eta) K in
+ * each plane and omega J across planes, dr/da = M. Internal damping: the rotating-frame force
+ * -eta K d/dt(q_rot) seen in the fixed frame is -eta K (q1' + omega q2) in plane 1 and
+ * -eta K (q2' - omega q1) in plane 2 (Genta 2005, Dynamics of Rotating Systems, §2.6). */
 static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                     const double *a, double *K, double *C, double *M)
 {
@@ -146,8 +156,10 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
                     const size_t ii = dof(e, p, i) * n;
                     K[ii + dof(e, p, j)] += el->K[i][j];
                     M[ii + dof(e, p, j)] += el->M[i][j];
-                    C[ii + dof(e, p, j)] += s->alpha * el->M[i][j] + s->beta * el->K[i][j];
-                    K[ii + dof(e, o, j)] += sg * c->omega_dot * el->J[i][j];
+                    C[ii + dof(e, p, j)] +=
+                        s->alpha * el->M[i][j] + (s->beta + s->eta) * el->K[i][j];
+                    K[ii + dof(e, o, j)] +=
+                        sg * (c->omega_dot * el->J[i][j] + c->omega * s->eta * el->K[i][j]);
                     C[ii + dof(e, o, j)] += sg * c->omega * el->J[i][j];
                 }
         }

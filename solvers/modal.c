@@ -518,9 +518,31 @@ static int solve_generalised(const rd_modal_system *sys, const rd_modal_opts *o,
 }
 
 /* Eigen-analysis at omega: up to s->cap lowest modes into s. */
+/* rd_eig_at on the system with K + omega K1 as its stiffness (K1 != 0). */
+static int eig_at_k1(const rd_modal_system *sys, const rd_modal_opts *o, double omega, rd_eig_ws *w,
+                     rd_eig_set *s, char **err)
+{
+    const size_t nn = (size_t)sys->n * (size_t)sys->n;
+    double *k = malloc(sizeof(double) * nn);
+    if (!k) {
+        rd_modal_set_err(err, "modal: out of memory");
+        return RD_ENOMEM;
+    }
+    for (size_t i = 0; i < nn; i++)
+        k[i] = sys->K[i] + omega * sys->K1[i];
+    rd_modal_system at = *sys;
+    at.K = k;
+    at.K1 = NULL;
+    int rc = rd_eig_at(&at, o, omega, w, s, err);
+    free(k);
+    return rc;
+}
+
 int rd_eig_at(const rd_modal_system *sys, const rd_modal_opts *o, double omega, rd_eig_ws *w,
               rd_eig_set *s, char **err)
 {
+    if (sys->K1 && omega != 0.0)
+        return eig_at_k1(sys, o, omega, w, s, err);
     s->count = 0;
     s->ninf = 0;
     if (o->reference)

@@ -44,6 +44,9 @@ typedef struct rd_modal_system {
     const double *C0;         /* n x n damping at zero speed [N s/m ...], NULL = 0 */
     const double *G;          /* n x n d C / d omega [kg ...], NULL = 0 */
     const rd_modal_dof *dofs; /* n entries, NULL = no whirl classification */
+    const double *K1;         /* n x n d K / d omega [N/m per rad/s ...], NULL = 0: the stiffness
+                                 at speed omega is K + omega K1 (circulatory terms, e.g. a shaft's
+                                 internal damping; docs/shaft.md §4) */
 } rd_modal_system;
 
 typedef enum { RD_WHIRL_BACKWARD = -1, RD_WHIRL_MIXED = 0, RD_WHIRL_FORWARD = 1 } rd_whirl;

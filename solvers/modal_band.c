@@ -51,6 +51,7 @@ int rd_band_alloc(rd_band *b, const rd_modal_system *sys)
     widen(sys->K, n, &b->kl, &b->ku);
     widen(sys->C0, n, &b->kl, &b->ku);
     widen(sys->G, n, &b->kl, &b->ku);
+    widen(sys->K1, n, &b->kl, &b->ku);
     b->nm = norm_inf(sys->M, n);
     b->nk = norm_inf(sys->K, n);
     b->nc0 = norm_inf(sys->C0, n);
@@ -94,7 +95,8 @@ void rd_band_fill(rd_band *b, const rd_modal_system *sys, double omega, double c
                 continue;
             }
             double c = (sys->C0 ? sys->C0[ij] : 0.0) + (sys->G ? omega * sys->G[ij] : 0.0);
-            row[j] = s2 * sys->M[ij] + s1 * c + sys->K[ij];
+            const double k = sys->K[ij] + (sys->K1 ? omega * sys->K1[ij] : 0.0);
+            row[j] = s2 * sys->M[ij] + s1 * c + k;
         }
     }
 }

@@ -93,7 +93,8 @@ static int harm_solve(const rd_modal_system *sys, const rd_unbalance_load *loads
         for (int j = 0; j < n; ++j) {
             size_t ij = (size_t)i * n + j;
             double c = (sys->C0 ? sys->C0[ij] : 0.0) + (sys->G ? w * sys->G[ij] : 0.0);
-            h->d[ij] = sys->K[ij] - w * w * sys->M[ij] + I * (w * c);
+            const double k = sys->K[ij] + (sys->K1 ? w * sys->K1[ij] : 0.0);
+            h->d[ij] = k - w * w * sys->M[ij] + I * (w * c);
         }
     }
     for (int k = 0; k < nload; ++k) {

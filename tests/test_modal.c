@@ -54,7 +54,7 @@ static void rotor_free(rotor *r)
 
 static rd_modal_system sys_of(const rotor *r)
 {
-    rd_modal_system s = {r->n, r->M, r->K, r->C0, r->G, r->dofs};
+    rd_modal_system s = {r->n, r->M, r->K, r->C0, r->G, r->dofs, NULL};
     return s;
 }
 
@@ -627,7 +627,7 @@ END_TEST
 START_TEST(test_bad_input)
 {
     double m[1] = {NAN}, k[1] = {1.0};
-    rd_modal_system s = {1, m, k, NULL, NULL, NULL};
+    rd_modal_system s = {1, m, k, NULL, NULL, NULL, NULL};
     rd_modal_result res;
     ck_assert_int_eq(rd_modal_solve(&s, 0.0, 1, NULL, &res), RD_EINVAL);
     ck_assert_ptr_nonnull(strstr(rd_modal_result_errmsg(&res), "non-finite"));

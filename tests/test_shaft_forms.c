@@ -17,6 +17,7 @@
 #include "netlist/netlist.h"
 #include "solvers/modal.h"
 #include "support/rd_test.h"
+#include "support/rd_test_block.h"
 
 #ifndef TMPDIR
 #define TMPDIR RD_BINARY_DIR "/tests/tmp_shaft_forms"
@@ -493,6 +494,105 @@ START_TEST(test_rayleigh_ratios)
 }
 END_TEST
 
+/* ---- internal damping ---- */
+
+static char *jeffcott_netlist(double eta, double cn)
+{
+    static char buf[2048];
+    snprintf(buf, sizeof buf,
+             "netlist: 1\nblocks:\n"
+             "  - {name: s, type: shaft.timoshenko, params: {length: 0.5 m, diameter: 20 mm, "
+             "segments: 2, E: 211 GPa, poisson: 0.3, rho: 1e-3 kg/m^3, internal_damping: %.17g "
+             "s}}\n"
+             "  - {name: disc, type: disc.rigid, params: {mass: 10 kg}}\n"
+             "  - {name: d, type: damper.linear, params: {cxx: %.17g N*s/m, cyy: %.17g N*s/m}}\n"
+             "connections:\n  - [s.n1, disc.at, d.a]\n  - [ground, s.n0, s.n2, d.b]\n",
+             eta, cn, cn);
+    return buf;
+}
+
+/* Re(lambda) of the forward mode near w_n at speed omega. */
+static double forward_re(const rd_linear *lin, double omega)
+{
+    rd_modal_result res;
+    rd_modal_opts o = rd_modal_opts_default();
+    ck_assert_int_eq(rd_modal_solve(&lin->sys, omega, 2, &o, &res), RD_OK);
+    ck_assert_int_eq(res.count, 2);
+    const rd_modal_mode *f =
+        res.modes[0].whirl_index > res.modes[1].whirl_index ? &res.modes[0] : &res.modes[1];
+    ck_assert(f->whirl == RD_WHIRL_FORWARD);
+    const double re = f->re;
+    rd_modal_result_free(&res);
+    return re;
+}
+
+/* A Jeffcott rotor: a 10 kg point mass at mid-span of a clamped-clamped,
+ * nearly massless shaft (rho 1e-3 kg/m^3; the symmetric model decouples the
+ * disc's translation from its tilt), an external damper c_n = 100 N s/m, and
+ * internal damping c_i = eta k (eta = 1e-4 s, k = m w_n^2 the shaft's
+ * stiffness at the disc). Its forward mode m l^2 + (c_n + c_i) l + k - i W c_i
+ * = 0 has Re l = 0 at W_th = w_n (1 + c_n / c_i); the model's threshold, by
+ * bisection on Re l of the forward mode, matches to 1e-6 (the shaft's mass
+ * and gyroscopic terms are 1e-8 of the disc's). Below W_th the log decrement
+ * is positive, above it negative; at rest internal damping only damps. */
+START_TEST(test_internal_damping_threshold)
+{
+    const double m = 10.0, eta = 1e-4, cn = 100.0;
+    rd_model *mod = model_of("jeff0.yaml", jeffcott_netlist(0.0, 0.0));
+    double w[2];
+    modes_at_rest(mod, 2, w, NULL);
+    rd_model_free(&mod);
+    const double wn = w[0], ci = eta * m * wn * wn, wth = wn * (1 + cn / ci);
+    mod = model_of("jeff1.yaml", jeffcott_netlist(eta, cn));
+    rd_linear lin;
+    ck_assert_int_eq(rd_linearise(mod, false, &lin), RD_OK);
+    ck_assert_ptr_nonnull(lin.K1); /* the circulatory term is in the linear system */
+    ck_assert_double_lt(forward_re(&lin, 0.0), 0.0);
+    ck_assert_double_lt(forward_re(&lin, 0.9 * wth), 0.0);
+    ck_assert_double_gt(forward_re(&lin, 1.1 * wth), 0.0);
+    double lo = 0.9 * wth, hi = 1.1 * wth;
+    for (int it = 0; it < 60 && hi - lo > 1e-12 * wth; it++) {
+        const double mid = 0.5 * (lo + hi);
+        if (forward_re(&lin, mid) < 0.0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const double found = 0.5 * (lo + hi);
+    fprintf(stderr,
+            "internal damping: w_n %.6f rad/s, c_i %.4f N s/m, threshold %.6f rad/s, w_n (1 + "
+            "c_n/c_i) = %.6f (rel %.1e)\n",
+            wn, ci, found, wth, found / wth - 1);
+    ck_assert_double_le(fabs(found / wth - 1), 1e-6);
+    rd_linear_free(&lin);
+    rd_model_free(&mod);
+}
+END_TEST
+
+/* The block's analytic Jacobian with Rayleigh and internal damping (the
+ * circulatory omega eta K across the planes) against central differences of
+ * its residual, at random states and speeds; a tapered section included. */
+START_TEST(test_damped_jacobian)
+{
+    uint64_t seed = 4321;
+    for (int k = 0; k < 3; k++) {
+        rd_block *b = rd_test_block_new(&rd_block_shaft_timoshenko);
+        rd_test_block_set(b, "length", 0.6), rd_test_block_set(b, "diameter", 0.05),
+            rd_test_block_set(b, "segments", 3);
+        rd_test_block_set(b, "E", 210e9), rd_test_block_set(b, "poisson", 0.3),
+            rd_test_block_set(b, "rho", 7850);
+        rd_test_block_set(b, "rayleigh_alpha", 3.0), rd_test_block_set(b, "rayleigh_beta", 2e-5);
+        rd_test_block_set(b, "internal_damping", 1e-4);
+        ck_assert_int_eq(rd_test_block_finish(b), 0);
+        double q[16], v[16], a[16];
+        rd_ctx c = rd_test_random_ctx(&seed);
+        rd_test_random_state(&seed, b->ndof, 1e-4, NULL, q, v, a);
+        rd_test_check_jacobian(b, &c, q, v, a, 1e-4);
+        rd_test_block_free(b);
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("shaft_forms");
@@ -505,6 +605,8 @@ static Suite *suite(void)
     tcase_add_test(tc, test_tapered_cantilever);
     tcase_add_test(tc, test_tapered_uniform_limit);
     tcase_add_test(tc, test_rayleigh_ratios);
+    tcase_add_test(tc, test_internal_damping_threshold);
+    tcase_add_test(tc, test_damped_jacobian);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -61,8 +61,10 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
     lin->dofs = calloc((size_t)n + 1, sizeof(*lin->dofs));
     lin->q0 = calloc((size_t)n + 1, sizeof(double));
     double *C1 = calloc(nn, sizeof(double)), *z = calloc(m->nnets + 1, sizeof(double));
-    int rc = (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && C1 && z) ? RD_OK
-                                                                                        : RD_ENOMEM;
+    double *K1 = calloc(nn, sizeof(double));
+    int rc = (lin->M && lin->K && lin->C0 && lin->G && lin->dofs && lin->q0 && C1 && z && K1)
+                 ? RD_OK
+                 : RD_ENOMEM;
     rd_ctx c = {0};
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
@@ -77,11 +79,19 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
     if (rc == RD_OK && rd_model_linearise(m, &c, lin->q0, NULL, NULL, lin->K, lin->C0, lin->M))
         rc = RD_ESOLVER;
     c.omega = 1.0;
-    if (rc == RD_OK && rd_model_linearise(m, &c, lin->q0, NULL, NULL, lin->K, C1, lin->M))
+    if (rc == RD_OK && rd_model_linearise(m, &c, lin->q0, NULL, NULL, K1, C1, lin->M))
         rc = RD_ESOLVER;
     if (rc == RD_OK) {
-        for (size_t k = 0; k < nn; k++)
+        bool k1 = false; /* K linear in omega: K(1) - K(0) (a shaft's internal damping) */
+        for (size_t k = 0; k < nn; k++) {
             lin->G[k] = C1[k] - lin->C0[k];
+            K1[k] -= lin->K[k];
+            k1 = k1 || K1[k] != 0.0;
+        }
+        if (k1) {
+            lin->K1 = K1;
+            K1 = NULL;
+        }
         net_positions(m, z);
         static const char kinds[] = {'x', 'y', 'a', 'b'};
         for (int i = 0; i < n; i++) {
@@ -89,12 +99,18 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
             lin->dofs[i].kind = kinds[m->dof_kind[i]];
             lin->dofs[i].z = z[m->dof_net[i]];
         }
-        lin->sys = (rd_modal_system){
-            .n = n, .M = lin->M, .K = lin->K, .C0 = lin->C0, .G = lin->G, .dofs = lin->dofs};
+        lin->sys = (rd_modal_system){.n = n,
+                                     .M = lin->M,
+                                     .K = lin->K,
+                                     .C0 = lin->C0,
+                                     .G = lin->G,
+                                     .dofs = lin->dofs,
+                                     .K1 = lin->K1};
     } else if (rc == RD_ESOLVER && !lin->errmsg) {
         lin->errmsg = "a block failed to evaluate its Jacobian";
     }
     free(C1);
+    free(K1);
     free(z);
     if (rc != RD_OK) {
         char buf[sizeof(lin->errbuf)];
@@ -120,6 +136,7 @@ void rd_linear_free(rd_linear *lin)
     free(lin->K);
     free(lin->C0);
     free(lin->G);
+    free(lin->K1);
     free(lin->dofs);
     free(lin->q0);
     free(lin->notes);

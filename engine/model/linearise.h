@@ -24,7 +24,9 @@ typedef struct rd_linear_note {
 
 typedef struct rd_linear {
     int n;
-    double *M, *K, *C0, *G; /* n x n row-major, owned */
+    double *M, *K, *C0, *G; /* n x n row-major, owned; K at omega = 0 */
+    double *K1;             /* n x n dK/domega (owned), NULL when K does not depend on the speed
+                               (rd_linearise only; sys.K1) */
     rd_modal_dof *dofs;     /* n, owned */
     double *q0;             /* linearisation point (n), owned */
     rd_modal_system sys;    /* views of the arrays above */
