@@ -652,7 +652,7 @@ START_TEST(test_bad_input)
     ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, 1.0, x, NULL), RD_EINVAL);
     /* undamped 2-DOF system driven exactly at its resonance: K - w^2 M = 0 exactly */
     double m2[4] = {1, 0, 0, 1}, k2[4] = {4, 0, 0, 4};
-    rd_modal_system s2 = {2, m2, k2, NULL, NULL, NULL};
+    rd_modal_system s2 = {2, m2, k2, NULL, NULL, NULL, NULL};
     rd_unbalance_load l2 = {0, 1, 1.0, 1.0, 0.0};
     double complex x2[2];
     char *err = NULL;
