@@ -1,5 +1,5 @@
 /* test_examples.c - every shipped example runs, with figures: each netlist of
- * examples/linear, examples/paper (and any netlist in examples/fit) through
+ * examples/linear, examples/paper, examples/control (and any netlist in examples/fit) through
  * `rotordyn run`/`mrd`, each fit spec of examples/fit through `rotordyn fit`
  * and `rotordyn plot`. Checks: exit 0, every analysis ok, every file listed in
  * summary.json exists, every figure is a whole PNG of non-trivial size, every
@@ -87,6 +87,12 @@ static const special specials[] = {
     {"assumptions_study.yaml",
      {"run", "--set", "samples=2", "--set", "rtol=1e-3", "--set", "sweep_step=175rad/s", "--set",
       "refine=90rad/s", "--set", "settle=2rev", "--set", "record=2rev", NULL, NULL}},
+    /* the control study: the schedule and the on-off run-ups (one each) at twice the
+     * acceleration; the constant sweep and current_schedule (about 60 run-ups) are left to the
+     * full run (docs/control.md) and current_schedule to test_control */
+    {"control_mrd.yaml",
+     {"run", "--analysis", "schedule", "--analysis", "onoff", "--set", "rate=4000rad/s^2", NULL,
+      NULL}},
 };
 
 static const char *const default_runs[] = {"run", NULL, NULL};
@@ -388,6 +394,7 @@ int main(void)
     mkdir(TMP, 0755);
     add_cases("linear");
     add_cases("paper");
+    add_cases("control");
     add_cases("fit");
     Suite *s = suite_create("examples");
     TCase *tc = tcase_create("examples");
