@@ -207,6 +207,15 @@ static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *
     return NULL;
 }
 
+/* Drawn as a bearing between its two ports' nodes (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_BEARING, 0, 1, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_bearing_ball = {
     .abi = RD_BLOCK_ABI,
     .name = "bearing.ball",
@@ -227,4 +236,5 @@ const rd_block_type rd_block_bearing_ball = {
     .output = output,
     .smoothness = smoothness,
     .spin_model = spin_model,
+    .shapes = shapes,
 };

@@ -3,6 +3,7 @@
  * The journal damping c_e of physics-spec §5 (port b grounded). Force on a:
  * f_a = -C (v_a - v_b); b feels -f_a. Local DOFs: a (x, y), b (x, y).
  */
+#include <math.h>
 #include <stddef.h>
 
 #include "netlist/block.h"
@@ -80,6 +81,15 @@ static int input_jacobian(const rd_block *b, const rd_ctx *c, const double *q, c
     return 0;
 }
 
+/* Drawn as a damper between its two ports' nodes (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_DAMPER, 0, 1, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_damper_linear = {
     .abi = RD_BLOCK_ABI,
     .name = "damper.linear",
@@ -93,4 +103,5 @@ const rd_block_type rd_block_damper_linear = {
     .jacobian = jacobian,
     .inputs = inputs,
     .input_jacobian = input_jacobian,
+    .shapes = shapes,
 };

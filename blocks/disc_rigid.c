@@ -143,6 +143,18 @@ static void pattern(const rd_block *b, unsigned char *P)
     P[10] = P[11] = P[14] = P[15] = 1;
 }
 
+/* Drawn to scale when given by its geometry; a disc given by its mass has no
+ * size (NaN diameters: the drawing's nominal disc). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    const disc_rigid *s = b->inst;
+    bool geo = given(b, P_DIAMETER);
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_DISC, 0,   0,  geo ? s->w : 0.0, geo ? s->d : NAN,
+                                  geo ? s->d_inner : NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_disc_rigid = {
     .abi = RD_BLOCK_ABI,
     .name = "disc.rigid",
@@ -159,4 +171,5 @@ const rd_block_type rd_block_disc_rigid = {
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
+    .shapes = shapes,
 };

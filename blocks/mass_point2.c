@@ -3,6 +3,7 @@
  * The bearing outer ring m_o (or a journal mass m_b) of physics-spec §5.
  * Residual r = m a - m g (engine/netlist/block.h: inertia included, gravity from ctx).
  */
+#include <math.h>
 #include <stddef.h>
 
 #include "netlist/block.h"
@@ -50,6 +51,15 @@ static void pattern(const rd_block *b, unsigned char *P)
     P[1] = P[2] = 0;
 }
 
+/* Drawn as a point mass at its node (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_MASS, 0, 0, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_mass_point2 = {
     .abi = RD_BLOCK_ABI,
     .name = "mass.point2",
@@ -62,4 +72,5 @@ const rd_block_type rd_block_mass_point2 = {
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
+    .shapes = shapes,
 };

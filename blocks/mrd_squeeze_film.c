@@ -323,6 +323,15 @@ static const char *smoothness(const rd_block *b, const rd_ctx *c, const double *
            "analysis's k_eq, c_eq or a time-domain run)";
 }
 
+/* Drawn as a squeeze-film damper between its two ports' nodes (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_MRD, 0, 1, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_mrd_squeeze_film = {
     .abi = RD_BLOCK_ABI,
     .name = "mrd.squeeze_film",
@@ -344,4 +353,5 @@ const rd_block_type rd_block_mrd_squeeze_film = {
     .film_model = film_model,
     .smoothness = smoothness,
     .inputs = inputs,
+    .shapes = shapes,
 };

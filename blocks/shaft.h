@@ -31,6 +31,8 @@ typedef struct shaft {
     size_t nel;
     double *l;                 /* [nel] element lengths [m] (owned) */
     rd_timo_element *el;       /* [nel] K, M, J per element (owned) */
+    double *dia; /* [4 nel] outer, inner diameter at the element's left end, then at its
+                    right end [m] (equal for a uniform element; the drawing, owned) */
     rd_shaft_station *station; /* [nstations] (owned) */
     size_t nstations;
 } shaft;

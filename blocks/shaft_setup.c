@@ -421,7 +421,8 @@ static int make_elements(rd_block *b, const pieces *ps, rd_diag *d)
     shaft *s = b->inst;
     s->l = calloc(ps->n, sizeof(*s->l));
     s->el = calloc(ps->n, sizeof(*s->el));
-    if (!s->l || !s->el)
+    s->dia = calloc(4 * ps->n, sizeof(*s->dia));
+    if (!s->l || !s->el || !s->dia)
         return RD_ENOMEM;
     int rc = RD_OK;
     for (size_t e = 0; e < ps->n; e++) {
@@ -429,7 +430,13 @@ static int make_elements(rd_block *b, const pieces *ps, rd_diag *d)
             rd_node_error(d, ps->p[e].at, "%s: element %zu is not physical", bname(b), e);
             rc = RD_EINVAL;
         }
-        s->l[e] = ps->p[e].sec.length;
+        const rd_timo_section *sec = &ps->p[e].sec;
+        s->l[e] = sec->length;
+        bool taper = sec->d_outer_b > 0.0;
+        s->dia[4 * e] = sec->d_outer;
+        s->dia[4 * e + 1] = sec->d_inner;
+        s->dia[4 * e + 2] = taper ? sec->d_outer_b : sec->d_outer;
+        s->dia[4 * e + 3] = taper ? sec->d_inner_b : sec->d_inner;
     }
     s->nel = ps->n;
     return rc;
@@ -487,6 +494,8 @@ void rd_shaft_free(shaft *s)
 {
     free(s->l);
     free(s->el);
+    free(s->dia);
+    s->dia = NULL;
     for (size_t i = 0; i < s->nstations; i++)
         free(s->station[i].name);
     free(s->station);

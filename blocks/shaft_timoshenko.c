@@ -250,6 +250,18 @@ static int port_alias(const rd_block *b, const char *name)
     return -1;
 }
 
+/* One tube per element, from node e to node e + 1, with its diameters at
+ * both ends (a tapered element's differ). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    const shaft *s = b->inst;
+    for (size_t e = 0; e < s->nel && e < cap; e++) {
+        const double *d = &s->dia[4 * e];
+        out[e] = (rd_block_shape){RD_SHAPE_SECTION, e, e + 1, s->l[e], d[0], d[1], d[2], d[3]};
+    }
+    return (int)s->nel;
+}
+
 const rd_block_type rd_block_shaft_timoshenko = {
     .abi = RD_BLOCK_ABI,
     .name = "shaft.timoshenko",
@@ -271,5 +283,6 @@ const rd_block_type rd_block_shaft_timoshenko = {
     .destroy = destroy,
     .port_position = port_position,
     .beam_cuts = beam_cuts,
+    .shapes = shapes,
     .port_alias = port_alias,
 };

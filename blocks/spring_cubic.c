@@ -14,6 +14,7 @@
  * with no harmonic-balance truncation; the x law is the textbook Duffing
  * oscillator, whose first-order harmonic balance has the 3/4 k3 A^3 term.
  */
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -115,6 +116,15 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
     return 0;
 }
 
+/* Drawn as a spring between its two ports' nodes (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_SPRING, 0, 1, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_spring_cubic = {
     .abi = RD_BLOCK_ABI,
     .name = "spring.cubic",
@@ -130,4 +140,5 @@ const rd_block_type rd_block_spring_cubic = {
     .setup = setup,
     .residual = residual,
     .jacobian = jacobian,
+    .shapes = shapes,
 };

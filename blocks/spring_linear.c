@@ -5,6 +5,7 @@
  * r = -f (engine/netlist/block.h), so r_a = K d + C dd, r_b = -r_a with d = q_a - q_b.
  * A support to ground is this block with b in a `ground` set.
  */
+#include <math.h>
 #include <stddef.h>
 
 #include "netlist/block.h"
@@ -72,6 +73,15 @@ static int jacobian(const rd_block *b, const rd_ctx *c, const double *q, const d
     return 0;
 }
 
+/* Drawn as a spring between its two ports' nodes (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_SPRING, 0, 1, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_spring_linear = {
     .abi = RD_BLOCK_ABI,
     .name = "spring.linear",
@@ -84,4 +94,5 @@ const rd_block_type rd_block_spring_linear = {
     .inst_size = sizeof(spring_linear),
     .residual = residual,
     .jacobian = jacobian,
+    .shapes = shapes,
 };

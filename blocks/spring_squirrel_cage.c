@@ -4,6 +4,7 @@
  * Force on a: f_a = -k (q_a - q_b) - c (v_a - v_b); b feels -f_a.
  * Local DOFs: a (x, y), b (x, y); residual r = -f (engine/netlist/block.h).
  */
+#include <math.h>
 #include <stddef.h>
 
 #include "netlist/block.h"
@@ -64,6 +65,15 @@ static void pattern(const rd_block *b, unsigned char *P)
             P[i * 4 + j] = (i % 2) == (j % 2);
 }
 
+/* Drawn as a spring between its two ports' nodes (rotordyn draw). */
+static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
+{
+    (void)b;
+    if (cap > 0)
+        out[0] = (rd_block_shape){RD_SHAPE_SPRING, 0, 1, 0.0, NAN, NAN, NAN, NAN};
+    return 1;
+}
+
 const rd_block_type rd_block_spring_squirrel_cage = {
     .abi = RD_BLOCK_ABI,
     .name = "spring.squirrel_cage",
@@ -77,4 +87,5 @@ const rd_block_type rd_block_spring_squirrel_cage = {
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,
+    .shapes = shapes,
 };

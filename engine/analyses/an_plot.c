@@ -1,8 +1,11 @@
 /* an_plot.c - figures for analysis results (plot.h does the drawing). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "analyses/analysis.h"
+#include "analyses/rotor_draw.h"
+#include "base/fileio.h"
 #include "plot/plot.h"
 #include "base/rd_status.h"
 
@@ -72,4 +75,31 @@ void rd_an_plot(const rd_an_env *env, const rd_node *an, const char *csv, const 
      * never silent (issue 19 item 4) */
     if (rc != RD_OK)
         rd_report_warn(rep, &env->sink, "no %s plot for %s: %s", kind, csv, rd_strerror(rc));
+}
+
+/* The figure goes into the report; the geometry CSV stays beside it
+ * unlisted (the HTML report would chart it as a result). */
+static void note_figure(void *ctx, const char *path)
+{
+    rd_report_add_file(ctx, path, "geometry");
+}
+
+int rd_an_plot_geometry(const rd_an_env *env, rd_an_report *rep)
+{
+    rd_plot_opts o;
+    rd_plot_opts_default(&o);
+    char head[96];
+    short_title(env->nl, head, sizeof(head));
+    o.title = head;
+    o.quiet = true;
+    o.sink = env->sink;
+    o.on_file = note_figure;
+    o.on_file_ctx = rep;
+    char *csv = rd_path_join(env->outdir, "rotor.csv");
+    int rc = csv ? rd_rotor_draw(env->m, csv, &o, &env->sink) : RD_ENOMEM;
+    if (rc != RD_OK)
+        rd_sink_emit(&env->sink, RD_SEV_WARNING, NULL, 0, 0, "report: no rotor drawing: %s",
+                     rd_strerror(rc));
+    free(csv);
+    return rc;
 }

@@ -155,7 +155,19 @@ int rd_report_write(const char *tmpl, const char *outdir, const rd_an_report *re
         free(path);
         return rc;
     }
-    for (char *p = text; *p;) {
+    char *p = text;
+    const rd_an_report *geo = find(reps, n, "geometry");
+    if (geo && geo->nfiles && !strstr(text, "{{fig:geometry:")) {
+        /* every report shows the rotor: after the template's first line
+         * unless the template places it ({{fig:geometry:rotor}}) */
+        char *nl = strchr(text, '\n');
+        size_t head = nl ? (size_t)(nl - text) + 1 : strlen(text);
+        fwrite(text, 1, head, f.fp);
+        fprintf(f.fp, "\n![The rotor: shaft sections, discs, supports and node numbers](%s)\n",
+                rel_path(geo->files[0].path, outdir));
+        p = text + head;
+    }
+    while (*p) {
         char *open = strstr(p, "{{"), *close = open ? strstr(open + 2, "}}") : NULL;
         if (!open || !close) {
             fputs(p, f.fp);

@@ -12,6 +12,7 @@
 #include "io/json.h"
 #include "base/rd_status.h"
 #include "analyses/report.h"
+#include "analyses/rotor_draw.h"
 #include "analyses/summary.h"
 #include "solvers/mpi_ranks.h"
 
@@ -202,6 +203,13 @@ int rd_run(const rd_run_opts *o)
     else if (!o->quiet)
         rd_sink_emit(&o->sink, RD_SEV_INFO, NULL, 0, 0, "summary in %s", sp);
     free(sp);
+    /* every report shows the rotor (the figure of `rotordyn draw`) */
+    if (o->report && env.plots && rd_report_init(&reps[nrep], "geometry", "geometry") == RD_OK) {
+        if (rd_an_plot_geometry(&env, &reps[nrep]) == RD_OK)
+            nrep++;
+        else
+            rd_report_free(&reps[nrep]);
+    }
     if (o->report && rd_report_write(o->report, env.outdir, reps, nrep, &o->sink) != RD_OK) {
         code = code ? code : 1;
     } else if (o->report) {
@@ -226,7 +234,7 @@ out:
     for (size_t i = 0; p && m && i < m->nl->nanalyses; i++)
         if (p[i].type && p[i].cfg)
             p[i].type->free_cfg(p[i].cfg);
-    for (size_t i = 0; reps && m && i < m->nl->nanalyses; i++)
+    for (size_t i = 0; reps && m && i <= m->nl->nanalyses; i++) /* + the geometry */
         rd_report_free(&reps[i]);
     free(p);
     free(reps);

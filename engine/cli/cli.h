@@ -34,5 +34,6 @@ int rd_cmd_blocks(int argc, char **argv);   /* cmd_blocks.c */
 int rd_cmd_analyses(int argc, char **argv); /* cmd_analyses.c */
 int rd_cmd_fit(int argc, char **argv);      /* cmd_fit.c */
 int rd_cmd_plot(int argc, char **argv);     /* cmd_plot.c */
+int rd_cmd_draw(int argc, char **argv);     /* cmd_draw.c */
 
 #endif

@@ -176,8 +176,8 @@ static const char plot_text[] =
     "                           waterfall, campbell, modal, modes, unbalance, mrd, midplane,\n"
     "                           field, yield_surface,\n"
     "                           parameter_sweep, study, fit, fit_compare, bifurcation,\n"
-    "                           continuation, stability_map, deflection, shear_moment or\n"
-    "                           frf\n"
+    "                           continuation, stability_map, deflection, shear_moment, frf\n"
+    "                           or rotor\n"
     "  --title TEXT             figure title\n"
     "  -q, --quiet              do not list the figures written\n"
     "  -h, --help               this help\n"
@@ -190,6 +190,30 @@ static const char plot_text[] =
     "Examples:\n"
     "  rotordyn plot out/jeffcott/jeffcott.csv --format svg\n"
     "  rotordyn plot out/paper/rotor/steady.csv --units um --speed-units rpm -o figs\n";
+
+static const char draw_text[] =
+    "Draw the rotor of NETLIST to scale, without running anything: shaft sections with\n"
+    "their outer and bore diameters, discs, and below the rotor the bearings, springs\n"
+    "(squirrel cages), dampers, MR squeeze-film dampers and point masses between their\n"
+    "nodes and ground, with the rotor's node numbers (0 at the smallest z). The same figure\n"
+    "heads every report of `rotordyn run --report`. The geometry table FILE.csv is written\n"
+    "beside the figure (one row per shape; `rotordyn plot FILE.csv` redraws it).\n"
+    "\n"
+    "Options:\n"
+    "  -o FILE                  the figure [out/rotor.png]; .png, .svg or .pdf\n"
+    "  --units U                length unit of both axes: auto [default], mm, um or m\n"
+    "  --title TEXT             figure title [the netlist's title]\n"
+    "  -q, --quiet              do not list the files written\n"
+    "  -h, --help               this help\n"
+    "\n"
+    "Exit codes:\n"
+    "  0  drawn\n"
+    "  1  drawing failed (I/O error, PLplot device missing)\n"
+    "  2  bad input (netlist, option), or nothing to draw\n"
+    "\n"
+    "Examples:\n"
+    "  rotordyn draw examples/paper/rotor_mrd.yaml -o out/paper/rotor.png\n"
+    "  rotordyn draw examples/linear/two_bearing_shaft.yaml -o shaft.svg --units m\n";
 
 static const rd_cli_command table[] = {
     {"run",
@@ -209,6 +233,8 @@ static const rd_cli_command table[] = {
      "rotordyn plot RESULT.csv... [-o DIR] [--format png|svg|pdf] [--units mm|um|m] "
      "[--speed-units rad/s|rpm] [--kind KIND] [--title TEXT] [--quiet]",
      plot_text, rd_cmd_plot},
+    {"draw", "rotordyn draw NETLIST [-o FILE] [--units auto|mm|um|m] [--title TEXT] [--quiet]",
+     draw_text, rd_cmd_draw},
     {NULL, NULL, NULL, NULL} /* sentinel: keep last */
 };
 

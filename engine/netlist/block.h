@@ -132,6 +132,32 @@ typedef struct rd_beam_cut {
                          slender beam, so sagging under a load towards -y is positive */
 } rd_beam_cut;
 
+/* What a block looks like in the drawing of the rotor (`rotordyn draw`, the
+ * shapes hook): a shaft section or a disc to scale, or the symbol of a
+ * connecting element drawn between its two ports' nodes. */
+typedef enum {
+    RD_SHAPE_SECTION = 0, /* a shaft element: a tube from port to port_b */
+    RD_SHAPE_DISC,        /* a disc centred at port: width `length`, d_outer, d_inner */
+    RD_SHAPE_BEARING,     /* a rolling or fluid bearing between port and port_b */
+    RD_SHAPE_SPRING,      /* a spring (support stiffness, squirrel cage) */
+    RD_SHAPE_DAMPER,      /* a viscous damper */
+    RD_SHAPE_MRD,         /* a squeeze-film damper (MR fluid) */
+    RD_SHAPE_MASS,        /* a point mass on a ring2 node (bearing ring, pedestal) */
+    RD_SHAPE_COUNT
+} rd_shape_kind;
+
+typedef struct rd_block_shape {
+    rd_shape_kind kind;
+    size_t port;   /* index into the block's ports: where it is drawn (a section's left end) */
+    size_t port_b; /* the other port (section: right end; connectors: towards ground);
+                      = port for a one-port shape */
+    double length; /* axial extent [m]: a disc's width; 0 for symbols */
+    double d_outer, d_inner; /* diameters [m] (sections, discs); NaN = not given (a disc
+                                given by its mass: drawn at a nominal size) */
+    double d_outer_b, d_inner_b; /* a section's diameters at port_b (tapered: they differ from
+                                    d_outer, d_inner); NaN for other shapes */
+} rd_block_shape;
+
 typedef struct rd_block rd_block;
 typedef struct rd_block_type rd_block_type;
 struct rd_mrd_film; /* models/mrd_film.h */
@@ -312,6 +338,14 @@ struct rd_block_type {
     /* event_reset - the discrete state at the start of a run at time t0 [s].
      * Required with event_apply. */
     void (*event_reset)(rd_block *b, double t0);
+
+    /* shapes - what the block looks like in the rotor drawing (`rotordyn draw`,
+     * the geometry figure of every report): the first min(count, cap) of its
+     * shapes into out (out may be NULL when cap is 0), sections in ascending
+     * z. Returns the count (0: nothing to draw) or a negative RD_E* code.
+     * Axial positions come from port_position through the nets. Optional:
+     * without it the block is not drawn. */
+    int (*shapes)(const rd_block *b, rd_block_shape *out, size_t cap);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else

@@ -87,6 +87,8 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "parameter_sweep";
     if (has(nm, n, "rev"))
         return "bifurcation";
+    if (has(nm, n, "d_outer") && has(nm, n, "level_b"))
+        return "rotor";
     if (has(nm, n, "shear_y") && has(nm, n, "moment_y"))
         return "shear_moment";
     if (has(nm, n, "shaft") && has(nm, n, "z") && has(nm, n, "ty"))

@@ -76,6 +76,27 @@ typedef struct rd_plot_axes {
     bool legend;                         /* draw a legend of the labelled series */
 } rd_plot_axes;
 
+/* A filled quadrilateral with vertical sides of a panel (world coordinates,
+ * display units), drawn under the series (a shaft section, tapered or not, a
+ * disc): rd_plot_extra.rects. A rectangle has y0b = y0 and y1b = y1. */
+typedef struct rd_plot_rect {
+    double x0, x1, y0, y1; /* the side at x0 from y0 to y1 */
+    double y0b, y1b;       /* the side at x1 from y0b to y1b */
+    int color;        /* palette index 1..9, or a fill RD_PLOT_FILL_* */
+    const char *what; /* what it shows, "KIND:BLOCK" (not drawn; tests read it) */
+} rd_plot_rect;
+
+#define RD_PLOT_FILL_WHITE 13 /* the page's white (a bore) */
+#define RD_PLOT_FILL_BLUE 14  /* light steel blue (shaft sections) */
+#define RD_PLOT_FILL_LIGHT 15 /* light grey (discs) */
+
+/* A text of a panel at (x, y) (world coordinates), horizontally centred on x
+ * with its baseline at y: rd_plot_extra.texts (node numbers). */
+typedef struct rd_plot_text {
+    double x, y;
+    const char *text;
+} rd_plot_text;
+
 /* What a panel may draw beside its series (rd_plot_fig_panel_ex): a colour
  * scale and text tags. Arrays are indexed by series (ns entries); a NULL
  * array or entry = none for that series. */
@@ -89,6 +110,15 @@ typedef struct rd_plot_extra {
     /* Per-point text written beside the markers of series k (tags[k][i];
      * NULL entries skipped), e.g. the values of critical speeds. */
     const char *const *const *tags;
+    /* Filled rectangles under the series and texts over them (nrects,
+     * ntexts; NULL = none), e.g. the rotor drawing's sections and node
+     * numbers. They do not widen the ranges: the series must cover them. */
+    const rd_plot_rect *rects;
+    size_t nrects;
+    const rd_plot_text *texts;
+    size_t ntexts;
+    /* Per series: what it shows, "KIND:BLOCK" (not drawn; tests read it); NULL = none. */
+    const char *const *what;
 } rd_plot_extra;
 
 /* What a line panel drew, in the panel's world coordinates (display units;
@@ -107,6 +137,9 @@ typedef struct rd_plot_layout {
     /* The viewport on the page [mm]: a world unit is (vx1 - vx0) / (xhi - xlo)
      * mm wide, so equal axes have the same mm per unit on x and y. */
     double vx0, vx1, vy0, vy1;
+    /* The frame on the page in pixels (PNG; from the top left corner): px0,
+     * px1 the columns of xlo, xhi; py0, py1 the rows of ylo, yhi (py0 > py1). */
+    double px0, px1, py0, py1;
 } rd_plot_layout;
 
 /* rd_plot_unit_choose - the display unit of values in SI unit `unit` whose

@@ -202,7 +202,7 @@ static int campbell_fig(rd_plot_ctx *c, const char *suffix, const char *what, rd
         return rc;
     rd_plot_title(c, what, title, sizeof(title));
     ax->title = title;
-    rd_plot_extra ex = {clabel ? p->cval : NULL, clabel, p->tags};
+    rd_plot_extra ex = {.cval = clabel ? p->cval : NULL, .clabel = clabel, .tags = p->tags};
     rc = rd_plot_fig_panel_ex(&fig, ax, p->s, p->ns, &ex);
     if (rc != RD_OK && rc != RD_EINVAL) {
         rd_plot_fig_abort(&fig);

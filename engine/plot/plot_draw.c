@@ -118,6 +118,9 @@ static void set_palette(void)
     for (int i = 0; i < RD_PLOT_NCOLORS; i++)
         plscol0(i + 2, g_palette[i][0], g_palette[i][1], g_palette[i][2]);
     plscol0(RD_PLOT_GRID_COLOR, 210, 210, 210);
+    plscol0(RD_PLOT_FILL_WHITE, 255, 255, 255);
+    plscol0(RD_PLOT_FILL_BLUE, 198, 219, 239);
+    plscol0(RD_PLOT_FILL_LIGHT, 225, 225, 225);
 }
 
 /* A writable temporary file must exist before plinit: plOpenFile retries a
@@ -630,7 +633,8 @@ static bool any_points(const rd_plot_series *s, size_t ns)
 typedef struct panel_geom {
     range rx, ry;
     viewport v;
-    int corner; /* -1 = no legend */
+    double px[2], py[2]; /* the frame in pixels from the top left (rd_plot_layout) */
+    int corner;          /* -1 = no legend */
     double lw, lh;
 } panel_geom;
 
@@ -665,6 +669,40 @@ static void panel_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const r
         g->corner = 0; /* a user's y range: the legend where it was asked to be */
 }
 
+/* The frame of the current viewport in pixels of the page (PNG rows from the
+ * top), from its normalised device coordinates. */
+static void frame_pixels(const rd_plot_fig *fig, panel_geom *g)
+{
+    PLFLT x0, x1, y0, y1;
+    plgvpd(&x0, &x1, &y0, &y1);
+    double w = fig->opts.width > 0 ? fig->opts.width : 1000;
+    double h = fig->opts.height > 0 ? fig->opts.height : 750;
+    g->px[0] = x0 * w;
+    g->px[1] = x1 * w;
+    g->py[0] = (1.0 - y0) * h;
+    g->py[1] = (1.0 - y1) * h;
+}
+
+static void draw_rects(const rd_plot_rect *r, size_t n)
+{
+    for (size_t k = 0; r && k < n; k++) {
+        PLFLT x[4] = {r[k].x0, r[k].x1, r[k].x1, r[k].x0};
+        PLFLT y[4] = {r[k].y0, r[k].y0b, r[k].y1b, r[k].y1};
+        int c = r[k].color;
+        plcol0(c >= 1 && c <= RD_PLOT_NCOLORS ? c + 1 : c);
+        plfill(4, x, y);
+    }
+    plcol0(RD_PLOT_AXIS_COLOR);
+}
+
+static void draw_texts(const rd_plot_text *t, size_t n)
+{
+    plcol0(RD_PLOT_AXIS_COLOR);
+    for (size_t k = 0; t && k < n; k++)
+        if (t[k].text && isfinite(t[k].x) && isfinite(t[k].y))
+            plptex(t[k].x, t[k].y, 1.0, 0.0, 0.5, t[k].text);
+}
+
 static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
                           size_t ns, const panel_geom *g, double lw, double lh,
                           const rd_plot_extra *ex, double clo, double chi)
@@ -696,7 +734,11 @@ static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const 
                         g->v.x0,
                         g->v.x1,
                         g->v.y0,
-                        g->v.y1};
+                        g->v.y1,
+                        g->px[0],
+                        g->px[1],
+                        g->py[0],
+                        g->py[1]};
     if (g->corner >= 0) {
         double b[4];
         rd_plot_corner_box(g->corner, g->rx.lo, g->rx.hi, g->ry.lo, g->ry.hi, lw, lh, b);
@@ -745,6 +787,9 @@ int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_p
     bool cbar = cval && ex->clabel;
     panel_layout(fig, ax, s, ns, cbar, L, &g);
     draw_frame(ax, g.rx, g.ry, g.v);
+    frame_pixels(fig, &g);
+    if (ex)
+        draw_rects(ex->rects, ex->nrects);
     fig->npanels++;
     size_t dropped = 0, total = 0;
     double clo = 0, chi = 1;
@@ -769,6 +814,8 @@ int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax_in, const rd_p
                      "%s: %zu points drawn as %zu (lines decimated for drawing: min/max per "
                      "bucket of a time axis, every k-th point of an orbit; the data are unchanged)",
                      fig->path, total, total - dropped);
+    if (ex)
+        draw_texts(ex->texts, ex->ntexts);
     double lw = 0, lh = 0;
     /* the panel's text size again: the markers and tags of plot_cscale.c end
      * at the default size, and the legend must be drawn at the size it was

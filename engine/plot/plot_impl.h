@@ -179,5 +179,7 @@ int rd_plot_draw_waterfall(rd_plot_ctx *c);
  * amp[k], lag column ph[k] of c->t) through NAME_curve.csv when it is next to
  * the CSV, with speed labels. RD_OK or a negative code. */
 int rd_plot_unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t n);
+/* plot_rotor.c */
+int rd_plot_draw_rotor(rd_plot_ctx *c);
 
 #endif
