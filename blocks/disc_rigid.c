@@ -150,8 +150,9 @@ static int shapes(const rd_block *b, rd_block_shape *out, size_t cap)
     const disc_rigid *s = b->inst;
     bool geo = given(b, P_DIAMETER);
     if (cap > 0)
-        out[0] = (rd_block_shape){RD_SHAPE_DISC, 0,   0,  geo ? s->w : 0.0, geo ? s->d : NAN,
-                                  geo ? s->d_inner : NAN, NAN, NAN};
+        out[0] =
+            (rd_block_shape){RD_SHAPE_DISC,          0,   0,  geo ? s->w : 0.0, geo ? s->d : NAN,
+                             geo ? s->d_inner : NAN, NAN, NAN};
     return 1;
 }
 

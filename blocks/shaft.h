@@ -29,10 +29,10 @@ typedef struct shaft {
     double alpha, beta;                   /* Rayleigh damping C = alpha M + beta K [1/s, s] */
     double eta; /* internal (rotating-frame) viscous damping c_i = eta K [s] */
     size_t nel;
-    double *l;                 /* [nel] element lengths [m] (owned) */
-    rd_timo_element *el;       /* [nel] K, M, J per element (owned) */
-    double *dia; /* [4 nel] outer, inner diameter at the element's left end, then at its
-                    right end [m] (equal for a uniform element; the drawing, owned) */
+    double *l;           /* [nel] element lengths [m] (owned) */
+    rd_timo_element *el; /* [nel] K, M, J per element (owned) */
+    double *dia;         /* [4 nel] outer, inner diameter at the element's left end, then at its
+                            right end [m] (equal for a uniform element; the drawing, owned) */
     rd_shaft_station *station; /* [nstations] (owned) */
     size_t nstations;
 } shaft;

@@ -316,8 +316,11 @@ START_TEST(test_cmd_draw)
     assert_png(OUT "/cmd.png");
     char *text = rd_test_read_out(OUT, "", "cmd.csv");
     ck_assert_msg(
-        strncmp(text, "z0[m],z1[m],d_outer[m],d_inner[m],level,level_b,node,kind,block\n", 64) == 0,
-        "header %.80s", text);
+        strncmp(text,
+                "z0[m],z1[m],d_outer[m],d_inner[m],d_outer_b[m],d_inner_b[m],level,level_b,"
+                "node,kind,block\n",
+                90) == 0,
+        "header %.100s", text);
     free(text);
     char *badext[] = {"draw", NETLIST, "-o", OUT "/cmd.jpg", NULL};
     ck_assert_int_eq(rd_cmd_draw(4, badext), 2);

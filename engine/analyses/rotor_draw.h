@@ -11,10 +11,9 @@
 /* rd_rotor_geometry_write - the drawable geometry of m (model/geometry.h) as
  * the CSV csv_path, written atomically: one row per shape and per rotor node,
  *     z0[m],z1[m],d_outer[m],d_inner[m],d_outer_b[m],d_inner_b[m],level,level_b,node,kind,block
- * (d_outer_b, d_inner_b: a section's diameters at z1; level: nodes between the shape and the rotor, -1 = ground; node: the rotor
- * node's number, -1 for shapes). A shape whose block reaches no node of known
- * position is left out with a warning to sink. Returns RD_OK, RD_EIO or
- * RD_ENOMEM. */
+ * (d_outer_b, d_inner_b: a section's diameters at z1; level: nodes between the shape and the rotor,
+ * -1 = ground; node: the rotor node's number, -1 for shapes). A shape whose block reaches no node
+ * of known position is left out with a warning to sink. Returns RD_OK, RD_EIO or RD_ENOMEM. */
 int rd_rotor_geometry_write(const rd_model *m, const char *csv_path, const rd_sink *sink);
 
 /* rd_rotor_draw - rd_rotor_geometry_write, then its figure (kind `rotor`,

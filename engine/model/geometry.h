@@ -21,12 +21,12 @@
 
 typedef struct rd_geom_item {
     rd_shape_kind kind;
-    const char *block;       /* the block's name (owned by the model) */
-    double z0, z1;           /* axial extent [m]: a section's ends, a disc's faces; a symbol
-                                has z0 = z1 = the z of its node */
-    double d_outer, d_inner; /* [m]; NaN for symbols and discs given by their mass */
+    const char *block;           /* the block's name (owned by the model) */
+    double z0, z1;               /* axial extent [m]: a section's ends, a disc's faces; a symbol
+                                    has z0 = z1 = the z of its node */
+    double d_outer, d_inner;     /* [m]; NaN for symbols and discs given by their mass */
     double d_outer_b, d_inner_b; /* a section's diameters at z1 (tapered: not d_outer, d_inner) */
-    int level, level_b;      /* levels of the shape's two nodes (RD_GEOM_GROUND = ground) */
+    int level, level_b;          /* levels of the shape's two nodes (RD_GEOM_GROUND = ground) */
 } rd_geom_item;
 
 typedef struct rd_geom_node {

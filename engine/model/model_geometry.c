@@ -126,8 +126,8 @@ static int add_shapes(const rd_model *m, const rd_mblock *mb, const net_place *n
             continue;
         size_t ka = mb->port_net[s->port], kb = mb->port_net[s->port_b];
         double za = np->z[ka], zb = np->z[kb];
-        rd_geom_item it = {s->kind,       mb->b.name,          za,          za,
-                           s->d_outer,    s->d_inner,          s->d_outer_b, s->d_inner_b,
+        rd_geom_item it = {s->kind,       mb->b.name,         za,           za,
+                           s->d_outer,    s->d_inner,         s->d_outer_b, s->d_inner_b,
                            np->level[ka], level_of(m, np, kb)};
         if (s->kind == RD_SHAPE_SECTION) {
             it.z1 = zb;

@@ -152,8 +152,8 @@ typedef struct rd_block_shape {
     size_t port_b; /* the other port (section: right end; connectors: towards ground);
                       = port for a one-port shape */
     double length; /* axial extent [m]: a disc's width; 0 for symbols */
-    double d_outer, d_inner; /* diameters [m] (sections, discs); NaN = not given (a disc
-                                given by its mass: drawn at a nominal size) */
+    double d_outer, d_inner;     /* diameters [m] (sections, discs); NaN = not given (a disc
+                                    given by its mass: drawn at a nominal size) */
     double d_outer_b, d_inner_b; /* a section's diameters at port_b (tapered: they differ from
                                     d_outer, d_inner); NaN for other shapes */
 } rd_block_shape;

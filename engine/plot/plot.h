@@ -82,8 +82,8 @@ typedef struct rd_plot_axes {
 typedef struct rd_plot_rect {
     double x0, x1, y0, y1; /* the side at x0 from y0 to y1 */
     double y0b, y1b;       /* the side at x1 from y0b to y1b */
-    int color;        /* palette index 1..9, or a fill RD_PLOT_FILL_* */
-    const char *what; /* what it shows, "KIND:BLOCK" (not drawn; tests read it) */
+    int color;             /* palette index 1..9, or a fill RD_PLOT_FILL_* */
+    const char *what;      /* what it shows, "KIND:BLOCK" (not drawn; tests read it) */
 } rd_plot_rect;
 
 #define RD_PLOT_FILL_WHITE 13 /* the page's white (a bore) */

@@ -148,6 +148,11 @@ static int read_items(rd_plot_ctx *c, rotor_item **out, size_t *n, double *scale
                           "d_inner, level, level_b and kind");
         return RD_EINVAL;
     }
+    /* the diameters at z1 (a tapered section); without them, those at z0 */
+    col[6] = rd_plot_col_find(t, "d_outer_b");
+    col[7] = rd_plot_col_find(t, "d_inner_b");
+    for (int k = 6; k < 8; k++)
+        col[k] = col[k] >= 0 && t->col[col[k]].v ? col[k] : col[k - 4];
     *scale = rd_plot_cols_scale(c, col, 3, unit);
     rotor_item *it = calloc(t->nrow + 1, sizeof(*it));
     if (!it)
@@ -245,8 +250,7 @@ static void draw_section(rotor_fig *f, const rotor_item *it)
     rd_plot_series *s = ser_new(f, K_SECTION, it->block, RD_PLOT_LINE);
     if (!s)
         return;
-    double ro = 0.5 * it->dout, ri = 0.5 * it->din, rob = 0.5 * it->dout_b,
-           rib = 0.5 * it->din_b;
+    double ro = 0.5 * it->dout, ri = 0.5 * it->din, rob = 0.5 * it->dout_b, rib = 0.5 * it->din_b;
     quad_add(f, it->z0, it->z1, (double[4]){-ro, ro, -rob, rob}, RD_PLOT_FILL_BLUE,
              f->what[f->ns - 1]);
     pt(s, it->z0, -ro);
