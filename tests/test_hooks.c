@@ -66,7 +66,7 @@ START_TEST(test_command_registry)
         ck_assert_msg(c->main && c->help && strncmp(c->synopsis, "rotordyn ", 9) == 0, "%s",
                       c->name);
     }
-    ck_assert_uint_eq(n, 7);
+    ck_assert_uint_eq(n, 8);
     ck_assert_ptr_null(rd_cli_command_find("frobnicate"));
 }
 END_TEST
