@@ -21,9 +21,6 @@
 
 #define RD_HALF_PI 1.57079632679489661923
 
-/* Trapezoidal nodes over one ball pitch for `cage: averaged` (see above). */
-#define CAGE_NODES 64
-
 typedef struct bearing_ball {
     int balls;
     double r_inner, r_outer; /* raceway radii [m] */
@@ -32,10 +29,11 @@ typedef struct bearing_ball {
     double alpha;            /* contact angle [rad] */
     double c;                /* relative damping [N s/m] */
     int averaged;            /* cage: averaged (1) or rotating (0), from setup() */
+    rd_hertz_avg quad;       /* the averaged force's quadrature (averaged only) */
 } bearing_ball;
 
 /* Upper bound on N_b: real bearings have tens of balls, and every force
- * evaluation costs O(N_b) (64 N_b with cage: averaged), so a netlist from
+ * evaluation of the rotating cage costs O(N_b), so a netlist from
  * someone else cannot make `check` or a run spin for minutes. */
 #define RD_BALL_MAX 1000
 
@@ -89,6 +87,7 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
         return RD_OK;
     if (n->kind == RD_NODE_SCALAR && strcmp(n->text, "averaged") == 0) {
         s->averaged = 1;
+        rd_hertz_avg_init(&s->quad);
         return RD_OK;
     }
     rd_node_error(d, n, "%s.cage: expected rotating or averaged", b->name);
@@ -96,19 +95,13 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
 }
 
 /* The contact force of relative displacement (dx, dy) at spin angle phi:
- * the rotating cage's balls, or the cage-angle average as the equivalent
- * bearing of N_b CAGE_NODES balls (see the top of the file). */
+ * the rotating cage's balls, or their cage-angle average (hertz_ball.h). */
 static int contact(const bearing_ball *s, const rd_ctx *c, double dx, double dy, double F[2],
                    double dF[2][2], int *contacts)
 {
-    if (s->averaged) {
-        const rd_hertz_ball h = {s->balls * CAGE_NODES, s->cb / CAGE_NODES, s->clearance, s->alpha};
-        int rc = rd_hertz_ball_force(&h, dx, dy, 0.0, F, dF, contacts);
-        if (contacts) /* loaded balls of the real bearing, on average */
-            *contacts = (*contacts + CAGE_NODES / 2) / CAGE_NODES;
-        return rc;
-    }
     const rd_hertz_ball h = {s->balls, s->cb, s->clearance, s->alpha};
+    if (s->averaged)
+        return rd_hertz_ball_force_avg(&h, &s->quad, dx, dy, F, dF, contacts);
     const double cage = rd_hertz_ball_cage_ratio(s->r_inner, s->r_outer) * c->phi;
     return rd_hertz_ball_force(&h, dx, dy, cage, F, dF, contacts);
 }

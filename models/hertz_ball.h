@@ -37,4 +37,37 @@ double rd_hertz_ball_cage_ratio(double r_inner, double r_outer);
 int rd_hertz_ball_force(const rd_hertz_ball *p, double dx, double dy, double theta_cage,
                         double F[2], double dF[2][2], int *contacts);
 
+/* The cage-angle average of the force (`cage: averaged`): the balls smeared
+ * uniformly over the circle, N_b/(2 pi) per radian,
+ *     F_avg(d) = N_b C_b / (2 pi) int_0^{2 pi} delta(theta)_+^1.5 (cos, sin) dtheta,
+ * which is the average of rd_hertz_ball_force over one ball pitch of the
+ * cage angle. With rho = |d|, a = rho cos(alpha): the loaded arc is
+ * |theta - theta_d| < phi_0, cos(phi_0) = r_0 / a, and by symmetry
+ *     F_avg = f_r(rho) d / rho,  f_r = (N_b C_b / pi) int_0^{phi_0}
+ *             (a cos(phi) - r_0)^1.5 cos(phi) dphi,
+ * dF/dd = f_r' n n^T + (f_r / rho)(I - n n^T), n = d / rho. The substitution
+ * phi = phi_0 (1 - t^2) turns both integrands (their (phi_0 - phi)^1.5 and
+ * ^0.5 end points) into analytic functions of t on [0, 1], integrated by
+ * the RD_HERTZ_AVG_NODES-point Gauss-Legendre rule (its error falls
+ * geometrically with the node count: docs/periodic.md §3). f_r grows like
+ * (a - r_0)^2 from the onset a = r_0, so F_avg is C^1 with a bounded second
+ * derivative, and it does not depend on the cage angle. */
+#define RD_HERTZ_AVG_NODES 16
+
+/* The quadrature of rd_hertz_ball_force_avg (fill once with rd_hertz_avg_init). */
+typedef struct rd_hertz_avg {
+    double t[RD_HERTZ_AVG_NODES], w[RD_HERTZ_AVG_NODES];
+} rd_hertz_avg;
+
+/* rd_hertz_avg_init - the Gauss-Legendre nodes and weights on [0, 1] into q. */
+void rd_hertz_avg_init(rd_hertz_avg *q);
+
+/* rd_hertz_ball_force_avg - the cage-averaged force F_avg (above) of the
+ * inner ring on the outer ring at the relative displacement (dx, dy) [m],
+ * with dF (may be NULL) = dF_avg/d(dx, dy) [N/m] and contacts (may be
+ * NULL) = N_b phi_0 / pi rounded, the balls loaded on average. Returns 0,
+ * or -1 when p is not physical (outputs untouched). */
+int rd_hertz_ball_force_avg(const rd_hertz_ball *p, const rd_hertz_avg *q, double dx, double dy,
+                            double F[2], double dF[2][2], int *contacts);
+
 #endif

@@ -10,6 +10,7 @@
  * analytically rather than in floating point.
  */
 #include "models/mrd_film.h"
+#include "models/quadrature.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -98,28 +99,6 @@ bool rd_mrd_params_valid(const rd_mrd_params *p, const char **why)
     return yield_valid(&p->yield, why);
 }
 
-/* Gauss-Legendre nodes/weights on [0, 1] by Newton on P_n (n = 24). */
-static void gauss_legendre(double *t, double *w, int n)
-{
-    for (int i = 0; i < n; i++) {
-        double z = cos(pi * (i + 0.75) / (n + 0.5)), dp = 1.0;
-        for (int it = 0; it < 100; it++) {
-            double p0 = 1.0, p1 = z;
-            for (int k = 2; k <= n; k++) {
-                double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-                p0 = p1, p1 = p2;
-            }
-            dp = n * (z * p1 - p0) / (z * z - 1.0);
-            double dz = p1 / dp;
-            z -= dz;
-            if (fabs(dz) < 1e-16)
-                break;
-        }
-        t[i] = 0.5 * (1.0 - z);
-        w[i] = 1.0 / ((1.0 - z * z) * dp * dp);
-    }
-}
-
 /* Cosine-clustered midpoint rule on the squeeze half-arc (physics-spec §2.7):
  * phi = phi_v + psi, psi = -(pi/2) cos(pi t), dphi = (pi^2/2) sin(pi t) dt. */
 static void build_arc(rd_mrd_arc *a, int n, double *mem)
@@ -148,7 +127,7 @@ int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p)
         return -ENOMEM;
     f->p = *p;
     f->h_guard = p->h_min > 0.0 ? p->h_min : 1e-3 * p->clearance;
-    gauss_legendre(f->gl_t, f->gl_w, RD_MRD_GAUSS);
+    rd_gauss_legendre01(f->gl_t, f->gl_w, RD_MRD_GAUSS);
     build_arc(&f->time_arc, p->nodes, f->store);
     build_arc(&f->table_arc, p->table_nodes, f->store + 3 * (size_t)p->nodes);
     build_ip_series(f->ip_series, 1.0 / p->core_ratio);

@@ -542,15 +542,18 @@ END_TEST
 /* cage: averaged = the cage-angle average of the rotating bearing's force over
  * one ball pitch: the same at every spin angle phi (to round-off), and equal
  * to the average of the rotating residual over one pitch of phi (2 pi /
- * (N_b ratio)) by a 4096-node trapezoidal rule, within the block's 64-node
- * quadrature error. That error is O((N_b 64)^-2.5) (bearing_ball.c): near
- * a ball's onset theta_0, delta = rho cos(theta - theta_d) - r_0 grows like
+ * (N_b ratio)) by a 4096-node trapezoidal rule. That reference is the
+ * trapezoidal rule with 8 x 4096 nodes over the circle; near a ball's onset
+ * theta_0, delta = rho cos(theta - theta_d) - r_0 grows like
  * rho sin(theta_0 - theta_d) (theta - theta_0), rho = |d|, so the x_+^1.5
- * singularity has the scale C_b rho^1.5 at most; bound 10 (N_b 64)^-2.5
- * C_b rho^1.5 (measured: 0.23..0.35 of it). Its Jacobian is
- * rd_hertz_ball_force's of the equivalent 512-ball bearing (tested above);
- * central differences are no check here: their step crosses the onsets of
- * many of the 512 balls. */
+ * singularity gives it the error O(n^-2.5 C_b rho^1.5), n = 32768 nodes:
+ * bound 10 n^-2.5 C_b rho^1.5 (~2e-7 N). The block's closed arc integral
+ * (16-point Gauss-Legendre after the substitution that makes it analytic,
+ * hertz_ball.h) must meet it; the bound of the former 64 N_b-node trapezoid,
+ * 10 (64 N_b)^-2.5 C_b rho^1.5, is kept as the first check. Its Jacobian
+ * against central differences (step 1e-10 m: truncation (h/rho)^2 ~ 1e-11,
+ * round-off 1e-16 |F|/h ~ 1e-11 of k): the averaged force is smooth away
+ * from the onset rho cos(alpha) = r_0. */
 START_TEST(test_bearing_cage_averaged)
 {
     rd_block *rot = sec32_bearing(), *avg = sec32_bearing();
@@ -588,6 +591,26 @@ START_TEST(test_bearing_cage_averaged)
         fprintf(stderr, "cage averaged: |F| %.6g N, error vs 4096 nodes %.2e N, bound %.2e N\n",
                 hypot(ref[0], ref[1]), err, bound);
         ck_assert(err <= bound);
+        double fine = 10 * pow(8 * 4096, -2.5) * 1.33e10 * pow(rho, 1.5);
+        fprintf(stderr, "cage averaged: closed arc integral vs 4096 nodes %.2e N, bound %.2e N\n",
+                err, fine);
+        ck_assert(err <= fine);
+        double K[36], C[36], M[36], rp[6], rm[6];
+        ck_assert_int_eq(avg->type->jacobian(avg, &c, q, v, a, K, C, M), 0);
+        for (int j = 0; j < 2; j++) {
+            const double h = 1e-10;
+            double qp[6], qm[6];
+            memcpy(qp, q, sizeof qp);
+            memcpy(qm, q, sizeof qm);
+            qp[j] += h, qm[j] -= h;
+            memset(rp, 0, sizeof rp);
+            memset(rm, 0, sizeof rm);
+            ck_assert_int_eq(avg->type->residual(avg, &c, qp, v, a, rp), 0);
+            ck_assert_int_eq(avg->type->residual(avg, &c, qm, v, a, rm), 0);
+            const double kn = fabs(K[0]) + fabs(K[7]);
+            for (int i = 0; i < 2; i++)
+                ck_assert(fabs((rp[i] - rm[i]) / (2 * h) - K[i * 6 + j]) <= 1e-6 * kn);
+        }
     }
     rd_test_block_free(rot);
     rd_test_block_free(avg);

@@ -41,6 +41,9 @@
 #include "solvers/linalg.h"
 
 #define CORR_MAX 6
+/* Chord steps after convergence (correct()), down to POLISH_FLOOR tol. */
+#define POLISH_MAX 2
+#define POLISH_FLOOR 0.01
 
 /* The model at a value of the parameter: the netlist reloaded with
  * `--set PARAM=VALUE` (as parameter_sweep), two kept (p and p + dp). */
@@ -255,25 +258,47 @@ static int correct(cx *x, const double *zp, const double *t, double *J, double *
                    double *p, int *iters, double *nrm)
 {
     const size_t nz = x->nz, ns = x->ns;
-    double *z = malloc(2 * nz * sizeof(double)), *r = malloc(ns * sizeof(double));
+    double *z = malloc(3 * nz * sizeof(double)), *r = malloc(ns * sizeof(double));
     int rc = z && r ? RD_OK : RD_ENOMEM;
-    double prev = INFINITY;
-    int grow = 0;
+    double prev = INFINITY, ok_nrm = INFINITY, *zok = z + 2 * nz; /* the converged iterate */
+    int grow = 0, polish = 0;
     if (rc == RD_OK)
         memcpy(z, zp, nz * sizeof(double));
     for (int it = 0; rc == RD_OK; it++) {
         to_y(x, z, y, p);
         if ((rc = base_flow(x, y, *p, yT, r, nrm)) != RD_OK)
             break;
-        *iters = it;
-        if (*nrm <= x->sh->o.tol)
-            break;
+        if (ok_nrm <= x->sh->o.tol) { /* a polishing step: kept only when it helped */
+            if (*nrm > 0.25 * ok_nrm) {
+                if (*nrm > ok_nrm) { /* back to the converged iterate (and its samples) */
+                    memcpy(z, zok, nz * sizeof(double));
+                    to_y(x, z, y, p);
+                    rc = base_flow(x, y, *p, yT, r, nrm);
+                }
+                break;
+            }
+        } else {
+            *iters = it;
+        }
+        if (*nrm <= x->sh->o.tol) {
+            /* Converged. Up to POLISH_MAX chord steps more while each cuts the
+             * residual by 4 (one flow each, no new Jacobian): a start state
+             * that is a fixed point only to tol carries fast, lightly damped
+             * content of that size, which the next runs (the sensitivity runs
+             * above all) resolve with micro-steps over much of the period
+             * (paper rotor: 10x the steps after a few points). */
+            if (polish++ == POLISH_MAX || *nrm <= POLISH_FLOOR * x->sh->o.tol)
+                break;
+            ok_nrm = *nrm;
+            memcpy(zok, z, nz * sizeof(double));
+        }
         grow += *nrm > prev;
-        if (it == CORR_MAX || grow >= 2 || !isfinite(*nrm)) {
+        if (ok_nrm > x->sh->o.tol && (it == CORR_MAX || grow >= 2 || !isfinite(*nrm))) {
             rc = RD_ERANGE;
             break;
         }
-        if (it > 0 && *nrm > 0.25 * prev && (rc = jacobian(x, y, *p, yT, r, J, NULL)) != RD_OK)
+        if (it > 0 && *nrm > 0.25 * prev && ok_nrm > x->sh->o.tol &&
+            (rc = jacobian(x, y, *p, yT, r, J, NULL)) != RD_OK)
             break;
         prev = *nrm;
         double *dz = z + nz, off = 0;

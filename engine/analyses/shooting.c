@@ -145,7 +145,7 @@ static int on_sample(void *user, const rd_ctx *cx, const double *y, const double
     return o->cb ? o->cb(o->user, cx, y, yp) : 0;
 }
 
-static void add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
+void rd_shoot_add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
 {
     sum->steps += st->steps;
     sum->res_evals += st->res_evals;
@@ -153,6 +153,8 @@ static void add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
     sum->err_fails += st->err_fails;
     sum->nl_fails += st->nl_fails;
     sum->nl_iters += st->nl_iters;
+    sum->sens_res_evals += st->sens_res_evals;
+    sum->sens_jac_pairs += st->sens_jac_pairs;
     sum->linear = st->linear;
     sum->unknowns = st->unknowns;
     sum->nnz = st->nnz;
@@ -178,7 +180,7 @@ int rd_shoot_flow(rd_shoot *sh, const double *y0, double *yT, rd_shoot_sample_fn
     if (sim) {
         rd_sim_stats st;
         rd_rotor_sim_stats(sim, &st);
-        add_stats(&sh->st, &st);
+        rd_shoot_add_stats(&sh->st, &st);
     }
     rd_rotor_sim_free(&sim);
     sh->runs++;

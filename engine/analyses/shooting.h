@@ -141,6 +141,10 @@ int rd_shoot_unknowns(rd_shoot *sh, const double *y, const double *yp, size_t *n
  * stopped it) or the run's error code with the reason in sh->err. */
 int rd_shoot_flow(rd_shoot *sh, const double *y0, double *yT, rd_shoot_sample_fn cb, void *user);
 
+/* rd_shoot_add_stats - add a run's solver statistics st to the sum (counts
+ * summed; the linear solver and the matrix shape are the last run's). */
+void rd_shoot_add_stats(rd_sim_stats *sum, const rd_sim_stats *st);
+
 /* rd_shoot_update_scale - sh->s from the last flow's peaks: each
  * component's peak, at least 1e-3 of the largest of its kind (q or v), and
  * with o.atol_floor at least the netlist's atol / rtol of its quantity. */

@@ -23,22 +23,6 @@
 #include "base/rd_string.h"
 #include "solvers/linalg.h"
 
-static void add_stats(rd_sim_stats *sum, const rd_sim_stats *st)
-{
-    sum->steps += st->steps;
-    sum->res_evals += st->res_evals;
-    sum->jac_evals += st->jac_evals;
-    sum->err_fails += st->err_fails;
-    sum->nl_fails += st->nl_fails;
-    sum->nl_iters += st->nl_iters;
-    sum->sens_res_evals += st->sens_res_evals;
-    sum->sens_jac_pairs += st->sens_jac_pairs;
-    sum->linear = st->linear;
-    sum->unknowns = st->unknowns;
-    sum->nnz = st->nnz;
-    sum->bandwidth = st->bandwidth;
-}
-
 /* One run with the ns sensitivities; Mo as in the contract. S: n x ns work. */
 static int sens_run(rd_shoot *sh, const double *y0, double tol_scale, double *S, double *Mo)
 {
@@ -65,7 +49,7 @@ static int sens_run(rd_shoot *sh, const double *y0, double tol_scale, double *S,
     if (sim) {
         rd_sim_stats st;
         rd_rotor_sim_stats(sim, &st);
-        add_stats(&sh->st, &st);
+        rd_shoot_add_stats(&sh->st, &st);
     }
     rd_rotor_sim_free(&sim);
     sh->runs++;
