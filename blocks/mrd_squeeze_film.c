@@ -79,6 +79,11 @@ static const rd_param_spec params[] = {
             .name = "table_nodes", .offset = offsetof(mrd_sf, table_nodes), .def = RD_MRD_TABLE,
             .range = RD_RANGE_CLOSED, .lo = 1, .hi = 20000,
             .doc = "circumferential nodes of the accurate path used by the mrd analysis [400]"),
+    RD_PARAM_CUSTOM_SPEC(.name = "stations", .unit = "",
+                         .doc = "table: the time path's partially cored stations from a cubic "
+                                "Hermite table in the squeeze number (relative error <= 1e-8, "
+                                "docs/mrd-model.md §8); exact: the closed-form root at every "
+                                "node [table]"),
     RD_PARAM_CUSTOM_SPEC(.name = "fluid", .unit = "",
                          .doc = "{file: PATH} (a fluid file, relative to the netlist) or "
                                 "{yield_stress: {...}} [SG-MRF2035, variant R, clip on]"),
@@ -163,6 +168,21 @@ static int parse_fluid(const rd_block *b, const rd_node *fn, rd_mr_fluid *fl, rd
 
 /* ------------------------------------------------------------------ setup */
 
+/* parse_stations - `stations: table|exact` [table] into *table. */
+static int parse_stations(const rd_block *b, const rd_node *pn, bool *table, rd_diag *d)
+{
+    const rd_node *n = pn ? rd_node_get(pn, "stations") : NULL;
+    *table = true;
+    if (!n || (n->kind == RD_NODE_SCALAR && strcmp(n->text, "table") == 0))
+        return RD_OK;
+    if (n->kind == RD_NODE_SCALAR && strcmp(n->text, "exact") == 0) {
+        *table = false;
+        return RD_OK;
+    }
+    rd_node_error(d, n, "%s.stations: expected table or exact", b->name);
+    return RD_EINVAL;
+}
+
 static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
 {
     mrd_sf *s = b->inst;
@@ -202,6 +222,8 @@ static int setup(rd_block *b, const rd_node *pn, rd_diag *d)
         }
     }
     p.nodes = s->nodes, p.table_nodes = s->table_nodes;
+    if (parse_stations(b, pn, &p.station_table, d) != RD_OK)
+        return RD_EINVAL;
     p.h_min = 1e-3 * s->clearance; /* physics-spec §2.11 guard */
     const char *why = NULL;
     if (!rd_mrd_params_valid(&p, &why)) {

@@ -121,8 +121,8 @@ int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p)
     memset(f, 0, sizeof *f);
     if (!rd_mrd_params_valid(p, NULL))
         return -EINVAL;
-    size_t total = 3 * ((size_t)p->nodes + (size_t)p->table_nodes);
-    f->store = malloc(total * sizeof *f->store);
+    size_t arcs = 3 * ((size_t)p->nodes + (size_t)p->table_nodes);
+    f->store = malloc((arcs + rd_mrd_itab_size(p)) * sizeof *f->store);
     if (f->store == NULL)
         return -ENOMEM;
     f->p = *p;
@@ -131,6 +131,8 @@ int rd_mrd_film_init(rd_mrd_film *f, const rd_mrd_params *p)
     build_arc(&f->time_arc, p->nodes, f->store);
     build_arc(&f->table_arc, p->table_nodes, f->store + 3 * (size_t)p->nodes);
     build_ip_series(f->ip_series, 1.0 / p->core_ratio);
+    if (rd_mrd_itab_size(p) > 0)
+        rd_mrd_itab_build(f, f->store + arcs);
     return 0;
 }
 
@@ -466,12 +468,14 @@ typedef struct fast_ctx {
     double eta, eta_c, hl, ia, bp; /* bp = 1 - ia = tau_y/tau_c */
     double kc, lam_k;              /* tau_c/tau_y, 2 eta L */
     bool want_gamma;
-    bool reference; /* every station by rd_mrd_column_solve (quadrature) */
+    bool reference;         /* every station by rd_mrd_column_solve (quadrature) */
+    const rd_mrd_itab *tab; /* partial cores from the station table (time path), or NULL */
 } fast_ctx;
 
 static void fast_ctx_init(fast_ctx *x, const rd_mrd_film *f, bool want_gamma)
 {
     x->reference = false;
+    x->tab = NULL;
     double a = f->p.core_ratio;
     x->f = f, x->eta = f->p.viscosity, x->eta_c = a * f->p.viscosity, x->hl = 0.5 * f->p.length;
     x->ia = 1.0 / a, x->bp = 1.0 - x->ia, x->kc = a / (a - 1.0);
@@ -555,8 +559,14 @@ static void station_partial(const fast_ctx *x, double h, double s, double tc, st
         station_newtonian(x->hl, x->eta, h, s, o);
         return;
     }
+    double G, P, L = 2.0 * x->hl, *gp = x->want_gamma ? &o->gamma : NULL;
+    if (x->tab != NULL && rd_mrd_itab_eval(x->tab, lam * x->tab->inv_lam0 - 1.0, &G, gp, &P)) {
+        o->ip = tc * L * L * G / (18.0 * h), o->p_mid = tc * L * P / h; /* mrd_film_table.c */
+        o->gamma = gp ? o->gamma : 1.0;
+        return;
+    }
     double R = root_scaled(x, lam), d = R - 1.0, iR = 1.0 / R, U = log1p(d);
-    double q = ip_shape(x, d, iR, U), L = 2.0 * x->hl, c = tc * L / (h * lam * lam);
+    double q = ip_shape(x, d, iR, U), c = tc * L / (h * lam * lam);
     o->ip = c * L * q / 18.0;
     /* h tau_c^2/(3 eta s) = (2/3) tau_c L/(h lambda) */
     o->p_mid = 2.0 / 3.0 * c * lam * (d * (0.5 * d + (d + x->ia) * iR) + 0.5 * x->ia);
@@ -689,6 +699,7 @@ void rd_mrd_force_eval(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_stat
     double v;
     fast_ctx x;
     fast_ctx_init(&x, f, false);
+    x.tab = path == RD_MRD_PATH_TIME && f->itab.node != NULL ? &f->itab : NULL;
     if (force_begin(f, st, out, &v))
         force_sum(&x, arc_of(f, path), st, v, out, NULL);
 }
@@ -719,6 +730,7 @@ void rd_mrd_force_eval_jac(const rd_mrd_film *f, rd_mrd_path path, const rd_mrd_
     jac_sums js = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, true};
     fast_ctx x;
     fast_ctx_init(&x, f, true);
+    x.tab = path == RD_MRD_PATH_TIME && f->itab.node != NULL ? &f->itab : NULL;
     if (force_begin(f, st, out, &v))
         force_sum(&x, arc_of(f, path), st, v, out, &js);
     if (!(v > 0.0 && isfinite(v)) || !js.analytic) { /* v = 0: F is not smooth; tau_y < 0 */

@@ -28,8 +28,11 @@
 #define RD_MRD_NODES 64  /* default circumferential nodes, time path */
 #define RD_MRD_TABLE 400 /* default circumferential nodes, table path */
 #define RD_MRD_MAX_NODES 100000
-#define RD_MRD_SERIES 21 /* Taylor terms of the closed-form I_p shape in u (U < 0.4) */
-
+#define RD_MRD_SERIES 21     /* Taylor terms of the closed-form I_p shape in u (U < 0.4) */
+#define RD_MRD_ITAB_SUB 32   /* station table: Hermite intervals per octave of lambda/lambda_0 - 1 \
+                              */
+#define RD_MRD_ITAB_LO (-36) /* station table: lambda/lambda_0 - 1 from 2^LO ... */
+#define RD_MRD_ITAB_HI 40    /* ... to 2^HI (exact stations outside) */
 /* Damper geometry and fluid (physics-spec §1). */
 typedef struct rd_mrd_params {
     double length;         /* L, axial length [m] (film spans -L/2..L/2) */
@@ -50,6 +53,7 @@ typedef struct rd_mrd_params {
     rd_field_law consistency;        /* HB K_ref(H) [Pa] */
     rd_field_law flow_index;         /* HB n(H) [-], 0 < n <= 1 */
     double fit_gdot_lo, fit_gdot_hi; /* the fluid's fitted shear rates [1/s] (0: unknown) */
+    bool station_table; /* time path: partially cored stations from the Hermite table [false] */
 } rd_mrd_params;
 
 /* A damper ready for evaluation: parameters plus quadrature tables. Treat the
@@ -59,8 +63,24 @@ typedef struct rd_mrd_arc {
     double *cos_psi, *sin_psi, *w; /* node offsets from phi_v and weights [rad] */
 } rd_mrd_arc;
 
+/* The station table (mrd_film_table.c, docs/mrd-model.md §8): a partially
+ * cored bilinear station depends on (h, s, tau_y) only through the scaled
+ * squeeze number lambda = 2 eta s L/(h^2 tau_c), I_p = tau_c L^2 G(lambda)/(18 h)
+ * and p_mid = tau_c L P(lambda)/h. G and P are tabulated with their
+ * derivatives in x = lambda/lambda_0 - 1 (lambda_0 = 2/(3 alpha), the
+ * full-core boundary) on RD_MRD_ITAB_SUB equal intervals per octave of x and
+ * interpolated by cubic Hermite polynomials. */
+typedef struct rd_mrd_itab {
+    double lam0, inv_lam0; /* lambda_0 and 1/lambda_0 */
+    double x_lo, x_hi;     /* 2^RD_MRD_ITAB_LO, 2^RD_MRD_ITAB_HI: exact stations outside */
+    double *node;          /* per node: G, x dG/dx, P, x dP/dx; NULL: no table */
+    double err_ip;         /* largest relative error of I_p at the interval midpoints (init) */
+    double err_pm;         /* the same for p_mid */
+    double rel[RD_MRD_ITAB_SUB + 1]; /* 1/(SUB + j): interval length / x of node j */
+} rd_mrd_itab;
 typedef struct rd_mrd_film {
     rd_mrd_params p;
+    rd_mrd_itab itab;                /* built when p.station_table and the law is bilinear */
     double h_guard;                  /* effective h_min [m] */
     double gl_t[RD_MRD_GAUSS];       /* Gauss-Legendre nodes on [0, 1] */
     double gl_w[RD_MRD_GAUSS];       /* and weights (sum 1) */
@@ -237,6 +257,16 @@ typedef struct rd_mrd_gn_station_out {
     bool full_core;
 } rd_mrd_gn_station_out;
 
+/* rd_mrd_itab_size - doubles of the station table (0 without one). */
+size_t rd_mrd_itab_size(const rd_mrd_params *p);
+/* rd_mrd_itab_build - fill f->itab.node (mem, rd_mrd_itab_size(&f->p) doubles,
+ * owned by the caller) from the exact stations and measure err_ip, err_pm at
+ * every interval midpoint. Called by rd_mrd_film_init. */
+void rd_mrd_itab_build(rd_mrd_film *f, double *mem);
+/* rd_mrd_itab_eval - G, gamma = d ln G/d ln lambda and P at x = lambda/lambda_0
+ * - 1 by the table's Hermite cubics. Returns false (nothing written) when x is
+ * outside [x_lo, x_hi): the caller solves that station exactly. */
+bool rd_mrd_itab_eval(const rd_mrd_itab *t, double x, double *G, double *gamma, double *P);
 /* rd_mrd_film_is_gn - true when f's fluid is Herschel-Bulkley or Casson. */
 bool rd_mrd_film_is_gn(const rd_mrd_film *f);
 

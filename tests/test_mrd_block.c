@@ -86,14 +86,21 @@ static const rd_mrd_film *film_of(const rd_block *b)
     return b->type->film_model ? b->type->film_model(b, NULL) : NULL;
 }
 
-/* An independent film with the Sec. 3.1 parameters (the default). */
-static rd_mrd_film reference_film(void)
+/* An independent film with the Sec. 3.1 parameters (the default) and the
+ * block's default `stations: table` (table = false: `stations: exact`). */
+static rd_mrd_film reference_film_ex(bool table)
 {
     rd_mrd_params p;
     rd_mrd_params_default(&p);
+    p.station_table = table;
     rd_mrd_film f;
     ck_assert_int_eq(rd_mrd_film_init(&f, &p), 0);
     return f;
+}
+
+static rd_mrd_film reference_film(void)
+{
+    return reference_film_ex(true);
 }
 
 /* Local state: journal (x, y), housing (x, y). */
@@ -131,6 +138,26 @@ START_TEST(test_residual_is_model_force)
     /* Dissipative: the force on the journal opposes the relative velocity. */
     ck_assert(-r[0] * st.vx - r[1] * st.vy < 0.0);
     rd_mrd_film_free(&f);
+    rd_model_free(&m);
+    /* `stations: exact`: the closed-form root at every node, the film without
+     * the table; the table's force differs from it by <= 2 err_ip of the
+     * positive node sum (test_mrd_table), here 1e-8 of |F| is ample. */
+    char text[1024];
+    snprintf(text, sizeof text, "%s", two_masses);
+    char *at = strstr(text, "current: 0.5 A,");
+    ck_assert_ptr_nonnull(at);
+    memmove(at + 17, at, strlen(at) + 1);
+    memcpy(at, "stations: exact, ", 17);
+    m = build_ok(text);
+    b = block_of(m, "mrd");
+    rd_mrd_film fe = reference_film_ex(false);
+    rd_mrd_force Fe;
+    rd_mrd_force_eval(&fe, RD_MRD_PATH_TIME, &st, &Fe);
+    ck_assert_int_eq(b->type->residual(b, &c, q0, v0, a, r), 0);
+    ck_assert_double_eq_tol(r[0], -Fe.fx, 1e-12 * fabs(Fe.fx));
+    ck_assert_double_eq_tol(r[1], -Fe.fy, 1e-12 * fabs(Fe.fy));
+    ck_assert(fabs(Fe.fx - F.fx) < 1e-8 * hypot(F.fx, F.fy) && Fe.fx != F.fx);
+    rd_mrd_film_free(&fe);
     rd_model_free(&m);
 }
 END_TEST
@@ -544,18 +571,20 @@ static const char *const bad_block_fmt =
 
 START_TEST(test_bad_block_input)
 {
-    static const char *const cases[4][2] = {
+    static const char *const cases[5][2] = {
         {"current: 0.5 A\n      fluid: {file: nothere.yaml}", "nothere.yaml"},
         {"current: -0.5 A", "current: -0.5"},
         {"current: 0.5 A\n      core_viscosity_ratio: 0.8", "core_viscosity_ratio"},
         {"current: 0.5 A\n      fluid: {yield_stress: {law: power, k: 1}}", "yield_stress"},
+        {"current: 0.5 A\n      stations: closed", "stations"},
     };
-    static const char *const msgs[4][3] = {{"nothere.yaml", "No such file", NULL},
+    static const char *const msgs[5][3] = {{"nothere.yaml", "No such file", NULL},
                                            {"mrd.current", ">= 0", NULL},
                                            {"core_viscosity_ratio", "> 1", NULL},
-                                           {"missing coefficient 'n'", NULL, NULL}};
+                                           {"missing coefficient 'n'", NULL, NULL},
+                                           {"mrd.stations", "table or exact", NULL}};
     char text[2048];
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < 5; k++) {
         snprintf(text, sizeof text, bad_block_fmt, cases[k][0]);
         rd_diag d;
         rd_diag_init(&d);
