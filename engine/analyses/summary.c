@@ -125,6 +125,10 @@ void rd_json_solver_auto(rd_json *j, const rd_solver_auto *a)
         rd_json_key(j, "amplification");
         rd_json_number(j, a->amplification);
     }
+    if (a->chosen & (RD_SOLVER_GIVEN_ATOL_VEL | RD_SOLVER_GIVEN_ATOL_ANGVEL)) {
+        rd_json_key(j, "velocity_frequency_rad_s");
+        rd_json_number(j, a->velocity_freq);
+    }
     rd_json_key(j, "excitation_rad_s");
     rd_json_number(j, a->excitation);
     rd_json_key(j, "given");

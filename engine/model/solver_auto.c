@@ -243,13 +243,20 @@ void rd_solver_auto_choose(rd_model *m, double w_max, rd_solver_auto *a)
     a->length = L;
     double ad = o->rtol * AUTO_RESOLVE * L;
     double ar = ad * M_PI / (a->span > 0 ? a->span : 1.0);
+    /* velocities: no mode's velocity held tighter than its displacement
+     * (a velocity error dv on a mode of frequency w is a displacement error
+     * dv/w), so the scale is the highest natural frequency at rest (docs) */
+    double wv = wx;
+    for (int k = 0; c && c->lin_ok && k < c->nmodes; k++)
+        wv = isfinite(c->wn[k]) && c->wn[k] > wv ? c->wn[k] : wv;
+    a->velocity_freq = wv;
     const struct {
         unsigned bit;
         double *dst, val;
     } set[] = {{RD_SOLVER_GIVEN_ATOL_DISP, &o->atol_disp, ad},
                {RD_SOLVER_GIVEN_ATOL_ROT, &o->atol_rot, ar},
-               {RD_SOLVER_GIVEN_ATOL_VEL, &o->atol_vel, ad * wx},
-               {RD_SOLVER_GIVEN_ATOL_ANGVEL, &o->atol_angvel, ar * wx}};
+               {RD_SOLVER_GIVEN_ATOL_VEL, &o->atol_vel, ad * wv},
+               {RD_SOLVER_GIVEN_ATOL_ANGVEL, &o->atol_angvel, ar * wv}};
     for (size_t i = 0; i < sizeof(set) / sizeof(set[0]); i++)
         if (!(given & set[i].bit)) {
             *set[i].dst = set[i].val;

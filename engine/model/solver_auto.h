@@ -41,6 +41,7 @@ typedef struct rd_solver_auto {
     double amplification;        /* D = |X| / (m_u e / m_total) of the linear unbalance response at
                                     the excitation, 0 when unknown */
     char length_from[96];        /* what set L ("clearance of brg_l", ...) */
+    double velocity_freq;        /* [rad/s] the velocity atols' frequency (atol_disp x it) */
     double fast_freq, fast_zeta; /* least damped fast mode [rad/s], its damping ratio;
                                     0, NAN when there is none */
     char order_reason[240];      /* why max_order is what it is */
