@@ -83,6 +83,12 @@ static const special specials[] = {
       "record=2rev",
       NULL,
       NULL}},
+    /* the cage comparison: 3 speeds (+ refinement) of 4 rev per current and cage, a section
+     * of 4 + 4 rev */
+    {"cage_compare.yaml",
+     {"run", "--set", "rtol=1e-3", "--set", "sweep_step=150rad/s", "--set", "refine=75rad/s",
+      "--set", "settle=2rev", "--set", "record=2rev", "--set", "p_settle=4rev", "--set",
+      "p_record=4rev", NULL, NULL}},
     /* the assumptions study: 2 points of 2 speeds (+ refinement) of 4 rev per current */
     {"assumptions_study.yaml",
      {"run", "--set", "samples=2", "--set", "rtol=1e-3", "--set", "sweep_step=175rad/s", "--set",
