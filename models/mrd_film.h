@@ -28,9 +28,9 @@
 #define RD_MRD_NODES 64  /* default circumferential nodes, time path */
 #define RD_MRD_TABLE 400 /* default circumferential nodes, table path */
 #define RD_MRD_MAX_NODES 100000
-#define RD_MRD_SERIES 21     /* Taylor terms of the closed-form I_p shape in u (U < 0.4) */
-#define RD_MRD_ITAB_SUB 32   /* station table: Hermite intervals per octave of lambda/lambda_0 - 1 \
-                              */
+#define RD_MRD_SERIES 21 /* Taylor terms of the closed-form I_p shape in u (U < 0.4) */
+/* station table: Hermite intervals per octave of lambda/lambda_0 - 1 */
+#define RD_MRD_ITAB_SUB 32
 #define RD_MRD_ITAB_LO (-36) /* station table: lambda/lambda_0 - 1 from 2^LO ... */
 #define RD_MRD_ITAB_HI 40    /* ... to 2^HI (exact stations outside) */
 /* Damper geometry and fluid (physics-spec §1). */
