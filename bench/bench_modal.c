@@ -118,7 +118,7 @@ int main(void)
     double t[REP];
     if (build_seed() != RD_OK)
         return 1;
-    rd_modal_system sys = {NDOF, M, K, C0, G, dofs, NULL};
+    rd_modal_system sys = {.n = NDOF, .M = M, .K = K, .C0 = C0, .G = G, .dofs = dofs};
     for (int i = 0; i < NC; ++i) {
         sc[i] = 1000.0 * i / (NC - 1);
         sc3[i] = 3000.0 * i / (NC - 1);

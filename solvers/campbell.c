@@ -591,9 +591,46 @@ out:
     return rc;
 }
 
+/* A system with at_speed: its copies at each speed (K, C0, M per speed, G
+ * shared) for the parallel solves of rd_modal_campbell_each. */
+static int campbell_at_speeds(const rd_modal_system *sys, const double *speeds, int nspeeds,
+                              int modes, const rd_modal_opts *opts, rd_campbell *cb)
+{
+    memset(cb, 0, sizeof(*cb));
+    if (!speeds || nspeeds < 1)
+        return campbell_run(sys, false, speeds, nspeeds, modes, opts, cb);
+    size_t nn = (size_t)sys->n * (size_t)sys->n, ns = (size_t)nspeeds;
+    rd_modal_system *each = calloc(ns, sizeof(*each));
+    double *buf = malloc(3 * ns * nn * sizeof(double) + 1);
+    int rc = each && buf ? RD_OK : RD_ENOMEM;
+    if (rc != RD_OK)
+        rd_modal_set_err(&cb->errmsg, "campbell: out of memory");
+    for (size_t i = 0; rc == RD_OK && i < ns; i++) {
+        if ((rc = sys->at_speed(sys->user, speeds[i])) != RD_OK) {
+            rd_modal_set_err(&cb->errmsg, "campbell: the system at %.9g rad/s cannot be built",
+                             speeds[i]);
+            break;
+        }
+        double *K = buf + 3 * i * nn, *C0 = K + nn, *M = C0 + nn;
+        memcpy(K, sys->K, nn * sizeof(double));
+        memcpy(M, sys->M, nn * sizeof(double));
+        for (size_t k = 0; k < nn; k++)
+            C0[k] = sys->C0 ? sys->C0[k] : 0.0;
+        each[i] = (rd_modal_system){
+            .n = sys->n, .M = M, .K = K, .C0 = C0, .G = sys->G, .dofs = sys->dofs};
+    }
+    if (rc == RD_OK)
+        rc = campbell_run(each, true, speeds, nspeeds, modes, opts, cb);
+    free(each);
+    free(buf);
+    return rc;
+}
+
 int rd_modal_campbell(const rd_modal_system *sys, const double *speeds, int nspeeds, int modes,
                       const rd_modal_opts *opts, rd_campbell *cb)
 {
+    if (sys && sys->at_speed)
+        return campbell_at_speeds(sys, speeds, nspeeds, modes, opts, cb);
     return campbell_run(sys, false, speeds, nspeeds, modes, opts, cb);
 }
 

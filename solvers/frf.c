@@ -46,6 +46,13 @@ int rd_frf_solve(rd_frf_ws *w, double omega, double freq, const double complex *
         rd_modal_set_err(&w->errmsg, "frequency response: non-finite speed or frequency");
         return RD_EINVAL;
     }
+    if (w->sys->at_speed && w->sys->at_speed(w->sys->user, omega) != RD_OK) {
+        rd_modal_set_err(&w->errmsg,
+                         "frequency response: the system at speed %.9g rad/s "
+                         "cannot be built",
+                         omega);
+        return RD_ESOLVER;
+    }
     rd_band_fill(&w->band, w->sys, omega, -freq * freq, I * freq);
     if (rd_band_factor(&w->band, 0.0) != RD_OK) {
         rd_modal_set_err(&w->errmsg,

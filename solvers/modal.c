@@ -618,6 +618,10 @@ int rd_modal_solve(const rd_modal_system *sys, double omega, int modes, const rd
         rd_modal_set_err(&res->errmsg, "modal: need modes >= 1 and a finite speed");
         return RD_EINVAL;
     }
+    if (sys->at_speed && (rc = sys->at_speed(sys->user, omega)) != RD_OK) {
+        rd_modal_set_err(&res->errmsg, "modal: the system at %.9g rad/s cannot be built", omega);
+        return rc;
+    }
     rd_modal_opts o = rd_modal_resolve_opts(opts);
     res->n = sys->n;
     rd_eig_ws w;

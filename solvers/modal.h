@@ -47,6 +47,15 @@ typedef struct rd_modal_system {
     const double *K1;         /* n x n d K / d omega [N/m per rad/s ...], NULL = 0: the stiffness
                                  at speed omega is K + omega K1 (circulatory terms, e.g. a shaft's
                                  internal damping; docs/shaft.md §4) */
+    /* A system whose K, C0 and M depend on the speed other than through G
+     * (tabulated bearing coefficients): at_speed(user, omega) rewrites the
+     * arrays above to their values at omega and returns RD_OK or a negative
+     * code. Every solve at a speed calls it first (rd_modal_solve,
+     * rd_modal_campbell, the unbalance and frf solves); NULL = constant. Not
+     * thread-safe: rd_modal_campbell copies the system at each speed before
+     * its parallel solves. */
+    int (*at_speed)(void *user, double omega);
+    void *user;
 } rd_modal_system;
 
 typedef enum { RD_WHIRL_BACKWARD = -1, RD_WHIRL_MIXED = 0, RD_WHIRL_FORWARD = 1 } rd_whirl;

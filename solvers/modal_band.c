@@ -52,6 +52,8 @@ int rd_band_alloc(rd_band *b, const rd_modal_system *sys)
     widen(sys->C0, n, &b->kl, &b->ku);
     widen(sys->G, n, &b->kl, &b->ku);
     widen(sys->K1, n, &b->kl, &b->ku);
+    if (sys->at_speed) /* entries may appear at other speeds: the full band */
+        b->kl = b->ku = n - 1;
     b->nm = norm_inf(sys->M, n);
     b->nk = norm_inf(sys->K, n);
     b->nc0 = norm_inf(sys->C0, n);

@@ -87,6 +87,10 @@ static int harm_solve(const rd_modal_system *sys, const rd_unbalance_load *loads
                       double w, harm_ws *h, char **err)
 {
     int n = sys->n;
+    if (sys->at_speed && sys->at_speed(sys->user, w) != RD_OK) {
+        rd_modal_set_err(err, "unbalance: the system at %.9g rad/s cannot be built", w);
+        return RD_ESOLVER;
+    }
     for (int i = 0; i < n; ++i)
         h->x[i] = 0.0;
     for (int i = 0; i < n && !h->band.a; ++i) {

@@ -54,7 +54,7 @@ static void rotor_free(rotor *r)
 
 static rd_modal_system sys_of(const rotor *r)
 {
-    rd_modal_system s = {r->n, r->M, r->K, r->C0, r->G, r->dofs, NULL};
+    rd_modal_system s = {.n = r->n, .M = r->M, .K = r->K, .C0 = r->C0, .G = r->G, .dofs = r->dofs};
     return s;
 }
 
@@ -627,7 +627,7 @@ END_TEST
 START_TEST(test_bad_input)
 {
     double m[1] = {NAN}, k[1] = {1.0};
-    rd_modal_system s = {1, m, k, NULL, NULL, NULL, NULL};
+    rd_modal_system s = {.n = 1, .M = m, .K = k};
     rd_modal_result res;
     ck_assert_int_eq(rd_modal_solve(&s, 0.0, 1, NULL, &res), RD_EINVAL);
     ck_assert_ptr_nonnull(strstr(rd_modal_result_errmsg(&res), "non-finite"));
@@ -652,7 +652,7 @@ START_TEST(test_bad_input)
     ck_assert_int_eq(rd_unbalance_solve(&s, &ld, 1, 1.0, x, NULL), RD_EINVAL);
     /* undamped 2-DOF system driven exactly at its resonance: K - w^2 M = 0 exactly */
     double m2[4] = {1, 0, 0, 1}, k2[4] = {4, 0, 0, 4};
-    rd_modal_system s2 = {2, m2, k2, NULL, NULL, NULL, NULL};
+    rd_modal_system s2 = {.n = 2, .M = m2, .K = k2};
     rd_unbalance_load l2 = {0, 1, 1.0, 1.0, 0.0};
     double complex x2[2];
     char *err = NULL;

@@ -119,7 +119,64 @@ int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_di
     return rc;
 }
 
+int rd_an_check_speeds(const rd_an_env *env, const rd_node *at, const char *what, const double *w,
+                       size_t n, rd_diag *d)
+{
+    if (!env->m || n == 0)
+        return RD_OK;
+    double lo = w[0], hi = w[0];
+    for (size_t i = 1; i < n; i++)
+        lo = fmin(lo, w[i]), hi = fmax(hi, w[i]);
+    int rc = RD_OK;
+    for (size_t i = 0; i < env->m->nblocks; i++) {
+        rd_speed_table t;
+        if (!rd_model_block_speed_table(env->m, i, &t) || !t.strict || (lo >= t.lo && hi <= t.hi))
+            continue;
+        rd_node_error(d, at,
+                      "%s: %.6g rad/s is outside the speeds %.6g..%.6g rad/s of block '%s' "
+                      "(its speeds: at line %d, column %d) and its extrapolate is error; analyse "
+                      "inside its table or set extrapolate: clamp (the end values hold)",
+                      what, lo < t.lo ? lo : hi, t.lo, t.hi, env->m->blocks[i].b.name, t.line,
+                      t.col);
+        rc = RD_EINVAL;
+    }
+    return rc;
+}
+
+static int speed_parse(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp,
+                       rd_diag *d);
+
+int rd_an_check_linear_speeds(const rd_an_env *env, const rd_node *an, const char *key,
+                              const double *w, size_t n, bool about_static, rd_diag *d)
+{
+    const rd_node *at = rd_node_get(an, key);
+    int rc = rd_an_check_speeds(env, at ? at : an, key, w, n, d);
+    static const double rest = 0.0;
+    if (about_static)
+        rc |= rd_an_check_speeds(env, rd_node_get(an, "about"), "about: static (at rest)", &rest, 1,
+                                 d);
+    return rc;
+}
+
+/* The parsed profile sp (at node n) against the speed tables. */
+static int speed_in_tables(const rd_an_env *env, const rd_node *n, const char *key,
+                           const rd_speed *sp, bool ramp, rd_diag *d)
+{
+    const double w[2] = {sp->w0, ramp ? sp->w1 : sp->w0};
+    return rd_an_check_speeds(env, n, key, w, 2, d);
+}
+
 int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d)
+{
+    int rc = speed_parse(env, an, key, sp, d);
+    if (rc == RD_OK)
+        rc = speed_in_tables(env, rd_node_get(an, key), key, sp, sp->rate != 0, d);
+    return rc;
+}
+
+/* rd_an_speed without the table check. */
+static int speed_parse(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp,
+                       rd_diag *d)
 {
     memset(sp, 0, sizeof(*sp));
     const rd_node *n = rd_node_get(an, key);

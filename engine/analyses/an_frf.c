@@ -102,6 +102,8 @@ static int fr_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     }
     static const char *const about[] = {"rest", "static", NULL};
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
+    if (rc == RD_OK)
+        rc = rd_an_check_linear_speeds(env, an, "speed", c->speeds, c->nspeeds, c->about == 1, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
     if (rc == RD_OK && c->nsig == 0 && (c->sig = calloc(1, sizeof(*c->sig))) != NULL) {
         c->sig[0] = c->in; /* the driving-point receptance */

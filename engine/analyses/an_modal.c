@@ -67,6 +67,9 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     static const char *const tf[] = {"false", "true", NULL};
     int shapes = 0;
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
+    if (rc == RD_OK)
+        rc = rd_an_check_linear_speeds(env, an, has_list ? "speeds" : "speed", c->speeds,
+                                       c->nspeeds, c->about == 1, d);
     if (c->about == 2 && c->nspeeds)
         rc |= rd_an_orbit_parse(env, an, c->speeds[0], &c->orb, d);
     for (int k = 0; c->about != 2 && orbit_keys[k]; k++)

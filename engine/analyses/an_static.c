@@ -48,6 +48,9 @@ static int st_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
                       "outputs");
         rc = RD_EINVAL;
     }
+    /* the equilibrium is at rest: a speed table must reach 0 rad/s (or clamp) */
+    static const double rest = 0.0;
+    rc |= rd_an_check_speeds(env, an, "static (at rest)", &rest, 1, d);
     c->file = rd_an_outfile(env, an, "static.csv");
     c->loads_file = c->file ? rd_an_sibling(c->file, "_loads") : NULL;
     c->reactions_file = c->file ? rd_an_sibling(c->file, "_reactions") : NULL;

@@ -109,6 +109,8 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= rd_an_values(env, an, "speed", RD_ANG_SPEED, true, &c->speeds, &c->nspeeds, d);
     static const char *const about[] = {"rest", "static", NULL};
     rc |= rd_an_choice(an, "about", about, 0, &c->about, d);
+    if (rc == RD_OK)
+        rc = rd_an_check_linear_speeds(env, an, "speed", c->speeds, c->nspeeds, c->about == 1, d);
     rc |= rd_an_signals(env, an, "outputs", &c->sig, &c->nsig, d);
     if (rc == RD_OK && c->nsig == 0)
         rc = rd_an_default_outputs(env->m, an, &c->sig, &c->nsig, d);

@@ -234,8 +234,23 @@ int rd_an_count(const rd_an_env *env, const rd_node *an, const char *name, int d
  * RD_AN_RECORD_MAX, else RD_EINVAL with the error at `record` (or an). */
 int rd_an_record_bound(const rd_node *an, double record_rev, int samples_per_rev, rd_diag *d);
 
-/* rd_an_speed - `speed`: a quantity (constant) or {from, to, rate} (ramp). */
+/* rd_an_speed - `speed`: a quantity (constant) or {from, to, rate} (ramp),
+ * checked against the blocks' speed tables (rd_an_check_speeds). */
 int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d);
+
+/* rd_an_check_speeds - a located error at node at ("WHAT: ...") for every
+ * block of env->m whose tabulated coefficients (block.h speed_table) with
+ * `extrapolate: error` do not cover the spin speeds w[0..n) [rad/s] (the
+ * range [min w, max w] is what is checked: a ramp passes through it). RD_OK
+ * or RD_EINVAL. */
+int rd_an_check_speeds(const rd_an_env *env, const rd_node *at, const char *what, const double *w,
+                       size_t n, rd_diag *d);
+
+/* rd_an_check_linear_speeds - rd_an_check_speeds for the speeds w[0..n) of
+ * the linear analysis an (error at its `key`), and for 0 rad/s (at `about`)
+ * when about_static: the static equilibrium is solved at rest. */
+int rd_an_check_linear_speeds(const rd_an_env *env, const rd_node *an, const char *key,
+                              const double *w, size_t n, bool about_static, rd_diag *d);
 
 /* rd_an_signals - `key` as a list of signal names resolved against the model. */
 int rd_an_signals(const rd_an_env *env, const rd_node *an, const char *key, rd_signal **sigs,

@@ -164,6 +164,19 @@ int rd_model_jacobian(rd_model *m, const rd_ctx *c, const double *y, const doubl
 int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const double *v,
                        const double *a, double *K, double *C, double *M)
 {
+    return rd_model_linearise_sel(m, c, q, v, a, K, C, M, RD_LIN_ALL);
+}
+
+bool rd_model_block_speed_table(const rd_model *m, size_t i, rd_speed_table *t)
+{
+    const rd_block *b = &m->blocks[i].b;
+    rd_speed_table tmp;
+    return b->type->speed_table && b->type->speed_table(b, t ? t : &tmp);
+}
+
+int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const double *v,
+                           const double *a, double *K, double *C, double *M, rd_lin_sel sel)
+{
     size_t N = m->ndof;
     for (size_t i = 0; i < N; i++) {
         m->qbuf[i] = q ? q[i] : 0.0;
@@ -182,6 +195,8 @@ int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const doub
     for (size_t i = 0; i < m->nblocks; i++) {
         rd_mblock *mb = &m->blocks[i];
         size_t n = mb->b.ndof;
+        if (sel != RD_LIN_ALL && rd_model_block_speed_table(m, i, NULL) != (sel == RD_LIN_TABLED))
+            continue;
         gather(mb, m->qbuf, m->vbuf, m->abuf);
         int rc = rd__block_jacobian(mb, c);
         if (rc != 0)
@@ -199,5 +214,5 @@ int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const doub
             }
         }
     }
-    return rd__wires_linearise(m, c, K, C, M);
+    return sel == RD_LIN_TABLED ? 0 : rd__wires_linearise(m, c, K, C, M);
 }

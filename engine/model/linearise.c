@@ -48,6 +48,49 @@ static int collect_notes(rd_model *m, const rd_ctx *c, rd_linear *lin)
     return RD_OK;
 }
 
+/* The untabled blocks' K, C0, M (just assembled into lin's arrays) kept in
+ * Kb, C0b, Mb, with scratch for the tabled ones (rd_linear_at_speed). */
+static int tabled_init(rd_model *m, rd_linear *lin)
+{
+    size_t nn = (size_t)lin->n * (size_t)lin->n;
+    double **a[6] = {&lin->Kb, &lin->C0b, &lin->Mb, &lin->Kt, &lin->Ct, &lin->Mt};
+    for (int k = 0; k < 6; k++)
+        if (!(*a[k] = malloc((nn + 1) * sizeof(double))))
+            return RD_ENOMEM;
+    memcpy(lin->Kb, lin->K, nn * sizeof(double));
+    memcpy(lin->C0b, lin->C0, nn * sizeof(double));
+    memcpy(lin->Mb, lin->M, nn * sizeof(double));
+    lin->model = m;
+    return RD_OK;
+}
+
+int rd_linear_at_speed(rd_linear *lin, double omega)
+{
+    if (!lin->ntabled || omega == lin->omega)
+        return RD_OK;
+    rd_model *m = lin->model;
+    rd_ctx c = {0};
+    c.omega = omega;
+    c.gravity[0] = m->gravity[0];
+    c.gravity[1] = m->gravity[1];
+    if (rd_model_linearise_sel(m, &c, lin->q0, NULL, NULL, lin->Kt, lin->Ct, lin->Mt,
+                               RD_LIN_TABLED))
+        return RD_ESOLVER;
+    size_t nn = (size_t)lin->n * (size_t)lin->n;
+    for (size_t k = 0; k < nn; k++) {
+        lin->K[k] = lin->Kb[k] + lin->Kt[k];
+        lin->C0[k] = lin->C0b[k] + lin->Ct[k];
+        lin->M[k] = lin->Mb[k] + lin->Mt[k];
+    }
+    lin->omega = omega;
+    return RD_OK;
+}
+
+static int at_speed_cb(void *user, double omega)
+{
+    return rd_linear_at_speed(user, omega);
+}
+
 int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
 {
     memset(lin, 0, sizeof(*lin));
@@ -76,15 +119,21 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
     }
     if (rc == RD_OK)
         rc = collect_notes(m, &c, lin);
-    if (rc == RD_OK && rd_model_linearise(m, &c, lin->q0, NULL, NULL, lin->K, lin->C0, lin->M))
+    for (size_t i = 0; i < m->nblocks; i++)
+        lin->ntabled += rd_model_block_speed_table(m, i, NULL);
+    rd_lin_sel sel = lin->ntabled ? RD_LIN_UNTABLED : RD_LIN_ALL;
+    if (rc == RD_OK &&
+        rd_model_linearise_sel(m, &c, lin->q0, NULL, NULL, lin->K, lin->C0, lin->M, sel))
         rc = RD_ESOLVER;
     c.omega = 1.0;
-    if (rc == RD_OK && rd_model_linearise(m, &c, lin->q0, NULL, NULL, K1, C1, lin->M))
+    if (rc == RD_OK && rd_model_linearise_sel(m, &c, lin->q0, NULL, NULL, K1, C1, lin->M, sel))
         rc = RD_ESOLVER;
+    if (rc == RD_OK && lin->ntabled)
+        rc = tabled_init(m, lin);
     if (rc == RD_OK) {
         bool k1 = false; /* K linear in omega: K(1) - K(0) (a shaft's internal damping) */
         for (size_t k = 0; k < nn; k++) {
-            lin->G[k] = C1[k] - lin->C0[k];
+            lin->G[k] = C1[k] - (lin->ntabled ? lin->C0b[k] : lin->C0[k]);
             K1[k] -= lin->K[k];
             k1 = k1 || K1[k] != 0.0;
         }
@@ -106,7 +155,15 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
                                      .G = lin->G,
                                      .dofs = lin->dofs,
                                      .K1 = lin->K1};
-    } else if (rc == RD_ESOLVER && !lin->errmsg) {
+        if (lin->ntabled) {
+            lin->sys.at_speed = at_speed_cb;
+            lin->sys.user = lin;
+            lin->omega = NAN; /* force the first evaluation */
+            if (rd_linear_at_speed(lin, 0.0) != RD_OK)
+                rc = RD_ESOLVER;
+        }
+    }
+    if (rc == RD_ESOLVER && !lin->errmsg) {
         lin->errmsg = "a block failed to evaluate its Jacobian";
     }
     free(C1);
@@ -140,6 +197,12 @@ void rd_linear_free(rd_linear *lin)
     free(lin->dofs);
     free(lin->q0);
     free(lin->notes);
+    free(lin->Kb);
+    free(lin->C0b);
+    free(lin->Mb);
+    free(lin->Kt);
+    free(lin->Ct);
+    free(lin->Mt);
     memset(lin, 0, sizeof(*lin));
 }
 
@@ -337,12 +400,19 @@ static int orb_block(orb *w, int bi)
     rd_mblock *mb = &w->m->blocks[bi];
     size_t nn = mb->b.ndof * mb->b.ndof;
     rd_ctx c = orb_ctx(w, 0);
-    c.omega = 0.0;
+    /* a tabulated block enters with its tangent at the orbit's speed (K, C0, M; no G) */
+    const bool tabled = rd_model_block_speed_table(w->m, (size_t)bi, NULL);
+    c.omega = tabled ? w->o->omega : 0.0;
     orb_state(w, w->o->ns);
     int rc = orb_tangent(w, mb, &c, w->Kz, w->Cz, w->Ma);
     if (rc != RD_OK)
         return rc;
     stamp(w->m, mb, w->Ma, 1.0, w->lin->M);
+    if (tabled) {
+        stamp(w->m, mb, w->Kz, 1.0, w->lin->K);
+        stamp(w->m, mb, w->Cz, 1.0, w->lin->C0);
+        return RD_OK;
+    }
     /* linearity is judged at the orbit's speed: the reference tangent there */
     c.omega = w->o->omega;
     rc = orb_tangent(w, mb, &c, w->Ka, w->Ca, w->Ma);

@@ -3,8 +3,10 @@
  * blocks' own Jacobians (analytic or block-local FD) at a linearisation point.
  *
  * G is extracted as C(omega = 1) - C(omega = 0), exact when C is affine in
- * omega (gyroscopic terms). Time-dependent blocks (the ball bearing's cage) are
- * linearised at t = 0; nonlinear blocks contribute their tangent at the point
+ * omega (gyroscopic terms); blocks whose coefficients are tabulated against
+ * the speed (bearing.linear with speeds:) are left out of that and evaluated
+ * at each analysis speed instead (rd_linear_at_speed). Time-dependent blocks (the ball bearing's
+ * cage) are linearised at t = 0; nonlinear blocks contribute their tangent at the point
  * (docs/modal.md explains what that means for a bearing inside its clearance
  * and for an MRD at zero velocity).
  */
@@ -40,7 +42,23 @@ typedef struct rd_linear {
     int ndf;             /* blocks replaced by their describing function */
     int ndf_fallback;    /* of those, (block, direction) pairs that fell back to the
                             period-averaged tangent (no motion in that direction) */
+    /* Blocks with tabulated speed-dependent coefficients (block.h speed_table):
+     * K, C0, M are the other blocks' (kept in Kb, C0b, Mb) plus theirs at the
+     * speed `omega`, which rd_linear_at_speed (sys.at_speed) moves; G holds
+     * the other blocks' only. */
+    int ntabled;
+    double omega;          /* the speed of K, C0, M [rad/s] (0 after rd_linearise) */
+    double *Kb, *C0b, *Mb; /* n x n, owned; NULL when ntabled == 0 */
+    double *Kt, *Ct, *Mt;  /* n x n scratch, owned; NULL when ntabled == 0 */
+    rd_model *model;       /* borrowed, for rd_linear_at_speed */
 } rd_linear;
+
+/* rd_linear_at_speed - put K, C0, M of lin at spin speed omega [rad/s]: the
+ * tabulated blocks' tangents at lin->q0 and omega (their coefficients
+ * interpolated there) added to the other blocks' (a no-op when lin has no
+ * tabulated block). The linear analyses call it through lin->sys.at_speed
+ * (solvers/modal.h). RD_OK or RD_ESOLVER (a block failed). */
+int rd_linear_at_speed(rd_linear *lin, double omega);
 
 /* A settled periodic orbit at constant speed, sampled uniformly over whole
  * periods T = 2 pi / omega (steady.h: keep_states). */

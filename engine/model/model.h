@@ -122,6 +122,19 @@ int rd_model_jacobian(rd_model *m, const rd_ctx *c, const double *y, const doubl
 int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const double *v,
                        const double *a, double *K, double *C, double *M);
 
+/* Which blocks rd_model_linearise_sel takes: all; those without a speed
+ * table (block.h speed_table), with the signal wires; those with one only. */
+typedef enum { RD_LIN_ALL, RD_LIN_UNTABLED, RD_LIN_TABLED } rd_lin_sel;
+
+/* rd_model_linearise_sel - rd_model_linearise over the blocks sel picks. */
+int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const double *v,
+                           const double *a, double *K, double *C, double *M, rd_lin_sel sel);
+
+/* rd_model_block_speed_table - true when block i of m has tabulated
+ * speed-dependent coefficients (block.h speed_table), their range in *t (t
+ * may be NULL). */
+bool rd_model_block_speed_table(const rd_model *m, size_t i, rd_speed_table *t);
+
 /* rd_model_block_eval - gather block bi's local state from global q, v, a (N
  * each) and evaluate its residual into mb->r. */
 int rd_model_block_eval(rd_model *m, int bi, const rd_ctx *c, const double *q, const double *v,

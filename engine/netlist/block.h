@@ -157,6 +157,15 @@ typedef struct rd_block_shape {
     double d_outer_b, d_inner_b; /* a section's diameters at port_b (tapered: they differ from
                                     d_outer, d_inner); NaN for other shapes */
 } rd_block_shape;
+/* The spin speeds over which a block's tabulated coefficients are given (the
+ * speed_table hook): [lo, hi] [rad/s]; strict: a speed outside is an error
+ * (`extrapolate: error`), else the end values hold (`extrapolate: clamp`);
+ * line, col: where the table is written (its `speeds:` list). */
+typedef struct rd_speed_table {
+    double lo, hi;
+    bool strict;
+    int line, col;
+} rd_speed_table;
 
 typedef struct rd_block rd_block;
 typedef struct rd_block_type rd_block_type;
@@ -346,6 +355,16 @@ struct rd_block_type {
      * Axial positions come from port_position through the nets. Optional:
      * without it the block is not drawn. */
     int (*shapes)(const rd_block *b, rd_block_shape *out, size_t cap);
+    /* speed_table - true when the block's residual depends on the spin speed
+     * c->omega through tabulated coefficients (not affinely, as a gyroscopic
+     * term does), with their speed range in *t: the linearisation then
+     * evaluates the block at each analysis speed instead of extracting
+     * C0 + omega G (model/linearise.h), and the analyses check their speeds
+     * against the range (analyses/an_args.c, rd_an_check_speeds). Outside the range the block
+     * holds its end values whatever t->strict says; refusing such speeds is
+     * the analyses' job, at parse time, with a located error. Optional:
+     * without it a block is taken as affine in omega. */
+    bool (*speed_table)(const rd_block *b, rd_speed_table *t);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else
