@@ -592,7 +592,7 @@ out:
 }
 
 /* A system with at_speed: its copies at each speed (K, C0, M per speed, G
- * shared) for the parallel solves of rd_modal_campbell_each. */
+ * and the circulatory K1 shared) for the parallel solves of rd_modal_campbell_each. */
 static int campbell_at_speeds(const rd_modal_system *sys, const double *speeds, int nspeeds,
                               int modes, const rd_modal_opts *opts, rd_campbell *cb)
 {
@@ -617,7 +617,7 @@ static int campbell_at_speeds(const rd_modal_system *sys, const double *speeds, 
         for (size_t k = 0; k < nn; k++)
             C0[k] = sys->C0 ? sys->C0[k] : 0.0;
         each[i] = (rd_modal_system){
-            .n = sys->n, .M = M, .K = K, .C0 = C0, .G = sys->G, .dofs = sys->dofs};
+            .n = sys->n, .M = M, .K = K, .C0 = C0, .G = sys->G, .dofs = sys->dofs, .K1 = sys->K1};
     }
     if (rc == RD_OK)
         rc = campbell_run(each, true, speeds, nspeeds, modes, opts, cb);

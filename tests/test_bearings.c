@@ -21,12 +21,13 @@
 #define TMPDIR RD_BINARY_DIR "/tests/bearings_tmp"
 
 /* A 1 m steel shaft in 6 elements, a disc at n3 (with an unbalance), two
- * bearings to ground; BRG is the bearing's params, ANALYSES the analyses. */
+ * bearings to ground; the shaft's extra params, BRG the bearing's params,
+ * ANALYSES the analyses. */
 static const char *rotor_fmt =
     "netlist: 1\n"
     "blocks:\n"
     "  - {name: shaft, type: shaft.timoshenko, params: {length: 1 m, diameter: 50 mm,\n"
-    "     segments: 6, E: 211 GPa, poisson: 0.3, rho: 7810 kg/m^3}}\n"
+    "     segments: 6, E: 211 GPa, poisson: 0.3, rho: 7810 kg/m^3%s}}\n"
     "  - {name: disc, type: disc.rigid, params: {mass: 20 kg, Id: 0.2 kg*m^2, Ip: 0.4 "
     "kg*m^2}}\n"
     "  - {name: unb, type: unbalance, params: {mass: 20 kg, eccentricity: 0.05 mm}}\n"
@@ -55,10 +56,10 @@ static const char *at400 = "kxx: 3e7 N/m, kyy: 4e7 N/m, kxy: 4e6 N/m, kyx: -4e6 
                            "cxx: 2000 N*s/m, cyy: 2500 N*s/m, cxy: 50 N*s/m, mxx: 1 kg, "
                            "myy: 1 kg";
 
-static int run_rotor(const char *name, const char *brg, const char *analyses)
+static int run_rotor_ex(const char *name, const char *shaft, const char *brg, const char *analyses)
 {
     char text[4096], dir[512];
-    snprintf(text, sizeof(text), rotor_fmt, brg, brg, analyses);
+    snprintf(text, sizeof(text), rotor_fmt, shaft, brg, brg, analyses);
     char path[512], file[128];
     snprintf(file, sizeof(file), "%s.yaml", name);
     snprintf(path, sizeof(path), "%s", rd_test_write(TMPDIR, file, text));
@@ -69,6 +70,11 @@ static int run_rotor(const char *name, const char *brg, const char *analyses)
                      .no_plots = true,
                      .quiet = true};
     return rd_cli_run(&o);
+}
+
+static int run_rotor(const char *name, const char *brg, const char *analyses)
+{
+    return run_rotor_ex(name, "", brg, analyses);
 }
 
 /* Up to cap numbers of every row of a CSV (header skipped; text fields NaN),
@@ -138,6 +144,33 @@ START_TEST(test_campbell_tabled_vs_constant)
     }
     /* the table matters: the two speeds differ by more than the tolerance */
     ck_assert(rel(a[2], b[2]) > 1e-3);
+}
+END_TEST
+
+/* Tabled bearings on a shaft with internal damping: the speed-dependent
+ * copies of the system keep the circulatory stiffness omega K1
+ * (docs/shaft.md §4); the modes at 200 rad/s equal the constant-coefficient
+ * rotor's to the eigen-solver's rounding, 1e-9. Without K1 in the copies the
+ * frequencies differ by 2e-5. */
+START_TEST(test_campbell_tabled_internal_damping)
+{
+    const char *eta = ", internal_damping: 1e-6 s";
+    const char *an =
+        "  - {name: modal, type: modal, speed: 200 rad/s, modes: 8, file: modal.csv}\n";
+    ck_assert_int_eq(run_rotor_ex("tab_eta", eta, tabled, an), 0);
+    ck_assert_int_eq(run_rotor_ex("c200_eta", eta, at200, an), 0);
+    static double t[256], a[256];
+    size_t ct, ca;
+    size_t nt = read_csv("tab_eta", "modal.csv", t, 256, &ct);
+    size_t na = read_csv("c200_eta", "modal.csv", a, 256, &ca);
+    ck_assert_uint_eq(nt, na);
+    ck_assert_uint_ge(na, 6);
+    for (size_t i = 0; i < nt; i++) {
+        const double *r = t + i * ct, *s = a + i * ca;
+        ck_assert_msg(rel(r[2], s[2]) < 1e-9, "frequency %g vs %g", r[2], s[2]);
+        ck_assert_msg(fabs(r[4] - s[4]) < 1e-9 * fmax(1.0, fabs(s[4])), "log dec %g vs %g", r[4],
+                      s[4]);
+    }
 }
 END_TEST
 
@@ -222,7 +255,7 @@ END_TEST
 START_TEST(test_interpolation)
 {
     char text[4096];
-    snprintf(text, sizeof(text), rotor_fmt, tabled, "kxx: 1e7 N/m, kyy: 1e7 N/m", "");
+    snprintf(text, sizeof(text), rotor_fmt, "", tabled, "kxx: 1e7 N/m, kyy: 1e7 N/m", "");
     rd_model *m = rd_test_model(rd_test_write(TMPDIR, "interp.yaml", text), NULL, 0);
     rd_linear lin;
     ck_assert_int_eq(rd_linearise(m, false, &lin), RD_OK);
@@ -284,7 +317,7 @@ static void capture(void *ctx, const rd_diag_item *it)
 START_TEST(test_extrapolate_error)
 {
     char text[4096], brg[1024];
-    snprintf(text, sizeof(text), rotor_fmt, tabled, tabled,
+    snprintf(text, sizeof(text), rotor_fmt, "", tabled, tabled,
              "  - {name: modal, type: modal, speeds: [200 rad/s, 600 rad/s]}\n"
              "  - {name: st, type: static}\n");
     char path[512];
@@ -305,7 +338,7 @@ START_TEST(test_extrapolate_error)
                   "%s", captured);
     ck_assert_msg(strstr(captured, "static (at rest): 0 rad/s is outside"), "%s", captured);
     snprintf(brg, sizeof(brg), "extrapolate: clamp, %s", tabled);
-    snprintf(text, sizeof(text), rotor_fmt, brg, brg,
+    snprintf(text, sizeof(text), rotor_fmt, "", brg, brg,
              "  - {name: modal, type: modal, speeds: [200 rad/s, 600 rad/s]}\n"
              "  - {name: st, type: static}\n");
     snprintf(path, sizeof(path), "%s", rd_test_write(TMPDIR, "clamp.yaml", text));
@@ -313,7 +346,7 @@ START_TEST(test_extrapolate_error)
     o.netlist_path = path;
     ck_assert_msg(rd_run(&o) == 0, "%s", captured);
     /* a list without speeds, and a length mismatch */
-    snprintf(text, sizeof(text), rotor_fmt, "kxx: [1 N/m, 2 N/m]",
+    snprintf(text, sizeof(text), rotor_fmt, "", "kxx: [1 N/m, 2 N/m]",
              "speeds: [1 rad/s, 2 rad/s], kxx: [1 N/m]", "");
     snprintf(path, sizeof(path), "%s", rd_test_write(TMPDIR, "bad.yaml", text));
     captured[0] = '\0';
@@ -331,6 +364,7 @@ int main(void)
     TCase *tc = tcase_create("bearings");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_campbell_tabled_vs_constant);
+    tcase_add_test(tc, test_campbell_tabled_internal_damping);
     tcase_add_test(tc, test_forced_tabled_vs_constant);
     tcase_add_test(tc, test_interpolation);
     tcase_add_test(tc, test_extrapolate_error);
