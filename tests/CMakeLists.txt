@@ -8,7 +8,7 @@ else()
   set(RD_CK_MULT 1)
 endif()
 # tests/support: the helpers the runners share (rd_test.h), one copy each.
-add_library(rd_test_support STATIC support/rd_test.c support/rd_test_block.c)
+add_library(rd_test_support STATIC support/rd_test.c support/rd_test_block.c support/rd_test_plot.c)
 target_include_directories(rd_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rd_test_support PRIVATE RD_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(rd_test_support PUBLIC rotordyn_cli PkgConfig::CHECK)

@@ -2,8 +2,10 @@
  *
  * Each CSV follows the column layout of netlist-schema §7. A figure passes when the file
  * exists under its final name, carries the format's signature (PNG \x89PNG, SVG <?xml or
- * <svg, PDF %PDF) and is larger than a blank page: MIN_BYTES below is measured, not guessed
- * (test_blank_page_is_small checks it), so a figure without axes, text and curves fails.
+ * <svg, PDF %PDF) and is larger than a blank page: RD_TEST_MIN_BYTES (support/rd_test_plot.h) is
+ * measured, not guessed (test_blank_page_is_small checks it), so a figure without axes, text and
+ * curves fails. Every panel is checked from its layout by rd_test_plot_check; the kinds not drawn
+ * here are in test_plot_kinds.c.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <check.h>
@@ -20,251 +22,17 @@
 #include "cli/cli_out.h"
 #include "base/rd_status.h"
 #include "support/rd_test.h"
+#include "support/rd_test_plot.h"
 
 int rd_cmd_plot(int argc, char **argv);
 
 static const double two_pi = 6.283185307179586476925286766559;
 
-/* A 1000x750 white PNG page with nothing drawn compresses to 3950 bytes (measured; checked
- * in test_blank_page_is_small); the smallest figure of this suite with axes, labels and a
- * curve is over 12 kB (a one-panel PDF), the PNGs over 20 kB. 8 kB separates the two. */
-#define MIN_BYTES 8000
-
-#ifndef RD_BINARY_DIR
-#define RD_BINARY_DIR "."
-#endif
-#define OUT RD_BINARY_DIR "/tests/plot_out"
-
-static char *out_path(const char *name)
-{
-    static char buf[8][512];
-    static int k;
-    k = (k + 1) % 8;
-    snprintf(buf[k], sizeof(buf[k]), "%s/%s", OUT, name);
-    return buf[k];
-}
-
-static FILE *csv_open(const char *name)
-{
-    ck_assert_int_eq(rd_mkdirs(OUT, NULL), RD_OK);
-    FILE *fp = fopen(out_path(name), "w");
-    ck_assert_ptr_nonnull(fp);
-    return fp;
-}
-
-static long file_size(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0 ? (long)st.st_size : -1;
-}
-
-static void assert_signature(const char *path, rd_plot_format fmt)
-{
-    unsigned char head[8] = {0};
-    FILE *fp = fopen(path, "rb");
-    ck_assert_msg(fp != NULL, "missing figure %s", path);
-    size_t n = fread(head, 1, sizeof(head), fp);
-    fclose(fp);
-    ck_assert_uint_ge(n, 4);
-    if (fmt == RD_PLOT_PNG)
-        ck_assert_msg(memcmp(head, "\x89PNG", 4) == 0, "%s is not a PNG", path);
-    else if (fmt == RD_PLOT_SVG)
-        ck_assert_msg(memcmp(head, "<?xml", 5) == 0 || memcmp(head, "<svg", 4) == 0,
-                      "%s is not an SVG", path);
-    else
-        ck_assert_msg(memcmp(head, "%PDF", 4) == 0, "%s is not a PDF", path);
-}
-
-static void assert_figure(const char *name, rd_plot_format fmt)
-{
-    const char *path = out_path(name);
-    assert_signature(path, fmt);
-    long sz = file_size(path);
-    ck_assert_msg(sz > MIN_BYTES, "%s: %ld bytes, expected > %d", path, sz, MIN_BYTES);
-}
-
-/* ---- what every line panel must satisfy, from its layout ---------------- */
-
-#define MAX_PANELS 64
-typedef struct panel_rec {
-    char xlabel[192], ylabel[192], title[256];
-    double xlo, xhi, ylo, yhi;
-    bool legend, x_given;
-    char labels[512];          /* "|label|label|..." of the labelled series */
-    char clabel[64];           /* the colour bar's label ("" = none) */
-    char tags[512];            /* "|tag|tag|..." of every tagged point */
-    double max_turn;           /* polar panels: largest angle about the origin of a drawn segment */
-    size_t nline;              /* points of the first series */
-    size_t ns;                 /* series drawn */
-    double bx0, bx1, by0, by1; /* bounding box of the first series' finite points */
-} panel_rec;
-
-static panel_rec g_panels[MAX_PANELS];
-static int g_npanels;
-
-/* A label names its quantity (not just "[mm]"), and a unit when it has one:
- * "[...]" ends it, or it is one of the dimensionless quantities of the files
- * below. No PLplot exponent multiplier can appear: tick labels are ours. */
-static bool label_ok(const char *l)
-{
-    static const char *const unitless[] = {"ecc_ratio",  "damping_ratio", "order",
-                                           "mode shape", "core fraction", "core_fraction",
-                                           "log_dec",    "log decrement", "points"};
-    if (!l[0] || l[0] == '[')
-        return false;
-    size_t n = strlen(l);
-    if (l[n - 1] == ']' || strstr(l, "] ("))
-        return true;
-    for (size_t k = 0; k < sizeof(unitless) / sizeof(unitless[0]); k++)
-        if (strstr(l, unitless[k]))
-            return true;
-    return false;
-}
-
-static void check_panel(void *ctx, const rd_plot_layout *l)
-{
-    (void)ctx;
-    ck_assert_msg(label_ok(l->xlabel), "x label '%s' names no quantity or unit", l->xlabel);
-    ck_assert_msg(label_ok(l->ylabel), "y label '%s' names no quantity or unit", l->ylabel);
-    /* every drawn point inside the ranges (the ranges are from the data) */
-    for (size_t k = 0; k < l->ns; k++)
-        for (size_t i = 0; i < l->s[k].n; i++) {
-            double x = l->s[k].x[i], y = l->s[k].y[i];
-            if (!isfinite(x) || !isfinite(y) || (l->logx && x <= 0) || (l->logy && y <= 0))
-                continue;
-            x = l->logx ? log10(x) : x;
-            y = l->logy ? log10(y) : y;
-            if ((l->x_given && (x < l->xlo || x > l->xhi)) ||
-                (l->y_given && (y < l->ylo || y > l->yhi)))
-                continue; /* outside a range asked for: clipped on purpose */
-            ck_assert_msg(x >= l->xlo && x <= l->xhi && y >= l->ylo && y <= l->yhi,
-                          "'%s': point (%g, %g) outside [%g, %g] x [%g, %g]", l->title, x, y,
-                          l->xlo, l->xhi, l->ylo, l->yhi);
-        }
-    ck_assert_msg(rd_plot_layout_clear(l), "'%s': the legend [%g, %g] x [%g, %g] covers data",
-                  l->title, l->lx0, l->lx1, l->ly0, l->ly1);
-    if (l->equal) {
-        /* equal axes need one unit on both */
-        const char *ux = strrchr(l->xlabel, '['), *uy = strrchr(l->ylabel, '[');
-        ck_assert_msg(ux && uy && strcmp(ux, uy) == 0, "equal axes in %s and %s", l->xlabel,
-                      l->ylabel);
-        /* and one scale: the same mm on the page per unit on both axes */
-        double mx = (l->vx1 - l->vx0) / (l->xhi - l->xlo),
-               my = (l->vy1 - l->vy0) / (l->yhi - l->ylo);
-        ck_assert_msg(fabs(mx / my - 1) < 1e-9, "'%s': %g mm per unit on x, %g on y", l->title, mx,
-                      my);
-    }
-    /* a colour scale covers every colour value, and names its quantity */
-    const rd_plot_extra *ex = l->extra;
-    for (size_t k = 0; ex && ex->cval && k < l->ns; k++)
-        for (size_t i = 0; ex->cval[k] && i < l->s[k].n; i++)
-            ck_assert_msg(
-                !isfinite(ex->cval[k][i]) || (ex->cval[k][i] >= l->clo && ex->cval[k][i] <= l->chi),
-                "'%s': colour value %g outside [%g, %g]", l->title, ex->cval[k][i], l->clo, l->chi);
-    if (ex && ex->cval)
-        ck_assert_msg(ex->clabel && label_ok(ex->clabel), "colour bar label '%s'",
-                      ex && ex->clabel ? ex->clabel : "(none)");
-    if (g_npanels < MAX_PANELS) {
-        panel_rec *r = &g_panels[g_npanels++];
-        snprintf(r->clabel, sizeof(r->clabel), "%s", ex && ex->cval ? ex->clabel : "");
-        size_t nt = 0;
-        r->tags[0] = '\0';
-        for (size_t k = 0; ex && ex->tags && k < l->ns; k++)
-            for (size_t i = 0; ex->tags[k] && i < l->s[k].n && nt < sizeof(r->tags); i++)
-                if (ex->tags[k][i])
-                    nt +=
-                        (size_t)snprintf(r->tags + nt, sizeof(r->tags) - nt, "|%s", ex->tags[k][i]);
-        snprintf(r->xlabel, sizeof(r->xlabel), "%s", l->xlabel);
-        snprintf(r->ylabel, sizeof(r->ylabel), "%s", l->ylabel);
-        snprintf(r->title, sizeof(r->title), "%s", l->title);
-        r->xlo = l->xlo;
-        r->xhi = l->xhi;
-        r->ylo = l->ylo;
-        r->yhi = l->yhi;
-        r->legend = l->legend;
-        r->x_given = l->x_given;
-        r->nline = l->ns ? l->s[0].n : 0;
-        r->bx0 = r->by0 = INFINITY;
-        r->bx1 = r->by1 = -INFINITY;
-        for (size_t i = 0; l->ns && i < l->s[0].n; i++)
-            if (isfinite(l->s[0].x[i]) && isfinite(l->s[0].y[i])) {
-                r->bx0 = fmin(r->bx0, l->s[0].x[i]);
-                r->bx1 = fmax(r->bx1, l->s[0].x[i]);
-                r->by0 = fmin(r->by0, l->s[0].y[i]);
-                r->by1 = fmax(r->by1, l->s[0].y[i]);
-            }
-        r->ns = l->ns;
-        r->max_turn = 0;
-        for (size_t k = 0; strstr(l->title, "polar") && k < l->ns; k++)
-            for (size_t i = 1; l->s[k].style != RD_PLOT_POINTS && i < l->s[k].n; i++) {
-                double x0 = l->s[k].x[i - 1], y0 = l->s[k].y[i - 1], x1 = l->s[k].x[i],
-                       y1 = l->s[k].y[i];
-                if (isfinite(x0) && isfinite(x1)) /* a NaN between them is a break */
-                    r->max_turn =
-                        fmax(r->max_turn, fabs(atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1)));
-            }
-        size_t used = 0;
-        r->labels[0] = '\0';
-        for (size_t k = 0; k < l->ns; k++)
-            if (l->s[k].label && used < sizeof(r->labels))
-                used += (size_t)snprintf(r->labels + used, sizeof(r->labels) - used, "|%s",
-                                         l->s[k].label);
-        if (used < sizeof(r->labels) - 1)
-            strcat(r->labels, "|");
-    }
-}
-
-/* The recorded panel whose y label is ylabel, or NULL. */
-static const panel_rec *panel_with_ylabel(const char *ylabel)
-{
-    for (int k = 0; k < g_npanels; k++)
-        if (strcmp(g_panels[k].ylabel, ylabel) == 0)
-            return &g_panels[k];
-    return NULL;
-}
-
-static rd_plot_opts quiet_opts(void)
-{
-    rd_plot_opts o;
-    rd_plot_opts_default(&o);
-    o.quiet = true;
-    o.sink = rd_cli_sink(); /* errors in the test log */
-    o.on_panel = check_panel;
-    o.title = "Test rotor";
-    return o;
-}
-
-/* Plot name.csv with the inferred kind, after checking the inference. */
-static void plot_inferred(const char *name, const char *kind)
-{
-    char csv[128];
-    snprintf(csv, sizeof(csv), "%s.csv", name);
-    rd_plot_table t;
-    ck_assert_int_eq(rd_plot_table_read(&t, out_path(csv), NULL), RD_OK);
-    const char *names[32];
-    for (size_t k = 0; k < t.ncol && k < 32; k++)
-        names[k] = t.col[k].name;
-    const char *got = rd_plot_infer_kind(names, t.ncol);
-    rd_plot_table_free(&t);
-    ck_assert_msg(got && strcmp(got, kind) == 0, "%s: inferred %s, expected %s", name,
-                  got ? got : "(none)", kind);
-    rd_plot_opts o = quiet_opts();
-    g_npanels = 0;
-    ck_assert_int_eq(rd_plot_result(out_path(csv), NULL, &o), RD_OK);
-    ck_assert_msg(g_npanels > 0 || strcmp(kind, "field") == 0, "%s: no panel drawn", name);
-    /* the netlist title heads the figure */
-    ck_assert_msg(g_npanels == 0 || strncmp(g_panels[0].title, "Test rotor", 10) == 0,
-                  "%s: title '%s'", name, g_panels[0].title);
-    char png[128];
-    snprintf(png, sizeof(png), "%s.png", name);
-    assert_figure(png, RD_PLOT_PNG);
-}
-
 /* ---- synthetic results ------------------------------------------------ */
 
 static void write_transient(const char *name)
 {
-    FILE *fp = csv_open(name);
+    FILE *fp = rd_test_plot_csv(name);
     fprintf(fp, "# synthetic whirl\ntime[s],disc.x[m],disc.y[m],brg_l.fx[N],mrd_l.ecc_ratio\n");
     for (int i = 0; i <= 400; i++) {
         double t = 1e-4 * i, w = 500.0;
@@ -279,15 +47,15 @@ static void write_transient(const char *name)
 START_TEST(test_transient)
 {
     write_transient("tr.csv");
-    plot_inferred("tr", "transient");
-    assert_figure("tr_orbit_disc.png", RD_PLOT_PNG); /* disc.x / disc.y pair */
+    rd_test_plot_inferred("tr", "transient");
+    rd_test_plot_figure("tr_orbit_disc.png", RD_PLOT_PNG); /* disc.x / disc.y pair */
     /* 1.2 mm amplitude in mm, 0.8 mm in µm, a 50 N force in N: prefixes from the data */
-    ck_assert_ptr_nonnull(panel_with_ylabel("disc.x [mm]"));
-    ck_assert_ptr_nonnull(panel_with_ylabel("disc.y [µm]"));
-    ck_assert_ptr_nonnull(panel_with_ylabel("brg_l.fx [N]"));
+    ck_assert_ptr_nonnull(rd_test_panel_with_ylabel("disc.x [mm]"));
+    ck_assert_ptr_nonnull(rd_test_panel_with_ylabel("disc.y [µm]"));
+    ck_assert_ptr_nonnull(rd_test_panel_with_ylabel("brg_l.fx [N]"));
     /* the orbit (last panel) leaves out the run-up from rest */
-    ck_assert_msg(strstr(g_panels[g_npanels - 1].title, "steady window"), "orbit title '%s'",
-                  g_panels[g_npanels - 1].title);
+    ck_assert_msg(strstr(rd_test_panels[rd_test_npanels - 1].title, "steady window"),
+                  "orbit title '%s'", rd_test_panels[rd_test_npanels - 1].title);
 }
 END_TEST
 
@@ -304,18 +72,18 @@ END_TEST
  * to 0.024 mm at 2 ms ln(3 / 0.024) = 9.66 ms. */
 START_TEST(test_orbit_steady_window)
 {
-    FILE *fp = csv_open("orb.csv");
+    FILE *fp = rd_test_plot_csv("orb.csv");
     fprintf(fp, "time[s],disc.x[m],disc.y[m]\n");
     for (int i = 0; i <= 1000; i++) {
         double t = 5e-5 * i, w = 1250.0, d = 3e-3 * exp(-t / 2e-3);
         fprintf(fp, "%.17g,%.17g,%.17g\n", t, 1.2e-3 * cos(w * t) + d, 8e-4 * sin(w * t));
     }
     fclose(fp);
-    rd_plot_opts o = quiet_opts();
+    rd_plot_opts o = rd_test_plot_opts();
     o.length_unit = "mm";
-    g_npanels = 0;
-    ck_assert_int_eq(rd_plot_result(out_path("orb.csv"), "transient", &o), RD_OK);
-    const panel_rec *p = &g_panels[g_npanels - 1];
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("orb.csv"), "transient", &o), RD_OK);
+    const rd_test_panel *p = &rd_test_panels[rd_test_npanels - 1];
     ck_assert_msg(strstr(p->title, "steady window: t >= "), "orbit title '%s'", p->title);
     double t0 = strtod(strstr(p->title, "t >= ") + 5, NULL);
     fprintf(stderr, "orbit: window from %g s, box [%g, %g] x [%g, %g] mm\n", t0, p->bx0, p->bx1,
@@ -337,14 +105,14 @@ END_TEST
 START_TEST(test_runup_waterfall)
 {
     write_transient("ru.csv");
-    rd_plot_opts o = quiet_opts();
-    remove(out_path("ru_orbit_disc.png"));
-    g_npanels = 0;
-    ck_assert_int_eq(rd_plot_result(out_path("ru.csv"), "runup", &o), RD_OK);
-    assert_figure("ru.png", RD_PLOT_PNG);
-    ck_assert_int_eq(g_npanels, 4);
-    ck_assert_int_eq(file_size(out_path("ru_orbit_disc.png")), -1);
-    FILE *fp = csv_open("wf.csv");
+    rd_plot_opts o = rd_test_plot_opts();
+    remove(rd_test_plot_path("ru_orbit_disc.png"));
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("ru.csv"), "runup", &o), RD_OK);
+    rd_test_plot_figure("ru.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_test_npanels, 4);
+    ck_assert_int_eq(rd_test_file_size(rd_test_plot_path("ru_orbit_disc.png")), -1);
+    FILE *fp = rd_test_plot_csv("wf.csv");
     fprintf(fp, "speed[rad/s],time[s],frequency[rad/s],order,amplitude[m]\n");
     for (int k = 0; k < 12; k++) {
         double w = 150 + 20.0 * k;
@@ -356,20 +124,20 @@ START_TEST(test_runup_waterfall)
     }
     fclose(fp);
     rd_plot_table t;
-    ck_assert_int_eq(rd_plot_table_read(&t, out_path("wf.csv"), NULL), RD_OK);
+    ck_assert_int_eq(rd_plot_table_read(&t, rd_test_plot_path("wf.csv"), NULL), RD_OK);
     const char *names[8];
     for (size_t k = 0; k < t.ncol; k++)
         names[k] = t.col[k].name;
     ck_assert_str_eq(rd_plot_infer_kind(names, t.ncol), "waterfall");
     rd_plot_table_free(&t);
-    ck_assert_int_eq(rd_plot_result(out_path("wf.csv"), NULL, &o), RD_OK);
-    assert_figure("wf.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("wf.csv"), NULL, &o), RD_OK);
+    rd_test_plot_figure("wf.png", RD_PLOT_PNG);
 }
 END_TEST
 
 START_TEST(test_spectrum_poincare_bifurcation)
 {
-    FILE *fp = csv_open("sp.csv");
+    FILE *fp = rd_test_plot_csv("sp.csv");
     fprintf(fp, "frequency[rad/s],order,amplitude[m]\n");
     for (int i = -100; i <= 100; i++) {
         double f = 10.0 * i;
@@ -377,34 +145,34 @@ START_TEST(test_spectrum_poincare_bifurcation)
         fprintf(fp, "%.17g,%.17g,%.17g\n", f, f / 500, a);
     }
     fclose(fp);
-    plot_inferred("sp", "spectrum");
+    rd_test_plot_inferred("sp", "spectrum");
     /* the band holding the energy: the lines above 1e-3 of the top on the 10 rad/s grid
      * end at -530 (1e-6 exp(-1.5^2) of the backward line) and 550 (1e-4 exp(-2.5^2)), plus
      * 10 %: [-583, 605]; the rest of +-1000 rad/s is left out */
-    ck_assert(g_panels[0].x_given);
-    ck_assert_msg(fabs(g_panels[0].xlo + 583) < 1 && fabs(g_panels[0].xhi - 605) < 1,
-                  "spectrum band [%g, %g]", g_panels[0].xlo, g_panels[0].xhi);
-    fp = csv_open("pc.csv");
+    ck_assert(rd_test_panels[0].x_given);
+    ck_assert_msg(fabs(rd_test_panels[0].xlo + 583) < 1 && fabs(rd_test_panels[0].xhi - 605) < 1,
+                  "spectrum band [%g, %g]", rd_test_panels[0].xlo, rd_test_panels[0].xhi);
+    fp = rd_test_plot_csv("pc.csv");
     fprintf(fp, "rev,disc.x[m],disc.y[m]\n");
     for (int k = 0; k < 200; k++)
         fprintf(fp, "%d,%.17g,%.17g\n", k, 1e-4 * cos(0.618 * two_pi * k),
                 1e-4 * sin(0.618 * two_pi * k));
     fclose(fp);
-    plot_inferred("pc", "poincare");
-    fp = csv_open("bif.csv");
+    rd_test_plot_inferred("pc", "poincare");
+    fp = rd_test_plot_csv("bif.csv");
     fprintf(fp, "speed[rad/s],rev,disc.x[m],disc.y[m]\n");
     for (int s = 0; s < 40; s++)
         for (int k = 0; k < (s < 20 ? 1 : 30); k++)
             fprintf(fp, "%d,%d,%.17g,%.17g\n", 300 + 10 * s, k, 1e-5 * s * cos(2.1 * k),
                     1e-5 * s * sin(2.1 * k));
     fclose(fp);
-    plot_inferred("bif", "bifurcation");
+    rd_test_plot_inferred("bif", "bifurcation");
 }
 END_TEST
 
 START_TEST(test_sweep_envelope_parameter_sweep)
 {
-    FILE *fp = csv_open("sw.csv");
+    FILE *fp = rd_test_plot_csv("sw.csv");
     fprintf(fp, "speed[rad/s],amplitude[m],class,mrd_l.fx.peak[N]\n");
     for (int s = 0; s <= 60; s++) {
         double w = 200 + 10 * s, a = 1e-4 / sqrt(pow(1 - pow(w / 520, 2), 2) + 0.01);
@@ -412,22 +180,22 @@ START_TEST(test_sweep_envelope_parameter_sweep)
                 s > 30 && s < 40 ? "quasi-periodic" : "period-1", a * 1e5);
     }
     fclose(fp);
-    plot_inferred("sw", "sweep");
-    fp = csv_open("env.csv");
+    rd_test_plot_inferred("sw", "sweep");
+    fp = rd_test_plot_csv("env.csv");
     fprintf(fp, "speed[rad/s],amplitude[m]\n");
     for (int s = 0; s <= 300; s++)
         fprintf(fp, "%.17g,%.17g\n", 2.0 * s, 1e-4 / (1 + pow((2.0 * s - 300) / 30, 2)));
     fclose(fp);
-    plot_inferred("env", "envelope");
-    fp = csv_open("ps.csv");
+    rd_test_plot_inferred("env", "envelope");
+    fp = rd_test_plot_csv("ps.csv");
     fprintf(fp, "current[A],peak_speed[rad/s],peak_amplitude[m],class\n");
     for (int k = 0; k <= 10; k++)
         fprintf(fp, "%.17g,%.17g,%.17g,period-1\n", 0.1 * k, 520 + 8.0 * k, 3e-4 - 2e-5 * k);
     fclose(fp);
-    plot_inferred("ps", "parameter_sweep");
+    rd_test_plot_inferred("ps", "parameter_sweep");
     /* every numeric column of a parameter sweep over a sweep (the layout of the paper's
      * fig12.csv): 8 numeric results, two text columns; peak speed and amplitude first */
-    fp = csv_open("ps8.csv");
+    fp = rd_test_plot_csv("ps8.csv");
     fprintf(fp, "I[A],points,peak_speed[rad/s],peak_amplitude[m],class,dominant_1_frequency[rad/s],"
                 "dominant_1_order,dominant_1_amplitude[m],peak_run_amplitude[m],brg_l.fx.peak[N],"
                 "status\n");
@@ -436,23 +204,23 @@ START_TEST(test_sweep_envelope_parameter_sweep)
                 480 + 20.0 * k, 1.1e-3 - 8e-5 * k, 482 + 20.0 * k, 1.0e-3 - 8e-5 * k,
                 1.1e-3 - 7e-5 * k, 300.0 - 10 * k);
     fclose(fp);
-    plot_inferred("ps8", "parameter_sweep");
-    ck_assert_int_eq(g_npanels, 8);
+    rd_test_plot_inferred("ps8", "parameter_sweep");
+    ck_assert_int_eq(rd_test_npanels, 8);
     size_t nseries = 0;
-    for (int k = 0; k < g_npanels; k++)
-        nseries += g_panels[k].ns;
+    for (int k = 0; k < rd_test_npanels; k++)
+        nseries += rd_test_panels[k].ns;
     ck_assert_uint_eq(nseries, 8);
-    ck_assert_str_eq(g_panels[0].ylabel, "peak_speed [rad/s]");
-    ck_assert_str_eq(g_panels[1].ylabel, "peak_amplitude [mm]");
-    ck_assert_str_eq(g_panels[7].ylabel, "brg_l.fx.peak [N]");
-    ck_assert_str_eq(g_panels[0].xlabel, "I [A]");
-    assert_figure("ps8_2.png", RD_PLOT_PNG); /* 2 x 3 panels a page */
+    ck_assert_str_eq(rd_test_panels[0].ylabel, "peak_speed [rad/s]");
+    ck_assert_str_eq(rd_test_panels[1].ylabel, "peak_amplitude [mm]");
+    ck_assert_str_eq(rd_test_panels[7].ylabel, "brg_l.fx.peak [N]");
+    ck_assert_str_eq(rd_test_panels[0].xlabel, "I [A]");
+    rd_test_plot_figure("ps8_2.png", RD_PLOT_PNG); /* 2 x 3 panels a page */
 }
 END_TEST
 
 START_TEST(test_modal_campbell_modes)
 {
-    FILE *fp = csv_open("cb.csv");
+    FILE *fp = rd_test_plot_csv("cb.csv");
     fprintf(fp, "speed[rad/s],track,frequency[rad/s],whirl\n");
     for (int s = 0; s <= 20; s++)
         for (int tr = 1; tr <= 4; tr++) {
@@ -461,21 +229,22 @@ START_TEST(test_modal_campbell_modes)
             fprintf(fp, "%.17g,%d,%.17g,%s\n", w, tr, f, tr % 2 ? "forward" : "backward");
         }
     fclose(fp);
-    plot_inferred("cb", "campbell");
+    rd_test_plot_inferred("cb", "campbell");
     /* tracks named by mode (whirl, rank by frequency at rest), not "track N" */
-    ck_assert_msg(strstr(g_panels[0].labels, "|1st forward|2nd backward|2nd forward|") == NULL &&
-                      strstr(g_panels[0].labels, "|1st forward|1st backward|2nd forward|2nd "
-                                                 "backward|"),
-                  "Campbell legend: %s", g_panels[0].labels);
-    fp = csv_open("md.csv");
+    ck_assert_msg(strstr(rd_test_panels[0].labels, "|1st forward|2nd backward|2nd forward|") ==
+                          NULL &&
+                      strstr(rd_test_panels[0].labels, "|1st forward|1st backward|2nd forward|2nd "
+                                                       "backward|"),
+                  "Campbell legend: %s", rd_test_panels[0].labels);
+    fp = rd_test_plot_csv("md.csv");
     fprintf(fp, "speed[rad/s],mode,frequency[rad/s],damping_ratio,log_dec,whirl\n");
     for (int s = 0; s <= 20; s++)
         for (int m = 1; m <= 3; m++)
             fprintf(fp, "%d,%d,%.17g,%.17g,%.17g,forward\n", 50 * s, m, 300.0 * m + 2.0 * s,
                     0.01 * m, two_pi * 0.01 * m);
     fclose(fp);
-    plot_inferred("md", "modal");
-    fp = csv_open("ms.csv");
+    rd_test_plot_inferred("md", "modal");
+    fp = rd_test_plot_csv("ms.csv");
     fprintf(fp, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im\n");
     for (int s = 0; s < 2; s++)
         for (int m = 1; m <= 3; m++)
@@ -484,7 +253,7 @@ START_TEST(test_modal_campbell_modes)
                 fprintf(fp, "%d,%d,n%d,%.17g,%.17g,0,0,%.17g\n", 100 * s, m, n, z, u, u);
             }
     fclose(fp);
-    plot_inferred("ms", "modes");
+    rd_test_plot_inferred("ms", "modes");
 }
 END_TEST
 
@@ -495,7 +264,7 @@ END_TEST
  * decrement over a colour bar spanning them all. */
 START_TEST(test_campbell_logdec_criticals)
 {
-    FILE *fp = csv_open("cl_campbell.csv");
+    FILE *fp = rd_test_plot_csv("cl_campbell.csv");
     fprintf(fp, "speed[rad/s],track,frequency[rad/s],whirl,log_dec\n");
     for (int s = 0; s <= 20; s++)
         for (int tr = 1; tr <= 2; tr++) {
@@ -505,26 +274,27 @@ START_TEST(test_campbell_logdec_criticals)
         }
     fclose(fp);
     /* f = w on track 1 at w = 500, on track 2 at 400/1.1 = 363.6; refined values */
-    fp = csv_open("cl_peaks.csv");
+    fp = rd_test_plot_csv("cl_peaks.csv");
     fprintf(fp, "speed[rad/s],critical,track,whirl\n500.3,1,1,forward\n363.5,1,2,backward\n");
     fclose(fp);
-    plot_inferred("cl_campbell", "campbell");
-    assert_figure("cl_campbell_logdec.png", RD_PLOT_PNG);
-    ck_assert_int_eq(g_npanels, 2);
+    rd_test_plot_inferred("cl_campbell", "campbell");
+    rd_test_plot_figure("cl_campbell_logdec.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_test_npanels, 2);
     for (int k = 0; k < 2; k++) {
-        const panel_rec *r = &g_panels[k];
+        const rd_test_panel *r = &rd_test_panels[k];
         ck_assert_msg(strstr(r->labels, "|forward critical speeds (refined)|backward critical "
                                         "speeds (refined)|"),
                       "legend %s", r->labels);
         /* the refined speeds tagged, numbered as critical_speed_K / _backward_K */
         ck_assert_msg(strcmp(r->tags, "|1: 500.3 rad/s|B1: 363.5 rad/s") == 0, "tags %s", r->tags);
     }
-    ck_assert_str_eq(g_panels[0].clabel, "");
-    ck_assert_str_eq(g_panels[1].clabel, "log decrement");
-    ck_assert_msg(strstr(g_panels[1].title, "log decrement"), "title %s", g_panels[1].title);
+    ck_assert_str_eq(rd_test_panels[0].clabel, "");
+    ck_assert_str_eq(rd_test_panels[1].clabel, "log decrement");
+    ck_assert_msg(strstr(rd_test_panels[1].title, "log decrement"), "title %s",
+                  rd_test_panels[1].title);
     /* one legend entry per whirl, not per track, in the coloured figure */
-    ck_assert_msg(strstr(g_panels[1].labels, "|forward whirl|backward whirl|1x|"), "legend %s",
-                  g_panels[1].labels);
+    ck_assert_msg(strstr(rd_test_panels[1].labels, "|forward whirl|backward whirl|1x|"),
+                  "legend %s", rd_test_panels[1].labels);
 }
 END_TEST
 
@@ -532,7 +302,7 @@ END_TEST
  * the speeds w[n], in the unbalance CSV layout, the second signal 0.3 of the first. */
 static void write_ub(const char *name, const double *w, int n, double z)
 {
-    FILE *fp = csv_open(name);
+    FILE *fp = rd_test_plot_csv(name);
     fprintf(fp, "speed[rad/s],disc.x.amplitude[m],disc.x.phase[rad],brg_l.x.amplitude[m],"
                 "brg_l.x.phase[rad]\n");
     for (int s = 0; s < n; s++) {
@@ -550,11 +320,12 @@ START_TEST(test_unbalance)
     for (int s = 0; s < 100; s++)
         w[s] = 10.0 * (s + 1);
     write_ub("ub.csv", w, 100, 0.05);
-    plot_inferred("ub", "unbalance");
-    assert_figure("ub_polar.png", RD_PLOT_PNG);
+    rd_test_plot_inferred("ub", "unbalance");
+    rd_test_plot_figure("ub_polar.png", RD_PLOT_PNG);
     /* the amplitudes peak near 1e-3 m x Q: shown in one unit named by the quantity */
-    ck_assert_msg(panel_with_ylabel("amplitude [mm]") || panel_with_ylabel("amplitude [µm]"),
-                  "Bode y label: %s", g_panels[0].ylabel);
+    ck_assert_msg(rd_test_panel_with_ylabel("amplitude [mm]") ||
+                      rd_test_panel_with_ylabel("amplitude [µm]"),
+                  "Bode y label: %s", rd_test_panels[0].ylabel);
 }
 END_TEST
 
@@ -563,7 +334,7 @@ END_TEST
  * the CSV's line is broken there (no drawn segment turns by more than 30 deg
  * about the origin); with NAME_curve.csv (the analysis's refined curve, here
  * the same response on a 1 rad/s grid) the line follows the curve. Equal axes
- * (one mm per unit on both, check_panel), every point inside the ranges, and
+ * (one mm per unit on both, rd_test_plot_check), every point inside the ranges, and
  * speed labels. */
 START_TEST(test_unbalance_polar)
 {
@@ -571,12 +342,12 @@ START_TEST(test_unbalance_polar)
     for (int s = 0; s < 25; s++)
         w[s] = 40.0 * (s + 1);
     write_ub("ubp.csv", w, 25, 0.02);
-    remove(out_path("ubp_curve.csv")); /* of an earlier run */
-    rd_plot_opts o = quiet_opts();
-    g_npanels = 0;
-    ck_assert_int_eq(rd_plot_result(out_path("ubp.csv"), "unbalance", &o), RD_OK);
-    assert_figure("ubp_polar.png", RD_PLOT_PNG);
-    const panel_rec *p = &g_panels[g_npanels - 1];
+    remove(rd_test_plot_path("ubp_curve.csv")); /* of an earlier run */
+    rd_plot_opts o = rd_test_plot_opts();
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("ubp.csv"), "unbalance", &o), RD_OK);
+    rd_test_plot_figure("ubp_polar.png", RD_PLOT_PNG);
+    const rd_test_panel *p = &rd_test_panels[rd_test_npanels - 1];
     ck_assert_msg(strstr(p->title, "polar"), "last panel '%s'", p->title);
     ck_assert_msg(p->max_turn <= two_pi / 12 + 1e-12, "a chord turning by %g deg",
                   p->max_turn * 360 / two_pi);
@@ -590,20 +361,20 @@ START_TEST(test_unbalance_polar)
     for (int s = 0; s < 1000; s++)
         w[s] = s + 1.0;
     write_ub("ubp_curve.csv", w, 1000, 0.02);
-    g_npanels = 0;
-    ck_assert_int_eq(rd_plot_result(out_path("ubp.csv"), "unbalance", &o), RD_OK);
-    p = &g_panels[g_npanels - 1];
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("ubp.csv"), "unbalance", &o), RD_OK);
+    p = &rd_test_panels[rd_test_npanels - 1];
     ck_assert_uint_eq(p->nline, 1000);
     ck_assert_uint_eq(p->ns, 5);
     ck_assert_msg(p->max_turn < two_pi / 12, "a chord turning by %g deg",
                   p->max_turn * 360 / two_pi);
-    remove(out_path("ubp_curve.csv"));
+    remove(rd_test_plot_path("ubp_curve.csv"));
 }
 END_TEST
 
 START_TEST(test_mrd_midplane_field_yield)
 {
-    FILE *fp = csv_open("mrd.csv");
+    FILE *fp = rd_test_plot_csv("mrd.csv");
     fprintf(fp, "current[A],eccentricity_ratio,core_fraction,full_core_fraction,p_max[Pa],"
                 "theta_pmax[rad],tau_y_max[Pa],F_r[N],F_t[N],K_eq[N/m],C_eq[N*s/m]\n");
     for (int i = 0; i <= 8; i++)
@@ -614,10 +385,10 @@ START_TEST(test_mrd_midplane_field_yield)
                     1e6 * (1 + I), 1e3 * (1 + 2 * I));
         }
     fclose(fp);
-    plot_inferred("mrd", "mrd");
-    fp = csv_open("mrd_midplane.csv");
-    FILE *ff = csv_open("mrd_field.csv");
-    FILE *fy = csv_open("mrd_yield_surface.csv");
+    rd_test_plot_inferred("mrd", "mrd");
+    fp = rd_test_plot_csv("mrd_midplane.csv");
+    FILE *ff = rd_test_plot_csv("mrd_field.csv");
+    FILE *fy = rd_test_plot_csv("mrd_yield_surface.csv");
     fprintf(fp, "current[A],eccentricity_ratio,theta[rad],p[Pa]\n");
     fprintf(ff, "current[A],eccentricity_ratio,theta[rad],z[m],p[Pa]\n");
     fprintf(fy, "current[A],eccentricity_ratio,theta[rad],z[m],y_lower[m],y_upper[m]\n");
@@ -636,16 +407,24 @@ START_TEST(test_mrd_midplane_field_yield)
     fclose(fp);
     fclose(ff);
     fclose(fy);
-    plot_inferred("mrd_midplane", "midplane");
-    plot_inferred("mrd_field", "field");
-    assert_figure("mrd_field_2.png", RD_PLOT_PNG); /* one map per current */
-    plot_inferred("mrd_yield_surface", "yield_surface");
+    rd_test_plot_inferred("mrd_midplane", "midplane");
+    rd_test_plot_inferred("mrd_field", "field");
+    rd_test_plot_figure("mrd_field_2.png", RD_PLOT_PNG); /* one map per current */
+    /* one map per current over the 37 x 11 (theta, z) grid, p in MPa (up to 2 MPa) */
+    ck_assert_int_eq(rd_test_npanels, 2);
+    for (int k = 0; k < 2; k++) {
+        ck_assert(rd_test_panels[k].contour);
+        ck_assert_uint_eq(rd_test_panels[k].gnx, 37);
+        ck_assert_uint_eq(rd_test_panels[k].gny, 11);
+        ck_assert_str_eq(rd_test_panels[k].clabel, "p [MPa]");
+    }
+    rd_test_plot_inferred("mrd_yield_surface", "yield_surface");
 }
 END_TEST
 
 START_TEST(test_fit)
 {
-    FILE *fp = csv_open("fit_data.csv");
+    FILE *fp = rd_test_plot_csv("fit_data.csv");
     fprintf(fp, "field[A/m],shear_rate[1/s],shear_stress[Pa],model[Pa],residual[Pa]\n");
     for (int h = 0; h < 3; h++)
         for (int k = 1; k <= 15; k++) {
@@ -653,7 +432,7 @@ START_TEST(test_fit)
             fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g\n", 100000 * h, g, tau + d, tau, d);
         }
     fclose(fp);
-    plot_inferred("fit_data", "fit");
+    rd_test_plot_inferred("fit_data", "fit");
 }
 END_TEST
 
@@ -673,7 +452,7 @@ static int g_fpanels;
 
 static void fit_hook(void *ctx, const rd_plot_layout *l)
 {
-    check_panel(ctx, l);
+    rd_test_plot_check(ctx, l);
     if (g_fpanels >= 4)
         return;
     g_nseries[g_fpanels] = 0;
@@ -688,7 +467,7 @@ static void fit_hook(void *ctx, const rd_plot_layout *l)
 /* Flow curves of 3 levels x 15 points and, with curve, the laws on 200. */
 static void write_compare(bool curve)
 {
-    FILE *fp = csv_open("cmp_data.csv");
+    FILE *fp = rd_test_plot_csv("cmp_data.csv");
     fprintf(fp, "field[A/m],shear_rate[1/s],shear_stress[Pa],model_bingham[Pa],model_casson[Pa],"
                 "residual_bingham[Pa],residual_casson[Pa]\n");
     for (int h = 0; h < 3; h++)
@@ -699,10 +478,10 @@ static void write_compare(bool curve)
                     c - d);
         }
     fclose(fp);
-    remove(out_path("cmp_data_curve.csv"));
+    remove(rd_test_plot_path("cmp_data_curve.csv"));
     if (!curve)
         return;
-    fp = csv_open("cmp_data_curve.csv");
+    fp = rd_test_plot_csv("cmp_data_curve.csv");
     fprintf(fp, "field[A/m],shear_rate[1/s],model_bingham[Pa],model_casson[Pa]\n");
     for (int h = 0; h < 3; h++)
         for (int k = 0; k < 200; k++) {
@@ -715,10 +494,10 @@ static void write_compare(bool curve)
 
 static void plot_fit_kind(const char *csv, const char *kind)
 {
-    rd_plot_opts o = quiet_opts();
+    rd_plot_opts o = rd_test_plot_opts();
     o.on_panel = fit_hook;
     g_fpanels = 0;
-    ck_assert_int_eq(rd_plot_result(out_path(csv), kind, &o), RD_OK);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path(csv), kind, &o), RD_OK);
     ck_assert_int_eq(g_fpanels, 2);
 }
 
@@ -745,7 +524,7 @@ START_TEST(test_fit_curves)
         ck_assert_int_ne(g_series[1][0].color, 9);
     }
     /* fit: each level's markers and its curve in the level's colour */
-    FILE *fp = csv_open("one_data.csv");
+    FILE *fp = rd_test_plot_csv("one_data.csv");
     fprintf(fp, "field[A/m],shear_rate[1/s],shear_stress[Pa],model[Pa],residual[Pa]\n");
     for (int h = 0; h < 2; h++)
         for (int k = 0; k < 15; k++) {
@@ -753,7 +532,7 @@ START_TEST(test_fit_curves)
             fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g\n", 34000 * h, g, m + 0.1, m, -0.1);
         }
     fclose(fp);
-    fp = csv_open("one_data_curve.csv");
+    fp = rd_test_plot_csv("one_data_curve.csv");
     fprintf(fp, "field[A/m],shear_rate[1/s],model[Pa]\n");
     for (int h = 1; h >= 0; h--) /* in another order than the data: matched by field */
         for (int k = 0; k < 200; k++) {
@@ -780,17 +559,17 @@ END_TEST
 START_TEST(test_svg_pdf_and_out_dir)
 {
     write_transient("fmt.csv");
-    rd_plot_opts o = quiet_opts();
+    rd_plot_opts o = rd_test_plot_opts();
     o.format = RD_PLOT_SVG;
     o.length_unit = "um";
     o.speed_unit = "rpm";
-    o.out_dir = OUT "/svgdir";
-    ck_assert_int_eq(rd_plot_result(out_path("fmt.csv"), "transient", &o), RD_OK);
-    assert_figure("svgdir/fmt.svg", RD_PLOT_SVG);
+    o.out_dir = RD_TEST_PLOT_OUT "/svgdir";
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("fmt.csv"), "transient", &o), RD_OK);
+    rd_test_plot_figure("svgdir/fmt.svg", RD_PLOT_SVG);
     o.format = RD_PLOT_PDF;
     o.out_dir = NULL;
-    ck_assert_int_eq(rd_plot_result(out_path("fmt.csv"), NULL, &o), RD_OK);
-    assert_figure("fmt.pdf", RD_PLOT_PDF);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("fmt.csv"), NULL, &o), RD_OK);
+    rd_test_plot_figure("fmt.pdf", RD_PLOT_PDF);
 }
 END_TEST
 
@@ -805,48 +584,48 @@ START_TEST(test_unknown_format_and_device)
     /* An impossible format must come back as an error: reaching plinit() with a bad device
      * would prompt on stdin and exit(1) (toolchain.md), which would fail this test. */
     write_transient("bad.csv");
-    rd_plot_opts o = quiet_opts();
+    rd_plot_opts o = rd_test_plot_opts();
     o.format = (rd_plot_format)42;
-    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), NULL, &o), RD_EINVAL);
-    o = quiet_opts();
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("bad.csv"), NULL, &o), RD_EINVAL);
+    o = rd_test_plot_opts();
     o.length_unit = "inch";
-    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), NULL, &o), RD_EINVAL);
-    ck_assert_int_eq(file_size(out_path("bad.png")), -1);
-    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), "no_such_kind", NULL), RD_EINVAL);
-    ck_assert_int_eq(rd_plot_result(out_path("bad.csv"), "campbell", &o), RD_EINVAL);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("bad.csv"), NULL, &o), RD_EINVAL);
+    ck_assert_int_eq(rd_test_file_size(rd_test_plot_path("bad.png")), -1);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("bad.csv"), "no_such_kind", NULL), RD_EINVAL);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("bad.csv"), "campbell", &o), RD_EINVAL);
 }
 END_TEST
 
 START_TEST(test_bad_csv)
 {
-    rd_plot_opts o = quiet_opts();
-    FILE *fp = csv_open("junk.csv");
+    rd_plot_opts o = rd_test_plot_opts();
+    FILE *fp = rd_test_plot_csv("junk.csv");
     fprintf(fp, "alpha,beta\n1,2\n");
     fclose(fp);
-    ck_assert_int_eq(rd_plot_result(out_path("junk.csv"), NULL, &o), RD_EINVAL);
-    fp = csv_open("text.csv");
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("junk.csv"), NULL, &o), RD_EINVAL);
+    fp = rd_test_plot_csv("text.csv");
     fprintf(fp, "time[s],disc.x[m]\n0,1\nzero,2\n");
     fclose(fp);
-    ck_assert_int_eq(rd_plot_result(out_path("text.csv"), NULL, &o), RD_EINVAL);
-    fp = csv_open("empty.csv");
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("text.csv"), NULL, &o), RD_EINVAL);
+    fp = rd_test_plot_csv("empty.csv");
     fprintf(fp, "time[s],disc.x[m]\n");
     fclose(fp);
-    ck_assert_int_eq(rd_plot_result(out_path("empty.csv"), NULL, &o), RD_EINVAL);
-    ck_assert_int_ne(rd_plot_result(out_path("missing.csv"), NULL, &o), RD_OK);
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("empty.csv"), NULL, &o), RD_EINVAL);
+    ck_assert_int_ne(rd_plot_result(rd_test_plot_path("missing.csv"), NULL, &o), RD_OK);
 }
 END_TEST
 
 START_TEST(test_nan_values_and_no_tmp_left)
 {
-    FILE *fp = csv_open("gap.csv");
+    FILE *fp = rd_test_plot_csv("gap.csv");
     fprintf(fp, "time[s],disc.x[m],disc.y[m]\n");
     for (int i = 0; i < 100; i++)
         fprintf(fp, "%d,%s,%g\n", i, i % 10 == 3 ? "nan" : "1e-4", 1e-5 * i);
     fclose(fp);
-    rd_plot_opts o = quiet_opts();
-    ck_assert_int_eq(rd_plot_result(out_path("gap.csv"), NULL, &o), RD_OK);
-    assert_figure("gap.png", RD_PLOT_PNG);
-    DIR *d = opendir(OUT);
+    rd_plot_opts o = rd_test_plot_opts();
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("gap.csv"), NULL, &o), RD_OK);
+    rd_test_plot_figure("gap.png", RD_PLOT_PNG);
+    DIR *d = opendir(RD_TEST_PLOT_OUT);
     ck_assert_ptr_nonnull(d);
     for (struct dirent *e; (e = readdir(d));)
         ck_assert_msg(strstr(e->d_name, ".tmp") == NULL, "temporary left: %s", e->d_name);
@@ -856,21 +635,22 @@ END_TEST
 
 START_TEST(test_blank_page_is_small)
 {
-    /* Justifies MIN_BYTES: a page with no panel at all is below it. */
+    /* Justifies RD_TEST_MIN_BYTES: a page with no panel at all is below it. */
     rd_plot_fig fig;
-    ck_assert_int_eq(rd_plot_fig_open(&fig, out_path("white.png"), NULL, 1, 1), RD_OK);
+    ck_assert_int_eq(rd_plot_fig_open(&fig, rd_test_plot_path("white.png"), NULL, 1, 1), RD_OK);
     ck_assert_int_eq(rd_plot_fig_close(&fig), RD_OK);
-    long sz = file_size(out_path("white.png"));
+    long sz = rd_test_file_size(rd_test_plot_path("white.png"));
     ck_assert_int_gt(sz, 0);
-    ck_assert_msg(sz < MIN_BYTES, "white page %ld bytes", sz);
+    ck_assert_msg(sz < RD_TEST_MIN_BYTES, "white page %ld bytes", sz);
     /* A panel without one finite point is reported, and its frame still drawn. */
     double x[1] = {NAN}, y[1] = {NAN};
     rd_plot_series s = {x, y, 1, NULL, RD_PLOT_LINE, 0};
     rd_plot_axes ax = {0};
-    ck_assert_int_eq(rd_plot_fig_open(&fig, out_path("empty_panel.png"), NULL, 1, 1), RD_OK);
+    ck_assert_int_eq(rd_plot_fig_open(&fig, rd_test_plot_path("empty_panel.png"), NULL, 1, 1),
+                     RD_OK);
     ck_assert_int_eq(rd_plot_fig_panel(&fig, &ax, &s, 1), RD_EINVAL);
     ck_assert_int_eq(rd_plot_fig_close(&fig), RD_OK);
-    assert_signature(out_path("empty_panel.png"), RD_PLOT_PNG);
+    rd_test_plot_signature(rd_test_plot_path("empty_panel.png"), RD_PLOT_PNG);
 }
 END_TEST
 
@@ -892,13 +672,14 @@ START_TEST(test_lower_level_calls)
     rd_plot_series s[2] = {{x, y, N, "sin", RD_PLOT_LINE, 0},
                            {y, x, N, "inverse", RD_PLOT_DASHED, 0}};
     rd_plot_axes ax = {"x [-]", "y [-]", "lines", false, false, false, true};
-    ck_assert_int_eq(rd_plot_lines(out_path("lines.png"), NULL, &ax, s, 2), RD_OK);
-    assert_figure("lines.png", RD_PLOT_PNG);
-    ck_assert_int_eq(rd_plot_scatter(out_path("scatter.png"), NULL, &ax, s, 1), RD_OK);
-    assert_figure("scatter.png", RD_PLOT_PNG);
-    ck_assert_int_eq(rd_plot_contour(out_path("contour.png"), NULL, &ax, gx, NX, gy, NY, z, "z"),
-                     RD_OK);
-    assert_figure("contour.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_plot_lines(rd_test_plot_path("lines.png"), NULL, &ax, s, 2), RD_OK);
+    rd_test_plot_figure("lines.png", RD_PLOT_PNG);
+    ck_assert_int_eq(rd_plot_scatter(rd_test_plot_path("scatter.png"), NULL, &ax, s, 1), RD_OK);
+    rd_test_plot_figure("scatter.png", RD_PLOT_PNG);
+    ck_assert_int_eq(
+        rd_plot_contour(rd_test_plot_path("contour.png"), NULL, &ax, gx, NX, gy, NY, z, "z"),
+        RD_OK);
+    rd_test_plot_figure("contour.png", RD_PLOT_PNG);
     /* A folder that cannot be created is an error, not a PLplot file prompt. */
     ck_assert_int_ne(rd_plot_lines("/proc/rotordyn_no/x.png", NULL, &ax, s, 1), RD_OK);
 }
@@ -983,12 +764,12 @@ START_TEST(test_legend_placement)
     /* drawn: the layout's box is clear of both */
     rd_plot_series both[2] = {s1, s2};
     rd_plot_axes ax = {"x [s]", "y [m]", "legend", false, false, false, true};
-    rd_plot_opts o = quiet_opts();
-    g_npanels = 0;
-    ck_assert_int_eq(rd_plot_lines(out_path("legend.png"), &o, &ax, both, 2), RD_OK);
-    ck_assert_int_eq(g_npanels, 1);
-    ck_assert(g_panels[0].legend);
-    ck_assert(g_panels[0].yhi > 100.0 * 1.1);
+    rd_plot_opts o = rd_test_plot_opts();
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_lines(rd_test_plot_path("legend.png"), &o, &ax, both, 2), RD_OK);
+    ck_assert_int_eq(rd_test_npanels, 1);
+    ck_assert(rd_test_panels[0].legend);
+    ck_assert(rd_test_panels[0].yhi > 100.0 * 1.1);
 }
 END_TEST
 
@@ -1000,23 +781,29 @@ static int run_cmd(int n, const char **args)
 START_TEST(test_cmd_plot)
 {
     write_transient("cmd.csv");
-    const char *ok[] = {"plot", out_path("cmd.csv"), "--format", "svg", "--units=um", "-q"};
+    const char *ok[] = {"plot", rd_test_plot_path("cmd.csv"), "--format", "svg", "--units=um",
+                        "-q"};
     ck_assert_int_eq(run_cmd(6, ok), 0);
-    assert_figure("cmd.svg", RD_PLOT_SVG);
-    const char *badfmt[] = {"plot", out_path("cmd.csv"), "--format", "gif"};
+    rd_test_plot_figure("cmd.svg", RD_PLOT_SVG);
+    const char *badfmt[] = {"plot", rd_test_plot_path("cmd.csv"), "--format", "gif"};
     ck_assert_int_eq(run_cmd(4, badfmt), 2);
-    const char *missing[] = {"plot", out_path("nope.csv")};
+    const char *missing[] = {"plot", rd_test_plot_path("nope.csv")};
     ck_assert_int_eq(run_cmd(2, missing), 2);
-    const char *noval[] = {"plot", out_path("cmd.csv"), "-o"};
+    const char *noval[] = {"plot", rd_test_plot_path("cmd.csv"), "-o"};
     ck_assert_int_eq(run_cmd(3, noval), 2);
-    const char *unk[] = {"plot", "--bogus", out_path("cmd.csv")};
+    const char *unk[] = {"plot", "--bogus", rd_test_plot_path("cmd.csv")};
     ck_assert_int_eq(run_cmd(3, unk), 2);
     const char *none[] = {"plot"};
     ck_assert_int_eq(run_cmd(1, none), 2);
-    const char *dir[] = {
-        "plot", out_path("cmd.csv"), "-o", OUT "/cmd_dir", "--speed-units", "rpm", "--quiet"};
+    const char *dir[] = {"plot",
+                         rd_test_plot_path("cmd.csv"),
+                         "-o",
+                         RD_TEST_PLOT_OUT "/cmd_dir",
+                         "--speed-units",
+                         "rpm",
+                         "--quiet"};
     ck_assert_int_eq(run_cmd(7, dir), 0);
-    assert_figure("cmd_dir/cmd.png", RD_PLOT_PNG);
+    rd_test_plot_figure("cmd_dir/cmd.png", RD_PLOT_PNG);
 }
 END_TEST
 

@@ -140,6 +140,12 @@ typedef struct rd_plot_layout {
     /* The frame on the page in pixels (PNG; from the top left corner): px0,
      * px1 the columns of xlo, xhi; py0, py1 the rows of ylo, yhi (py0 > py1). */
     double px0, px1, py0, py1;
+    /* A filled contour panel (rd_plot_fig_contour; NULL gz otherwise): the
+     * grid gx[gnx], gy[gny], gz[i * gny + j] as given, the colour bar's
+     * label, and its levels' range [clo, chi] (no series, no legend). */
+    const double *gx, *gy, *gz;
+    size_t gnx, gny;
+    const char *zlabel;
 } rd_plot_layout;
 
 /* rd_plot_unit_choose - the display unit of values in SI unit `unit` whose

@@ -709,36 +709,32 @@ static void report_layout(const rd_plot_fig *fig, const rd_plot_axes *ax, const 
 {
     if (!fig->opts.on_panel)
         return;
-    rd_plot_layout l = {ax->xlabel ? ax->xlabel : "",
-                        ax->ylabel ? ax->ylabel : "",
-                        ax->title ? ax->title : "",
-                        g->rx.lo,
-                        g->rx.hi,
-                        g->ry.lo,
-                        g->ry.hi,
-                        ax->logx,
-                        ax->logy,
-                        ax->equal,
-                        isfinite(fig->opts.x_range[0]) || isfinite(fig->opts.x_range[1]),
-                        isfinite(fig->opts.y_range[0]) || isfinite(fig->opts.y_range[1]),
-                        g->corner >= 0,
-                        0,
-                        0,
-                        0,
-                        0,
-                        s,
-                        ns,
-                        ex,
-                        clo,
-                        chi,
-                        g->v.x0,
-                        g->v.x1,
-                        g->v.y0,
-                        g->v.y1,
-                        g->px[0],
-                        g->px[1],
-                        g->py[0],
-                        g->py[1]};
+    rd_plot_layout l = {.xlabel = ax->xlabel ? ax->xlabel : "",
+                        .ylabel = ax->ylabel ? ax->ylabel : "",
+                        .title = ax->title ? ax->title : "",
+                        .xlo = g->rx.lo,
+                        .xhi = g->rx.hi,
+                        .ylo = g->ry.lo,
+                        .yhi = g->ry.hi,
+                        .logx = ax->logx,
+                        .logy = ax->logy,
+                        .equal = ax->equal,
+                        .x_given = isfinite(fig->opts.x_range[0]) || isfinite(fig->opts.x_range[1]),
+                        .y_given = isfinite(fig->opts.y_range[0]) || isfinite(fig->opts.y_range[1]),
+                        .legend = g->corner >= 0,
+                        .s = s,
+                        .ns = ns,
+                        .extra = ex,
+                        .clo = clo,
+                        .chi = chi,
+                        .vx0 = g->v.x0,
+                        .vx1 = g->v.x1,
+                        .vy0 = g->v.y0,
+                        .vy1 = g->v.y1,
+                        .px0 = g->px[0],
+                        .px1 = g->px[1],
+                        .py0 = g->py[0],
+                        .py1 = g->py[1]};
     if (g->corner >= 0) {
         double b[4];
         rd_plot_corner_box(g->corner, g->rx.lo, g->rx.hi, g->ry.lo, g->ry.hi, lw, lh, b);
@@ -880,6 +876,47 @@ static PLFLT **grid_copy(const double *z, size_t nx, size_t ny, range *rz)
     return a;
 }
 
+typedef struct contour_grid {
+    const double *x, *y, *z;
+    size_t nx, ny;
+    const char *zlabel;
+} contour_grid;
+
+/* The layout of a contour panel to rd_plot_opts.on_panel: its ranges, frame,
+ * the grid and the colour levels' range. */
+static void report_contour(const rd_plot_fig *fig, const rd_plot_axes *ax, range rx, range ry,
+                           viewport v, const range *rz, contour_grid cg)
+{
+    if (!fig->opts.on_panel)
+        return;
+    panel_geom g = {.rx = rx, .ry = ry, .v = v, .corner = -1};
+    frame_pixels(fig, &g);
+    rd_plot_layout l = {.xlabel = ax->xlabel ? ax->xlabel : "",
+                        .ylabel = ax->ylabel ? ax->ylabel : "",
+                        .title = ax->title ? ax->title : "",
+                        .xlo = rx.lo,
+                        .xhi = rx.hi,
+                        .ylo = ry.lo,
+                        .yhi = ry.hi,
+                        .clo = rz->lo,
+                        .chi = rz->hi,
+                        .vx0 = v.x0,
+                        .vx1 = v.x1,
+                        .vy0 = v.y0,
+                        .vy1 = v.y1,
+                        .px0 = g.px[0],
+                        .px1 = g.px[1],
+                        .py0 = g.py[0],
+                        .py1 = g.py[1],
+                        .gx = cg.x,
+                        .gy = cg.y,
+                        .gz = cg.z,
+                        .gnx = cg.nx,
+                        .gny = cg.ny,
+                        .zlabel = cg.zlabel ? cg.zlabel : ""};
+    fig->opts.on_panel(fig->opts.on_panel_ctx, &l);
+}
+
 int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *x, size_t nx,
                         const double *y, size_t ny, const double *z, const char *zlabel)
 {
@@ -916,6 +953,7 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     plbox("bcst", g_steps.x, 0, "bcstv", g_steps.y, 0);
     draw_colorbar(clevel, NLEV, zlabel);
     fig->npanels++;
+    report_contour(fig, ax, rx, ry, v, &rz, (contour_grid){x, y, z, nx, ny, zlabel});
     free(a[0]);
     free(a);
     return RD_OK;

@@ -126,6 +126,10 @@ int rd_plot_single(rd_plot_ctx *c, const char *suffix, rd_plot_panel_spec *p, co
  * (BASE, BASE_2, ...); p gives x, groups and style. */
 int rd_plot_stacked(rd_plot_ctx *c, rd_plot_panel_spec *p, const int *ycols, size_t ny,
                     const char *what);
+/* rd_plot_time_traces - every numeric column but `time` against it, stacked
+ * (rd_plot_stacked) under the title what; RD_EINVAL without a time column
+ * or a signal (told to the table's sink). The transient and runup kinds. */
+int rd_plot_time_traces(rd_plot_ctx *c, const char *what);
 /* rd_plot_numeric_cols - indices of the numeric columns not named in skip. */
 size_t rd_plot_numeric_cols(const rd_plot_table *t, const char *const *skip, size_t nskip,
                             int *out);

@@ -330,7 +330,7 @@ static int orbits(rd_plot_ctx *c)
     return rc;
 }
 
-int rd_plot_draw_transient(rd_plot_ctx *c)
+int rd_plot_time_traces(rd_plot_ctx *c, const char *what)
 {
     int tc = rd_plot_col_need(c->t, "time");
     if (tc < 0)
@@ -341,10 +341,16 @@ int rd_plot_draw_transient(rd_plot_ctx *c)
     static const char *const skip[] = {"time"};
     size_t ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
     rd_plot_panel_spec p = {.xcol = tc, .style = RD_PLOT_LINE};
-    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "time traces") : RD_EINVAL;
+    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, what) : RD_EINVAL;
     if (!ny)
         rd_plot_table_msg(c->t, RD_SEV_ERROR, "no signal columns to plot");
     free(ys);
+    return rc;
+}
+
+int rd_plot_draw_transient(rd_plot_ctx *c)
+{
+    int rc = rd_plot_time_traces(c, "time traces");
     return rc == RD_OK ? orbits(c) : rc;
 }
 

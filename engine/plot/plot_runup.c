@@ -14,21 +14,8 @@
 
 int rd_plot_draw_runup(rd_plot_ctx *c)
 {
-    int tc = rd_plot_col_need(c->t, "time");
-    if (tc < 0)
-        return RD_EINVAL;
-    int *ys = malloc((c->t->ncol + 1) * sizeof(int));
-    if (!ys)
-        return RD_ENOMEM;
-    static const char *const skip[] = {"time"};
-    size_t ny = rd_plot_numeric_cols(c->t, skip, 1, ys);
-    rd_plot_panel_spec p = {.xcol = tc, .style = RD_PLOT_LINE};
     /* no orbit figure: the speed changes all along, so no window is steady */
-    int rc = ny ? rd_plot_stacked(c, &p, ys, ny, "run-up time traces") : RD_EINVAL;
-    if (!ny)
-        rd_plot_table_msg(c->t, RD_SEV_ERROR, "no signal columns to plot");
-    free(ys);
-    return rc;
+    return rd_plot_time_traces(c, "run-up time traces");
 }
 
 /* ---- waterfall --------------------------------------------------------- */

@@ -1,0 +1,294 @@
+/* test_plot_kinds.c - layout tests of the figure kinds test_plot.c does not draw:
+ * continuation, stability_map, study, deflection, shear_moment, frf
+ * (engine/plot/plot_branch.c, plot_study.c, plot_static.c, plot_frf.c).
+ *
+ * Each synthetic CSV has the columns netlist-schema §9 gives the analysis. Every
+ * panel goes through rd_test_plot_check (support/rd_test_plot.h: labels with units,
+ * every point inside the ranges, the legend box clear of every point and segment,
+ * equal axes with one unit and one scale); each test then checks what its kind
+ * draws from the data: the series per class or stability run, the curves per
+ * shaft or speed, the histogram's counts.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+#include "plot/plot.h"
+#include "plot/plot_impl.h"
+#include "support/rd_test.h"
+#include "support/rd_test_plot.h"
+
+/* The styles and sizes of the series of the last panel (beside rd_test_panels). */
+#define MAXS 32
+static rd_plot_style g_style[MAXS];
+static size_t g_n[MAXS], g_ns;
+
+static void style_hook(void *ctx, const rd_plot_layout *l)
+{
+    rd_test_plot_check(ctx, l);
+    g_ns = l->ns < MAXS ? l->ns : MAXS;
+    for (size_t k = 0; k < g_ns; k++) {
+        g_style[k] = l->s[k].style;
+        g_n[k] = l->s[k].n;
+    }
+}
+
+/* Draw name.csv as kind (checking that the header infers it when infer), every
+ * panel checked, name.png a figure unless the kind names its figures otherwise
+ * (study); the number of panels drawn. */
+static int draw_kind(const char *name, const char *kind, bool infer)
+{
+    char csv[128], png[128];
+    snprintf(csv, sizeof(csv), "%s.csv", name);
+    snprintf(png, sizeof(png), "%s.png", name);
+    bool base_png = strcmp(kind, "study") != 0;
+    if (infer)
+        rd_test_plot_infers(name, kind);
+    rd_plot_opts o = rd_test_plot_opts();
+    o.on_panel = style_hook;
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path(csv), kind, &o), RD_OK);
+    ck_assert_int_gt(rd_test_npanels, 0);
+    if (base_png)
+        rd_test_plot_figure(png, RD_PLOT_PNG);
+    return rd_test_npanels;
+}
+
+/* ---- continuation --------------------------------------------------------- */
+
+/* An S-shaped branch (a hardening resonance): speed w = 500 + 150 x - 600 x^3 rad/s
+ * over amplitude a = (0.55 + x) mm, x in [-0.45, 0.45]; dw/dx = 0 at the folds
+ * x = +-1/sqrt(12), between which the orbit is unstable. Three runs of equal
+ * stability (stable, unstable, stable: solid, dashed, solid, each sharing its first
+ * point with the run before) and the two folds of NAME_bifurcations.csv as one
+ * marker series named by its kind. */
+START_TEST(test_continuation)
+{
+    const double xf = 1 / sqrt(12.0);
+    FILE *fp = rd_test_plot_csv("k_cont.csv");
+    fprintf(fp, "speed[rad/s],amplitude[m],stable,multiplier_max_abs\n");
+    int nst = 0;
+    for (int i = 0; i <= 90; i++) {
+        double x = -0.45 + 0.01 * i, w = 500 + 150 * x - 600 * x * x * x;
+        int st = fabs(x) > xf;
+        nst += st;
+        fprintf(fp, "%.17g,%.17g,%d,%.17g\n", w, 1e-3 * (0.55 + x), st, st ? 0.9 : 1.2);
+    }
+    fclose(fp);
+    fp = rd_test_plot_csv("k_cont_bifurcations.csv");
+    fprintf(fp, "speed[rad/s],kind,multiplier_re,multiplier_im,multiplier_abs,multiplier_"
+                "tolerance,amplitude[m],location_error[rad/s]\n");
+    for (int s = -1; s <= 1; s += 2) {
+        double x = s * xf;
+        fprintf(fp, "%.17g,fold,1,0,1,1e-6,%.17g,1e-3\n", 500 + 150 * x - 600 * x * x * x,
+                1e-3 * (0.55 + x));
+    }
+    fclose(fp);
+    ck_assert_int_eq(draw_kind("k_cont", "continuation", false), 1);
+    const rd_test_panel *p = &rd_test_panels[0];
+    ck_assert_uint_eq(g_ns, 4);
+    ck_assert_int_eq(g_style[0], RD_PLOT_LINE);
+    ck_assert_int_eq(g_style[1], RD_PLOT_DASHED);
+    ck_assert_int_eq(g_style[2], RD_PLOT_LINE);
+    ck_assert_int_eq(g_style[3], RD_PLOT_POINTS);
+    ck_assert_uint_eq(g_n[3], 2);
+    /* every branch point drawn once, plus the shared first points of runs 2 and 3 */
+    ck_assert_uint_eq(g_n[0] + g_n[1] + g_n[2], 91 + 2);
+    ck_assert_uint_eq(g_n[0] + g_n[2], (size_t)nst + 1);
+    ck_assert_msg(strcmp(p->labels, "|stable|unstable|fold|") == 0, "legend %s", p->labels);
+    ck_assert_str_eq(p->ylabel, "amplitude [mm]");
+    ck_assert_str_eq(p->xlabel, "speed [rad/s]");
+    ck_assert(p->legend);
+}
+END_TEST
+
+/* ---- stability_map -------------------------------------------------------- */
+
+/* A 6 x 12 grid of (current, speed): stable below the line w = 600 + 100 I rad/s,
+ * a Neimark-Sacker loss above it, no orbit in the top right corner. One marker
+ * series per class, every grid point in exactly one. */
+START_TEST(test_stability_map)
+{
+    FILE *fp = rd_test_plot_csv("k_smap.csv");
+    fprintf(fp, "current[A],speed[rad/s],converged,stable,multiplier_max_abs,critical_"
+                "multiplier_re,critical_multiplier_im,multiplier_tolerance,amplitude[m],class\n");
+    int count[3] = {0};
+    for (int i = 0; i < 6; i++)
+        for (int k = 0; k < 12; k++) {
+            double I = 0.1 * i, w = 400 + 40.0 * k;
+            int cls = w < 600 + 100 * I ? 0 : (w > 800 && I > 0.25) ? 2 : 1;
+            count[cls]++;
+            static const char *const name[3] = {"stable", "Neimark-Sacker", "no orbit"};
+            fprintf(fp, "%.17g,%.17g,%d,%d,%.17g,0.6,0.8,1e-6,%s,%s\n", I, w, cls != 2, cls == 0,
+                    cls ? 1.1 : 0.8, cls == 2 ? "nan" : "2e-4", name[cls]);
+        }
+    fclose(fp);
+    ck_assert_int_eq(draw_kind("k_smap", "stability_map", false), 1);
+    const rd_test_panel *p = &rd_test_panels[0];
+    ck_assert_uint_eq(g_ns, 3);
+    for (int c = 0; c < 3; c++) {
+        ck_assert_int_eq(g_style[c], RD_PLOT_POINTS);
+        ck_assert_uint_eq(g_n[c], (size_t)count[c]);
+    }
+    ck_assert_msg(strcmp(p->labels, "|stable|Neimark-Sacker|no orbit|") == 0, "legend %s",
+                  p->labels);
+    ck_assert_str_eq(p->xlabel, "speed [rad/s]");
+    ck_assert_str_eq(p->ylabel, "current [A]");
+    ck_assert(p->legend);
+}
+END_TEST
+
+/* ---- study ---------------------------------------------------------------- */
+
+/* 25 points of a 2-input study (support stiffness k, damping c), two results, one
+ * point failed (nan results). Per result a figure of 3 panels: against each
+ * input, then the histogram, whose bars count every finite result once (the step
+ * outline repeats each count: its y values sum to twice the 24 points). */
+START_TEST(test_study)
+{
+    FILE *fp = rd_test_plot_csv("k_study.csv");
+    fprintf(fp, "point,k[N/m],c[N*s/m],status,peak_amplitude[m],peak_speed[rad/s],message\n");
+    for (int i = 0; i < 25; i++) {
+        double k = 1e6 * (1 + i % 5), c = 100.0 * (1 + i / 5);
+        if (i == 7)
+            fprintf(fp, "%d,%.17g,%.17g,failed,nan,nan,no convergence\n", i, k, c);
+        else
+            fprintf(fp, "%d,%.17g,%.17g,ok,%.17g,%.17g,\n", i, k, c, 1e-3 / (1 + c / 200),
+                    sqrt(k / 10.0));
+    }
+    fclose(fp);
+    ck_assert_int_eq(draw_kind("k_study", "study", true), 6);
+    rd_test_plot_figure("k_study_peak_amplitude.png", RD_PLOT_PNG);
+    rd_test_plot_figure("k_study_peak_speed.png", RD_PLOT_PNG);
+    for (int r = 0; r < 2; r++) {
+        const rd_test_panel *in = &rd_test_panels[3 * r], *h = &rd_test_panels[3 * r + 2];
+        ck_assert_str_eq(in->xlabel, "k [MN/m]");
+        ck_assert_str_eq(rd_test_panels[3 * r + 1].xlabel, "c [N·s/m]");
+        ck_assert_str_eq(in->ylabel, r ? "peak_speed [rad/s]" : "peak_amplitude [µm]");
+        ck_assert_str_eq(h->xlabel, in->ylabel); /* the histogram of the result */
+        ck_assert_str_eq(h->ylabel, "points");
+        ck_assert_double_eq(h->ypoints, 2 * 24);
+        ck_assert_uint_eq(in->nline, 25);
+    }
+}
+END_TEST
+
+/* ---- static: deflection and shear_moment ---------------------------------- */
+
+/* Two chained shafts (0.6 m and 0.4 m) of the same EI under their weight per length
+ * q, simply supported at 0 and 1 m: the beam's closed forms (deflection
+ * y = -q z (L^3 - 2 L z^2 + z^3) / (24 EI), slope its derivative, shear q (L/2 - z),
+ * moment q z (L - z) / 2) split between the shafts, each starting at its own
+ * z = 0 (schema §9). A panel per column, a curve per shaft, with a legend. */
+static void write_static(void)
+{
+    const double L = 1.0, q = 60.0, EI = 2e4;
+    FILE *fd = rd_test_plot_csv("k_static.csv"), *fl = rd_test_plot_csv("k_static_loads.csv");
+    fprintf(fd, "z[m],x[m],y[m],tx[rad],ty[rad],shaft,node\n");
+    fprintf(fl, "z[m],shear_x[N],shear_y[N],moment_x[N*m],moment_y[N*m],shaft\n");
+    for (int i = 0; i <= 20; i++) {
+        double z = 0.05 * i;
+        double y = -q * z * (L * L * L - 2 * L * z * z + z * z * z) / (24 * EI);
+        double ty = -q * (L * L * L - 6 * L * z * z + 4 * z * z * z) / (24 * EI);
+        double V = q * (L / 2 - z), M = q * z * (L - z) / 2;
+        const char *sh = z <= 0.6 + 1e-12 ? "sa" : "sb";
+        double zl = z <= 0.6 + 1e-12 ? z : z - 0.6;
+        fprintf(fd, "%.17g,0,%.17g,%.17g,0,%s,n%d\n", zl, y, -ty, sh, i);
+        fprintf(fl, "%.17g,0,%.17g,0,%.17g,%s\n", zl, V, M, sh);
+        if (i == 12) { /* the shared node starts sb */
+            fprintf(fd, "0,0,%.17g,%.17g,0,sb,n12\n", y, -ty);
+            fprintf(fl, "0,0,%.17g,0,%.17g,sb\n", V, M);
+        }
+    }
+    fclose(fd);
+    fclose(fl);
+}
+
+START_TEST(test_deflection_shear_moment)
+{
+    write_static();
+    ck_assert_int_eq(draw_kind("k_static", "deflection", true), 4);
+    /* the largest deflection 5 q L^4 / (384 EI) = 39 µm: in µm; y first */
+    ck_assert_str_eq(rd_test_panels[0].ylabel, "y [µm]");
+    ck_assert_str_eq(rd_test_panels[0].xlabel, "z [mm]");
+    ck_assert_str_eq(rd_test_panels[2].ylabel, "ty [deg]");
+    for (int k = 0; k < 4; k++) {
+        ck_assert_uint_eq(rd_test_panels[k].ns, 2);
+        ck_assert(rd_test_panels[k].legend);
+        ck_assert_str_eq(rd_test_panels[k].labels, "|sa|sb|");
+    }
+    ck_assert_uint_eq(rd_test_panels[0].nline, 13);
+    ck_assert_double_le(rd_test_panels[0].by0, -5 * 60.0 / (384 * 2e4) * 1e6 * 0.99);
+    ck_assert_int_eq(draw_kind("k_static_loads", "shear_moment", true), 4);
+    ck_assert_str_eq(rd_test_panels[0].ylabel, "shear_y [N]");
+    ck_assert_str_eq(rd_test_panels[1].ylabel, "moment_y [N·m]");
+    for (int k = 0; k < 4; k++)
+        ck_assert_uint_eq(rd_test_panels[k].ns, 2);
+}
+END_TEST
+
+/* ---- frf ------------------------------------------------------------------ */
+
+/* The receptance of a single mass H = 1 / (k - m w^2 + i c w) (m = 10 kg, k = 1e6
+ * N/m, zeta 0.05) at two spin speeds (the second 10 % stiffer): Bode amplitude on
+ * log y and phase lag, a curve per speed, then the polar plot of Re, Im: equal
+ * axes in one unit (rd_test_plot_check), the two circles and a legend clear of
+ * both. */
+START_TEST(test_frf)
+{
+    FILE *fp = rd_test_plot_csv("k_frf.csv");
+    fprintf(fp, "speed[rad/s],frequency[rad/s],disc.x.amplitude[m/N],disc.x.phase[rad],"
+                "disc.x.re[m/N],disc.x.im[m/N]\n");
+    for (int s = 0; s < 2; s++)
+        for (int i = 0; i <= 200; i++) {
+            double k = 1e6 * (1 + 0.1 * s), m = 10, c = 2 * 0.05 * sqrt(k * m), w = 2.0 * i;
+            double re = k - m * w * w, im = c * w, d = re * re + im * im;
+            fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", 300 * s, w, 1 / sqrt(d),
+                    atan2(im, re), re / d, -im / d);
+        }
+    fclose(fp);
+    ck_assert_int_eq(draw_kind("k_frf", "frf", true), 3);
+    rd_test_plot_figure("k_frf_polar.png", RD_PLOT_PNG);
+    const rd_test_panel *bode = &rd_test_panels[0], *ph = &rd_test_panels[1],
+                        *po = &rd_test_panels[2];
+    ck_assert_uint_eq(bode->ns, 2);
+    ck_assert(bode->legend);
+    ck_assert_str_eq(ph->ylabel, "phase lag [deg]");
+    /* the first speed's lag from 0 to atan2(c w, k - m w^2) at the last 400 rad/s */
+    const double c0 = 2 * 0.05 * sqrt(1e7), lag = atan2(c0 * 400, 1e6 - 10 * 400.0 * 400.0);
+    ck_assert_double_le(fabs(ph->by0), 1e-9);
+    ck_assert_double_eq_tol(ph->by1, lag * 180 / 3.14159265358979323846, 1e-9);
+    ck_assert_msg(strstr(po->title, "polar"), "title %s", po->title);
+    ck_assert_uint_eq(po->ns, 2);
+    ck_assert(po->legend);
+    /* the first circle: Im from 0 down to -1 / (c w_n) = -10 µm/N at resonance */
+    double top = 1 / (c0 * sqrt(1e5));
+    ck_assert_msg(strstr(po->xlabel, "/N]"), "x label %s", po->xlabel);
+    ck_assert_double_le(po->by0, -top * 1e6 * 0.99);
+    ck_assert_double_le(po->ylo, po->by0);
+}
+END_TEST
+
+static Suite *kinds_suite(void)
+{
+    Suite *s = suite_create("plot_kinds");
+    TCase *tc = tcase_create("kinds");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_continuation);
+    tcase_add_test(tc, test_stability_map);
+    tcase_add_test(tc, test_study);
+    tcase_add_test(tc, test_deflection_shear_moment);
+    tcase_add_test(tc, test_frf);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    int failed = rd_test_run(kinds_suite(), CK_FORK_GETENV);
+    return failed != 0;
+}
