@@ -387,36 +387,12 @@ START_TEST(test_constant_current_equals_parameter)
 }
 END_TEST
 
-/* ---- wiring errors ---- */
-
-static const char *const two_lags = "netlist: 1\n"
-                                    "blocks:\n"
-                                    "  - {name: disc, type: mass.point2, params: {mass: 1 kg}}\n"
-                                    "  - {name: f, type: lag, params: {tau: 1 s}}\n"
-                                    "  - {name: g1, type: gain, params: {k: 2}}\n"
-                                    "connections: [[disc.p, f.s]]\n"
-                                    "signals:\n%s";
-
-static void expect(const char *signals, const char *msg, const rd_override *ov, size_t nov)
-{
-    char buf[4096];
-    snprintf(buf, sizeof buf, two_lags, signals);
-    rd_diag d;
-    rd_diag_init(&d);
-    build_bad(buf, ov, nov, &d);
-    ck_assert_msg(diag_has(&d, msg), "expected: %s", msg);
-    rd_diag_free(&d);
-}
-
-START_TEST(test_wiring_errors)
-{
-    /* a state port cannot be connected (netlist check) */
-    expect("  - [time, f.u]\n  - [f.out, g1.u]\n",
-           "bad.yaml:6:24: error: block 'f' (lag): port 's' is the block's internal signal "
-           "state; it cannot be connected",
-           NULL, 0);
-}
-END_TEST
+/* ---- wiring errors ----
+ * The load-time wiring errors (unknown names, an input wired twice or left
+ * unwired, an algebraic loop, a connected state port) are broken netlists:
+ * tests/netlists/signal_*.yaml, checked by test_cli through `rotordyn check`.
+ * The ones that need --set stay here (that harness runs check without
+ * arguments). */
 
 static const char *const wires = "netlist: 1\n"
                                  "blocks:\n"
@@ -439,45 +415,9 @@ static void expect_w(const char *signals, const char *msg, const rd_override *ov
     rd_diag_free(&d);
 }
 
-START_TEST(test_wiring_errors2)
+START_TEST(test_wiring_set_and_loop)
 {
     static const char *const ok = "  - [disc.x, f.u, g1.u]\n  - [g1.out, g2.u]\n";
-    /* unknown source block, with a did-you-mean */
-    expect_w("  - [dsc.x, f.u, g1.u]\n  - [g1.out, g2.u]\n",
-             "bad.yaml:10:6: error: signals: 'dsc.x': no block named 'dsc'; did you mean "
-             "'disc'?",
-             NULL, 0);
-    /* unknown reserved source */
-    expect_w("  - [tme, f.u, g1.u]\n  - [g1.out, g2.u]\n",
-             "bad.yaml:10:6: error: signals: unknown source 'tme'; did you mean 'time'?", NULL, 0);
-    /* unknown signal of a block */
-    expect_w("  - [disc.x, f.u, g1.u]\n  - [g1.ot, g2.u]\n",
-             "bad.yaml:11:6: error: signals: 'g1.ot': block 'g1' (gain) has no signal 'ot'; "
-             "did you mean 'out'?",
-             NULL, 0);
-    /* unknown input, with the list */
-    expect_w("  - [disc.x, f.v, g1.u]\n  - [g1.out, g2.u]\n",
-             "bad.yaml:10:14: error: signals: 'f.v': block 'f' (lag) has no input 'v' (inputs: u)",
-             NULL, 0);
-    /* unknown destination block */
-    expect_w("  - [disc.x, f.u, g1.u]\n  - [g1.out, g3.u]\n",
-             "bad.yaml:11:14: error: signals: 'g3.u': unknown block 'g3'; did you mean 'g1'?", NULL,
-             0);
-    /* an input wired twice */
-    expect_w("  - [disc.x, f.u, g1.u]\n  - [g1.out, g2.u]\n  - [time, f.u]\n",
-             "bad.yaml:12:12: error: signals: input 'f.u' is wired twice (first at line 10, col "
-             "14)",
-             NULL, 0);
-    /* an input without default left unwired */
-    expect_w("  - [disc.x, f.u]\n  - [g1.out, g2.u]\n",
-             "bad.yaml:6:5: error: block 'g1' (gain): input 'u' is not wired and has no "
-             "default; wire it in signals: ([SOURCE, g1.u])",
-             NULL, 0);
-    /* an algebraic loop */
-    expect_w("  - [disc.x, f.u]\n  - [g1.out, g2.u]\n  - [g2.out, g1.u]\n",
-             "error: signals: algebraic loop (outputs that depend directly on their inputs, no "
-             "state between): g2 -> g1 -> g2",
-             NULL, 0);
     /* a lag in the loop breaks it: that builds */
     char buf[4096];
     snprintf(buf, sizeof buf, wires, "  - [f.out, g1.u]\n  - [g1.out, g2.u]\n  - [g2.out, f.u]\n");
@@ -745,8 +685,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_wire_jacobian);
     tcase_add_test(tc, test_schedule_two_knots);
     tcase_add_test(tc, test_runup_metrics);
-    tcase_add_test(tc, test_wiring_errors);
-    tcase_add_test(tc, test_wiring_errors2);
+    tcase_add_test(tc, test_wiring_set_and_loop);
     tcase_add_test(tc, test_set_wired_mrd_current);
     suite_add_tcase(s, tc);
     return s;
