@@ -233,7 +233,8 @@ static bool speed_table(const rd_block *b, rd_speed_table *t)
     const bearing_linear *s = b->inst;
     if (!s->table)
         return false;
-    *t = (rd_speed_table){s->w[0], s->w[s->n - 1], s->strict, s->line, s->col};
+    *t = (rd_speed_table){
+        .lo = s->w[0], .hi = s->w[s->n - 1], .strict = s->strict, .line = s->line, .col = s->col};
     return true;
 }
 

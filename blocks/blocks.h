@@ -14,6 +14,7 @@ extern const rd_block_type rd_block_disc_rigid;
 extern const rd_block_type rd_block_mass_point2;
 extern const rd_block_type rd_block_spring_linear;
 extern const rd_block_type rd_block_bearing_linear;
+extern const rd_block_type rd_block_bearing_journal;
 extern const rd_block_type rd_block_spring_squirrel_cage;
 extern const rd_block_type rd_block_spring_cubic;
 extern const rd_block_type rd_block_damper_linear;

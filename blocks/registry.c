@@ -17,6 +17,7 @@ static const rd_block_type *const registry[] = {
     &rd_block_bearing_ball,
     &rd_block_load_point,
     &rd_block_bearing_linear,
+    &rd_block_bearing_journal,
     &rd_block_mrd_squeeze_film,
     &rd_block_actuator_force,
     &rd_block_coil_rl,

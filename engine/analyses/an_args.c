@@ -119,8 +119,12 @@ int rd_an_values(const rd_an_env *env, const rd_node *an, const char *key, rd_di
     return rc;
 }
 
-int rd_an_check_speeds(const rd_an_env *env, const rd_node *at, const char *what, const double *w,
-                       size_t n, rd_diag *d)
+/* rd_an_check_speeds for the linear analyses and static (time_domain false),
+ * or for a time-domain speed profile: a block whose range has a reason of its
+ * own (t.why: a journal bearing's speeds > 0) refuses only linear speeds, since
+ * its nonlinear force holds at any speed. */
+static int check_speeds(const rd_an_env *env, const rd_node *at, const char *what, const double *w,
+                        size_t n, bool time_domain, rd_diag *d)
 {
     if (!env->m || n == 0)
         return RD_OK;
@@ -132,6 +136,14 @@ int rd_an_check_speeds(const rd_an_env *env, const rd_node *at, const char *what
         rd_speed_table t;
         if (!rd_model_block_speed_table(env->m, i, &t) || !t.strict || (lo >= t.lo && hi <= t.hi))
             continue;
+        if (t.why && time_domain)
+            continue;
+        if (t.why) {
+            rd_node_error(d, at, "%s: %.6g rad/s: block '%s': %s", what, lo < t.lo ? lo : hi,
+                          env->m->blocks[i].b.name, t.why);
+            rc = RD_EINVAL;
+            continue;
+        }
         rd_node_error(d, at,
                       "%s: %.6g rad/s is outside the speeds %.6g..%.6g rad/s of block '%s' "
                       "(its speeds: at line %d, column %d) and its extrapolate is error; analyse "
@@ -143,6 +155,12 @@ int rd_an_check_speeds(const rd_an_env *env, const rd_node *at, const char *what
     return rc;
 }
 
+int rd_an_check_speeds(const rd_an_env *env, const rd_node *at, const char *what, const double *w,
+                       size_t n, rd_diag *d)
+{
+    return check_speeds(env, at, what, w, n, false, d);
+}
+
 static int speed_parse(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp,
                        rd_diag *d);
 
@@ -152,9 +170,21 @@ int rd_an_check_linear_speeds(const rd_an_env *env, const rd_node *an, const cha
     const rd_node *at = rd_node_get(an, key);
     int rc = rd_an_check_speeds(env, at ? at : an, key, w, n, d);
     static const double rest = 0.0;
-    if (about_static)
-        rc |= rd_an_check_speeds(env, rd_node_get(an, "about"), "about: static (at rest)", &rest, 1,
-                                 d);
+    if (about_static) /* a journal's equilibrium is solved at each speed instead */
+        rc |= check_speeds(env, rd_node_get(an, "about"), "about: static (at rest)", &rest, 1, true,
+                           d);
+    const rd_model *m = env->m;
+    for (size_t i = 0; m && m->gravity[0] == 0.0 && m->gravity[1] == 0.0 && i < m->nblocks; i++) {
+        rd_speed_table t;
+        if (!rd_model_block_speed_table(m, i, &t) || !t.equilibrium)
+            continue;
+        rd_node_error(d, an,
+                      "block '%s' takes its coefficients from the static equilibrium under "
+                      "gravity at each speed, and the model has no gravity: give "
+                      "environment: {gravity: ...} or the bearing's load:",
+                      m->blocks[i].b.name);
+        rc = RD_EINVAL;
+    }
     return rc;
 }
 
@@ -163,7 +193,7 @@ static int speed_in_tables(const rd_an_env *env, const rd_node *n, const char *k
                            const rd_speed *sp, bool ramp, rd_diag *d)
 {
     const double w[2] = {sp->w0, ramp ? sp->w1 : sp->w0};
-    return rd_an_check_speeds(env, n, key, w, 2, d);
+    return check_speeds(env, n, key, w, 2, true, d);
 }
 
 int rd_an_speed(const rd_an_env *env, const rd_node *an, const char *key, rd_speed *sp, rd_diag *d)

@@ -195,9 +195,14 @@ int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const 
     for (size_t i = 0; i < m->nblocks; i++) {
         rd_mblock *mb = &m->blocks[i];
         size_t n = mb->b.ndof;
-        if (sel != RD_LIN_ALL && rd_model_block_speed_table(m, i, NULL) != (sel == RD_LIN_TABLED))
+        bool tabled_sel = sel == RD_LIN_TABLED || sel == RD_LIN_TABLED_STATE;
+        if (sel != RD_LIN_ALL && rd_model_block_speed_table(m, i, NULL) != tabled_sel)
             continue;
         gather(mb, m->qbuf, m->vbuf, m->abuf);
+        if (sel == RD_LIN_TABLED && mb->b.type->linear_point &&
+            mb->b.type->linear_point(&mb->b, c, mb->q))
+            for (size_t k = 0; k < n; k++)
+                mb->v[k] = mb->a[k] = 0.0; /* the block's own point (block.h) */
         int rc = rd__block_jacobian(mb, c);
         if (rc != 0)
             return rc;
@@ -214,5 +219,6 @@ int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const 
             }
         }
     }
-    return sel == RD_LIN_TABLED ? 0 : rd__wires_linearise(m, c, K, C, M);
+    return sel == RD_LIN_TABLED || sel == RD_LIN_TABLED_STATE ? 0
+                                                              : rd__wires_linearise(m, c, K, C, M);
 }

@@ -73,8 +73,16 @@ int rd_linear_at_speed(rd_linear *lin, double omega)
     c.omega = omega;
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
-    if (rd_model_linearise_sel(m, &c, lin->q0, NULL, NULL, lin->Kt, lin->Ct, lin->Mt,
-                               RD_LIN_TABLED))
+    const double *qp = lin->q0;
+    if (lin->equil && omega > 0.0) { /* at rest there is none: the journals are centred */
+        int rc = rd__linear_equilibrium(lin, omega, lin->qw, lin->errbuf, sizeof(lin->errbuf));
+        if (rc != RD_OK) {
+            lin->errmsg = lin->errbuf;
+            return rc;
+        }
+        qp = lin->qw;
+    }
+    if (rd_model_linearise_sel(m, &c, qp, NULL, NULL, lin->Kt, lin->Ct, lin->Mt, RD_LIN_TABLED))
         return RD_ESOLVER;
     size_t nn = (size_t)lin->n * (size_t)lin->n;
     for (size_t k = 0; k < nn; k++) {
@@ -112,7 +120,18 @@ int rd_linearise(rd_model *m, bool about_static, rd_linear *lin)
     c.gravity[0] = m->gravity[0];
     c.gravity[1] = m->gravity[1];
     lin->about_static = about_static;
-    if (rc == RD_OK && about_static) {
+    bool why_blocks = false; /* a journal bearing: no equilibrium at rest (block.h speed_table) */
+    for (size_t i = 0; i < m->nblocks; i++) {
+        rd_speed_table t;
+        if (rd_model_block_speed_table(m, i, &t)) {
+            lin->equil = lin->equil || t.equilibrium;
+            why_blocks = why_blocks || t.why != NULL;
+        }
+    }
+    lin->equil = lin->equil || (about_static && why_blocks);
+    if (rc == RD_OK && lin->equil && !(lin->qw = calloc((size_t)n + 1, sizeof(double))))
+        rc = RD_ENOMEM;
+    if (rc == RD_OK && about_static && !why_blocks) {
         rc = rd_static_solve(m, &c, lin->q0, &lin->stat, lin->errbuf, sizeof(lin->errbuf));
         if (rc != RD_OK)
             lin->errmsg = lin->errbuf;
@@ -203,6 +222,7 @@ void rd_linear_free(rd_linear *lin)
     free(lin->Kt);
     free(lin->Ct);
     free(lin->Mt);
+    free(lin->qw);
     memset(lin, 0, sizeof(*lin));
 }
 

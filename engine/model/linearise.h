@@ -51,7 +51,25 @@ typedef struct rd_linear {
     double *Kb, *C0b, *Mb; /* n x n, owned; NULL when ntabled == 0 */
     double *Kt, *Ct, *Mt;  /* n x n scratch, owned; NULL when ntabled == 0 */
     rd_model *model;       /* borrowed, for rd_linear_at_speed */
+    /* The static equilibrium at each speed (rd__linear_equilibrium): wanted by
+     * a speed_table block with `equilibrium` (a journal bearing without
+     * `load:`), or by about: static on a model with a block whose speed range
+     * has a reason (t.why). Its tabled blocks are then linearised at qw, the
+     * equilibrium at `omega`, instead of at q0. */
+    bool equil;
+    double *qw; /* n + 1, owned; NULL without equil */
 } rd_linear;
+
+/* rd__linear_equilibrium - (model layer, for rd_linear_at_speed) the static
+ * equilibrium q (n) at spin speed omega > 0 [rad/s] of the model whose
+ * speed-tabled blocks keep their full nonlinear force while the others are
+ * lin's linear system about q0 (K at omega = 0, plus omega K1), loaded by the
+ * others' residual at q0 under gravity at omega = 0 (their weight: neither an
+ * unbalance nor any other speed-dependent load). A continuation in that load
+ * from q0 (s: 0 -> 1) with Newton steps on the tabled blocks' own tangents.
+ * Returns RD_OK, RD_ESOLVER (no equilibrium: the reason in why, len bytes), or
+ * RD_ENOMEM. */
+int rd__linear_equilibrium(rd_linear *lin, double omega, double *q, char *why, size_t len);
 
 /* rd_linear_at_speed - put K, C0, M of lin at spin speed omega [rad/s]: the
  * tabulated blocks' tangents at lin->q0 and omega (their coefficients

@@ -124,7 +124,12 @@ int rd_model_linearise(rd_model *m, const rd_ctx *c, const double *q, const doub
 
 /* Which blocks rd_model_linearise_sel takes: all; those without a speed
  * table (block.h speed_table), with the signal wires; those with one only. */
-typedef enum { RD_LIN_ALL, RD_LIN_UNTABLED, RD_LIN_TABLED } rd_lin_sel;
+typedef enum {
+    RD_LIN_ALL,
+    RD_LIN_UNTABLED,
+    RD_LIN_TABLED,      /* each at its linear_point when it has one (block.h) */
+    RD_LIN_TABLED_STATE /* the same blocks, each at the state given */
+} rd_lin_sel;
 
 /* rd_model_linearise_sel - rd_model_linearise over the blocks sel picks. */
 int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const double *v,

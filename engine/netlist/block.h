@@ -165,6 +165,14 @@ typedef struct rd_speed_table {
     double lo, hi;
     bool strict;
     int line, col;
+    /* equilibrium: the block's tangent is meant about the model's static
+     * equilibrium at each speed (a journal bearing carries no load at rest and
+     * its stiffness comes from the eccentricity the load gives at that speed):
+     * the linear analyses solve that equilibrium at every speed
+     * (model/linearise.h). why: when not NULL, the sentence an analysis quotes
+     * for a speed outside [lo, hi] instead of naming a table. */
+    bool equilibrium;
+    const char *why;
 } rd_speed_table;
 
 typedef struct rd_block rd_block;
@@ -365,6 +373,13 @@ struct rd_block_type {
      * the analyses' job, at parse time, with a located error. Optional:
      * without it a block is taken as affine in omega. */
     bool (*speed_table)(const rd_block *b, rd_speed_table *t);
+
+    /* linear_point - the local state q (ndof; v = a = 0) about which the
+     * linear analyses take the tangent of a speed_table block at spin state c,
+     * when the block fixes it itself (a journal bearing given its static load:
+     * the journal's equilibrium under that load at c->omega): true and q
+     * written; false: the model's linearisation point. Optional. */
+    bool (*linear_point)(const rd_block *b, const rd_ctx *c, double *q);
 };
 
 /* rd_block_in - value of input i of b: the wire's when it is wired, else

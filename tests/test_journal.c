@@ -1,0 +1,368 @@
+/* test_journal.c - `bearing.journal` (models/journal_film.h, docs/bearings.md):
+ * the short-bearing film against its closed forms (load and attitude angle vs
+ * eccentricity, the eight linearised coefficients), against a direct
+ * integration of the pressure over the positive arc, the analytic tangent
+ * against central differences, and the engine's linearisation at the static
+ * equilibrium of each speed (with `load:` and under gravity).
+ *
+ * Tolerances. The film's force is a cosine-clustered midpoint sum over the
+ * half-arc (models/mrd_film.c); for the smooth integrands of a Newtonian film
+ * its error falls like n^-4 (measured, docs/bearings.md): with n nodes the
+ * error is bounded by the Richardson estimate 16/15 |X(n) - X(2n)|, taken
+ * here with a factor 4 of margin (QUAD_MARGIN). Central differences of step h
+ * err by h^2 X'''/6 ~ (h/h_min)^2 X, h_min = (1 - eps) c the thinnest film.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/rd_status.h"
+#include "blocks/blocks.h"
+#include "cli/cli_out.h"
+#include "model/linearise.h"
+#include "models/journal_film.h"
+#include "support/rd_test.h"
+
+#define TMPDIR RD_BINARY_DIR "/tests/journal_tmp"
+#define QUAD_MARGIN 4.0
+
+static const double pi = 3.14159265358979323846;
+
+/* A test bearing: D = 100 mm, L = 50 mm (L/D = 0.5), c = 100 um, 20 mPa s. */
+static rd_journal_params bearing(rd_journal_cavitation cav, int nodes)
+{
+    return (rd_journal_params){0.05, 0.05, 1e-4, 0.02, cav, nodes};
+}
+
+/* mu omega R L^3 / c^2: the short bearing's force scale [N]. */
+static double scale(const rd_journal_params *p, double omega)
+{
+    return p->viscosity * omega * p->radius * pow(p->length, 3) / (p->clearance * p->clearance);
+}
+
+static void force(const rd_journal_params *p, double omega, const double d[2], const double v[2],
+                  double f[2], double J[2][4])
+{
+    rd_journal_film j;
+    ck_assert_int_eq(rd_journal_film_init(&j, p), 0);
+    rd_journal_force(&j, omega, d, v, f, J);
+    rd_journal_film_free(&j);
+}
+
+/* The Richardson bound of the n-node force's quadrature error, per component. */
+static double quad_tol(rd_journal_params p, double omega, const double d[2], const double v[2])
+{
+    double f1[2], f2[2];
+    force(&p, omega, d, v, f1, NULL);
+    p.nodes *= 2;
+    force(&p, omega, d, v, f2, NULL);
+    return QUAD_MARGIN * 16.0 / 15.0 * fmax(fabs(f1[0] - f2[0]), fabs(f1[1] - f2[1]));
+}
+
+/* The journal at eccentricity eps along +x, at rest relative to the housing:
+ * Ocvirk's closed forms (Childs 1993, ch. 3; pi film over 0 < theta < pi)
+ *     F_r = -S eps^2 / (1 - eps^2)^2              along +x (towards the centre),
+ *     F_t =  S pi eps / (4 (1 - eps^2)^(3/2))     along +y (the spin's sense),
+ * S = mu omega R L^3 / c^2, so W = sqrt(F_r^2 + F_t^2) and the attitude angle
+ * tan(phi) = F_t / |F_r| = pi sqrt(1 - eps^2) / (4 eps); the 2pi film has
+ * F_r = 0 and twice F_t. */
+START_TEST(test_load_eccentricity)
+{
+    const double omega = 300.0, eps[] = {0.05, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95};
+    for (int cav = 0; cav < 2; cav++) {
+        rd_journal_params p = bearing(cav, 128);
+        double S = scale(&p, omega);
+        for (size_t k = 0; k < sizeof(eps) / sizeof(eps[0]); k++) {
+            double e = eps[k], o = 1.0 - e * e, d[2] = {e * p.clearance, 0.0}, v[2] = {0, 0};
+            double f[2], fr = -S * e * e / (o * o), ft = S * pi * e / (4.0 * o * sqrt(o));
+            if (cav == RD_JOURNAL_2PI)
+                fr = 0.0, ft *= 2.0;
+            force(&p, omega, d, v, f, NULL);
+            double tol = quad_tol(p, omega, d, v) + 1e-13 * S;
+            ck_assert_msg(fabs(f[0] - fr) <= tol && fabs(f[1] - ft) <= tol,
+                          "cav %d eps %g: F = (%.9g, %.9g), closed form (%.9g, %.9g), tol %.3g",
+                          cav, e, f[0], f[1], fr, ft, tol);
+            /* the load capacity the model states (its equilibrium guess) */
+            ck_assert(fabs(rd_journal_short_load(cav, e) * S - hypot(fr, ft)) <=
+                      1e-12 * hypot(fr, ft));
+            if (cav == RD_JOURNAL_PI)
+                ck_assert(fabs(atan2(f[1], -f[0]) - atan2(pi * sqrt(o), 4.0 * e)) <=
+                          tol / hypot(fr, ft));
+        }
+    }
+}
+END_TEST
+
+/* The force against a direct integration of the short-bearing pressure,
+ * P(theta) = integral of p over z = mu L^3 s / h^3 (s = -dh/dt - (omega/2)
+ * dh/dtheta, h = c - dx cos - dy sin), over the arc where s > 0 (pi film) or
+ * the whole circle (2pi), F = -R integral P (cos, sin) dtheta: a plain midpoint
+ * rule of NQ points over [0, 2 pi), error O(NQ^-2) from the kink of max(s, 0)
+ * at the arc's ends (~ (2 pi/NQ)^2 of F for an O(1) arc), for a general state
+ * with squeeze and whirl. */
+#define NQ 400000
+START_TEST(test_direct_integration)
+{
+    const double omega = 250.0;
+    const double states[][4] = {{3e-5, -5e-5, 2e-3, 1e-3},
+                                {-6e-5, 2e-5, -4e-3, 6e-3},
+                                {7e-5, 5e-5, 0.0, 0.0},
+                                {1e-5, 0.0, 0.0, -1.5e-3}};
+    for (int cav = 0; cav < 2; cav++)
+        for (size_t k = 0; k < sizeof(states) / sizeof(states[0]); k++) {
+            rd_journal_params p = bearing(cav, 128);
+            const double *s4 = states[k], d[2] = {s4[0], s4[1]}, v[2] = {s4[2], s4[3]};
+            double fx = 0.0, fy = 0.0, dth = 2.0 * pi / NQ;
+            for (int i = 0; i < NQ; i++) {
+                double th = (i + 0.5) * dth, cs = cos(th), sn = sin(th);
+                double h = p.clearance - d[0] * cs - d[1] * sn;
+                double hdot = -v[0] * cs - v[1] * sn, hth = d[0] * sn - d[1] * cs;
+                double s = -hdot - 0.5 * omega * hth;
+                if (cav == RD_JOURNAL_PI && s <= 0.0)
+                    continue;
+                double P = p.viscosity * pow(p.length, 3) * s / (h * h * h);
+                fx -= p.radius * P * cs * dth;
+                fy -= p.radius * P * sn * dth;
+            }
+            double f[2];
+            force(&p, omega, d, v, f, NULL);
+            double F = hypot(fx, fy);
+            double tol = quad_tol(p, omega, d, v) + 10.0 * pow(dth, 2) * F + 1e-12 * F;
+            ck_assert_msg(fabs(f[0] - fx) <= tol && fabs(f[1] - fy) <= tol,
+                          "cav %d state %zu: F = (%.10g, %.10g), direct (%.10g, %.10g), tol %.3g",
+                          cav, k, f[0], f[1], fx, fy, tol);
+        }
+}
+END_TEST
+
+/* The analytic tangent of the node sum against central differences of the
+ * force, steps h = 1e-5 c and 1e-5 c omega. */
+START_TEST(test_tangent_fd)
+{
+    const double omega = 400.0;
+    const double states[][4] = {
+        {3e-5, -5e-5, 2e-3, 1e-3}, {-6e-5, 2e-5, -4e-3, 6e-3}, {7e-5, 5e-5, 0.0, 0.0}};
+    for (int cav = 0; cav < 2; cav++)
+        for (size_t k = 0; k < sizeof(states) / sizeof(states[0]); k++) {
+            rd_journal_params p = bearing(cav, 128);
+            double x[4], J[2][4], f[2], fp[2], fm[2];
+            memcpy(x, states[k], sizeof(x));
+            force(&p, omega, x, x + 2, f, J);
+            double hmin = p.clearance - hypot(x[0], x[1]), jmax = 0.0;
+            for (int j = 0; j < 4; j++) {
+                double h = 1e-5 * p.clearance * (j < 2 ? 1.0 : omega), xs = x[j], col[2];
+                x[j] = xs + h;
+                force(&p, omega, x, x + 2, fp, NULL);
+                x[j] = xs - h;
+                force(&p, omega, x, x + 2, fm, NULL);
+                x[j] = xs;
+                col[0] = (fp[0] - fm[0]) / (2 * h), col[1] = (fp[1] - fm[1]) / (2 * h);
+                /* truncation ~ (h/hmin)^2 of the column's scale */
+                double sc = hypot(f[0], f[1]) / (j < 2 ? hmin : hmin * omega);
+                double tol = 10.0 * pow(1e-5 * p.clearance / hmin, 2) * sc + 1e-9 * sc;
+                for (int i = 0; i < 2; i++) {
+                    ck_assert_msg(fabs(J[i][j] - col[i]) <= tol,
+                                  "cav %d state %zu: J[%d][%d] = %.10g, FD %.10g, tol %.3g", cav, k,
+                                  i, j, J[i][j], col[i], tol);
+                    jmax = fmax(jmax, fabs(J[i][j]));
+                }
+            }
+            ck_assert(jmax > 0.0);
+        }
+}
+END_TEST
+
+/* Friswell, Penny, Garvey and Lees, Dynamics of Rotating Machines (2010),
+ * §5.5.1: the short pi-film bearing's coefficients at eccentricity eps, in the
+ * frame (x, y) with the static load W on the journal along -y and the spin
+ * about +z: K = (W / c) a, C = (W / (c omega)) b, h0 = (pi^2 (1 - eps^2) +
+ * 16 eps^2)^(-3/2), s = sqrt(1 - eps^2) (the derivatives of Ocvirk's forces at
+ * the equilibrium). Order xx, xy, yx, yy. */
+static void friswell(double e, double a[4], double b[4])
+{
+    double e2 = e * e, s = sqrt(1.0 - e2), p2 = pi * pi;
+    double h0 = 1.0 / pow(p2 * (1.0 - e2) + 16.0 * e2, 1.5);
+    a[0] = h0 * 4.0 * (p2 * (2.0 - e2) + 16.0 * e2);
+    a[1] = h0 * pi * (p2 * (1.0 - e2) * (1.0 - e2) - 16.0 * e2 * e2) / (e * s);
+    a[2] = -h0 * pi * (p2 * (1.0 - e2) * (1.0 + 2.0 * e2) + 32.0 * e2 * (1.0 + e2)) / (e * s);
+    a[3] = h0 * 4.0 * (p2 * (1.0 + 2.0 * e2) + 32.0 * e2 * (1.0 + e2) / (1.0 - e2));
+    b[0] = h0 * 2.0 * pi * s * (p2 * (1.0 + 2.0 * e2) - 16.0 * e2) / e;
+    b[1] = b[2] = -h0 * 8.0 * (p2 * (1.0 + 2.0 * e2) - 16.0 * e2);
+    b[3] = h0 * 2.0 * pi * (p2 * (1.0 - e2) * (1.0 - e2) + 48.0 * e2) / (e * s);
+}
+
+/* The model's equilibrium and tangent there against Friswell's coefficients. */
+START_TEST(test_coefficients_closed_form)
+{
+    const double omega = 300.0, eps[] = {0.1, 0.3, 0.5, 0.7, 0.9};
+    rd_journal_params p = bearing(RD_JOURNAL_PI, 128);
+    rd_journal_film j;
+    ck_assert_int_eq(rd_journal_film_init(&j, &p), 0);
+    for (size_t k = 0; k < sizeof(eps) / sizeof(eps[0]); k++) {
+        double W = scale(&p, omega) * rd_journal_short_load(RD_JOURNAL_PI, eps[k]);
+        double w[2] = {0.0, -W}, d[2], v[2] = {0, 0}, f[2], J[2][4], a[4], b[4];
+        ck_assert_int_eq(rd_journal_equilibrium(&j, omega, w, d), 0);
+        double e = hypot(d[0], d[1]) / p.clearance;
+        rd_journal_force(&j, omega, d, v, f, J);
+        friswell(e, a, b);
+        /* the equilibrium's eccentricity and the tangent carry the quadrature
+         * error of the force (relative, at most that of F at this eps) */
+        double rel = quad_tol(p, omega, d, v) / W + 1e-9;
+        ck_assert_msg(fabs(e - eps[k]) <= rel * (1.0 - eps[k]), "eps %g: equilibrium at %.9g",
+                      eps[k], e);
+        double amax = 0.0, bmax = 0.0;
+        for (int i = 0; i < 4; i++)
+            amax = fmax(amax, fabs(a[i])), bmax = fmax(bmax, fabs(b[i]));
+        for (int i = 0; i < 4; i++) {
+            double kk = -J[i / 2][i % 2] * p.clearance / W;
+            double cc = -J[i / 2][2 + i % 2] * p.clearance * omega / W;
+            /* d/d eps of the force's relative error: one more power of 1/(1-eps) */
+            double tol = 10.0 * rel / (1.0 - e);
+            ck_assert_msg(fabs(kk - a[i]) <= tol * amax, "eps %g: a[%d] = %.9g, closed %.9g", e, i,
+                          kk, a[i]);
+            ck_assert_msg(fabs(cc - b[i]) <= tol * bmax, "eps %g: b[%d] = %.9g, closed %.9g", e, i,
+                          cc, b[i]);
+        }
+    }
+    rd_journal_film_free(&j);
+}
+END_TEST
+
+/* ---- the block in the engine ---- */
+
+/* A rigid rotor's journal: a point mass of 400 kg on one test bearing (the
+ * cylindrical mode of a symmetric 800 kg rigid rotor on two). ENV the
+ * environment line, BRG extra bearing params, ANALYSES the analyses. */
+static const char *rotor_fmt = "netlist: 1\n"
+                               "%s"
+                               "blocks:\n"
+                               "  - {name: rotor, type: mass.point2, params: {mass: 400 kg}}\n"
+                               "  - {name: brg, type: bearing.journal, params: {diameter: 100 mm, "
+                               "length: 50 mm, clearance: 0.1 mm, viscosity: 20 mPa*s%s}}\n"
+                               "connections:\n"
+                               "  - [rotor.p, brg.journal]\n"
+                               "  - [ground, brg.housing]\n"
+                               "analyses:\n%s";
+#define ROTOR_MASS 400.0
+#define GRAV "environment: {gravity: [0, -9.81 m/s^2]}\n"
+
+static const char *write_rotor(const char *name, const char *env, const char *brg,
+                               const char *analyses)
+{
+    static char path[512];
+    char text[2048], file[128];
+    snprintf(text, sizeof(text), rotor_fmt, env, brg, analyses);
+    snprintf(file, sizeof(file), "%s.yaml", name);
+    snprintf(path, sizeof(path), "%s", rd_test_write(TMPDIR, file, text));
+    return path;
+}
+
+/* eps of the closed-form short pi-film bearing carrying W at omega. */
+static double eps_of_load(const rd_journal_params *p, double omega, double W)
+{
+    double lo = 0.0, hi = 0.999, S = scale(p, omega);
+    for (int k = 0; k < 100; k++) {
+        double mid = 0.5 * (lo + hi);
+        *(rd_journal_short_load(RD_JOURNAL_PI, mid) * S < W ? &lo : &hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* The engine's linear system at speed omega (rd_linear_at_speed: the
+ * equilibrium under gravity, or the bearing's own under load:) against the
+ * closed-form coefficients at the closed-form eccentricity of W = m g. */
+static void check_linear(const char *name, const char *env, const char *brg, double omega)
+{
+    rd_model *m = rd_test_model(write_rotor(name, env, brg, ""), NULL, 0);
+    rd_linear lin;
+    ck_assert_int_eq(rd_linearise(m, false, &lin), RD_OK);
+    ck_assert_int_eq(lin.n, 2);
+    ck_assert_int_eq(rd_linear_at_speed(&lin, omega), RD_OK);
+    rd_journal_params p = bearing(RD_JOURNAL_PI, 128);
+    double W = ROTOR_MASS * 9.81, e = eps_of_load(&p, omega, W), a[4], b[4];
+    friswell(e, a, b);
+    /* the quadrature error at this state (the equilibrium's), as above */
+    double phi = atan2(pi * sqrt(1.0 - e * e), 4.0 * e);
+    double d[2] = {e * p.clearance * sin(phi), -e * p.clearance * cos(phi)}, v[2] = {0, 0};
+    double tol = 10.0 * (quad_tol(p, omega, d, v) / W + 1e-9) / (1.0 - e);
+    double amax = 0.0, bmax = 0.0;
+    for (int i = 0; i < 4; i++)
+        amax = fmax(amax, fabs(a[i])), bmax = fmax(bmax, fabs(b[i]));
+    for (int i = 0; i < 4; i++) {
+        double kk = lin.K[i] * p.clearance / W, cc = lin.C0[i] * p.clearance * omega / W;
+        ck_assert_msg(fabs(kk - a[i]) <= tol * amax, "%s: a[%d] = %.9g, closed form %.9g", name, i,
+                      kk, a[i]);
+        ck_assert_msg(fabs(cc - b[i]) <= tol * bmax, "%s: b[%d] = %.9g, closed form %.9g", name, i,
+                      cc, b[i]);
+    }
+    ck_assert(lin.M[0] == ROTOR_MASS && lin.M[3] == ROTOR_MASS);
+    rd_linear_free(&lin);
+    rd_model_free(&m);
+}
+
+START_TEST(test_linear_under_gravity)
+{
+    check_linear("lin_gravity", GRAV, "", 600.0);
+    check_linear("lin_gravity_slow", GRAV, "", 150.0);
+}
+END_TEST
+
+START_TEST(test_linear_with_load)
+{
+    check_linear("lin_load", "", ", load: 3924 N", 600.0);
+    /* load: along gravity when there is one: the same equilibrium */
+    check_linear("lin_load_grav", GRAV, ", load: 3924 N", 600.0);
+}
+END_TEST
+
+static int run(const char *name, const char *env, const char *brg, const char *analyses)
+{
+    char dir[512];
+    snprintf(dir, sizeof(dir), "%s/%s", TMPDIR, name);
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = write_rotor(name, env, brg, analyses),
+                     .outdir = dir,
+                     .no_plots = true,
+                     .quiet = true};
+    return rd_cli_run(&o);
+}
+
+/* Neither gravity nor load: refused at check time; speed 0: refused; with
+ * gravity the same modal analysis runs. */
+START_TEST(test_refusals)
+{
+    const char *an = "  - {name: m, type: modal, speeds: [300 rad/s, 600 rad/s], modes: 2}\n";
+    ck_assert_int_ne(run("no_load", "", "", an), 0);
+    ck_assert_int_eq(run("with_gravity", GRAV, "", an), 0);
+    ck_assert_int_eq(run("with_load", "", ", load: 3924 N", an), 0);
+    ck_assert_int_ne(run("at_rest", GRAV, "",
+                         "  - {name: m, type: modal, speeds: [0 rad/s, 600 rad/s], modes: 2}\n"),
+                     0);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("journal");
+    TCase *tc = tcase_create("film");
+    tcase_add_test(tc, test_load_eccentricity);
+    tcase_add_test(tc, test_direct_integration);
+    tcase_add_test(tc, test_tangent_fd);
+    tcase_add_test(tc, test_coefficients_closed_form);
+    suite_add_tcase(s, tc);
+    TCase *te = tcase_create("engine");
+    tcase_add_test(te, test_linear_under_gravity);
+    tcase_add_test(te, test_linear_with_load);
+    tcase_add_test(te, test_refusals);
+    tcase_set_timeout(te, 60);
+    suite_add_tcase(s, te);
+    return s;
+}
+
+int main(void)
+{
+    return rd_test_run(suite(), CK_FORK_GETENV) ? EXIT_FAILURE : EXIT_SUCCESS;
+}
