@@ -35,6 +35,7 @@
 #define JEFFCOTT RD_SOURCE_DIR "/examples/linear/jeffcott.yaml"
 #define MRD_SMALL RD_SOURCE_DIR "/tests/data/rotor_mrd_small.yaml"
 #define ONOFF_SMALL RD_SOURCE_DIR "/tests/data/onoff_small.yaml"
+#define JOURNAL_SMALL RD_SOURCE_DIR "/tests/data/journal_small.yaml"
 
 /* The messages of a check, one per line. */
 typedef struct msgs {
@@ -100,10 +101,9 @@ static int check(const char *src, const char *analyses, const char *set, msgs *m
 static const struct {
     const char *type, *netlist, *inst;
 } block_cases[] = {
-    {"shaft.timoshenko", MRD_SMALL, "shaft"},
-    {"bearing.ball", MRD_SMALL, "brg_l"},
-    {"mrd.squeeze_film", MRD_SMALL, "mrd_l"},
-    {"onoff", ONOFF_SMALL, "sw"},
+    {"shaft.timoshenko", MRD_SMALL, "shaft"},  {"bearing.ball", MRD_SMALL, "brg_l"},
+    {"mrd.squeeze_film", MRD_SMALL, "mrd_l"},  {"onoff", ONOFF_SMALL, "sw"},
+    {"bearing.journal", JOURNAL_SMALL, "brg"},
 };
 
 START_TEST(test_block_count_bounds)
@@ -132,7 +132,8 @@ START_TEST(test_block_count_bounds)
             }
             checked++;
         }
-    ck_assert_uint_eq(checked, 6); /* segments, balls, coil_turns, nodes, table_nodes, initial */
+    ck_assert_uint_eq(checked, 7); /* segments, balls, coil_turns, nodes, table_nodes, initial,
+                                      the journal bearing's nodes */
     /* `rotordyn blocks` documents the ranges */
     const char *args[] = {"blocks", "mrd.squeeze_film", NULL};
     ck_assert_int_eq(rd_test_wait(rd_test_spawn(NULL, TMP "/blk.out", TMP "/blk.err", args)), 0);
