@@ -271,6 +271,25 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
                        const double *speeds, int nspeeds, const int *out, int nout, int max_peaks,
                        rd_unbalance_result *res);
 
+/* An output of rd_unbalance_sweep_outputs: DOF ix alone (iy < 0; the phase reference as in
+ * rd_unbalance_sweep), or the response along a sensor direction at `angle` [rad] from +x
+ * towards +y in the plane of the translation pair (ix, iy) (a probe: X_ix cos(angle) +
+ * X_iy sin(angle), phase lag behind the first load's force component along the same
+ * direction, psi - angle). no_peaks: the grid values only (no peak search). */
+typedef struct rd_unbalance_output {
+    int ix, iy;
+    double angle;
+    bool no_peaks;
+} rd_unbalance_output;
+
+/* rd_unbalance_sweep_outputs - rd_unbalance_sweep for nout general outputs (single DOFs
+ * or probe directions, see rd_unbalance_output); res's columns are the outputs in order
+ * (npeaks stays 0 for a no_peaks output). Returns and frees as rd_unbalance_sweep. */
+int rd_unbalance_sweep_outputs(const rd_modal_system *sys, const rd_unbalance_load *loads,
+                               int nload, const double *speeds, int nspeeds,
+                               const rd_unbalance_output *out, int nout, int max_peaks,
+                               rd_unbalance_result *res);
+
 /* rd_unbalance_result_free - release res's arrays and message (NULL-safe). */
 void rd_unbalance_result_free(rd_unbalance_result *res);
 

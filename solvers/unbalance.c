@@ -173,11 +173,24 @@ const char *rd_unbalance_result_errmsg(const rd_unbalance_result *res)
     return rd_modal_errmsg(res->errmsg);
 }
 
-/* Phase of the first load's force in the plane of DOF kind ('y'/'b': F_y = -i F_x). */
-static double ref_phase(const rd_modal_system *sys, const rd_unbalance_load *l0, int dof)
+/* Phase of the first load's force along output o: in the plane of a single DOF's kind
+ * ('y'/'b': F_y = -i F_x), or along a probe direction a, where
+ * F_x cos a + F_y sin a = m e w^2 e^{i psi} (cos a - i sin a) = m e w^2 e^{i (psi - a)}. */
+static double ref_phase(const rd_modal_system *sys, const rd_unbalance_load *l0,
+                        const rd_unbalance_output *o)
 {
-    char kind = sys->dofs ? sys->dofs[dof].kind : 'x';
+    if (o->iy >= 0)
+        return l0->phase - o->angle;
+    char kind = sys->dofs ? sys->dofs[o->ix].kind : 'x';
     return l0->phase - ((kind == 'y' || kind == 'b') ? 0.5 * RD_PI : 0.0);
+}
+
+/* The complex amplitude of output o in the solution x. */
+static double complex out_value(const rd_unbalance_output *o, const double complex *x)
+{
+    if (o->iy < 0)
+        return x[o->ix];
+    return x[o->ix] * cos(o->angle) + x[o->iy] * sin(o->angle);
 }
 
 /* Lag arg(F_ref) - arg(X): wrapped into (-pi/2, 3pi/2] at the first speed, then
@@ -192,22 +205,23 @@ static double phase_lag(double ref, double complex x, bool first, double prev)
     return lag;
 }
 
-/* |X_dof(w)| by a fresh harmonic solve (rc gets the first failure). */
-static double amp_at(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload, int dof,
-                     double w, harm_ws *h, rd_unbalance_result *res, int *rc)
+/* |X_o(w)| by a fresh harmonic solve (rc gets the first failure). */
+static double amp_at(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
+                     const rd_unbalance_output *o, double w, harm_ws *h, rd_unbalance_result *res,
+                     int *rc)
 {
     if (*rc != RD_OK)
         return 0.0;
     *rc = harm_solve(sys, loads, nload, w, h, &res->errmsg);
-    return *rc == RD_OK ? cabs(h->x[dof]) : 0.0;
+    return *rc == RD_OK ? cabs(out_value(o, h->x)) : 0.0;
 }
 
-/* Golden-section maximisation of |X_dof| on [a, b], stopping when the bracket is below
+/* Golden-section maximisation of |X_o| on [a, b], stopping when the bracket is below
  * 1e-9 of the speed: a smooth peak then has a relative amplitude error ~ (1e-9 w)^2
  * times its curvature, negligible; the speed error is <= 1e-9 w. */
 static int refine_peak(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                       int dof, double a, double b, harm_ws *h, rd_unbalance_result *res,
-                       double *ws, double *amax)
+                       const rd_unbalance_output *dof, double a, double b, harm_ws *h,
+                       rd_unbalance_result *res, double *ws, double *amax)
 {
     int rc = RD_OK;
     double c = b - RD_GOLDEN * (b - a), d = a + RD_GOLDEN * (b - a);
@@ -252,8 +266,8 @@ static int sweep_alloc(rd_unbalance_result *res, int ns, int nout, int max_peaks
     return RD_OK;
 }
 
-static int check_sweep(const rd_modal_system *sys, const double *speeds, int ns, const int *out,
-                       int nout, int max_peaks, char **err)
+static int check_sweep(const rd_modal_system *sys, const double *speeds, int ns,
+                       const rd_unbalance_output *out, int nout, int max_peaks, char **err)
 {
     if (!speeds || ns < 1 || !out || nout < 1 || max_peaks < 0) {
         rd_modal_set_err(err, "unbalance: need speeds, output DOFs and max_peaks >= 0");
@@ -268,9 +282,10 @@ static int check_sweep(const rd_modal_system *sys, const double *speeds, int ns,
             return RD_EINVAL;
         }
     for (int o = 0; o < nout; ++o)
-        if (out[o] < 0 || out[o] >= sys->n) {
-            rd_modal_set_err(err, "unbalance: output %d is DOF %d, outside 0..%d", o, out[o],
-                             sys->n - 1);
+        if (out[o].ix < 0 || out[o].ix >= sys->n || out[o].iy >= sys->n || out[o].iy == out[o].ix ||
+            !isfinite(out[o].angle)) {
+            rd_modal_set_err(err, "unbalance: output %d is DOFs (%d, %d), outside 0..%d", o,
+                             out[o].ix, out[o].iy, sys->n - 1);
             return RD_EINVAL;
         }
     return RD_OK;
@@ -278,7 +293,7 @@ static int check_sweep(const rd_modal_system *sys, const double *speeds, int ns,
 
 /* Interior grid maxima of output o, refined (the first max_peaks). */
 static int find_peaks(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                      const int *out, int o, harm_ws *h, rd_unbalance_result *res)
+                      const rd_unbalance_output *out, int o, harm_ws *h, rd_unbalance_result *res)
 {
     int ns = res->nspeeds, nout = res->nout;
     const double *a = res->amplitude;
@@ -288,7 +303,7 @@ static int find_peaks(const rd_modal_system *sys, const rd_unbalance_load *loads
         if (!(a0 > am && a0 >= ap))
             continue;
         double ws, amax;
-        int rc = refine_peak(sys, loads, nload, out[o], res->speeds[i - 1], res->speeds[i + 1], h,
+        int rc = refine_peak(sys, loads, nload, &out[o], res->speeds[i - 1], res->speeds[i + 1], h,
                              res, &ws, &amax);
         if (rc != RD_OK)
             return rc;
@@ -303,9 +318,10 @@ static int find_peaks(const rd_modal_system *sys, const rd_unbalance_load *loads
     return RD_OK;
 }
 
-int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
-                       const double *speeds, int nspeeds, const int *out, int nout, int max_peaks,
-                       rd_unbalance_result *res)
+int rd_unbalance_sweep_outputs(const rd_modal_system *sys, const rd_unbalance_load *loads,
+                               int nload, const double *speeds, int nspeeds,
+                               const rd_unbalance_output *out, int nout, int max_peaks,
+                               rd_unbalance_result *res)
 {
     harm_ws h = {0};
     memset(res, 0, sizeof(*res));
@@ -335,14 +351,15 @@ int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *load
         rc = harm_solve(sys, loads, nload, speeds[i], &h, &res->errmsg);
         for (int o = 0; o < nout && rc == RD_OK; ++o) {
             size_t k = (size_t)i * nout + o;
-            res->amp[k] = h.x[out[o]];
-            res->amplitude[k] = cabs(h.x[out[o]]);
-            res->phase[k] = phase_lag(ref_phase(sys, &loads[0], out[o]), h.x[out[o]], i == 0,
+            res->amp[k] = out_value(&out[o], h.x);
+            res->amplitude[k] = cabs(res->amp[k]);
+            res->phase[k] = phase_lag(ref_phase(sys, &loads[0], &out[o]), res->amp[k], i == 0,
                                       i > 0 ? res->phase[k - nout] : 0.0);
         }
     }
     for (int o = 0; o < nout && rc == RD_OK; ++o)
-        rc = find_peaks(sys, loads, nload, out, o, &h, res);
+        if (!out[o].no_peaks)
+            rc = find_peaks(sys, loads, nload, out, o, &h, res);
 out:
     harm_free(&h);
     if (rc != RD_OK) {
@@ -351,5 +368,27 @@ out:
         rd_unbalance_result_free(res);
         res->errmsg = keep;
     }
+    return rc;
+}
+
+int rd_unbalance_sweep(const rd_modal_system *sys, const rd_unbalance_load *loads, int nload,
+                       const double *speeds, int nspeeds, const int *out, int nout, int max_peaks,
+                       rd_unbalance_result *res)
+{
+    memset(res, 0, sizeof(*res));
+    if (!out || nout < 1) {
+        rd_modal_set_err(&res->errmsg, "unbalance: need speeds, output DOFs and max_peaks >= 0");
+        return RD_EINVAL;
+    }
+    rd_unbalance_output *o = calloc((size_t)nout, sizeof(*o));
+    if (!o) {
+        rd_modal_set_err(&res->errmsg, "unbalance: out of memory");
+        return RD_ENOMEM;
+    }
+    for (int k = 0; k < nout; k++)
+        o[k] = (rd_unbalance_output){.ix = out[k], .iy = -1};
+    int rc =
+        rd_unbalance_sweep_outputs(sys, loads, nload, speeds, nspeeds, o, nout, max_peaks, res);
+    free(o);
     return rc;
 }

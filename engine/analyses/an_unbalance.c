@@ -12,6 +12,7 @@
 #include "analyses/an_common.h"
 #include "analyses/an_linear.h"
 #include "analyses/analysis.h"
+#include "analyses/ub_outputs.h"
 #include "base/fileio.h"
 #include "model/linearise.h"
 #include "solvers/modal.h"
@@ -24,12 +25,13 @@ typedef struct ub_cfg {
     int about;
     rd_signal *sig;
     size_t nsig;
+    rd_ub_set set; /* the columns: signals, probes, orbits */
     char *file, *peaks_file, *curve_file;
     double op[2]; /* operating speed range [rad/s] (API 684 margins) when has_op */
     bool has_op;
 } ub_cfg;
 
-static const char *const ub_keys[] = {"speed", "about", "operating_speed", NULL};
+static const char *const ub_keys[] = {"speed", "about", "operating_speed", "probes", NULL};
 
 static void ub_free(void *p)
 {
@@ -38,6 +40,7 @@ static void ub_free(void *p)
         return;
     free(c->speeds);
     free(c->sig);
+    rd_ub_set_free(&c->set);
     free(c->file);
     free(c->peaks_file);
     free(c->curve_file);
@@ -126,6 +129,8 @@ static int ub_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
                           c->sig[i].name);
             rc = RD_EINVAL;
         }
+    if (rc == RD_OK)
+        rc = rd_ub_set_build(env, an, c->sig, c->nsig, &c->set, d);
     rc |= parse_operating(env, an, c, d);
     rc |= check_loads(env->m, an, d);
     c->file = rd_an_outfile(env, an, "unbalance_response.csv");
@@ -198,24 +203,22 @@ static int write_csv(const rd_an_env *env, const ub_cfg *c, const char *path,
     if (rc != RD_OK)
         return rc;
     fprintf(f.fp, "speed[rad/s]");
-    for (size_t k = 0; k < c->nsig; k++)
-        fprintf(f.fp, ",%s.amplitude[%s],%s.phase[rad]", c->sig[k].name, c->sig[k].unit,
-                c->sig[k].name);
+    rd_ub_header(&c->set, f.fp);
     fputc('\n', f.fp);
     for (int i = 0; i < r->nspeeds; i++) {
         fprintf(f.fp, "%.10g", r->speeds[i]);
-        for (int k = 0; k < r->nout; k++)
-            fprintf(f.fp, ",%.10g,%.10g", r->amplitude[i * r->nout + k], r->phase[i * r->nout + k]);
+        rd_ub_row(&c->set, r, i, f.fp);
         fputc('\n', f.fp);
     }
     return rd_afile_commit(&f);
 }
 
-/* |X| of one output DOF at one speed, for the half-power search. */
+/* |X| of one output (a DOF or a probe) at one speed, for the half-power search. */
 typedef struct amp_ctx {
     const rd_modal_system *sys;
     const rd_unbalance_load *loads;
-    int nload, dof;
+    int nload;
+    const rd_unbalance_output *o;
     double complex *x; /* n */
 } amp_ctx;
 
@@ -224,7 +227,9 @@ static double amp_at(void *user, double w)
     amp_ctx *a = user;
     if (rd_unbalance_solve(a->sys, a->loads, a->nload, w, a->x, NULL) != RD_OK)
         return NAN;
-    return cabs(a->x[a->dof]);
+    if (a->o->iy < 0)
+        return cabs(a->x[a->o->ix]);
+    return cabs(a->x[a->o->ix] * cos(a->o->angle) + a->x[a->o->iy] * sin(a->o->angle));
 }
 
 /* The grid step around speed w: the larger of the two intervals next to it. */
@@ -267,11 +272,11 @@ static void report_peak(const rd_an_env *env, const ub_cfg *c, size_t k, int j, 
                         double ap, double bw, rd_an_report *rep)
 {
     char key[200];
-    const char *nm = c->sig[k].name;
+    const char *nm = c->set.col[k].name;
     snprintf(key, sizeof(key), "%s.peak_speed_%d", nm, j + 1);
     rd_report_num(rep, key, wp, "rad/s");
     snprintf(key, sizeof(key), "%s.peak_amplitude_%d", nm, j + 1);
-    rd_report_num(rep, key, ap, c->sig[k].unit);
+    rd_report_num(rep, key, ap, c->set.col[k].unit);
     const rd_api684 a = api684_of(c, wp, bw);
     snprintf(key, sizeof(key), "%s.amplification_factor_%d", nm, j + 1);
     rd_report_num(rep, key, a.af, NULL);
@@ -304,18 +309,19 @@ static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance
             "speed[rad/s],output,peak,amplitude,unit,grid_amplitude,half_power_bandwidth"
             "[rad/s],damping_ratio,grid_step[rad/s],resolved,amplification_factor%s\n",
             c->has_op ? ",separation_margin[%],required_margin[%],margin_ok" : "");
-    for (size_t k = 0; k < c->nsig; k++)
+    for (size_t k = 0; k < c->set.ncol; k++)
         for (int j = 0; j < r->npeaks[k]; j++) {
+            const rd_ub_col *col = &c->set.col[k];
             size_t at = k * (size_t)r->max_peaks + (size_t)j;
             double wp = r->peak_speed[at], ap = r->peak_amp[at], grid = 0;
             for (int i = 0; i < r->nspeeds; i++)
                 if (fabs(r->speeds[i] - wp) <= grid_step(c, wp))
                     grid = fmax(grid, r->amplitude[i * r->nout + (int)k]);
-            a->dof = (int)c->sig[k].dof;
+            a->o = &c->set.out[k];
             double bw = rd_an_half_power(wp, ap, amp_at, a), h = grid_step(c, wp);
             bool ok = !(h > bw);
-            fprintf(f.fp, "%.10g,%s,%d,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s", wp, c->sig[k].name,
-                    j + 1, ap, c->sig[k].unit, grid, bw, bw / (2 * wp), h, ok ? "true" : "false");
+            fprintf(f.fp, "%.10g,%s,%d,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s", wp, col->name, j + 1,
+                    ap, col->unit, grid, bw, bw / (2 * wp), h, ok ? "true" : "false");
             write_api684(c, wp, bw, f.fp);
             bws[at] = bw;
             if (!ok)
@@ -324,7 +330,7 @@ static int write_peaks(const rd_an_env *env, const ub_cfg *c, const rd_unbalance
                                "speed grid: half-power bandwidth %.3g rad/s < step %.3g rad/s, "
                                "so the grid's largest value is %.4g %s (%.0f %% low); see %s or "
                                "refine the grid",
-                               c->sig[k].name, wp, ap, c->sig[k].unit, bw, h, grid, c->sig[k].unit,
+                               col->name, wp, ap, col->unit, bw, h, grid, col->unit,
                                100 * (1 - grid / ap), c->peaks_file);
         }
     return rd_afile_commit(&f);
@@ -350,7 +356,7 @@ static size_t curve_speeds(const ub_cfg *c, const rd_unbalance_result *r, const 
                            double **out)
 {
     size_t per = 2 * CURVE_HALF * CURVE_PER_BW + 1, npk = 0;
-    for (size_t k = 0; k < c->nsig; k++)
+    for (size_t k = 0; k < c->set.ncol; k++)
         npk += (size_t)r->npeaks[k];
     double *w = malloc((c->nspeeds + npk * per + 1) * sizeof(double));
     if (!w)
@@ -359,7 +365,7 @@ static size_t curve_speeds(const ub_cfg *c, const rd_unbalance_result *r, const 
     double lo = r->speeds[0], hi = r->speeds[r->nspeeds - 1];
     for (int i = 0; i < r->nspeeds; i++)
         w[n++] = r->speeds[i];
-    for (size_t k = 0; k < c->nsig; k++)
+    for (size_t k = 0; k < c->set.ncol; k++)
         for (int j = 0; j < r->npeaks[k]; j++) {
             size_t at = k * (size_t)r->max_peaks + (size_t)j;
             double wp = r->peak_speed[at], bw = bws[at];
@@ -381,14 +387,15 @@ static size_t curve_speeds(const ub_cfg *c, const rd_unbalance_result *r, const 
 /* NAME_curve.csv (columns of NAME.csv): the response on the grid and across
  * every refined peak, which the polar plot joins instead of the grid. */
 static int write_curve(const rd_an_env *env, const ub_cfg *c, const rd_modal_system *sys,
-                       const rd_unbalance_load *loads, int nload, const int *out,
-                       const rd_unbalance_result *r, const double *bws, rd_an_report *rep)
+                       const rd_unbalance_load *loads, int nload, const rd_unbalance_result *r,
+                       const double *bws, rd_an_report *rep)
 {
     double *w = NULL;
     size_t n = curve_speeds(c, r, bws, &w);
     rd_unbalance_result rc_res;
     memset(&rc_res, 0, sizeof(rc_res));
-    int rc = n > 0 ? rd_unbalance_sweep(sys, loads, nload, w, (int)n, out, (int)c->nsig, 1, &rc_res)
+    int rc = n > 0 ? rd_unbalance_sweep_outputs(sys, loads, nload, w, (int)n, c->set.out,
+                                                (int)c->set.nout, 1, &rc_res)
                    : RD_ENOMEM;
     if (rc == RD_OK)
         rc = write_csv(env, c, c->curve_file, &rc_res);
@@ -418,17 +425,15 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
         rd_report_fail(rep, "linearisation failed: %s", rd_linear_errmsg(&lin));
         return rc;
     }
-    int *out = calloc(c->nsig + 1, sizeof(int));
     rd_an_linear_point(env, &lin, rep);
     rd_unbalance_result r;
     memset(&r, 0, sizeof(r));
-    amp_ctx ac = {&lin.sys, loads, nload, 0, calloc((size_t)lin.n + 1, sizeof(double complex))};
-    rc = out && ac.x ? RD_OK : RD_ENOMEM;
-    for (size_t k = 0; out && k < c->nsig; k++)
-        out[k] = (int)c->sig[k].dof;
+    amp_ctx ac = {&lin.sys, loads, nload, c->set.out,
+                  calloc((size_t)lin.n + 1, sizeof(double complex))};
+    rc = ac.x ? RD_OK : RD_ENOMEM;
     if (rc == RD_OK)
-        rc = rd_unbalance_sweep(&lin.sys, loads, nload, c->speeds, (int)c->nspeeds, out,
-                                (int)c->nsig, 16, &r);
+        rc = rd_unbalance_sweep_outputs(&lin.sys, loads, nload, c->speeds, (int)c->nspeeds,
+                                        c->set.out, (int)c->set.nout, 16, &r);
     if (rc == RD_EINTR) {
         rep->status = "partial";
         rd_report_warn(rep, &env->sink, "interrupted during the speed sweep; nothing written");
@@ -439,14 +444,15 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
     else {
         rd_report_add_file(rep, c->file, "unbalance_response");
         int npk = 0;
-        for (size_t k = 0; k < c->nsig; k++)
+        const size_t ncol = c->set.ncol;
+        for (size_t k = 0; k < ncol; k++)
             npk += r.npeaks[k];
-        double *bws = malloc((c->nsig * (size_t)r.max_peaks + 1) * sizeof(double));
-        for (size_t i = 0; bws && i < c->nsig * (size_t)r.max_peaks; i++)
+        double *bws = malloc((ncol * (size_t)r.max_peaks + 1) * sizeof(double));
+        for (size_t i = 0; bws && i < ncol * (size_t)r.max_peaks; i++)
             bws[i] = NAN;
         if (npk > 0 && bws && write_peaks(env, c, &r, &ac, bws, rep) == RD_OK)
             rd_report_add_file(rep, c->peaks_file, "peaks");
-        for (size_t k = 0; bws && k < c->nsig; k++)
+        for (size_t k = 0; bws && k < ncol; k++)
             for (int j = 0; j < r.npeaks[k] && j < 2; j++) {
                 const size_t at = k * (size_t)r.max_peaks + (size_t)j;
                 report_peak(env, c, k, j, r.peak_speed[at], r.peak_amp[at], bws[at], rep);
@@ -455,14 +461,13 @@ static int ub_run(const rd_an_env *env, void *p, rd_an_report *rep)
             rd_report_fail(rep, "out of memory for the peaks");
             rc = RD_ENOMEM;
         } else if (npk > 0) {
-            write_curve(env, c, &lin.sys, loads, nload, out, &r, bws, rep);
+            write_curve(env, c, &lin.sys, loads, nload, &r, bws, rep);
         }
         free(bws);
         rd_an_plot(env, c->an, c->file, "unbalance", rep);
     }
     rd_unbalance_result_free(&r);
     free(ac.x);
-    free(out);
     free(loads);
     rd_linear_free(&lin);
     return rc;

@@ -202,3 +202,58 @@ const char *rd_test_json_at(const char *json, const char *key)
     ck_assert_msg(p != NULL, "no %s in summary.json", key);
     return p + strlen(pat);
 }
+
+rd_test_csv rd_test_csv_read(const char *dir, const char *name, const char *file)
+{
+    char *text = rd_test_read_out(dir, name, file);
+    rd_test_csv c = {0};
+    char *save = NULL, *line = strtok_r(text, "\n", &save);
+    ck_assert_msg(line != NULL, "%s/%s/%s is empty", dir, name, file);
+    snprintf(c.header, sizeof(c.header), "%s", line);
+    c.cols = 1;
+    for (const char *p = line; *p; p++)
+        c.cols += *p == ',';
+    size_t cap = 64;
+    c.v = malloc(cap * c.cols * sizeof(double));
+    ck_assert_ptr_nonnull(c.v);
+    while ((line = strtok_r(NULL, "\n", &save)) != NULL) {
+        if (c.rows == cap) {
+            cap *= 2;
+            c.v = realloc(c.v, cap * c.cols * sizeof(double));
+            ck_assert_ptr_nonnull(c.v);
+        }
+        char *p = line;
+        for (size_t k = 0; k < c.cols; k++) {
+            char *end = NULL;
+            double x = strtod(p, &end);
+            c.v[c.rows * c.cols + k] = end == p ? NAN : x;
+            char *comma = strchr(p, ',');
+            p = comma ? comma + 1 : p + strlen(p);
+        }
+        c.rows++;
+    }
+    free(text);
+    return c;
+}
+
+size_t rd_test_csv_col(const rd_test_csv *c, const char *col)
+{
+    size_t k = 0, n = strlen(col);
+    for (const char *p = c->header; *p; k++) {
+        const char *e = strchr(p, ',');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        if (len == n && strncmp(p, col, n) == 0)
+            return k;
+        p += len + (e ? 1 : 0);
+    }
+    ck_abort_msg("no column %s in %s", col, c->header);
+    return 0;
+}
+
+void rd_test_csv_free(rd_test_csv *c)
+{
+    if (!c)
+        return;
+    free(c->v);
+    c->v = NULL;
+}

@@ -82,6 +82,28 @@ char *rd_test_read_out(const char *dir, const char *name, const char *file);
  * there is one); read it with strtod or strncmp. */
 const char *rd_test_json_at(const char *json, const char *key);
 
+/* A CSV read back as numbers: rows x cols (non-numeric fields NAN), the header
+ * line kept. RD_TEST_CSV(c, r, k) is row r, column k. */
+typedef struct rd_test_csv {
+    char header[4096];
+    double *v;
+    size_t rows, cols;
+} rd_test_csv;
+
+#define RD_TEST_CSV(c, r, k) ((c).v[(r) * (c).cols + (k)])
+
+/* rd_test_csv_read - dir/name/file as numbers (asserts it exists and has a
+ * header). Free with rd_test_csv_free. */
+rd_test_csv rd_test_csv_read(const char *dir, const char *name, const char *file);
+
+/* rd_test_csv_col - the index of the column whose header field is col (the
+ * whole field, unit included, e.g. "disc.at.x.amplitude[m]"); asserts there
+ * is one. */
+size_t rd_test_csv_col(const rd_test_csv *c, const char *col);
+
+/* rd_test_csv_free - release c's numbers (NULL-safe). */
+void rd_test_csv_free(rd_test_csv *c);
+
 /* rd_test_run - run every test of s (fork mode fork, e.g. CK_FORK_GETENV:
  * Check's default, or CK_NOFORK) and return the number of failures. */
 int rd_test_run(Suite *s, enum fork_status fork);
