@@ -344,7 +344,9 @@ static void check_ub(const char *outname, const jeff *j)
     ck_assert_double_eq_tol(as / ap, 1.0, 1e-7);
     free(js);
     csv c = csv_read(outname, "ub.csv");
-    ck_assert_str_eq(c.header, "speed[rad/s],disc.at.x.amplitude[m],disc.at.x.phase[rad]");
+    ck_assert_str_eq(c.header, "speed[rad/s],disc.at.x.amplitude[m],disc.at.x.phase[rad],"
+                               "disc.at.semi_major[m],disc.at.semi_minor[m],disc.at.attitude[rad],"
+                               "disc.at.kappa");
     ck_assert_uint_eq(c.rows, 101);
     for (size_t r = 0; r < c.rows; r++) {
         double w = CSV(c, r, 0), lag = atan2(j->c * w, j->k - j->m * w * w);

@@ -216,12 +216,13 @@ START_TEST(test_harmonic_load_any_block)
     char *a = out_file("builtin", "ub.csv"), *b = out_file("own", "ub.csv");
     ck_assert(a && b);
     const char *header = "speed[rad/s],unb.at.x.amplitude[m],unb.at.x.phase[rad],"
-                         "unb.at.y.amplitude[m],unb.at.y.phase[rad]\n";
+                         "unb.at.y.amplitude[m],unb.at.y.phase[rad],unb.at.semi_major[m],"
+                         "unb.at.semi_minor[m],unb.at.attitude[rad],unb.at.kappa\n";
     ck_assert_int_eq(strncmp(a, header, strlen(header)), 0);
     ck_assert_int_eq(strncmp(b, header, strlen(header)), 0);
     size_t rows = 0;
     for (char *p = a + strlen(header), *q = b + strlen(header); *p && *q; rows++) {
-        for (int k = 0; k < 5; k++) {
+        for (int k = 0; k < 9; k++) { /* speed, 2 x (amplitude, phase), the orbit */
             char *pe, *qe;
             double x = strtod(p, &pe), y = strtod(q, &qe);
             ck_assert_double_eq_tol(x, y, 1e-9 * fabs(x) + 1e-300);
