@@ -24,6 +24,7 @@
 #include "cli/cli_out.h"
 #include "model/linearise.h"
 #include "models/journal_film.h"
+#include "solvers/modal.h"
 #include "support/rd_test.h"
 
 #define TMPDIR RD_BINARY_DIR "/tests/journal_tmp"
@@ -344,6 +345,155 @@ START_TEST(test_refusals)
 }
 END_TEST
 
+/* ---- oil whirl ---- */
+
+/* The closed-form linear stability threshold of the 400 kg journal: with K,
+ * C the closed-form coefficients at the closed-form eccentricity, the
+ * characteristic polynomial det(M s^2 + C s + K) = a4 s^4 + ... + a0 is
+ * stable iff its Hurwitz determinant a3 a2 a1 - a3^2 a0 - a4 a1^2 > 0
+ * (Routh-Hurwitz, all a_i > 0 here); bisection on its sign in omega. */
+static double hurwitz(double omega)
+{
+    rd_journal_params p = bearing(RD_JOURNAL_PI, 128);
+    double M = ROTOR_MASS, W = M * 9.81, e = eps_of_load(&p, omega, W), a[4], b[4], k[4], c[4];
+    friswell(e, a, b);
+    for (int i = 0; i < 4; i++)
+        k[i] = W / p.clearance * a[i], c[i] = W / (p.clearance * omega) * b[i];
+    double a4 = M * M, a3 = M * (c[0] + c[3]);
+    double a2 = M * (k[0] + k[3]) + c[0] * c[3] - c[1] * c[2];
+    double a1 = c[0] * k[3] + c[3] * k[0] - c[1] * k[2] - c[2] * k[1];
+    double a0 = k[0] * k[3] - k[1] * k[2];
+    return (a3 * a2 * a1 - a3 * a3 * a0 - a4 * a1 * a1) / (a3 * a2 * a1);
+}
+
+static double threshold_closed_form(void)
+{
+    double lo = 500.0, hi = 1100.0;
+    ck_assert(hurwitz(lo) > 0.0 && hurwitz(hi) < 0.0);
+    for (int k = 0; k < 60; k++) {
+        double mid = 0.5 * (lo + hi);
+        *(hurwitz(mid) > 0.0 ? &lo : &hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* The engine's least-damped mode at omega: max Re(lambda) and its Im. */
+static double engine_growth(rd_linear *lin, double omega, double *im)
+{
+    ck_assert_int_eq(rd_linear_at_speed(lin, omega), RD_OK);
+    rd_modal_result res;
+    ck_assert_int_eq(rd_modal_solve(&lin->sys, omega, 2, NULL, &res), RD_OK);
+    double re = -INFINITY;
+    for (int k = 0; k < res.count; k++)
+        if (res.modes[k].re > re)
+            re = res.modes[k].re, *im = res.modes[k].im;
+    rd_modal_result_free(&res);
+    return re;
+}
+
+/* The engine's threshold (the speed where the whirl mode's Re(lambda) crosses
+ * 0, by bisection on modal solves at the equilibrium of each speed) against
+ * the closed form: the coefficients carry the node rule's relative error (<=
+ * 1e-6 at eps 0.36, test_coefficients_closed_form), and the threshold moves by
+ * about as much: 1e-6 relative (measured 3e-9). The whirl
+ * frequency there is close to half the spin speed (0.5 in the light-load
+ * limit, 0.52 here). */
+START_TEST(test_whirl_threshold)
+{
+    double wth = threshold_closed_form(), im = 0.0;
+    rd_model *m = rd_test_model(write_rotor("whirl_lin", GRAV, "", ""), NULL, 0);
+    rd_linear lin;
+    ck_assert_int_eq(rd_linearise(m, false, &lin), RD_OK);
+    double lo = 0.9 * wth, hi = 1.1 * wth;
+    ck_assert(engine_growth(&lin, lo, &im) < 0.0 && engine_growth(&lin, hi, &im) > 0.0);
+    for (int k = 0; k < 40; k++) {
+        double mid = 0.5 * (lo + hi);
+        *(engine_growth(&lin, mid, &im) < 0.0 ? &lo : &hi) = mid;
+    }
+    double wen = 0.5 * (lo + hi);
+    engine_growth(&lin, wen, &im);
+    ck_assert_msg(fabs(wen - wth) <= 1e-6 * wth, "threshold %.9g rad/s, closed form %.9g", wen,
+                  wth);
+    ck_assert_msg(im / wen > 0.45 && im / wen < 0.55, "whirl ratio %.4g", im / wen);
+    rd_linear_free(&lin);
+    rd_model_free(&m);
+}
+END_TEST
+
+/* rows of the transient's CSV (time, x, y): up to cap rows into t, x, y. */
+static size_t read_trace(const char *name, double *t, double *x, double *y, size_t cap)
+{
+    char *txt = rd_test_read_out(TMPDIR, name, "whirl.csv"), *line = strchr(txt, '\n');
+    size_t n = 0;
+    while (line && *++line && n < cap) {
+        char *end;
+        t[n] = strtod(line, &end);
+        x[n] = strtod(end + 1, &end);
+        y[n] = strtod(end + 1, &end);
+        n++;
+        line = strchr(line, '\n');
+    }
+    free(txt);
+    return n;
+}
+
+/* From rest at the bearing centre, 0.6 s (about 40 whirl periods): at 0.9 of
+ * the threshold the journal settles onto its equilibrium (the whirl mode's log
+ * decrement there, 0.27 per period, leaves e^-10 of the start), at 1.1 of it the
+ * motion grows into the whirl orbit, at about half the spin speed. The +-10 %
+ * margin is far beyond the threshold's numerical error (1e-6, above) and
+ * makes the growth and decay plain within the run. */
+#define NT 4000
+START_TEST(test_whirl_time_domain)
+{
+    double wth = threshold_closed_form(), c = 1e-4;
+    static double t[NT], x[NT], y[NT];
+    for (int above = 0; above < 2; above++) {
+        double omega = (above ? 1.1 : 0.9) * wth;
+        char an[512], name[32];
+        snprintf(name, sizeof(name), "whirl_%s", above ? "above" : "below");
+        snprintf(an, sizeof(an),
+                 "  - {name: w, type: transient, speed: %.9g rad/s, t_stop: 0.6 s, dt_out: 0.2 "
+                 "ms, outputs: [rotor.x, rotor.y], file: whirl.csv}\n",
+                 omega);
+        ck_assert_int_eq(run(name, GRAV, "", an), 0);
+        size_t n = read_trace(name, t, x, y, NT);
+        ck_assert_uint_ge(n, 2900);
+        /* the equilibrium at this speed */
+        rd_journal_params p = bearing(RD_JOURNAL_PI, 128);
+        rd_journal_film j;
+        ck_assert_int_eq(rd_journal_film_init(&j, &p), 0);
+        double w[2] = {0.0, -ROTOR_MASS * 9.81}, d[2];
+        ck_assert_int_eq(rd_journal_equilibrium(&j, omega, w, d), 0);
+        rd_journal_film_free(&j);
+        /* the last 0.2 s: largest distance from the equilibrium; the whirl
+         * period from the first and last crossings of x's mean there */
+        double dmax = 0.0, xm = 0.0, tc0 = NAN, tc1 = NAN;
+        size_t k0 = n - 1000, cross = 0;
+        for (size_t k = k0; k < n; k++)
+            xm += x[k] / (double)(n - k0);
+        for (size_t k = k0; k < n; k++) {
+            dmax = fmax(dmax, hypot(x[k] - d[0], y[k] - d[1]));
+            if (k > k0 && (x[k] - xm) * (x[k - 1] - xm) < 0.0) {
+                double tc = t[k - 1] + (t[k] - t[k - 1]) * (xm - x[k - 1]) / (x[k] - x[k - 1]);
+                tc0 = cross++ ? tc0 : tc;
+                tc1 = tc;
+            }
+        }
+        double start = hypot(d[0], d[1]); /* the distance at t = 0 */
+        if (!above) {
+            ck_assert_msg(dmax <= 1e-3 * start, "below: still %.3g m from the equilibrium", dmax);
+        } else {
+            double ratio = 0.5 * (double)(cross - 1) / (tc1 - tc0) * 2.0 * pi / omega;
+            ck_assert_msg(dmax >= 1.5 * start, "above: %.3g m from the equilibrium (start %.3g)",
+                          dmax, start);
+            ck_assert_msg(ratio > 0.4 && ratio < 0.6, "above: whirl ratio %.3g", ratio);
+            ck_assert(dmax < 2.0 * c);
+        }
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("journal");
@@ -357,6 +507,8 @@ static Suite *suite(void)
     tcase_add_test(te, test_linear_under_gravity);
     tcase_add_test(te, test_linear_with_load);
     tcase_add_test(te, test_refusals);
+    tcase_add_test(te, test_whirl_threshold);
+    tcase_add_test(te, test_whirl_time_domain);
     tcase_set_timeout(te, 60);
     suite_add_tcase(s, te);
     return s;
