@@ -22,13 +22,14 @@ typedef struct cs_cfg {
     size_t nnode;
     int table;
     long knots, max_evals;
-    double lower, upper, p, lambda_f, lambda_e, a_ref, f_ref, e_ref, dt_out, tol;
-    char *file;
+    double lower, upper, p, lambda_f, lambda_e, a_ref, f_ref, e_ref, dt_out, tol, limit;
+    char *file, *trace; /* the schedule CSV; the run-up at the result (FILE_runup.csv) */
 } cs_cfg;
 
-static const char *const cs_keys[] = {
-    "speed",         "node",  "table", "knots", "lower",  "upper",     "p",   "weight_force",
-    "weight_energy", "a_ref", "f_ref", "e_ref", "dt_out", "max_evals", "tol", NULL};
+static const char *const cs_keys[] = {"speed", "node",  "table",        "knots",         "lower",
+                                      "upper", "p",     "weight_force", "weight_energy", "a_ref",
+                                      "f_ref", "e_ref", "dt_out",       "max_evals",     "tol",
+                                      "limit", NULL};
 
 static void cs_free(void *p)
 {
@@ -37,6 +38,7 @@ static void cs_free(void *p)
         return;
     free(c->node);
     free(c->file);
+    free(c->trace);
     free(c);
 }
 
@@ -98,6 +100,7 @@ static int cs_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     rc |= plain(env, an, "e_ref", false, 0, &c->e_ref, d);
     rc |= rd_an_quantity(env, an, "dt_out", RD_TIME, false, 0, &c->dt_out, NULL, d);
     rc |= plain(env, an, "tol", false, 1e-3, &c->tol, d);
+    rc |= rd_an_quantity(env, an, "limit", RD_LENGTH, false, 0, &c->limit, NULL, d);
     c->knots = (long)knots, c->max_evals = (long)evals;
     if (rc == RD_OK && (knots != (double)c->knots || c->knots < 2 || c->knots > 20)) {
         rd_node_error(d, rd_node_get(an, "knots"), "knots: an integer from 2 to 20");
@@ -115,7 +118,8 @@ static int cs_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     if (rc == RD_OK && c->dt_out <= 0) /* 16 samples per revolution at the top speed */
         c->dt_out = 2 * M_PI / (16 * c->sp.w1);
     c->file = rd_an_outfile(env, an, "current_schedule.csv");
-    return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
+    c->trace = c->file ? rd_an_sibling(c->file, "_runup") : NULL;
+    return rc == RD_OK && c->trace ? RD_OK : RD_EINVAL;
 }
 
 static int write_schedule(const rd_an_env *env, const char *path, const rd_sched *s,
@@ -156,6 +160,13 @@ static int set_refs(const cs_cfg *c, rd_sched *s, double *u, rd_sched_terms *t0)
         rc = rd_sched_eval(s, u, &tu);
     if (rc != RD_OK)
         return rc;
+    if (tu.energy == 0 && tu.u2 > 0) {
+        /* the schedule drives no coil (a current set directly): its energy
+         * measure is the integral of u^2, as for a model without coils */
+        s->energy_u2 = true;
+        tu.energy = tu.u2;
+        t0->energy = t0->u2;
+    }
     s->a_ref = c->a_ref > 0 ? c->a_ref : t0->a_norm;
     s->f_ref = c->f_ref > 0 ? c->f_ref : t0->f_max;
     s->e_ref = c->e_ref > 0 ? c->e_ref : tu.energy;
@@ -212,6 +223,33 @@ static int optimise(const rd_an_env *env, cs_cfg *c, rd_sched *s, double *u, rd_
     return RD_OK;
 }
 
+/* The run-up at the result u once more, its rows written to c->trace
+ * (time, the measured node, the table's output) and its control metrics
+ * (peak amplitude and speed, time above `limit`, currents, coil energy,
+ * support forces) into rep: the optimised schedule as the other run-ups of a
+ * study show it (control_compare). */
+static int write_trace(const rd_an_env *env, cs_cfg *c, rd_sched *s, const double *u,
+                       rd_an_report *rep)
+{
+    rd_signal sig[3] = {c->node[0], c->node[1], s->table_out};
+    char out[160]; /* the table's output by name, for the CSV header */
+    snprintf(out, sizeof out, "%s.out", env->m->blocks[c->table].b.name);
+    if (rd_signal_parse(env->m, out, &sig[2], NULL, NULL) != RD_OK)
+        return RD_EINVAL;
+    rd_trace tr;
+    int rc = rd_trace_open(&tr, env, c->trace, sig, 3, s->t_end, "optimised run-up");
+    if (rc != RD_OK)
+        return rc;
+    rd_sched_terms t;
+    s->also = rd_trace_row, s->also_ctx = &tr, s->metrics = rep;
+    rc = rd_sched_eval(s, u, &t);
+    s->also = NULL, s->also_ctx = NULL, s->metrics = NULL;
+    rc = rd_trace_close(&tr, rc, rep);
+    if (rc == RD_OK)
+        rd_report_add_file(rep, c->trace, "runup");
+    return rc;
+}
+
 static int cs_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     cs_cfg *c = p;
@@ -231,7 +269,7 @@ static int cs_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
     memcpy(keep, x0, n0 * sizeof(double));
     memcpy(keep + n0, y0, n0 * sizeof(double));
-    s.lambda_f = c->lambda_f, s.lambda_e = c->lambda_e;
+    s.lambda_f = c->lambda_f, s.lambda_e = c->lambda_e, s.limit = c->limit;
     rc = optimise(env, c, &s, u, rep);
     if (rc == RD_OK) {
         if (write_schedule(env, c->file, &s, u) == RD_OK)
@@ -239,6 +277,8 @@ static int cs_run(const rd_an_env *env, void *p, rd_an_report *rep)
         else
             rd_report_fail(rep, "cannot write %s", c->file), rc = RD_EIO;
     }
+    if (rc == RD_OK && (rc = write_trace(env, c, &s, u, rep)) != RD_OK && rep->status[0] == 'o')
+        rd_report_fail(rep, "current_schedule: the run-up at the result: %s", s.err);
     tb->type->table_set(tb, keep, keep + n0, n0); /* the netlist's table for what follows */
     rd_sched_free(&s);
     free(keep), free(u);

@@ -74,6 +74,8 @@ static int on_row(void *user, const rd_ctx *c, const double *y, const double *yp
         r->err = rc;
         return 1;
     }
+    if (s->also && s->also(s->also_ctx, c, y, yp) != 0)
+        return 1;
     if (r->rows > 0) {
         double dt = c->t - r->t_last;
         r->ap_int += 0.5 * dt * (ap + r->ap_last);
@@ -97,7 +99,7 @@ int rd_sched_eval(rd_sched *s, const double *u, rd_sched_terms *t)
     if (rc != RD_OK)
         return rc;
     run_acc r = {.s = s};
-    if ((rc = rd_ctrl_init(&r.cm, s->m, 0)) != RD_OK)
+    if ((rc = rd_ctrl_init(&r.cm, s->m, s->limit)) != RD_OK)
         return rc;
     rd_rotor_sim *sim = NULL;
     rc = rd_rotor_sim_create(&sim, s->m, &s->sp, 0.0, RD_INIT_REST, NULL, NULL, false);
@@ -114,14 +116,17 @@ int rd_sched_eval(rd_sched *s, const double *u, rd_sched_terms *t)
         double T = r.t_last - s->sp.t0, E = 0, F = 0;
         for (size_t k = 0; k < r.cm.ncoil; k++)
             E += r.cm.coil[k].integral;
-        if (r.cm.ncoil == 0)
+        if (r.cm.ncoil == 0 || s->energy_u2)
             E = r.u2_int;
         for (size_t k = 0; k < r.cm.nsup; k++)
             F = fmax(F, r.cm.sup[k].max);
         t->a_norm = pow(r.ap_int / (T > 0 ? T : 1.0), 1.0 / s->p);
         t->f_max = F;
         t->energy = E;
+        t->u2 = r.u2_int;
         t->J = t->a_norm / s->a_ref + s->lambda_f * F / s->f_ref + s->lambda_e * E / s->e_ref;
+        if (s->metrics)
+            rd_ctrl_report(&r.cm, s->metrics);
     }
     rd_ctrl_free(&r.cm);
     return rc;

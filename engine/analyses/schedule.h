@@ -27,7 +27,8 @@
 typedef struct rd_sched_terms {
     double a_norm; /* ||a||_p [m] */
     double f_max;  /* [N] */
-    double energy; /* [J] (or A^2 s without coils) */
+    double energy; /* [J] (or A^2 s when no coil carries energy: energy_u2) */
+    double u2;     /* integral of the scheduled signal squared [A^2 s] */
     double J;      /* with the references and weights of the problem */
 } rd_sched_terms;
 
@@ -42,6 +43,16 @@ typedef struct rd_sched {
     double lower, upper, p, lambda_f, lambda_e;
     double a_ref, f_ref, e_ref; /* references (> 0) */
     double *x;                  /* knot speeds [rad/s] */
+    /* E is the integral of u^2 (R = 1 Ohm) instead of the coils' energy: set
+     * by the caller when the schedule drives no coil (its constant upper
+     * schedule puts no energy into one), so that E_ref is not 0 */
+    bool energy_u2;
+    double limit; /* amplitude limit of the control metrics [m] (0: none) */
+    /* Optional, for one evaluation: each output row also goes to also(also_ctx)
+     * (a trace), and the run's control metrics (rd_ctrl_report) into metrics. */
+    rd_rotor_out_fn also;
+    void *also_ctx;
+    rd_an_report *metrics;
     long evals;
     char err[256]; /* why an evaluation failed */
 } rd_sched;
@@ -53,8 +64,9 @@ int rd_sched_init(rd_sched *s, rd_model *m, const rd_speed *sp, const rd_signal 
                   size_t n, double lower, double upper, double p, double dt_out);
 
 /* rd_sched_eval - one run-up with the knot values u[n] (clipped to the box)
- * into *t (J from the current references). RD_OK, or an error code with the
- * reason in s->err. The table keeps u afterwards. */
+ * into *t (J from the current references; the coils' energy, or u2 with
+ * s->energy_u2). RD_OK, or an error code with the reason in s->err. The table
+ * keeps u afterwards. */
 int rd_sched_eval(rd_sched *s, const double *u, rd_sched_terms *t);
 
 /* rd_sched_minimise - Nelder-Mead from u (n values; the result on return)
