@@ -27,8 +27,14 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
-# The flagship example: the seed paper's MRD rotor, with out/paper/REPORT.md (README).
+# The reduced control study (docs/control.md; FULL=1: the netlist's 2000 rad/s^2, 40 evaluations, tol 1e-3).
+CONTROL_FLAGS = $(if $(FULL),,--set rate=4000rad/s^2 --set evals=16 --set sched_tol=1e-2)
+
+# The flagship example: the seed paper's MRD rotor, with out/paper/REPORT.md (README); its
+# section 3 is the semi-active control study, run first into out/paper/control (its own REPORT.md).
 run: build
+	./$(BUILD)/rotordyn run examples/control/control_mrd.yaml -o $(OUT)/paper/control \
+		--report examples/control/REPORT.template.md $(CONTROL_FLAGS)
 	./$(BUILD)/rotordyn run examples/paper/rotor_mrd.yaml -o $(OUT)/paper \
 		--report examples/paper/REPORT.template.md $(RUN_FLAGS)
 

@@ -671,6 +671,69 @@ START_TEST(test_runup_metrics)
 }
 END_TEST
 
+/* control_compare on a damping sweep of the Jeffcott rotor run up through
+ * its critical speed: the metrics it reads back equal the sweep's (the same
+ * numbers through two files), `best` is the most damped point (the smallest
+ * peak: c = 200 N s/m), and the largest envelope of a case's traces is its
+ * peak amplitude (the peak hold of the radius over a revolution of the rows
+ * whose maximum runup reports; %.10g in the CSV). */
+START_TEST(test_control_compare)
+{
+    static const char *const jeff_c =
+        "netlist: 1\n"
+        "parameters: {c: 50 N*s/m}\n"
+        "blocks:\n"
+        "  - {name: disc, type: disc.rigid, params: {mass: 10 kg, Id: 0.05 kg*m^2, Ip: 0.1 "
+        "kg*m^2}}\n"
+        "  - {name: unb, type: unbalance, params: {mass: 10 kg, eccentricity: 0.1 mm}}\n"
+        "  - {name: spr, type: spring.linear, params: {kxx: 6.3e5 N/m, kyy: 6.3e5 N/m}}\n"
+        "  - {name: dmp, type: damper.linear, params: {cxx: $c, cyy: $c}}\n"
+        "  - {name: cur, type: constant, params: {value: 0.5}}\n"
+        "connections:\n"
+        "  - [disc.at, unb.at, spr.a, dmp.a]\n"
+        "  - [ground, spr.b, dmp.b]\n"
+        "solver: {rtol: 1e-6}\n";
+    const char *src = rd_test_write(tmpdir, "jeff_c.yaml", jeff_c);
+    ck_assert_int_eq(
+        rd_test_run_netlist(
+            src, tmpdir, "cmp", NULL,
+            "  - {name: sw, type: parameter_sweep, parameter: c, values: [20, 50, 200],\n"
+            "     point_results: [peak_amplitude], analysis: {type: runup, speed: {from: 150 "
+            "rad/s, to: 350 rad/s, rate: 2000 rad/s^2}, node: [disc.x, disc.y], outputs: "
+            "[cur.out]}}\n"
+            "  - {name: cc, type: control_compare, current: cur.out, cases: [{name: lo, "
+            "analysis: sw, point: 20}, {name: best, label: most damped, analysis: sw, point: "
+            "best}]}\n"),
+        0);
+    char *js = rd_test_read_out(tmpdir, "cmp", "summary.json");
+    double p20 = strtod(rd_test_json_at(js, "peak_amplitude@c=20"), NULL);
+    double p200 = strtod(rd_test_json_at(js, "peak_amplitude@c=200"), NULL);
+    double lo = strtod(rd_test_json_at(js, "peak_amplitude@lo"), NULL);
+    double best = strtod(rd_test_json_at(js, "peak_amplitude@best"), NULL);
+    double cb = strtod(rd_test_json_at(js, "c@best"), NULL);
+    free(js);
+    fprintf(stderr, "control_compare: lo %.6g m (sweep %.6g), best c = %g: %.6g m (sweep %.6g)\n",
+            lo, p20, cb, best, p200);
+    ck_assert_double_le(fabs(lo - p20), 1e-9 * p20);
+    ck_assert_double_eq(cb, 200);
+    ck_assert_double_le(fabs(best - p200), 1e-9 * p200);
+    /* the traces: the largest envelope of 'lo' is its peak */
+    char *tr = rd_test_read_out(tmpdir, "cmp", "control_compare_traces.csv");
+    double amax = 0, wmin = INFINITY, wmax = 0;
+    long rows = 0;
+    for (char *l = strstr(tr, "\nlo,"); l; l = strstr(l + 1, "\nlo,")) {
+        double w, a, i;
+        ck_assert_int_eq(sscanf(l + 4, "%lf,%lf,%lf", &w, &a, &i), 3);
+        amax = fmax(amax, a), wmin = fmin(wmin, w), wmax = fmax(wmax, w), rows++;
+    }
+    free(tr);
+    ck_assert_int_gt(rows, 100);
+    ck_assert_double_le(fabs(amax - p20), 1e-9 * p20);
+    ck_assert_double_le(fabs(wmin - 150), 1e-9);
+    ck_assert_double_ge(wmax, 350 - 2000 * 2 * M_PI / (32 * 350.0)); /* the last row */
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("control");
@@ -685,6 +748,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_wire_jacobian);
     tcase_add_test(tc, test_schedule_two_knots);
     tcase_add_test(tc, test_runup_metrics);
+    tcase_add_test(tc, test_control_compare);
     tcase_add_test(tc, test_wiring_set_and_loop);
     tcase_add_test(tc, test_set_wired_mrd_current);
     suite_add_tcase(s, tc);

@@ -1,6 +1,6 @@
 /* test_plot_kinds.c - layout tests of the figure kinds test_plot.c does not draw:
- * continuation, stability_map, study, deflection, shear_moment, frf
- * (engine/plot/plot_branch.c, plot_study.c, plot_static.c, plot_frf.c).
+ * continuation, stability_map, study, deflection, shear_moment, frf, control_compare
+ * (engine/plot/plot_branch.c, plot_study.c, plot_static.c, plot_frf.c, plot_control.c).
  *
  * Each synthetic CSV has the columns netlist-schema §9 gives the analysis. Every
  * panel goes through rd_test_plot_check (support/rd_test_plot.h: labels with units,
@@ -273,6 +273,49 @@ START_TEST(test_frf)
 }
 END_TEST
 
+/* Three control strategies through a run-up 300 -> 800 rad/s (the layout of
+ * control_compare's NAME_traces.csv): amplitudes a_k = A_k / sqrt((1 - r^2)^2 +
+ * (2 z_k r)^2) of a resonance at 500 rad/s (r = w / 500) with z = 0.05, 0.1,
+ * 0.2 and their currents 0, 0.3 A and a 0.4 A window. Two panels on one speed
+ * axis: the envelopes (a curve per strategy, a legend) above, the currents below,
+ * the same strategies in the same order. */
+START_TEST(test_control_compare)
+{
+    static const char *const lab[3] = {"0 A", "constant", "schedule"};
+    const double z[3] = {0.05, 0.1, 0.2};
+    FILE *fp = rd_test_plot_csv("k_control.csv");
+    fprintf(fp, "strategy,speed[rad/s],amplitude[m],current[A]\n");
+    double top = 0;
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i <= 250; i++) {
+            double w = 300 + 2.0 * i, r = w / 500, a = 5e-5 / hypot(1 - r * r, 2 * z[k] * r);
+            double cur = k == 0 ? 0 : k == 1 ? 0.3 : (w > 450 && w < 550 ? 0.4 : 0);
+            top = k == 0 ? fmax(top, a) : top;
+            fprintf(fp, "%s,%.17g,%.17g,%.17g\n", lab[k], w, a, cur);
+        }
+    fclose(fp);
+    ck_assert_int_eq(draw_kind("k_control", "control_compare", true), 2);
+    const rd_test_panel *amp = &rd_test_panels[0], *cur = &rd_test_panels[1];
+    ck_assert_str_eq(amp->ylabel, "amplitude [µm]"); /* a 0.5 mm peak */
+    ck_assert_str_eq(cur->ylabel, "current [A]");
+    ck_assert_str_eq(amp->xlabel, "speed [rad/s]");
+    ck_assert_str_eq(cur->xlabel, "speed [rad/s]");
+    /* one speed axis */
+    ck_assert_double_eq(amp->xlo, cur->xlo);
+    ck_assert_double_eq(amp->xhi, cur->xhi);
+    ck_assert_uint_eq(amp->ns, 3);
+    ck_assert_uint_eq(cur->ns, 3);
+    ck_assert(amp->legend);
+    ck_assert_str_eq(amp->labels, "|0 A|constant|schedule|");
+    /* the first strategy's curve is the 0 A resonance: its peak 0.05 mm / (2 z) */
+    ck_assert_uint_eq(amp->nline, 251);
+    ck_assert_double_eq_tol(amp->by1, top * 1e6, 1e-9);
+    ck_assert_double_eq_tol(amp->bx0, 300, 1e-12);
+    ck_assert_double_eq_tol(amp->bx1, 800, 1e-12);
+    ck_assert_double_le(cur->yhi, 1.0); /* currents in A, not scaled */
+}
+END_TEST
+
 static Suite *kinds_suite(void)
 {
     Suite *s = suite_create("plot_kinds");
@@ -283,6 +326,7 @@ static Suite *kinds_suite(void)
     tcase_add_test(tc, test_study);
     tcase_add_test(tc, test_deflection_shear_moment);
     tcase_add_test(tc, test_frf);
+    tcase_add_test(tc, test_control_compare);
     suite_add_tcase(s, tc);
     return s;
 }

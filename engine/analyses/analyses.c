@@ -18,6 +18,7 @@ extern const rd_analysis_type rd_analysis_poincare;
 extern const rd_analysis_type rd_analysis_sweep;
 extern const rd_analysis_type rd_analysis_runup;
 extern const rd_analysis_type rd_analysis_current_schedule;
+extern const rd_analysis_type rd_analysis_control_compare;
 extern const rd_analysis_type rd_analysis_parameter_sweep;
 extern const rd_analysis_type rd_analysis_mrd;
 extern const rd_analysis_type rd_analysis_periodic;
@@ -36,6 +37,7 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_sweep,
     &rd_analysis_runup,
     &rd_analysis_current_schedule,
+    &rd_analysis_control_compare,
     &rd_analysis_parameter_sweep,
     &rd_analysis_mrd,
     &rd_analysis_periodic,

@@ -69,6 +69,8 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "spectrum";
     if (strcmp(nm[0], "rev") == 0)
         return "poincare";
+    if (strcmp(nm[0], "strategy") == 0 && has(nm, n, "amplitude") && has(nm, n, "current"))
+        return "control_compare";
     if (has(nm, n, "model") && has(nm, n, "residual"))
         return "fit";
     if (n > 3 && strcmp(nm[0], "field") == 0 && strncmp(nm[3], "model_", 6) == 0)

@@ -185,5 +185,6 @@ int rd_plot_draw_waterfall(rd_plot_ctx *c);
 int rd_plot_unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t n);
 /* plot_rotor.c */
 int rd_plot_draw_rotor(rd_plot_ctx *c);
+int rd_plot_draw_control_compare(rd_plot_ctx *c);
 
 #endif

@@ -48,6 +48,8 @@ static const rd_plot_kind table[] = {
      rd_plot_draw_shear_moment},
     {"frf", "frequency response: Bode (receptance, phase lag) and polar, a curve per speed",
      rd_plot_draw_frf},
+    {"control_compare", "envelopes and currents of control strategies against the run-up speed",
+     rd_plot_draw_control_compare},
     {"rotor", "the rotor to scale: shaft sections, discs, supports, node numbers",
      rd_plot_draw_rotor},
     {NULL, NULL, NULL} /* sentinel: keep last */

@@ -21,6 +21,7 @@ parameters:
   rho: 7850 kg/m^3
   rtol: 1e-4
   evals: 40           # current_schedule's budget of run-ups
+  sched_tol: 1e-3     # current_schedule's tolerance (golden section and simplex; make run: 1e-2)
 blocks:
   - name: shaft
     type: shaft.timoshenko
@@ -88,6 +89,21 @@ analyses:
   # the optimised schedule (the table `sched` with 4 knots on [0, 0.6] A)
   - {name: optimised, type: parameter_sweep, parameter: k_sched, values: [1],
      point_results: [J, J_zero, J_best_constant, best_constant, improvement_over_zero,
-                     improvement_over_constant, knot_0, knot_1, knot_2, knot_3], file: optimised.csv,
+                     improvement_over_constant, knot_0, knot_1, knot_2, knot_3, peak_amplitude,
+                     peak_speed, time_above_limit, current_max_mrd_l, current_rms_mrd_l,
+                     support_force_max_cage_l, support_force_max_mrd_l, evaluations],
+     file: optimised.csv,
      analysis: {type: current_schedule, speed: {from: 300 rad/s, to: 800 rad/s, rate: $rate},
-                node: [disc.x, disc.y], table: sched, knots: 4, upper: 0.6, max_evals: $evals}}
+                node: [disc.x, disc.y], table: sched, knots: 4, upper: 0.6, max_evals: $evals,
+                tol: $sched_tol, limit: 0.2 mm}}
+  # the five strategies side by side: envelopes and currents against speed, the metrics table
+  - name: strategies
+    type: control_compare
+    file: strategies.csv
+    current: mix.out
+    cases:
+      - {name: zero, label: 0 A, analysis: constant, point: 0}
+      - {name: constant, label: best constant, analysis: constant, point: best}
+      - {name: schedule, label: speed schedule, analysis: schedule}
+      - {name: onoff, label: on-off feedback, analysis: onoff}
+      - {name: optimised, label: optimised schedule, analysis: optimised, current: sched.out}
