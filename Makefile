@@ -47,11 +47,13 @@ test: deps-test
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# Tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Tests again under AddressSanitizer + UndefinedBehaviorSanitizer, without the
+# label `paper` (the paper-rotor acceptance test, ~90 s CPU in Release: ~15 min
+# here; its code paths are the continuation and sweep tests'; docs/testing.md).
 sanitize: deps-test
 	cmake -S . -B $(BUILD)-asan -DRD_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 	cmake --build $(BUILD)-asan -j$(JOBS)
-	ctest --test-dir $(BUILD)-asan --output-on-failure -j$(JOBS)
+	ctest --test-dir $(BUILD)-asan --output-on-failure -j$(JOBS) -LE paper
 
 # libFuzzer on the netlist, fluid-file, fit-spec and CSV loaders (tests/fuzz,
 # clang-14 from PKGS_TEST_FUZZ), FUZZ_TIME seconds each; .ci/run uses 15.

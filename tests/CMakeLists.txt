@@ -53,3 +53,6 @@ if(TARGET rotordyn_shared)
            COMMAND sh ${PROJECT_SOURCE_DIR}/tests/python/run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(test_python PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
+# The paper-rotor acceptance test of issue 13 (about 90 s CPU): label `paper`, left out of
+# `make sanitize` (ctest -LE paper there; docs/testing.md).
+set_tests_properties(test_paper_continuation PROPERTIES LABELS paper)

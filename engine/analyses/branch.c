@@ -35,6 +35,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analyses/an_common.h"
 #include "analyses/branch.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
@@ -672,6 +673,34 @@ static int amp_at(cx *x, size_t k, double *J, double p, double *amp)
     return rc;
 }
 
+/* The fallback of refine_peak when no golden-section trial reaches the
+ * branch point k's amplitude: the amplitude's integration noise (orbits
+ * corrected only to tol from different start states; 3e-4 relative on the
+ * paper rotor at rtol 1e-4) exceeds its variation over the bracket, so the
+ * trials cannot rank. The vertex of the parabola through k and its
+ * neighbours (the sweep's rule, rd_peak_parabola) averages that noise over
+ * the wider spacing; its error is estimated by the distance to the
+ * golden-section's last best trial pg (two estimates of the same maximum,
+ * their difference the noise-induced error), at least the bracket. */
+static void peak_parabola(rd_branch *b, size_t k, double pg, double bracket)
+{
+    double xs[3], ys[3], pv, av;
+    for (int i = 0; i < 3; i++)
+        xs[i] = b->pt[k - 1 + (size_t)i].p, ys[i] = b->pt[k - 1 + (size_t)i].amp.peak;
+    if (xs[0] > xs[2]) { /* rd_peak_parabola wants x ascending */
+        double t = xs[0];
+        xs[0] = xs[2], xs[2] = t, t = ys[0], ys[0] = ys[2], ys[2] = t;
+    }
+    rd_peak_parabola(xs, ys, 3, &pv, &av);
+    if (pv == b->pt[k].p) /* not concave: keep the branch point */
+        return;
+    b->peak_p = pv;
+    b->peak_amp = av;
+    b->peak_err = fmax(fabs(pv - pg), bracket);
+    b->peak_refined = true;
+    b->peak_parabola = true;
+}
+
 /* Golden-section search for the largest node amplitude between the
  * neighbours of the branch's largest point k (Press et al., Numerical
  * Recipes, 3rd ed., sec. 10.2), to loc_tol. Not where a fold lies between
@@ -720,6 +749,8 @@ static int refine_peak(cx *x)
         b->peak_amp = fmax(fa, fc);
         b->peak_err = fabs(c - a);
         b->peak_refined = true;
+    } else if (rc == RD_OK) {
+        peak_parabola(b, k, fa > fc ? p1 : p2, fabs(c - a));
     }
     memcpy(x->ybase, x->Y + (b->npt - 1) * n, n * sizeof(double));
     free(J);

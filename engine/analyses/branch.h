@@ -76,6 +76,11 @@ typedef struct rd_branch {
      * when the largest point is an end of the branch). */
     double peak_p, peak_amp, peak_err;
     bool peak_refined;
+    /* refined by the parabola through the largest point and its neighbours:
+     * no golden-section trial reached the branch point's amplitude (the
+     * amplitude's integration noise exceeds its variation over the bracket);
+     * peak_err then the distance to the last best trial, at least the bracket */
+    bool peak_parabola;
 } rd_branch;
 
 /* rd_branch_run - continue from the orbit at c->from (found by `settle`
