@@ -298,15 +298,17 @@ START_TEST(test_campbell_logdec_criticals)
 }
 END_TEST
 
-/* A single-DOF response 1e-4 r^2 / |1 - r^2 + 2 i zeta r| (r = w / 520 rad/s) on
- * the speeds w[n], in the unbalance CSV layout, the second signal 0.3 of the first. */
+/* A single-DOF response 1e-4 r^2 / |1 - r^2 + 2 i zeta r| (r = w / wn, wn = 520 rad/s
+ * unless g_wn says otherwise) on the speeds w[n], in the unbalance CSV layout, the
+ * second signal 0.3 of the first. */
+static double g_wn = 520;
 static void write_ub(const char *name, const double *w, int n, double z)
 {
     FILE *fp = rd_test_plot_csv(name);
     fprintf(fp, "speed[rad/s],disc.x.amplitude[m],disc.x.phase[rad],brg_l.x.amplitude[m],"
                 "brg_l.x.phase[rad]\n");
     for (int s = 0; s < n; s++) {
-        double r = w[s] / 520;
+        double r = w[s] / g_wn;
         double a = 1e-4 * r * r / sqrt(pow(1 - r * r, 2) + pow(2 * z * r, 2));
         double ph = atan2(2 * z * r, 1 - r * r);
         fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g\n", w[s], a, ph, 0.3 * a, ph + 0.1);
@@ -369,6 +371,43 @@ START_TEST(test_unbalance_polar)
     ck_assert_msg(p->max_turn < two_pi / 12, "a chord turning by %g deg",
                   p->max_turn * 360 / two_pi);
     remove(rd_test_plot_path("ubp_curve.csv"));
+}
+END_TEST
+
+/* The Bode plot's drawn peak is the refined one: a resonance at 515 rad/s
+ * (zeta = 0.02, half-power band +-10.3 rad/s) on a 40 rad/s grid, whose highest
+ * point (520 rad/s) is 9 % under the peak 1e-4 / (2 zeta sqrt(1 - zeta^2)) =
+ * 2.5005 mm. With NAME_curve.csv (here the response every 1 rad/s, the grid's
+ * speeds among them) both Bode lines are the curve's 1000 points and the
+ * amplitude line reaches the peak to the curve's sampling: within 0.5 rad/s of
+ * the peak the response is 1 - (0.5 / 10.3)^2 / 2 > 0.998 of it. */
+START_TEST(test_bode_refined_peak)
+{
+    double w[1000];
+    const double z = 0.02, peak = 0.1 / (2 * z * sqrt(1 - z * z)); /* mm */
+    g_wn = 515;
+    for (int s = 0; s < 25; s++)
+        w[s] = 40.0 * (s + 1);
+    write_ub("ubr.csv", w, 25, z);
+    remove(rd_test_plot_path("ubr_curve.csv"));
+    rd_plot_opts o = rd_test_plot_opts();
+    o.length_unit = "mm";
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("ubr.csv"), "unbalance", &o), RD_OK);
+    ck_assert_uint_eq(rd_test_panels[0].nline, 25);
+    ck_assert_double_lt(rd_test_panels[0].by1, 0.95 * peak); /* the grid misses it */
+    for (int s = 0; s < 1000; s++)
+        w[s] = s + 1.0;
+    write_ub("ubr_curve.csv", w, 1000, z);
+    g_wn = 520;
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("ubr.csv"), "unbalance", &o), RD_OK);
+    for (int k = 0; k < 2; k++)
+        ck_assert_uint_eq(rd_test_panels[k].nline, 1000);
+    ck_assert_msg(rd_test_panels[0].by1 <= peak && rd_test_panels[0].by1 > 0.998 * peak,
+                  "drawn peak %g mm, refined %g mm", rd_test_panels[0].by1, peak);
+    ck_assert_double_ge(rd_test_panels[0].yhi, peak);
+    remove(rd_test_plot_path("ubr_curve.csv"));
 }
 END_TEST
 
@@ -821,6 +860,7 @@ static Suite *plot_suite(void)
     tcase_add_test(tc, test_campbell_logdec_criticals);
     tcase_add_test(tc, test_unbalance);
     tcase_add_test(tc, test_unbalance_polar);
+    tcase_add_test(tc, test_bode_refined_peak);
     tcase_add_test(tc, test_mrd_midplane_field_yield);
     tcase_add_test(tc, test_fit);
     tcase_add_test(tc, test_fit_curves);

@@ -183,6 +183,12 @@ int rd_plot_draw_waterfall(rd_plot_ctx *c);
  * amp[k], lag column ph[k] of c->t) through NAME_curve.csv when it is next to
  * the CSV, with speed labels. RD_OK or a negative code. */
 int rd_plot_unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t n);
+/* rd_plot_unbalance_curve - NAME_curve.csv next to c's CSV (the grid plus the
+ * speeds across every refined peak, an_unbalance.c) read into *curve when it
+ * has a speed column and the n signals' columns (camp[k], cph[k]: their
+ * indices in it); false when absent or unusable (nothing to free). */
+bool rd_plot_unbalance_curve(const rd_plot_ctx *c, const int *amp, const int *ph, size_t n,
+                             rd_plot_table *curve, int *camp, int *cph);
 /* plot_rotor.c */
 int rd_plot_draw_rotor(rd_plot_ctx *c);
 int rd_plot_draw_control_compare(rd_plot_ctx *c);

@@ -82,6 +82,56 @@ static size_t refined_peaks(const rd_plot_ctx *c, const int *amp, size_t namp, d
     return n;
 }
 
+/* The Bode panels (amplitude with the refined peaks' markers, phase lag) of
+ * the signals amp, ph of c's table; lines through NAME_curve.csv when it is
+ * there, so that the drawn maximum is the refined one, not the grid's. */
+static int bode(rd_plot_ctx *c, const int *amp, const int *ph, size_t n)
+{
+    rd_plot_table curve;
+    int camp[MAX_SIGNALS], cph[MAX_SIGNALS];
+    bool have = rd_plot_unbalance_curve(c, amp, ph, n, &curve, camp, cph);
+    rd_plot_ctx cc = *c;
+    if (have) {
+        cc.t = &curve;
+        amp = camp;
+        ph = cph;
+    }
+    rd_plot_fig fig;
+    char title[RD_PLOT_LABEL_MAX];
+    int rc = rd_plot_open_fig(c, &fig, NULL, 1, 2);
+    if (rc == RD_OK) {
+        rd_plot_title(c,
+                      have ? "unbalance response (Bode; refined at the peaks)"
+                           : "unbalance response (Bode)",
+                      title, sizeof(title));
+        int sc = rd_plot_col_find(cc.t, "speed");
+        rd_plot_panel_spec p = {.xcol = sc, .ycols = amp, .nyc = n, .style = RD_PLOT_LINE};
+        p.ax.title = title;
+        double *px, *py;
+        size_t npk = refined_peaks(&cc, amp, n, &px, &py);
+        rd_plot_series pk = {px, py, npk, "refined peaks", RD_PLOT_POINTS, 1};
+        p.extra = npk ? &pk : NULL;
+        p.nextra = npk ? 1 : 0;
+        p.ax.legend = npk > 0;
+        rc = rd_plot_cols_panel(&cc, &fig, &p);
+        free(px);
+        free(py);
+        p.extra = NULL;
+        p.nextra = 0;
+        p.ax.legend = false;
+        if (rc == RD_OK) {
+            p.ycols = ph;
+            p.ax.title = NULL;
+            p.ax.ylabel = "phase lag [deg]";
+            rc = rd_plot_cols_panel(&cc, &fig, &p);
+        }
+        rc = finish(c, &fig, rc);
+    }
+    if (have)
+        rd_plot_table_free(&curve);
+    return rc;
+}
+
 int rd_plot_draw_unbalance(rd_plot_ctx *c)
 {
     int sc = rd_plot_col_need(c->t, "speed");
@@ -92,34 +142,7 @@ int rd_plot_draw_unbalance(rd_plot_ctx *c)
             rd_plot_table_msg(c->t, RD_SEV_ERROR, "no SIGNAL.amplitude / SIGNAL.phase column pair");
         return RD_EINVAL;
     }
-    rd_plot_fig fig;
-    char title[RD_PLOT_LABEL_MAX];
-    int rc = rd_plot_open_fig(c, &fig, NULL, 1, 2);
-    if (rc != RD_OK)
-        return rc;
-    rd_plot_title(c, "unbalance response (Bode)", title, sizeof(title));
-    rd_plot_panel_spec p = {.xcol = sc, .ycols = amp, .nyc = n, .style = RD_PLOT_LINE};
-    p.ax.title = title;
-    p.ax.ylabel = NULL;
-    double *px, *py;
-    size_t npk = refined_peaks(c, amp, n, &px, &py);
-    rd_plot_series pk = {px, py, npk, "refined peaks", RD_PLOT_POINTS, 1};
-    p.extra = npk ? &pk : NULL;
-    p.nextra = npk ? 1 : 0;
-    p.ax.legend = npk > 0;
-    rc = rd_plot_cols_panel(c, &fig, &p);
-    free(px);
-    free(py);
-    p.extra = NULL;
-    p.nextra = 0;
-    p.ax.legend = false;
-    if (rc == RD_OK) {
-        p.ycols = ph;
-        p.ax.title = NULL;
-        p.ax.ylabel = "phase lag [deg]";
-        rc = rd_plot_cols_panel(c, &fig, &p);
-    }
-    rc = finish(c, &fig, rc);
+    int rc = bode(c, amp, ph, n);
     return rc == RD_OK ? rd_plot_unbalance_polar(c, amp, ph, n) : rc;
 }
 

@@ -220,14 +220,28 @@ static int draw(rd_plot_ctx *c, polar_buf *b, const char *shown, const char **ta
     return rd_plot_close_fig(c, &fig);
 }
 
+bool rd_plot_unbalance_curve(const rd_plot_ctx *c, const int *amp, const int *ph, size_t n,
+                             rd_plot_table *curve, int *camp, int *cph)
+{
+    if (!read_curve(c, curve))
+        return false;
+    if (!curve_usable(curve, c->t, amp, ph, n)) {
+        rd_plot_table_free(curve);
+        return false;
+    }
+    for (size_t k = 0; k < n; k++) {
+        camp[k] = curve_col(curve, c->t, amp[k]);
+        cph[k] = curve_col(curve, c->t, ph[k]);
+    }
+    return true;
+}
+
 int rd_plot_unbalance_polar(rd_plot_ctx *c, const int *amp, const int *ph, size_t n)
 {
     rd_plot_table curve;
-    bool have = read_curve(c, &curve);
-    if (have && !curve_usable(&curve, c->t, amp, ph, n)) {
-        rd_plot_table_free(&curve);
-        have = false;
-    }
+    int camp[MAX_SIGNALS], cph[MAX_SIGNALS];
+    bool have =
+        rd_plot_unbalance_curve(c, amp, ph, n < MAX_SIGNALS ? n : MAX_SIGNALS, &curve, camp, cph);
     /* one unit for the grid and the curve (whose refined peak is the larger) */
     double m = 0;
     for (size_t k = 0; k < n; k++) {
