@@ -102,6 +102,35 @@ START_TEST(test_orbit_steady_window)
 }
 END_TEST
 
+/* The waterfall's order lines (kx: x = k y on the frequency axis, both in rad/s; x = k on
+ * the order axis), each of two points inside the map, and on the order axis every
+ * window's loudest order within half a bin (35 rad/s / 2 over its speed) plus one order
+ * step of 1, where wf.csv puts its line (f = w). g_wf_lines: the lines seen. */
+static int g_wf_lines;
+static void wf_hook(void *ctx, const rd_plot_layout *l)
+{
+    rd_test_plot_check(ctx, l);
+    if (!l->gz)
+        return;
+    bool order = strncmp(l->xlabel, "order", 5) == 0;
+    for (size_t k = 0; k < l->ns; k++)
+        for (size_t i = 0; i < l->s[k].n; i++) {
+            double x = l->s[k].x[i], y = l->s[k].y[i], want = order ? k + 1.0 : (k + 1.0) * y;
+            ck_assert_msg(fabs(x - want) <= 1e-9 * fmax(1, fabs(want)),
+                          "line %zu point (%g, %g): x should be %g", k, x, y, want);
+        }
+    g_wf_lines = (int)l->ns;
+    for (size_t j = 0; order && j < l->gny; j++) {
+        size_t best = 0;
+        for (size_t i = 1; i < l->gnx; i++)
+            if (l->gz[i * l->gny + j] > l->gz[best * l->gny + j])
+                best = i;
+        double step = l->gx[1] - l->gx[0];
+        ck_assert_msg(fabs(l->gx[best] - 1) <= 17.5 / l->gy[j] + step,
+                      "window %zu (%g rad/s): loudest at order %g", j, l->gy[j], l->gx[best]);
+    }
+}
+
 START_TEST(test_runup_waterfall)
 {
     write_transient("ru.csv");
@@ -130,8 +159,22 @@ START_TEST(test_runup_waterfall)
         names[k] = t.col[k].name;
     ck_assert_str_eq(rd_plot_infer_kind(names, t.ncol), "waterfall");
     rd_plot_table_free(&t);
+    o.on_panel = wf_hook;
+    g_wf_lines = 0;
     ck_assert_int_eq(rd_plot_result(rd_test_plot_path("wf.csv"), NULL, &o), RD_OK);
     rd_test_plot_figure("wf.png", RD_PLOT_PNG);
+    /* the 1x and 2x lines over the frequency map, clipped to it (the 2x line leaves the
+     * band at its top end), and on the order axis the map resampled at orders */
+    ck_assert_int_eq(g_wf_lines, 2);
+    ck_assert(rd_test_panels[rd_test_npanels - 1].contour);
+    o.order_axis = true;
+    g_wf_lines = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("wf.csv"), NULL, &o), RD_OK);
+    /* the orders above the floor: (w -+ 92 rad/s) / w, 0.39..1.61 at 150 rad/s, plus 10 %:
+     * the 2x line is outside */
+    ck_assert_int_eq(g_wf_lines, 1);
+    ck_assert_msg(strncmp(rd_test_panels[rd_test_npanels - 1].xlabel, "order", 5) == 0, "x %s",
+                  rd_test_panels[rd_test_npanels - 1].xlabel);
 }
 END_TEST
 

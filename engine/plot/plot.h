@@ -40,7 +40,7 @@ typedef struct rd_plot_opts {
      * (transient, parameter_sweep, bifurcation, unbalance signals, sweep
      * panels); NULL = every one. An unknown name is an error. */
     const char *columns;
-    bool order_axis; /* spectrum: x axis in orders of the running speed (column `order`) */
+    bool order_axis; /* spectrum, waterfall: x axis in orders of the running speed (f / w) */
     /* Errors, warnings, notes and "wrote FILE" lines; zeroed (the default):
      * told nowhere. */
     rd_sink sink;
@@ -142,7 +142,8 @@ typedef struct rd_plot_layout {
     double px0, px1, py0, py1;
     /* A filled contour panel (rd_plot_fig_contour; NULL gz otherwise): the
      * grid gx[gnx], gy[gny], gz[i * gny + j] as given, the colour bar's
-     * label, and its levels' range [clo, chi] (no series, no legend). */
+     * label, and its levels' range [clo, chi]; s, ns, extra are the lines and
+     * texts drawn over it (rd_plot_fig_contour_ex; no legend). */
     const double *gx, *gy, *gz;
     size_t gnx, gny;
     const char *zlabel;
@@ -266,6 +267,14 @@ int rd_plot_fig_panel_ex(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot
  * zlabel. Non-finite z are drawn as the lowest level. RD_OK or RD_EINVAL. */
 int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *x, size_t nx,
                         const double *y, size_t ny, const double *z, const char *zlabel);
+
+/* rd_plot_fig_contour_ex - rd_plot_fig_contour with ns line series s drawn
+ * over the map (world coordinates, as the grid; e.g. a waterfall's order
+ * lines; they do not widen the ranges: clip them to the grid) and ex's texts
+ * (ex NULL = none). Same returns. */
+int rd_plot_fig_contour_ex(rd_plot_fig *fig, const rd_plot_axes *ax, const double *x, size_t nx,
+                           const double *y, size_t ny, const double *z, const char *zlabel,
+                           const rd_plot_series *s, size_t ns, const rd_plot_extra *ex);
 
 /* rd_plot_fig_close - end the page (plend) and rename the file into place.
  * Returns the first drawing error, else RD_OK or RD_EIO. Releases fig. */

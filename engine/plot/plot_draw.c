@@ -880,6 +880,9 @@ typedef struct contour_grid {
     const double *x, *y, *z;
     size_t nx, ny;
     const char *zlabel;
+    const rd_plot_series *s; /* the lines over it */
+    size_t ns;
+    const rd_plot_extra *ex;
 } contour_grid;
 
 /* The layout of a contour panel to rd_plot_opts.on_panel: its ranges, frame,
@@ -913,12 +916,40 @@ static void report_contour(const rd_plot_fig *fig, const rd_plot_axes *ax, range
                         .gz = cg.z,
                         .gnx = cg.nx,
                         .gny = cg.ny,
-                        .zlabel = cg.zlabel ? cg.zlabel : ""};
+                        .zlabel = cg.zlabel ? cg.zlabel : "",
+                        .s = cg.s,
+                        .ns = cg.ns,
+                        .extra = cg.ex};
     fig->opts.on_panel(fig->opts.on_panel_ctx, &l);
+}
+
+/* Lines over the shades (world coordinates of the map) and the texts of ex. */
+static void contour_overlay(rd_plot_fig *fig, const rd_plot_axes *ax, const rd_plot_series *s,
+                            size_t ns, const rd_plot_extra *ex)
+{
+    for (size_t k = 0; k < ns; k++) {
+        double *bx = malloc((s[k].n + 1) * sizeof(double)),
+               *by = malloc((s[k].n + 1) * sizeof(double));
+        if (bx && by)
+            draw_series(ax, &s[k], series_color(fig, &s[k]), bx, by);
+        else
+            fig->status = RD_ENOMEM;
+        free(bx);
+        free(by);
+    }
+    if (ex)
+        draw_texts(ex->texts, ex->ntexts);
 }
 
 int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *x, size_t nx,
                         const double *y, size_t ny, const double *z, const char *zlabel)
+{
+    return rd_plot_fig_contour_ex(fig, ax, x, nx, y, ny, z, zlabel, NULL, 0, NULL);
+}
+
+int rd_plot_fig_contour_ex(rd_plot_fig *fig, const rd_plot_axes *ax, const double *x, size_t nx,
+                           const double *y, size_t ny, const double *z, const char *zlabel,
+                           const rd_plot_series *s, size_t ns, const rd_plot_extra *ex)
 {
     enum { NLEV = 21 };
     assert(g_fig_open && ax);
@@ -951,9 +982,11 @@ int rd_plot_fig_contour(rd_plot_fig *fig, const rd_plot_axes *ax, const double *
     /* the frame and ticks again over the shades, at the frame's steps
      * (PLplot's own steps would add labels between ours) */
     plbox("bcst", g_steps.x, 0, "bcstv", g_steps.y, 0);
+    fig->ncolor = 0;
+    contour_overlay(fig, ax, s, ns, ex);
     draw_colorbar(clevel, NLEV, zlabel);
     fig->npanels++;
-    report_contour(fig, ax, rx, ry, v, &rz, (contour_grid){x, y, z, nx, ny, zlabel});
+    report_contour(fig, ax, rx, ry, v, &rz, (contour_grid){x, y, z, nx, ny, zlabel, s, ns, ex});
     free(a[0]);
     free(a);
     return RD_OK;
