@@ -35,13 +35,9 @@ static char tmpdir[256];
 #define RTOL 1e-9
 #define ALLOW (3000 * RTOL)
 
-static const char *const solver_tight =
-    "solver: {rtol: 1e-9, atol: {displacement: 1e-13 m, velocity: 1e-10 m/s}}\n";
-
 static void setup(void)
 {
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/rd_test_control_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+    rd_test_tmpdir(tmpdir, sizeof tmpdir, "control");
 }
 
 static void teardown(void)
@@ -51,9 +47,7 @@ static void teardown(void)
 
 static rd_model *build_ok(const char *text)
 {
-    char buf[8192];
-    snprintf(buf, sizeof buf, "%s%s", text, solver_tight);
-    return rd_test_model(rd_test_write(tmpdir, "n.yaml", buf), NULL, 0);
+    return rd_test_model_tight(tmpdir, text);
 }
 
 /* Diagnostics of loading and building text (with overrides). */

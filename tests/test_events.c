@@ -41,8 +41,7 @@ static char tmpdir[256];
 
 static void setup(void)
 {
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/rd_test_events_XXXXXX");
-    ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+    rd_test_tmpdir(tmpdir, sizeof tmpdir, "events");
 }
 
 static void teardown(void)
@@ -52,10 +51,7 @@ static void teardown(void)
 
 static rd_model *build_ok(const char *text)
 {
-    char buf[8192];
-    snprintf(buf, sizeof buf,
-             "%ssolver: {rtol: 1e-9, atol: {displacement: 1e-13 m, velocity: 1e-10 m/s}}\n", text);
-    return rd_test_model(rd_test_write(tmpdir, "n.yaml", buf), NULL, 0);
+    return rd_test_model_tight(tmpdir, text);
 }
 
 /* ---- a recorder of named signals and revolution roots ---- */

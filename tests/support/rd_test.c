@@ -71,6 +71,13 @@ void rd_test_rm_rf(const char *path)
     nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
+void rd_test_tmpdir(char *dir, size_t len, const char *name)
+{
+    int n = snprintf(dir, len, "/tmp/rd_test_%s_XXXXXX", name);
+    ck_assert_msg(n > 0 && (size_t)n < len, "tmpdir name too long");
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+}
+
 pid_t rd_test_spawn(const char *cwd, const char *out, const char *err, const char *const *args)
 {
     static const char bin[] = RD_BINARY_DIR "/rotordyn";
@@ -124,6 +131,17 @@ rd_model *rd_test_model(const char *path, const rd_override *ov, size_t nov)
         rd_diag_print(&d, stderr);
     rd_diag_free(&d);
     ck_assert_msg(m != NULL, "%s does not build", path);
+    return m;
+}
+
+rd_model *rd_test_model_tight(const char *dir, const char *text)
+{
+    char *buf = malloc(strlen(text) + sizeof(RD_TEST_SOLVER_TIGHT));
+    ck_assert_ptr_nonnull(buf);
+    strcpy(buf, text);
+    strcat(buf, RD_TEST_SOLVER_TIGHT);
+    rd_model *m = rd_test_model(rd_test_write(dir, "n.yaml", buf), NULL, 0);
+    free(buf);
     return m;
 }
 

@@ -45,6 +45,21 @@ const char *rd_test_write(const char *dir, const char *name, const char *text);
 /* rd_test_rm_rf - remove path and everything below it (missing: nothing). */
 void rd_test_rm_rf(const char *path);
 
+/* rd_test_tmpdir - a new folder /tmp/rd_test_NAME_XXXXXX (mkdtemp) into dir
+ * (len bytes), asserted; the fixture's teardown removes it with rd_test_rm_rf. */
+void rd_test_tmpdir(char *dir, size_t len, const char *name);
+
+/* The solver of the signal-block tests (test_control, test_events): rtol 1e-9
+ * with absolute tolerances far below the signals' scales, so that their BDF
+ * errors are those of rtol (the allowances there are 3000 rtol). */
+#define RD_TEST_SOLVER_TIGHT                                                                       \
+    "solver: {rtol: 1e-9, atol: {displacement: 1e-13 m, velocity: 1e-10 m/s}}\n"
+
+/* rd_test_model_tight - text (a netlist without solver:) followed by
+ * RD_TEST_SOLVER_TIGHT, written to dir/n.yaml and built (asserted, as
+ * rd_test_model). */
+rd_model *rd_test_model_tight(const char *dir, const char *text);
+
 /* rd_test_spawn - start the built rotordyn (RD_BINARY_DIR/rotordyn) with the
  * NULL-ended args in folder cwd (NULL: ours), its stdout into the file out
  * and its stderr into err (both opened before the folder changes), in a
