@@ -345,6 +345,67 @@ START_TEST(test_refusals)
 }
 END_TEST
 
+/* A flexible rotor on two journal bearings with a disc and an unbalance: the
+ * linear analyses' equilibrium at each speed carries the weight only, never
+ * the unbalance (a harmonic load, not a static one), so the response is
+ * linear in the unbalance: twice the eccentricity, exactly twice the
+ * amplitude. With the unbalance's m e omega^2 (2000 N at 1000 rad/s, about the
+ * disc's weight) in the equilibrium the coefficients, and so the ratio, would
+ * change by far more than the 1e-9 allowed (the CSV's ten digits). */
+static const char *shaft_fmt =
+    "netlist: 1\n" GRAV "blocks:\n"
+    "  - {name: shaft, type: shaft.timoshenko, params: {length: 1 m, diameter: 80 mm, "
+    "segments: 6, E: 211 GPa, poisson: 0.3, rho: 7810 kg/m^3}}\n"
+    "  - {name: disc, type: disc.rigid, params: {mass: 200 kg, Id: 2 kg*m^2, Ip: 4 kg*m^2}}\n"
+    "  - {name: unb, type: unbalance, params: {mass: 200 kg, eccentricity: %s}}\n"
+    "  - {name: brg_l, type: bearing.journal, params: {diameter: 100 mm, length: 50 mm, "
+    "clearance: 0.1 mm, viscosity: 20 mPa*s}}\n"
+    "  - {name: brg_r, type: bearing.journal, params: {like: brg_l}}\n"
+    "connections:\n"
+    "  - [shaft.n3, disc.at, unb.at]\n"
+    "  - [shaft.n0, brg_l.journal]\n"
+    "  - [shaft.n6, brg_r.journal]\n"
+    "  - [ground, brg_l.housing, brg_r.housing]\n"
+    "analyses:\n"
+    "  - {name: u, type: unbalance_response, speed: [400 rad/s, 1000 rad/s], file: unb.csv}\n";
+
+START_TEST(test_unbalance_not_static)
+{
+    double amp[2][2][2]; /* [eccentricity][speed][x, y] */
+    for (int k = 0; k < 2; k++) {
+        char text[2048], name[32], dir[512];
+        snprintf(text, sizeof(text), shaft_fmt, k ? "0.02 mm" : "0.01 mm");
+        snprintf(name, sizeof(name), "unb_%d", k);
+        char file[64];
+        snprintf(file, sizeof(file), "%s.yaml", name);
+        snprintf(dir, sizeof(dir), "%s/%s", TMPDIR, name);
+        rd_run_opts o = {.types = rd_blocks_builtin(),
+                         .netlist_path = rd_test_write(TMPDIR, file, text),
+                         .outdir = dir,
+                         .no_plots = true,
+                         .quiet = true};
+        ck_assert_int_eq(rd_cli_run(&o), 0);
+        char *csv = rd_test_read_out(TMPDIR, name, "unb.csv"), *line = strchr(csv, '\n');
+        for (int r = 0; r < 2; r++) {
+            ck_assert_ptr_nonnull(line);
+            char *end;
+            strtod(line + 1, &end);               /* speed */
+            amp[k][r][0] = strtod(end + 1, &end); /* x amplitude */
+            strtod(end + 1, &end);                /* x phase */
+            amp[k][r][1] = strtod(end + 1, &end); /* y amplitude */
+            line = strchr(line + 1, '\n');
+        }
+        free(csv);
+    }
+    for (int r = 0; r < 2; r++)
+        for (int i = 0; i < 2; i++) {
+            ck_assert(amp[0][r][i] > 0.0);
+            ck_assert_msg(fabs(amp[1][r][i] / amp[0][r][i] - 2.0) <= 1e-9, "ratio %.12g",
+                          amp[1][r][i] / amp[0][r][i]);
+        }
+}
+END_TEST
+
 /* ---- oil whirl ---- */
 
 /* The closed-form linear stability threshold of the 400 kg journal: with K,
@@ -507,6 +568,7 @@ static Suite *suite(void)
     tcase_add_test(te, test_linear_under_gravity);
     tcase_add_test(te, test_linear_with_load);
     tcase_add_test(te, test_refusals);
+    tcase_add_test(te, test_unbalance_not_static);
     tcase_add_test(te, test_whirl_threshold);
     tcase_add_test(te, test_whirl_time_domain);
     tcase_set_timeout(te, 60);
