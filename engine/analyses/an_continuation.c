@@ -33,9 +33,10 @@ typedef struct co_cfg {
 } co_cfg;
 
 static const char *const co_keys[] = {
-    "parameter",      "from",         "to",   "speed",      "step",   "min_step", "max_step",
-    "max_points",     "period",       "tol",  "locate_tol", "settle", "initial",  "samples_per_rev",
-    "max_iterations", "perturbation", "node", "peak",       NULL};
+    "parameter",    "from",     "to",         "speed",           "step",
+    "min_step",     "max_step", "max_points", "period",          "tol",
+    "locate_tol",   "settle",   "initial",    "samples_per_rev", "max_iterations",
+    "perturbation", "node",     "peak",       "skip_accurate",   NULL};
 
 static void co_free(void *p)
 {
@@ -197,6 +198,9 @@ static int co_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
     int peak = 1;
     rc |= rd_an_choice(an, "peak", tf, 1, &peak, d);
     c->b.peak = peak == 1;
+    int reuse = 1;
+    rc |= rd_an_choice(an, "skip_accurate", tf, 1, &reuse, d);
+    c->b.reuse = reuse == 1;
     rc |= rd_shoot_spin_models(env->m, an, "continuation", &c->bearing, d);
     c->file = rd_an_outfile(env, an, "continuation.csv");
     c->bif_file = c->file ? rd_an_sibling(c->file, "_bifurcations") : NULL;
@@ -315,6 +319,7 @@ static void report_branch(const rd_an_env *env, const co_cfg *c, const rd_branch
     rd_report_num(rep, "shooting_unknowns", (double)b->ns, NULL);
     rd_report_num(rep, "free_dofs", (double)b->nfree, NULL);
     rd_report_num(rep, "integrations", (double)b->runs, NULL);
+    rd_report_num(rep, "accurate_runs_skipped", (double)b->skipped, NULL);
     rd_report_num(rep, "locate_tol", c->b.loc_tol, c->unit);
     rd_report_num(rep, "tol", c->b.so.tol, NULL);
     rd_report_num(rep, "period_revolutions", c->b.so.k, "rev");

@@ -37,6 +37,7 @@
 
 #include "analyses/an_common.h"
 #include "analyses/branch.h"
+#include "analyses/shooting_sens.h"
 #include "base/rd_status.h"
 #include "base/rd_string.h"
 #include "solvers/linalg.h"
@@ -118,6 +119,7 @@ typedef struct cx {
     double *Y, *TY; /* per point: y0 (n) and the physical tangent dy_idx/ds (ns) */
     double *tp;     /* per point: dp/ds */
     size_t capY;
+    rd_shoot_sens_reuse reuse; /* the sensitivity provider's skipped accurate runs */
 } cx;
 
 static int set_par(cx *x, double p)
@@ -565,6 +567,10 @@ static int first_point(cx *x, eval *e)
     free(why);
     if (rc == RD_OK)
         rc = rd_shoot_create(&x->sh, m, &sp, &c->so);
+    if (rc == RD_OK && c->reuse && x->sh->monodromy == rd_shoot_monodromy_sens) {
+        x->reuse.err = -1;
+        x->sh->mono_user = &x->reuse;
+    }
     if (rc == RD_OK && (rc = rd_shoot_unknowns(x->sh, y, yp0, &x->b->nfree)) != RD_OK)
         x->why = rd_asprintf("no shooting unknowns: the model has no stiffness or damping");
     if (rc == RD_OK) {
@@ -824,6 +830,7 @@ int rd_branch_run(const rd_branch_cfg *c, rd_branch *b, rd_an_report *rep)
                             x.sh && x.sh->err ? x.sh->err : "the corrector did not converge");
     if (rc == RD_OK && b->npt && (b->y_last = malloc(x.n * sizeof(double))))
         memcpy(b->y_last, x.Y + (b->npt - 1) * x.n, x.n * sizeof(double));
+    b->skipped = x.reuse.skipped;
     if (x.sh) {
         b->runs = x.sh->runs;
         b->st = x.sh->st;

@@ -36,6 +36,8 @@ typedef struct rd_branch_cfg {
     const rd_signal *node; /* x, y of the node whose amplitude is reported */
     bool locate;           /* locate bifurcations (else only flag the interval) */
     bool peak;             /* refine the largest amplitude (peak_p, peak_amp) */
+    bool reuse; /* skip the sensitivity provider's accurate run far inside the unit circle
+                   (shooting_sens.h, rd_shoot_sens_reuse) */
 } rd_branch_cfg;
 
 typedef struct rd_branch_pt {
@@ -66,6 +68,7 @@ typedef struct rd_branch {
     size_t nbif, capb;
     size_t ns, nfree; /* shooting unknowns, free DOFs */
     long runs;        /* one-period integrations */
+    long skipped;     /* accurate sensitivity runs skipped (cfg reuse) */
     rd_sim_stats st;
     const char *stop; /* static: why the continuation ended */
     bool hit_min;     /* the step size hit ds_min */

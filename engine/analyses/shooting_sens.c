@@ -78,22 +78,65 @@ static int multiplier_distance(size_t ns, const double *M1, const double *M0, do
     return rc;
 }
 
+/* The largest |mu| of M (ns x ns, unchanged) into *mu. */
+static int max_abs_multiplier(size_t ns, const double *M, double *mu)
+{
+    double *A = malloc(ns * ns * sizeof(double)), *ev = malloc(2 * ns * sizeof(double));
+    int rc = A && ev ? RD_OK : RD_ENOMEM;
+    if (rc == RD_OK) {
+        memcpy(A, M, ns * ns * sizeof(double));
+        rc = rd_dense_eig(ns, A, ev, ev + ns);
+    }
+    *mu = 0;
+    for (size_t i = 0; rc == RD_OK && i < ns; i++)
+        *mu = fmax(*mu, hypot(ev[i], ev[ns + i]));
+    free(A);
+    free(ev);
+    return rc;
+}
+
+/* May the accurate run be skipped for the rtol matrix M0 (shooting_sens.h)? */
+static int may_skip(const rd_shoot *sh, const rd_shoot_sens_reuse *ru, const double *M0, bool *skip)
+{
+    *skip = false;
+    if (!ru || !(ru->err >= 0) || ru->age >= RD_SHOOT_REUSE_AGE)
+        return RD_OK;
+    double mu, rtol = rd_rotor_sim_opts(sh->m).rtol;
+    int rc = max_abs_multiplier(sh->ns, M0, &mu);
+    *skip = rc == RD_OK && mu + RD_SHOOT_REUSE_FACTOR * ru->err +
+                                   RD_SHOOT_BDF_TOL * RD_SHOOT_SENS_ACCURATE * rtol <
+                               1 - RD_SHOOT_REUSE_MARGIN;
+    return rc;
+}
+
 int rd_shoot_monodromy_sens(rd_shoot *sh, void *user, const double *y0, const double *yT,
                             double *Mo, double *err)
 {
-    (void)user;
     (void)yT;
+    rd_shoot_sens_reuse *ru = user;
     const size_t ns = sh->ns;
     double *S = malloc(sh->n * ns * sizeof(double));
     double *M0 = err ? malloc(ns * ns * sizeof(double)) : NULL;
     int rc = RD_ENOMEM;
+    bool skip = false;
     if (!S || (err && !M0))
         goto out;
     if ((rc = sens_run(sh, y0, 1.0, S, err ? M0 : Mo)) != RD_OK || !err)
         goto out;
+    if ((rc = may_skip(sh, ru, M0, &skip)) != RD_OK)
+        goto out;
+    if (skip) {
+        memcpy(Mo, M0, ns * ns * sizeof(double));
+        *err = RD_SHOOT_REUSE_FACTOR * ru->err;
+        ru->age++;
+        ru->skipped++;
+        goto out;
+    }
     if ((rc = sens_run(sh, y0, RD_SHOOT_SENS_ACCURATE, S, Mo)) != RD_OK)
         goto out;
     rc = multiplier_distance(ns, Mo, M0, err);
+    if (rc == RD_OK && ru)
+        ru->err = *err, ru->age = 0;
 out:
     free(S);
     free(M0);
