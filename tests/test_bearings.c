@@ -357,6 +357,127 @@ START_TEST(test_extrapolate_error)
 }
 END_TEST
 
+/* A uniform slender shaft (L = 1 m, d = 2 mm, E = 210 GPa, nu = 0.3, kappa
+ * 0.9, 40 elements) on two end supports: the map's ends are the closed forms. */
+static const char *map_fmt =
+    "netlist: 1\n"
+    "blocks:\n"
+    "  - {name: shaft, type: shaft.timoshenko, params: {length: 1 m, diameter: 2 mm,\n"
+    "     segments: 40, E: 210 GPa, poisson: 0.3, rho: 7810 kg/m^3, shear_coefficient: 0.9}}\n"
+    "  - {name: brg_l, type: bearing.linear, params: {%s}}\n"
+    "  - {name: brg_r, type: bearing.linear, params: {%s}}\n"
+    "connections:\n"
+    "  - [shaft.n0, brg_l.a]\n"
+    "  - [shaft.n40, brg_r.a]\n"
+    "  - [ground, brg_l.b, brg_r.b]\n"
+    "analyses:\n%s";
+
+static double summary_num(const char *name, const char *key)
+{
+    char *js = rd_test_read_out(TMPDIR, name, "summary.json");
+    double v = strtod(rd_test_json_at(js, key), NULL);
+    free(js);
+    return v;
+}
+
+static int run_map(const char *name, const char *brg, const char *analyses)
+{
+    char text[4096], dir[512], path[512], file[128];
+    snprintf(text, sizeof(text), map_fmt, brg, brg, analyses);
+    snprintf(file, sizeof(file), "%s.yaml", name);
+    snprintf(path, sizeof(path), "%s", rd_test_write(TMPDIR, file, text));
+    snprintf(dir, sizeof(dir), "%s/%s", TMPDIR, name);
+    rd_run_opts o = {.types = rd_blocks_builtin(),
+                     .netlist_path = path,
+                     .outdir = dir,
+                     .no_plots = true,
+                     .quiet = true};
+    return rd_cli_run(&o);
+}
+
+/* critical_speed_map limits: at k = 1e9 N/m (support compliance 1e-8 of the
+ * shaft's) the four modes are the pinned-pinned Timoshenko beam's
+ * (rd_test_timo_pinned, tolerance rd_test_fe_tol of 40 elements plus 1e-7);
+ * at k = 1e-4 N/m modes 1, 2 are the rigid bounce and rock, sqrt(2k/m) and
+ * sqrt(6k/m) (m = rho A L; 1e-6: the shaft's own bending stiffness barely
+ * matters at these frequencies), modes 3, 4 the free-free beam's (beta L =
+ * 4.7300, 7.8532) with Euler-Bernoulli closed form, to the bound of
+ * Timoshenko's correction (beta r)^2 (1 + E/(kappa G)) (r = d/4) plus the
+ * mesh and the supports' k/(m w^2). */
+START_TEST(test_map_limits)
+{
+    ck_assert_int_eq(run_map("map", "kxx: 1 N/m, kyy: 1 N/m",
+                             "  - {name: map, type: critical_speed_map, stiffness: {from: 1e-4 "
+                             "N/m, to: 1e9 N/m, points: 14}, modes: 4}\n"),
+                     0);
+    const double pi = 3.14159265358979323846, L = 1, d = 2e-3, rho = 7810, E = 210e9, nu = 0.3,
+                 kap = 0.9;
+    const double A = pi * d * d / 4, Ia = pi * pow(d, 4) / 64, m = rho * A * L,
+                 G = E / (2 * (1 + nu));
+    ck_assert_double_eq(summary_num("map", "planar"), 1);
+    for (int i = 1; i <= 4; i++) {
+        char key[64];
+        snprintf(key, sizeof(key), "frequency_%d_at_highest_stiffness", i);
+        double w = summary_num("map", key), ref = rd_test_timo_pinned(i * pi / L, d, kap, rho, nu);
+        double tol = rd_test_fe_tol(i * pi / 40) + 1e-7;
+        ck_assert_msg(rel(w, ref) < tol, "pinned mode %d: %.10g vs %.10g (tol %g)", i, w, ref, tol);
+    }
+    double w1 = summary_num("map", "frequency_1_at_lowest_stiffness");
+    double w2 = summary_num("map", "frequency_2_at_lowest_stiffness");
+    ck_assert_msg(rel(w1, sqrt(2e-4 / m)) < 1e-6, "bounce %.10g vs %.10g", w1, sqrt(2e-4 / m));
+    ck_assert_msg(rel(w2, sqrt(6e-4 / m)) < 1e-6, "rock %.10g vs %.10g", w2, sqrt(6e-4 / m));
+    static const double bl[2] = {4.730040744862704, 7.853204624095838};
+    for (int i = 0; i < 2; i++) {
+        char key[64];
+        snprintf(key, sizeof(key), "frequency_%d_at_lowest_stiffness", i + 3);
+        double w = summary_num("map", key), ref = bl[i] * bl[i] * sqrt(E * Ia / (rho * A)) / (L * L);
+        double br = bl[i] / L * d / 4;
+        double tol =
+            br * br * (1 + E / (kap * G)) + rd_test_fe_tol(bl[i] / 40) + 1e-4 / (m * w * w);
+        ck_assert_msg(rel(w, ref) < tol, "free-free mode %d: %.10g vs %.10g (tol %g)", i + 3, w,
+                      ref, tol);
+    }
+}
+END_TEST
+
+/* The intersections of the map with tabulated bearings are the undamped
+ * critical speeds on them: a direct modal analysis of the shaft at rest on
+ * constant bearings of the intersection stiffness has its mode there (1e-9:
+ * the bisection stops at 1e-12, the eigen-solves agree to rounding). */
+START_TEST(test_map_intersections)
+{
+    const char *brg = "speeds: [1 rad/s, 400 rad/s], kxx: [10 N/m, 1000 N/m], kyy: [20 N/m, "
+                      "2000 N/m], extrapolate: clamp";
+    ck_assert_int_eq(run_map("mapx", brg,
+                             "  - {name: map, type: critical_speed_map, stiffness: {from: 1e-4 "
+                             "N/m, to: 1e4 N/m, points: 9}, modes: 3}\n"),
+                     0);
+    int nh = (int)summary_num("mapx", "intersections");
+    ck_assert_int_ge(nh, 2);
+    for (int h = 1; h <= nh && h <= 4; h++) {
+        char key[64], bk[160], an[256];
+        snprintf(key, sizeof(key), "intersection_%d", h);
+        double w = summary_num("mapx", key);
+        snprintf(key, sizeof(key), "intersection_%d_stiffness", h);
+        double k = summary_num("mapx", key);
+        snprintf(key, sizeof(key), "intersection_%d_mode", h);
+        int mode = (int)summary_num("mapx", key);
+        snprintf(bk, sizeof(bk), "kxx: %.17g N/m, kyy: %.17g N/m", k, k);
+        snprintf(an, sizeof(an),
+                 "  - {name: modal, type: modal, speed: 0 rad/s, modes: %d, frequency_floor: "
+                 "1e-9 rad/s}\n",
+                 2 * mode);
+        char name[32];
+        snprintf(name, sizeof(name), "mapd%d", h);
+        ck_assert_int_eq(run_map(name, bk, an), 0);
+        snprintf(key, sizeof(key), "frequency_%d_at_first_speed", 2 * mode);
+        double wd = summary_num(name, key);
+        ck_assert_msg(rel(wd, w) < 1e-9, "intersection %d (mode %d, k %g): %.12g vs modal %.12g", h,
+                      mode, k, w, wd);
+    }
+}
+END_TEST
+
 int main(void)
 {
     rd_test_rm_rf(TMPDIR);
@@ -369,6 +490,8 @@ int main(void)
     tcase_add_test(tc, test_interpolation);
     tcase_add_test(tc, test_extrapolate_error);
     tcase_add_test(tc, test_transient_tabled_vs_constant);
+    tcase_add_test(tc, test_map_limits);
+    tcase_add_test(tc, test_map_intersections);
     suite_add_tcase(s, tc);
     return rd_test_run(s, CK_FORK_GETENV) != 0;
 }

@@ -30,6 +30,8 @@ static const rd_an_count_limit limits[] = {
      "Newton converges in a handful of iterations or not at all",
      "periodic continuation stability_map"},
     {"continuation.max_points", 2, 1e6, "each point is a shooting solve", "continuation"},
+    {"critical_speed_map.points", 2, 10000, "each stiffness is an eigen-solve", "critical_speed_map"},
+    {"critical_speed_map.modes", 1, 64, "modes of the map per stiffness", "critical_speed_map"},
     {"spectrum.pad", 1, 64, "zero padding only interpolates the spectrum; the FFT grows with it",
      "spectrum poincare"},
     {"spectrum.peaks", 1, 16, "components listed in the results", "spectrum poincare"},

@@ -27,6 +27,7 @@ extern const rd_analysis_type rd_analysis_continuation;
 extern const rd_analysis_type rd_analysis_stability_map;
 extern const rd_analysis_type rd_analysis_static;
 extern const rd_analysis_type rd_analysis_frequency_response;
+extern const rd_analysis_type rd_analysis_critical_speed_map;
 
 static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
@@ -46,6 +47,7 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_stability_map,
     &rd_analysis_static,
     &rd_analysis_frequency_response,
+    &rd_analysis_critical_speed_map,
     NULL /* sentinel: keep last */
 };
 

@@ -177,6 +177,13 @@ bool rd_model_block_speed_table(const rd_model *m, size_t i, rd_speed_table *t)
 int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const double *v,
                            const double *a, double *K, double *C, double *M, rd_lin_sel sel)
 {
+    return rd_model_linearise_skip(m, c, q, v, a, K, C, M, sel, NULL);
+}
+
+int rd_model_linearise_skip(rd_model *m, const rd_ctx *c, const double *q, const double *v,
+                            const double *a, double *K, double *C, double *M, rd_lin_sel sel,
+                            const bool *skip)
+{
     size_t N = m->ndof;
     for (size_t i = 0; i < N; i++) {
         m->qbuf[i] = q ? q[i] : 0.0;
@@ -196,7 +203,8 @@ int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const 
         rd_mblock *mb = &m->blocks[i];
         size_t n = mb->b.ndof;
         bool tabled_sel = sel == RD_LIN_TABLED || sel == RD_LIN_TABLED_STATE;
-        if (sel != RD_LIN_ALL && rd_model_block_speed_table(m, i, NULL) != tabled_sel)
+        if ((skip && skip[i]) ||
+            (sel != RD_LIN_ALL && rd_model_block_speed_table(m, i, NULL) != tabled_sel))
             continue;
         gather(mb, m->qbuf, m->vbuf, m->abuf);
         if (sel == RD_LIN_TABLED && mb->b.type->linear_point &&

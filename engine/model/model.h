@@ -135,6 +135,12 @@ typedef enum {
 int rd_model_linearise_sel(rd_model *m, const rd_ctx *c, const double *q, const double *v,
                            const double *a, double *K, double *C, double *M, rd_lin_sel sel);
 
+/* rd_model_linearise_skip - rd_model_linearise_sel without the blocks i
+ * with skip[i] (skip: nblocks flags, or NULL). */
+int rd_model_linearise_skip(rd_model *m, const rd_ctx *c, const double *q, const double *v,
+                            const double *a, double *K, double *C, double *M, rd_lin_sel sel,
+                            const bool *skip);
+
 /* rd_model_block_speed_table - true when block i of m has tabulated
  * speed-dependent coefficients (block.h speed_table), their range in *t (t
  * may be NULL). */

@@ -173,6 +173,7 @@ int rd_plot_draw_fit_compare(rd_plot_ctx *c);
 int rd_plot_draw_bifurcation(rd_plot_ctx *c);
 /* plot_static.c */
 int rd_plot_draw_deflection(rd_plot_ctx *c);
+int rd_plot_draw_critical_speed_map(rd_plot_ctx *c);
 int rd_plot_draw_shear_moment(rd_plot_ctx *c);
 /* plot_frf.c */
 int rd_plot_draw_frf(rd_plot_ctx *c);

@@ -52,6 +52,10 @@ static const rd_plot_kind table[] = {
      rd_plot_draw_control_compare},
     {"rotor", "the rotor to scale: shaft sections, discs, supports, node numbers",
      rd_plot_draw_rotor},
+    {"critical_speed_map",
+     "undamped critical speeds against support stiffness, log-log, with the supports' k(omega) "
+     "curves and the intersections",
+     rd_plot_draw_critical_speed_map},
     {NULL, NULL, NULL} /* sentinel: keep last */
 };
 

@@ -48,3 +48,38 @@ int rd_plot_draw_shear_moment(rd_plot_ctx *c)
     static const char *const cols[] = {"shear_y", "moment_y", "shear_x", "moment_x"};
     return along_shaft(c, cols, 4, "shear force and bending moment");
 }
+
+/* The critical speed map (netlist-schema §9): a curve per value of `curve`
+ * (the modes, then the supports' k(omega)), log-log; the intersections as
+ * points. */
+int rd_plot_draw_critical_speed_map(rd_plot_ctx *c)
+{
+    int keys[1] = {rd_plot_col_find(c->t, "curve")}, xc = rd_plot_col_need(c->t, "stiffness");
+    int ys[2] = {rd_plot_col_need(c->t, "frequency"), rd_plot_col_need(c->t, "intersection")};
+    if (keys[0] < 0 || xc < 0 || ys[0] < 0 || ys[1] < 0) {
+        rd_plot_table_msg(c->t, RD_SEV_ERROR,
+                          "critical_speed_map needs stiffness, frequency, intersection, curve");
+        return RD_EINVAL;
+    }
+    rd_plot_rows *g = NULL;
+    size_t ng = 0;
+    static const rd_plot_style styles[2] = {RD_PLOT_LINE, RD_PLOT_POINTS};
+    int rc = rd_plot_group(c->t, keys, 1, &g, &ng);
+    rd_plot_panel_spec p = {.xcol = xc,
+                            .ycols = ys,
+                            .nyc = 2,
+                            .groups = g,
+                            .ng = ng,
+                            .keys = keys,
+                            .nkeys = 1,
+                            .col_style = styles,
+                            .ax = {.xlabel = "support stiffness [N/m]",
+                                   .ylabel = "speed, natural frequency [rad/s]",
+                                   .logx = true,
+                                   .logy = true,
+                                   .legend = true}};
+    if (rc == RD_OK)
+        rc = rd_plot_single(c, NULL, &p, "undamped critical speed map");
+    rd_plot_rows_free(g, ng);
+    return rc;
+}

@@ -1,0 +1,487 @@
+/* an_csmap.c - the `critical_speed_map` analysis (netlist-schema §9,
+ * docs/bearings.md): the undamped natural frequencies of the rotor at rest
+ * against the stiffness k of its supports (every support replaced by an
+ * isotropic spring k, no damping, no added mass, no gyroscopic term), on a
+ * log grid of k; the supports' own k(omega) curves over their speed tables;
+ * and the intersections omega = w_i(k_b(omega)), the undamped critical
+ * speeds on those bearings, refined by bisection on direct eigen-solves.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyses/analysis.h"
+#include "base/fileio.h"
+#include "base/rd_status.h"
+#include "solvers/modal.h"
+
+#define CSM_CURVE_POINTS 64 /* samples of a support's k(omega) over its table */
+#define CSM_MAX_SUPPORTS 64
+
+typedef struct cs_cfg {
+    const rd_node *an;
+    double klo, khi;
+    int points, modes;
+    bool *support; /* nblocks flags */
+    size_t nsupport;
+    char *file;
+} cs_cfg;
+
+static const char *const cs_keys[] = {"stiffness", "modes", "supports", NULL};
+
+static void cs_free(void *p)
+{
+    cs_cfg *c = p;
+    if (!c)
+        return;
+    free(c->support);
+    free(c->file);
+    free(c);
+}
+
+/* A support: two ring2 ports a, b whose linear stiffness the map replaces. */
+static bool is_support_type(const rd_block *b)
+{
+    return strcmp(b->type->name, "bearing.linear") == 0 ||
+           strcmp(b->type->name, "spring.linear") == 0;
+}
+
+static int parse_supports(const rd_an_env *env, const rd_node *an, cs_cfg *c, rd_diag *d)
+{
+    const rd_model *m = env->m;
+    const rd_node *s = rd_node_get(an, "supports");
+    c->support = calloc(m->nblocks + 1, sizeof(bool));
+    if (!c->support)
+        return RD_ENOMEM;
+    int rc = RD_OK;
+    for (size_t i = 0; !s && i < m->nblocks; i++)
+        c->support[i] = is_support_type(&m->blocks[i].b);
+    if (s && s->kind != RD_NODE_SEQ) {
+        rd_node_error(d, s, "supports: expected a list of block names");
+        return RD_EINVAL;
+    }
+    for (size_t k = 0; s && k < s->n; k++) {
+        const rd_node *it = s->items[k];
+        size_t i = 0;
+        while (it->kind == RD_NODE_SCALAR && i < m->nblocks &&
+               strcmp(m->blocks[i].b.name, it->text))
+            i++;
+        if (it->kind != RD_NODE_SCALAR || i == m->nblocks) {
+            rd_node_error(d, it, "supports: no block '%s'",
+                          it->kind == RD_NODE_SCALAR ? it->text : "?");
+            rc = RD_EINVAL;
+        } else if (!is_support_type(&m->blocks[i].b)) {
+            rd_node_error(d, it, "supports: '%s' is a %s, not a bearing.linear or spring.linear",
+                          it->text, m->blocks[i].b.type->name);
+            rc = RD_EINVAL;
+        } else
+            c->support[i] = true;
+    }
+    for (size_t i = 0; i < m->nblocks; i++)
+        c->nsupport += c->support[i];
+    if (rc == RD_OK && (c->nsupport == 0 || c->nsupport > CSM_MAX_SUPPORTS)) {
+        rd_node_error(d, s ? s : an,
+                      "critical_speed_map: %zu supports (bearing.linear or spring.linear "
+                      "blocks); it needs 1..%d",
+                      c->nsupport, CSM_MAX_SUPPORTS);
+        rc = RD_EINVAL;
+    }
+    return rc;
+}
+
+/* `stiffness: {from, to, points}`: the log grid. */
+static int parse_grid(const rd_an_env *env, const rd_node *an, cs_cfg *c, rd_diag *d)
+{
+    const rd_node *g = rd_node_get(an, "stiffness");
+    static const char *const keys[] = {"from", "to", "points", NULL};
+    if (!g || g->kind != RD_NODE_MAP) {
+        rd_node_error(d, g ? g : an,
+                      "critical_speed_map: stiffness: {from: K1, to: K2, points: N} is required "
+                      "(a log grid of support stiffness)");
+        return RD_EINVAL;
+    }
+    if (rd_node_check_keys(g, keys, "stiffness", d))
+        return RD_EINVAL;
+    const rd_node *f = rd_node_get(g, "from"), *t = rd_node_get(g, "to");
+    if (!f || !t) {
+        rd_node_error(d, g, "stiffness: needs from and to");
+        return RD_EINVAL;
+    }
+    int rc = rd_netlist_quantity(env->nl, f, RD_STIFFNESS, &c->klo, NULL, d);
+    rc |= rd_netlist_quantity(env->nl, t, RD_STIFFNESS, &c->khi, NULL, d);
+    rc |= rd_an_count(env, g, "critical_speed_map.points", 40, &c->points, d);
+    if (rc == RD_OK && !(c->klo > 0 && c->khi > c->klo)) {
+        rd_node_error(d, g, "stiffness: need 0 < from < to, got %g and %g N/m", c->klo, c->khi);
+        rc = RD_EINVAL;
+    }
+    return rc;
+}
+
+static int cs_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
+{
+    cs_cfg *c = calloc(1, sizeof(*c));
+    if (!c)
+        return RD_ENOMEM;
+    *out = c;
+    c->an = an;
+    int rc = rd_an_check_keys(an, cs_keys, d);
+    rc |= parse_grid(env, an, c, d);
+    rc |= rd_an_count(env, an, "critical_speed_map.modes", 4, &c->modes, d);
+    int rs = parse_supports(env, an, c, d);
+    if (rs == RD_ENOMEM)
+        return rs;
+    rc |= rs;
+    c->file = rd_an_outfile(env, an, "critical_speed_map.csv");
+    return rc == RD_OK && c->file ? RD_OK : RD_EINVAL;
+}
+
+/* The rotor without its supports at rest (K0, M0), the supports' DOFs, and
+ * whether the x-z and y-z planes decouple (then one plane is solved: the
+ * map's modes are planar, each once). */
+typedef struct cs_run {
+    const rd_an_env *env;
+    const cs_cfg *c;
+    int n;
+    double *K0, *M0, *K; /* n x n */
+    int (*dof)[4];       /* per support: a.x, a.y, b.x, b.y (-1 grounded) */
+    size_t ns;
+    bool planar;
+    rd_modal_dof *dofs;
+    rd_modal_opts o;
+} cs_run;
+
+static int dof_or_none(const rd_model *m, size_t bi, size_t port, size_t k)
+{
+    size_t g = rd_model_port_dof(m, (int)bi, port, k);
+    return g < m->ndof ? (int)g : -1;
+}
+
+static bool planes_decouple(const cs_run *r)
+{
+    const rd_model *m = r->env->m;
+    for (int i = 0; i < r->n; i++)
+        for (int j = 0; j < r->n; j++) {
+            bool pi = m->dof_kind[i] == 0 || m->dof_kind[i] == 2; /* x, tx */
+            bool pj = m->dof_kind[j] == 0 || m->dof_kind[j] == 2;
+            size_t ij = (size_t)i * (size_t)r->n + (size_t)j;
+            if (pi != pj && (r->K0[ij] != 0.0 || r->M0[ij] != 0.0))
+                return false;
+        }
+    return true;
+}
+
+static int run_init(cs_run *r)
+{
+    rd_model *m = r->env->m;
+    r->n = (int)m->ndof;
+    size_t nn = (size_t)r->n * (size_t)r->n;
+    r->K0 = calloc(nn + 1, sizeof(double));
+    r->M0 = calloc(nn + 1, sizeof(double));
+    r->K = calloc(nn + 1, sizeof(double));
+    double *C = calloc(nn + 1, sizeof(double));
+    r->dof = calloc(r->c->nsupport + 1, sizeof(*r->dof));
+    r->dofs = calloc((size_t)r->n + 1, sizeof(*r->dofs));
+    int rc = r->K0 && r->M0 && r->K && C && r->dof && r->dofs ? RD_OK : RD_ENOMEM;
+    rd_ctx ctx = {0};
+    if (rc == RD_OK && rd_model_linearise_skip(m, &ctx, NULL, NULL, NULL, r->K0, C, r->M0,
+                                               RD_LIN_ALL, r->c->support))
+        rc = RD_ESOLVER;
+    free(C);
+    for (size_t i = 0; rc == RD_OK && i < m->nblocks; i++)
+        if (r->c->support[i]) {
+            for (size_t k = 0; k < 4; k++)
+                r->dof[r->ns][k] = dof_or_none(m, i, k / 2, k % 2);
+            r->ns++;
+        }
+    if (rc != RD_OK)
+        return rc;
+    r->planar = planes_decouple(r);
+    static const char kinds[] = {'x', 'y', 'a', 'b'};
+    for (int i = 0; i < r->n; i++)
+        r->dofs[i] = (rd_modal_dof){(int)m->dof_net[i], kinds[m->dof_kind[i]], 0.0};
+    r->o = rd_modal_opts_default();
+    r->o.freq_floor = 1e-12; /* soft supports: the rigid-body modes are modes of the map */
+    return RD_OK;
+}
+
+static void run_free(cs_run *r)
+{
+    free(r->K0);
+    free(r->M0);
+    free(r->K);
+    free(r->dof);
+    free(r->dofs);
+}
+
+/* k into the two-port stamp [k -k; -k k] of one direction (0 x, 1 y). */
+static void stamp_support(double *K, int n, const int d[4], int dir, double k)
+{
+    const int a = d[dir], b = d[2 + dir];
+    if (a >= 0)
+        K[(size_t)a * n + a] += k;
+    if (b >= 0)
+        K[(size_t)b * n + b] += k;
+    if (a >= 0 && b >= 0) {
+        K[(size_t)a * n + b] -= k;
+        K[(size_t)b * n + a] -= k;
+    }
+}
+
+/* The first `modes` undamped natural frequencies [rad/s] with every support
+ * k, into w[0..*count); in the planar case of the x-z plane only (x, tx). */
+static int freqs_at(cs_run *r, double k, double *w, int *count, char **err)
+{
+    int n = r->n;
+    size_t nn = (size_t)n * (size_t)n;
+    memcpy(r->K, r->K0, nn * sizeof(double));
+    for (size_t s = 0; s < r->ns; s++)
+        for (int dir = 0; dir < 2; dir++)
+            stamp_support(r->K, n, r->dof[s], dir, k);
+    /* the x plane: rows and columns of x and tx */
+    int *idx = malloc(((size_t)n + 1) * sizeof(int)), np = 0;
+    if (!idx)
+        return RD_ENOMEM;
+    for (int i = 0; i < n; i++)
+        if (!r->planar || r->dofs[i].kind == 'x' || r->dofs[i].kind == 'a')
+            idx[np++] = i;
+    double *Kp = malloc(((size_t)np * np + 1) * sizeof(double));
+    double *Mp = malloc(((size_t)np * np + 1) * sizeof(double));
+    rd_modal_dof *dp = malloc(((size_t)np + 1) * sizeof(*dp));
+    int rc = Kp && Mp && dp ? RD_OK : RD_ENOMEM;
+    for (int i = 0; rc == RD_OK && i < np; i++) {
+        dp[i] = r->dofs[idx[i]];
+        dp[i].kind = '-'; /* planar: no whirl sense to classify */
+        for (int j = 0; j < np; j++) {
+            Kp[(size_t)i * np + j] = r->K[(size_t)idx[i] * n + idx[j]];
+            Mp[(size_t)i * np + j] = r->M0[(size_t)idx[i] * n + idx[j]];
+        }
+    }
+    rd_modal_result res = {0};
+    if (rc == RD_OK) {
+        rd_modal_system sys = {.n = np, .M = Mp, .K = Kp, .dofs = dp};
+        rc = rd_modal_solve(&sys, 0.0, r->c->modes, &r->o, &res);
+        if (rc != RD_OK && err && !*err) {
+            const char *msg = rd_modal_result_errmsg(&res);
+            if ((*err = malloc(strlen(msg) + 1)) != NULL)
+                memcpy(*err, msg, strlen(msg) + 1);
+        }
+    }
+    *count = rc == RD_OK ? res.count : 0;
+    for (int i = 0; i < *count; i++)
+        w[i] = res.modes[i].freq;
+    rd_modal_result_free(&res);
+    free(idx);
+    free(Kp);
+    free(Mp);
+    free(dp);
+    return rc;
+}
+
+/* The stiffness kxx (dir 0) or kyy (1) of support block bi at speed w: its
+ * own tangent at rest, the direct entry on port a. */
+static int support_k(const rd_an_env *env, size_t bi, int dir, double w, double *k)
+{
+    rd_model *m = env->m;
+    size_t nn = m->ndof * m->ndof;
+    bool *skip = malloc((m->nblocks + 1) * sizeof(bool));
+    double *K = calloc(nn + 1, sizeof(double)), *C = calloc(nn + 1, sizeof(double)),
+           *M = calloc(nn + 1, sizeof(double));
+    int rc = skip && K && C && M ? RD_OK : RD_ENOMEM;
+    for (size_t i = 0; rc == RD_OK && i < m->nblocks; i++)
+        skip[i] = i != bi;
+    rd_ctx ctx = {0};
+    ctx.omega = w;
+    int a = dof_or_none(m, bi, 0, (size_t)dir), b = dof_or_none(m, bi, 1, (size_t)dir);
+    if (rc == RD_OK &&
+        rd_model_linearise_skip(m, &ctx, NULL, NULL, NULL, K, C, M, RD_LIN_ALL, skip))
+        rc = RD_ESOLVER;
+    if (rc == RD_OK)
+        *k = a >= 0 ? K[(size_t)a * m->ndof + a] : b >= 0 ? K[(size_t)b * m->ndof + b] : NAN;
+    free(skip);
+    free(K);
+    free(C);
+    free(M);
+    return rc;
+}
+
+/* One intersection omega = w_mode(k(omega)) of support bi's direction dir. */
+typedef struct cs_hit {
+    double w, k;
+    int mode;
+    size_t block;
+    int dir;
+} cs_hit;
+
+/* g(omega) = w_mode(k_b(omega)) - omega; NAN when the mode is not found. */
+static double excess(cs_run *r, size_t bi, int dir, int mode, double w, double *k, int *rc)
+{
+    double f[64];
+    int cnt = 0;
+    char *err = NULL;
+    *rc = support_k(r->env, bi, dir, w, k);
+    if (*rc == RD_OK)
+        *rc = freqs_at(r, *k, f, &cnt, &err);
+    free(err);
+    return *rc == RD_OK && mode < cnt ? f[mode] - w : NAN;
+}
+
+/* The intersections of support bi (direction dir) with every mode: sign
+ * changes of g on CSM_CURVE_POINTS speeds over its table, bisected to 1e-12
+ * of the speed; a support without a table is the vertical line k = const,
+ * met at w_i(k). Appends to hits (cap entries). */
+static int intersect(cs_run *r, size_t bi, int dir, cs_hit *hits, size_t cap, size_t *nh)
+{
+    rd_speed_table t;
+    int rc = RD_OK;
+    double f[64], k;
+    int cnt = 0;
+    if (!rd_model_block_speed_table(r->env->m, bi, &t)) {
+        char *err = NULL;
+        rc = support_k(r->env, bi, dir, 0.0, &k);
+        if (rc == RD_OK)
+            rc = freqs_at(r, k, f, &cnt, &err);
+        free(err);
+        for (int i = 0; rc == RD_OK && i < cnt && *nh < cap; i++)
+            hits[(*nh)++] = (cs_hit){f[i], k, i, bi, dir};
+        return rc;
+    }
+    for (int i = 0; i < r->c->modes && rc == RD_OK; i++) {
+        double wa = t.lo, ga = excess(r, bi, dir, i, wa, &k, &rc);
+        for (int j = 1; j < CSM_CURVE_POINTS && rc == RD_OK; j++) {
+            double wb = t.lo + (t.hi - t.lo) * j / (CSM_CURVE_POINTS - 1);
+            double gb = excess(r, bi, dir, i, wb, &k, &rc);
+            if (rc == RD_OK && isfinite(ga) && isfinite(gb) && (ga > 0) != (gb > 0) && *nh < cap) {
+                double a = wa, b = wb, fa = ga;
+                for (int it = 0; it < 200 && b - a > 1e-12 * b && rc == RD_OK; it++) {
+                    double mid = 0.5 * (a + b), fm = excess(r, bi, dir, i, mid, &k, &rc);
+                    if ((fm > 0) == (fa > 0))
+                        a = mid, fa = fm;
+                    else
+                        b = mid;
+                }
+                double ws = 0.5 * (a + b);
+                if (rc == RD_OK)
+                    rc = support_k(r->env, bi, dir, ws, &k);
+                hits[(*nh)++] = (cs_hit){ws, k, i, bi, dir};
+            }
+            wa = wb, ga = gb;
+        }
+    }
+    return rc;
+}
+
+static const char *dir_name(int dir)
+{
+    return dir ? "kyy" : "kxx";
+}
+
+/* The map rows, the supports' k(omega) curves and the intersections. */
+static int write_map(cs_run *r, FILE *fp, double *lo, double *hi, char **err)
+{
+    const cs_cfg *c = r->c;
+    double f[64];
+    int cnt = 0, rc = RD_OK;
+    fprintf(fp, "stiffness[N/m],frequency[rad/s],intersection[rad/s],curve\n");
+    for (int j = 0; j < c->points && rc == RD_OK; j++) {
+        double k = c->klo * pow(c->khi / c->klo, (double)j / (c->points - 1));
+        rc = freqs_at(r, k, f, &cnt, err);
+        for (int i = 0; rc == RD_OK && i < cnt; i++) {
+            fprintf(fp, "%.10g,%.10g,nan,mode %d\n", k, f[i], i + 1);
+            if (j == 0)
+                lo[i] = f[i];
+            if (j == c->points - 1)
+                hi[i] = f[i];
+        }
+    }
+    const rd_model *m = r->env->m;
+    for (size_t bi = 0; bi < m->nblocks && rc == RD_OK; bi++) {
+        rd_speed_table t;
+        if (!c->support[bi] || !rd_model_block_speed_table(m, bi, &t))
+            continue;
+        for (int dir = 0; dir < 2 && rc == RD_OK; dir++)
+            for (int j = 0; j < CSM_CURVE_POINTS && rc == RD_OK; j++) {
+                double w = t.lo + (t.hi - t.lo) * j / (CSM_CURVE_POINTS - 1), k;
+                rc = support_k(r->env, bi, dir, w, &k);
+                fprintf(fp, "%.10g,%.10g,nan,%s.%s\n", k, w, m->blocks[bi].b.name, dir_name(dir));
+            }
+    }
+    return rc;
+}
+
+static int cs_run_fn(const rd_an_env *env, void *p, rd_an_report *rep)
+{
+    cs_cfg *c = p;
+    cs_run r = {.env = env, .c = c};
+    cs_hit *hits = NULL;
+    size_t nh = 0, cap = 2 * c->nsupport * (size_t)c->modes * 8 + 1;
+    double lo[64] = {0}, hi[64] = {0};
+    char *err = NULL;
+    rd_afile f;
+    int rc = run_init(&r);
+    if (rc == RD_OK && !(hits = calloc(cap, sizeof(*hits))))
+        rc = RD_ENOMEM;
+    if (rc != RD_OK) {
+        rd_report_fail(rep, "critical_speed_map: cannot linearise the rotor at rest");
+        goto out;
+    }
+    if ((rc = rd_afile_open(&f, c->file, &env->sink)) != RD_OK)
+        goto out;
+    rc = write_map(&r, f.fp, lo, hi, &err);
+    for (size_t bi = 0; bi < env->m->nblocks && rc == RD_OK; bi++)
+        for (int dir = 0; c->support[bi] && dir < 2 && rc == RD_OK; dir++)
+            rc = intersect(&r, bi, dir, hits, cap, &nh);
+    for (size_t h = 0; rc == RD_OK && h < nh; h++)
+        fprintf(f.fp, "%.10g,nan,%.10g,%s.%s mode %d\n", hits[h].k, hits[h].w,
+                env->m->blocks[hits[h].block].b.name, dir_name(hits[h].dir), hits[h].mode + 1);
+    if (rc != RD_OK) {
+        rd_afile_abort(&f);
+        rd_report_fail(rep, "critical_speed_map: %s", err ? err : "an eigen-solve failed");
+        goto out;
+    }
+    if ((rc = rd_afile_commit(&f)) != RD_OK)
+        goto out;
+    rd_report_add_file(rep, c->file, "critical_speed_map");
+    rd_report_num(rep, "planar", r.planar ? 1 : 0, NULL);
+    for (int i = 0; i < c->modes && i < 64; i++) {
+        char key[64];
+        snprintf(key, sizeof(key), "frequency_%d_at_lowest_stiffness", i + 1);
+        rd_report_num(rep, key, lo[i], "rad/s");
+        snprintf(key, sizeof(key), "frequency_%d_at_highest_stiffness", i + 1);
+        rd_report_num(rep, key, hi[i], "rad/s");
+    }
+    rd_report_num(rep, "intersections", (double)nh, NULL);
+    for (size_t h = 0; h < nh; h++) {
+        char key[64], who[160];
+        snprintf(key, sizeof(key), "intersection_%zu", h + 1);
+        rd_report_num(rep, key, hits[h].w, "rad/s");
+        snprintf(key, sizeof(key), "intersection_%zu_stiffness", h + 1);
+        rd_report_num(rep, key, hits[h].k, "N/m");
+        snprintf(key, sizeof(key), "intersection_%zu_mode", h + 1);
+        rd_report_num(rep, key, hits[h].mode + 1, NULL);
+        snprintf(key, sizeof(key), "intersection_%zu_support", h + 1);
+        snprintf(who, sizeof(who), "%s.%s", env->m->blocks[hits[h].block].b.name,
+                 dir_name(hits[h].dir));
+        rd_report_str(rep, key, who);
+    }
+    if (!r.planar)
+        rd_report_warn(rep, &env->sink,
+                       "critical_speed_map: the x-z and y-z planes of the rotor without its "
+                       "supports are coupled, so both planes are solved and every planar mode "
+                       "of an axisymmetric rotor would appear twice");
+    rd_an_plot(env, c->an, c->file, "critical_speed_map", rep);
+out:
+    free(err);
+    free(hits);
+    run_free(&r);
+    return rc;
+}
+
+const rd_analysis_type rd_analysis_critical_speed_map = {
+    .name = "critical_speed_map",
+    .keys = cs_keys,
+    .parse = cs_parse,
+    .run = cs_run_fn,
+    .free_cfg = cs_free,
+    .doc = "undamped critical speeds against support stiffness (log grid), the supports' "
+           "k(omega) curves and their intersections",
+};
