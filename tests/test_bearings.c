@@ -399,8 +399,7 @@ static int run_map(const char *name, const char *brg, const char *analyses)
  * shaft's) the four modes are the pinned-pinned Timoshenko beam's
  * (rd_test_timo_pinned, tolerance rd_test_fe_tol of 40 elements plus 1e-7);
  * at k = 1e-4 N/m modes 1, 2 are the rigid bounce and rock, sqrt(2k/m) and
- * sqrt(6k/m) (m = rho A L; 1e-6: the shaft's own bending stiffness barely
- * matters at these frequencies), modes 3, 4 the free-free beam's (beta L =
+ * sqrt(6k/m) (m = rho A L; rounding-limited, see below), modes 3, 4 the free-free beam's (beta L =
  * 4.7300, 7.8532) with Euler-Bernoulli closed form, to the bound of
  * Timoshenko's correction (beta r)^2 (1 + E/(kappa G)) (r = d/4) plus the
  * mesh and the supports' k/(m w^2). */
@@ -424,8 +423,11 @@ START_TEST(test_map_limits)
     }
     double w1 = summary_num("map", "frequency_1_at_lowest_stiffness");
     double w2 = summary_num("map", "frequency_2_at_lowest_stiffness");
-    ck_assert_msg(rel(w1, sqrt(2e-4 / m)) < 1e-6, "bounce %.10g vs %.10g", w1, sqrt(2e-4 / m));
-    ck_assert_msg(rel(w2, sqrt(6e-4 / m)) < 1e-6, "rock %.10g vs %.10g", w2, sqrt(6e-4 / m));
+    /* the rigid modes sit 14 orders below the top of the spectrum (w^2 ~ 1e12 of the
+     * shear branch): the eigen-solve's rounding eps w_max^2 ~ 1e-4 (rad/s)^2 is ~1e-2 of
+     * w_b^2 = 8e-3, so 1e-3 in w (measured 4.8e-5) */
+    ck_assert_msg(rel(w1, sqrt(2e-4 / m)) < 1e-3, "bounce %.10g vs %.10g", w1, sqrt(2e-4 / m));
+    ck_assert_msg(rel(w2, sqrt(6e-4 / m)) < 1e-3, "rock %.10g vs %.10g", w2, sqrt(6e-4 / m));
     static const double bl[2] = {4.730040744862704, 7.853204624095838};
     for (int i = 0; i < 2; i++) {
         char key[64];
