@@ -158,6 +158,10 @@ static const struct {
     {"periodic.max_iterations", "{name: a, type: periodic, speed: 200 rad/s, max_iterations: %s}"},
     {"continuation.max_points",
      "{name: a, type: continuation, from: 100 rad/s, to: 200 rad/s, max_points: %s}"},
+    {"critical_speed_map.points", "{name: a, type: critical_speed_map, stiffness: {from: 1e5 N/m, "
+                                  "to: 1e8 N/m, points: %s}}"},
+    {"critical_speed_map.modes",
+     "{name: a, type: critical_speed_map, stiffness: {from: 1e5 N/m, to: 1e8 N/m}, modes: %s}"},
     {"spectrum.pad", "{name: a, type: spectrum, speed: 200 rad/s, pad: %s}"},
     {"spectrum.peaks", "{name: a, type: poincare, speed: 200 rad/s, peaks: %s}"},
     {"study.samples",
