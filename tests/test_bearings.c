@@ -6,6 +6,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <check.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -432,7 +433,8 @@ START_TEST(test_map_limits)
     for (int i = 0; i < 2; i++) {
         char key[64];
         snprintf(key, sizeof(key), "frequency_%d_at_lowest_stiffness", i + 3);
-        double w = summary_num("map", key), ref = bl[i] * bl[i] * sqrt(E * Ia / (rho * A)) / (L * L);
+        double w = summary_num("map", key),
+               ref = bl[i] * bl[i] * sqrt(E * Ia / (rho * A)) / (L * L);
         double br = bl[i] / L * d / 4;
         double tol =
             br * br * (1 + E / (kap * G)) + rd_test_fe_tol(bl[i] / 40) + 1e-4 / (m * w * w);
@@ -444,8 +446,15 @@ END_TEST
 
 /* The intersections of the map with tabulated bearings are the undamped
  * critical speeds on them: a direct modal analysis of the shaft at rest on
- * constant bearings of the intersection stiffness has its mode there (1e-9:
- * the bisection stops at 1e-12, the eigen-solves agree to rounding). */
+ * constant bearings of the intersection stiffness has its mode there. The
+ * root is refined to 1e-12 of the speed, so the tolerance is the rounding of
+ * the two eigen-solves, LAPACK's bound p(n) eps ||A|| for an eigenvalue of
+ * the balanced state matrix (LAPACK Users' Guide §4.8, p(n) taken as n, the
+ * condition as 1): ||A|| ~ w_top, the top of the spectrum, here the shear
+ * cutoff sqrt(kappa G A / (rho I)) = 4 sqrt(kappa G / rho) / d = 6.1e6
+ * rad/s; n = 164 states for the map's planar solve plus 328 for the direct
+ * one, so (164 + 328) eps w_top / w (2.8e-8 at the first intersection,
+ * measured 1.1e-9; g(omega) = w(k(omega)) - omega jitters by ~1e-8 rad/s). */
 START_TEST(test_map_intersections)
 {
     const char *brg = "speeds: [1 rad/s, 400 rad/s], kxx: [10 N/m, 1000 N/m], kyy: [20 N/m, "
@@ -474,8 +483,11 @@ START_TEST(test_map_intersections)
         ck_assert_int_eq(run_map(name, bk, an), 0);
         snprintf(key, sizeof(key), "frequency_%d_at_first_speed", 2 * mode);
         double wd = summary_num(name, key);
-        ck_assert_msg(rel(wd, w) < 1e-9, "intersection %d (mode %d, k %g): %.12g vs modal %.12g", h,
-                      mode, k, w, wd);
+        const double G = 210e9 / 2.6, w_top = 4 * sqrt(0.9 * G / 7810) / 2e-3;
+        double tol = (164 + 328) * DBL_EPSILON * w_top / w;
+        ck_assert_msg(rel(wd, w) < tol,
+                      "intersection %d (mode %d, k %g): %.12g vs modal %.12g (tol %g)", h, mode, k,
+                      w, wd, tol);
     }
 }
 END_TEST

@@ -312,28 +312,68 @@ typedef struct cs_hit {
     int dir;
 } cs_hit;
 
-/* g(omega) = w_mode(k_b(omega)) - omega; NAN when the mode is not found. */
-static double excess(cs_run *r, size_t bi, int dir, int mode, double w, double *k, int *rc)
+/* g_i(omega) = w_i(k_b(omega)) - omega for every mode i < modes, from one
+ * eigen-solve (NAN for a mode not found); *k the support's stiffness. */
+static int excess_all(cs_run *r, size_t bi, int dir, double w, double *g, double *k)
 {
     double f[64];
     int cnt = 0;
     char *err = NULL;
-    *rc = support_k(r->env, bi, dir, w, k);
-    if (*rc == RD_OK)
-        *rc = freqs_at(r, *k, f, &cnt, &err);
+    int rc = support_k(r->env, bi, dir, w, k);
+    if (rc == RD_OK)
+        rc = freqs_at(r, *k, f, &cnt, &err);
     free(err);
-    return *rc == RD_OK && mode < cnt ? f[mode] - w : NAN;
+    for (int i = 0; i < r->c->modes; i++)
+        g[i] = rc == RD_OK && i < cnt ? f[i] - w : NAN;
+    return rc;
+}
+
+/* The root of g_mode in [a, b] (g changes sign there) to 1e-12 of the speed:
+ * regula falsi with the Illinois modification (the retained end's value
+ * halved when it is kept twice, Dowell and Jarratt 1971, superlinear), which
+ * falls back to the midpoint whenever the secant leaves the bracket. */
+static int refine(cs_run *r, size_t bi, int dir, int mode, double a, double fa, double b, double fb,
+                  double *root)
+{
+    double g[64], k;
+    int side = 0, rc = RD_OK;
+    for (int it = 0; it < 200 && b - a > 1e-12 * b; it++) {
+        double x = (a * fb - b * fa) / (fb - fa);
+        if (!(x > a && x < b))
+            x = 0.5 * (a + b);
+        if ((rc = excess_all(r, bi, dir, x, g, &k)) != RD_OK)
+            return rc;
+        double fx = g[mode];
+        if (!isfinite(fx) || fx == 0.0) {
+            a = b = x;
+            break;
+        }
+        if ((fx > 0) == (fa > 0)) {
+            a = x, fa = fx;
+            if (side == -1)
+                fb *= 0.5;
+            side = -1;
+        } else {
+            b = x, fb = fx;
+            if (side == 1)
+                fa *= 0.5;
+            side = 1;
+        }
+    }
+    *root = 0.5 * (a + b);
+    return rc;
 }
 
 /* The intersections of support bi (direction dir) with every mode: sign
- * changes of g on CSM_CURVE_POINTS speeds over its table, bisected to 1e-12
- * of the speed; a support without a table is the vertical line k = const,
- * met at w_i(k). Appends to hits (cap entries). */
+ * changes of g_i on CSM_CURVE_POINTS speeds over its table (one eigen-solve
+ * per speed for all modes), refined to 1e-12 of the speed; a support
+ * without a table is the vertical line k = const, met at w_i(k). Appends to
+ * hits (cap entries). */
 static int intersect(cs_run *r, size_t bi, int dir, cs_hit *hits, size_t cap, size_t *nh)
 {
     rd_speed_table t;
-    int rc = RD_OK;
-    double f[64], k;
+    int rc = RD_OK, modes = r->c->modes;
+    double f[64], ga[64], gb[64], k;
     int cnt = 0;
     if (!rd_model_block_speed_table(r->env->m, bi, &t)) {
         char *err = NULL;
@@ -345,27 +385,22 @@ static int intersect(cs_run *r, size_t bi, int dir, cs_hit *hits, size_t cap, si
             hits[(*nh)++] = (cs_hit){f[i], k, i, bi, dir};
         return rc;
     }
-    for (int i = 0; i < r->c->modes && rc == RD_OK; i++) {
-        double wa = t.lo, ga = excess(r, bi, dir, i, wa, &k, &rc);
-        for (int j = 1; j < CSM_CURVE_POINTS && rc == RD_OK; j++) {
-            double wb = t.lo + (t.hi - t.lo) * j / (CSM_CURVE_POINTS - 1);
-            double gb = excess(r, bi, dir, i, wb, &k, &rc);
-            if (rc == RD_OK && isfinite(ga) && isfinite(gb) && (ga > 0) != (gb > 0) && *nh < cap) {
-                double a = wa, b = wb, fa = ga;
-                for (int it = 0; it < 200 && b - a > 1e-12 * b && rc == RD_OK; it++) {
-                    double mid = 0.5 * (a + b), fm = excess(r, bi, dir, i, mid, &k, &rc);
-                    if ((fm > 0) == (fa > 0))
-                        a = mid, fa = fm;
-                    else
-                        b = mid;
-                }
-                double ws = 0.5 * (a + b);
-                if (rc == RD_OK)
-                    rc = support_k(r->env, bi, dir, ws, &k);
-                hits[(*nh)++] = (cs_hit){ws, k, i, bi, dir};
-            }
-            wa = wb, ga = gb;
+    double wa = t.lo;
+    rc = excess_all(r, bi, dir, wa, ga, &k);
+    for (int j = 1; j < CSM_CURVE_POINTS && rc == RD_OK; j++) {
+        double wb = t.lo + (t.hi - t.lo) * j / (CSM_CURVE_POINTS - 1);
+        rc = excess_all(r, bi, dir, wb, gb, &k);
+        for (int i = 0; i < modes && rc == RD_OK; i++) {
+            if (!isfinite(ga[i]) || !isfinite(gb[i]) || (ga[i] > 0) == (gb[i] > 0) || *nh >= cap)
+                continue;
+            double ws = 0.5 * (wa + wb);
+            rc = refine(r, bi, dir, i, wa, ga[i], wb, gb[i], &ws);
+            if (rc == RD_OK)
+                rc = support_k(r->env, bi, dir, ws, &k);
+            hits[(*nh)++] = (cs_hit){ws, k, i, bi, dir};
         }
+        wa = wb;
+        memcpy(ga, gb, sizeof(ga));
     }
     return rc;
 }
