@@ -1,6 +1,8 @@
 /* plot_static.c - the figures of the `static` analysis (netlist-schema §9):
  * the deflection line and the shear force and bending moment diagrams along
  * the shaft, one stacked panel per column and one curve per shaft block. */
+#include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 
 #include "base/rd_status.h"
@@ -49,37 +51,67 @@ int rd_plot_draw_shear_moment(rd_plot_ctx *c)
     return along_shaft(c, cols, 4, "shear force and bending moment");
 }
 
+/* Drops the groups without a finite value of column col (freed), keeping
+ * the order of the rest; *ng becomes their count. */
+static void keep_finite_groups(const rd_plot_table *t, int col, rd_plot_rows *g, size_t *ng)
+{
+    size_t kept = 0;
+    for (size_t k = 0; k < *ng; k++) {
+        bool any = false;
+        for (size_t i = 0; i < g[k].n && !any; i++)
+            any = isfinite(t->col[col].v[g[k].row[i]]);
+        if (any)
+            g[kept++] = g[k];
+        else
+            free(g[k].row);
+    }
+    *ng = kept;
+}
+
 /* The critical speed map (netlist-schema §9): a curve per value of `curve`
  * (the modes, then the supports' k(omega)), log-log; the intersections as
  * points. */
 int rd_plot_draw_critical_speed_map(rd_plot_ctx *c)
 {
     int keys[1] = {rd_plot_col_find(c->t, "curve")}, xc = rd_plot_col_need(c->t, "stiffness");
-    int ys[2] = {rd_plot_col_need(c->t, "frequency"), rd_plot_col_need(c->t, "intersection")};
-    if (keys[0] < 0 || xc < 0 || ys[0] < 0 || ys[1] < 0) {
+    int yc = rd_plot_col_need(c->t, "frequency"), hc = rd_plot_col_need(c->t, "intersection");
+    if (keys[0] < 0 || xc < 0 || yc < 0 || hc < 0) {
         rd_plot_table_msg(c->t, RD_SEV_ERROR,
                           "critical_speed_map needs stiffness, frequency, intersection, curve");
         return RD_EINVAL;
     }
+    /* the map's modes and the supports' k(omega) as lines (the intersection
+     * rows have no frequency and draw nothing), the intersections as one
+     * series of points in the panel's display units */
     rd_plot_rows *g = NULL;
     size_t ng = 0;
-    static const rd_plot_style styles[2] = {RD_PLOT_LINE, RD_PLOT_POINTS};
-    int rc = rd_plot_group(c->t, keys, 1, &g, &ng);
+    char xl[RD_PLOT_LABEL_MAX];
+    const char *shown;
+    double ys = rd_plot_cols_scale(c, &yc, 1, &shown);
+    double *hx = rd_plot_col_disp(c, xc, xl), *hy = rd_plot_col_scaled(c, hc, ys);
+    int rc = hx && hy ? rd_plot_group(c->t, keys, 1, &g, &ng) : RD_ENOMEM;
+    if (rc == RD_OK)
+        keep_finite_groups(c->t, yc, g, &ng);
+    rd_plot_series hits = {hx, hy, c->t->nrow, "critical speeds (intersections)", RD_PLOT_POINTS,
+                           1};
     rd_plot_panel_spec p = {.xcol = xc,
-                            .ycols = ys,
-                            .nyc = 2,
+                            .ycols = &yc,
+                            .nyc = 1,
                             .groups = g,
                             .ng = ng,
                             .keys = keys,
                             .nkeys = 1,
-                            .col_style = styles,
-                            .ax = {.xlabel = "support stiffness [N/m]",
-                                   .ylabel = "speed, natural frequency [rad/s]",
+                            .style = RD_PLOT_LINE,
+                            .extra = &hits,
+                            .nextra = 1,
+                            .ax = {.ylabel = "speed, natural frequency [rad/s]",
                                    .logx = true,
                                    .logy = true,
                                    .legend = true}};
     if (rc == RD_OK)
         rc = rd_plot_single(c, NULL, &p, "undamped critical speed map");
     rd_plot_rows_free(g, ng);
+    free(hx);
+    free(hy);
     return rc;
 }
