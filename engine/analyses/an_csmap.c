@@ -503,6 +503,13 @@ static int cs_run_fn(const rd_an_env *env, void *p, rd_an_report *rep)
                        "critical_speed_map: the x-z and y-z planes of the rotor without its "
                        "supports are coupled, so both planes are solved and every planar mode "
                        "of an axisymmetric rotor would appear twice");
+    for (size_t i = 0; i < env->m->nblocks; i++)
+        if (!c->support[i] && rd_model_block_speed_table(env->m, i, NULL))
+            rd_report_warn(rep, &env->sink,
+                           "critical_speed_map: block '%s' (%s) has speed-dependent coefficients "
+                           "and is no support of the map: it enters with its tangent at rest "
+                           "(0 rad/s, q = 0), which a fluid-film bearing does not have",
+                           env->m->blocks[i].b.name, env->m->blocks[i].b.type->name);
     rd_an_plot(env, c->an, c->file, "critical_speed_map", rep);
 out:
     free(err);
