@@ -177,7 +177,7 @@ static const char plot_text[] =
     "                           field, yield_surface,\n"
     "                           parameter_sweep, study, fit, fit_compare, bifurcation,\n"
     "                           continuation, stability_map, deflection, shear_moment, frf,\n"
-    "                           control_compare or rotor\n"
+    "                           control_compare, rotor or critical_speed_map\n"
     "  --title TEXT             figure title\n"
     "  -q, --quiet              do not list the figures written\n"
     "  -h, --help               this help\n"
