@@ -39,7 +39,7 @@ START_TEST(test_analysis_registry)
         ck_assert(t[n]->keys && t[n]->parse && t[n]->run && t[n]->free_cfg);
     }
     ck_assert_ptr_null(names[n]);
-    ck_assert_uint_eq(n, 17);
+    ck_assert_uint_eq(n, 18);
     ck_assert_ptr_null(rd_analysis_find("transeint"));
 }
 END_TEST
@@ -52,7 +52,7 @@ START_TEST(test_plot_kind_registry)
         ck_assert(rd_plot_kind_known(k->name));
         ck_assert_msg(k->draw && k->doc && k->doc[0], "%s", k->name);
     }
-    ck_assert_uint_eq(n, 27);
+    ck_assert_uint_eq(n, 28);
     ck_assert_ptr_null(rd_plot_kind_find("no_such_kind"));
     ck_assert(!rd_plot_kind_known(NULL));
 }
