@@ -27,9 +27,20 @@
 static rd_plot_style g_style[MAXS];
 static size_t g_n[MAXS], g_ns;
 
+/* Per panel: the second series' y over the first's at the first one's largest y
+ * (a mode shape's signed semi-minor over semi-major axis). */
+static double g_ratio[RD_TEST_MAX_PANELS];
+
 static void style_hook(void *ctx, const rd_plot_layout *l)
 {
     rd_test_plot_check(ctx, l);
+    if (l->ns >= 2 && rd_test_npanels <= RD_TEST_MAX_PANELS && l->s[0].n == l->s[1].n) {
+        size_t best = 0;
+        for (size_t i = 1; i < l->s[0].n; i++)
+            if (l->s[0].y[i] > l->s[0].y[best])
+                best = i;
+        g_ratio[rd_test_npanels - 1] = l->s[1].y[best] / l->s[0].y[best];
+    }
     g_ns = l->ns < MAXS ? l->ns : MAXS;
     for (size_t k = 0; k < g_ns; k++) {
         g_style[k] = l->s[k].style;
@@ -316,6 +327,58 @@ START_TEST(test_control_compare)
 }
 END_TEST
 
+/* ---- modes ---------------------------------------------------------------- */
+
+/* Mode shapes at two speeds (shapes_at), 5 modes each, with the modes' frequency,
+ * log decrement and whirl (schema §9): a figure per 4 modes per speed (4 figures,
+ * 10 panels), each panel titled "mode K at W rad/s: F rad/s, whirl, log dec L" (the
+ * first of a figure after the netlist title). Mode k's stations whirl on ellipses
+ * X = u, Y = -i e u (forward, e = 0.5) or Y = +i e u (backward): semi-major axis |u|,
+ * semi-minor e |u| signed by the whirl (x + iy = F e^{iwt} + B e^{-iwt}, |F| = (1 + e)
+ * |u| / 2, |B| = (1 - e) |u| / 2), both normalised by the largest |u|. */
+START_TEST(test_modes_at_speeds)
+{
+    FILE *fp = rd_test_plot_csv("k_modes.csv");
+    fprintf(fp, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im,frequency[rad/s],log_dec,whirl\n");
+    for (int s = 0; s < 2; s++)
+        for (int m = 1; m <= 5; m++)
+            for (int n = 0; n <= 10; n++) {
+                double z = 0.06 * n, u = sin(m * 3.14159265358979 * (z + 0.03) / 0.66);
+                double e = m % 2 ? 0.5 : -0.5; /* odd modes forward */
+                fprintf(fp, "%d,%d,%d,%.17g,%.17g,0,0,%.17g,%.17g,%.17g,%s\n", 500 * s, m, n, z, u,
+                        -e * u, 100.0 * m + 10 * s, 0.01 * m, m % 2 ? "forward" : "backward");
+            }
+    fclose(fp);
+    ck_assert_int_eq(draw_kind("k_modes", "modes", true), 10);
+    rd_test_plot_figure("k_modes_4.png", RD_PLOT_PNG);
+    ck_assert_str_eq(rd_test_panels[0].title,
+                     "Test rotor: mode 1 at 0 rad/s: 100 rad/s, forward, log dec 0.01");
+    ck_assert_str_eq(rd_test_panels[1].title,
+                     "mode 2 at 0 rad/s: 200 rad/s, backward, log dec 0.02");
+    ck_assert_str_eq(rd_test_panels[4].title,
+                     "Test rotor: mode 5 at 0 rad/s: 500 rad/s, forward, log dec 0.05");
+    ck_assert_str_eq(rd_test_panels[8].title,
+                     "mode 4 at 500 rad/s: 410 rad/s, backward, log dec 0.04");
+    ck_assert_str_eq(rd_test_panels[9].title,
+                     "Test rotor: mode 5 at 500 rad/s: 510 rad/s, forward, log dec 0.05");
+    for (int k = 0; k < 10; k++) {
+        const rd_test_panel *p = &rd_test_panels[k];
+        ck_assert_uint_eq(p->ns, 2);
+        ck_assert(p->legend);
+        ck_assert_str_eq(p->xlabel, "z [mm]");
+        ck_assert_msg(strcmp(p->labels, "|orbit semi-major axis|semi-minor axis (> 0: forward "
+                                        "whirl)|") == 0,
+                      "legend %s", p->labels);
+        /* the semi-major axis: |u| / max |u| in [0, 1], reaching 1 */
+        ck_assert_double_ge(p->by0, 0);
+        ck_assert_double_eq_tol(p->by1, 1, 1e-12);
+    }
+    /* the semi-minor axes, forward (mode 1) and backward (mode 2): +-0.5 of the semi-major */
+    ck_assert_double_eq_tol(g_ratio[0], 0.5, 1e-12);
+    ck_assert_double_eq_tol(g_ratio[1], -0.5, 1e-12);
+}
+END_TEST
+
 static Suite *kinds_suite(void)
 {
     Suite *s = suite_create("plot_kinds");
@@ -326,6 +389,7 @@ static Suite *kinds_suite(void)
     tcase_add_test(tc, test_study);
     tcase_add_test(tc, test_deflection_shear_moment);
     tcase_add_test(tc, test_frf);
+    tcase_add_test(tc, test_modes_at_speeds);
     tcase_add_test(tc, test_control_compare);
     suite_add_tcase(s, tc);
     return s;

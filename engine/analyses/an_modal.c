@@ -22,12 +22,15 @@ typedef struct md_cfg {
     int about;       /* 0 rest, 1 static, 2 orbit */
     rd_an_orbit orb; /* about: orbit */
     bool shapes;
+    double *shapes_at; /* shapes_at: the speeds of the mode shapes (NULL = every speed) */
+    size_t nshapes_at;
     double floor; /* frequency_floor [rad/s], 0 = automatic */
     char *file, *campbell_file, *modes_file, *peaks_file, *orbit_file;
 } md_cfg;
 
-static const char *const md_keys[] = {"speeds",      "speed",           "modes",          "about",
-                                      "mode_shapes", "frequency_floor", RD_AN_ORBIT_KEYS, NULL};
+static const char *const md_keys[] = {"speeds",    "speed",          "modes",
+                                      "about",     "mode_shapes",    "frequency_floor",
+                                      "shapes_at", RD_AN_ORBIT_KEYS, NULL};
 static const char *const orbit_keys[] = {RD_AN_ORBIT_KEYS, NULL};
 
 static void md_free(void *p)
@@ -36,6 +39,7 @@ static void md_free(void *p)
     if (!c)
         return;
     free(c->speeds);
+    free(c->shapes_at);
     free(c->file);
     free(c->campbell_file);
     free(c->modes_file);
@@ -43,6 +47,38 @@ static void md_free(void *p)
     free(c->orbit_file);
     rd_an_orbit_free(&c->orb);
     free(c);
+}
+
+/* shapes_at: [SPEEDS]: the mode shapes at these speeds (any, not only the
+ * sweep's), solved on their own; implies mode_shapes. Not with about: orbit,
+ * whose linearisation exists only at the sweep's speeds. */
+static int md_parse_shapes_at(const rd_an_env *env, const rd_node *an, md_cfg *c, rd_diag *d)
+{
+    const rd_node *k = rd_node_get(an, "shapes_at");
+    if (!k)
+        return RD_OK;
+    int rc =
+        rd_an_values(env, an, "shapes_at", RD_ANG_SPEED, true, &c->shapes_at, &c->nshapes_at, d);
+    if (rc == RD_OK && c->about == 2) {
+        rd_node_error(d, k,
+                      "shapes_at needs about: rest or static (about: orbit linearises "
+                      "at the sweep's speeds only: use mode_shapes: true)");
+        rc = RD_EINVAL;
+    }
+    for (size_t i = 1; rc == RD_OK && i < c->nshapes_at; i++)
+        if (!(c->shapes_at[i] > c->shapes_at[i - 1])) {
+            rd_node_error(d, k, "shapes_at: speeds must be ascending");
+            rc = RD_EINVAL;
+        }
+    if (rc == RD_OK && c->nshapes_at > 64) {
+        rd_node_error(d, k, "shapes_at: %zu speeds (at most 64)", c->nshapes_at);
+        rc = RD_EINVAL;
+    }
+    if (rc == RD_OK)
+        rc = rd_an_check_linear_speeds(env, an, "shapes_at", c->shapes_at, c->nshapes_at,
+                                       c->about == 1, d);
+    c->shapes = rc == RD_OK;
+    return rc;
 }
 
 static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag *d)
@@ -80,6 +116,7 @@ static int md_parse(const rd_an_env *env, const rd_node *an, void **out, rd_diag
         }
     rc |= rd_an_choice(an, "mode_shapes", tf, 0, &shapes, d);
     c->shapes = shapes == 1;
+    rc |= md_parse_shapes_at(env, an, c, d);
     /* Eigenvalues below the floor are not modes. The automatic floor is 1e-6 of
      * the largest |lambda| only when K has a rigid-body direction (whose zero
      * pairs rounding splits), else 0 (solvers/modal.h); every dropped pair is
@@ -138,10 +175,12 @@ static int write_shapes(const rd_an_env *env, const md_cfg *c, const rd_campbell
     int rc = rd_afile_open(&f, c->modes_file, &env->sink);
     if (rc != RD_OK)
         return rc;
-    fprintf(f.fp, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im\n");
+    fprintf(f.fp,
+            "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im,frequency[rad/s],log_dec,whirl\n");
     int n = lin->n;
     for (int i = 0; i < cb->nspeeds; i++)
         for (int k = 0; k < cb->sorted_count[i]; k++) {
+            const rd_modal_mode *md = &cb->sorted[i * cb->nmodes + k];
             const double complex *v =
                 &cb->shape[((size_t)i * (size_t)cb->nmodes + (size_t)k) * (size_t)n];
             for (int a = 0; a < n; a++) {
@@ -149,9 +188,10 @@ static int write_shapes(const rd_an_env *env, const md_cfg *c, const rd_campbell
                     continue;
                 for (int b = 0; b < n; b++)
                     if (lin->dofs[b].kind == 'y' && lin->dofs[b].node == lin->dofs[a].node) {
-                        fprintf(f.fp, "%.10g,%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g\n", cb->speeds[i],
-                                k + 1, lin->dofs[a].node, lin->dofs[a].z, creal(v[a]), cimag(v[a]),
-                                creal(v[b]), cimag(v[b]));
+                        fprintf(f.fp, "%.10g,%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s\n",
+                                cb->speeds[i], k + 1, lin->dofs[a].node, lin->dofs[a].z,
+                                creal(v[a]), cimag(v[a]), creal(v[b]), cimag(v[b]), md->freq,
+                                md->log_dec, rd_modal_whirl_name(md->whirl));
                         break;
                     }
             }
@@ -215,6 +255,27 @@ static int md_linearise(const rd_an_env *env, const md_cfg *c, rd_linear **lins,
     return rc;
 }
 
+/* The mode shapes file: from the sweep, or solved at the shapes_at speeds
+ * (a Campbell table of its own, with shapes). */
+static int md_shapes(const rd_an_env *env, const md_cfg *c, const rd_modal_system *sys,
+                     const rd_modal_opts *o, const rd_campbell *cb, const rd_linear *lin,
+                     rd_an_report *rep)
+{
+    if (!c->shapes_at)
+        return write_shapes(env, c, cb, lin);
+    rd_campbell at;
+    memset(&at, 0, sizeof(at));
+    rd_modal_opts oa = *o;
+    oa.shapes = true;
+    int rc = rd_modal_campbell(sys, c->shapes_at, (int)c->nshapes_at, c->modes, &oa, &at);
+    if (rc == RD_OK)
+        rc = write_shapes(env, c, &at, lin);
+    else if (rc != RD_EINTR)
+        rd_report_warn(rep, &env->sink, "mode shapes at shapes_at: %s", rd_campbell_errmsg(&at));
+    rd_campbell_free(&at);
+    return rc;
+}
+
 static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
 {
     md_cfg *c = p;
@@ -232,7 +293,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
         sys[i] = lins[i].sys;
     rd_linear lin = lins[0]; /* the DOF table (the same for every speed) */
     rd_modal_opts o = rd_modal_opts_default();
-    o.shapes = c->shapes;
+    o.shapes = c->shapes && !c->shapes_at;
     o.freq_floor = c->floor;
     rc = c->about == 2 ? rd_modal_campbell_each(sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb)
                        : rd_modal_campbell(sys, c->speeds, (int)c->nspeeds, c->modes, &o, &cb);
@@ -259,7 +320,7 @@ static int md_run(const rd_an_env *env, void *p, rd_an_report *rep)
     }
     if (rc == RD_OK) {
         if (c->shapes) {
-            rc = write_shapes(env, c, &cb, &lin);
+            rc = md_shapes(env, c, sys, &o, &cb, &lin, rep);
             if (rc == RD_OK)
                 rd_report_add_file(rep, c->modes_file, "mode_shapes");
         }
