@@ -280,6 +280,52 @@ START_TEST(test_modal_backward_critical)
 }
 END_TEST
 
+/* shapes_at: the mode shapes at speeds off the sweep's grid, solved on their
+ * own: NAME_modes.csv holds exactly the requested speeds (0 and 350 rad/s on a
+ * 0..800 step 200 grid), and each mode's frequency and log decrement there are
+ * those of a modal run at that speed alone (the same eigen-solve: the 10 digits
+ * the CSV keeps, 1e-9). Not ascending, or with about: orbit: located errors
+ * (exit 2). */
+START_TEST(test_modal_shapes_at)
+{
+    const char *nl = jeff_netlist("modal_sa", "  - {name: m, type: modal, speeds: {from: 0 rad/s, "
+                                              "to: 800 rad/s, step: 200 rad/s}, modes: 2, "
+                                              "shapes_at: [0 rad/s, 350 rad/s]}\n");
+    ck_assert_int_eq(run(nl, "modal_sa", &RHO1, 1), 0);
+    csv sh = csv_read("modal_sa", "modal_modes.csv");
+    ck_assert_str_eq(sh.header, "speed[rad/s],mode,node,z[m],x_re,x_im,y_re,y_im,frequency[rad/s],"
+                                "log_dec,whirl");
+    const double at[2] = {0, 350};
+    for (int k = 0; k < 2; k++) {
+        char an[160], name[32];
+        snprintf(name, sizeof(name), "modal_sa%d", k);
+        snprintf(an, sizeof(an),
+                 "  - {name: m, type: modal, speeds: [%g rad/s], modes: 2, file: modal.csv}\n",
+                 at[k]);
+        ck_assert_int_eq(run(jeff_netlist(name, an), name, &RHO1, 1), 0);
+        csv one = csv_read(name, "modal.csv");
+        size_t seen = 0;
+        for (size_t r = 0; r < sh.rows; r++) {
+            ck_assert(CSV(sh, r, 0) == 0 || CSV(sh, r, 0) == 350);
+            if (CSV(sh, r, 0) != at[k])
+                continue;
+            int mode = (int)CSV(sh, r, 1);
+            ck_assert(mode >= 1 && mode <= (int)one.rows);
+            ck_assert_double_eq_tol(CSV(sh, r, 8) / CSV(one, mode - 1, 2), 1, 1e-9);
+            ck_assert_double_eq_tol(CSV(sh, r, 9), CSV(one, mode - 1, 4),
+                                    1e-9 * fabs(CSV(one, mode - 1, 4)) + 1e-12);
+            seen++;
+        }
+        ck_assert_uint_gt(seen, 0);
+        free(one.v);
+    }
+    free(sh.v);
+    nl = jeff_netlist("modal_sa_bad", "  - {name: m, type: modal, speeds: [0 rad/s], modes: 2, "
+                                      "shapes_at: [300 rad/s, 100 rad/s]}\n");
+    ck_assert_int_eq(run(nl, "modal_sa_bad", &RHO1, 1), 2);
+}
+END_TEST
+
 /* Paper rotor on 1e7 N/m supports: the first frequency 482.19 rad/s, and
  * modal.csv equals solvers/modal on the engine's own linearisation to the 10
  * digits the CSV keeps (same numbers; 1e-9 relative). */
@@ -937,6 +983,7 @@ static Suite *analyses_suite(void)
     tcase_add_test(tc, test_exit_codes_and_check);
     tcase_add_test(tc, test_modal_jeffcott_light_shaft);
     tcase_add_test(tc, test_modal_backward_critical);
+    tcase_add_test(tc, test_modal_shapes_at);
     tcase_add_test(tc, test_sweep_continuation_light_shaft);
     suite_add_tcase(s, tc);
     return s;
