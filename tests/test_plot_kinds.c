@@ -397,6 +397,7 @@ static Suite *kinds_suite(void)
 
 int main(void)
 {
+    rd_test_plot_dir = RD_BINARY_DIR "/tests/plot_kinds_out"; /* not test_plot's folder */
     int failed = rd_test_run(kinds_suite(), CK_FORK_GETENV);
     return failed != 0;
 }

@@ -19,13 +19,13 @@ char *rd_test_plot_path(const char *name)
     static char buf[8][512];
     static int k;
     k = (k + 1) % 8;
-    snprintf(buf[k], sizeof(buf[k]), "%s/%s", RD_TEST_PLOT_OUT, name);
+    snprintf(buf[k], sizeof(buf[k]), "%s/%s", rd_test_plot_dir, name);
     return buf[k];
 }
 
 FILE *rd_test_plot_csv(const char *name)
 {
-    ck_assert_int_eq(rd_mkdirs(RD_TEST_PLOT_OUT, NULL), RD_OK);
+    ck_assert_int_eq(rd_mkdirs(rd_test_plot_dir, NULL), RD_OK);
     FILE *fp = fopen(rd_test_plot_path(name), "w");
     ck_assert_ptr_nonnull(fp);
     return fp;
@@ -65,6 +65,7 @@ void rd_test_plot_figure(const char *name, rd_plot_format fmt)
 
 /* ---- what every panel must satisfy, from its layout ---------------- */
 
+const char *rd_test_plot_dir = RD_TEST_PLOT_OUT;
 rd_test_panel rd_test_panels[RD_TEST_MAX_PANELS];
 int rd_test_npanels;
 

@@ -49,10 +49,13 @@ typedef struct rd_test_panel {
     double ypoints;            /* the sum of the first series' y values (histogram counts) */
 } rd_test_panel;
 
+/* The folder of the CSVs and figures [RD_TEST_PLOT_OUT]; a runner of its own
+ * sets its own (test_plot checks that no temporary file is left in its). */
+extern const char *rd_test_plot_dir;
 extern rd_test_panel rd_test_panels[RD_TEST_MAX_PANELS];
 extern int rd_test_npanels;
 
-/* rd_test_plot_path - RD_TEST_PLOT_OUT/name in one of 8 rotating static buffers. */
+/* rd_test_plot_path - rd_test_plot_dir/name in one of 8 rotating static buffers. */
 char *rd_test_plot_path(const char *name);
 /* rd_test_plot_csv - name in the folder opened for writing (the folder created). */
 FILE *rd_test_plot_csv(const char *name);
