@@ -10,8 +10,16 @@
  * (physics-spec §3, "Unbalance"; the omega_dot part acts during a run-up).
  * The block adds no inertia (the disc carries the mass, netlist-schema §5), so
  * the residual depends on time only: its Jacobian is zero.
+ *
+ * API form (netlist-schema §9, docs/unbalance.md): instead of m and e, the
+ * journal load W [kg] and the maximum continuous speed N give the analysis
+ * unbalance of API 617 (8th ed. 2014) / API 684 (2nd ed. 2005),
+ *     U = 6350 W/N  [g mm, W in kg, N in rpm]  =  6350e-6 W/N_rpm  [kg m],
+ * the SI form of 4 W/N oz in (W in lb): 4 x 28.3495 g/oz x 25.4 mm/in x
+ * 2.20462 lb/kg = 6350.0.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "netlist/block.h"
@@ -22,26 +30,80 @@ typedef struct unbalance {
     double m;     /* [kg] */
     double e;     /* [m] */
     double phase; /* [rad] */
+    double W, N;  /* API form: journal load [kg], maximum continuous speed [rad/s] */
+    double me;    /* m e, or the API unbalance U [kg m] (setup) */
 } unbalance;
+
+enum { P_MASS, P_ECC, P_PHASE, P_W, P_N };
+
+/* 6350 g mm per (kg / rpm) in kg m per (kg / (rad/s)): 6350e-6 x 2 pi / 60. */
+#define RD_API_U_SI (6350e-6 * 2.0 * 3.14159265358979323846 / 60.0)
 
 static const rd_param_spec params[] = {
     RD_PARAM_REAL_SPEC(.name = "mass", .dim = RD_DIMI_MASS, .unit = "kg",
-                       .offset = offsetof(unbalance, m), .flags = RD_PF_REQUIRED,
+                       .offset = offsetof(unbalance, m), .flags = RD_PF_OPTIONAL,
                        .range = RD_RANGE_POSITIVE,
-                       .doc = "unbalance mass m (physics-spec §3: the disc mass m_d)"),
+                       .doc = "unbalance mass m (physics-spec §3: the disc mass m_d); with "
+                              "eccentricity, or the API form"),
     RD_PARAM_REAL_SPEC(.name = "eccentricity", .dim = RD_DIMI_LENGTH, .unit = "m",
-                       .offset = offsetof(unbalance, e), .flags = RD_PF_REQUIRED,
+                       .offset = offsetof(unbalance, e), .flags = RD_PF_OPTIONAL,
                        .range = RD_RANGE_POSITIVE,
                        .doc = "radius e of the mass (physics-spec §3: 1.5e-4 m)"),
     RD_PARAM_REAL_SPEC(.name = "phase", .dim = RD_DIMI_ANGLE, .unit = "rad",
                        .offset = offsetof(unbalance, phase),
                        .doc = "angle psi of the mass from +x at phi = 0 [0]"),
+    RD_PARAM_REAL_SPEC(.name = "api_journal_load", .dim = RD_DIMI_MASS, .unit = "kg",
+                       .offset = offsetof(unbalance, W), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "API form: W, the static journal load as a mass (or the rotor "
+                              "mass per balance plane); U = 6350 W/N g mm (API 617, API 684)"),
+    RD_PARAM_REAL_SPEC(.name = "max_continuous_speed", .dim = RD_DIMI_ANG_SPEED, .unit = "rad/s",
+                       .offset = offsetof(unbalance, N), .flags = RD_PF_OPTIONAL,
+                       .range = RD_RANGE_POSITIVE,
+                       .doc = "API form: N, the maximum continuous speed (e.g. 9000 rpm)"),
     {NULL}};
 
 static const rd_port_spec ports[] = {
     {"at", RD_PORT_ROTOR4, "the shaft node the force acts on (translations only)"}, {NULL}};
 
 static const rd_signal_spec signals[] = {{NULL}};
+
+static bool given(const rd_block *b, int i)
+{
+    return b->given != NULL && b->given[i] != 0;
+}
+
+/* Exactly one form: {mass, eccentricity} or {api_journal_load,
+ * max_continuous_speed}; m e, or U = 6350e-6 W / N_rpm kg m. */
+static int setup(rd_block *b, const rd_node *p, rd_diag *d)
+{
+    unbalance *s = b->inst;
+    const char *nm = b->name ? b->name : "unbalance";
+    const int ndir = given(b, P_MASS) + given(b, P_ECC), napi = given(b, P_W) + given(b, P_N);
+    if (ndir > 0 && napi > 0) {
+        rd_node_error(d, p,
+                      "%s: give either mass and eccentricity or api_journal_load and "
+                      "max_continuous_speed (the API 617 unbalance), not both",
+                      nm);
+        return RD_EINVAL;
+    }
+    if (napi > 0 && napi < 2) {
+        rd_node_error(d, p,
+                      "%s: the API unbalance U = 6350 W/N g mm needs api_journal_load (W) and "
+                      "max_continuous_speed (N)",
+                      nm);
+        return RD_EINVAL;
+    }
+    if (napi == 0 && ndir < 2) {
+        rd_node_error(d, p,
+                      "%s: give mass and eccentricity (or api_journal_load and "
+                      "max_continuous_speed)",
+                      nm);
+        return RD_EINVAL;
+    }
+    s->me = napi == 2 ? RD_API_U_SI * s->W / s->N : s->m * s->e;
+    return RD_OK;
+}
 
 static int residual(const rd_block *b, const rd_ctx *c, const double *q, const double *v,
                     const double *a, double *r)
@@ -50,7 +112,7 @@ static int residual(const rd_block *b, const rd_ctx *c, const double *q, const d
     (void)q, (void)v, (void)a;
     const double ang = c->phi + s->phase;
     const double co = cos(ang), si = sin(ang), w2 = c->omega * c->omega;
-    const double me = s->m * s->e;
+    const double me = s->me;
     r[0] = -me * (w2 * co + c->omega_dot * si);
     r[1] = -me * (w2 * si - c->omega_dot * co);
     r[2] = 0.0;
@@ -78,7 +140,7 @@ static int harmonic_load(const rd_block *b, double omega, rd_harmonic_load *f)
 {
     const unbalance *s = b->inst;
     f->port = 0;
-    f->amplitude = s->m * s->e * omega * omega;
+    f->amplitude = s->me * omega * omega;
     f->phase = s->phase;
     return RD_OK;
 }
@@ -87,12 +149,14 @@ const rd_block_type rd_block_unbalance = {
     .abi = RD_BLOCK_ABI,
     .name = "unbalance",
     .doc = "Unbalance force on a rotor4 node: a mass m at radius e and angle phi + phase, "
-           "F = m e (omega^2 cos + omega_dot sin, omega^2 sin - omega_dot cos). Force only: it "
-           "adds no inertia (the disc already carries the mass).",
+           "F = m e (omega^2 cos + omega_dot sin, omega^2 sin - omega_dot cos); or the API 617 "
+           "unbalance m e = U = 6350 W/N g mm from api_journal_load W and max_continuous_speed "
+           "N. Force only: it adds no inertia (the disc already carries the mass).",
     .params = params,
     .ports = ports,
     .signals = signals,
     .inst_size = sizeof(unbalance),
+    .setup = setup,
     .residual = residual,
     .jacobian = jacobian,
     .pattern = pattern,

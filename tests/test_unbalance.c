@@ -211,6 +211,44 @@ START_TEST(test_probe_peaks)
 }
 END_TEST
 
+/* The API 617 / API 684 unbalance U = 6350 W/N g mm (W in kg, N in rpm) of
+ * the block's API form: W = 120 kg, N = 9000 rpm give U = 8.4667e-5 kg m
+ * (the conversion rpm -> rad/s -> U is exact to rounding: 1e-12). The
+ * response is linear in U: every row is the closed form with m_u e = U, and
+ * twice W halves nothing but doubles every amplitude (phases unchanged). */
+START_TEST(test_api_unbalance)
+{
+    const char *an = "  - {name: ub, type: unbalance_response, speed: {from: 50 rad/s, to: 250 "
+                     "rad/s, step: 10 rad/s}, outputs: [disc.at.x, disc.at.y], file: ub.csv}\n";
+    const char *subs1[] = {"mass: 1e-3 kg, eccentricity: 0.1 m",
+                           "api_journal_load: 120 kg, max_continuous_speed: 9000 rpm", NULL};
+    const char *subs2[] = {"mass: 1e-3 kg, eccentricity: 0.1 m",
+                           "api_journal_load: 240 kg, max_continuous_speed: 9000 rpm", NULL};
+    ck_assert_int_eq(rd_test_run_netlist(write_rotor(), TMPDIR, "api1", subs1, an), 0);
+    ck_assert_int_eq(rd_test_run_netlist(write_rotor(), TMPDIR, "api2", subs2, an), 0);
+    char *js = rd_test_read_out(TMPDIR, "api1", "summary.json");
+    const double U = strtod(rd_test_json_at(js, "unb.unbalance"), NULL), Uex = 6350e-6 * 120 / 9000;
+    fprintf(stderr, "API unbalance: U = %.12e kg m (6350 W/N: %.12e)\n", U, Uex);
+    ck_assert_double_eq_tol(U / Uex, 1.0, 1e-12);
+    free(js);
+    rd_test_csv a = rd_test_csv_read(TMPDIR, "api1", "ub.csv"),
+                b = rd_test_csv_read(TMPDIR, "api2", "ub.csv");
+    ck_assert_uint_eq(a.rows, 21);
+    for (size_t r = 0; r < a.rows; r++) {
+        double complex X, Y;
+        closed_xy(RD_TEST_CSV(a, r, 0), &X, &Y);
+        ck_assert_double_eq_tol(RD_TEST_CSV(a, r, 1) / (cabs(X) * Uex / ME), 1.0, 1e-9);
+        ck_assert_double_eq_tol(RD_TEST_CSV(a, r, 3) / (cabs(Y) * Uex / ME), 1.0, 1e-9);
+        for (int k = 1; k <= 4; k += 2) {
+            ck_assert_double_eq_tol(RD_TEST_CSV(b, r, k) / RD_TEST_CSV(a, r, k), 2.0, 2e-9);
+            ck_assert_double_eq_tol(RD_TEST_CSV(b, r, k + 1), RD_TEST_CSV(a, r, k + 1), 1e-9);
+        }
+    }
+    rd_test_csv_free(&a);
+    rd_test_csv_free(&b);
+}
+END_TEST
+
 static char captured[8192];
 
 static void capture(void *ctx, const rd_diag_item *it)
@@ -254,6 +292,39 @@ START_TEST(test_probe_errors)
 }
 END_TEST
 
+/* The unbalance block's two forms are exclusive and complete: located errors. */
+START_TEST(test_api_errors)
+{
+    const char *forms[3] = {"mass: 1e-3 kg, eccentricity: 0.1 m, api_journal_load: 120 kg",
+                            "api_journal_load: 120 kg", "eccentricity: 0.1 m"};
+    const char *msg[3] = {"unb: give either mass and eccentricity or api_journal_load",
+                          "unb: the API unbalance U = 6350 W/N g mm needs api_journal_load (W) "
+                          "and max_continuous_speed (N)",
+                          "unb: give mass and eccentricity (or api_journal_load"};
+    for (int k = 0; k < 3; k++) {
+        char text[4096];
+        snprintf(text, sizeof(text), "%s", rotor);
+        char *at = strstr(text, "mass: 1e-3 kg, eccentricity: 0.1 m");
+        ck_assert_ptr_nonnull(at);
+        char tail[4096];
+        snprintf(tail, sizeof(tail), "%s", at + strlen("mass: 1e-3 kg, eccentricity: 0.1 m"));
+        snprintf(at, sizeof(text) - (size_t)(at - text), "%s%s", forms[k], tail);
+        const char *path = rd_test_write(TMPDIR, "api_bad.yaml", text);
+        captured[0] = '\0';
+        rd_run_opts o = {.types = rd_blocks_builtin(),
+                         .netlist_path = path,
+                         .outdir = TMPDIR "/api_bad",
+                         .no_plots = true,
+                         .quiet = true,
+                         .check_only = true,
+                         .sink = {capture, NULL}};
+        ck_assert_int_eq(rd_run(&o), 2);
+        ck_assert_msg(strstr(captured, "api_bad.yaml:5:42: error: ") && strstr(captured, msg[k]), "%s",
+                      captured);
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("unbalance");
@@ -261,6 +332,8 @@ static Suite *suite(void)
     tcase_add_test(tc, test_probes_and_orbit);
     tcase_add_test(tc, test_probe_peaks);
     tcase_add_test(tc, test_probe_errors);
+    tcase_add_test(tc, test_api_unbalance);
+    tcase_add_test(tc, test_api_errors);
     suite_add_tcase(s, tc);
     return s;
 }
