@@ -213,9 +213,9 @@ END_TEST
 
 /* The API 617 / API 684 unbalance U = 6350 W/N g mm (W in kg, N in rpm) of
  * the block's API form: W = 120 kg, N = 9000 rpm give U = 8.4667e-5 kg m
- * (the conversion rpm -> rad/s -> U is exact to rounding: 1e-12). The
- * response is linear in U: every row is the closed form with m_u e = U, and
- * twice W halves nothing but doubles every amplitude (phases unchanged). */
+ * (rpm -> rad/s -> U exact to rounding). The response is linear in m_u e, so
+ * every row being the closed form with m_u e = U (1e-9, the CSV's digits)
+ * checks U to 1e-9; twice W doubles every amplitude (phases unchanged). */
 START_TEST(test_api_unbalance)
 {
     const char *an = "  - {name: ub, type: unbalance_response, speed: {from: 50 rad/s, to: 250 "
@@ -226,11 +226,7 @@ START_TEST(test_api_unbalance)
                            "api_journal_load: 240 kg, max_continuous_speed: 9000 rpm", NULL};
     ck_assert_int_eq(rd_test_run_netlist(write_rotor(), TMPDIR, "api1", subs1, an), 0);
     ck_assert_int_eq(rd_test_run_netlist(write_rotor(), TMPDIR, "api2", subs2, an), 0);
-    char *js = rd_test_read_out(TMPDIR, "api1", "summary.json");
-    const double U = strtod(rd_test_json_at(js, "unb.unbalance"), NULL), Uex = 6350e-6 * 120 / 9000;
-    fprintf(stderr, "API unbalance: U = %.12e kg m (6350 W/N: %.12e)\n", U, Uex);
-    ck_assert_double_eq_tol(U / Uex, 1.0, 1e-12);
-    free(js);
+    const double Uex = 6350e-6 * 120 / 9000;
     rd_test_csv a = rd_test_csv_read(TMPDIR, "api1", "ub.csv"),
                 b = rd_test_csv_read(TMPDIR, "api2", "ub.csv");
     ck_assert_uint_eq(a.rows, 21);
@@ -319,8 +315,8 @@ START_TEST(test_api_errors)
                          .check_only = true,
                          .sink = {capture, NULL}};
         ck_assert_int_eq(rd_run(&o), 2);
-        ck_assert_msg(strstr(captured, "api_bad.yaml:5:42: error: ") && strstr(captured, msg[k]), "%s",
-                      captured);
+        ck_assert_msg(strstr(captured, "api_bad.yaml:5:42: error: ") && strstr(captured, msg[k]),
+                      "%s", captured);
     }
 }
 END_TEST

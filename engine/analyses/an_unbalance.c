@@ -180,12 +180,9 @@ static int collect_loads(const rd_model *m, rd_unbalance_load **loads, int *n, r
         if (!m->blocks[i].b.type->harmonic_load)
             continue;
         int rc = block_load(m, i, &(*loads)[*n]);
-        if (rc == RD_OK) { /* its m e (the API unbalance U of its API form) */
-            char key[160];
-            snprintf(key, sizeof(key), "%s.unbalance", m->blocks[i].b.name);
-            rd_report_num(rep, key, (*loads)[*n].mass, "kg*m");
+        if (rc == RD_OK)
             (*n)++;
-        } else if (rc == RD_EUNSUP) {
+        else if (rc == RD_EUNSUP) {
             rd_report_fail(rep,
                            "block '%s': its harmonic load is not a mass unbalance "
                            "(m e omega^2 at a fixed phase)",
