@@ -162,6 +162,8 @@ static const struct {
                                   "to: 1e8 N/m, points: %s}}"},
     {"critical_speed_map.modes",
      "{name: a, type: critical_speed_map, stiffness: {from: 1e5 N/m, to: 1e8 N/m}, modes: %s}"},
+    {"stability_level1.points",
+     "{name: a, type: stability_level1, speed: 100 rad/s, at: [disc.at], points: %s}"},
     {"spectrum.pad", "{name: a, type: spectrum, speed: 200 rad/s, pad: %s}"},
     {"spectrum.peaks", "{name: a, type: poincare, speed: 200 rad/s, peaks: %s}"},
     {"study.samples",

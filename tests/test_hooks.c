@@ -39,7 +39,7 @@ START_TEST(test_analysis_registry)
         ck_assert(t[n]->keys && t[n]->parse && t[n]->run && t[n]->free_cfg);
     }
     ck_assert_ptr_null(names[n]);
-    ck_assert_uint_eq(n, 18);
+    ck_assert_uint_eq(n, 19);
     ck_assert_ptr_null(rd_analysis_find("transeint"));
 }
 END_TEST

@@ -28,6 +28,7 @@ extern const rd_analysis_type rd_analysis_stability_map;
 extern const rd_analysis_type rd_analysis_static;
 extern const rd_analysis_type rd_analysis_frequency_response;
 extern const rd_analysis_type rd_analysis_critical_speed_map;
+extern const rd_analysis_type rd_analysis_stability_level1;
 
 static const rd_analysis_type *const table[] = {
     &rd_analysis_transient,
@@ -48,6 +49,7 @@ static const rd_analysis_type *const table[] = {
     &rd_analysis_static,
     &rd_analysis_frequency_response,
     &rd_analysis_critical_speed_map,
+    &rd_analysis_stability_level1,
     NULL /* sentinel: keep last */
 };
 
