@@ -15,7 +15,7 @@
  * wall per revolution times the FULL sweep's revolutions per current
  * (issue 13: 22,220) times 13 currents over 2 jobs is the estimate.
  *
- * Usage: bench_continuation [skip|fig12]     (run it under /work/wt/heavy --bench)
+ * Usage: bench_continuation [skip|fig12]     (run it under --bench)
  */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>

@@ -58,7 +58,8 @@ typedef struct special {
 /* rotor_mrd.yaml: `steady` has a literal t_stop of 100 rev (no parameter
  * shortens it), so it runs in full at a looser rtol (half the time; the test
  * checks files, not numbers); the Fig. 12 sweep is shortened through its own
- * parameters to 2 currents x 3 speeds (+ 2 refined + the peak run) of 6 rev.
+ * parameters to 2 currents x 3 speeds (+ 2 refined + the peak run) of 6 rev, and
+ * its continuation twin fig12c to the same 2 currents over 480-520 rad/s.
  * The mrd analyses run through `rotordyn mrd`. */
 static const special specials[] = {
     {"rotor_mrd.yaml",
@@ -69,6 +70,12 @@ static const special specials[] = {
       "steady",
       "--analysis",
       "fig12",
+      "--analysis",
+      "fig12c",
+      "--set",
+      "c_from=480rad/s",
+      "--set",
+      "c_to=520rad/s",
       "--set",
       "rtol=1e-3",
       "--set",
@@ -177,7 +184,9 @@ static void check_csv(const char *path)
         ck_assert_msg(keyed || end != s, "%s: row %zu starts with no number", path, rows + 1);
         s = e + 1;
     }
-    ck_assert_msg(rows >= 1, "%s: header only", path);
+    /* a list of events (the bifurcations a continuation detected) may be empty */
+    bool event_list = strstr(path, "_bifurcations.csv") != NULL;
+    ck_assert_msg(rows >= 1 || event_list, "%s: header only", path);
     free(buf);
 }
 

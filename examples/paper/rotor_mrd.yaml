@@ -22,6 +22,8 @@ parameters:
   record: 20 rev        # revolutions recorded at each speed
   I_step: 0.1 A         # current grid of Fig. 12
   rtol: 1e-4            # amplitudes within 0.01 % of rtol 1e-6 (bench/bench_rotor_mrd)
+  c_from: 460 rad/s     # resonance band of the continuation Fig. 12 (omega_c is 491-569 rad/s
+  c_to: 600 rad/s       # over 0-0.6 A: docs/periodic.md §8)
 blocks:
   - name: shaft
     type: shaft.timoshenko
@@ -89,3 +91,15 @@ analyses:
     analysis: {name: wc_sweep, type: sweep, speed: {from: 350 rad/s, to: 850 rad/s, step: $sweep_step},
                refine_step: $refine, settle: $settle, record: $record, node: [disc.x, disc.y],
                outputs: [mrd_l.ecc_ratio, brg_l.fx], at_peak: true, file: sweep.csv}
+  # Fig. 12 again, from continuation of periodic orbits (issue 13, docs/periodic.md): at each
+  # current the period-1 orbit is continued in the speed over the resonance band, with its Floquet
+  # multipliers (stability) and the refined branch maximum as omega_c and A_Pc. A strict period-1
+  # orbit needs the ball-bearing cage averaged (`cage: averaged`); the time-marching fig12 above keeps
+  # the rotating cage and is the cross-check (their difference: the cage model, docs/paper-reproduction.md).
+  - name: fig12c
+    type: parameter_sweep
+    parameter: I
+    values: {from: 0 A, to: 0.6 A, step: $I_step}
+    set: {brg_l.cage: averaged, brg_r.cage: averaged}
+    file: rotor/fig12_continuation.csv
+    analysis: {name: co, type: continuation, from: $c_from, to: $c_to, node: [disc.x, disc.y]}
