@@ -85,8 +85,10 @@ void rd_plot_tags_draw(const rd_plot_series *s, const char *const *tags, int row
         bool left = x > xhi - 0.2 * (xhi - xlo);
         double ty = y > yhi - 0.1 * (yhi - ylo) ? y - 2.0 * dy : y + dy;
         /* the tags of a second tagged series below their markers (a forward and
-         * a backward critical speed of an isotropic rotor nearly coincide) */
-        ty = row % 2 ? y - 2.5 * dy : ty;
+         * a backward critical speed of an isotropic rotor nearly coincide), or
+         * above the first series' tags where below would leave the frame */
+        if (row % 2)
+            ty = y - 3.5 * dy > ylo ? y - 2.5 * dy : y + 3.5 * dy;
         plptex(left ? x - dx : x + dx, ty, 1.0, 0.0, left ? 1.0 : 0.0, tags[i]);
     }
     plschr(0.0, 1.0);
