@@ -58,8 +58,9 @@ typedef struct special {
 /* rotor_mrd.yaml: `steady` has a literal t_stop of 100 rev (no parameter
  * shortens it), so it runs in full at a looser rtol (half the time; the test
  * checks files, not numbers); the Fig. 12 sweep is shortened through its own
- * parameters to 2 currents x 3 speeds (+ 2 refined + the peak run) of 6 rev, and
- * its continuation twin fig12c to the same 2 currents over 480-520 rad/s.
+ * parameters to 2 currents x 3 speeds (+ 2 refined + the peak run) of 6 rev; its
+ * continuation twin fig12c runs on its own at the netlist's rtol (a continuation at
+ * rtol 1e-3 needs many more, smaller steps) at 0 A over 485-497 rad/s (about 11 s).
  * The mrd analyses run through `rotordyn mrd`. */
 static const special specials[] = {
     {"rotor_mrd.yaml",
@@ -70,12 +71,6 @@ static const special specials[] = {
       "steady",
       "--analysis",
       "fig12",
-      "--analysis",
-      "fig12c",
-      "--set",
-      "c_from=480rad/s",
-      "--set",
-      "c_to=520rad/s",
       "--set",
       "rtol=1e-3",
       "--set",
@@ -88,6 +83,16 @@ static const special specials[] = {
       "settle=4rev",
       "--set",
       "record=2rev",
+      NULL,
+      "run",
+      "--analysis",
+      "fig12c",
+      "--set",
+      "I_step=1A",
+      "--set",
+      "c_from=485rad/s",
+      "--set",
+      "c_to=497rad/s",
       NULL,
       NULL}},
     /* the cage comparison: 3 speeds (+ refinement) of 4 rev per current and cage, a section
@@ -413,7 +418,9 @@ int main(void)
     add_cases("fit");
     Suite *s = suite_create("examples");
     TCase *tc = tcase_create("examples");
-    tcase_set_timeout(tc, 60);
+    /* per example; rotor_mrd.yaml (three runs) is the heaviest and timed out at 60 s
+     * on a loaded machine */
+    tcase_set_timeout(tc, 150);
     tcase_add_loop_test(tc, test_example, 0, (int)ncases);
     suite_add_tcase(s, tc);
     int failed = rd_test_run(s, CK_FORK_GETENV);
