@@ -1,6 +1,7 @@
 /* test_plot_kinds.c - layout tests of the figure kinds test_plot.c does not draw:
- * continuation, stability_map, study, deflection, shear_moment, frf, control_compare
- * (engine/plot/plot_branch.c, plot_study.c, plot_static.c, plot_frf.c, plot_control.c).
+ * continuation, stability_map, study, deflection, shear_moment, frf, control_compare,
+ * critical_speed_map (engine/plot/plot_branch.c, plot_study.c, plot_static.c, plot_frf.c,
+ * plot_control.c).
  *
  * Each synthetic CSV has the columns netlist-schema §9 gives the analysis. Every
  * panel goes through rd_test_plot_check (support/rd_test_plot.h: labels with units,
@@ -327,6 +328,108 @@ START_TEST(test_control_compare)
 }
 END_TEST
 
+/* ---- critical_speed_map --------------------------------------------------- */
+
+/* A two-mode rotor on supports of stiffness k each (two supports in parallel,
+ * 2 k, in series with the shaft s_K): w_K(k)^2 = (s_K 2 k / (s_K + 2 k)) / m_K
+ * (s = 4e6, 2e7 N/m; m = 20, 5 kg), the map over k = 1e4 .. 1e8 N/m; a
+ * tabulated support k(w) = k0 (1 + (w / w0)^2) (k0 = 1e5 N/m, w0 = 500 rad/s)
+ * over 50 .. 3000 rad/s, and its intersections w = w_K(k(w)) by bisection to
+ * 1e-12 of the speed (the layout of an_csmap.c: a map row has no
+ * intersection, an intersection row no frequency). */
+static double csm_mode(int K, double k)
+{
+    const double s = K ? 2e7 : 4e6, m = K ? 5 : 20;
+    return sqrt(s * 2 * k / (s + 2 * k) / m);
+}
+
+static double csm_support(double w)
+{
+    return 1e5 * (1 + (w / 500) * (w / 500));
+}
+
+/* The panel's series beside g_style: logarithmic axes and the last series (the
+ * intersections) copied while the layout is valid. */
+#define CSM_ROWS 256
+static bool g_logx, g_logy;
+static double g_hx[CSM_ROWS], g_hy[CSM_ROWS];
+static size_t g_hn;
+
+static void csm_hook(void *ctx, const rd_plot_layout *l)
+{
+    style_hook(ctx, l);
+    g_logx = l->logx;
+    g_logy = l->logy;
+    g_hn = 0;
+    for (size_t i = 0; l->ns && i < l->s[l->ns - 1].n && g_hn < CSM_ROWS; i++)
+        if (isfinite(l->s[l->ns - 1].x[i]) && isfinite(l->s[l->ns - 1].y[i])) {
+            g_hx[g_hn] = l->s[l->ns - 1].x[i];
+            g_hy[g_hn++] = l->s[l->ns - 1].y[i];
+        }
+}
+
+START_TEST(test_critical_speed_map)
+{
+    FILE *fp = rd_test_plot_csv("k_csmap.csv");
+    fprintf(fp, "stiffness[N/m],frequency[rad/s],intersection[rad/s],curve\n");
+    for (int j = 0; j < 40; j++) {
+        double k = 1e4 * pow(1e4, j / 39.0);
+        for (int K = 0; K < 2; K++)
+            fprintf(fp, "%.17g,%.17g,nan,mode %d\n", k, csm_mode(K, k), K + 1);
+    }
+    for (int j = 0; j < 50; j++) {
+        double w = 50 + (3000 - 50) * j / 49.0;
+        fprintf(fp, "%.17g,%.17g,nan,brg.kxx\n", csm_support(w), w);
+    }
+    double hk[2], hw[2];
+    for (int K = 0; K < 2; K++) { /* w_K(k(w)) - w falls through 0 once on [50, 3000] */
+        double a = 50, b = 3000;
+        while (b - a > 1e-12 * b) {
+            double w = 0.5 * (a + b);
+            *(csm_mode(K, csm_support(w)) > w ? &a : &b) = w;
+        }
+        hw[K] = 0.5 * (a + b);
+        hk[K] = csm_support(hw[K]);
+        fprintf(fp, "%.17g,nan,%.17g,brg.kxx mode %d\n", hk[K], hw[K], K + 1);
+    }
+    fclose(fp);
+    rd_plot_opts o = rd_test_plot_opts();
+    o.on_panel = csm_hook;
+    rd_test_npanels = 0;
+    ck_assert_int_eq(rd_plot_result(rd_test_plot_path("k_csmap.csv"), "critical_speed_map", &o),
+                     RD_OK);
+    ck_assert_int_eq(rd_test_npanels, 1);
+    rd_test_plot_figure("k_csmap.png", RD_PLOT_PNG);
+    const rd_test_panel *p = &rd_test_panels[0];
+    ck_assert(g_logx && g_logy);
+    /* the largest stiffness 1e8 N/m = 100 MN/m: the axis and every series in MN/m */
+    ck_assert_str_eq(p->xlabel, "stiffness [MN/m]");
+    ck_assert_str_eq(p->ylabel, "speed, natural frequency [rad/s]");
+    ck_assert(p->legend);
+    ck_assert_msg(strcmp(p->labels, "|mode 1|mode 2|brg.kxx|critical speeds (intersections)|") == 0,
+                  "legend %s", p->labels);
+    ck_assert_uint_eq(g_ns, 4);
+    for (int k = 0; k < 3; k++)
+        ck_assert_int_eq(g_style[k], RD_PLOT_LINE);
+    ck_assert_int_eq(g_style[3], RD_PLOT_POINTS);
+    /* mode 1 over the whole grid, in MN/m; the ranges (log10) hold it */
+    ck_assert_uint_eq(p->nline, 40);
+    ck_assert_double_eq_tol(p->bx0, 1e-2, 1e-14);
+    ck_assert_double_eq_tol(p->bx1, 1e2, 1e-12);
+    ck_assert_double_le(p->xlo, -2);
+    ck_assert_double_ge(p->xhi, 2);
+    ck_assert_double_le(p->ylo, log10(csm_mode(0, 1e4)));
+    ck_assert_double_ge(p->yhi, log10(3000));
+    /* both intersections drawn where they are, scaled as the curves they lie on */
+    ck_assert_uint_eq(g_hn, 2);
+    for (int K = 0; K < 2; K++) {
+        ck_assert_double_eq_tol(g_hx[K], hk[K] * 1e-6, 1e-12 * hk[K] * 1e-6);
+        ck_assert_double_eq_tol(g_hy[K], hw[K], 1e-12 * hw[K]);
+        ck_assert_double_eq_tol(csm_mode(K, g_hx[K] * 1e6), g_hy[K], 1e-9 * hw[K]);
+    }
+}
+END_TEST
+
 /* ---- modes ---------------------------------------------------------------- */
 
 /* Mode shapes at two speeds (shapes_at), 5 modes each, with the modes' frequency,
@@ -391,6 +494,7 @@ static Suite *kinds_suite(void)
     tcase_add_test(tc, test_frf);
     tcase_add_test(tc, test_modes_at_speeds);
     tcase_add_test(tc, test_control_compare);
+    tcase_add_test(tc, test_critical_speed_map);
     suite_add_tcase(s, tc);
     return s;
 }
