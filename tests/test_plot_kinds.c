@@ -393,6 +393,7 @@ START_TEST(test_critical_speed_map)
         fprintf(fp, "%.17g,nan,%.17g,brg.kxx mode %d\n", hk[K], hw[K], K + 1);
     }
     fclose(fp);
+    rd_test_plot_infers("k_csmap", "critical_speed_map");
     rd_plot_opts o = rd_test_plot_opts();
     o.on_panel = csm_hook;
     rd_test_npanels = 0;

@@ -95,6 +95,8 @@ const char *rd_plot_infer_kind(const char *const *nm, size_t n)
         return "shear_moment";
     if (has(nm, n, "shaft") && has(nm, n, "z") && has(nm, n, "ty"))
         return "deflection";
+    if (has(nm, n, "stiffness") && has(nm, n, "intersection"))
+        return "critical_speed_map";
     return NULL;
 }
 
