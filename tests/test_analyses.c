@@ -70,44 +70,12 @@ static char *out_file(const char *outname, const char *file)
     return rd_file_read(path, NULL);
 }
 
-/* A CSV as numbers: rows x cols, non-numeric fields NAN; the header kept. */
-typedef struct csv {
-    char header[1024];
-    double *v;
-    size_t rows, cols;
-} csv;
+/* A CSV of TMPDIR/outname/file as numbers (text cells NaN; tests/support). */
+typedef rd_test_csv csv;
 
 static csv csv_read(const char *outname, const char *file)
 {
-    char *text = out_file(outname, file);
-    csv c = {0};
-    char *save = NULL, *line = strtok_r(text, "\n", &save);
-    ck_assert_ptr_nonnull(line);
-    snprintf(c.header, sizeof(c.header), "%s", line);
-    c.cols = 1;
-    for (const char *p = line; *p; p++)
-        c.cols += *p == ',';
-    size_t cap = 64;
-    c.v = malloc(cap * c.cols * sizeof(double));
-    ck_assert_ptr_nonnull(c.v);
-    while ((line = strtok_r(NULL, "\n", &save)) != NULL) {
-        if (c.rows == cap) {
-            cap *= 2;
-            c.v = realloc(c.v, cap * c.cols * sizeof(double));
-            ck_assert_ptr_nonnull(c.v);
-        }
-        char *p = line;
-        for (size_t k = 0; k < c.cols; k++) {
-            char *end = NULL;
-            double x = strtod(p, &end);
-            c.v[c.rows * c.cols + k] = (end == p) ? NAN : x;
-            char *comma = strchr(p, ',');
-            p = comma ? comma + 1 : p + strlen(p);
-        }
-        c.rows++;
-    }
-    free(text);
-    return c;
+    return rd_test_csv_read(TMPDIR, outname, file);
 }
 
 #define CSV(c, r, k) ((c).v[(r) * (c).cols + (k)])

@@ -53,35 +53,12 @@ static char *out_file(const char *outname, const char *file)
     return s;
 }
 
-typedef struct csv {
-    char header[2048];
-    double *v;
-    size_t rows, cols;
-} csv;
+/* A CSV of TMPDIR/outname/file as numbers (text cells NaN; tests/support). */
+typedef rd_test_csv csv;
 
 static csv csv_read(const char *outname, const char *file)
 {
-    char *text = out_file(outname, file);
-    csv c = {0};
-    char *save = NULL, *line = strtok_r(text, "\n", &save);
-    snprintf(c.header, sizeof(c.header), "%s", line);
-    c.cols = 1;
-    for (const char *p = line; *p; p++)
-        c.cols += *p == ',';
-    c.v = malloc(4096 * c.cols * sizeof(double));
-    while ((line = strtok_r(NULL, "\n", &save)) != NULL && c.rows < 4096) {
-        char *p = line;
-        for (size_t k = 0; k < c.cols; k++) {
-            char *end = NULL;
-            double x = strtod(p, &end);
-            c.v[c.rows * c.cols + k] = end == p ? NAN : x;
-            char *comma = strchr(p, ',');
-            p = comma ? comma + 1 : p + strlen(p);
-        }
-        c.rows++;
-    }
-    free(text);
-    return c;
+    return rd_test_csv_read(TMPDIR, outname, file);
 }
 
 #define CSV(c, r, k) ((c).v[(r) * (c).cols + (k)])
